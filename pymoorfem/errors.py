@@ -1,0 +1,112 @@
+"""Exceptions of pymoorfem, each carrying the MoorDyn error code it maps to at the C ABI edge.
+
+Inside the library errors are exceptions; MoorDyn's integer codes appear only at the edges
+(:mod:`pymoorfem.moordyn`, the C ABI and the FMU), through :attr:`PymoorfemError.code`.
+"""
+from __future__ import annotations
+
+import enum
+
+__all__ = [
+    "MoorDynCode",
+    "PymoorfemError",
+    "ParameterError",
+    "InputError",
+    "InputFileError",
+    "UnsupportedFeatureError",
+    "ConvergenceError",
+    "NaNError",
+]
+
+
+class MoorDynCode(enum.IntEnum):
+    """MoorDyn's return codes (``MoorDynAPI.h``)."""
+
+    SUCCESS = 0
+    INVALID_INPUT_FILE = -1
+    INVALID_OUTPUT_FILE = -2
+    INVALID_INPUT = -3
+    NAN_ERROR = -4
+    MEM_ERROR = -5
+    INVALID_VALUE = -6
+    NON_IMPLEMENTED = -7
+    UNHANDLED_ERROR = -255
+
+
+class PymoorfemError(Exception):
+    """Base class of every error pymoorfem raises on purpose."""
+
+    code: MoorDynCode = MoorDynCode.UNHANDLED_ERROR
+
+
+class ParameterError(PymoorfemError, ValueError):
+    """An invalid physical or numerical parameter, named together with the offending value."""
+
+    code = MoorDynCode.INVALID_VALUE
+
+    def __init__(self, name: str, value, expected: str):
+        self.name = name
+        self.value = value
+        self.expected = expected
+        super().__init__(f"invalid {name} = {value!r}: expected {expected}")
+
+
+class InputError(PymoorfemError):
+    """Bad content in an input file: names the file, the line (1-based) and the field."""
+
+    code = MoorDynCode.INVALID_INPUT
+
+    def __init__(self, message: str, path=None, line: int | None = None, field: str | None = None):
+        self.path = None if path is None else str(path)
+        self.line = line
+        self.field = field
+        self.message = message
+        where = []
+        if self.path is not None:
+            where.append(self.path if line is None else f"{self.path}:{line}")
+        if field is not None:
+            where.append(f"field '{field}'")
+        prefix = ", ".join(where)
+        super().__init__(f"{prefix}: {message}" if prefix else message)
+
+
+class InputFileError(InputError):
+    """The main input file (or a file it needs) is missing or unreadable."""
+
+    code = MoorDynCode.INVALID_INPUT_FILE
+
+
+class UnsupportedFeatureError(InputError):
+    """A MoorDyn feature the finite-strain model does not support yet (named in :attr:`feature`)."""
+
+    code = MoorDynCode.NON_IMPLEMENTED
+
+    def __init__(self, feature: str, path=None, line: int | None = None, field: str | None = None,
+                 detail: str = ""):
+        self.feature = feature
+        msg = f"unsupported feature: {feature}" + (f" ({detail})" if detail else "")
+        super().__init__(msg, path=path, line=line, field=field)
+
+
+class ConvergenceError(PymoorfemError):
+    """Newton did not converge; :attr:`residual_history` holds the residual norm of every iteration."""
+
+    code = MoorDynCode.UNHANDLED_ERROR
+
+    def __init__(self, message: str, residual_history=(), time: float | None = None):
+        self.residual_history = list(residual_history)
+        self.time = time
+        hist = ", ".join(f"{r:.3e}" for r in self.residual_history[-8:])
+        at = "" if time is None else f" at t = {time:.6g} s"
+        super().__init__(f"{message}{at}; residual history (last 8): [{hist}]")
+
+
+class NaNError(PymoorfemError, FloatingPointError):
+    """A NaN or infinity appeared in the state or the residual."""
+
+    code = MoorDynCode.NAN_ERROR
+
+    def __init__(self, message: str, time: float | None = None):
+        self.time = time
+        at = "" if time is None else f" at t = {time:.6g} s"
+        super().__init__(f"{message}{at}")
