@@ -1,0 +1,180 @@
+"""Which parts of a parsed MoorDyn model the finite-element model supports, with file:line for each.
+
+:func:`unsupported_features` lists what the finite-strain model cannot (yet) represent; the system builder
+raises the first of them (or all, with :func:`describe`). :func:`feature_warnings` lists inputs that
+are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem computes its own
+equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
+
+Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
+Fixed, Coupled, Free and Body points (on Coupled bodies); Coupled bodies; seabed contact without
+friction; steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
+on lines, points and bodies.
+
+Line-type properties are checked only for line types used by at least one line.
+"""
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+
+from pymoorfem.errors import UnsupportedFeatureError
+from pymoorfem.io.model import (
+    AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind,
+)
+
+__all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "describe"]
+
+_SUPPORTED_CURRENTS = (0, 1, 3)
+
+
+@dataclass(frozen=True)
+class FeatureWarning:
+    """An input accepted but not honoured as MoorDyn would (``path:line: feature: detail``)."""
+
+    feature: str
+    path: str
+    line: int | None
+    detail: str
+
+    def __str__(self) -> str:
+        where = self.path if self.line is None else f"{self.path}:{self.line}"
+        return f"{where}: {self.feature}: {self.detail}"
+
+
+def _used_line_types(model: Model):
+    used = {ln.line_type.name for ln in model.lines}
+    return [lt for lt in model.line_types if lt.name in used]
+
+
+def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
+    """Each feature of ``model`` the finite-element model does not support, in file order.
+
+    Returns
+    -------
+    list of UnsupportedFeatureError
+        ``err.feature`` names the feature; ``err.path``, ``err.line``, ``err.field`` locate it.
+    """
+    path = model.path
+    out: list[UnsupportedFeatureError] = []
+
+    def add(feature: str, line: int | None, field: str | None, detail: str = "") -> None:
+        out.append(UnsupportedFeatureError(feature, path, line, field, detail))
+
+    for lt in _used_line_types(model):
+        if lt.ea.kind is StiffnessKind.SYROPE:
+            add("Syrope rope model", lt.line, "EA", f"line type {lt.name}: {lt.ea.text}")
+        elif lt.ea.kind is StiffnessKind.VISCOELASTIC:
+            add("viscoelastic EA", lt.line, "EA", f"line type {lt.name}: {lt.ea.text}")
+        if lt.ba.kind is DampingKind.VISCOELASTIC:
+            add("viscoelastic BA", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
+        elif lt.ba.kind is DampingKind.CURVE:
+            add("nonlinear BA curve", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
+        if not lt.ei.is_zero:
+            add("bending stiffness", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
+        if lt.cl != 0.0:
+            add("VIV", lt.line, "Cl", f"line type {lt.name}: Cl = {lt.cl:g}")
+    if "SYROPE IC" in model.section_lines:
+        add("Syrope rope model", model.section_lines["SYROPE IC"], "SYROPE IC", "SYROPE IC section")
+
+    for body in model.bodies:
+        if body.kind is not BodyKind.COUPLED:
+            add(f"{body.kind.value.replace('_', ' ')} body", body.line, "Attachment",
+                f"body {body.id} is {body.attachment_text}; only Coupled bodies are supported")
+    for rod in model.rods:
+        add("rods", rod.line, "RODS", f"rod {rod.id} ({rod.attachment_text})")
+    for point in model.points:
+        if point.kind is PointKind.TURBINE:
+            add("Turbine<n> attachment (FAST.Farm)", point.line, "Attachment",
+                f"point {point.id} is {point.attachment_text}")
+    for line in model.lines:
+        for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
+            if end.kind is AttachmentKind.ROD_END:
+                add("line attached to a rod end", line.line, field, f"line {line.id} end {end.text}")
+    for failure in model.failures:
+        add("line failure", failure.line, "FAILURE", f"failure {failure.id} at {failure.attachment.text}")
+    for extra in model.extra_sections:
+        add(f"{extra.name} section (MoorDyn-F)", extra.line, extra.name, f"{len(extra.rows)} rows")
+
+    opts = model.options
+    if opts["WaveKin"] != 0:
+        add("wave kinematics", opts.line_of("WaveKin"), "WaveKin", f"WaveKin = {opts['WaveKin']}")
+    if opts.is_set("WaterKin") and opts["WaterKin"]:
+        add("wave kinematics", opts.line_of("WaterKin"), "WaterKin", f"MoorDyn-F WaterKin = {opts['WaterKin']}")
+    if opts["Currents"] not in _SUPPORTED_CURRENTS:
+        add("currents", opts.line_of("Currents"), "Currents",
+            f"Currents = {opts['Currents']}; only 0 and the steady profile 1/3 are supported")
+    if opts.is_set("SeafloorFile") and opts["SeafloorFile"]:
+        add("3-D seafloor bathymetry", opts.line_of("SeafloorFile"), "SeafloorFile", opts["SeafloorFile"])
+    for name in ("FrictionCoefficient", "MU_KT", "MU_KA"):
+        if opts[name] > 0:
+            add("seabed friction", opts.line_of(name), name, f"{name} = {opts[name]:g}")
+
+    out.sort(key=lambda e: (e.line is None, e.line or 0))
+    return out
+
+
+def feature_warnings(model: Model) -> list[FeatureWarning]:
+    """Inputs that are accepted but handled differently from MoorDyn."""
+    path = model.path
+    opts = model.options
+    out: list[FeatureWarning] = []
+    if opts.is_set("fileIC") and opts["fileIC"]:
+        out.append(FeatureWarning("fileIC", path, opts.line_of("fileIC"),
+                                  f"{opts['fileIC']!r} is not loaded; pymoorfem computes its own static "
+                                  f"equilibrium"))
+    if opts["ICgenDynamic"] == 1:
+        out.append(FeatureWarning("ICgenDynamic", path, opts.line_of("ICgenDynamic"),
+                                  "dynamic relaxation is not used; pymoorfem solves the static equilibrium "
+                                  "with Newton"))
+    if opts.is_set("tScheme"):
+        out.append(FeatureWarning("tScheme", path, opts.line_of("tScheme"),
+                                  f"{opts['tScheme']} ignored: pymoorfem integrates with generalised-alpha"))
+    if model.format_version == "v1" and any(p.kind is PointKind.COUPLED for p in model.points):
+        first = next(p for p in model.points if p.kind is PointKind.COUPLED)
+        out.append(FeatureWarning("v1 Vessel points", path, first.line,
+                                  "v1 Vessel coordinates are relative to the platform; they are used as "
+                                  "absolute Coupled point positions (as MoorDyn v2 does)"))
+    for unknown in opts.unknown:
+        out.append(FeatureWarning("unknown option", path, unknown.line, f"{unknown.name} = {unknown.text} ignored"))
+    out.sort(key=lambda w: (w.line is None, w.line or 0))
+    return out
+
+
+def describe(model: Model) -> str:
+    """Human summary of a model for ``pymoorfem check FILE``."""
+    points = Counter(p.kind.value for p in model.points)
+    bodies = Counter(b.kind.value for b in model.bodies)
+    outputs = Counter(o.object_kind.value for o in model.outputs)
+    lines = [
+        f"{model.path}",
+        f"  title: {model.title}",
+        f"  format: MoorDyn {model.format_version}",
+        f"  line types: {len(model.line_types)} ({', '.join(lt.name for lt in model.line_types)})",
+        f"  lines: {len(model.lines)}"
+        + (f" ({sum(ln.n_segments for ln in model.lines)} segments, "
+           f"{sum(ln.unstretched_length for ln in model.lines):.6g} m unstretched)" if model.lines else ""),
+        f"  points: {len(model.points)}" + (f" ({_counts(points)})" if points else ""),
+        f"  bodies: {len(model.bodies)}" + (f" ({_counts(bodies)})" if bodies else ""),
+        f"  rod types: {len(model.rod_types)}, rods: {len(model.rods)}",
+        f"  failures: {len(model.failures)}",
+        f"  outputs: {len(model.outputs)}" + (f" ({_counts(outputs)})" if outputs else ""),
+    ]
+    given = model.options.given
+    lines.append(f"  options set: {len(given)}")
+    for name, ov in given.items():
+        lines.append(f"    {name} = {ov.text}  (line {ov.line})")
+    if model.current_profile is not None:
+        lines.append(f"  current profile: {len(model.current_profile.z)} rows from {model.current_profile.path}")
+    unsupported = unsupported_features(model)
+    warnings = feature_warnings(model)
+    lines.append("  supported: " + ("yes" if not unsupported else f"no, {len(unsupported)} unsupported feature(s)"))
+    for err in unsupported:
+        lines.append(f"    unsupported: {err}")
+    for w in warnings:
+        lines.append(f"    note: {w}")
+    return "\n".join(lines)
+
+
+def _counts(counter: Counter) -> str:
+    return ", ".join(f"{n} {k.replace('_', ' ')}" for k, n in sorted(counter.items()))
+
