@@ -1,0 +1,121 @@
+"""Unsupported-feature lists per corpus case, feature warnings, and the `check` summary."""
+from __future__ import annotations
+
+import pytest
+
+from io_cases import CASES, MINIMAL
+from pymoorfem.errors import MoorDynCode, UnsupportedFeatureError
+from pymoorfem.io.features import describe, feature_warnings, unsupported_features
+from pymoorfem.io.moordyn_input import read
+
+# case → [(feature, line, field)] in file order
+EXPECTED = {
+    "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat": [],
+    "md_case2/moordyn.dat": [],
+    "md_case5/moordyn.dat": [],
+    "md_cable/moordyn.dat": [],
+    "moorpy_cases/case8.dat": [],
+    "moorpy_cases/case9.dat": [],
+    "wecsim_RM3_v2/lines.txt": [],
+    "wecsim_RM3_v1/lines.txt": [],
+    "mdc_example_driver/body.txt": [],
+    "md_lineFail/moordyn.dat": [
+        ("rods", 14, "RODS"),
+        ("line attached to a rod end", 26, "AttachB"),
+        ("line attached to a rod end", 27, "AttachB"),
+        ("line attached to a rod end", 28, "AttachA"),
+        ("line failure", 32, "FAILURE"), ("line failure", 33, "FAILURE"),
+        ("line failure", 34, "FAILURE"), ("line failure", 35, "FAILURE"),
+    ],
+    "md_VIV/moordyn.dat": [
+        ("bending stiffness", 8, "EI"), ("VIV", 8, "Cl"),
+        ("seabed friction", 23, "MU_KT"), ("seabed friction", 24, "MU_KA"),
+        ("wave kinematics", 31, "WaterKin"),
+    ],
+    "md_BdyExtLdDmpg/moordyn.dat": [("free body", 9, "Attachment"),
+                                    ("EXTERNAL LOADS section (MoorDyn-F)", 19, "EXTERNAL LOADS")],
+    "mdc_BodiesAndRods/BodiesAndRods.dat": [("free body", 15, "Attachment"), ("rods", 19, "RODS"),
+                                            ("rods", 20, "RODS")],
+    "mdc_beam/BeamCantilevered.txt": [("bending stiffness", 6, "EI"), ("rods", 14, "RODS"),
+                                      ("line attached to a rod end", 22, "AttachA")],
+    "mdc_polyester/visco.txt": [("viscoelastic EA", 5, "EA"), ("viscoelastic BA", 5, "BA")],
+    "mdc_polyester/simple.txt": [("seabed friction", 26, "FrictionCoefficient")],
+    "mdc_syrope/exp_wc/line.txt": [("Syrope rope model", 5, "EA"), ("viscoelastic BA", 5, "BA"),
+                                   ("Syrope rope model", 15, "SYROPE IC")],
+    "mdc_seafloor/seafloor.txt": [("3-D seafloor bathymetry", 23, "SeafloorFile")],
+    "mdc_wavekin_2/wavekin_2.txt": [("seabed friction", 27, "FrictionCoefficient"),
+                                    ("wave kinematics", 28, "WaveKin")],
+    "mdc_viv/viv.txt": [("bending stiffness", 6, "EI"), ("VIV", 6, "Cl"),
+                        ("seabed friction", 22, "FrictionCoefficient")],
+    "mdc_lowe_and_langley_2006/line.txt": [("bending stiffness", 6, "EI"), ("wave kinematics", 30, "WaveKin")],
+    "moorpy_cases/MoordynSemiTautUpd.dat": [("viscoelastic EA", 7, "EA"), ("viscoelastic BA", 7, "BA")],
+}
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_unsupported_features_per_case(name):
+    model = read(CASES / name)
+    got = [(e.feature, e.line, e.field) for e in unsupported_features(model)]
+    assert got == EXPECTED[name]
+    for e in unsupported_features(model):
+        assert isinstance(e, UnsupportedFeatureError) and e.path == model.path
+        assert e.code is MoorDynCode.NON_IMPLEMENTED
+
+
+def test_shared_mooring_turbines():
+    errs = unsupported_features(read(CASES / "MD_Shared/SharedMooring2.dat"))
+    assert {e.feature for e in errs} == {"Turbine<n> attachment (FAST.Farm)"}
+    assert [e.line for e in errs] == [21, 24, 26, 28, 30, 32]
+
+
+def test_tank_scaled_rods_and_seastate():
+    errs = unsupported_features(read(CASES / "MHK_RM1_Floating_Tank-scaled/FRM1Q_MoorDyn.dat"))
+    assert sum(e.feature == "rods" for e in errs) == 35
+    assert ("wave kinematics", 88, "WaterKin") in [(e.feature, e.line, e.field) for e in errs]
+
+
+def test_ea_curve_is_supported_but_ba_curve_is_not(write):
+    write("h\nh\nh\n0 0\n0.1 1e6\n", "ea.txt")
+    model = read(write(MINIMAL.replace("1.0e9  -1.0", "ea.txt  ea.txt")))
+    assert [(e.feature, e.field) for e in unsupported_features(model)] == [("nonlinear BA curve", "BA")]
+
+
+def test_unused_line_types_are_not_reported(write):
+    text = MINIMAL.replace("chain    0.1  150.0  1.0e9  -1.0     0       1.2 1.0 0.2  0.0\n",
+                           "chain    0.1  150.0  1.0e9  -1.0     0       1.2 1.0 0.2  0.0\n"
+                           "beam     0.1  150.0  1.0e9  -1.0     1e7     1.2 1.0 0.2  0.0  0.5\n")
+    assert unsupported_features(read(write(text))) == []
+
+
+def test_steady_currents_supported_other_modes_not(write):
+    write("h\nh\nz ux uy uz\n-100 0.5 0 0\n0 1.0 0 0\n", "current_profile.txt")
+    steady = read(write(MINIMAL.replace("100.0  WtrDpth", "100.0  WtrDpth\n1 Currents")))
+    assert unsupported_features(steady) == []
+    assert list(steady.current_profile.ux) == [0.5, 1.0]
+    dynamic = read(write(MINIMAL.replace("100.0  WtrDpth", "100.0  WtrDpth\n2 Currents")))
+    assert [e.field for e in unsupported_features(dynamic)] == ["Currents"]
+
+
+def test_feature_warnings():
+    warnings = feature_warnings(read(CASES / "mdc_lines_OC3Hywind/lines.txt"))
+    assert [(w.feature, w.line) for w in warnings] == [("fileIC", 33)]
+    viv = [(w.feature, w.line) for w in feature_warnings(read(CASES / "mdc_viv/viv.txt"))]
+    assert viv == [("tScheme", 18), ("ICgenDynamic", 29)]
+    v1 = feature_warnings(read(CASES / "wecsim_RM3_v1/lines.txt"))
+    assert [w.feature for w in v1] == ["v1 Vessel points"]
+    assert "fileIC" not in {e.feature for e in unsupported_features(read(CASES / "mdc_lines_OC3Hywind/lines.txt"))}
+
+
+def test_describe_lists_counts_and_unsupported_features():
+    model = read(CASES / "md_lineFail/moordyn.dat")
+    text = describe(model)
+    assert "lines: 4" in text and "points: 4 (1 coupled, 2 fixed, 1 free)" in text
+    assert "rod types: 1, rods: 1" in text and "failures: 4" in text
+    assert "supported: no, 8 unsupported feature(s)" in text
+    assert f"{model.path}:14" in text and f"{model.path}:35" in text
+    assert "dtM = 0.001  (line 39)" in text
+
+
+def test_describe_supported_case():
+    text = describe(read(CASES / "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"))
+    assert "supported: yes" in text and "format: MoorDyn v2" in text and "outputs: 6 (6 line)" in text
