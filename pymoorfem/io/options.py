@@ -39,6 +39,8 @@ __all__ = [
     "lookup",
     "parse_option_value",
     "TIME_SCHEMES",
+    "parse_float",
+    "spec_by_name",
 ]
 
 _log = logging.getLogger(__name__)
@@ -144,12 +146,14 @@ _MF, _PM = Dialect.MOORDYN_F, Dialect.PYMOORFEM
 
 OPTIONS: tuple[OptionSpec, ...] = (
     # --- MoorDyn-C v2 (reference §4.5) ---
-    _spec("dtM", _F, None, "s", "maximum internal time step; when set, CFL is ignored", ("dt",), check=_at_least(0, True)),
+    _spec("dtM", _F, None, "s", "maximum internal time step; when set, CFL is ignored", ("dt",),
+          check=_at_least(0, True)),
     _spec("CFL", _F, 0.5, "-", "target Courant number, used only when dtM is unset", (), check=_at_least(0, True)),
     _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})"),
     _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",)),
     _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_at_least(0)),
-    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", ("depth", "WaterDepth"), check=_at_least(0)),
+    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", ("depth", "WaterDepth"),
+          check=_at_least(0)),
     _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),
     _spec("cBot", _F, 3.0e5, "Pa*s/m", "seabed damping", ("cb",), check=_at_least(0)),
     _spec("dtIC", _F, 1.0, "s", "IC convergence window", ("ICdt",), check=_at_least(0)),

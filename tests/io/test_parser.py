@@ -422,3 +422,32 @@ def test_unknown_output_quantity_is_dropped_with_warning(write, caplog):
         m = read(write(text))
     assert [o.name_as_typed for o in m.outputs] == ["FairTen1", "AnchTen1", "P2FX"]
     assert any("unknown quantity 'QQ'" in r.getMessage() for r in caplog.records)
+
+
+def test_rod_and_line_end_output_forms(write):
+    text = MINIMAL.replace(
+        "---------------------- POINTS",
+        "---------------------- ROD TYPES ---\nName Diam Mass Cd Ca CdEnd CaEnd\n(-) (m) (kg/m) (-) (-) (-) (-)\n"
+        "can 1 10 1 1 1 1\n---------------------- RODS ---\nID RodType Att Xa Ya Za Xb Yb Zb N Out\n"
+        "(#) (-) (-) (m) (m) (m) (m) (m) (m) (-) (-)\n1 can Fixed 0 0 -50 0 0 -40 4 -\n"
+        "---------------------- POINTS", 1).replace("AnchTen1\n", "AnchTen1\nRod1Sub R1NAPZ r1n4fx L1TenB LINE1NAT\n")
+    m = read(write(text))
+    got = [(o.object_kind, o.object_id, o.node, o.end, o.quantity) for o in m.outputs[2:]]
+    assert got == [
+        (OutputObject.ROD, 1, None, None, OutputQuantity.SUB),
+        (OutputObject.ROD, 1, None, RodEnd.A, OutputQuantity.PZ),
+        (OutputObject.ROD, 1, 4, None, OutputQuantity.FX),
+        (OutputObject.LINE, 1, None, RodEnd.B, OutputQuantity.TEN),
+        (OutputObject.LINE, 1, None, RodEnd.A, OutputQuantity.TEN),
+    ]
+    assert m.rod(1).kind is RodKind.FIXED and m.rod(1).output_flags == ""
+
+
+def test_transitional_lines_header_uses_v1_columns(write):
+    text = MINIMAL.replace("ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs",
+                           "Line LineType UnstrLen NumSegs NodeAnch NodeFair Flags").replace(
+        "1  chain    1       2       420.0    20      pt", "1  chain    420.0    20    1    2    pt")
+    m = read(write(text))
+    assert m.format_version == "v2"
+    assert (m.line(1).unstretched_length, m.line(1).n_segments, m.line(1).end_a.id, m.line(1).end_b.id) == (
+        420.0, 20, 1, 2)
