@@ -1,0 +1,348 @@
+"""The weak form of a cable (paper Eqs. 45 and 48) in 3-D: residual and consistent Jacobian.
+
+With nodal positions x_a (x = X + u, so the unknowns are displacements shifted by the fixed reference
+positions), the discrete residual at node a is
+
+    R_a = ∫ φ_a (ρ₀A + added mass) ü |J| dr                      inertia
+        + ∫ ψ_a N t dr                                            internal: (∇_r w·Qᵀ) : K |J| dr
+        − ∫ φ_a (B + b_bed + b_drag) |J| dr                       external (Eqs. 19–26)
+
+where N = N(Λ) + BA·Λ̇ is the axial force of the material law (K = F·S has magnitude N per unit
+reference area·A). With Q = J/|J|² and K = (N/A)(j/|j|) ⊗ T, the contraction (ψ_a ⊗ Q) : K |J|
+reduces to ψ_a N t, which is the term coded here. The Jacobian is returned combined as
+c_K ∂R/∂x + c_C ∂R/∂v + c_M ∂R/∂a in banded storage, which is what Newton needs for a static solve
+(c_K = 1) and for a generalised-α step.
+
+Symbols: φ_a, ψ_a = dφ_a/dr shape functions; j = x' deformed tangent; Λ = |j|/|J| stretch; t = j/|j|.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from ..fem.banded import band_zeros
+from ..fem.basis import LineBasis
+from .environment import Environment
+from .kinematics import stretch_and_tangent
+from .loads import body_force, current_at, drag, inertia, seabed
+from .materials import axial_force, strain_energy_density
+from .section import LineSection
+
+__all__ = ["Cable", "assemble_cable"]
+
+# layout of the packed parameter vector handed to the compiled kernels
+P_EA, P_BA, P_LAW, P_M, P_MN, P_MT, P_CN, P_CT, P_STRETCHED, P_ZBED, P_KBED, P_CBED, P_SMOOTH, P_FB = range(14)
+N_PAR = P_FB + 3
+
+
+@njit(cache=True)
+def internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss):
+    """Axial force N t of the material law plus internal damping BA·Λ̇, weighted by dr (``w``)."""
+    N_el, kN = axial_force(law, ea, cx, cy, lam)
+    tjd = t[0] * jd[0] + t[1] * jd[1] + t[2] * jd[2]
+    lam_dot = tjd / J
+    N = N_el + ba * lam_dot
+    for c in range(3):
+        f_psi[c] += w * N * t[c]
+    # ∂(N t)/∂j = (kN/|J|) t tᵀ + (N/|j|)(I − t tᵀ) + (BA/(|j||J|)) t ⊗ (I − t tᵀ) j̇ ;  ∂/∂j̇ = (BA/|J|) t tᵀ
+    pjd = np.empty(3)
+    for d in range(3):
+        pjd[d] = jd[d] - tjd * t[d]
+    a1 = kN / J
+    a2 = N / jn
+    a3 = ba / (jn * J)
+    a4 = ba / J
+    for c in range(3):
+        for d in range(3):
+            delta = 1.0 if c == d else 0.0
+            tt = t[c] * t[d]
+            G_ss[c, d] += w * (cK * (a1 * tt + a2 * (delta - tt) + a3 * t[c] * pjd[d]) + cC * a4 * tt)
+    return N
+
+
+@njit(cache=True)
+def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
+                   cK, cC, cM, want_matrix, R, ab, kl, ku):
+    """Residual ``R`` (3·n_nodes,) and, if ``want_matrix``, the combined Jacobian in ``ab`` (band)."""
+    ne, nq = wr.shape
+    npe = conn.shape[1]
+    kv = kl + ku
+    R[:] = 0.0
+    if want_matrix:
+        ab[:, :] = 0.0
+    law = int(par[P_LAW])
+    ea = par[P_EA]
+    ba = par[P_BA]
+    m = par[P_M]
+    m_n = par[P_MN]
+    m_t = par[P_MT]
+    c_n = par[P_CN]
+    c_t = par[P_CT]
+    stretched = par[P_STRETCHED] != 0.0
+    z_bed = par[P_ZBED]
+    k_bed = par[P_KBED]
+    c_bed = par[P_CBED]
+    smooth = par[P_SMOOTH]
+    f_body = par[P_FB:P_FB + 3]
+    has_current = cur_z.size > 1 or cur_u[0, 0] != 0.0 or cur_u[0, 1] != 0.0 or cur_u[0, 2] != 0.0
+    has_drag = c_n != 0.0 or c_t != 0.0
+    xq = np.empty(3)
+    vq = np.empty(3)
+    aq = np.empty(3)
+    j = np.empty(3)
+    jd = np.empty(3)
+    t = np.empty(3)
+    U = np.zeros(3)
+    dU = np.zeros(3)
+    f_phi = np.empty(3)
+    f_psi = np.empty(3)
+    G_ss = np.empty((3, 3))
+    G_pp = np.empty((3, 3))
+    G_px = np.empty((3, 3))
+    for e in range(ne):
+        for q in range(nq):
+            w = wr[e, q]
+            J = Jn[e, q]
+            dm = w * J
+            for c in range(3):
+                xq[c] = 0.0
+                vq[c] = 0.0
+                aq[c] = 0.0
+                j[c] = 0.0
+                jd[c] = 0.0
+            for k in range(npe):
+                node = conn[e, k]
+                ph = phi[q, k]
+                ps = dphi[e, q, k]
+                for c in range(3):
+                    xq[c] += ph * x[node, c]
+                    vq[c] += ph * v[node, c]
+                    aq[c] += ph * a[node, c]
+                    j[c] += ps * x[node, c]
+                    jd[c] += ps * v[node, c]
+            lam, jn = stretch_and_tangent(j, J, t)
+            f_phi[:] = 0.0
+            f_psi[:] = 0.0
+            G_ss[:, :] = 0.0
+            G_pp[:, :] = 0.0
+            G_px[:, :] = 0.0
+            internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss)
+            inertia(aq, t, jn, m, m_n, m_t, dm, cK, cM, f_phi, G_pp, G_px)
+            body_force(f_body, dm, f_phi)
+            seabed(xq[2], vq[2], z_bed, k_bed, c_bed, smooth, dm, cK, cC, f_phi, G_pp)
+            if has_drag:
+                if has_current:
+                    current_at(xq[2], cur_z, cur_u, U, dU)
+                drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp, G_px)
+            for ka in range(npe):
+                na = conn[e, ka]
+                pa = phi[q, ka]
+                sa = dphi[e, q, ka]
+                for c in range(3):
+                    R[3 * na + c] += pa * f_phi[c] + sa * f_psi[c]
+                if want_matrix:
+                    for kb in range(npe):
+                        nb = conn[e, kb]
+                        pb = phi[q, kb]
+                        sb = dphi[e, q, kb]
+                        ss = sa * sb
+                        pp = pa * pb
+                        px = pa * sb
+                        for d in range(3):
+                            col = 3 * nb + d
+                            for c in range(3):
+                                row = 3 * na + c
+                                ab[kv + row - col, col] += ss * G_ss[c, d] + pp * G_pp[c, d] + px * G_px[c, d]
+
+
+@njit(cache=True)
+def cable_fields(x, v, conn, phi, dphi, wr, Jn, par, cx, cy, out):
+    """Per quadrature point: out[e, q] = (Λ, N, W, kinetic energy density, x, y, z) [-, N, J/m, J/m, m…]."""
+    ne, nq = wr.shape
+    npe = conn.shape[1]
+    law = int(par[P_LAW])
+    j = np.empty(3)
+    jd = np.empty(3)
+    t = np.empty(3)
+    for e in range(ne):
+        for q in range(nq):
+            J = Jn[e, q]
+            j[:] = 0.0
+            jd[:] = 0.0
+            vq = np.zeros(3)
+            xq = np.zeros(3)
+            for k in range(npe):
+                node = conn[e, k]
+                for c in range(3):
+                    j[c] += dphi[e, q, k] * x[node, c]
+                    jd[c] += dphi[e, q, k] * v[node, c]
+                    vq[c] += phi[q, k] * v[node, c]
+                    xq[c] += phi[q, k] * x[node, c]
+            lam, jn = stretch_and_tangent(j, J, t)
+            N_el, _ = axial_force(law, par[P_EA], cx, cy, lam)
+            lam_dot = (t[0] * jd[0] + t[1] * jd[1] + t[2] * jd[2]) / J
+            out[e, q, 0] = lam
+            out[e, q, 1] = N_el + par[P_BA] * lam_dot
+            out[e, q, 2] = strain_energy_density(law, par[P_EA], cx, cy, lam)
+            out[e, q, 3] = 0.5 * par[P_M] * (vq[0] ** 2 + vq[1] ** 2 + vq[2] ** 2)
+            out[e, q, 4] = xq[0]
+            out[e, q, 5] = xq[1]
+            out[e, q, 6] = xq[2]
+
+
+@dataclass(frozen=True, eq=False)
+class Cable:
+    """A discretised cable: basis (mesh, element, reference curve) + section + environment + loads.
+
+    It knows nothing of its ends or of a solver: it maps nodal positions, velocities and accelerations
+    to the residual "inertia + internal − external" and its Jacobian.
+
+    Parameters
+    ----------
+    basis : LineBasis
+    section : LineSection
+    environment : Environment
+    body_force : array (3,) or None
+        Force per unit reference length [N/m]; by default the submerged weight −(m − ρ_w A_d) g ẑ.
+    drag_on_stretched_length : bool
+        Drag per unit stretched length (MoorDyn, default) or per unit reference length (the paper).
+    """
+
+    basis: LineBasis
+    section: LineSection
+    environment: Environment
+    body_force: np.ndarray | None = None
+    drag_on_stretched_length: bool = True
+
+    def __post_init__(self):
+        sec, env = self.section, self.environment
+        par = np.zeros(N_PAR)
+        par[P_EA] = sec.material.ea
+        par[P_BA] = sec.material.ba
+        par[P_LAW] = int(sec.material.law)
+        par[P_M] = sec.mass_per_length
+        Ad = sec.displaced_area
+        par[P_MN] = env.water_density * Ad * sec.ca
+        par[P_MT] = env.water_density * Ad * sec.caax
+        par[P_CN] = 0.5 * env.water_density * sec.cd * sec.diameter
+        par[P_CT] = 0.5 * env.water_density * sec.cdax * np.pi * sec.diameter
+        par[P_STRETCHED] = 1.0 if self.drag_on_stretched_length else 0.0
+        par[P_ZBED] = env.seabed_z if np.isfinite(env.depth) else -np.inf
+        par[P_KBED] = env.seabed_stiffness * sec.diameter
+        par[P_CBED] = env.seabed_damping * sec.diameter
+        par[P_SMOOTH] = env.seabed_smoothing
+        if self.body_force is None:
+            fb = np.array([0.0, 0.0, -sec.submerged_weight(env.gravity, env.water_density)])
+        else:
+            fb = np.asarray(self.body_force, dtype=float).reshape(3)
+        par[P_FB:P_FB + 3] = fb
+        object.__setattr__(self, "_par", par)
+        object.__setattr__(self, "_cur_z", np.ascontiguousarray(env.current.z))
+        object.__setattr__(self, "_cur_u", np.ascontiguousarray(env.current.velocity))
+        p = self.basis.mesh.order
+        object.__setattr__(self, "bandwidth", 3 * (p + 1) - 1)
+
+    # ------------------------------------------------------------------ sizes
+    @property
+    def n_nodes(self) -> int:
+        return self.basis.n_nodes
+
+    @property
+    def n_dof(self) -> int:
+        return 3 * self.basis.n_nodes
+
+    @property
+    def body_force_per_length(self) -> np.ndarray:
+        """Constant force per unit reference length [N/m]."""
+        return self._par[P_FB:P_FB + 3].copy()
+
+    @property
+    def mass_per_reference_length(self) -> float:
+        return float(self._par[P_M])
+
+    def new_matrix(self) -> np.ndarray:
+        """Zeroed band storage for the Jacobian."""
+        return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
+
+    # ------------------------------------------------------------------ weak form
+    def assemble(self, x, v, a, cK=1.0, cC=0.0, cM=0.0, R=None, ab=None, want_matrix=True):
+        """Residual and combined Jacobian c_K ∂R/∂x + c_C ∂R/∂v + c_M ∂R/∂a at nodal (x, v, a).
+
+        Parameters
+        ----------
+        x, v, a : ndarray (n_nodes, 3)
+            Nodal positions [m], velocities [m/s], accelerations [m/s²].
+
+        Returns
+        -------
+        R : ndarray (3·n_nodes,) [N]
+        ab : ndarray, band storage (see :mod:`pymoorfem.fem.banded`), or None
+        """
+        b = self.basis
+        if R is None:
+            R = np.empty(self.n_dof)
+        if ab is None:
+            ab = self.new_matrix() if want_matrix else np.zeros((1, 1), order="F")
+        assemble_cable(x, v, a, b.connectivity, b.phi, b.dphi_dr, b.weight_r, b.J_norm, self._par,
+                       self.section.material.curve_strain, self.section.material.curve_tension,
+                       self._cur_z, self._cur_u, float(cK), float(cC), float(cM), bool(want_matrix),
+                       R, ab, self.bandwidth, self.bandwidth)
+        return R, (ab if want_matrix else None)
+
+    # ------------------------------------------------------------------ post-processing
+    def fields(self, x, v=None) -> dict:
+        """Fields at the quadrature points: stretch, axial force, energies, positions.
+
+        Returns a dict of arrays of shape (n_elements, n_quad): ``stretch`` Λ [-], ``green_strain`` e [-],
+        ``engineering_strain`` ε [-], ``axial_force`` N [N] (material + damping), ``stress`` N/A [Pa],
+        ``strain_energy_density`` [J/m], ``kinetic_energy_density`` [J/m] (per unit reference length),
+        and ``position`` (…, 3) [m], plus ``weight`` (quadrature measure |J| dr [m]).
+        """
+        b = self.basis
+        if v is None:
+            v = np.zeros_like(x)
+        out = np.empty(b.weight_r.shape + (7,))
+        cable_fields(x, v, b.connectivity, b.phi, b.dphi_dr, b.weight_r, b.J_norm, self._par,
+                     self.section.material.curve_strain, self.section.material.curve_tension, out)
+        lam = out[..., 0]
+        return {
+            "stretch": lam,
+            "green_strain": 0.5 * (lam * lam - 1.0),
+            "engineering_strain": lam - 1.0,
+            "axial_force": out[..., 1],
+            "stress": out[..., 1] / self.section.structural_area,
+            "strain_energy_density": out[..., 2],
+            "kinetic_energy_density": out[..., 3],
+            "position": out[..., 4:7],
+            "weight": b.weight_r * b.J_norm,
+        }
+
+    def strain_energy(self, x) -> float:
+        """∫ W(Λ) |J| dr [J]."""
+        f = self.fields(x)
+        return float(np.sum(f["strain_energy_density"] * f["weight"]))
+
+    def kinetic_energy(self, x, v) -> float:
+        """½ ∫ ρ₀A |u̇|² |J| dr [J] (structural mass only)."""
+        f = self.fields(x, v)
+        return float(np.sum(f["kinetic_energy_density"] * f["weight"]))
+
+    def potential_energy(self, x) -> float:
+        """Strain energy + potential of the constant body force + seabed spring energy [J]."""
+        f = self.fields(x)
+        w = f["weight"]
+        pos = f["position"]
+        e = np.sum(f["strain_energy_density"] * w)
+        e -= np.sum((pos @ self._par[P_FB:P_FB + 3]) * w)
+        pen = self._par[P_ZBED] - pos[..., 2]
+        if np.isfinite(self._par[P_ZBED]):
+            pen = np.where(pen > 0, pen, 0.0)
+            e += 0.5 * self._par[P_KBED] * np.sum(pen * pen * w)
+        return float(e)
+
+    def deformed_length(self, x) -> float:
+        """∫ |j| dr = ∫ Λ |J| dr [m]."""
+        f = self.fields(x)
+        return float(np.sum(f["stretch"] * f["weight"]))

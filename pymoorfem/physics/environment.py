@@ -1,0 +1,96 @@
+"""The water the line hangs in: gravity, density, depth and seabed, and a steady current profile.
+
+Symbols: g [m/s²], ρ_w [kg/m³], h water depth [m] (seabed at z = −h, free surface at z = 0),
+k_b seabed stiffness [Pa/m], c_b seabed damping [Pa·s/m] (MoorDyn's kBot and cBot: pressures over
+the contact area d·l, so per unit length they are multiplied by the diameter d).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import ParameterError
+
+__all__ = ["CurrentProfile", "Environment"]
+
+
+@dataclass(frozen=True, eq=False)
+class CurrentProfile:
+    """A steady current U(z) [m/s], linear between the given depths and constant beyond them.
+
+    Attributes
+    ----------
+    z : ndarray (n,)
+        Strictly increasing vertical coordinates [m] (negative below the surface).
+    velocity : ndarray (n, 3)
+        Current velocity at each z [m/s].
+    """
+
+    z: np.ndarray
+    velocity: np.ndarray
+
+    def __post_init__(self):
+        z = np.asarray(self.z, dtype=float).ravel()
+        u = np.asarray(self.velocity, dtype=float).reshape(-1, 3)
+        if z.size != u.shape[0] or z.size < 1 or np.any(np.diff(z) <= 0):
+            raise ParameterError("current profile", (z, u), "strictly increasing z with one velocity each")
+        object.__setattr__(self, "z", z)
+        object.__setattr__(self, "velocity", np.ascontiguousarray(u))
+
+    @classmethod
+    def uniform(cls, velocity) -> "CurrentProfile":
+        """A current that is the same at every depth [m/s]."""
+        return cls(np.array([0.0]), np.asarray(velocity, dtype=float).reshape(1, 3))
+
+    @classmethod
+    def still(cls) -> "CurrentProfile":
+        return cls.uniform([0.0, 0.0, 0.0])
+
+    @property
+    def is_still(self) -> bool:
+        return not np.any(self.velocity)
+
+    def at(self, z) -> np.ndarray:
+        """U(z) [m/s], shape (len(z), 3)."""
+        z = np.atleast_1d(np.asarray(z, dtype=float))
+        return np.stack([np.interp(z, self.z, self.velocity[:, k]) for k in range(3)], axis=1)
+
+
+@dataclass(frozen=True, eq=False)
+class Environment:
+    """Gravity, water and seabed. ``depth = inf`` means no seabed.
+
+    Attributes
+    ----------
+    gravity : float            g [m/s²] (MoorDyn's default 9.80665)
+    water_density : float      ρ_w [kg/m³]
+    depth : float              h [m]; the seabed is the plane z = −h
+    seabed_stiffness : float   k_b [Pa/m]
+    seabed_damping : float     c_b [Pa·s/m]
+    seabed_smoothing : float   penetration over which the seabed damping is phased in linearly [m]
+                               (keeps Newton from cycling between contact states; 0 = a step)
+    current : CurrentProfile
+    """
+
+    gravity: float = 9.80665
+    water_density: float = 1025.0
+    depth: float = np.inf
+    seabed_stiffness: float = 3.0e6
+    seabed_damping: float = 3.0e5
+    seabed_smoothing: float = 1.0e-3
+    current: CurrentProfile = field(default_factory=CurrentProfile.still)
+
+    def __post_init__(self):
+        for name, value in (("gravity", self.gravity), ("water_density", self.water_density),
+                            ("seabed_stiffness", self.seabed_stiffness),
+                            ("seabed_damping", self.seabed_damping),
+                            ("seabed_smoothing", self.seabed_smoothing)):
+            if not np.isfinite(value) or value < 0:
+                raise ParameterError(name, value, "a finite, non-negative value")
+        if not (self.depth > 0):
+            raise ParameterError("depth", self.depth, "a positive water depth [m] (inf for no seabed)")
+
+    @property
+    def seabed_z(self) -> float:
+        return -float(self.depth)

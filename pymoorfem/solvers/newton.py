@@ -1,0 +1,118 @@
+"""Newton's method for the algebraic problems of pymoorfem, seen only through a small protocol.
+
+A problem provides (all arrays over its n unknowns):
+
+* ``linearize(q, shift) -> (R, J)``: the residual R(q) (entries of constrained unknowns hold their
+  reactions and are ignored) and a Jacobian ∂R/∂q + shift·M in the problem's own matrix format;
+* ``solve(J, rhs) -> dq``: J⁻¹ rhs with dq = 0 on constrained unknowns (raises ``numpy.linalg.LinAlgError``
+  when J is singular);
+* ``free``: a boolean mask of the unconstrained unknowns;
+* ``force_scale(R) -> float``: the size of the forces in play, for relative tolerances;
+* ``merit(q) -> float or None``: a function that decreases along good steps (the total potential
+  energy for conservative problems), or None to use ½|R|².
+
+:func:`damped_newton` is Newton with a Levenberg–Marquardt shift J + μM: μ = 0 (plain, quadratically
+convergent Newton) whenever steps are accepted, raised when a step fails to decrease the merit or J is
+singular. A tension-free start, whose tangent has no transverse stiffness, needs exactly this (physics
+notes: plain Newton and load stepping both fail there).
+"""
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import ConvergenceError, NaNError, ParameterError
+
+__all__ = ["NewtonOptions", "NewtonResult", "damped_newton", "check_finite"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class NewtonOptions:
+    """Tolerances and limits of Newton's method.
+
+    Attributes
+    ----------
+    rtol : float        converged when max|R_free| ≤ rtol·force_scale + atol
+    atol : float        absolute residual floor [N]
+    max_iterations : int
+    shift0 : float      first Levenberg–Marquardt shift μ when plain Newton fails [1/s²]
+    """
+
+    rtol: float = 1e-10
+    atol: float = 0.0
+    max_iterations: int = 200
+    shift0: float = 1.0
+
+    def __post_init__(self):
+        if not (self.rtol >= 0 and self.atol >= 0 and (self.rtol > 0 or self.atol > 0)):
+            raise ParameterError("rtol/atol", (self.rtol, self.atol), "non-negative tolerances, not both zero")
+        if int(self.max_iterations) != self.max_iterations or self.max_iterations < 1:
+            raise ParameterError("max_iterations", self.max_iterations, "an integer >= 1")
+        if not self.shift0 > 0:
+            raise ParameterError("shift0", self.shift0, "a positive shift")
+
+
+@dataclass
+class NewtonResult:
+    q: np.ndarray
+    residual: np.ndarray
+    iterations: int
+    residual_history: list = field(default_factory=list)
+
+
+def check_finite(array, what: str, time=None):
+    if not np.all(np.isfinite(array)):
+        raise NaNError(f"non-finite value in {what}", time=time)
+
+
+def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> NewtonResult:
+    """Solve R(q) = 0 on the free unknowns from ``q0`` (constrained entries of ``q0`` are kept)."""
+    q = np.array(q0, dtype=float)
+    free = problem.free
+    history = []
+    shift = 0.0
+    merit_of = problem.merit
+    energy = merit_of(q) is not None
+
+    def merit(qq, RR):
+        m = merit_of(qq)
+        return 0.5 * float(RR[free] @ RR[free]) if m is None else m
+
+    R, J = problem.linearize(q, shift)
+    check_finite(R, "the static residual")
+    current = merit(q, R)
+    for it in range(options.max_iterations):
+        rnorm = float(np.max(np.abs(R[free]))) if np.any(free) else 0.0
+        history.append(rnorm)
+        tol = options.rtol * problem.force_scale(R) + options.atol
+        if rnorm <= tol:
+            return NewtonResult(q, R, it, history)
+        try:
+            dq = problem.solve(J, -R)
+            singular = not np.all(np.isfinite(dq))
+        except np.linalg.LinAlgError:
+            singular = True
+        if not singular:
+            q_trial = q + dq
+            R_trial, J_trial = problem.linearize(q_trial, 0.0)
+            if np.all(np.isfinite(R_trial)):
+                trial = merit(q_trial, R_trial)
+                r_trial = float(np.max(np.abs(R_trial[free])))
+                if energy:  # descend the potential energy: never climb to a saddle
+                    accept = trial <= current + 1e-12 * abs(current)
+                else:
+                    accept = trial < current or r_trial <= 0.5 * rnorm
+                if accept:
+                    q, R, current = q_trial, R_trial, trial
+                    shift = 0.0 if shift <= options.shift0 * 1e-6 else shift / 3.0
+                    J = J_trial if shift == 0.0 else problem.linearize(q, shift)[1]
+                    continue
+        shift = options.shift0 if shift == 0.0 else 4.0 * shift
+        log.debug("Newton step rejected at iteration %d; shift -> %.3e", it, shift)
+        R, J = problem.linearize(q, shift)
+    raise ConvergenceError(f"static Newton did not converge in {options.max_iterations} iterations",
+                           residual_history=history)

@@ -1,0 +1,205 @@
+"""Parameter sweeps: sets of independent runs, each a pure function of its parameters.
+
+A sweep is ``(func, param_list)``: ``func`` is a picklable top-level function called as
+``func(**params)`` for every ``params`` dict of ``param_list``, returning a JSON-serialisable value
+(dicts, lists, numbers, strings; numpy arrays and scalars are converted to lists and floats).
+:func:`run_sweep` runs the points serially, on a local process pool, or on a Dask cluster, and
+returns the results in the order of ``param_list`` whichever executor ran them.
+
+Cache
+-----
+With ``cache_dir``, every finished point is written to ``<cache_dir>/<key>.json`` as soon as it
+completes (atomically: written to a temporary file, then renamed), so an interrupted sweep
+resumes with the points still missing.  ``key`` is the SHA-256 of the function's qualified name
+(``module:qualname``) and the canonical JSON of the parameters (sorted keys).  Results are
+stored through JSON, so a cached result and a freshly computed one are the same Python value;
+every result is passed through the same JSON round trip, cache or not.
+"""
+from __future__ import annotations
+
+import concurrent.futures as cf
+import hashlib
+import json
+import logging
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+import numpy as np
+
+from .errors import ParameterError
+
+__all__ = ["run_sweep", "point_key"]
+
+logger = logging.getLogger(__name__)
+
+_EXECUTORS = ("serial", "process", "dask")
+
+
+def _to_jsonable(obj: Any) -> Any:
+    """Convert numpy containers and scalars (recursively) into plain JSON types."""
+    if isinstance(obj, dict):
+        return {str(k): _to_jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_to_jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return _to_jsonable(obj.tolist())
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
+
+
+def _canonical(obj: Any) -> str:
+    return json.dumps(_to_jsonable(obj), sort_keys=True, separators=(",", ":"), allow_nan=True)
+
+
+def _func_name(func: Callable) -> str:
+    return f"{func.__module__}:{func.__qualname__}"
+
+
+def point_key(func: Callable, params: dict) -> str:
+    """Stable cache key of one sweep point: SHA-256 of the function name and its parameters."""
+    text = _func_name(func) + "\n" + _canonical(params)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def _normalise(result: Any) -> Any:
+    return json.loads(_canonical(result))
+
+
+def _call(func: Callable, params: dict) -> Any:
+    """Run one point (top level, so it pickles for process pools and Dask)."""
+    return _normalise(func(**params))
+
+
+class _Progress:
+    """A one-line text progress bar on stderr."""
+
+    def __init__(self, total: int, enabled: bool, width: int = 30):
+        self.total, self.enabled, self.width = total, enabled, width
+        self.done = 0
+        self.start = time.perf_counter()
+
+    def update(self, n: int = 1) -> None:
+        self.done += n
+        if not self.enabled:
+            return
+        frac = self.done / self.total if self.total else 1.0
+        filled = int(round(frac * self.width))
+        elapsed = time.perf_counter() - self.start
+        sys.stderr.write(f"\r[{'#' * filled}{'.' * (self.width - filled)}] "
+                         f"{self.done}/{self.total} {elapsed:7.1f} s")
+        if self.done >= self.total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+
+def _write_cache(path: Path, func: Callable, params: dict, result: Any) -> None:
+    tmp = path.with_suffix(f".tmp{os.getpid()}")
+    payload = {"func": _func_name(func), "params": _to_jsonable(params), "result": result}
+    tmp.write_text(json.dumps(payload, allow_nan=True))
+    os.replace(tmp, path)
+
+
+def _read_cache(path: Path) -> tuple[bool, Any]:
+    try:
+        payload = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return False, None
+    return True, payload["result"]
+
+
+def run_sweep(func: Callable, param_list: Iterable[dict], *, executor: str = "process",
+              scheduler: str | None = None, cache_dir=None, progress: bool = True,
+              max_workers: int | None = None) -> list:
+    """Run ``func(**params)`` for every ``params`` in ``param_list``; results in input order.
+
+    Parameters
+    ----------
+    func : callable
+        A picklable top-level function (pure: its result depends on its parameters only).
+    param_list : iterable of dict
+        One keyword dict per point; values must be JSON-serialisable (numbers, strings, lists).
+    executor : {"process", "serial", "dask"}
+        Local :class:`concurrent.futures.ProcessPoolExecutor` (all cores by default), the current
+        process, or a Dask cluster.  Giving ``scheduler`` implies "dask".
+    scheduler : str or object, optional
+        Dask scheduler address (``"tcp://host:8786"``) or a ``dask.distributed`` cluster object;
+        the run connects with ``dask.distributed.Client(scheduler)``.  Dask is an optional
+        extra (``pip install "pymoorfem[dask]"``).
+    cache_dir : path-like, optional
+        Directory of the per-point cache (see the module docstring).
+    progress : bool
+        Draw a text progress bar on stderr.
+    max_workers : int, optional
+        Processes of the local pool; default ``os.cpu_count()``.
+
+    Returns
+    -------
+    list
+        ``results[i]`` belongs to ``param_list[i]`` (as JSON round-tripped values).
+    """
+    params = [dict(p) for p in param_list]
+    if scheduler is not None:
+        executor = "dask"
+    if executor not in _EXECUTORS:
+        raise ParameterError("executor", executor, " | ".join(repr(e) for e in _EXECUTORS))
+    cache = None if cache_dir is None else Path(cache_dir)
+    if cache is not None:
+        cache.mkdir(parents=True, exist_ok=True)
+
+    results: list = [None] * len(params)
+    todo: list[int] = []
+    paths: list[Path | None] = [None] * len(params)
+    for i, p in enumerate(params):
+        if cache is not None:
+            paths[i] = cache / f"{point_key(func, p)}.json"
+            found, value = _read_cache(paths[i])
+            if found:
+                results[i] = value
+                continue
+        todo.append(i)
+    bar = _Progress(len(params), progress)
+    bar.update(len(params) - len(todo))
+    logger.info("sweep %s: %d points, %d cached, executor %s", _func_name(func), len(params),
+                len(params) - len(todo), executor)
+
+    def finish(i: int, value: Any) -> None:
+        results[i] = value
+        if paths[i] is not None:
+            _write_cache(paths[i], func, params[i], value)
+        bar.update()
+
+    if not todo:
+        return results
+    if executor == "serial":
+        for i in todo:
+            finish(i, _call(func, params[i]))
+    elif executor == "process":
+        workers = max_workers or os.cpu_count() or 1
+        with cf.ProcessPoolExecutor(max_workers=min(workers, len(todo))) as pool:
+            futures = {pool.submit(_call, func, params[i]): i for i in todo}
+            for fut in cf.as_completed(futures):
+                finish(futures[fut], fut.result())
+    else:
+        _run_dask(func, params, todo, scheduler, finish)
+    return results
+
+
+def _run_dask(func, params, todo, scheduler, finish) -> None:
+    try:
+        from dask.distributed import Client, as_completed
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise ImportError("executor='dask' needs the optional dependency dask[distributed]: "
+                          "pip install \"pymoorfem[dask]\"") from exc
+    if scheduler is None:
+        raise ParameterError("scheduler", None, "a Dask scheduler address or cluster for executor='dask'")
+    client = Client(scheduler)
+    try:
+        futures = {client.submit(_call, func, params[i], pure=False): i for i in todo}
+        for fut in as_completed(list(futures)):
+            finish(futures[fut], fut.result())
+    finally:
+        client.close()
