@@ -36,6 +36,8 @@ How the library is put together
 """
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 import re
 import shutil
@@ -279,7 +281,8 @@ def build_capi(out_dir: str | os.PathLike, *, python: str | None = None, cc: str
     target = out / "lib" / SONAME
     with tempfile.TemporaryDirectory(prefix="pymoorfem-capi-") as tmp:
         c_file = Path(tmp) / f"{EXTENSION_MODULE}.c"
-        ffi.emit_c_code(str(c_file))
+        with contextlib.redirect_stdout(io.StringIO()):   # cffi prints "generating ..."
+            ffi.emit_c_code(str(c_file))
         tmp_lib = Path(tmp) / SONAME
         cmd = [*compiler, "-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-Wall",
                "-Wno-unused-function", *includes, f"-I{include_dir}", f"-I{src}",
