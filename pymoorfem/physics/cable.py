@@ -112,6 +112,7 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
                 aq[c] = 0.0
                 j[c] = 0.0
                 jd[c] = 0.0
+            first = conn[e, 0]
             for k in range(npe):
                 node = conn[e, k]
                 ph = phi[q, k]
@@ -120,8 +121,9 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
                     xq[c] += ph * x[node, c]
                     vq[c] += ph * v[node, c]
                     aq[c] += ph * a[node, c]
-                    j[c] += ps * x[node, c]
-                    jd[c] += ps * v[node, c]
+                    # differences within the element keep x' free of cancellation (Σψ_a = 0)
+                    j[c] += ps * (x[node, c] - x[first, c])
+                    jd[c] += ps * (v[node, c] - v[first, c])
             lam, jn = stretch_and_tangent(j, J, t)
             f_phi[:] = 0.0
             f_psi[:] = 0.0
@@ -173,11 +175,12 @@ def cable_fields(x, v, conn, phi, dphi, wr, Jn, par, cx, cy, out):
             jd[:] = 0.0
             vq = np.zeros(3)
             xq = np.zeros(3)
+            first = conn[e, 0]
             for k in range(npe):
                 node = conn[e, k]
                 for c in range(3):
-                    j[c] += dphi[e, q, k] * x[node, c]
-                    jd[c] += dphi[e, q, k] * v[node, c]
+                    j[c] += dphi[e, q, k] * (x[node, c] - x[first, c])
+                    jd[c] += dphi[e, q, k] * (v[node, c] - v[first, c])
                     vq[c] += phi[q, k] * v[node, c]
                     xq[c] += phi[q, k] * x[node, c]
             lam, jn = stretch_and_tangent(j, J, t)

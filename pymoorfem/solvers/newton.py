@@ -90,7 +90,7 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
         history.append(rnorm)
         tol = options.rtol * problem.force_scale(R) + options.atol
         if rnorm <= tol:
-            return NewtonResult(q, R, it, history)
+            return _polish(problem, q, R, J if shift == 0.0 else problem.linearize(q, 0.0)[1], it, history)
         try:
             dq = problem.solve(J, -R)
             singular = not np.all(np.isfinite(dq))
@@ -116,3 +116,29 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
         R, J = problem.linearize(q, shift)
     raise ConvergenceError(f"static Newton did not converge in {options.max_iterations} iterations",
                            residual_history=history)
+
+
+def _polish(problem, q, R, J, iterations, history, max_extra=2):
+    """Two plain (unshifted) Newton steps past the tolerance.
+
+    The residual cannot see an error along the softest modes of a cable (its transverse stiffness
+    N/L can be 10⁷ times smaller than its axial one), and a Levenberg–Marquardt-shifted last step
+    leaves such an error behind. Plain Newton steps remove it; they are kept unless they make the
+    residual grow beyond its round-off level.
+    """
+    free = problem.free
+    rnorm = history[-1]
+    for _ in range(max_extra):
+        try:
+            dq = problem.solve(J, -R)
+        except np.linalg.LinAlgError:
+            break
+        q_new = q + dq
+        R_new, J_new = problem.linearize(q_new, 0.0)
+        r_new = float(np.max(np.abs(R_new[free]))) if np.any(free) else 0.0
+        if not np.isfinite(r_new) or r_new > 2.0 * rnorm:
+            break
+        q, R, J, rnorm = q_new, R_new, J_new, r_new
+        iterations += 1
+        history.append(rnorm)
+    return NewtonResult(q, R, iterations, history)
