@@ -125,8 +125,9 @@ static void emb_do_init(void)
     snprintf(want, sizeof want, "%d.%d.", PY_MAJOR_VERSION, PY_MINOR_VERSION);
     if (strncmp(Py_GetVersion(), want, strlen(want)) != 0) {
         snprintf(emb_errbuf, sizeof emb_errbuf,
-                 "this library was built for Python %d.%d but the process runs Python %.16s",
-                 PY_MAJOR_VERSION, PY_MINOR_VERSION, Py_GetVersion());
+                 "this library was built for Python %d.%d but the process runs Python %.*s",
+                 PY_MAJOR_VERSION, PY_MINOR_VERSION, (int)strcspn(Py_GetVersion(), " "),
+                 Py_GetVersion());
         goto fail;
     }
     if (!Py_IsInitialized()) {

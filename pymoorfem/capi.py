@@ -436,7 +436,9 @@ class Binding:
                 raise _invalid("NULL pointer argument")
 
     def put(self, out, n: int, values, what: str = "values") -> list:
-        vals = values if type(values) is list else _flat(values)
+        vals = values if type(values) is list else list(values)
+        if vals and hasattr(vals[0], "__len__"):
+            vals = _flat(vals)
         if len(vals) != n:
             raise CapiError(UNHANDLED, f"the backend returned {len(vals)} {what}, expected {n}")
         out[0:n] = vals

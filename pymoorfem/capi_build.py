@@ -135,7 +135,8 @@ def _error_return(proto: Prototype) -> str:
 
 
 _WAVENUMBER_C = r"""
-/* Linear dispersion relation Omega^2 = g k tanh(k h), solved by Newton's method. */
+/* Linear dispersion relation Omega^2 = g k tanh(k h), solved by Newton's method; k has the sign
+ * of Omega, as in MoorDyn (which inherited FAST's WaveNumber). */
 double DECLDIR WaveNumber(double Omega, double g, double h)
 {
     double w = fabs(Omega), w2 = w * w, k, th, f, df, dk;
@@ -143,7 +144,7 @@ double DECLDIR WaveNumber(double Omega, double g, double h)
     if (w == 0.0 || !(g > 0.0))
         return 0.0;
     if (!(h > 0.0) || isinf(h))
-        return w2 / g;                               /* deep water */
+        return Omega < 0.0 ? -w2 / g : w2 / g;       /* deep water */
     k = w2 / g;
     if (k * h < 1.0)
         k = w / sqrt(g * h);                         /* shallow-water start */
@@ -158,7 +159,7 @@ double DECLDIR WaveNumber(double Omega, double g, double h)
         if (fabs(dk) <= 1e-15 * k)
             break;
     }
-    return k;
+    return Omega < 0.0 ? -k : k;
 }
 """
 

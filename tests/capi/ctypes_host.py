@@ -1,0 +1,293 @@
+"""A Python host of libmoordyn.so.2 through ctypes, run as its own process by test_ctypes_host.py.
+
+Usage: python ctypes_host.py LIBRARY INPUT SCENARIO
+Prints one JSON object with what every call returned.  Scenarios:
+  abi      return codes and values of the v2 API with the fake backend
+  threads  4 Python threads, each with its own system (ctypes releases the GIL around the call)
+  compare  the same stepping sequence on any MoorDyn library (ours with any backend, or MoorDyn's)
+"""
+import ctypes as C
+import json
+import math
+import sys
+import threading
+
+vp = C.c_void_p
+dbl = C.c_double
+P = C.POINTER
+
+
+def load(path):
+    L = C.CDLL(path)
+    sig = {
+        "MoorDyn_Create": (vp, [C.c_char_p]),
+        "MoorDyn_NCoupledDOF": (C.c_int, [vp, P(C.c_uint)]),
+        "MoorDyn_Init": (C.c_int, [vp, P(dbl), P(dbl)]),
+        "MoorDyn_Init_NoIC": (C.c_int, [vp, P(dbl), P(dbl)]),
+        "MoorDyn_Step": (C.c_int, [vp, P(dbl), P(dbl), P(dbl), P(dbl), P(dbl)]),
+        "MoorDyn_Close": (C.c_int, [vp]),
+        "MoorDyn_GetNumberLines": (C.c_int, [vp, P(C.c_uint)]),
+        "MoorDyn_GetNumberPoints": (C.c_int, [vp, P(C.c_uint)]),
+        "MoorDyn_GetNumberBodies": (C.c_int, [vp, P(C.c_uint)]),
+        "MoorDyn_GetNumberRods": (C.c_int, [vp, P(C.c_uint)]),
+        "MoorDyn_GetLine": (vp, [vp, C.c_uint]),
+        "MoorDyn_GetPoint": (vp, [vp, C.c_uint]),
+        "MoorDyn_GetBody": (vp, [vp, C.c_uint]),
+        "MoorDyn_GetRod": (vp, [vp, C.c_uint]),
+        "MoorDyn_GetWaves": (vp, [vp]),
+        "MoorDyn_GetSeafloor": (vp, [vp]),
+        "MoorDyn_GetLineID": (C.c_int, [vp, P(C.c_int)]),
+        "MoorDyn_GetLineN": (C.c_int, [vp, P(C.c_uint)]),
+        "MoorDyn_GetLineNumberNodes": (C.c_int, [vp, P(C.c_uint)]),
+        "MoorDyn_GetLineNodePos": (C.c_int, [vp, C.c_uint, P(dbl)]),
+        "MoorDyn_GetLineNodeTen": (C.c_int, [vp, C.c_uint, P(dbl)]),
+        "MoorDyn_GetLineNodeM": (C.c_int, [vp, C.c_uint, P(dbl)]),
+        "MoorDyn_GetLineFairTen": (C.c_int, [vp, P(dbl)]),
+        "MoorDyn_GetLineMaxTen": (C.c_int, [vp, P(dbl)]),
+        "MoorDyn_GetLineUnstretchedLength": (C.c_int, [vp, P(dbl)]),
+        "MoorDyn_GetLineNodeBendStiff": (C.c_int, [vp, C.c_uint, P(dbl)]),
+        "MoorDyn_SaveLineVTK": (C.c_int, [vp, C.c_char_p]),
+        "MoorDyn_GetPointType": (C.c_int, [vp, P(C.c_int)]),
+        "MoorDyn_GetPointID": (C.c_int, [vp, P(C.c_int)]),
+        "MoorDyn_GetPointPos": (C.c_int, [vp, P(dbl)]),
+        "MoorDyn_GetPointNAttached": (C.c_int, [vp, P(C.c_uint)]),
+        "MoorDyn_GetPointAttached": (C.c_int, [vp, C.c_uint, P(vp), P(C.c_int)]),
+        "MoorDyn_GetFASTtens": (C.c_int, [vp, P(C.c_int), P(C.c_float), P(C.c_float), P(C.c_float),
+                                          P(C.c_float)]),
+        "MoorDyn_GetDt": (C.c_int, [vp, P(dbl)]),
+        "MoorDyn_SetDt": (C.c_int, [vp, dbl]),
+        "MoorDyn_GetCFL": (C.c_int, [vp, P(dbl)]),
+        "MoorDyn_GetTimeScheme": (C.c_int, [vp, C.c_char_p, P(C.c_size_t)]),
+        "MoorDyn_SetTimeScheme": (C.c_int, [vp, C.c_char_p]),
+        "MoorDyn_Serialize": (C.c_int, [vp, P(C.c_size_t), P(C.c_uint64)]),
+        "MoorDyn_Deserialize": (C.c_int, [vp, P(C.c_uint64)]),
+        "MoorDyn_SaveState": (C.c_int, [vp, C.c_char_p]),
+        "MoorDyn_LoadState": (C.c_int, [vp, C.c_char_p]),
+        "MoorDyn_SaveVTK": (C.c_int, [vp, C.c_char_p]),
+        "MoorDyn_ExternalWaveKinInit": (C.c_int, [vp, P(C.c_uint)]),
+        "MoorDyn_BreakLine": (C.c_int, [vp, vp, vp]),
+        "MoorDyn_SetLogFile": (C.c_int, [vp, C.c_char_p]),
+        "MoorDyn_SetVerbosity": (C.c_int, [vp, C.c_int]),
+        "MoorDyn_Log": (C.c_int, [vp, C.c_int, C.c_char_p]),
+        "MoorDyn_GetRodN": (C.c_int, [vp, P(C.c_uint)]),
+        "WaveNumber": (dbl, [dbl, dbl, dbl]),
+    }
+    for name, (res, args) in sig.items():
+        f = getattr(L, name)
+        f.restype, f.argtypes = res, args
+    return L
+
+
+def darr(n, values=()):
+    a = (dbl * max(n, 1))()
+    for i, v in enumerate(values):
+        a[i] = v
+    return a
+
+
+def coupled_positions(L, s):
+    n = C.c_uint()
+    L.MoorDyn_NCoupledDOF(s, C.byref(n))
+    npts = C.c_uint()
+    L.MoorDyn_GetNumberPoints(s, C.byref(npts))
+    x = []
+    for i in range(1, npts.value + 1):
+        p = L.MoorDyn_GetPoint(s, i)
+        t = C.c_int()
+        L.MoorDyn_GetPointType(p, C.byref(t))
+        if t.value == -1:
+            pos = darr(3)
+            L.MoorDyn_GetPointPos(p, pos)
+            x += list(pos)
+    return n.value, x
+
+
+def scenario_abi(L, path):
+    r = {}
+    u = C.c_uint()
+    d = dbl()
+    NULL = None
+    # --- NULL and bogus handles
+    r["null_ncdof"] = L.MoorDyn_NCoupledDOF(NULL, C.byref(u))
+    r["null_init"] = L.MoorDyn_Init(NULL, NULL, NULL)
+    r["null_step"] = L.MoorDyn_Step(NULL, NULL, NULL, NULL, NULL, NULL)
+    r["null_close"] = L.MoorDyn_Close(NULL)
+    r["null_fairten"] = L.MoorDyn_GetLineFairTen(NULL, C.byref(d))
+    r["null_getline"] = L.MoorDyn_GetLine(NULL, 1)
+    r["bogus_close"] = L.MoorDyn_Close(12345)
+    r["bogus_fairten"] = L.MoorDyn_GetLineFairTen(0xdeadbeef, C.byref(d))
+    r["create_missing"] = L.MoorDyn_Create(b"/no/such/file.txt")
+    # --- a system
+    s = L.MoorDyn_Create(path.encode())
+    r["create_ok"] = s is not None
+    n, x = coupled_positions(L, s)
+    r["ndof"] = n
+    r["ncdof_nullout"] = L.MoorDyn_NCoupledDOF(s, NULL)
+    xd = [0.0] * n
+    r["init_null_x"] = L.MoorDyn_Init(s, NULL, NULL)
+    r["init"] = L.MoorDyn_Init(s, darr(n, x), darr(n, xd))
+    for name in ("Lines", "Points", "Bodies", "Rods"):
+        r[f"n{name}"] = (getattr(L, f"MoorDyn_GetNumber{name}")(s, C.byref(u)), u.value)
+    r["getline0"] = L.MoorDyn_GetLine(s, 0)
+    r["getline3"] = L.MoorDyn_GetLine(s, 3)
+    line = L.MoorDyn_GetLine(s, 1)
+    r["getline_same_handle"] = L.MoorDyn_GetLine(s, 1) == line
+    r["getpoint5"] = L.MoorDyn_GetPoint(s, 5)
+    r["getbody1"] = L.MoorDyn_GetBody(s, 1)
+    r["getrod1"] = L.MoorDyn_GetRod(s, 1)
+    r["getwaves"] = L.MoorDyn_GetWaves(s)
+    r["getseafloor"] = L.MoorDyn_GetSeafloor(s)
+    i = C.c_int()
+    r["lineid"] = (L.MoorDyn_GetLineID(line, C.byref(i)), i.value)
+    r["lineN"] = (L.MoorDyn_GetLineN(line, C.byref(u)), u.value)
+    r["linenodes"] = (L.MoorDyn_GetLineNumberNodes(line, C.byref(u)), u.value)
+    pos = darr(3)
+    r["nodepos0"] = (L.MoorDyn_GetLineNodePos(line, 0, pos), list(pos))
+    r["nodeposN"] = (L.MoorDyn_GetLineNodePos(line, 4, pos), list(pos))
+    r["nodeposN1"] = L.MoorDyn_GetLineNodePos(line, 5, pos)
+    r["nodepos_nullout"] = L.MoorDyn_GetLineNodePos(line, 0, NULL)
+    m = darr(9)
+    r["nodeM2"] = (L.MoorDyn_GetLineNodeM(line, 2, m), list(m))
+    r["nodeBendStiff"] = L.MoorDyn_GetLineNodeBendStiff(line, 0, pos)   # not in the fake backend
+    r["fairten_init"] = (L.MoorDyn_GetLineFairTen(line, C.byref(d)), d.value)
+    point2 = L.MoorDyn_GetPoint(s, 2)
+    r["line_as_point"] = L.MoorDyn_GetPointType(line, C.byref(i))
+    r["point_as_line"] = L.MoorDyn_GetLineFairTen(point2, C.byref(d))
+    att_line, end = vp(), C.c_int()
+    r["attached"] = (L.MoorDyn_GetPointAttached(point2, 0, C.byref(att_line), C.byref(end)),
+                     att_line.value == line, end.value)
+    r["attached_bad"] = L.MoorDyn_GetPointAttached(point2, 1, C.byref(att_line), C.byref(end))
+    # --- Step semantics
+    f = darr(n)
+    t, dt = dbl(100.0), dbl(0.5)
+    xs, xds = darr(n, x), darr(n, [0.1 * (k + 1) for k in range(n)])
+    r["step"] = L.MoorDyn_Step(s, xs, xds, f, C.byref(t), C.byref(dt))
+    r["step_t"], r["step_dt"], r["step_f"] = t.value, dt.value, list(f)
+    t2 = dbl(7.0)
+    for label, h in (("step_dt0", 0.0), ("step_dtneg", -1.0)):
+        hh = dbl(h)
+        f0 = darr(n)
+        r[label] = (L.MoorDyn_Step(s, xs, xds, f0, C.byref(t2), C.byref(hh)), t2.value, list(f0))
+    r["step_nullf"] = L.MoorDyn_Step(s, xs, xds, NULL, C.byref(t), C.byref(dt))
+    r["step_nullt"] = L.MoorDyn_Step(s, xs, xds, f, NULL, C.byref(dt))
+    t = dbl(0.0)
+    r["step_again"] = (L.MoorDyn_Step(s, xs, xds, f, C.byref(t), C.byref(dt)), t.value)
+    nan_x = darr(n, [math.nan] + x[1:])
+    t3 = dbl(5.0)
+    r["step_nan"] = (L.MoorDyn_Step(s, nan_x, xds, f, C.byref(t3), C.byref(dt)), t3.value)
+    # --- FAST tensions
+    fl = [(C.c_float * 4)() for _ in range(4)]
+    nl = C.c_int(2)
+    r["fasttens"] = (L.MoorDyn_GetFASTtens(s, C.byref(nl), *fl), [list(a)[:2] for a in fl])
+    nl = C.c_int(3)
+    r["fasttens_toomany"] = L.MoorDyn_GetFASTtens(s, C.byref(nl), *fl)
+    nl = C.c_int(0)
+    r["fasttens_zero"] = L.MoorDyn_GetFASTtens(s, C.byref(nl), NULL, NULL, NULL, NULL)
+    r["fasttens_nulln"] = L.MoorDyn_GetFASTtens(s, NULL, *fl)
+    # --- dt, schemes, unsupported, unexpected exceptions
+    r["getdt"] = (L.MoorDyn_GetDt(s, C.byref(d)), d.value)
+    r["setdt_bad"] = L.MoorDyn_SetDt(s, -1.0)
+    r["setdt"] = L.MoorDyn_SetDt(s, 0.02)
+    r["getdt2"] = (L.MoorDyn_GetDt(s, C.byref(d)), d.value)
+    r["getcfl"] = L.MoorDyn_GetCFL(s, C.byref(d))
+    ln = C.c_size_t(0)
+    r["tscheme_len"] = (L.MoorDyn_GetTimeScheme(s, NULL, C.byref(ln)), ln.value)
+    buf = C.create_string_buffer(ln.value)
+    r["tscheme"] = (L.MoorDyn_GetTimeScheme(s, buf, NULL), buf.value.decode())
+    r["settscheme_explode"] = L.MoorDyn_SetTimeScheme(s, b"explode")
+    r["savevtk"] = L.MoorDyn_SaveVTK(s, b"x.vtm")
+    r["savelinevtk"] = L.MoorDyn_SaveLineVTK(line, b"x.vtp")
+    r["wavekininit"] = L.MoorDyn_ExternalWaveKinInit(s, C.byref(u))
+    r["breakline"] = L.MoorDyn_BreakLine(s, point2, line)
+    # --- serialise, step, restore
+    size = C.c_size_t(0)
+    r["serialize_size"] = (L.MoorDyn_Serialize(s, C.byref(size), NULL), size.value)
+    blob = (C.c_uint64 * (size.value // 8))()
+    r["serialize"] = L.MoorDyn_Serialize(s, C.byref(size), blob)
+    t = dbl(0.0)
+    L.MoorDyn_GetLineFairTen(line, C.byref(d))
+    before = d.value
+    xs2 = darr(n, [v + 3.0 for v in x])
+    L.MoorDyn_Step(s, xs2, xds, f, C.byref(t), C.byref(dt))
+    L.MoorDyn_GetLineFairTen(line, C.byref(d))
+    moved = d.value
+    r["deserialize_null"] = L.MoorDyn_Deserialize(s, NULL)
+    r["deserialize"] = L.MoorDyn_Deserialize(s, blob)
+    L.MoorDyn_GetLineFairTen(line, C.byref(d))
+    r["restore"] = (before, moved, d.value)
+    # --- logging
+    r["log"] = L.MoorDyn_Log(s, 3, b"hello from the host")
+    # --- a second instance is independent
+    s2 = L.MoorDyn_Create(path.encode())
+    r["second_distinct"] = s2 != s
+    L.MoorDyn_Init(s2, darr(n, x), darr(n))
+    line2 = L.MoorDyn_GetLine(s2, 1)
+    L.MoorDyn_GetLineFairTen(line2, C.byref(d))
+    r["second_fairten"] = d.value
+    r["second_line_distinct"] = line2 != line
+    # --- close: handles of the closed system become invalid
+    r["close"] = L.MoorDyn_Close(s)
+    r["close_again"] = L.MoorDyn_Close(s)
+    r["closed_step"] = L.MoorDyn_Step(s, xs, xds, f, C.byref(t), C.byref(dt))
+    r["closed_line"] = L.MoorDyn_GetLineFairTen(line, C.byref(d))
+    r["closed_getline"] = L.MoorDyn_GetLine(s, 1)
+    r["second_alive"] = L.MoorDyn_GetLineFairTen(line2, C.byref(d))
+    r["close2"] = L.MoorDyn_Close(s2)
+    r["wavenumber"] = [L.WaveNumber(w, 9.81, h) for w, h in ((0.5, 200.0), (1.0, 20.0), (2.0, 5.0))]
+    return r
+
+
+def scenario_threads(L, path, nthreads=4, nsteps=200):
+    out = [None] * nthreads
+
+    def work(j):
+        s = L.MoorDyn_Create(path.encode())
+        n, x = coupled_positions(L, s)
+        xd = [0.05 * (j + 1)] * n
+        xs, xds, f = darr(n, x), darr(n, xd), darr(n)
+        rc = L.MoorDyn_Init(s, xs, xds)
+        t, dt = dbl(0.0), dbl(0.01)
+        for _ in range(nsteps):
+            rc = rc or L.MoorDyn_Step(s, xs, xds, f, C.byref(t), C.byref(dt))
+            for k in range(n):
+                xs[k] += xds[k] * dt.value
+        out[j] = {"rc": rc, "t": t.value, "f": list(f), "close": L.MoorDyn_Close(s)}
+
+    threads = [threading.Thread(target=work, args=(j,)) for j in range(nthreads)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    return {"threads": out}
+
+
+def scenario_compare(L, path, nsteps=10, dt=0.1):
+    s = L.MoorDyn_Create(path.encode())
+    n, x = coupled_positions(L, s)
+    xs, xds, f = darr(n, x), darr(n), darr(n)
+    rc = L.MoorDyn_Init(s, xs, xds)
+    t, h = dbl(0.0), dbl(dt)
+    for _ in range(nsteps):
+        xs[0] += 0.01
+        xds[0] = 0.01 / dt
+        rc = rc or L.MoorDyn_Step(s, xs, xds, f, C.byref(t), C.byref(h))
+    nl = C.c_uint()
+    L.MoorDyn_GetNumberLines(s, C.byref(nl))
+    ten = []
+    d = dbl()
+    for i in range(1, nl.value + 1):
+        L.MoorDyn_GetLineFairTen(L.MoorDyn_GetLine(s, i), C.byref(d))
+        ten.append(d.value)
+    return {"rc": rc, "t": t.value, "f": list(f), "fairten": ten, "close": L.MoorDyn_Close(s)}
+
+
+def main():
+    lib, path, scenario = sys.argv[1:4]
+    L = load(lib)
+    res = {"abi": scenario_abi, "threads": scenario_threads, "compare": scenario_compare}[scenario](L, path)
+    sys.stdout.write("\nJSON " + json.dumps(res) + "\n")
+    sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
