@@ -1,62 +1,15 @@
-"""Fixtures of the C ABI tests: the library is built once per session, the C hosts once each.
-
-Every host runs as its own process with a clean environment (no PYTHONPATH / PYTHONHOME): the
-library must find its interpreter by itself.  The fake backend (``fake_backend.py`` here) is
-selected with ``PYMOORFEM_CAPI_BACKEND=fake_backend`` and found through ``PYMOORFEM_CAPI_PATH``.
-"""
+"""Fixtures of the C ABI tests: the library is built once per session, the C hosts once each."""
 from __future__ import annotations
 
 import glob
 import os
-import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-HERE = Path(__file__).resolve().parent
-REPO = HERE.parent.parent
-EXAMPLES = REPO / "capi" / "examples"
-OC4 = REPO / "r-test-cases" / "OC4Semi_WSt_WavesWN" / "NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
-
-FAKE_INPUT = """\
-# fake backend input: two springs, anchor -> fairlead
-k 1000.0
-segments 4
-dt 0.01
-line 10 0 -100   0 0 -10
-line -10 0 -100  0 5 -10
-"""
-
-
-def clean_env(**extra) -> dict:
-    """The environment of a host process: no Python variables, plus ``extra``."""
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("PYTHON", "PYMOORFEM_")) and k not in ("VIRTUAL_ENV",)}
-    env.update({k: str(v) for k, v in extra.items()})
-    return env
-
-
-def fake_env(**extra) -> dict:
-    return clean_env(PYMOORFEM_CAPI_BACKEND="fake_backend", PYMOORFEM_CAPI_PATH=HERE, **extra)
-
-
-def run(cmd, env, cwd=None, timeout=120, check=True) -> subprocess.CompletedProcess:
-    proc = subprocess.run([str(c) for c in cmd], env=env, cwd=cwd, capture_output=True,
-                          timeout=timeout)
-    proc.stdout = proc.stdout.decode(errors="replace")
-    proc.stderr = proc.stderr.decode(errors="replace")
-    if check and proc.returncode != 0:
-        raise AssertionError(f"{cmd} exited with {proc.returncode}\nstdout:\n{proc.stdout}\n"
-                             f"stderr:\n{proc.stderr}")
-    return proc
-
-
-def tagged(text: str, tag: str) -> list[list[str]]:
-    """The fields after every ``TAG`` in a host's output (MoorDyn's progress output has no newlines)."""
-    return [m.split() for m in re.findall(rf"\b{tag} ([^\n]*)", text)]
+from capi_helpers import EXAMPLES, FAKE_INPUT, OC4
 
 
 def _real_library():
@@ -137,5 +90,3 @@ def oc4_input(tmp_path) -> Path:
     shutil.copy(OC4, p)
     return p
 
-
-PYTHON = sys.executable

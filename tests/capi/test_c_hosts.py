@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import clean_env, fake_env, run, tagged
+from capi_helpers import clean_env, fake_env, run, tagged
 
 K = 1000.0
 ANCHORS = [(10.0, 0.0, -100.0), (-10.0, 0.0, -100.0)]

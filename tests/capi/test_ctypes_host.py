@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import PYTHON, clean_env, fake_env, run
+from capi_helpers import PYTHON, clean_env, fake_env, run
 
 HOST = Path(__file__).with_name("ctypes_host.py")
 K = 1000.0
@@ -21,7 +21,7 @@ def ctypes_host(lib, path, scenario, env, cwd=None):
 
 @pytest.fixture(scope="module")
 def abi(capi, tmp_path_factory):
-    from conftest import FAKE_INPUT
+    from capi_helpers import FAKE_INPUT
     d = tmp_path_factory.mktemp("abi")
     (d / "fake.txt").write_text(FAKE_INPUT)
     res, proc = ctypes_host(capi["lib"], d / "fake.txt", "abi", fake_env(), cwd=d)
