@@ -232,6 +232,9 @@ def _flat(values) -> list:
     return out
 
 
+_UNSET = object()
+
+
 class _System:
     __slots__ = ("id", "value", "cdata", "s", "ndof", "lock", "clock", "counts", "objects",
                  "closed")
@@ -278,6 +281,7 @@ class Binding:
         self._ids = itertools.count(1)
         self.singleton = None      # legacy v1 API system
         self._alloutput_said = False
+        self._gettime = _UNSET     # backend GetTime, or None when it has none
 
     # ------------------------------------------------------------------ backend access
     @property
@@ -348,6 +352,7 @@ class Binding:
             error, is_code = ffi.NULL, False
         report = self.report
         systems = self.systems
+        objects = self.objects
 
         def callback(*args):
             try:
@@ -356,7 +361,10 @@ class Binding:
                 system = None
                 if args and isinstance(args[0], ffi.CData):
                     try:
-                        system = systems.get(int(ffi.cast("uintptr_t", args[0])))
+                        v = int(ffi.cast("uintptr_t", args[0]))
+                        system = systems.get(v)
+                        if system is None and v in objects:
+                            system = objects[v].system
                     except Exception:
                         system = None
                 try:
@@ -536,9 +544,9 @@ class Binding:
             forces = step(e.s, xs, xds, t[0], h)
             if h > 0.0:
                 e.clock += h
-                gettime = self._fns.get("GetTime")
-                if gettime is None and self.has("GetTime"):
-                    gettime = self._fns["GetTime"]
+                gettime = self._gettime
+                if gettime is _UNSET:
+                    gettime = self._gettime = getattr(self.backend, "GetTime", None)
                 now = float(gettime(e.s)) if gettime is not None else e.clock
         n = e.ndof
         vals = self.put(f, n, forces, "forces") if n else []

@@ -50,6 +50,8 @@ class LineProblem:
         self._zeros = np.zeros((n, 3))
         self._last = None
         fb = cable.body_force_per_length
+        # a contracting Newton correction below 1e-6 of an element's length ends a time step [m]
+        self.step_tolerance = 1e-6 * cable.basis.reference_length / cable.basis.mesh.n_elements
         self._element_load = float(np.linalg.norm(fb)) * cable.basis.reference_length / cable.basis.mesh.n_elements
         self.t = 0.0
 
@@ -260,6 +262,43 @@ class LineSolver:
         self.state = State(t, q, v, a)
         return self.state
 
+    def set_state(self, positions, velocities=None, t: float = 0.0) -> State:
+        """Start from given nodal positions [m] and velocities [m/s] with the consistent acceleration
+        M a = −R(x, v) (prescribed ends take their own motion at ``t``)."""
+        n = self.cable.n_dof
+        q = np.asarray(positions, dtype=float).ravel().copy()
+        v = np.zeros(n) if velocities is None else np.asarray(velocities, dtype=float).ravel().copy()
+        if q.size != n or v.size != n:
+            raise ParameterError("positions/velocities", (q.size, v.size), f"{self.cable.n_nodes} nodal vectors")
+        a = np.zeros(n)
+        self.problem.prescribe(t, q, v, a)
+        R, M = self.problem.linearize(t, q, v, a, 0.0, 0.0, 1.0)
+        a += self.problem.solve(M, -R)
+        self.state = State(t, q, v, a)
+        return self.state
+
+    def natural_frequencies(self, n_modes: int = 5) -> tuple[np.ndarray, np.ndarray]:
+        """Linear natural frequencies [Hz] and mode shapes about the current (static) state.
+
+        Solves K φ = ω² M φ on the free unknowns with the tangent stiffness K (geometric stiffness
+        included) and the consistent mass M. Mode shapes are returned as (n_modes, n_nodes, 3).
+        """
+        from scipy.linalg import eigh
+        from .fem.banded import band_to_dense
+        s = self.state
+        kl = self.cable.bandwidth
+        zero = np.zeros_like(s.q)
+        _, K = self.cable.assemble(s.q.reshape(-1, 3), zero.reshape(-1, 3), zero.reshape(-1, 3), 1.0, 0.0, 0.0)
+        _, M = self.cable.assemble(s.q.reshape(-1, 3), zero.reshape(-1, 3), zero.reshape(-1, 3), 0.0, 0.0, 1.0)
+        f = self.problem.free
+        Kd = band_to_dense(K, kl, kl)[np.ix_(f, f)]
+        Md = band_to_dense(M, kl, kl)[np.ix_(f, f)]
+        k = min(int(n_modes), int(f.sum()))
+        w2, vec = eigh(0.5 * (Kd + Kd.T), 0.5 * (Md + Md.T), subset_by_index=[0, k - 1])
+        shapes = np.zeros((k, self.cable.n_dof))
+        shapes[:, f] = vec.T
+        return np.sqrt(np.maximum(w2, 0.0)) / (2 * np.pi), shapes.reshape(k, -1, 3)
+
     def _is_folded(self, q) -> bool:
         """True when two neighbouring quadrature points have tangents more than 90° apart."""
         b = self.cable.basis
@@ -312,8 +351,10 @@ class LineSolver:
     def residual(self) -> np.ndarray:
         """Residual at the current state (inertia + internal − external − applied end forces) [N]."""
         s = self.state
-        R, _ = self.problem.linearize(s.t, s.q, s.v, s.a, 1.0, 0.0, 0.0)
-        return R.copy()
+        n = self.cable.n_nodes
+        R, _ = self.cable.assemble(s.q.reshape(n, 3), s.v.reshape(n, 3), s.a.reshape(n, 3), want_matrix=False)
+        self.problem._apply_end_forces(R, s.t)
+        return R
 
     def end_forces(self) -> tuple[np.ndarray, np.ndarray]:
         """Force [N] the line exerts on the support at end A and at end B (minus the support reaction).

@@ -37,8 +37,8 @@ P_EA, P_BA, P_LAW, P_M, P_MN, P_MT, P_CN, P_CT, P_STRETCHED, P_ZBED, P_KBED, P_C
 N_PAR = P_FB + 3
 
 
-@njit(cache=True)
-def internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss):
+@njit(cache=True, inline="always")
+def internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss, pjd):
     """Axial force N t of the material law plus internal damping BA·Λ̇, weighted by dr (``w``)."""
     N_el, kN = axial_force(law, ea, cx, cy, lam)
     tjd = t[0] * jd[0] + t[1] * jd[1] + t[2] * jd[2]
@@ -46,8 +46,9 @@ def internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, 
     N = N_el + ba * lam_dot
     for c in range(3):
         f_psi[c] += w * N * t[c]
+    if cK == 0.0 and cC == 0.0:
+        return N
     # ∂(N t)/∂j = (kN/|J|) t tᵀ + (N/|j|)(I − t tᵀ) + (BA/(|j||J|)) t ⊗ (I − t tᵀ) j̇ ;  ∂/∂j̇ = (BA/|J|) t tᵀ
-    pjd = np.empty(3)
     for d in range(3):
         pjd[d] = jd[d] - tjd * t[d]
     a1 = kN / J
@@ -72,6 +73,10 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
     R[:] = 0.0
     if want_matrix:
         ab[:, :] = 0.0
+    else:  # the residual alone: skip every derivative
+        cK = 0.0
+        cC = 0.0
+        cM = 0.0
     law = int(par[P_LAW])
     ea = par[P_EA]
     ba = par[P_BA]
@@ -101,6 +106,8 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
     G_ss = np.empty((3, 3))
     G_pp = np.empty((3, 3))
     G_px = np.empty((3, 3))
+    work = np.empty((6, 3, 3))
+    pjd = np.empty(3)
     for e in range(ne):
         for q in range(nq):
             w = wr[e, q]
@@ -130,14 +137,14 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
             G_ss[:, :] = 0.0
             G_pp[:, :] = 0.0
             G_px[:, :] = 0.0
-            internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss)
+            internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss, pjd)
             inertia(aq, t, jn, m, m_n, m_t, dm, cK, cM, f_phi, G_pp, G_px)
             body_force(f_body, dm, f_phi)
             seabed(xq[2], vq[2], z_bed, k_bed, c_bed, smooth, dm, cK, cC, f_phi, G_pp)
             if has_drag:
                 if has_current:
                     current_at(xq[2], cur_z, cur_u, U, dU)
-                drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp, G_px)
+                drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp, G_px, work)
             for ka in range(npe):
                 na = conn[e, ka]
                 pa = phi[q, ka]

@@ -107,7 +107,7 @@ def Tabulated(strain, tension, ba: float = 0.0) -> AxialMaterial:
     return AxialMaterial(MaterialLaw.TABULATED, float(y[-1] / x[-1]), float(ba), x, y)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def axial_force(law, ea, cx, cy, stretch):
     """Axial force N(Λ) [N] and its derivative dN/dΛ [N] for the law code ``law``."""
     if law == 0:  # Saint Venant–Kirchhoff: N = EA e Λ, e = (Λ² − 1)/2

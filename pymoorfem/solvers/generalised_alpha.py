@@ -16,7 +16,9 @@ u_{n+1} with the consistent Jacobian (1 − αf)·K + (1 − αf)γ/(βΔt)·C +
 The integrator sees a problem through four members (it never sees physics):
 ``prescribe(t, q, v, a)`` overwrites the constrained unknowns with their prescribed motion;
 ``linearize(t, q, v, a, cK, cC, cM) -> (R, J)``; ``solve(J, rhs) -> dq``; ``free`` (mask) and
-``force_scale(R)``.
+``force_scale(R)``; optionally ``step_tolerance``, a correction size below which a Newton
+correction that is also ten times smaller than the one before ends the step without another
+residual evaluation (what remains after it is of the order of its square).
 """
 from __future__ import annotations
 
@@ -90,6 +92,8 @@ class GeneralisedAlpha:
         cM = (1.0 - am) / (b * dt * dt)
         ta = state.t + (1.0 - af) * dt
         free = problem.free
+        xtol = getattr(problem, "step_tolerance", 0.0)
+        previous = np.inf
         history = []
         for it in range(self.max_iterations + 1):
             qa = (1.0 - af) * q1 + af * q0
@@ -110,4 +114,11 @@ class GeneralisedAlpha:
             q1 += dq
             v1 += (g / (b * dt)) * dq
             a1 += dq / (b * dt * dt)
+            dq_norm = float(np.max(np.abs(dq)))
+            if dq_norm <= xtol and dq_norm <= 0.1 * previous:
+                # Newton is contracting quadratically: what remains after this correction is of the
+                # order of its square, far below the tolerance, so no residual check is needed
+                self.last_iterations = it + 1
+                return State(t1, q1, v1, a1)
+            previous = dq_norm
         raise ConvergenceError("generalised-α Newton did not converge", residual_history=history, time=t1)
