@@ -99,3 +99,41 @@ def paper_catenary(order: int = 2, n_elements: int = 100, law: str = "moordyn", 
 def catenary_surge(a_p: float, f_p: float, ramp_cycles: float = 5.0) -> PrescribedEnd:
     """Harmonic surge of the Table 3 fairlead, ramped over ``ramp_cycles`` periods (§4.4)."""
     return PrescribedEnd(HarmonicMotion(CATENARY["fairlead"], (a_p, 0.0, 0.0), f_p, ramp_cycles))
+
+
+def paper_catenary_moordyn_input(n_segments: int = 100, ba: float = -1.0, dtm: float = 3.0e-3,
+                                 ca: float = 0.0, caax: float = 0.0, extra_options: str = "") -> str:
+    """The Table 3 line as a MoorDyn v2 input file: fixed anchor (point 1), coupled fairlead (point 2).
+
+    MoorDyn needs internal damping to be stable at a useful step: BA = −1 (critical damping of each
+    segment) lets its RK2 run at dtM = 3e-3 s on this case, while BA = 0 gives garbage at that step.
+    """
+    c = CATENARY
+    ax, ay, az = c["anchor"]
+    fx, fy, fz = c["fairlead"]
+    return f"""--------------------- MoorDyn Input File ---------------------------
+Paper catenary case (Agarwal et al., Table 3): DeepCwind chain, 200 m depth
+---------------------- LINE TYPES -----------------------------------
+TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx
+(name) (m) (kg/m) (N) (N-s/-) (N-m^2) (-) (-) (-) (-)
+chain {c['diameter']} {c['mass_per_length']} {c['ea']:.6e} {ba} 0 {c['cd']} {ca} {c['cdax']} {caax}
+---------------------- POINTS ---------------------------------------
+ID Attachment X Y Z Mass Volume CdA Ca
+(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)
+1 Fixed {ax} {ay} {az} 0 0 0 0
+2 Coupled {fx} {fy} {fz} 0 0 0 0
+---------------------- LINES ----------------------------------------
+ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
+(#) (name) (#) (#) (m) (-) (-)
+1 chain 1 2 {c['length']} {n_segments} -
+---------------------- OPTIONS --------------------------------------
+{dtm} dtM
+{c['depth']} WtrDpth
+{c['kb']} kBot
+{c['cb']} cBot
+1 disableOutTime
+{extra_options}---------------------- OUTPUTS --------------------------------------
+FairTen1
+AnchTen1
+---------------------- need this line -------------------------------
+"""

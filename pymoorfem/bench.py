@@ -1,0 +1,112 @@
+"""Speed of pymoorfem against the real MoorDyn, side by side in one run (``pymoorfem bench``).
+
+``catenary``: the paper's catenary case (Table 3 line, f_p = 1/7.5 Hz, a_p = 0.5 m surge ramped over
+5 cycles, Δt = 1/(100 f_p), 20 cycles, 100 quadratic elements, in 3-D) against MoorDyn (the
+``moordyn`` package) on the same case at its largest stable internal step, 3e-3 s with its default
+RK2 (5e-3 s diverges; it needs its segment damping BA = −1 to be stable at all at that step). Both
+are timed from their static state to the end of the run, MoorDyn through its Python module.
+
+``scaling``: the cost per time step of the same case over N = 25…1600 elements and p = 1…3.
+"""
+from __future__ import annotations
+
+import logging
+import os
+import tempfile
+import time
+
+import numpy as np
+
+from .cases import CATENARY, catenary_surge, paper_catenary, paper_catenary_moordyn_input
+from .machine import describe
+
+log = logging.getLogger(__name__)
+
+F_P = 1.0 / 7.5
+A_P = 0.5
+CYCLES = 20
+RAMP = 5
+
+
+def _motion(t):
+    return catenary_surge(A_P, F_P, RAMP).kinematics(t)
+
+
+def run_pymoorfem(order=2, n_elements=100, cycles=CYCLES, steps_per_cycle=100) -> dict:
+    """Static solve, then the dynamic run; wall time of the dynamic part only."""
+    line = paper_catenary(order, n_elements, fairlead=catenary_surge(A_P, F_P, RAMP))
+    t0 = time.perf_counter()
+    line.solve_static()
+    static_s = time.perf_counter() - t0
+    dt = 1.0 / (steps_per_cycle * F_P)
+    n = int(cycles * steps_per_cycle)
+    line.step(dt)  # first step outside the clock (JIT specialisations are compiled on first use)
+    line.solve_static()
+    t0 = time.perf_counter()
+    res = line.run(n * dt, dt)
+    wall = time.perf_counter() - t0
+    steady = res.time >= (cycles - 5) / F_P
+    return {"wall_s": wall, "ms_per_step": 1e3 * wall / n, "newton_per_step": float(res.newton_iterations.mean()),
+            "steps": n, "static_s": static_s, "fairlead_range_N": [float(res.tension_b[steady].min()),
+                                                                   float(res.tension_b[steady].max())],
+            "n_dof": line.cable.n_dof}
+
+
+def run_moordyn(dtm=3.0e-3, n_segments=100, cycles=CYCLES, steps_per_cycle=100) -> dict | None:
+    """The same case through the real MoorDyn; None when the ``moordyn`` package is missing."""
+    try:
+        import moordyn
+    except ImportError:
+        return None
+    dt = 1.0 / (steps_per_cycle * F_P)
+    n = int(cycles * steps_per_cycle)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "catenary.txt")
+        with open(path, "w") as f:
+            f.write(paper_catenary_moordyn_input(n_segments, ba=-1.0, dtm=dtm, extra_options="1 disableOutput\n"))
+        system = moordyn.Create(path)
+        x0 = list(CATENARY["fairlead"])
+        moordyn.Init(system, x0, [0.0, 0.0, 0.0])
+        ten = np.empty(n)
+        t = 0.0
+        t0 = time.perf_counter()
+        for k in range(n):
+            p, v, _ = _motion(t)
+            f = moordyn.Step(system, list(p), list(v), t, dt)
+            t += dt
+            ten[k] = np.linalg.norm(f)
+        wall = time.perf_counter() - t0
+        moordyn.Close(system)
+    steady = np.arange(1, n + 1) * dt >= (cycles - 5) / F_P
+    return {"wall_s": wall, "ms_per_step": 1e3 * wall / n, "dtM": dtm,
+            "fairlead_range_N": [float(ten[steady].min()), float(ten[steady].max())]}
+
+
+def catenary(cycles: int = CYCLES) -> dict:
+    """The benchmark of the issue: pymoorfem and MoorDyn on the paper's catenary case, in one run."""
+    ours = run_pymoorfem(cycles=cycles)
+    md = run_moordyn(cycles=cycles)
+    out = {"case": "paper catenary (Table 3), f_p = 1/7.5 Hz, a_p = 0.5 m, dt = 1/(100 f_p)",
+           "ms_per_step": ours["ms_per_step"], "newton_per_step": ours["newton_per_step"],
+           "wall_s": ours["wall_s"], "steps": ours["steps"], "static_s": ours["static_s"],
+           "fairlead_range_N": ours["fairlead_range_N"], "machine": describe()}
+    if md is not None:
+        out.update({"moordyn_wall_s": md["wall_s"], "moordyn_ms_per_step": md["ms_per_step"],
+                    "moordyn_dtM": md["dtM"], "moordyn_fairlead_range_N": md["fairlead_range_N"],
+                    "ratio": ours["wall_s"] / md["wall_s"]})
+    else:
+        out.update({"moordyn_wall_s": None, "ratio": None})
+    return out
+
+
+def scaling(n_elements=(25, 50, 100, 200, 400, 800, 1600), orders=(1, 2, 3), cycles: int = 2) -> list[dict]:
+    """ms per step of the catenary case over meshes and element orders (the first cycles of the ramp)."""
+    rows = []
+    for p in orders:
+        for n in n_elements:
+            r = run_pymoorfem(p, n, cycles=cycles)
+            rows.append({"order": p, "n_elements": n, "n_dof": r["n_dof"], "ms_per_step": r["ms_per_step"],
+                         "newton_per_step": r["newton_per_step"],
+                         "us_per_step_per_element": 1e3 * r["ms_per_step"] / n})
+            log.info("p=%d N=%d: %.3f ms/step", p, n, r["ms_per_step"])
+    return rows
