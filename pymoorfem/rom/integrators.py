@@ -32,16 +32,17 @@ logger = logging.getLogger(__name__)
 
 
 @njit(cache=True)
-def lift_motion(t, amplitude, omega, ramp_time):  # pragma: no cover
+def lift_motion(t, amplitude, omega, ramp_time, left=False):  # pragma: no cover
     """Fairlead amplitude a(t) = a_p r(t) sin ωt and its first two time derivatives [m, m/s, m/s²].
 
-    r(t) = clip(t / ramp_time, 0, 1); ramp_time <= 0 means no ramp.
+    r(t) = clip(t / ramp_time, 0, 1); ramp_time <= 0 means no ramp.  ä jumps at t = 0 and at
+    t = ramp_time: there the right-hand limit is returned, or the left-hand one if ``left``.
     """
-    if t <= 0.0 and ramp_time > 0.0:
+    if ramp_time > 0.0 and (t < 0.0 or (left and t <= 0.0)):
         return 0.0, 0.0, 0.0
     s = np.sin(omega * t)
     c = np.cos(omega * t)
-    if ramp_time > 0.0 and t < ramp_time:
+    if ramp_time > 0.0 and (t < ramp_time or (left and t <= ramp_time)):
         r = t / ramp_time
         dr = 1.0 / ramp_time
         return (amplitude * r * s,
@@ -93,11 +94,14 @@ class RomSystem:
 
 @njit(cache=True)
 def rhs(t, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift, gauss_weights,
-        amplitude, omega, ramp_time, r, force, dydt):  # pragma: no cover
-    """dy/dt of y = (q, q̇) into ``dydt``; ``r`` (n+1) and ``force`` (n) are work arrays."""
+        amplitude, omega, ramp_time, r, force, dydt, left=False):  # pragma: no cover
+    """dy/dt of y = (q, q̇) into ``dydt``; ``r`` (n+1) and ``force`` (n) are work arrays.
+
+    ``left`` selects the left-hand limit of the lift acceleration at its jumps (t = 0, T_ramp).
+    """
     n = mass.shape[0]
     n_t = gauss_modes.shape[1]
-    a, ad, add = lift_motion(t, amplitude, omega, ramp_time)
+    a, ad, add = lift_motion(t, amplitude, omega, ramp_time, left)
     for i in range(n):
         r[i] = y[i]
     r[n] = a
@@ -119,6 +123,33 @@ def rhs(t, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift, 
 
 
 @njit(cache=True)
+def _rk4_step(t, h, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift,
+              gauss_weights, amplitude, omega, ramp_time, r, f, k1, k2, k3, k4, yt):  # pragma: no cover
+    """One classic RK4 step of size h from t, in place on y.
+
+    The last stage takes the left-hand limit of the forcing at t + h, the first the right-hand
+    limit at t, so a step that ends or starts on a jump of ä integrates a smooth function.
+    """
+    n_y = y.shape[0]
+    rhs(t, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift, gauss_weights,
+        amplitude, omega, ramp_time, r, f, k1, False)
+    for i in range(n_y):
+        yt[i] = y[i] + 0.5 * h * k1[i]
+    rhs(t + 0.5 * h, yt, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift,
+        gauss_weights, amplitude, omega, ramp_time, r, f, k2, False)
+    for i in range(n_y):
+        yt[i] = y[i] + 0.5 * h * k2[i]
+    rhs(t + 0.5 * h, yt, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift,
+        gauss_weights, amplitude, omega, ramp_time, r, f, k3, False)
+    for i in range(n_y):
+        yt[i] = y[i] + h * k3[i]
+    rhs(t + h, yt, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift,
+        gauss_weights, amplitude, omega, ramp_time, r, f, k4, True)
+    for i in range(n_y):
+        y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+
+
+@njit(cache=True)
 def _rk4_loop(y0, t0, dt, n_steps, save_every, mass, lift_inertia, packed, drag_factor,
               gauss_modes, gauss_lift, gauss_weights, amplitude, omega, ramp_time):  # pragma: no cover
     n = mass.shape[0]
@@ -137,24 +168,22 @@ def _rk4_loop(y0, t0, dt, n_steps, save_every, mass, lift_inertia, packed, drag_
     ys[0] = y
     ts[0] = t0
     j = 1
+    tol = 1e-9 * dt
     for step in range(n_steps):
         t = t0 + step * dt
-        rhs(t, y, mass, lift_inertia, packed, drag_factor, gauss_modes,
-            gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k1)
-        for i in range(n_y):
-            yt[i] = y[i] + 0.5 * dt * k1[i]
-        rhs(t + 0.5 * dt, yt, mass, lift_inertia, packed, drag_factor, gauss_modes,
-            gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k2)
-        for i in range(n_y):
-            yt[i] = y[i] + 0.5 * dt * k2[i]
-        rhs(t + 0.5 * dt, yt, mass, lift_inertia, packed, drag_factor, gauss_modes,
-            gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k3)
-        for i in range(n_y):
-            yt[i] = y[i] + dt * k3[i]
-        rhs(t + dt, yt, mass, lift_inertia, packed, drag_factor, gauss_modes,
-            gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k4)
-        for i in range(n_y):
-            y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        if ramp_time > 0.0 and t + tol < ramp_time < t + dt - tol:
+            # the ramp ends inside this step: split it there so each part is smooth
+            h1 = ramp_time - t
+            _rk4_step(t, h1, y, mass, lift_inertia, packed, drag_factor, gauss_modes,
+                      gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k1, k2, k3,
+                      k4, yt)
+            _rk4_step(ramp_time, dt - h1, y, mass, lift_inertia, packed, drag_factor,
+                      gauss_modes, gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f,
+                      k1, k2, k3, k4, yt)
+        else:
+            _rk4_step(t, dt, y, mass, lift_inertia, packed, drag_factor, gauss_modes,
+                      gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k1, k2, k3,
+                      k4, yt)
         if (step + 1) % save_every == 0:
             if not np.all(np.isfinite(y)):
                 return ts[:j], ys[:j], False

@@ -148,8 +148,9 @@ class TautLineROM:
             t, y = integrate_rk4(system, y0, t_end, dt, save_every)
         else:
             t_eval = np.arange(0, int(round(t_end / (dt * save_every))) + 1) * dt * save_every
+            max_step = system.ramp_time / 4.0 if system.ramp_time > 0.0 else np.inf
             t, y = integrate_adaptive(system, y0, t_eval, method=method, rtol=rtol, atol=atol,
-                                      max_step=max(excitation.ramp_time, 1e-9) / 4.0)
+                                      max_step=max_step)
         lift = np.array([lift_motion(ti, system.amplitude, system.omega, system.ramp_time)
                          for ti in t]).reshape(-1, 3)
         return TautLineResult(model=self, excitation=excitation, t=t, q=y[:, :n], qdot=y[:, n:],
