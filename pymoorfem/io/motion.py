@@ -79,8 +79,8 @@ class MotionSeries:
     of the interval containing t (half-open ``[t_i, t_i+1)``; the last interval includes its right end),
     so it is piecewise constant and jumps at the samples: it is the exact derivative of the position
     returned, which keeps position and velocity consistent for a host that integrates them. Outside
-    ``[time[0], time[-1]]`` the position is held at the end value and the velocity is 0. A one-row
-    series is a constant position.
+    ``[time[0], time[-1]]`` the position is held at the end value and the velocity is 0 (so a host
+    starting at ``time[0]`` gets the first slope, not 0). A one-row series is a constant position.
     """
 
     time: np.ndarray
@@ -113,7 +113,7 @@ class MotionSeries:
     def at(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """(position (k,), velocity (k,)) at time t [s]; see the class notes."""
         time, vals = self.time, self.values
-        if time.size == 1 or t <= time[0]:
+        if time.size == 1 or t < time[0]:
             return vals[0].copy(), np.zeros(self.n_dofs)
         if t >= time[-1]:
             if t == time[-1]:
