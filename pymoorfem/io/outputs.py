@@ -48,12 +48,12 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Mapping, Sequence
 
 import numpy as np
 
+from pymoorfem.errors import InputError
 from pymoorfem.io.model import OutputChannel, OutputQuantity
 
 __all__ = [
@@ -546,8 +546,6 @@ def read_out_file(path) -> tuple[tuple[str, ...], tuple[str, ...] | None, np.nda
     :data:`BODY_COLUMNS` / :data:`BODY_UNITS`. Cells are split on whitespace; a header whose names
     touch (a name of 20+ characters) is split on MoorDyn's fixed 10/20-column grid instead.
     """
-    from pymoorfem.errors import InputError
-
     path = Path(path)
     lines = path.read_text(encoding="ascii", errors="replace").splitlines()
     while lines and not lines[-1].strip():
