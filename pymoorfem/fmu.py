@@ -48,7 +48,7 @@ Coupling semantics (MoorDyn's, ``moordyn-reference.md`` §1.5)
 Backend
 -------
 A module with the functions of the ``moordyn`` PyPI package: ``pymoorfem.moordyn`` unless
-``$PYMOORFEM_FMU_BACKEND`` names another importable module; ``$PYMOORFEM_FMU_PATH``
+``$PYMOORFEM_FMU_BACKEND`` names another importable module or a ``.py`` file; ``$PYMOORFEM_FMU_PATH``
 (``os.pathsep``-separated) is put in front of ``sys.path`` by the binary's start-up code.  Used:
 ``Create, NCoupledDOF, Init, Step, Close, GetNumberLines, GetLine, GetLineFairTen,
 GetLineNodeTen, Serialize, Deserialize``, optionally ``SetOption(s, name, value)`` (``value`` as
@@ -81,7 +81,7 @@ from pymoorfem.io.options import OPTIONS, Dialect, Material, OptionSpec, OptionT
 
 __all__ = ["Variable", "Causality", "variables", "coupled_dof_names", "parameter_specs", "token",
            "bind", "Binding", "Status", "FmuError", "BACKEND_ENV", "PATH_ENV", "DEFAULT_BACKEND",
-           "LOG_CATEGORIES", "STATE_MAGIC"]
+           "LOG_CATEGORIES", "STATE_MAGIC", "load_backend"]
 
 BACKEND_ENV = "PYMOORFEM_FMU_BACKEND"
 PATH_ENV = "PYMOORFEM_FMU_PATH"
@@ -542,6 +542,30 @@ def _names(fmi_version: int) -> dict:
             "deserialize": "fmi3DeserializeFMUState"}
 
 
+def load_backend(name: str):
+    """The backend module: an importable module name, or the path of a ``.py`` file (loaded once per
+    process under a name derived from its path, so it cannot clash with another module)."""
+    if not name.endswith(".py"):
+        return importlib.import_module(name)
+    import importlib.util
+
+    path = Path(name).resolve()
+    key = "_pmf_fmu_backend_" + hashlib.sha1(str(path).encode()).hexdigest()[:12]
+    mod = sys.modules.get(key)
+    if mod is None:
+        spec = importlib.util.spec_from_file_location(key, path)
+        if spec is None or spec.loader is None:
+            raise ImportError(f"cannot load a backend from {path}")
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[key] = mod
+        try:
+            spec.loader.exec_module(mod)
+        except BaseException:
+            sys.modules.pop(key, None)
+            raise
+    return mod
+
+
 class Binding:
     """The instance registry and the callback implementations of one FMU binary (one cffi ``ffi``)."""
 
@@ -568,7 +592,7 @@ class Binding:
         if self._backend is None:
             name = os.environ.get(BACKEND_ENV) or DEFAULT_BACKEND
             try:
-                self._backend = importlib.import_module(name)
+                self._backend = load_backend(name)
             except Exception as exc:
                 raise FmuError(f"cannot import the backend module {name!r} (set {BACKEND_ENV}?): "
                                f"{type(exc).__name__}: {exc}", Status.FATAL) from exc

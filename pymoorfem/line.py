@@ -311,7 +311,7 @@ class LineSolver:
     def step(self, dt: float) -> State:
         """One generalised-α step of ``dt`` [s]."""
         self.problem.t = self.state.t
-        self.state = self.integrator.step(self.problem, self.state, dt)
+        self.state = self.integrator.advance(self.problem, self.state, dt)
         return self.state
 
     def run(self, t_end: float, dt: float, save_positions_every: int = 0, progress=None) -> LineResults:

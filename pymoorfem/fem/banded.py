@@ -1,16 +1,17 @@
-"""Banded matrices in LAPACK's general band storage, assembled and factorised in compiled code.
+"""Banded matrices in LAPACK's general band storage, factorised and solved in compiled code.
 
 A matrix A (n × n) with kl sub- and ku super-diagonals is stored in ``ab`` of shape
-(2·kl + ku + 1, n) as ``ab[kl + ku + i − j, j] = A[i, j]``; the top kl rows hold the fill-in of
-partial pivoting. The solver is an unblocked LU with partial pivoting (as LAPACK's dgbtf2/dgbtrs):
-for the small bandwidths of 1-D elements it is as fast as LAPACK and runs without leaving numba.
+(2·kl + ku + 1, n), column-major, as ``ab[kl + ku + i − j, j] = A[i, j]``; the top kl rows hold the
+fill-in of partial pivoting. The factorisations are unblocked LUs (as LAPACK's dgbtf2/dgbtrs): for
+the small bandwidths of 1-D elements they are as fast as LAPACK and run without leaving numba.
 """
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
 
-__all__ = ["band_zeros", "band_lu_solve", "band_solve", "band_to_dense", "band_constrain"]
+__all__ = ["band_zeros", "band_factor_nopivot", "band_factor_pivot", "band_substitute", "band_solve",
+           "band_lu_solve", "band_to_dense", "band_constrain", "band_get"]
 
 
 def band_zeros(n: int, kl: int, ku: int) -> np.ndarray:
@@ -19,14 +20,12 @@ def band_zeros(n: int, kl: int, ku: int) -> np.ndarray:
 
 
 @njit(cache=True)
-def band_solve(ab, b, kl, ku):
-    """Solve A x = b in place by an LU factorisation without row interchanges.
+def band_factor_nopivot(ab, kl, ku):
+    """LU without row interchanges, in place. Returns 0, or −1 (``ab`` destroyed) when a pivot is small
+    relative to its column (then rebuild the matrix and use :func:`band_factor_pivot`).
 
-    The matrices of mooring lines are dominated by their symmetric positive definite part, for
-    which no pivoting is needed, and skipping it halves the work. ``ab`` is overwritten by the
-    factors and ``b`` by x. Returns 0 on success, or −1 (with ``ab`` and ``b`` destroyed) when a
-    pivot is small relative to its column: the caller then rebuilds the matrix and calls
-    :func:`band_lu_solve`, which pivots.
+    The matrices of mooring lines are dominated by their symmetric positive definite part, for which
+    no pivoting is needed; skipping it halves the work.
     """
     n = ab.shape[1]
     kv = kl + ku
@@ -48,24 +47,12 @@ def band_solve(ab, b, kl, ku):
             if ajc != 0.0:
                 for i in range(1, km + 1):
                     ab[base + i, c] -= ab[kv + i, j] * ajc
-    for j in range(n - 1):
-        km = min(kl, n - 1 - j)
-        bj = b[j]
-        if bj != 0.0:
-            for i in range(1, km + 1):
-                b[j + i] -= ab[kv + i, j] * bj
-    for j in range(n - 1, -1, -1):
-        b[j] /= ab[kv, j]
-        bj = b[j]
-        if bj != 0.0:
-            for i in range(max(0, j - ku), j):
-                b[i] -= ab[kv + i - j, j] * bj
     return 0
 
 
 @njit(cache=True)
-def band_lu_solve(ab, b, kl, ku, ipiv):
-    """Factorise ``ab`` in place and overwrite ``b`` (n,) with A⁻¹ b. Returns 0, or j + 1 if U[j, j] = 0."""
+def band_factor_pivot(ab, kl, ku, ipiv):
+    """LU with partial pivoting, in place (dgbtf2). Returns 0, or j + 1 if U[j, j] = 0."""
     n = ab.shape[1]
     kv = kl + ku
     ju = 0
@@ -98,25 +85,53 @@ def band_lu_solve(ab, b, kl, ku, ipiv):
                 base = kv + j - c
                 for i in range(1, km + 1):
                     ab[base + i, c] -= ab[kv + i, j] * ajc
-    # forward substitution with the row interchanges
+    return 0
+
+
+@njit(cache=True)
+def band_substitute(ab, kl, ku, ipiv, pivoted, b):
+    """Overwrite ``b`` (n,) with A⁻¹ b from the factors in ``ab`` (``pivoted``: from band_factor_pivot)."""
+    n = ab.shape[1]
+    kv = kl + ku
     for j in range(n - 1):
         km = min(kl, n - 1 - j)
-        p = ipiv[j]
-        if p != j:
-            tmp = b[p]
-            b[p] = b[j]
-            b[j] = tmp
+        if pivoted:
+            p = ipiv[j]
+            if p != j:
+                tmp = b[p]
+                b[p] = b[j]
+                b[j] = tmp
         bj = b[j]
         if bj != 0.0:
             for i in range(1, km + 1):
                 b[j + i] -= ab[kv + i, j] * bj
-    # back substitution with U (kl + ku super-diagonals)
+    reach = kv if pivoted else ku
     for j in range(n - 1, -1, -1):
         b[j] /= ab[kv, j]
         bj = b[j]
         if bj != 0.0:
-            for i in range(max(0, j - kv), j):
+            for i in range(max(0, j - reach), j):
                 b[i] -= ab[kv + i - j, j] * bj
+
+
+@njit(cache=True)
+def band_solve(ab, b, kl, ku):
+    """Solve A x = b in place without pivoting (``ab`` overwritten by its factors, ``b`` by x).
+    Returns 0, or −1 when a pivot is too small (``ab`` and ``b`` are then unusable)."""
+    status = band_factor_nopivot(ab, kl, ku)
+    if status != 0:
+        return status
+    band_substitute(ab, kl, ku, np.zeros(1, dtype=np.int64), False, b)
+    return 0
+
+
+@njit(cache=True)
+def band_lu_solve(ab, b, kl, ku, ipiv):
+    """Solve A x = b in place with partial pivoting. Returns 0, or j + 1 if the matrix is singular."""
+    status = band_factor_pivot(ab, kl, ku, ipiv)
+    if status != 0:
+        return status
+    band_substitute(ab, kl, ku, ipiv, True, b)
     return 0
 
 
@@ -129,19 +144,26 @@ def band_constrain(ab, rhs, constrained, kl, ku):
         if constrained[j]:
             for i in range(max(0, j - ku), min(n, j + kl + 1)):
                 ab[kv + i - j, j] = 0.0
-            for c in range(max(0, j - ku), min(n, j + kl + 1)):
-                # row j, column c
+            for c in range(max(0, j - kl), min(n, j + ku + 1)):
                 ab[kv + j - c, c] = 0.0
             ab[kv, j] = 1.0
             rhs[j] = 0.0
 
 
+def band_get(ab: np.ndarray, kl: int, ku: int, rows, cols) -> np.ndarray:
+    """The dense block A[rows, cols] (zero outside the band)."""
+    rows = np.asarray(rows)
+    cols = np.asarray(cols)
+    out = np.zeros((rows.size, cols.size))
+    kv = kl + ku
+    for a, i in enumerate(rows):
+        for b, j in enumerate(cols):
+            if -ku <= i - j <= kl:
+                out[a, b] = ab[kv + i - j, j]
+    return out
+
+
 def band_to_dense(ab: np.ndarray, kl: int, ku: int) -> np.ndarray:
     """The dense matrix held in band storage (for tests and small problems)."""
     n = ab.shape[1]
-    kv = kl + ku
-    A = np.zeros((n, n))
-    for j in range(n):
-        for i in range(max(0, j - ku), min(n, j + kl + 1)):
-            A[i, j] = ab[kv + i - j, j]
-    return A
+    return band_get(ab, kl, ku, np.arange(n), np.arange(n))

@@ -346,10 +346,17 @@ class Cable:
         pos = f["position"]
         e = np.sum(f["strain_energy_density"] * w)
         e -= np.sum((pos @ self._par[P_FB:P_FB + 3]) * w)
-        pen = self._par[P_ZBED] - pos[..., 2]
         if np.isfinite(self._par[P_ZBED]):
-            pen = np.where(pen > 0, pen, 0.0)
-            e += 0.5 * self._par[P_KBED] * np.sum(pen * pen * w)
+            pen = self._par[P_ZBED] - pos[..., 2]
+            h = 0.5 * self._par[P_SMOOTH]
+            k = self._par[P_KBED]
+            if h > 0:  # the energy of the C¹-blended spring of loads.seabed
+                blend = np.where(pen > -h, k * np.clip(pen + h, 0.0, 2 * h) ** 3 / (12.0 * h), 0.0)
+                deep = np.where(pen > h, 0.5 * k * (pen * pen - h * h) + 2.0 * k * h * h / 3.0, 0.0)
+                e += np.sum(np.where(pen > h, deep, blend) * w)
+            else:
+                pen = np.where(pen > 0, pen, 0.0)
+                e += 0.5 * k * np.sum(pen * pen * w)
         return float(e)
 
     def deformed_length(self, x) -> float:

@@ -51,21 +51,35 @@ def body_force(f_body, dm, f_phi):
 def seabed(z, vz, z_bed, k, c, smoothing, dm, cK, cC, f_phi, G_pp):
     """Spring–damper seabed (Eq. 21): f_z = k δ − c ż s(δ) for a penetration δ = z_bed − z > 0.
 
-    The damping is phased in by s(δ) = min(δ/smoothing, 1) so that the force is continuous at touch-down.
+    Both terms are rounded off over ``smoothing`` (δ_s) so that Newton does not cycle between contact
+    states: the damping is phased in by the C¹ step s(δ) = 3u² − 2u³, u = min(δ/δ_s, 1), and the
+    spring is the C¹ blend k (δ + δ_s/2)²/(2δ_s) for |δ| < δ_s/2 (exactly k δ deeper than δ_s/2).
     """
     pen = z_bed - z
-    if pen <= 0.0:
+    h = 0.5 * smoothing
+    if pen <= -h or (smoothing == 0.0 and pen <= 0.0):
         return
-    if smoothing > 0.0 and pen < smoothing:
-        s = pen / smoothing
-        ds = 1.0 / smoothing
+    if pen < h:
+        d = pen + h
+        fk = k * d * d / (2.0 * smoothing)
+        dk = k * d / smoothing
+    else:
+        fk = k * pen
+        dk = k
+    if pen <= 0.0:
+        s = 0.0
+        ds = 0.0
+    elif smoothing > 0.0 and pen < smoothing:
+        u = pen / smoothing
+        s = u * u * (3.0 - 2.0 * u)
+        ds = 6.0 * u * (1.0 - u) / smoothing
     else:
         s = 1.0
         ds = 0.0
-    fz = k * pen - c * vz * s
+    fz = fk - c * vz * s
     f_phi[2] -= dm * fz
-    # ∂(−f_z)/∂z = k − c ż s'(δ),  ∂(−f_z)/∂ż = c s
-    G_pp[2, 2] += dm * (cK * (k - c * vz * ds) + cC * c * s)
+    # ∂(−f_z)/∂z = k'(δ) − c ż s'(δ),  ∂(−f_z)/∂ż = c s
+    G_pp[2, 2] += dm * (cK * (dk - c * vz * ds) + cC * c * s)
 
 
 @njit(cache=True, inline="always")

@@ -9,7 +9,8 @@ Laws
 ``SaintVenantKirchhoff``  the paper's law (Eqs. 11–16 with λ = 0, 2μ = E): the second Piola–Kirchhoff
     stress S = E·e with the Green–Lagrange strain e = (Λ² − 1)/2 (Eq. 37), so the first Piola–Kirchhoff
     force is K = F·S, of magnitude N = EA·e·Λ; it carries compression.
-``MoorDynLinear``  MoorDyn's law: N = EA·(Λ − 1) in tension and zero in compression.
+``MoorDynLinear``  MoorDyn's law: N = EA·(Λ − 1) in tension and zero in compression (the switch
+    is rounded off over a strain of ±1e-6, see ``SLACK_SMOOTHING``).
 ``Tabulated``  MoorDyn's nonlinear EA curve: tension against engineering strain ε = Λ − 1, linear
     interpolation between the points, zero in compression, and held constant past the last point
     (MoorDyn clamps the table; it does not extrapolate).
@@ -107,6 +108,23 @@ def Tabulated(strain, tension, ba: float = 0.0) -> AxialMaterial:
     return AxialMaterial(MaterialLaw.TABULATED, float(y[-1] / x[-1]), float(ba), x, y)
 
 
+# Tension-only laws switch their stiffness from EA to 0 at zero strain; Newton can cycle for ever
+# across such a kink. Below a strain of SLACK_SMOOTHING the switch is made C¹ by a quadratic blend,
+# N = EA (ε + ε_s)²/(4 ε_s) for |ε| < ε_s, which is exact for ε ≥ ε_s and moves the force of a
+# slack point by at most EA·ε_s/4 (190 N for a 750 MN chain, against MN of line tension).
+SLACK_SMOOTHING = 1.0e-6
+
+
+@njit(cache=True, inline="always")
+def _slack_blend(eps, slope):
+    """The C¹ blend of a tension-only force of initial slope ``slope`` [N] near ε = 0: (N, dN/dε)."""
+    es = SLACK_SMOOTHING
+    if eps <= -es:
+        return 0.0, 0.0
+    d = eps + es
+    return slope * d * d / (4.0 * es), slope * d / (2.0 * es)
+
+
 @njit(cache=True, inline="always")
 def axial_force(law, ea, cx, cy, stretch):
     """Axial force N(Λ) [N] and its derivative dN/dΛ [N] for the law code ``law``."""
@@ -114,8 +132,9 @@ def axial_force(law, ea, cx, cy, stretch):
         e = 0.5 * (stretch * stretch - 1.0)
         return ea * e * stretch, ea * (stretch * stretch + e)
     eps = stretch - 1.0
-    if eps <= 0.0:
-        return 0.0, 0.0
+    if eps < SLACK_SMOOTHING:
+        slope = ea if law == 1 else (cy[1] - cy[0]) / (cx[1] - cx[0])
+        return _slack_blend(eps, slope)
     if law == 1:  # MoorDyn linear, no compression
         return ea * eps, ea
     n = cx.size
@@ -135,10 +154,16 @@ def strain_energy_density(law, ea, cx, cy, stretch):
         e = 0.5 * (stretch * stretch - 1.0)
         return 0.5 * ea * e * e
     eps = stretch - 1.0
-    if eps <= 0.0:
+    es = SLACK_SMOOTHING
+    if eps <= -es:
         return 0.0
+    if eps < es:
+        slope = ea if law == 1 else (cy[1] - cy[0]) / (cx[1] - cx[0])
+        d = eps + es
+        return slope * d * d * d / (12.0 * es)
+    correction = (ea if law == 1 else (cy[1] - cy[0]) / (cx[1] - cx[0])) * es * es / 6.0
     if law == 1:
-        return 0.5 * ea * eps * eps
+        return 0.5 * ea * eps * eps + correction
     n = cx.size
     w = 0.0
     for k in range(n - 1):
@@ -150,4 +175,4 @@ def strain_energy_density(law, ea, cx, cy, stretch):
         w += cy[k] * d + 0.5 * slope * d * d
     if eps > cx[n - 1]:
         w += cy[n - 1] * (eps - cx[n - 1])
-    return w
+    return w + correction

@@ -11,7 +11,9 @@ u̇_{n+1} = u̇_n + Δt[(1 − γ) ü_n + γ ü_{n+1}]. From the high-frequency 
 
 The scheme is second-order accurate and unconditionally stable; ρ∞ = 0 (the paper's choice)
 annihilates the highest frequencies in one step, ρ∞ = 1 is the trapezoidal rule. Newton solves for
-u_{n+1} with the consistent Jacobian (1 − αf)·K + (1 − αf)γ/(βΔt)·C + (1 − αm)/(βΔt²)·M.
+u_{n+1} with the consistent Jacobian (1 − αf)·K + (1 − αf)γ/(βΔt)·C + (1 − αm)/(βΔt²)·M; a correction
+that does not reduce the residual is halved (up to 8 times), which carries Newton over the kinks of
+tension-only laws and seabed contact.
 
 The integrator sees a problem through four members (it never sees physics):
 ``prescribe(t, q, v, a)`` overwrites the constrained unknowns with their prescribed motion;
@@ -75,6 +77,36 @@ class GeneralisedAlpha:
         self.max_iterations = int(max_iterations)
         self.last_iterations = 0
 
+    max_backtracks = 8
+    max_halvings = 6
+
+    def advance(self, problem, state: State, dt: float) -> State:
+        """Advance by ``dt`` [s]; a step whose Newton fails is retried as two half steps, down to
+        dt/2⁶ (a stiff, short-lived event such as a line slapping the seabed). Raises the first
+        ConvergenceError when even the smallest steps fail; NaNError is never retried."""
+        self.last_halvings = 0
+        return self._advance(problem, state, dt, 0)
+
+    def _advance(self, problem, state, dt, depth):
+        try:
+            return self.step(problem, state, dt)
+        except ConvergenceError:
+            if depth >= self.max_halvings:
+                raise
+        self.last_halvings = max(self.last_halvings, depth + 1)
+        iterations = 0
+        mid = self._advance(problem, state, 0.5 * dt, depth + 1)
+        iterations += self.last_iterations
+        end = self._advance(problem, mid, dt - 0.5 * dt, depth + 1)
+        self.last_iterations += iterations
+        return end
+
+    @staticmethod
+    def _update(q1, v1, a1, dq, g, b, dt):
+        q1 += dq
+        v1 += (g / (b * dt)) * dq
+        a1 += dq / (b * dt * dt)
+
     def step(self, problem, state: State, dt: float) -> State:
         """Advance ``state`` by ``dt`` [s]; returns the new state (``state`` is not modified)."""
         if not (dt > 0 and np.isfinite(dt)):
@@ -94,6 +126,10 @@ class GeneralisedAlpha:
         free = problem.free
         xtol = getattr(problem, "step_tolerance", 0.0)
         previous = np.inf
+        r_accepted = np.inf
+        backtracks = 0
+        alpha = 0.0
+        dq = None
         history = []
         for it in range(self.max_iterations + 1):
             qa = (1.0 - af) * q1 + af * q0
@@ -110,10 +146,17 @@ class GeneralisedAlpha:
                 return State(t1, q1, v1, a1)
             if it == self.max_iterations:
                 break
+            if rnorm >= r_accepted and backtracks < self.max_backtracks and dq is not None:
+                # the last correction did not reduce the residual (a kink of the tension-only law or of
+                # the seabed lies in between): take back half of it and look again
+                alpha *= 0.5
+                self._update(q1, v1, a1, -alpha * dq, g, b, dt)
+                backtracks += 1
+                continue
+            r_accepted = rnorm
             dq = problem.solve(J, -R)
-            q1 += dq
-            v1 += (g / (b * dt)) * dq
-            a1 += dq / (b * dt * dt)
+            alpha = 1.0
+            self._update(q1, v1, a1, dq, g, b, dt)
             dq_norm = float(np.max(np.abs(dq)))
             if dq_norm <= xtol and dq_norm <= 0.1 * previous:
                 # Newton is contracting quadratically: what remains after this correction is of the

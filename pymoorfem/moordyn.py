@@ -1,0 +1,631 @@
+"""The `moordyn` Python module's functions over pymoorfem's finite-strain system.
+
+A script written for the ``moordyn`` PyPI package runs on pymoorfem by changing one import::
+
+    import pymoorfem.moordyn as moordyn
+
+Names, arguments, return values and errors follow ``moordyn`` 2.7: handles are opaque objects; getters
+return tuples; ``Step`` returns the NCoupledDOF forces (the caller keeps its own clock); failures raise
+``RuntimeError`` (here :class:`MoorDynError`, a RuntimeError that also carries MoorDyn's error code in
+``.code``); ``Init`` returns 0 or an error code; a wrong number of coupled values raises ValueError.
+
+Extensions (used by the C ABI and the FMU, harmless for scripts): ``GetTime`` (the system's own clock),
+``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.System`).
+
+What the finite-strain model does not support (rods, waves, seafloor files, VTK output, line breaking,
+bending stiffness …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
+"""
+from __future__ import annotations
+
+import logging
+import os
+import sys
+
+import numpy as np
+
+from .errors import MoorDynCode, PymoorfemError
+from .io.model import BodyKind, PointKind
+
+log = logging.getLogger(__name__)
+
+LEVEL_NONE = 4096
+LEVEL_ERR = 3
+LEVEL_WRN = 2
+LEVEL_MSG = 1
+LEVEL_DBG = 0
+
+ERRCODE_SUCCESS = 0
+ERRCODE_INVALID_INPUT_FILE = -1
+ERRCODE_INVALID_OUTPUT_FILE = -2
+ERRCODE_INVALID_INPUT = -3
+ERRCODE_NAN_ERROR = -4
+ERRCODE_MEM_ERROR = -5
+ERRCODE_INVALID_VALUE = -6
+ERRCODE_NON_IMPLEMENTED = -7
+ERRCODE_UNHANDLED_ERROR = -255
+
+BODY_TYPE_COUPLED = POINT_TYPE_COUPLED = -1
+BODY_TYPE_FREE = POINT_TYPE_FREE = 0
+BODY_TYPE_FIXED = POINT_TYPE_FIXED = 1
+ROD_TYPE_COUPLED = -2
+ROD_TYPE_CPLDPIN = -1
+ROD_TYPE_FREE = 0
+ROD_TYPE_PINNED = 1
+ROD_TYPE_FIXED = 2
+
+ENDPOINT_A = ENDPOINT_BOTTOM = 0
+ENDPOINT_B = ENDPOINT_TOP = 1
+
+_POINT_TYPES = {PointKind.COUPLED: POINT_TYPE_COUPLED, PointKind.FREE: POINT_TYPE_FREE,
+                PointKind.FIXED: POINT_TYPE_FIXED, PointKind.BODY: POINT_TYPE_FIXED}
+_BODY_TYPES = {BodyKind.COUPLED: BODY_TYPE_COUPLED, BodyKind.FREE: BODY_TYPE_FREE, BodyKind.FIXED: BODY_TYPE_FIXED,
+               BodyKind.COUPLED_PINNED: 2}
+
+
+class MoorDynError(RuntimeError):
+    """What ``moordyn`` raises (a RuntimeError), with MoorDyn's error code in :attr:`code`."""
+
+    def __init__(self, message: str, code: int = ERRCODE_UNHANDLED_ERROR):
+        super().__init__(message)
+        self.code = int(code)
+
+
+def _fail(message: str, code: int):
+    raise MoorDynError(message, code)
+
+
+class _Instance:
+    def __init__(self, system, path):
+        self.system = system
+        self.path = path
+        self.closed = False
+        self.verbosity = LEVEL_MSG
+        self.log_level = LEVEL_NONE
+        self.log_file = None
+        self.lines = [_Line(self, i) for i in range(len(system.lines))]
+        self.points = [_Point(self, i) for i in range(len(system.points))]
+        self.bodies = [_Body(self, i) for i in range(len(system.bodies))]
+
+    def check(self):
+        if self.closed:
+            _fail("the MoorDyn system was closed", ERRCODE_INVALID_VALUE)
+        return self.system
+
+    def log(self, level, msg):
+        if level >= self.verbosity and self.verbosity != LEVEL_NONE:
+            print(msg, file=sys.stderr)
+        if self.log_file is not None and level >= self.log_level and self.log_level != LEVEL_NONE:
+            with open(self.log_file, "a") as f:
+                f.write(msg + "\n")
+
+
+class _Line:
+    def __init__(self, inst, index):
+        self.inst, self.index = inst, index
+
+    @property
+    def sys(self):
+        return self.inst.check()
+
+    @property
+    def line(self):
+        return self.sys.lines[self.index]
+
+
+class _Point:
+    def __init__(self, inst, index):
+        self.inst, self.index = inst, index
+
+    @property
+    def point(self):
+        return self.inst.check().points[self.index]
+
+
+class _Body:
+    def __init__(self, inst, index):
+        self.inst, self.index = inst, index
+
+    @property
+    def body(self):
+        return self.inst.check().bodies[self.index]
+
+
+def _instance(instance) -> _Instance:
+    if not isinstance(instance, _Instance):
+        _fail("not a pymoorfem MoorDyn instance", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def _vec(values, n, which):
+    try:
+        arr = np.asarray(list(values), dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise ValueError(f"{which} argument must be a sequence of {n} numbers") from None
+    if arr.size != n:
+        raise ValueError(f"{which} argument must have {n} components")
+    return arr
+
+
+def _guard(func, what: str):
+    try:
+        return func()
+    except MoorDynError:
+        raise
+    except PymoorfemError as exc:
+        raise MoorDynError(f"{what}: {exc}", int(exc.code)) from exc
+    except (ValueError, TypeError):
+        raise
+    except Exception as exc:  # never a silent success
+        raise MoorDynError(f"{what}: {type(exc).__name__}: {exc}", ERRCODE_UNHANDLED_ERROR) from exc
+
+
+def _code(func, inst: _Instance, what: str) -> int:
+    """Run ``func``; 0 on success, else MoorDyn's error code with the message logged."""
+    try:
+        func()
+        return ERRCODE_SUCCESS
+    except (PymoorfemError, MoorDynError) as exc:
+        code = int(exc.code)
+        msg = f"Error ({code}) {what}: {exc}"
+    except Exception as exc:  # an unexpected failure is still an error, never a success
+        code = ERRCODE_UNHANDLED_ERROR
+        msg = f"Error ({code}) {what}: {type(exc).__name__}: {exc}"
+    inst.log(LEVEL_ERR, msg)
+    return code
+
+
+# ---------------------------------------------------------------------- MoorDyn2.h
+def Create(filepath=""):
+    """Read a MoorDyn input file and build the system; raises RuntimeError on any error."""
+    from .system import System
+    path = filepath or os.path.join("Mooring", "lines.txt")
+
+    def build():
+        return System.from_file(path)
+
+    try:
+        system = build()
+    except PymoorfemError as exc:
+        print(f"Error ({int(exc.code)}) during the Mooring System creation: {exc}", file=sys.stderr)
+        raise MoorDynError("MoorDyn_Create() failed: " + str(exc), int(exc.code)) from exc
+    except OSError as exc:
+        raise MoorDynError(f"MoorDyn_Create() failed: {exc}", ERRCODE_INVALID_INPUT_FILE) from exc
+    return _Instance(system, path)
+
+
+def NCoupledDOF(instance):
+    return _instance(instance).check().n_coupled_dof
+
+
+def SetVerbosity(instance, verbosity):
+    _instance(instance).verbosity = int(verbosity)
+    return ERRCODE_SUCCESS
+
+
+def SetLogFile(instance, filepath):
+    inst = _instance(instance)
+    try:
+        open(filepath, "a").close()
+    except OSError:
+        return ERRCODE_INVALID_OUTPUT_FILE
+    inst.log_file = filepath
+    return ERRCODE_SUCCESS
+
+
+def SetLogLevel(instance, verbosity):
+    _instance(instance).log_level = int(verbosity)
+    return ERRCODE_SUCCESS
+
+
+def Log(instance, level, msg):
+    _instance(instance).log(int(level), str(msg))
+    return ERRCODE_SUCCESS
+
+
+def Init(instance, x, v):
+    """Place the coupled objects at x with velocities v and compute the static equilibrium; 0 or a code."""
+    inst = _instance(instance)
+    s = inst.check()
+    n = s.n_coupled_dof
+    x = _vec(x, n, "1st")
+    v = _vec(v, n, "2nd")
+    return _code(lambda: s.init(x, v), inst, "during the initialization")
+
+
+def Init_NoIC(instance, x, v):
+    """As Init, without the static solve (lines start on their catenaries), e.g. before Load."""
+    inst = _instance(instance)
+    s = inst.check()
+    n = s.n_coupled_dof
+    x = _vec(x, n, "1st")
+    v = _vec(v, n, "2nd")
+    return _code(lambda: s.init(x, v, solve_static=False), inst, "during the initialization")
+
+
+def Step(instance, x, v, t, dt):
+    """One coupling step from t to t + dt; returns the NCoupledDOF forces on the coupled objects."""
+    inst = _instance(instance)
+    s = inst.check()
+    n = s.n_coupled_dof
+    x = _vec(x, n, "1st")
+    v = _vec(v, n, "2nd")
+    f = _guard(lambda: s.step(x, v, float(dt)), "MoorDyn reported an error integrating")
+    return tuple(float(c) for c in f)
+
+
+def GetTime(instance):
+    """The system's own clock [s]: 0 after Init, advanced by each Step's dt (MoorDyn_Step's *t)."""
+    return float(_instance(instance).check().time)
+
+
+def Close(instance):
+    inst = _instance(instance)
+    if inst.closed:
+        return ERRCODE_INVALID_VALUE
+    inst.closed = True
+    return ERRCODE_SUCCESS
+
+
+def _non_implemented(what):
+    def f(*args, **kwargs):
+        _fail(f"{what} is not supported by the finite-strain model", ERRCODE_NON_IMPLEMENTED)
+    f.__name__ = what
+    f.__doc__ = f"Not supported by pymoorfem: raises MoorDynError (ERRCODE_NON_IMPLEMENTED)."
+    return f
+
+
+GetWaves = _non_implemented("GetWaves")
+GetSeafloor = _non_implemented("GetSeafloor")
+ExternalWaveKinInit = _non_implemented("ExternalWaveKinInit")
+ExternalWaveKinGetN = _non_implemented("ExternalWaveKinGetN")
+ExternalWaveKinGetCoordinates = _non_implemented("ExternalWaveKinGetCoordinates")
+GetWaveKinCoordinates = _non_implemented("GetWaveKinCoordinates")
+ExternalWaveKinSet = _non_implemented("ExternalWaveKinSet")
+SetWaveKin = _non_implemented("SetWaveKin")
+BreakLine = _non_implemented("BreakLine")
+SaveVTK = _non_implemented("SaveVTK")
+GetWavesKin = _non_implemented("GetWavesKin")
+GetDepthAt = _non_implemented("GetDepthAt")
+GetAverageDepth = _non_implemented("GetAverageDepth")
+GetMinDepth = _non_implemented("GetMinDepth")
+GetCFL = _non_implemented("GetCFL")
+SetCFL = _non_implemented("SetCFL")
+
+
+def GetNumberBodies(instance):
+    return len(_instance(instance).check().bodies)
+
+
+def GetBody(instance, body):
+    inst = _instance(instance)
+    inst.check()
+    if not (1 <= int(body) <= len(inst.bodies)):
+        _fail("MoorDyn_GetBody() failed", ERRCODE_INVALID_VALUE)
+    return inst.bodies[int(body) - 1]
+
+
+def GetNumberRods(instance):
+    _instance(instance).check()
+    return 0
+
+
+def GetRod(instance, rod):
+    _fail("MoorDyn_GetRod() failed: rods are not supported", ERRCODE_INVALID_VALUE)
+
+
+def GetNumberPoints(instance):
+    return len(_instance(instance).check().points)
+
+
+def GetPoint(instance, point):
+    inst = _instance(instance)
+    inst.check()
+    if not (1 <= int(point) <= len(inst.points)):
+        _fail("MoorDyn_GetPoint() failed", ERRCODE_INVALID_VALUE)
+    return inst.points[int(point) - 1]
+
+
+def GetNumberLines(instance):
+    return len(_instance(instance).check().lines)
+
+
+def GetLine(instance, line):
+    inst = _instance(instance)
+    inst.check()
+    if not (1 <= int(line) <= len(inst.lines)):
+        _fail("MoorDyn_GetLine() failed", ERRCODE_INVALID_VALUE)
+    return inst.lines[int(line) - 1]
+
+
+def GetFASTtens(instance, n_lines):
+    """Fairlead and anchor horizontal/vertical tensions per line (MoorDyn's definitions, see below).
+
+    Horizontal: |F_xy| of the line's force at the end; vertical: F_z − M_node·g with M_node the mass
+    MoorDyn lumps at the end node (half a segment, added mass included), as MoorDyn reports them.
+    """
+    s = _instance(instance).check()
+    n = int(n_lines)
+    if n > len(s.lines) or n < 0:
+        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    fh, fv, ah, av = s.fast_tensions(n)
+    g = s.environment.gravity
+    rho = s.environment.water_density
+    for i in range(n):
+        sec = s.lines[i].cable.section
+        m_node = 0.5 * (sec.mass_per_length + rho * sec.displaced_area * sec.ca) \
+            * s.lines[i].unstretched_length / s.lines[i].n_segments
+        fv[i] -= m_node * g
+        av[i] -= m_node * g
+    to32 = lambda a: tuple(float(np.float32(v)) for v in a)
+    return to32(fh), to32(fv), to32(ah), to32(av)
+
+
+def GetDt(instance):
+    """The internal time step (pmf_dt; 0 means one implicit step per coupling step)."""
+    return float(_instance(instance).check().internal_dt)
+
+
+def SetDt(instance, dt):
+    s = _instance(instance).check()
+    if not (float(dt) >= 0):
+        _fail("invalid time step", ERRCODE_INVALID_VALUE)
+    s.internal_dt = float(dt)
+    return ERRCODE_SUCCESS
+
+
+def GetTimeScheme(instance):
+    s = _instance(instance).check()
+    return f"generalised-alpha (rho_inf = {s.rho_inf:g}) with Newton"
+
+
+def SetTimeScheme(instance, name):
+    _instance(instance).check()
+    _fail(f"time scheme '{name}': pymoorfem integrates with implicit generalised-alpha only",
+          ERRCODE_NON_IMPLEMENTED)
+
+
+def Serialize(instance):
+    return _instance(instance).check().serialize()
+
+
+def Deserialize(instance, data):
+    s = _instance(instance).check()
+    _guard(lambda: s.deserialize(data), "MoorDyn_Deserialize() failed")
+
+
+def SaveState(instance, filepath):
+    data = Serialize(instance)
+    with open(filepath, "wb") as f:
+        f.write(data)
+
+
+def LoadState(instance, filepath):
+    try:
+        with open(filepath, "rb") as f:
+            data = f.read()
+    except OSError as exc:
+        raise MoorDynError(f"cannot read {filepath}: {exc}", ERRCODE_INVALID_INPUT_FILE) from exc
+    Deserialize(instance, data)
+
+
+Save = SaveState
+Load = LoadState
+
+
+# ---------------------------------------------------------------------- Body.h
+def _b(instance) -> _Body:
+    if not isinstance(instance, _Body):
+        _fail("not a body", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def GetBodyID(instance):
+    return _b(instance).body.id
+
+
+def GetBodyType(instance):
+    return _BODY_TYPES[_b(instance).body.kind]
+
+
+def GetBodyState(instance):
+    b = _b(instance).body
+    return tuple(map(float, b.pose)), tuple(map(float, b.rates))
+
+
+def GetBodyPos(instance):
+    return tuple(map(float, _b(instance).body.pose[:3]))
+
+
+def GetBodyAngle(instance):
+    return tuple(map(float, _b(instance).body.pose[3:]))
+
+
+def GetBodyVel(instance):
+    return tuple(map(float, _b(instance).body.rates[:3]))
+
+
+def GetBodyAngVel(instance):
+    return tuple(map(float, _b(instance).body.rates[3:]))
+
+
+def GetBodyForce(instance):
+    return tuple(map(float, _b(instance).body.force))
+
+
+GetBodyM = _non_implemented("GetBodyM")
+SaveBodyVTK = _non_implemented("SaveBodyVTK")
+UseBodyVTK = _non_implemented("UseBodyVTK")
+GetRodID = GetRodType = GetRodForce = GetRodM = GetRodN = GetRodNumberNodes = _non_implemented("rods")
+GetRodNodePos = GetRodNodeVel = SaveRodVTK = _non_implemented("rods")
+
+
+# ---------------------------------------------------------------------- Point.h
+def _p(instance) -> _Point:
+    if not isinstance(instance, _Point):
+        _fail("not a point", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def GetPointID(instance):
+    return _p(instance).point.id
+
+
+def GetPointType(instance):
+    return _POINT_TYPES[_p(instance).point.kind]
+
+
+def GetPointPos(instance):
+    return tuple(map(float, _p(instance).point.position))
+
+
+def GetPointVel(instance):
+    return tuple(map(float, _p(instance).point.velocity))
+
+
+def GetPointForce(instance):
+    """Net force on the point from its lines and its own weight, buoyancy and loads [N]."""
+    return tuple(map(float, _p(instance).point.net_force))
+
+
+def GetPointM(instance):
+    p = _p(instance)
+    sp = p.point
+    s = p.inst.system
+    m = sp.mass + s.environment.water_density * sp.volume * sp.ca
+    return tuple(tuple(float(v) for v in row) for row in m * np.eye(3))
+
+
+def GetPointNAttached(instance):
+    return len(_p(instance).point.attached)
+
+
+def GetPointAttached(instance, i):
+    p = _p(instance)
+    att = p.point.attached
+    if not (0 <= int(i) < len(att)):
+        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    li, end = att[int(i)]
+    return p.inst.lines[li], end
+
+
+SavePointVTK = _non_implemented("SavePointVTK")
+
+
+# ---------------------------------------------------------------------- Line.h
+def _l(instance) -> _Line:
+    if not isinstance(instance, _Line):
+        _fail("not a line", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def _node(line: _Line, i) -> int:
+    i = int(i)
+    if not (0 <= i <= line.line.n_segments):
+        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    return i
+
+
+def GetLineID(instance):
+    return _l(instance).line.id
+
+
+def GetLineN(instance):
+    return _l(instance).line.n_segments
+
+
+def GetLineNumberNodes(instance):
+    return _l(instance).line.n_segments + 1
+
+
+def GetLineUnstretchedLength(instance):
+    return float(_l(instance).line.unstretched_length)
+
+
+SetLineUnstretchedLength = _non_implemented("SetLineUnstretchedLength")
+SetLineUnstretchedLengthVel = _non_implemented("SetLineUnstretchedLengthVel")
+
+
+def IsLineConstantEA(instance):
+    from .physics.materials import MaterialLaw
+    return _l(instance).line.cable.section.material.law is not MaterialLaw.TABULATED
+
+
+def GetLineConstantEA(instance):
+    return float(_l(instance).line.cable.section.material.ea)
+
+
+SetLineConstantEA = _non_implemented("SetLineConstantEA")
+
+
+def IsLinePressBend(instance):
+    _l(instance)
+    return False
+
+
+SetLinePressBend = _non_implemented("SetLinePressBend")
+SetLinePressInt = _non_implemented("SetLinePressInt")
+
+
+def GetLineNodePos(instance, i):
+    l = _l(instance)
+    return tuple(map(float, l.sys.line_positions(l.index)[_node(l, i)]))
+
+
+def GetLineNodeVel(instance, i):
+    l = _l(instance)
+    return tuple(map(float, l.sys.line_velocities(l.index)[_node(l, i)]))
+
+
+def GetLineNodeTen(instance, i):
+    """MoorDyn's node tension: the end segment's at the ends, the mean of the two segments inside [N]."""
+    l = _l(instance)
+    return tuple(map(float, l.sys.line_node_tensions(l.index)[_node(l, i)]))
+
+
+GetLineNodeForce = _non_implemented("GetLineNodeForce")
+GetLineNodeBendStiff = _non_implemented("GetLineNodeBendStiff")
+GetLineNodeWeight = _non_implemented("GetLineNodeWeight")
+GetLineNodeDrag = _non_implemented("GetLineNodeDrag")
+GetLineNodeFroudeKrilov = _non_implemented("GetLineNodeFroudeKrilov")
+GetLineNodeSeabedForce = _non_implemented("GetLineNodeSeabedForce")
+GetLineNodeM = _non_implemented("GetLineNodeM")
+
+
+def GetLineNodeCurv(instance, i):
+    l = _l(instance)
+    _node(l, i)
+    return 0.0
+
+
+def GetLineFairTen(instance):
+    """|GetLineNodeTen(N)|: the tension of the top segment [N] (as MoorDyn)."""
+    l = _l(instance)
+    return float(np.linalg.norm(l.sys.line_node_tensions(l.index)[-1]))
+
+
+def GetLineMaxTen(instance):
+    """max |GetLineNodeTen(i)| over i = 0 … N−1 (MoorDyn skips node N) [N]."""
+    l = _l(instance)
+    return float(np.max(np.linalg.norm(l.sys.line_node_tensions(l.index)[:-1], axis=1)))
+
+
+SaveLineVTK = _non_implemented("SaveLineVTK")
+
+
+# ---------------------------------------------------------------------- pymoorfem extensions
+def CoupledDOFNames(instance):
+    """Names of the coupled DOFs in order: body<id>_x … body<id>_yaw, then point<id>_x … (extension)."""
+    s = _instance(instance).check()
+    names = []
+    for b in s.bodies:
+        if b.dof is not None:
+            names += [f"body{b.id}_{c}" for c in ("x", "y", "z", "roll", "pitch", "yaw")]
+    for p in s.points:
+        if p.dof is not None:
+            names += [f"point{p.id}_{c}" for c in ("x", "y", "z")]
+    return names
+
+
+def GetSystem(instance):
+    """The underlying :class:`pymoorfem.system.System` (extension)."""
+    return _instance(instance).check()

@@ -1,0 +1,43 @@
+"""Rigid-body kinematics of coupled bodies, in MoorDyn's conventions.
+
+A body's pose is [x, y, z, roll, pitch, yaw] (m, rad) of its reference point in the global frame,
+with the rotation R = Rx(roll)·Ry(pitch)·Rz(yaw). As in MoorDyn, the rates of the three angles are
+used both to extrapolate the angles and as the angular velocity ω of attached points (the two agree
+for small angles).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["rotation", "attached_point_kinematics", "moment_about"]
+
+
+def rotation(angles) -> np.ndarray:
+    """R = Rx(roll) Ry(pitch) Rz(yaw) for ``angles`` = (roll, pitch, yaw) [rad]."""
+    r, p, y = angles
+    cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
+    Rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    Ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    Rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    return Rx @ Ry @ Rz
+
+
+def attached_point_kinematics(pose, rates, accelerations, r_body):
+    """Position [m], velocity [m/s] and acceleration [m/s²] of a point fixed at ``r_body`` (body frame).
+
+    ``pose`` (6,), ``rates`` (6,) = [v, ω], ``accelerations`` (6,) = [a, α].
+    """
+    pose = np.asarray(pose, dtype=float)
+    rates = np.asarray(rates, dtype=float)
+    acc = np.asarray(accelerations, dtype=float)
+    arm = rotation(pose[3:6]) @ np.asarray(r_body, dtype=float)
+    w, alpha = rates[3:6], acc[3:6]
+    pos = pose[:3] + arm
+    vel = rates[:3] + np.cross(w, arm)
+    a = acc[:3] + np.cross(alpha, arm) + np.cross(w, np.cross(w, arm))
+    return pos, vel, a
+
+
+def moment_about(reference, position, force) -> np.ndarray:
+    """(position − reference) × force [N·m]."""
+    return np.cross(np.asarray(position) - np.asarray(reference), np.asarray(force))

@@ -1,0 +1,758 @@
+"""A mooring system in MoorDyn's nouns: lines, points and bodies, solved as one implicit system.
+
+``System.from_model`` turns a parsed MoorDyn file (:class:`pymoorfem.io.model.Model`) into finite-element
+lines, points and bodies, and validates what the model supports. The whole system (every line node and
+every free point) is one set of unknowns advanced by generalised-α with Newton; the coupled objects
+are driven by the host through MoorDyn's coupling contract.
+
+Mapping of MoorDyn's line discretisation
+-----------------------------------------
+A line of NumSegs = N segments becomes N·k finite elements of order p (k = ``pmf_elements_per_segment``,
+default 1; p = ``pmf_order``, default 2), on a straight stress-free reference of the unstretched length.
+MoorDyn's node i (0…N) is the finite-element vertex i·k, so node queries return the same points
+along the line as MoorDyn's. Segment tensions (``GetLineNodeTen``, ``GetLineFairTen``) are the axial
+force of the continuous field at the middle of each MoorDyn segment, combined exactly as MoorDyn
+combines its segment tensions; end forces (``FairTen``/``AnchTen`` channels, the coupling force f)
+are support reactions.
+
+Coupling semantics (MoorDyn-C v2, reference §1.5)
+-------------------------------------------------
+* Coupled DOFs: every Coupled body (6: x, y, z, roll, pitch, yaw), then every coupled point (3),
+  each group in file order (rods are not supported).
+* ``init(x, xd)``: coupled objects are placed at x; the static equilibrium is solved by Newton;
+  time is reset to 0.
+* ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it;
+  the acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
+  min(pmf_dt, remaining) (one step per call by default: the scheme is implicit). dt ≤ 0 returns the
+  current forces without integrating.
+* f is the load the mooring applies on the host's objects in the global frame: for a coupled point
+  the reactions of its line ends plus its own weight, buoyancy and constant force; for a body the
+  force and the moment about its reference point of its attached points' loads.
+
+Seabed contact damping is phased in over ``pmf_seabed_smoothing`` (1 mm) of penetration, which keeps
+Newton from cycling between contact states (physics notes).
+"""
+from __future__ import annotations
+
+import io
+import logging
+import struct
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import ConvergenceError, InputError, NaNError, ParameterError, UnsupportedFeatureError
+from .fem.banded import (band_constrain, band_factor_nopivot, band_factor_pivot, band_get,
+                         band_substitute)
+from .fem.basis import LineBasis
+from .fem.mesh import Mesh1D
+from .io import features
+from .io.model import (AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind)
+from .io.options import Material
+from .physics.cable import Cable
+from .physics.catenary import catenary_positions
+from .physics.environment import CurrentProfile, Environment
+from .physics.materials import (MaterialLaw, MoorDynLinear, SaintVenantKirchhoff, Tabulated,
+                                axial_force)
+from .physics.reference_curves import straight
+from .physics.rigid import attached_point_kinematics, rotation
+from .physics.section import LineSection
+from .solvers.generalised_alpha import GeneralisedAlpha, State
+from .solvers.newton import NewtonOptions, damped_newton
+
+__all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class SystemBody:
+    """A body: Coupled (pose from the host) or Fixed (pose from the file)."""
+
+    id: int
+    kind: BodyKind
+    pose: np.ndarray            # (6,) [m, rad]
+    rates: np.ndarray           # (6,) [m/s, rad/s]
+    accelerations: np.ndarray   # (6,)
+    dof: int | None = None      # offset in the coupled vector
+    force: np.ndarray = field(default_factory=lambda: np.zeros(6))
+
+
+@dataclass
+class SystemPoint:
+    """A point: fixed, coupled, free (unknown), or fixed to a body."""
+
+    id: int
+    kind: PointKind
+    position: np.ndarray        # global [m] (for BODY points: the body-frame offset is ``offset``)
+    mass: float
+    volume: float
+    force_const: np.ndarray
+    cda: float
+    ca: float
+    body: int | None = None
+    offset: np.ndarray | None = None
+    dof: int | None = None      # coupled-vector offset (COUPLED)
+    unknown: int | None = None  # offset in the system unknowns (FREE)
+    velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    acceleration: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    attached: list = field(default_factory=list)   # (line index, end 0|1)
+    net_force: np.ndarray = field(default_factory=lambda: np.zeros(3))
+
+
+@dataclass
+class SystemLine:
+    """A line: its cable, its two end points and its place in the system unknowns."""
+
+    id: int
+    cable: Cable
+    n_segments: int
+    point_a: int                # index into System.points
+    point_b: int
+    offset: int                 # first unknown
+    nodes_per_segment: int      # vertex stride k·p
+    unstretched_length: float
+
+    @property
+    def n_nodes(self) -> int:
+        return self.cable.n_nodes
+
+    @property
+    def n_dof(self) -> int:
+        return self.cable.n_dof
+
+
+class System:
+    """A MoorDyn mooring system solved with finite-strain finite elements.
+
+    Build it with :meth:`from_model` (or :meth:`from_file`), then :meth:`init` and :meth:`step`.
+    """
+
+    # ------------------------------------------------------------------ building
+    @classmethod
+    def from_file(cls, path) -> "System":
+        from .io.moordyn_input import read
+        return cls.from_model(read(path))
+
+    @classmethod
+    def from_model(cls, model: Model) -> "System":
+        unsupported = features.unsupported_features(model)
+        if unsupported:
+            first = unsupported[0]
+            if len(unsupported) > 1:
+                names = "; ".join(f"{u.feature} (line {u.line})" for u in unsupported)
+                raise UnsupportedFeatureError(first.feature, path=first.path, line=first.line, field=first.field,
+                                              detail=f"{len(unsupported)} unsupported features: {names}")
+            raise first
+        return cls(model)
+
+    def __init__(self, model: Model):
+        self.model = model
+        opts = model.options
+        self.order = opts.pmf_order
+        self.elements_per_segment = opts.pmf_elements_per_segment
+        self.material_choice = opts.pmf_material
+        self.rho_inf = opts.pmf_rho_inf
+        self.newton_rtol = opts.pmf_newton_tol
+        self.newton_maxit = opts.pmf_newton_maxit
+        self.internal_dt = opts.pmf_dt
+        depth = float(opts["WtrDpth"])
+        deepest = max([-p.position[2] for p in model.points if p.kind in (PointKind.FIXED, PointKind.COUPLED,
+                                                                           PointKind.FREE)] + [0.0])
+        if depth < deepest:
+            if depth > 0:
+                log.warning("%s: WtrDpth = %g m raised to the deepest point, %g m (as MoorDyn does)",
+                            model.path, depth, deepest)
+            depth = deepest
+        current = CurrentProfile.still()
+        if model.current_profile is not None and int(opts["Currents"]) in (1, 3):
+            cp = model.current_profile
+            current = CurrentProfile(np.asarray(cp.z), np.column_stack([cp.ux, cp.uy, cp.uz]))
+        self.environment = Environment(gravity=float(opts["g"]), water_density=float(opts["rho"]),
+                                       depth=depth if depth > 0 else np.inf,
+                                       seabed_stiffness=float(opts["kBot"]), seabed_damping=float(opts["cBot"]),
+                                       seabed_smoothing=opts.pmf_seabed_smoothing, current=current)
+        self._build_bodies()
+        self._build_points()
+        self._build_lines()
+        self.n_coupled_dof = sum(6 for b in self.bodies if b.kind in (BodyKind.COUPLED, BodyKind.COUPLED_PINNED)) \
+            + 3 * sum(1 for p in self.points if p.kind is PointKind.COUPLED)
+        self.integrator = GeneralisedAlpha(self.rho_inf, rtol=self.newton_rtol, max_iterations=self.newton_maxit)
+        self.time = 0.0
+        self.initialized = False
+        self._xd_prev = np.zeros(self.n_coupled_dof)
+        self._x_start = np.zeros(self.n_coupled_dof)
+        self._xd = np.zeros(self.n_coupled_dof)
+        self._acc = np.zeros(self.n_coupled_dof)
+        self._t_start = 0.0
+        self.newton_iterations = 0
+
+    def _build_bodies(self):
+        self.bodies: list[SystemBody] = []
+        dof = 0
+        for b in self.model.bodies:
+            pose = np.array(list(b.position) + list(b.angles_rad), dtype=float)
+            body = SystemBody(b.id, b.kind, pose, np.zeros(6), np.zeros(6))
+            if b.kind is BodyKind.COUPLED:
+                body.dof = dof
+                dof += 6
+            elif b.kind is not BodyKind.FIXED:
+                raise UnsupportedFeatureError(f"{b.kind.value} body", self.model.path, b.line)
+            self.bodies.append(body)
+        self._n_body_dof = dof
+
+    def _build_points(self):
+        self.points: list[SystemPoint] = []
+        dof = self._n_body_dof
+        unknown = 0
+        for p in self.model.points:
+            sp = SystemPoint(p.id, p.kind, np.array(p.position, dtype=float), p.mass, p.volume,
+                             np.array(p.force, dtype=float), p.cda, p.ca)
+            if p.kind is PointKind.COUPLED:
+                sp.dof = dof
+                dof += 3
+            elif p.kind is PointKind.BODY:
+                if p.body_id is None or not (1 <= p.body_id <= len(self.bodies)):
+                    raise InputError(f"point {p.id} is attached to body {p.body_id}, which does not exist",
+                                     self.model.path, p.line, "Attachment")
+                sp.body = p.body_id - 1
+                sp.offset = np.array(p.position, dtype=float)
+                body = self.bodies[sp.body]
+                sp.position, _, _ = attached_point_kinematics(body.pose, body.rates, body.accelerations, sp.offset)
+            elif p.kind is PointKind.FREE:
+                sp.unknown = -1  # assigned after the lines
+            elif p.kind is not PointKind.FIXED:
+                raise UnsupportedFeatureError(f"{p.kind.value} point", self.model.path, p.line)
+            self.points.append(sp)
+
+    def _section(self, lt, n_segments, length) -> LineSection:
+        ea = lt.ea
+        if lt.ba.kind is DampingKind.CRITICAL_FRACTION:
+            # MoorDyn: BA = ζ·(L/N)·√(EA·m), per segment of the MoorDyn discretisation
+            ba = lt.ba.zeta * (length / n_segments) * np.sqrt(ea.value * lt.mass_per_length)
+        elif lt.ba.kind is DampingKind.CONSTANT:
+            ba = lt.ba.value
+        else:
+            raise UnsupportedFeatureError(f"{lt.ba.kind.value} BA", self.model.path, lt.line, "BA/-zeta")
+        if ea.kind is StiffnessKind.CURVE:
+            material = Tabulated(ea.curve.x, ea.curve.y, ba)
+        elif ea.kind is StiffnessKind.CONSTANT:
+            material = (SaintVenantKirchhoff(ea.value, ba) if self.material_choice is Material.SVK
+                        else MoorDynLinear(ea.value, ba))
+        else:
+            raise UnsupportedFeatureError(f"{ea.kind.value} EA", self.model.path, lt.line, "EA")
+        return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca,
+                           caax=lt.caax)
+
+    def _build_lines(self):
+        self.lines: list[SystemLine] = []
+        offset = 0
+        p = self.order
+        k = self.elements_per_segment
+        for ln in self.model.lines:
+            ends = []
+            for end, name in ((ln.end_a, "AttachA"), (ln.end_b, "AttachB")):
+                if end.kind is not AttachmentKind.POINT:
+                    raise UnsupportedFeatureError("line attached to a rod end", self.model.path, ln.line, name)
+                if not (1 <= end.id <= len(self.points)):
+                    raise InputError(f"line {ln.id} refers to point {end.id}, which does not exist",
+                                     self.model.path, ln.line, name)
+                ends.append(end.id - 1)
+            A = self.points[ends[0]].position
+            B = self.points[ends[1]].position
+            L = ln.unstretched_length
+            if not (L > 0):
+                raise InputError(f"unstretched length {L} must be positive", self.model.path, ln.line, "UnstrLen")
+            if ln.n_segments < 1:
+                raise InputError(f"NumSegs {ln.n_segments} must be >= 1", self.model.path, ln.line, "NumSegs")
+            direction = B - A if np.linalg.norm(B - A) > 0 else np.array([1.0, 0.0, 0.0])
+            mesh = Mesh1D.uniform(L, ln.n_segments * k, p)
+            basis = LineBasis.build(mesh, straight(A, A + direction, L))
+            cable = Cable(basis, self._section(ln.line_type, ln.n_segments, L), self.environment)
+            sl = SystemLine(ln.id, cable, ln.n_segments, ends[0], ends[1], offset, k * p, L)
+            self.points[ends[0]].attached.append((len(self.lines), 0))
+            self.points[ends[1]].attached.append((len(self.lines), 1))
+            self.lines.append(sl)
+            offset += cable.n_dof
+        self._n_line_dof = offset
+        for sp in self.points:
+            if sp.kind is PointKind.FREE:
+                sp.unknown = offset
+                offset += 3
+        self.n_unknowns = offset
+        # which unknowns are free (line interiors, free points) and which are slaved or prescribed
+        self.free = np.zeros(offset, dtype=bool)
+        for sl in self.lines:
+            self.free[sl.offset + 3:sl.offset + sl.n_dof - 3] = True
+        for sp in self.points:
+            if sp.kind is PointKind.FREE:
+                self.free[sp.unknown:sp.unknown + 3] = True
+        self._free_points = [i for i, sp in enumerate(self.points) if sp.kind is PointKind.FREE]
+        self._solver = _SystemLinearAlgebra(self)
+        self.step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
+                                   for sl in self.lines] + [1e-6])
+        self._element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
+                                  / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
+
+    # ------------------------------------------------------------------ coupled kinematics
+    def _set_coupled(self, t0, x, xd, acc):
+        self._t_start = t0
+        self._x_start = np.array(x, dtype=float)
+        self._xd = np.array(xd, dtype=float)
+        self._acc = np.array(acc, dtype=float)
+
+    def _coupled_at(self, t):
+        tau = t - self._t_start
+        return self._x_start + self._xd * tau, self._xd, self._acc
+
+    def _update_objects(self, t):
+        """Poses of coupled bodies, positions of coupled and body points at time t."""
+        x, xd, acc = self._coupled_at(t)
+        for b in self.bodies:
+            if b.dof is not None:
+                b.pose = x[b.dof:b.dof + 6].copy()
+                b.rates = xd[b.dof:b.dof + 6].copy()
+                b.accelerations = acc[b.dof:b.dof + 6].copy()
+        for p in self.points:
+            if p.kind is PointKind.COUPLED:
+                p.position = x[p.dof:p.dof + 3].copy()
+                p.velocity = xd[p.dof:p.dof + 3].copy()
+                p.acceleration = acc[p.dof:p.dof + 3].copy()
+            elif p.kind is PointKind.BODY:
+                b = self.bodies[p.body]
+                p.position, p.velocity, p.acceleration = attached_point_kinematics(
+                    b.pose, b.rates, b.accelerations, p.offset)
+
+    # ------------------------------------------------------------------ problem protocol
+    def prescribe(self, t, q, v, a):
+        """Line ends at fixed, coupled and body points follow them; ends at free points copy the point."""
+        self._update_objects(t)
+        for sl in self.lines:
+            for end, pi in ((0, sl.point_a), (1, sl.point_b)):
+                sp = self.points[pi]
+                s = sl.offset + (0 if end == 0 else sl.n_dof - 3)
+                if sp.kind is PointKind.FREE:
+                    u = sp.unknown
+                    q[s:s + 3] = q[u:u + 3]
+                    v[s:s + 3] = v[u:u + 3]
+                    a[s:s + 3] = a[u:u + 3]
+                else:
+                    q[s:s + 3] = sp.position
+                    v[s:s + 3] = sp.velocity
+                    a[s:s + 3] = sp.acceleration
+
+    def linearize(self, t, q, v, a, cK, cC, cM):
+        return self._solver.linearize(t, q, v, a, cK, cC, cM)
+
+    def solve(self, J, rhs):
+        return self._solver.solve(J, rhs)
+
+    def force_scale(self, R) -> float:
+        scale = self._element_load
+        c = ~self.free
+        if np.any(c):
+            scale = max(scale, float(np.max(np.abs(R[c]))))
+        return scale
+
+    # ------------------------------------------------------------------ MoorDyn life cycle
+    def init(self, x=None, xd=None, solve_static: bool = True):
+        """Place the coupled objects at x (velocities xd) and find the static equilibrium; t = 0."""
+        n = self.n_coupled_dof
+        x = np.zeros(0) if x is None else np.asarray(x, dtype=float).ravel()
+        xd = np.zeros(n) if xd is None else np.asarray(xd, dtype=float).ravel()
+        if x.size != n or xd.size != n:
+            raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(xd))):
+            raise NaNError("non-finite coupled state passed to Init")
+        self._set_coupled(0.0, x, xd, np.zeros(n))
+        self._xd_prev = xd.copy()
+        self._update_objects(0.0)
+        q0 = self.initial_guess()
+        zero = np.zeros(self.n_unknowns)
+        if solve_static:
+            q = self._solve_static(q0)
+        else:
+            q = q0
+            self.prescribe(0.0, q, zero.copy(), zero.copy())
+        v = np.zeros(self.n_unknowns)
+        a = np.zeros(self.n_unknowns)
+        self.prescribe(0.0, q, v, a)
+        self.state = State(0.0, q, v, a)
+        self.time = 0.0
+        self.initialized = True
+        self._refresh_forces()
+
+    def _solve_static(self, q0):
+        opts = NewtonOptions(rtol=1e-10, max_iterations=400)
+        view = _StaticView(self)
+        # tension-only laws: go through the Saint Venant–Kirchhoff law first unless every line
+        # starts from its catenary (see LineSolver.solve_static)
+        result = damped_newton(view, q0, opts)
+        self.static_iterations = result.iterations
+        return result.q
+
+    def initial_guess(self) -> np.ndarray:
+        """Lines on the analytic elastic catenary between their end points (straight when that fails)."""
+        q = np.zeros(self.n_unknowns)
+        for sp in self.points:
+            if sp.kind is PointKind.FREE:
+                q[sp.unknown:sp.unknown + 3] = sp.position
+        for sl in self.lines:
+            pa, pb = self.points[sl.point_a].position, self.points[sl.point_b].position
+            n = sl.n_nodes
+            s = np.linspace(0.0, sl.unstretched_length, n)
+            w = -sl.cable.body_force_per_length[2]
+            pos = None
+            if w > 0 and np.hypot(*(pb - pa)[:2]) > 1e-6 * sl.unstretched_length:
+                try:
+                    pos, _ = catenary_positions(pa, pb, sl.unstretched_length, w, sl.cable.section.material.ea, s,
+                                                self.environment.seabed_z)
+                except Exception as exc:
+                    log.info("line %d: catenary guess failed (%s), starting straight", sl.id, exc)
+            if pos is None:
+                frac = s / s[-1]
+                pos = pa[None, :] + frac[:, None] * (pb - pa)[None, :]
+            q[sl.offset:sl.offset + sl.n_dof] = pos.ravel()
+        return q
+
+    def step(self, x, xd, dt: float) -> np.ndarray:
+        """MoorDyn_Step: advance by dt with the coupled state moving from x with velocity xd; returns f."""
+        if not self.initialized:
+            raise ParameterError("system", "not initialised", "Init to be called before Step")
+        n = self.n_coupled_dof
+        x = np.asarray(x, dtype=float).ravel()
+        xd = np.asarray(xd, dtype=float).ravel()
+        if x.size != n or xd.size != n:
+            raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(xd))):
+            raise NaNError("non-finite coupled state passed to Step", time=self.time)
+        if not (dt > 0):
+            return self.forces()
+        acc = (xd - self._xd_prev) / dt
+        self._set_coupled(self.time, x, xd, acc)
+        remaining = dt
+        h_max = self.internal_dt if self.internal_dt > 0 else dt
+        iterations = 0
+        while remaining > 1e-12 * dt:
+            h = min(h_max, remaining)
+            if remaining - h < 1e-9 * dt:
+                h = remaining
+            self.state = self.integrator.advance(self, self.state, h)
+            iterations += self.integrator.last_iterations
+            remaining -= h
+        self.newton_iterations = iterations
+        self.time = self._t_start + dt
+        self.state.t = self.time
+        self._xd_prev = xd.copy()
+        self._update_objects(self.time)
+        self._refresh_forces()
+        return self.forces()
+
+    # ------------------------------------------------------------------ results
+    def _refresh_forces(self):
+        """End reactions of every line at the current state, then point and body loads."""
+        s = self.state
+        self._reactions = []
+        for sl in self.lines:
+            x = s.q[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
+            v = s.v[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
+            a = s.a[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
+            R, _ = sl.cable.assemble(x, v, a, want_matrix=False)
+            if not np.all(np.isfinite(R)):
+                raise NaNError(f"non-finite force in line {sl.id}", time=self.time)
+            # force of the line on its end points
+            self._reactions.append((-R[:3].copy(), -R[-3:].copy()))
+        g = self.environment.gravity
+        rho = self.environment.water_density
+        for sp in self.points:
+            f = sp.force_const + np.array([0.0, 0.0, (rho * sp.volume - sp.mass) * g])
+            for li, end in sp.attached:
+                f = f + self._reactions[li][end]
+            if sp.kind is PointKind.BODY:
+                f = f - sp.mass * sp.acceleration
+            if sp.kind is PointKind.FREE and sp.cda > 0:
+                u = self.environment.current.at([sp.position[2]])[0] - sp.velocity
+                f = f + 0.5 * rho * sp.cda * np.linalg.norm(u) * u
+            sp.net_force = f
+        for b in self.bodies:
+            F = np.zeros(6)
+            for sp in self.points:
+                if sp.kind is PointKind.BODY and sp.body == self.bodies.index(b):
+                    F[:3] += sp.net_force
+                    F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
+            b.force = F
+        for sp in self.points:
+            if sp.kind is PointKind.FREE:
+                u = sp.unknown
+                sp.position = self.state.q[u:u + 3].copy()
+                sp.velocity = self.state.v[u:u + 3].copy()
+                sp.acceleration = self.state.a[u:u + 3].copy()
+
+    def forces(self) -> np.ndarray:
+        """f: the loads on the coupled objects, in MoorDyn's coupled-DOF order [N, N·m]."""
+        f = np.zeros(self.n_coupled_dof)
+        for b in self.bodies:
+            if b.dof is not None:
+                f[b.dof:b.dof + 6] = b.force
+        for p in self.points:
+            if p.kind is PointKind.COUPLED:
+                f[p.dof:p.dof + 3] = p.net_force
+        return f
+
+    def line_positions(self, i: int) -> np.ndarray:
+        """Positions of MoorDyn's nodes 0…N of line index i [m], shape (N+1, 3)."""
+        sl = self.lines[i]
+        x = self.state.q[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
+        return x[::sl.nodes_per_segment].copy()
+
+    def line_velocities(self, i: int) -> np.ndarray:
+        sl = self.lines[i]
+        v = self.state.v[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
+        return v[::sl.nodes_per_segment].copy()
+
+    def line_segment_tensions(self, i: int) -> np.ndarray:
+        """Axial force vectors [N] at the middle of MoorDyn's segments 1…N of line index i, (N, 3),
+        pointing from node j towards node j+1 (MoorDyn's T[j] + Td[j])."""
+        sl = self.lines[i]
+        cab = sl.cable
+        b = cab.basis
+        x = self.state.q[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
+        v = self.state.v[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
+        r = (np.arange(sl.n_segments) + 0.5) * sl.unstretched_length / sl.n_segments
+        j = b.interpolate_derivative(x, r)
+        jd = b.interpolate_derivative(v, r)
+        J = np.linalg.norm(b.interpolate_derivative(b.X_nodes, r), axis=1)
+        jn = np.linalg.norm(j, axis=1)
+        t = j / jn[:, None]
+        lam = jn / J
+        lam_dot = np.sum(jd * t, axis=1) / J
+        mat = cab.section.material
+        N = np.array([axial_force(int(mat.law), mat.ea, mat.curve_strain, mat.curve_tension, s)[0] for s in lam])
+        return (N + mat.ba * lam_dot)[:, None] * t
+
+    def line_node_tensions(self, i: int) -> np.ndarray:
+        """MoorDyn's GetLineNodeTen for nodes 0…N: end segments at the ends, mean of the two inside."""
+        T = self.line_segment_tensions(i)
+        out = np.empty((T.shape[0] + 1, 3))
+        out[0] = T[0]
+        out[-1] = T[-1]
+        out[1:-1] = 0.5 * (T[:-1] + T[1:])
+        return out
+
+    def line_end_forces(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        """Force [N] of line index i on its end points A and B (support reactions)."""
+        return self._reactions[i]
+
+    def fast_tensions(self, n_lines: int):
+        """GetFASTtens: fairlead horizontal/vertical and anchor horizontal/vertical tension per line."""
+        fh, fv, ah, av = [], [], [], []
+        for i in range(n_lines):
+            fa, fb = self._reactions[i]
+            fh.append(float(np.hypot(fb[0], fb[1])))
+            fv.append(float(fb[2]))
+            ah.append(float(np.hypot(fa[0], fa[1])))
+            av.append(float(fa[2]))
+        return fh, fv, ah, av
+
+    # ------------------------------------------------------------------ state
+    def serialize(self) -> bytes:
+        """The whole dynamic state as bytes (restores bit-identically with :meth:`deserialize`)."""
+        s = self.state
+        arrays = [np.array([self.time, self._t_start]), s.q, s.v, s.a, self._x_start, self._xd, self._acc,
+                  self._xd_prev]
+        buf = io.BytesIO()
+        buf.write(b"PMFSTATE")
+        buf.write(struct.pack("<QQ", self.n_unknowns, self.n_coupled_dof))
+        for arr in arrays:
+            buf.write(np.ascontiguousarray(arr, dtype="<f8").tobytes())
+        return buf.getvalue()
+
+    def deserialize(self, data: bytes):
+        data = bytes(data)
+        if data[:8] != b"PMFSTATE":
+            raise ParameterError("state", data[:8], "bytes written by pymoorfem's Serialize")
+        n, m = struct.unpack("<QQ", data[8:24])
+        if n != self.n_unknowns or m != self.n_coupled_dof:
+            raise ParameterError("state", (n, m), f"a state of this system ({self.n_unknowns}, {self.n_coupled_dof})")
+        sizes = [2, n, n, n, m, m, m, m]
+        flat = np.frombuffer(data[24:], dtype="<f8")
+        if flat.size != sum(sizes):
+            raise ParameterError("state", flat.size, f"{sum(sizes)} values")
+        parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
+        self.time, self._t_start = float(parts[0][0]), float(parts[0][1])
+        self.state = State(self.time, parts[1], parts[2], parts[3])
+        self._x_start, self._xd, self._acc, self._xd_prev = parts[4], parts[5], parts[6], parts[7]
+        self.initialized = True
+        self._update_objects(self.time)
+        self._refresh_forces()
+
+
+class _StaticView:
+    """The static problem of the whole system for :func:`damped_newton`."""
+
+    def __init__(self, system: System):
+        self.s = system
+        self.free = system.free
+        self.conservative = system.environment.current.is_still
+        self._zero = np.zeros(system.n_unknowns)
+
+    def linearize(self, q, shift):
+        return self.s.linearize(0.0, q, self._zero, self._zero, 1.0, 0.0, shift)
+
+    def solve(self, J, rhs):
+        return self.s.solve(J, rhs)
+
+    def force_scale(self, R):
+        return self.s.force_scale(R)
+
+    def merit(self, q):
+        if not self.conservative:
+            return None
+        e = 0.0
+        for sl in self.s.lines:
+            e += sl.cable.potential_energy(q[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3))
+        g = self.s.environment.gravity
+        rho = self.s.environment.water_density
+        for sp in self.s.points:
+            if sp.kind is PointKind.FREE:
+                x = q[sp.unknown:sp.unknown + 3]
+                f = sp.force_const + np.array([0.0, 0.0, (rho * sp.volume - sp.mass) * g])
+                e -= float(f @ x)
+        return e
+
+
+class _SystemLinearAlgebra:
+    """Residual, Jacobian and the condensed solve of the whole system.
+
+    Each line's interior unknowns are eliminated with its banded LU; what remains is a small dense
+    system for the free points' unknowns (empty when there are none, and then every line is solved
+    on its own).
+    """
+
+    def __init__(self, system: System):
+        self.s = system
+        self.R = np.zeros(system.n_unknowns)
+        self.mats = [sl.cable.new_matrix() for sl in system.lines]
+        self.work = [sl.cable.new_matrix() for sl in system.lines]
+        self.ipiv = [np.zeros(sl.n_dof, dtype=np.int64) for sl in system.lines]
+        self.line_R = [np.zeros(sl.n_dof) for sl in system.lines]
+        self.not_interior = []
+        self.boundary = []   # per line: list of (end, free-point index)
+        for sl in system.lines:
+            mask = np.zeros(sl.n_dof, dtype=bool)
+            mask[:3] = True
+            mask[-3:] = True
+            self.not_interior.append(mask)
+            ends = []
+            for end, pi in ((0, sl.point_a), (1, sl.point_b)):
+                if system.points[pi].kind is PointKind.FREE:
+                    ends.append((end, pi))
+            self.boundary.append(ends)
+        self.point_jac = {}
+
+    def linearize(self, t, q, v, a, cK, cC, cM):
+        s = self.s
+        R = self.R
+        R[:] = 0.0
+        for k, sl in enumerate(s.lines):
+            sl_slice = slice(sl.offset, sl.offset + sl.n_dof)
+            n = sl.n_nodes
+            Rl, _ = sl.cable.assemble(q[sl_slice].reshape(n, 3), v[sl_slice].reshape(n, 3), a[sl_slice].reshape(n, 3),
+                                      cK, cC, cM, R=self.line_R[k], ab=self.mats[k])
+            R[sl_slice] = Rl
+        g = s.environment.gravity
+        rho = s.environment.water_density
+        for pi in s._free_points:
+            sp = s.points[pi]
+            u = sp.unknown
+            Rp = np.zeros(3)
+            for li, end in sp.attached:
+                sl = s.lines[li]
+                e = sl.offset + (0 if end == 0 else sl.n_dof - 3)
+                Rp += R[e:e + 3]
+                R[e:e + 3] = 0.0
+            m_add = rho * sp.volume * sp.ca
+            Rp += (sp.mass + m_add) * a[u:u + 3]
+            Rp -= sp.force_const + np.array([0.0, 0.0, (rho * sp.volume - sp.mass) * g])
+            Jp = cM * (sp.mass + m_add) * np.eye(3)
+            if sp.cda > 0:
+                ur = s.environment.current.at([q[u + 2]])[0] - v[u:u + 3]
+                un = np.linalg.norm(ur)
+                c = 0.5 * rho * sp.cda
+                Rp -= c * un * ur
+                D = c * (un * np.eye(3) + (np.outer(ur, ur) / un if un > 0 else 0.0))
+                Jp += cC * D
+            R[u:u + 3] = Rp
+            self.point_jac[pi] = Jp
+        return R, None
+
+    def solve(self, J, rhs):
+        s = self.s
+        dx = np.zeros(s.n_unknowns)
+        ys, Zs, KBIs = [], [], []
+        n_fp = len(s._free_points)
+        fp_index = {pi: i for i, pi in enumerate(s._free_points)}
+        A = np.zeros((3 * n_fp, 3 * n_fp))
+        b = np.zeros(3 * n_fp)
+        for i, pi in enumerate(s._free_points):
+            u = s.points[pi].unknown
+            b[3 * i:3 * i + 3] = rhs[u:u + 3]
+            A[3 * i:3 * i + 3, 3 * i:3 * i + 3] += self.point_jac[pi]
+        for k, sl in enumerate(s.lines):
+            kl = sl.cable.bandwidth
+            K = self.mats[k]
+            nd = sl.n_dof
+            bnd = self.boundary[k]
+            bdofs = np.concatenate([np.arange(3) if end == 0 else np.arange(nd - 3, nd) for end, _ in bnd]) \
+                if bnd else np.zeros(0, dtype=int)
+            interior = np.arange(3, nd - 3)
+            if bnd:
+                KIB = band_get(K, kl, kl, interior, bdofs)
+                KBI = band_get(K, kl, kl, bdofs, interior)
+                KBB = band_get(K, kl, kl, bdofs, bdofs)
+            y = rhs[sl.offset:sl.offset + nd].copy()
+            W = self.work[k]
+            W[:, :] = K
+            band_constrain(W, y, self.not_interior[k], kl, kl)
+            pivoted = False
+            saved = W.copy()
+            if band_factor_nopivot(W, kl, kl) != 0:
+                W[:, :] = saved
+                if band_factor_pivot(W, kl, kl, self.ipiv[k]) != 0:
+                    raise np.linalg.LinAlgError(f"singular Jacobian of line {sl.id}")
+                pivoted = True
+            band_substitute(W, kl, kl, self.ipiv[k], pivoted, y)
+            if not bnd:
+                dx[sl.offset:sl.offset + nd] = y
+                continue
+            Z = np.zeros((nd, bdofs.size))
+            for c in range(bdofs.size):
+                col = np.zeros(nd)
+                col[interior] = -KIB[:, c]
+                band_substitute(W, kl, kl, self.ipiv[k], pivoted, col)
+                Z[:, c] = col
+            ys.append((k, y))
+            Zs.append(Z)
+            # Schur contributions to the free-point equations
+            rows = np.concatenate([np.arange(3 * fp_index[pi], 3 * fp_index[pi] + 3) for _, pi in bnd])
+            A[np.ix_(rows, rows)] += KBB + KBI @ Z[interior]
+            b[rows] -= KBI @ y[interior]
+            KBIs.append((rows, bdofs))
+        if n_fp:
+            dxp = np.linalg.solve(A, b)
+            for i, pi in enumerate(s._free_points):
+                u = s.points[pi].unknown
+                dx[u:u + 3] = dxp[3 * i:3 * i + 3]
+            for (k, y), Z, (rows, bdofs) in zip(ys, Zs, KBIs):
+                sl = s.lines[k]
+                dB = dxp[rows]
+                line_dx = y + Z @ dB
+                line_dx[bdofs] = dB
+                dx[sl.offset:sl.offset + sl.n_dof] = line_dx
+        # ends at prescribed points stay put; ends at free points were set with their point
+        for sl in s.lines:
+            for end, pi in ((0, sl.point_a), (1, sl.point_b)):
+                if s.points[pi].kind is not PointKind.FREE:
+                    e = sl.offset + (0 if end == 0 else sl.n_dof - 3)
+                    dx[e:e + 3] = 0.0
+        return dx
