@@ -62,6 +62,7 @@ import enum
 import functools
 import hashlib
 import importlib
+import importlib.util
 import itertools
 import math
 import os
@@ -547,8 +548,6 @@ def load_backend(name: str):
     process under a name derived from its path, so it cannot clash with another module)."""
     if not name.endswith(".py"):
         return importlib.import_module(name)
-    import importlib.util
-
     path = Path(name).resolve()
     key = "_pmf_fmu_backend_" + hashlib.sha1(str(path).encode()).hexdigest()[:12]
     mod = sys.modules.get(key)
