@@ -60,7 +60,8 @@ def run_moordyn(dtm=3.0e-3, n_segments=100, cycles=CYCLES, steps_per_cycle=100) 
         return None
     dt = 1.0 / (steps_per_cycle * F_P)
     n = int(cycles * steps_per_cycle)
-    with tempfile.TemporaryDirectory() as tmp:
+    from .compare import stdout_to_stderr
+    with tempfile.TemporaryDirectory() as tmp, stdout_to_stderr():
         path = os.path.join(tmp, "catenary.txt")
         with open(path, "w") as f:
             f.write(paper_catenary_moordyn_input(n_segments, ba=-1.0, dtm=dtm, extra_options="1 disableOutput\n"))

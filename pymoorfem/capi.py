@@ -147,6 +147,7 @@ MEM_ERROR = int(MoorDynCode.MEM_ERROR)
 NAN_ERROR = int(MoorDynCode.NAN_ERROR)
 NON_IMPLEMENTED = int(MoorDynCode.NON_IMPLEMENTED)
 UNHANDLED = int(MoorDynCode.UNHANDLED_ERROR)
+_CODES = frozenset(int(c) for c in MoorDynCode if int(c) != 0)
 LEVEL_ERR = 3
 
 
@@ -205,6 +206,9 @@ def error_code(exc: BaseException) -> int:
     """The MoorDyn code an exception maps to."""
     if isinstance(exc, (CapiError, PymoorfemError)):
         return int(exc.code)
+    code = getattr(exc, "code", None)     # the backend's MoorDynError (a RuntimeError with .code)
+    if isinstance(code, int) and not isinstance(code, bool) and code in _CODES:
+        return int(code)
     if isinstance(exc, NotImplementedError):
         return NON_IMPLEMENTED
     if isinstance(exc, MemoryError):

@@ -1,5 +1,9 @@
 """The ``pymoorfem`` command line.
 
+    pymoorfem run INPUT [--motion FILE | --harmonic DOF:AMP:PERIOD ...] [--tmax T] [--dt DT]
+                                                               a standalone run with MoorDyn's output files
+    pymoorfem compare INPUT [motion options] [--json] [--out DIR]
+                                                               pymoorfem and the real MoorDyn side by side
     pymoorfem reproduce NAME [--out DIR] [--json] [--quick]   regenerate a table or figure of the paper
     pymoorfem bench catenary|scaling [--json]                  speed against the real MoorDyn
     pymoorfem check INPUT                                      what a MoorDyn file holds, and what is supported
@@ -89,6 +93,90 @@ def cmd_check(args):
     print(describe(model))
 
 
+def _motion_args(p):
+    g = p.add_argument_group("prescribed motion of the coupled objects")
+    g.add_argument("--motion", metavar="FILE",
+                   help="time series of platform motion (time surge sway heave roll pitch yaw), as MoorDyn-F's "
+                        "driver reads (InputsMode 1); applied to coupled bodies and, rigidly, to coupled points")
+    g.add_argument("--angles", choices=["deg", "rad"], default="deg", help="angle unit of --motion (default deg)")
+    g.add_argument("--harmonic", metavar="DOF:AMP:PERIOD", action="append", default=[],
+                   help="harmonic motion of one coupled DOF (e.g. point2_x:0.5:7.5 or body1_pitch:2:20; "
+                        "metres or degrees, seconds); repeatable")
+    g.add_argument("--ramp", type=float, default=5.0, metavar="CYCLES",
+                   help="ramp the harmonic amplitudes in over this many periods (default 5)")
+    p.add_argument("--tmax", type=float, default=60.0, metavar="T", help="simulated time [s] (default 60)")
+    p.add_argument("--dt", type=float, default=0.01, metavar="DT", help="coupling time step [s] (default 0.01)")
+
+
+def _motion(args, model):
+    from .driver import PrescribedMotion
+    from .io.motion import parse_harmonic, read_motion_file
+    series = read_motion_file(args.motion, angle_unit=args.angles) if args.motion else None
+    harmonics = [parse_harmonic(h, ramp_cycles=args.ramp) for h in args.harmonic]
+    return PrescribedMotion(model, harmonics, series)
+
+
+def cmd_run(args):
+    from . import moordyn as md
+    from .driver import Progress, run_driver
+    from .io.moordyn_input import read
+    model = read(args.input)
+    motion = _motion(args, model)
+    n = int(round(args.tmax / args.dt))
+    res = run_driver(md, args.input, motion, args.tmax, args.dt,
+                     progress=Progress(n, "pymoorfem", force=args.progress))
+    from .io.outputs import output_base
+    folder, base = output_base(args.input)
+    summary = {"input": str(args.input), "steps": n, "dt": args.dt, "tmax": args.tmax,
+               "static_s": res.init_s, "wall_s": res.wall_s, "ms_per_step": 1e3 * res.wall_s / max(n, 1),
+               "outputs": str(folder / f"{base}.out"),
+               "lines": [{"line": i + 1, "fairlead_N": {"static": float(res.fairlead[0, i]),
+                                                        "min": float(res.fairlead[:, i].min()),
+                                                        "max": float(res.fairlead[:, i].max())},
+                          "anchor_N": {"static": float(res.anchor[0, i]), "min": float(res.anchor[:, i].min()),
+                                       "max": float(res.anchor[:, i].max())}}
+                         for i in range(res.fairlead.shape[1])]}
+    _print(summary, args.json)
+
+
+def cmd_compare(args):
+    from .compare import compare, plot
+    from .io.moordyn_input import read
+    model = read(args.input)
+    motion = _motion(args, model)
+    res = compare(args.input, motion.harmonics and [h for _, h in motion.harmonics], motion.series,
+                  args.tmax, args.dt, steady_from=args.steady_from, progress=args.progress)
+    series = res.pop("series")
+    if args.out:
+        from pathlib import Path
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        res["series"] = series
+        res["plot"] = str(out / "compare.png") if plot(res, out / "compare.png") else None
+        cols = [series["time"]]
+        names = ["time_s"]
+        for i in range(series["pymoorfem_fairlead"].shape[1]):
+            for key in ("pymoorfem_fairlead", "moordyn_fairlead", "pymoorfem_anchor", "moordyn_anchor"):
+                cols.append(series[key][:, i])
+                names.append(f"line{i + 1}_{key}_N")
+        np.savetxt(out / "compare.csv", np.column_stack(cols), delimiter=",", header=",".join(names), comments="")
+        res.pop("series")
+    if args.json:
+        _print(res, True)
+        return
+    print(f"{args.input}: {args.tmax} s at dt = {args.dt} s, P_d from t = {res['steady_from']} s")
+    print(f"{'line':>4} {'fairlead static [N]':>36} {'anchor static [N]':>36} {'P_d fair':>10} {'P_d anch':>10}")
+    print(f"{'':>4} {'pymoorfem':>17} {'MoorDyn':>18} {'pymoorfem':>17} {'MoorDyn':>18}")
+    for ln in res["lines"]:
+        print(f"{ln['line']:>4} {ln['static_fairlead_N']['pymoorfem']:17.1f} {ln['static_fairlead_N']['moordyn']:18.1f} "
+              f"{ln['static_anchor_N']['pymoorfem']:17.1f} {ln['static_anchor_N']['moordyn']:18.1f} "
+              f"{ln['Pd_fairlead']:10.2e} {ln['Pd_anchor']:10.2e}")
+    w = res["wall_s"]
+    print(f"wall time: pymoorfem {w['pymoorfem']:.2f} s, MoorDyn {w['moordyn']:.2f} s (ratio {res['ratio']:.2f})")
+    if res.get("plot"):
+        print(f"plot: {res['plot']}")
+
+
 def cmd_build_capi(args):
     from .capi_build import build_capi
     path = build_capi(args.out)
@@ -121,6 +209,30 @@ def make_parser() -> argparse.ArgumentParser:
                    help="element counts for 'scaling'")
     b.add_argument("--orders", type=int, nargs="+", default=[1, 2, 3], help="element orders for 'scaling'")
     b.set_defaults(func=cmd_bench)
+
+    rn = sub.add_parser("run", help="a standalone run of a MoorDyn input file with prescribed motion",
+                        description="Create, Init (static equilibrium) and Step a MoorDyn input file with the "
+                                    "finite-strain model, driving the coupled objects with a harmonic motion or "
+                                    "a motion file, and write MoorDyn's output files beside the input "
+                                    "(<base>.out, <base>_Line<n>.out, <base>_Body<n>.out).")
+    rn.add_argument("input", help="MoorDyn input file")
+    _motion_args(rn)
+    rn.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    rn.add_argument("--progress", action="store_true", help="show the progress bar even when not on a terminal")
+    rn.set_defaults(func=cmd_run)
+
+    cp = sub.add_parser("compare", help="pymoorfem and the real MoorDyn on the same input and motion",
+                        description="Run the real MoorDyn (the moordyn package) and pymoorfem on the same input "
+                                    "file and motion; report per line the static fairlead and anchor tensions, "
+                                    "the paper's P_d at fairlead and anchor over the steady part, and wall times.")
+    cp.add_argument("input", help="MoorDyn input file")
+    _motion_args(cp)
+    cp.add_argument("--steady-from", type=float, default=None, metavar="T",
+                    help="start of the steady part for P_d [s] (default: the second half of the run)")
+    cp.add_argument("--out", metavar="DIR", help="write compare.csv and compare.png into DIR")
+    cp.add_argument("--json", action="store_true", help="print one JSON object")
+    cp.add_argument("--progress", action="store_true", help="show progress bars")
+    cp.set_defaults(func=cmd_compare)
 
     c = sub.add_parser("check", help="what a MoorDyn input file holds, and what of it is supported")
     c.add_argument("input", help="MoorDyn input file")

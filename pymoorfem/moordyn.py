@@ -75,9 +75,10 @@ def _fail(message: str, code: int):
 
 
 class _Instance:
-    def __init__(self, system, path):
+    def __init__(self, system, path, outputs=None):
         self.system = system
         self.path = path
+        self.outputs = outputs
         self.closed = False
         self.verbosity = LEVEL_MSG
         self.log_level = LEVEL_NONE
@@ -185,12 +186,14 @@ def Create(filepath=""):
 
     try:
         system = build()
+        from .recording import OutputFiles
+        outputs = OutputFiles(system)
     except PymoorfemError as exc:
         print(f"Error ({int(exc.code)}) during the Mooring System creation: {exc}", file=sys.stderr)
         raise MoorDynError("MoorDyn_Create() failed: " + str(exc), int(exc.code)) from exc
     except OSError as exc:
         raise MoorDynError(f"MoorDyn_Create() failed: {exc}", ERRCODE_INVALID_INPUT_FILE) from exc
-    return _Instance(system, path)
+    return _Instance(system, path, outputs)
 
 
 def NCoupledDOF(instance):
@@ -229,7 +232,10 @@ def Init(instance, x, v):
     n = s.n_coupled_dof
     x = _vec(x, n, "1st")
     v = _vec(v, n, "2nd")
-    return _code(lambda: s.init(x, v), inst, "during the initialization")
+    def init():
+        s.init(x, v)
+        inst.outputs.start()
+    return _code(init, inst, "during the initialization")
 
 
 def Init_NoIC(instance, x, v):
@@ -239,7 +245,10 @@ def Init_NoIC(instance, x, v):
     n = s.n_coupled_dof
     x = _vec(x, n, "1st")
     v = _vec(v, n, "2nd")
-    return _code(lambda: s.init(x, v, solve_static=False), inst, "during the initialization")
+    def init():
+        s.init(x, v, solve_static=False)
+        inst.outputs.start()
+    return _code(init, inst, "during the initialization")
 
 
 def Step(instance, x, v, t, dt):
@@ -250,6 +259,8 @@ def Step(instance, x, v, t, dt):
     x = _vec(x, n, "1st")
     v = _vec(v, n, "2nd")
     f = _guard(lambda: s.step(x, v, float(dt)), "MoorDyn reported an error integrating")
+    if dt > 0:
+        _guard(lambda: inst.outputs.write(s.time, float(dt)), "MoorDyn reported an error writing outputs")
     return tuple(float(c) for c in f)
 
 
@@ -263,6 +274,7 @@ def Close(instance):
     if inst.closed:
         return ERRCODE_INVALID_VALUE
     inst.closed = True
+    inst.outputs.close()
     return ERRCODE_SUCCESS
 
 
@@ -624,6 +636,11 @@ def CoupledDOFNames(instance):
         if p.dof is not None:
             names += [f"point{p.id}_{c}" for c in ("x", "y", "z")]
     return names
+
+
+def GetOutputs(instance):
+    """The main-file channels recorded so far as arrays: ``{"Time": …, name: …}`` (extension)."""
+    return _instance(instance).outputs.recorder.as_arrays()
 
 
 def GetSystem(instance):

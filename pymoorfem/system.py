@@ -510,6 +510,11 @@ class System:
         v = self.state.v[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
         return v[::sl.nodes_per_segment].copy()
 
+    def line_accelerations(self, i: int) -> np.ndarray:
+        sl = self.lines[i]
+        a = self.state.a[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
+        return a[::sl.nodes_per_segment].copy()
+
     def line_segment_tensions(self, i: int) -> np.ndarray:
         """Axial force vectors [N] at the middle of MoorDyn's segments 1…N of line index i, (N, 3),
         pointing from node j towards node j+1 (MoorDyn's T[j] + Td[j])."""

@@ -1,0 +1,176 @@
+"""A standalone driver: prescribed motion of the coupled objects of a MoorDyn system.
+
+It drives any module with the ``moordyn`` API (``pymoorfem.moordyn`` or the real ``moordyn``), so the
+same motion feeds both sides of a comparison. Motions:
+
+* harmonic specs ``DOF:AMP:PERIOD`` (:func:`pymoorfem.io.motion.parse_harmonic`) on named coupled DOFs
+  (``body1_x``, ``point4_z``, … or an index), ramped smoothly over ``ramp_cycles`` periods;
+* a MoorDyn-F driver motion file (time, surge, sway, heave, roll, pitch, yaw), applied as a displacement
+  of every coupled body and as a rigid motion (about the origin, the platform reference point) of
+  every coupled point.
+
+The coupled state handed to ``Step`` is x(t) and ẋ(t) at the start of each coupling interval, as hosts do.
+"""
+from __future__ import annotations
+
+import sys
+import time as _time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import InputError
+from .io.model import BodyKind, Model, PointKind
+from .physics.rigid import rotation
+
+__all__ = ["coupled_layout", "PrescribedMotion", "run_driver", "Progress"]
+
+
+def coupled_layout(model: Model) -> tuple[list[str], np.ndarray]:
+    """Names and initial values of the coupled DOFs in MoorDyn's order (bodies, then points)."""
+    names, x0 = [], []
+    for b in model.bodies:
+        if b.kind in (BodyKind.COUPLED, BodyKind.COUPLED_PINNED):
+            names += [f"body{b.id}_{c}" for c in ("x", "y", "z", "roll", "pitch", "yaw")]
+            x0 += list(b.position) + list(b.angles_rad)
+    for p in model.points:
+        if p.kind is PointKind.COUPLED:
+            names += [f"point{p.id}_{c}" for c in ("x", "y", "z")]
+            x0 += list(p.position)
+    return names, np.array(x0, dtype=float)
+
+
+class PrescribedMotion:
+    """x(t), ẋ(t) of the coupled DOFs: the initial values plus harmonic terms and/or a motion file."""
+
+    def __init__(self, model: Model, harmonics=(), series=None):
+        self.names, self.x0 = coupled_layout(model)
+        self.model = model
+        self.harmonics = []
+        for h in harmonics:
+            self.harmonics.append((self._index(h), h))
+        self.series = series
+        self._body_slices = [i for i, n in enumerate(self.names) if n.endswith("_x") and n.startswith("body")]
+        self._point_slices = [i for i, n in enumerate(self.names) if n.endswith("_x") and n.startswith("point")]
+
+    def _index(self, h) -> int:
+        if getattr(h, "index", None) is not None:
+            idx = int(h.index)
+        else:
+            comp = ("x", "y", "z", "roll", "pitch", "yaw")[int(h.component)]
+            name = f"{h.object_kind}{h.object_id}_{comp}"
+            if name not in self.names:
+                raise InputError(f"harmonic motion '{h.spec}': no coupled DOF '{name}'; the coupled DOFs are "
+                                 f"{', '.join(self.names) or 'none'}", field="--harmonic")
+            idx = self.names.index(name)
+        if not (0 <= idx < len(self.names)):
+            raise InputError(f"harmonic motion '{h.spec}': DOF index {idx} outside 0..{len(self.names) - 1}",
+                             field="--harmonic")
+        return idx
+
+    def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        x = self.x0.copy()
+        xd = np.zeros_like(x)
+        if self.series is not None:
+            pos, vel = self.series.at(t)
+            pos = np.resize(np.asarray(pos, dtype=float), 6)
+            vel = np.resize(np.asarray(vel, dtype=float), 6)
+            for i in self._body_slices:
+                x[i:i + 6] += pos
+                xd[i:i + 6] += vel
+            R = rotation(pos[3:6])
+            for i in self._point_slices:
+                p0 = self.x0[i:i + 3]
+                arm = R @ p0
+                x[i:i + 3] = pos[:3] + arm
+                xd[i:i + 3] = vel[:3] + np.cross(vel[3:6], arm)
+        for idx, h in self.harmonics:
+            d, v = h.at(t)
+            x[idx] += d
+            xd[idx] += v
+        return x, xd
+
+
+class Progress:
+    """A one-line progress bar on stderr (only when stderr is a terminal, unless forced)."""
+
+    def __init__(self, total: int, label: str = "", force: bool = False):
+        self.total = max(int(total), 1)
+        self.label = label
+        self.enabled = force or sys.stderr.isatty()
+        self.start = _time.perf_counter()
+        self._last = -1
+
+    def __call__(self, done: int):
+        if not self.enabled:
+            return
+        pct = int(100 * done / self.total)
+        if pct == self._last and done != self.total:
+            return
+        self._last = pct
+        el = _time.perf_counter() - self.start
+        eta = el / done * (self.total - done) if done else 0.0
+        bar = "#" * (pct // 4) + "-" * (25 - pct // 4)
+        sys.stderr.write(f"\r{self.label} [{bar}] {pct:3d}% {el:6.1f} s elapsed, {eta:6.1f} s left")
+        if done >= self.total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+
+@dataclass
+class DriverResult:
+    """Time series of a driven run: per line the end-force magnitudes at A (anchor) and B (fairlead)."""
+
+    time: np.ndarray
+    fairlead: np.ndarray      # (n_steps + 1, n_lines) [N]
+    anchor: np.ndarray        # (n_steps + 1, n_lines) [N]
+    forces: np.ndarray        # (n_steps + 1, n_coupled) [N, N·m]
+    wall_s: float
+    init_s: float
+
+
+def end_forces(md, system, line_handles):
+    """|force at node N| and |force at node 0| of each line, through the module's API."""
+    fair, anch = [], []
+    for l in line_handles:
+        if hasattr(md, "GetSystem"):  # pymoorfem: the support reactions
+            s = md.GetSystem(system)
+            fa, fb = s.line_end_forces(l.index)
+        else:                          # MoorDyn: the end nodes' net forces
+            n = md.GetLineN(l)
+            fa, fb = md.GetLineNodeForce(l, 0), md.GetLineNodeForce(l, n)
+        fair.append(float(np.linalg.norm(fb)))
+        anch.append(float(np.linalg.norm(fa)))
+    return fair, anch
+
+
+def run_driver(md, path, motion: PrescribedMotion, t_end: float, dt: float, progress=None) -> DriverResult:
+    """Create/Init/Step/Close with module ``md`` on input ``path``, recording end forces every step."""
+    n_steps = int(round(t_end / dt))
+    t0 = _time.perf_counter()
+    system = md.Create(str(path))
+    x, xd = motion(0.0)
+    code = md.Init(system, list(x), list(xd))
+    if code != 0:
+        raise RuntimeError(f"Init failed with code {code}")
+    init_s = _time.perf_counter() - t0
+    lines = [md.GetLine(system, i) for i in range(1, md.GetNumberLines(system) + 1)]
+    time = np.arange(n_steps + 1) * dt
+    fair = np.zeros((n_steps + 1, len(lines)))
+    anch = np.zeros_like(fair)
+    forces = np.zeros((n_steps + 1, len(x)))
+    fair[0], anch[0] = end_forces(md, system, lines)
+    forces[0] = md.Step(system, list(x), list(xd), 0.0, 0.0) if len(x) else []
+    t = 0.0
+    wall0 = _time.perf_counter()
+    for k in range(n_steps):
+        x, xd = motion(t)
+        f = md.Step(system, list(x), list(xd), t, dt)
+        t += dt
+        forces[k + 1] = f
+        fair[k + 1], anch[k + 1] = end_forces(md, system, lines)
+        if progress is not None:
+            progress(k + 1)
+    wall = _time.perf_counter() - wall0
+    md.Close(system)
+    return DriverResult(time, fair, anch, forces, wall, init_s)

@@ -1,0 +1,198 @@
+"""MoorDyn-named output files (and the same numbers as arrays) from a running :class:`System`.
+
+The main ``<base>.out`` carries the OUTPUTS channels; ``<base>_Line<n>.out`` the line's flag columns;
+``<base>_Body<n>.out`` every body. Values follow MoorDyn's definitions (reference §4.6, §1.6):
+
+* ``FairTen<n>``, ``AnchTen<n>``, ``L<n>NA/NB…T`` and end-node ``T``: the magnitude of the line's force
+  on its end point (MoorDyn's end-node |Fnet|; here the support reaction);
+* interior-node ``T``: the mean of the two neighbouring segment tensions;
+* node positions/velocities/accelerations at MoorDyn's nodes (finite-element vertices);
+* line-node forces ``FX…`` at the ends: the line's force on the end point; inside the line: the
+  lumped node mass times its acceleration (MoorDyn's net node force in motion);
+* point ``F…``: the net force on the point (lines, weight, buoyancy, constant force);
+* body ``F…``/``M…``: the load on the body about its reference point; angles in degrees.
+
+Line-file flags supported: p v U K (0: no bending stiffness) V (0: no VIV) t c s d; segment quantities
+are MoorDyn's: strain from the chord between nodes, |T| without damping, damping force BA·ε̇ along the
+chord. The nodal drag (D) and seabed (b) forces are not split out of the weak form yet: requesting them
+raises UnsupportedFeatureError.
+"""
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+from .errors import UnsupportedFeatureError
+from .io.model import OutputObject, OutputQuantity, PointKind, RodEnd
+from .io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter, OutputRecorder,
+                         line_file_wanted, output_paths)
+
+__all__ = ["ChannelEvaluator", "OutputFiles"]
+
+log = logging.getLogger(__name__)
+
+_XYZ = {"X": 0, "Y": 1, "Z": 2}
+
+
+class ChannelEvaluator:
+    """Evaluates the model's OUTPUTS channels on a system."""
+
+    def __init__(self, system):
+        self.system = system
+        self.channels = tuple(system.model.outputs)
+        for c in self.channels:
+            if c.object_kind is OutputObject.ROD:
+                raise UnsupportedFeatureError("rod output channel", system.model.path, c.line, c.name_as_typed)
+
+    def values(self) -> np.ndarray:
+        return np.array([self.value(c) for c in self.channels])
+
+    def value(self, c) -> float:
+        s = self.system
+        q = c.quantity.value
+        if c.object_kind is OutputObject.LINE:
+            i = c.object_id - 1
+            sl = s.lines[i]
+            N = sl.n_segments
+            node = c.node
+            if c.end is not None:
+                node = 0 if c.end is RodEnd.A else N
+            if q in ("TEN", "TENA", "TENB"):
+                if q == "TENA":
+                    node = 0
+                elif q == "TENB":
+                    node = N
+                if node in (0, N):
+                    return float(np.linalg.norm(s.line_end_forces(i)[0 if node == 0 else 1]))
+                return float(np.linalg.norm(s.line_node_tensions(i)[node]))
+            comp = _XYZ.get(q[-1])
+            if q.startswith("P") and len(q) == 2:
+                return float(s.line_positions(i)[node][comp])
+            if q.startswith("V") and len(q) == 2:
+                return float(s.line_velocities(i)[node][comp])
+            if q.startswith("A") and len(q) == 2:
+                return float(s.line_accelerations(i)[node][comp])
+            if q.startswith("F") and len(q) == 2:
+                if node in (0, N):
+                    return float(s.line_end_forces(i)[0 if node == 0 else 1][comp])
+                sec = sl.cable.section
+                m_node = sec.mass_per_length * sl.unstretched_length / N
+                return float(m_node * s.line_accelerations(i)[node][comp])
+            raise UnsupportedFeatureError(f"line output quantity {q}", s.model.path, c.line, c.name_as_typed)
+        if c.object_kind is OutputObject.POINT:
+            p = s.points[c.object_id - 1]
+            if q in ("PX", "PY", "PZ"):
+                return float(p.position[_XYZ[q[1]]])
+            if q in ("VX", "VY", "VZ"):
+                return float(p.velocity[_XYZ[q[1]]])
+            if q in ("AX", "AY", "AZ"):
+                return float(p.acceleration[_XYZ[q[1]]])
+            if q in ("FX", "FY", "FZ"):
+                return float(p.net_force[_XYZ[q[1]]])
+            if q == "TEN":
+                return float(np.linalg.norm(p.net_force))
+            raise UnsupportedFeatureError(f"point output quantity {q}", s.model.path, c.line, c.name_as_typed)
+        if c.object_kind is OutputObject.BODY:
+            b = s.bodies[c.object_id - 1]
+            table = {"PX": b.pose[0], "PY": b.pose[1], "PZ": b.pose[2],
+                     "RX": np.degrees(b.pose[3]), "RY": np.degrees(b.pose[4]), "RZ": np.degrees(b.pose[5]),
+                     "VX": b.rates[0], "VY": b.rates[1], "VZ": b.rates[2],
+                     "RVX": np.degrees(b.rates[3]), "RVY": np.degrees(b.rates[4]), "RVZ": np.degrees(b.rates[5]),
+                     "AX": b.accelerations[0], "AY": b.accelerations[1], "AZ": b.accelerations[2],
+                     "RAX": np.degrees(b.accelerations[3]), "RAY": np.degrees(b.accelerations[4]),
+                     "RAZ": np.degrees(b.accelerations[5]),
+                     "FX": b.force[0], "FY": b.force[1], "FZ": b.force[2],
+                     "MX": b.force[3], "MY": b.force[4], "MZ": b.force[5]}
+            if q in table:
+                return float(table[q])
+            raise UnsupportedFeatureError(f"body output quantity {q}", s.model.path, c.line, c.name_as_typed)
+        raise UnsupportedFeatureError(f"{c.object_kind.value} output", s.model.path, c.line, c.name_as_typed)
+
+
+def line_file_data(system, i: int) -> dict:
+    """The per-node and per-segment quantities of MoorDyn's line file for line index i."""
+    sl = system.lines[i]
+    pos = system.line_positions(i)
+    vel = system.line_velocities(i)
+    chord = np.diff(pos, axis=0)
+    lengths = np.linalg.norm(chord, axis=1)
+    l0 = sl.unstretched_length / sl.n_segments
+    rate = np.sum(np.diff(vel, axis=0) * chord, axis=1) / lengths
+    strain = lengths / l0 - 1.0
+    strain_rate = rate / l0
+    ba = sl.cable.section.material.ba
+    T = system.line_segment_tensions(i)
+    tension = np.linalg.norm(T, axis=1) - ba * strain_rate * np.sign(np.einsum("ij,ij->i", T, chord))
+    unit = chord / lengths[:, None]
+    return {
+        "positions": pos,
+        "velocities": vel,
+        "curvature": np.zeros(sl.n_segments + 1),
+        "fluid_velocity": system.environment.current.at(pos[:, 2]),
+        "viv": np.zeros((sl.n_segments + 1, 3)),
+        "segment_tension": np.abs(tension),
+        "damping": (ba * strain_rate)[:, None] * unit,
+        "strain": strain,
+        "strain_rate": strain_rate,
+    }
+
+
+class OutputFiles:
+    """The .out files of a system, created and written with MoorDyn's timing.
+
+    MoorDyn creates the line and body files at Create and the main file at Init; a row follows Init
+    (t = 0) and every Step, throttled by ``dtOut``. With ``enabled=False`` nothing is written.
+    The same main-file rows are kept as arrays in :attr:`recorder` (``as_arrays()``).
+    """
+
+    def __init__(self, system, enabled: bool = True):
+        self.system = system
+        model = system.model
+        self.enabled = enabled and not int(model.options["disableOutput"])
+        self.evaluator = ChannelEvaluator(system)
+        self.dt_out = float(model.options["dtOut"])
+        self.write_units = bool(int(model.options["WriteUnits"]))
+        self.recorder = OutputRecorder(self.evaluator.channels, dt_out=self.dt_out)
+        self.main = None
+        self.line_writers = {}
+        self.body_writers = {}
+        for ln in model.lines:
+            if any(f in ln.output_flags for f in "Db"):
+                raise UnsupportedFeatureError("line output flags D/b (nodal drag and seabed forces)", model.path,
+                                              ln.line, "LineOutputs")
+        if not self.enabled:
+            return
+        paths = output_paths(model.path, [ln.id for ln in model.lines], [b.id for b in model.bodies])
+        self._main_path = paths["main"]
+        for ln in model.lines:
+            if line_file_wanted(ln.output_flags):
+                self.line_writers[ln.id - 1] = LineOutputWriter(paths["line"][ln.id], ln.id, ln.output_flags,
+                                                                ln.n_segments, write_units=self.write_units,
+                                                                dt_out=self.dt_out)
+        for k, b in enumerate(model.bodies):
+            self.body_writers[k] = BodyOutputWriter(paths["body"][b.id], b.id, dt_out=self.dt_out)
+
+    def start(self):
+        """After Init: create the main file and write the t = 0 rows."""
+        if self.enabled:
+            self.main = MainOutputWriter(self._main_path, self.evaluator.channels, self.write_units, self.dt_out)
+        self.write(0.0, 0.0)
+
+    def write(self, t: float, dt: float):
+        values = self.evaluator.values()
+        self.recorder.append(t, values, dt=dt)
+        if not self.enabled:
+            return
+        if self.main is not None:
+            self.main.write(t, values, dt=dt)
+        for i, w in self.line_writers.items():
+            w.write(t, dt=dt, **line_file_data(self.system, i))
+        for k, w in self.body_writers.items():
+            b = self.system.bodies[k]
+            w.write(t, b.pose[:3], b.pose[3:], dt=dt)
+
+    def close(self):
+        for w in [self.main, *self.line_writers.values(), *self.body_writers.values()]:
+            if w is not None:
+                w.close()
