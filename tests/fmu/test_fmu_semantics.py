@@ -233,7 +233,8 @@ def test_variable_access_errors(extracted, version, capsys):
     h.set("pmf_material", "svk")
     h.set("pmf_order", 4)
     assert (h.fmu.getInteger if version == 2 else h.fmu.getInt32)([h.vr["pmf_order"]]) == [4]
-    assert h.fmu.getString([h.vr["pmf_material"]]) == ["svk"]
+    got = h.fmu.getString([h.vr["pmf_material"]])
+    assert [g.decode() if isinstance(g, bytes) else g for g in got] == ["svk"]
     # the fake backend accepts SetOption: initialisation passes these on
     h.init()
     with pytest.raises(FMICallException):
