@@ -303,6 +303,9 @@ class _Layout:
                      _K_INPUT if v.causality is Causality.INPUT else
                      _K_OUTPUT if v.causality is Causality.OUTPUT else _K_PARAM for v in vs]
         self.starts = [0.0 if v.start is None else v.start for v in vs]
+        self.by_type = {t: frozenset(v.vr for v in vs if v.type == t) for t in ("Real", "Integer", "String")}
+        self.inputs = frozenset(v.vr for v in vs if v.causality is Causality.INPUT)
+        self.outputs = frozenset(v.vr for v in vs if v.causality is Causality.OUTPUT)
         self.params = [v for v in vs if v.role == "option"]
         self.spec = {s.name: s for s in parameter_specs()}
         self.file_values = {v.option: v.start for v in self.params}
@@ -413,9 +416,10 @@ class _Instance:
             raise FmuError(f"non-finite load returned by the backend: {f}")
         v[L.f0:L.fair0] = f
         if L.nlines:
-            fair, node_ten = b.fn("GetLineFairTen"), b.fn("GetLineNodeTen")
-            v[L.fair0:L.anch0] = [float(fair(ln)) for ln in self.lines]
-            v[L.anch0:L.anch0 + L.nlines] = [math.hypot(*node_ten(ln, 0)) for ln in self.lines]
+            fair, node_ten, hypot = b.fn("GetLineFairTen"), b.fn("GetLineNodeTen"), math.hypot
+            lines = self.lines
+            v[L.fair0:L.anch0] = [float(fair(ln)) for ln in lines]
+            v[L.anch0:L.anch0 + L.nlines] = [hypot(*node_ten(ln, 0)) for ln in lines]
 
     # -------------------------------------------------------------- snapshots
     def snapshot(self) -> _Snapshot:
@@ -758,7 +762,7 @@ class Binding:
             raise FmuError(f"communicationStepSize must be >= 0, got {h!r}")
         L, v = inst.L, inst.values
         try:
-            forces = inst.b.fn("Step")(inst.system, v[L.x0:L.xd0], v[L.xd0:L.f0], t, h)
+            forces = self.fn("Step")(inst.system, v[L.x0:L.xd0], v[L.xd0:L.f0], t, h)
             inst.refresh(forces)
         except BaseException:
             inst.mode = Mode.FAILED
@@ -782,21 +786,15 @@ class Binding:
         if inst is None:
             raise FmuError("unknown or freed instance")
         if n == 0:
-            return
+            return None
         vrs = self.ffi.unpack(vr, n)
         L = inst.L
-        if inst.mode is Mode.INITIALIZATION and inst.dirty and any(L.kind[r] == _K_OUTPUT for r in vrs
-                                                                   if r < L.nvr):
+        if not L.by_type[want_type].issuperset(vrs):
+            self._check_vrs(inst, vrs, want_type, fname)
+        if inst.mode is Mode.INITIALIZATION and inst.dirty and not L.outputs.isdisjoint(vrs):
             inst.ensure_initialized()
         v = inst.values
-        try:
-            vals = [v[r] for r in vrs]
-            if not all(L.type[r] == want_type for r in vrs):
-                raise IndexError
-        except IndexError:
-            self._check_vrs(inst, vrs, want_type, fname)
-            raise
-        return inst, vals
+        return inst, [v[r] for r in vrs]
 
     def _pmf_get_real(self, c, vr, n, values):
         r = self._get(c, vr, n, values, "Real", self.fname["get_real"])
@@ -821,8 +819,12 @@ class Binding:
         if inst is None:
             raise FmuError("unknown or freed instance")
         L, v = inst.L, inst.values
-        kind = L.kind
         mode = inst.mode
+        if mode is Mode.STEP and L.inputs.issuperset(vrs) and want_type == "Real":
+            for r, x in zip(vrs, vals):        # the per-step fast path
+                v[r] = x
+            return
+        kind = L.kind
         for r, x in zip(vrs, vals):
             if r >= L.nvr or L.type[r] != want_type:
                 self._check_vrs(inst, [r], want_type, fname)

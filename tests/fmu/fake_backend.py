@@ -13,7 +13,7 @@ Physics (per coupled DOF i, reference r0_i = the file's position/angle):
   ``k = 1000 (1 + pmf_rho_inf)``, ``c = 10``, ``k_i = 100``.
 * Line tension: with the end positions rA, rB (coupled point: its r; point on a coupled body: body
   position r[0:3] + the point's file offset, rotation ignored; anything else: the file position)
-  and d = |rB - rA|: ``GetLineFairTen = EA d / L + w L``, node 0 tension = ``EA d / L`` along
+  and d = |rB - rA| (computed once per step): ``GetLineFairTen = EA d / L + w L``, node 0 tension = ``EA d / L`` along
   rB - rA (w = mass per length * 9.80665, EA the line type's stiffness, L unstretched length).
 
 ``SetOption(s, name, value)`` accepts the pymoorfem options before Init.  ``Serialize`` /
@@ -42,12 +42,20 @@ class FakeLine:
         self.w = line.line_type.mass_per_length * 9.80665
         self.length = line.unstretched_length
         self.n = line.n_segments
-        self.ends = (line.end_a.id, line.end_b.id)
+        self.ends = (system.end_locator(line.end_a.id), system.end_locator(line.end_b.id))
+        self._cache = (-1, None, 0.0)
 
     def geometry(self):
-        ra, rb = (self.system.point_position(p) for p in self.ends)
-        d = [b - a for a, b in zip(ra, rb)]
-        return d, math.sqrt(sum(c * c for c in d))
+        """(rB - rA, |rB - rA|), computed once per state change."""
+        s = self.system
+        if self._cache[0] != s.version:
+            (ia, oa), (ib, ob) = self.ends
+            r = s.r
+            ra = oa if ia is None else [r[ia] + oa[0], r[ia + 1] + oa[1], r[ia + 2] + oa[2]]
+            rb = ob if ib is None else [r[ib] + ob[0], r[ib + 1] + ob[1], r[ib + 2] + ob[2]]
+            d = [rb[0] - ra[0], rb[1] - ra[1], rb[2] - ra[2]]
+            self._cache = (s.version, d, math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]))
+        return self._cache[1], self._cache[2]
 
 
 class FakeSystem:
@@ -73,21 +81,21 @@ class FakeSystem:
         self.t = 0.0
         self.initialized = False
         self.closed = False
+        self.version = 0          # bumped on every state change (line geometry cache)
         self.lines = [FakeLine(self, ln) for ln in m.lines]
 
     @property
     def k(self):
         return K * (1.0 + float(self.options.get("pmf_rho_inf", self.model.options["pmf_rho_inf"])))
 
-    def point_position(self, pid):
+    def end_locator(self, pid):
+        """(first DOF index or None, offset): a line end at r[i:i+3] + offset, or at offset."""
         p = self.model.point(pid)
         if p.kind is PointKind.COUPLED:
-            i = self.slots[("point", pid)]
-            return self.r[i:i + 3]
+            return self.slots[("point", pid)], (0.0, 0.0, 0.0)
         if p.kind is PointKind.BODY and ("body", p.body_id) in self.slots:
-            i = self.slots[("body", p.body_id)]
-            return [self.r[i + j] + p.position[j] for j in range(3)]
-        return list(p.position)
+            return self.slots[("body", p.body_id)], tuple(p.position)
+        return None, tuple(p.position)
 
     def set(self, x, xd, dt):
         if len(x) != self.n or len(xd) != self.n:
@@ -98,6 +106,7 @@ class FakeSystem:
             raise ZeroDivisionError("the fake backend was asked to explode")
         self.r = [a + b * dt for a, b in zip(x, xd)]
         self.v = list(xd)
+        self.version += 1
 
     def forces(self):
         k = self.k
@@ -203,5 +212,6 @@ def Deserialize(s, data):
     vals = struct.unpack_from(f"<{3 * n}d", data, struct.calcsize("<dI"))
     s.t = t
     s.r, s.v, s.z = list(vals[:n]), list(vals[n:2 * n]), list(vals[2 * n:])
+    s.version += 1
     s.initialized = True
     return 0
