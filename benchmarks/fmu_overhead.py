@@ -18,7 +18,6 @@ Target: overhead <= 20 us per step.
 from __future__ import annotations
 
 import math
-import os
 import re
 import subprocess
 import sys

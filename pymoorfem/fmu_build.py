@@ -46,8 +46,7 @@ import zipfile
 from pathlib import Path
 
 from pymoorfem.capi_build import CAPI_SOURCE_DIR, _c_string, _python_link_flags
-from pymoorfem.fmu import (LOG_CATEGORIES, Causality, Variable, parameter_specs, token,  # noqa: F401
-                           variables)
+from pymoorfem.fmu import LOG_CATEGORIES, Causality, token, variables
 from pymoorfem.io.model import Model
 
 __all__ = ["build_fmu", "model_description", "referenced_files", "model_identifier_for", "c_source",
