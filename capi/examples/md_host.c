@@ -13,7 +13,8 @@
  *   (RAMP = 0, the default: no ramp; xd is the exact derivative).
  *   The host relies on MoorDyn_Step advancing t, as MoorDyn's own examples do.
  * Prints "STATIC FairTen1 .. FairTenN" right after MoorDyn_Init, "ROW t FairTen1 .. FairTenN"
- * every EVERY steps, "WALL seconds" (the time-stepping loop, clock_gettime), then "FASTTENS i FairH FairV AnchH
+ * and "FNORM t |f[0:3]| |f[3:6]| .." (the coupling force per 3-DOF group) every EVERY steps,
+ * "WALL seconds" (the time-stepping loop, clock_gettime), then "FASTTENS i FairH FairV AnchH
  * AnchV" per line, "FORCES f1 .. fn" and "STEPS n T t".  (MoorDyn itself prints progress to
  * stdout without newlines, so readers should look for the tags anywhere in a line.)
  * Exit status: 0 on success, 2 bad usage, 3 Create failed, 4 bad coupling layout, 5 API error.
@@ -159,6 +160,9 @@ int main(int argc, char** argv)
                 CHECK(MoorDyn_GetLineFairTen(MoorDyn_GetLine(sys, i), &ten));
                 printf(" %.9e", ten);
             }
+            printf("\nFNORM %.6f", t);
+            for (i = 0; i + 3 <= ndof; i += 3)
+                printf(" %.9e", sqrt(f[i] * f[i] + f[i + 1] * f[i + 1] + f[i + 2] * f[i + 2]));
             printf("\n");
         }
     }

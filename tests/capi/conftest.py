@@ -72,7 +72,7 @@ def real_hosts(capi, real_lib, tmp_path_factory):
     d = tmp_path_factory.mktemp("real_hosts")
     link = [str(real_lib), f"-Wl,-rpath,{real_lib.parent}"]
     return {name: _compile(EXAMPLES / f"{name}.c", d / name, capi["include"], link)
-            for name in ("md_host", "md_v1_host")}
+            for name in ("md_host", "md_v1_host", "md_threads")}
 
 
 @pytest.fixture
