@@ -28,6 +28,7 @@ REPRODUCTIONS = {
     "static-rope": ("pymoorfem.reproduce.static_rope", "§4.2 static parabolic rope (Fig. 8)"),
     "convergence": ("pymoorfem.reproduce.convergence", "§4.1 h/p/Δt convergence (Figs. 5–7)"),
     "taut-ana": ("pymoorfem.reproduce.taut_ana", "GNL-ANA taut line (Figs. 12–13, Table 2 ANA column)"),
+    "catenary-moordyn": ("pymoorfem.reproduce.catenary_moordyn", "§4.4 catenary vs MoorDyn (Table 4, Figs. 17–20)"),
 }
 
 

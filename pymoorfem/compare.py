@@ -1,6 +1,8 @@
 """Side by side with the real MoorDyn (the ``moordyn`` package): same input file, same motion.
 
-Per line it reports the static fairlead and anchor tensions of both, the paper's difference measure
+Per line it reports the static fairlead and anchor tensions of both (the end-segment tensions after
+Init, ``GetLineNodeTen`` at nodes N and 0: MoorDyn refreshes its end-node forces only in a step), the
+paper's difference measure
 P_d = Σ(T_pymoorfem − T_MoorDyn)² / Σ T_MoorDyn² at the fairlead and at the anchor over the steady part,
 and the wall time of each. Like quantities are compared (reference §1.6): the end tensions are the
 magnitudes of the forces at the end nodes (MoorDyn's end-node net force, pymoorfem's support reaction),
@@ -86,9 +88,12 @@ def compare(input_path, harmonics=(), series=None, t_end: float = 60.0, dt: floa
     for i, ln in enumerate(model.lines):
         lines.append({
             "line": ln.id,
-            "static_fairlead_N": {"pymoorfem": float(ours.fairlead[0, i]), "moordyn": float(ref.fairlead[0, i])},
-            "static_anchor_N": {"pymoorfem": float(ours.anchor[0, i]), "moordyn": float(ref.anchor[0, i])},
-            "static_fairlead_rel_diff": float(ours.fairlead[0, i] / ref.fairlead[0, i] - 1.0),
+            "static_fairlead_N": {"pymoorfem": float(ours.static_segment_tensions[i, 0]),
+                                  "moordyn": float(ref.static_segment_tensions[i, 0])},
+            "static_anchor_N": {"pymoorfem": float(ours.static_segment_tensions[i, 1]),
+                                "moordyn": float(ref.static_segment_tensions[i, 1])},
+            "static_fairlead_rel_diff": float(ours.static_segment_tensions[i, 0] / ref.static_segment_tensions[i, 0]
+                                              - 1.0),
             "Pd_fairlead": difference_measure(ours.fairlead[k, i], ref.fairlead[k, i]),
             "Pd_anchor": difference_measure(ours.anchor[k, i], ref.anchor[k, i]),
         })

@@ -127,6 +127,7 @@ class DriverResult:
     forces: np.ndarray        # (n_steps + 1, n_coupled) [N, N·m]
     wall_s: float
     init_s: float
+    static_segment_tensions: np.ndarray | None = None   # (n_lines, 2): |T| of the end segments at B and A [N]
 
 
 def end_forces(md, system, line_handles):
@@ -159,8 +160,12 @@ def run_driver(md, path, motion: PrescribedMotion, t_end: float, dt: float, prog
     fair = np.zeros((n_steps + 1, len(lines)))
     anch = np.zeros_like(fair)
     forces = np.zeros((n_steps + 1, len(x)))
-    fair[0], anch[0] = end_forces(md, system, lines)
+    # a step of dt = 0 refreshes the forces without integrating (MoorDyn's end-node forces are stale
+    # right after Init)
     forces[0] = md.Step(system, list(x), list(xd), 0.0, 0.0) if len(x) else []
+    fair[0], anch[0] = end_forces(md, system, lines)
+    static = [(float(np.linalg.norm(md.GetLineNodeTen(l, md.GetLineN(l)))),
+               float(np.linalg.norm(md.GetLineNodeTen(l, 0)))) for l in lines]
     t = 0.0
     wall0 = _time.perf_counter()
     for k in range(n_steps):
@@ -173,4 +178,4 @@ def run_driver(md, path, motion: PrescribedMotion, t_end: float, dt: float, prog
             progress(k + 1)
     wall = _time.perf_counter() - wall0
     md.Close(system)
-    return DriverResult(time, fair, anch, forces, wall, init_s)
+    return DriverResult(time, fair, anch, forces, wall, init_s, np.array(static).reshape(-1, 2))

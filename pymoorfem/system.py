@@ -112,6 +112,7 @@ class SystemLine:
     offset: int                 # first unknown
     nodes_per_segment: int      # vertex stride k·p
     unstretched_length: float
+    _mid: tuple | None = None   # cached segment-midpoint derivative operator
 
     @property
     def n_nodes(self) -> int:
@@ -515,18 +516,31 @@ class System:
         a = self.state.a[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
         return a[::sl.nodes_per_segment].copy()
 
+    def _midpoint_operator(self, sl: SystemLine):
+        """d/dr at the middle of each MoorDyn segment as (element nodes (N, p+1), weights (N, p+1))."""
+        if getattr(sl, "_mid", None) is None:
+            b = sl.cable.basis
+            r = (np.arange(sl.n_segments) + 0.5) * sl.unstretched_length / sl.n_segments
+            e, xi = b.mesh.locate(r)
+            from .fem.lagrange import LagrangeElement
+            _, dphi = LagrangeElement(b.mesh.order).values(xi)
+            h = np.diff(b.mesh.vertices)[e]
+            nodes = b.connectivity[e]
+            weights = dphi * (2.0 / h)[:, None]
+            J = np.linalg.norm(np.einsum("na,nak->nk", weights, b.X_nodes[nodes]), axis=1)
+            sl._mid = (nodes, weights, J)
+        return sl._mid
+
     def line_segment_tensions(self, i: int) -> np.ndarray:
         """Axial force vectors [N] at the middle of MoorDyn's segments 1…N of line index i, (N, 3),
         pointing from node j towards node j+1 (MoorDyn's T[j] + Td[j])."""
         sl = self.lines[i]
         cab = sl.cable
-        b = cab.basis
         x = self.state.q[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
         v = self.state.v[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
-        r = (np.arange(sl.n_segments) + 0.5) * sl.unstretched_length / sl.n_segments
-        j = b.interpolate_derivative(x, r)
-        jd = b.interpolate_derivative(v, r)
-        J = np.linalg.norm(b.interpolate_derivative(b.X_nodes, r), axis=1)
+        nodes, weights, J = self._midpoint_operator(sl)
+        j = np.einsum("na,nak->nk", weights, x[nodes])
+        jd = np.einsum("na,nak->nk", weights, v[nodes])
         jn = np.linalg.norm(j, axis=1)
         t = j / jn[:, None]
         lam = jn / J
@@ -654,6 +668,20 @@ class _SystemLinearAlgebra:
                     ends.append((end, pi))
             self.boundary.append(ends)
         self.point_jac = {}
+        self.near = []
+        for sl, ends in zip(system.lines, self.boundary):
+            kl = sl.cable.bandwidth
+            nd = sl.n_dof
+            rows = set()
+            for end, _ in ends:
+                lo, hi = (3, min(3 + kl, nd - 3)) if end == 0 else (max(nd - 3 - kl, 3), nd - 3)
+                rows.update(range(lo, hi))
+            self.near.append(np.array(sorted(rows), dtype=np.int64))
+        fp_index = {pi: i for i, pi in enumerate(system._free_points)}
+        self.bdofs = [np.array([d for end, _ in ends for d in (range(3) if end == 0 else range(sl.n_dof - 3, sl.n_dof))],
+                               dtype=np.int64) for sl, ends in zip(system.lines, self.boundary)]
+        self.point_rows = [np.array([3 * fp_index[pi] + c for _, pi in ends for c in range(3)], dtype=np.int64)
+                           for ends in self.boundary]
 
     def linearize(self, t, q, v, a, cK, cC, cM):
         s = self.s
@@ -708,12 +736,12 @@ class _SystemLinearAlgebra:
             K = self.mats[k]
             nd = sl.n_dof
             bnd = self.boundary[k]
-            bdofs = np.concatenate([np.arange(3) if end == 0 else np.arange(nd - 3, nd) for end, _ in bnd]) \
-                if bnd else np.zeros(0, dtype=int)
-            interior = np.arange(3, nd - 3)
+            bdofs = self.bdofs[k]
             if bnd:
-                KIB = band_get(K, kl, kl, interior, bdofs)
-                KBI = band_get(K, kl, kl, bdofs, interior)
+                # only interior unknowns within a bandwidth of the boundary couple to it
+                near = self.near[k]
+                KIB = band_get(K, kl, kl, near, bdofs)
+                KBI = band_get(K, kl, kl, bdofs, near)
                 KBB = band_get(K, kl, kl, bdofs, bdofs)
             y = rhs[sl.offset:sl.offset + nd].copy()
             W = self.work[k]
@@ -733,15 +761,15 @@ class _SystemLinearAlgebra:
             Z = np.zeros((nd, bdofs.size))
             for c in range(bdofs.size):
                 col = np.zeros(nd)
-                col[interior] = -KIB[:, c]
+                col[near] = -KIB[:, c]
                 band_substitute(W, kl, kl, self.ipiv[k], pivoted, col)
                 Z[:, c] = col
             ys.append((k, y))
             Zs.append(Z)
             # Schur contributions to the free-point equations
-            rows = np.concatenate([np.arange(3 * fp_index[pi], 3 * fp_index[pi] + 3) for _, pi in bnd])
-            A[np.ix_(rows, rows)] += KBB + KBI @ Z[interior]
-            b[rows] -= KBI @ y[interior]
+            rows = self.point_rows[k]
+            A[np.ix_(rows, rows)] += KBB + KBI @ Z[near]
+            b[rows] -= KBI @ y[near]
             KBIs.append((rows, bdofs))
         if n_fp:
             dxp = np.linalg.solve(A, b)

@@ -150,16 +150,23 @@ def band_constrain(ab, rhs, constrained, kl, ku):
             rhs[j] = 0.0
 
 
+@njit(cache=True)
+def _band_block(ab, kl, ku, rows, cols, out):
+    kv = kl + ku
+    for a in range(rows.size):
+        i = rows[a]
+        for b in range(cols.size):
+            j = cols[b]
+            d = i - j
+            out[a, b] = ab[kv + d, j] if -ku <= d <= kl else 0.0
+
+
 def band_get(ab: np.ndarray, kl: int, ku: int, rows, cols) -> np.ndarray:
     """The dense block A[rows, cols] (zero outside the band)."""
-    rows = np.asarray(rows)
-    cols = np.asarray(cols)
-    out = np.zeros((rows.size, cols.size))
-    kv = kl + ku
-    for a, i in enumerate(rows):
-        for b, j in enumerate(cols):
-            if -ku <= i - j <= kl:
-                out[a, b] = ab[kv + i - j, j]
+    rows = np.ascontiguousarray(rows, dtype=np.int64)
+    cols = np.ascontiguousarray(cols, dtype=np.int64)
+    out = np.empty((rows.size, cols.size))
+    _band_block(ab, kl, ku, rows, cols, out)
     return out
 
 

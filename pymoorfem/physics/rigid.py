@@ -12,6 +12,10 @@ import numpy as np
 __all__ = ["rotation", "attached_point_kinematics", "moment_about"]
 
 
+def _cross(a, b) -> np.ndarray:
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 def rotation(angles) -> np.ndarray:
     """R = Rx(roll) Ry(pitch) Rz(yaw) for ``angles`` = (roll, pitch, yaw) [rad]."""
     r, p, y = angles
@@ -33,11 +37,11 @@ def attached_point_kinematics(pose, rates, accelerations, r_body):
     arm = rotation(pose[3:6]) @ np.asarray(r_body, dtype=float)
     w, alpha = rates[3:6], acc[3:6]
     pos = pose[:3] + arm
-    vel = rates[:3] + np.cross(w, arm)
-    a = acc[:3] + np.cross(alpha, arm) + np.cross(w, np.cross(w, arm))
+    vel = rates[:3] + _cross(w, arm)
+    a = acc[:3] + _cross(alpha, arm) + _cross(w, _cross(w, arm))
     return pos, vel, a
 
 
 def moment_about(reference, position, force) -> np.ndarray:
     """(position − reference) × force [N·m]."""
-    return np.cross(np.asarray(position) - np.asarray(reference), np.asarray(force))
+    return _cross(np.asarray(position) - np.asarray(reference), np.asarray(force))
