@@ -51,8 +51,20 @@ from pathlib import Path
 __all__ = ["build_capi", "parse_prototypes", "Prototype", "CAPI_SOURCE_DIR", "HEADERS",
            "EXTENSION_MODULE", "SONAME"]
 
-#: The ``capi/`` directory of the source tree (headers, embed_common.c, examples).
-CAPI_SOURCE_DIR = Path(__file__).resolve().parent.parent / "capi"
+
+def _capi_source_dir() -> Path:
+    """``capi/`` (headers, embed_common.c, examples, fmu/): ``pymoorfem/_capi`` inside the package,
+    a symlink to ``../capi`` in the source tree whose files a wheel (package data) holds as copies;
+    ``capi/`` next to the package when the link is missing."""
+    here = Path(__file__).resolve().parent
+    for cand in (here / "_capi", here.parent / "capi"):
+        if (cand / "include" / "MoorDyn2.h").is_file():
+            return cand.resolve()
+    return (here / "_capi").resolve()
+
+
+#: The ``capi/`` directory (headers, embed_common.c, examples, fmu/), see :func:`_capi_source_dir`.
+CAPI_SOURCE_DIR = _capi_source_dir()
 #: MoorDyn's public C headers, in the order they are searched for prototypes.
 HEADERS = ("MoorDynAPI.h", "Waves.h", "Seafloor.h", "Line.h", "Point.h", "Rod.h", "Body.h",
            "MoorDyn2.h", "MoorDyn.h")
