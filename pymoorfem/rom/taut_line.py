@@ -37,7 +37,7 @@ import numpy as np
 import scipy.linalg
 
 from ..errors import ParameterError
-from .integrators import RomSystem, integrate_adaptive, integrate_rk4, lift_motion, rhs
+from .integrators import RomSystem, integrate_adaptive, integrate_rk4, rhs
 from .modal_tensors import ModalTensors, build_modal_tensors
 from .parameters import FairleadExcitation, TautLineParameters
 
@@ -151,8 +151,7 @@ class TautLineROM:
             max_step = system.ramp_time / 4.0 if system.ramp_time > 0.0 else np.inf
             t, y = integrate_adaptive(system, y0, t_eval, method=method, rtol=rtol, atol=atol,
                                       max_step=max_step)
-        lift = np.array([lift_motion(ti, system.amplitude, system.omega, system.ramp_time)
-                         for ti in t]).reshape(-1, 3)
+        lift = _lift_series(t, system.amplitude, system.omega, system.ramp_time)
         return TautLineResult(model=self, excitation=excitation, t=t, q=y[:, :n], qdot=y[:, n:],
                               lift=lift)
 
@@ -166,6 +165,25 @@ class TautLineROM:
             rhs(float(ti), np.concatenate([q[i], qdot[i]]), *args, r, f, dydt)
             out[i] = dydt[n:]
         return out
+
+
+def _lift_series(t, amplitude: float, omega: float, ramp_time: float) -> np.ndarray:
+    """a, ȧ, ä of :func:`.integrators.lift_motion` (right-hand limits) at the times ``t``, vectorised.
+
+    Returns an array (nt, 3) [m, m/s, m/s²].
+    """
+    t = np.asarray(t, dtype=float)
+    s, c = np.sin(omega * t), np.cos(omega * t)
+    if ramp_time > 0.0:
+        r = np.clip(t / ramp_time, 0.0, 1.0)
+        dr = np.where((t >= 0.0) & (t < ramp_time), 1.0 / ramp_time, 0.0)
+    else:
+        r, dr = np.ones_like(t), np.zeros_like(t)
+    out = np.empty((t.size, 3))
+    out[:, 0] = amplitude * r * s
+    out[:, 1] = amplitude * (dr * s + r * omega * c)
+    out[:, 2] = amplitude * (2.0 * dr * omega * c - r * omega * omega * s)
+    return out
 
 
 @dataclass(frozen=True)
