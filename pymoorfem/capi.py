@@ -17,8 +17,9 @@ anything is imported.  The backend is imported on the first call that needs it.
 
 Backend contract (what the C layer calls, and how it reads the results)
 ~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~
-* Errors: raise.  A :class:`pymoorfem.errors.PymoorfemError` maps to its ``.code``,
-  ``NotImplementedError`` to ``MOORDYN_NON_IMPLEMENTED``, ``MemoryError`` to ``MOORDYN_MEM_ERROR``,
+* Errors: raise.  A :class:`pymoorfem.errors.PymoorfemError` maps to its ``.code``, so does any
+  other exception with an integer ``.code`` that is a MoorDyn code (``pymoorfem.moordyn.MoorDynError``,
+  a RuntimeError), ``NotImplementedError`` to ``MOORDYN_NON_IMPLEMENTED``, ``MemoryError`` to ``MOORDYN_MEM_ERROR``,
   anything else to ``MOORDYN_UNHANDLED_ERROR``.  Functions returning a status may instead return a
   MoorDyn code (``int``, 0 = success) or ``None`` (success), like the ``moordyn`` package.
 * A function the backend does not define makes the C call return ``MOORDYN_NON_IMPLEMENTED``
@@ -115,7 +116,18 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
 11. Not supported by the model, hence ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL, unless the backend
     provides the function: rods, waves, seafloor, external wave kinematics, VTK output,
     BreakLine, CFL, pressure bending/internal pressure, ... (decided by the backend: a missing
-    function or ``NotImplementedError``/``UnsupportedFeatureError``).
+    function or ``NotImplementedError``/``UnsupportedFeatureError``).  With the default backend
+    ``pymoorfem.moordyn`` (checked by ``tests/capi/test_ctypes_real.py``), -7 with an
+    "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``,
+    ``BreakLine``, ``SaveVTK``, ``GetCFL``, ``SetCFL``, ``SetTimeScheme`` (generalised-alpha only),
+    ``GetLineNode{Force,BendStiff,Weight,Drag,FroudeKrilov,SeabedForce,M}``,
+    ``SetLineUnstretchedLength(Vel)``, ``SetLineConstantEA``, ``SetLinePressBend``,
+    ``SetLinePressInt``, ``Save{Line,Point,Body}VTK``, ``GetBodyM``; NULL: ``GetWaves``,
+    ``GetSeafloor``, ``GetRod`` (no rods: count 0), hence -6 from every ``Waves.h``,
+    ``Seafloor.h`` and ``Rod.h`` getter (NULL handle).  ``externalWaveKinInit()`` returns 0.
+    Constant answers: ``IsLinePressBend`` false, ``GetLineNodeCurv`` 0, ``GetNumberRods`` 0.  A
+    file using an unsupported feature (rods, line failure, ...) makes Create return NULL with
+    "Error (-7) during the Mooring System creation: ... unsupported feature: rods ...".
 12. Errors are reported on stderr (or through the backend's ``Log``) as
     "Error (code) in MoorDyn_X: message"; unexpected exceptions add their traceback.
 """
