@@ -19,8 +19,10 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
 -------------------------------------------------
 * Coupled DOFs: every Coupled body (6: x, y, z, roll, pitch, yaw), then every coupled point (3),
   each group in file order (rods are not supported).
-* ``init(x, xd)``: coupled objects are placed at x; the static equilibrium is solved by Newton;
-  time is reset to 0.
+* ``init(x, xd)``: coupled objects are placed at x; the static equilibrium is solved by Newton
+  (from the analytic catenary of each line; an implicit dynamic relaxation takes over when Newton
+  fails, e.g. for slack lines); ``TmaxIC 0`` means no IC, as in MoorDyn: the lines start from their
+  initial shapes (catenaries, or straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it;
   the acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
   min(pmf_dt, remaining) (one step per call by default: the scheme is implicit). dt ≤ 0 returns the
@@ -370,7 +372,7 @@ class System:
         self._update_objects(0.0)
         q0 = self.initial_guess()
         zero = np.zeros(self.n_unknowns)
-        if solve_static:
+        if solve_static and float(self.model.options["TmaxIC"]) > 0.0:
             q = self._solve_static(q0)
         else:
             q = q0
@@ -384,13 +386,53 @@ class System:
         self._refresh_forces()
 
     def _solve_static(self, q0):
-        opts = NewtonOptions(rtol=1e-10, max_iterations=400)
+        """Static equilibrium: damped Newton from the catenary guess; when that fails (slack or buoyant
+        lines, whose tangent has no transverse stiffness), an implicit dynamic relaxation with the coupled
+        objects held, up to TmaxIC, and Newton again from where it settled."""
+        opts = NewtonOptions(rtol=1e-10, max_iterations=200)
         view = _StaticView(self)
-        # tension-only laws: go through the Saint Venant–Kirchhoff law first unless every line
-        # starts from its catenary (see LineSolver.solve_static)
-        result = damped_newton(view, q0, opts)
-        self.static_iterations = result.iterations
-        return result.q
+        try:
+            result = damped_newton(view, q0, opts)
+            self.static_iterations = result.iterations
+            return result.q
+        except ConvergenceError as exc:
+            log.info("%s: static Newton failed from the catenary guess (%s); relaxing dynamically",
+                     self.model.path, exc)
+        q = self._relax(q0)
+        try:
+            result = damped_newton(view, q, opts)
+            self.static_iterations = result.iterations
+            return result.q
+        except ConvergenceError as exc:
+            R, _ = self.linearize(0.0, q, np.zeros_like(q), np.zeros_like(q), 1.0, 0.0, 0.0)
+            if np.max(np.abs(R[self.free])) <= 1e-3 * self.force_scale(R):
+                log.warning("%s: static equilibrium found by dynamic relaxation only (residual %.2e N); "
+                            "the line is slack where it rests on the seabed", self.model.path,
+                            float(np.max(np.abs(R[self.free]))))
+                self.static_iterations = -1
+                return q
+            raise ConvergenceError(f"{self.model.path}: no static equilibrium found (Newton and dynamic "
+                                   f"relaxation failed; set TmaxIC 0 to start from the initial shape)",
+                                   residual_history=exc.residual_history) from exc
+
+    def _relax(self, q0):
+        """Implicit dynamics from rest with the coupled objects held, steps of dtIC/4 up to TmaxIC [s]."""
+        t_max = float(self.model.options["TmaxIC"]) or 120.0
+        h = max(float(self.model.options["dtIC"]) / 4.0, 0.05)
+        state = State(0.0, q0.copy(), np.zeros_like(q0), np.zeros_like(q0))
+        self.prescribe(0.0, state.q, state.v, state.a)
+        relax = GeneralisedAlpha(0.0, rtol=1e-6, max_iterations=self.newton_maxit)
+        previous = np.inf
+        t = 0.0
+        while t < t_max:
+            state = relax.advance(self, state, h)
+            state.t = 0.0  # the coupled objects stay where they are
+            t += h
+            speed = float(np.max(np.abs(state.v[self.free]))) if np.any(self.free) else 0.0
+            if speed < 1e-6 and previous < 1e-6:
+                break
+            previous = speed
+        return state.q
 
     def initial_guess(self) -> np.ndarray:
         """Lines on the analytic elastic catenary between their end points (straight when that fails)."""

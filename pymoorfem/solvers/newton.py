@@ -91,6 +91,11 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
         tol = options.rtol * problem.force_scale(R) + options.atol
         if rnorm <= tol:
             return _polish(problem, q, R, J if shift == 0.0 else problem.linearize(q, 0.0)[1], it, history)
+        if rnorm <= 100.0 * tol and len(history) > 6 and min(history[-6:-1]) <= 1.5 * rnorm:
+            # stagnating within a factor 100 of the tolerance: the round-off floor of the residual of a
+            # fine mesh with large coordinates (K·ε·|x|) has been reached
+            log.debug("static Newton stopped at its round-off floor, |R| = %.3e (tolerance %.3e)", rnorm, tol)
+            return NewtonResult(q, R, it, history)
         try:
             dq = problem.solve(J, -R)
             singular = not np.all(np.isfinite(dq))

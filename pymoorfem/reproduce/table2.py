@@ -1,0 +1,160 @@
+"""The paper's Table 2: amplitude of the principal strain E1 at 2 f_p at the fairlead, both models.
+
+ε0 = 0.01, a_p = 0.1 m, f_p ∈ {0.2, 0.4, 0.6, 0.8} Hz, 200 cycles with a 10-cycle ramp, rectangular
+spectrum of the last 100 cycles, C_d = 0.01 (the same drag in both models: ½ ρ_w C_d d |v| v per
+unit reference length on the transverse/normal velocity, d = √(4A/π); see
+:mod:`pymoorfem.reproduce.taut_fem`).  The material law is the paper's Saint Venant–Kirchhoff law
+(pretension EA(ε0 + ε0²/2)(1 + ε0) = 101.5 kN, physics notes): the compared quantity is E1
+(Eq. 55), the Green strain along the line, not an engineering strain or a tension.
+
+* GNL-FEM: :func:`pymoorfem.reproduce.taut_fem.strain_point` (100 quadratic elements,
+  Δt = 1/(100 f_p), generalised-α ρ∞ = 0);
+* GNL-ANA: :func:`pymoorfem.reproduce.taut_ana.strain_point` (M = N = 5, RK4, Δt ≈ 1e-3 s).
+
+``ratio`` is GNL-ANA / GNL-FEM (the paper prints |ANA/FEM − 1|).
+
+Measured here (200 cycles): GNL-FEM 2.946e-7, 3.901e-5, 2.747e-6, 4.163e-5 (paper 2.94e-7, 3.66e-5,
+2.75e-6, 4.09e-5); GNL-ANA 2.993e-7, 3.708e-5, 2.953e-6, 4.337e-5 (paper 3.04e-7, 3.90e-5, 2.51e-6,
+3.57e-5).  The GNL-ANA column of the paper is not reproduced at 0.6 and 0.8 Hz (+18 %, +21 %); the
+damping cannot be the cause (C_d = 0 or 0.02 changes E1(2 f_p) at 0.6 Hz by < 0.1 %), while the
+number of *axial* modes moves it by tens of per cent (M = 5: N = 3 gives 2.51e-6 at 0.6 Hz but
+8.0e-5 at 0.8 Hz; N = 10 gives 2.75e-6 and 3.91e-5): the fairlead strain of a sine-series w
+converges slowly in N.  See :func:`mode_study`.
+"""
+from __future__ import annotations
+
+import csv
+import logging
+import math
+import time
+from pathlib import Path
+
+from ..cases import linear_frequency
+from ..rom import FairleadExcitation, TautLineParameters, TautLineROM, amplitude_at
+from ..sweeps import run_sweep
+from . import taut_ana, taut_fem
+
+__all__ = ["run", "benchmark", "mode_study", "PAPER"]
+
+logger = logging.getLogger(__name__)
+
+FREQUENCIES = (0.2, 0.4, 0.6, 0.8)
+#: The paper's Table 2 [-]: GNL-FEM and GNL-ANA (M = N = 5) amplitudes of E1 at 2 f_p.
+PAPER = {"fem": [taut_ana.PAPER_TABLE2[f][0] for f in FREQUENCIES],
+         "ana": [taut_ana.PAPER_TABLE2[f][1] for f in FREQUENCIES]}
+PAPER["ratio"] = [a / f for a, f in zip(PAPER["ana"], PAPER["fem"])]
+
+
+def _dispatch(model: str, **params) -> dict:
+    """One Table 2 point of either model (top level, so the sweep can pickle it)."""
+    if model == "fem":
+        r = taut_fem.strain_point(probes=(1.0,), series_cycles=1, **params)
+    else:
+        params.pop("cd", None)
+        r = taut_ana.strain_point(n_modes=5, probes=(1.0,), series_cycles=1, **params)
+    return {"e1_2fp": r["e1_2fp"][0], "wall_time": r["wall_time"]}
+
+
+def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=None) -> dict:
+    """Table 2 with both models.
+
+    Parameters
+    ----------
+    out : path-like, optional
+        Directory for ``table2.csv``.
+    quick : bool
+        40 cycles, the last 20 analysed (indicative near resonance).
+    executor, cache_dir
+        Passed to :func:`pymoorfem.sweeps.run_sweep`.
+
+    Returns
+    -------
+    dict
+        ``{"fp": [Hz], "fem": [-], "ana": [-], "ratio": [ANA/FEM], "paper": {"fem", "ana", "ratio"}}``.
+    """
+    cycles, window = (40, 20) if quick else (200, 100)
+    base = {"cycles": cycles, "window_cycles": window, "ramp_cycles": 10, "amplitude": 0.1,
+            "prestretch": 0.01}
+    points = [dict(base, model=m, frequency=f) for m in ("fem", "ana") for f in FREQUENCIES]
+    t0 = time.perf_counter()
+    res = run_sweep(_dispatch, points, executor=executor, cache_dir=cache_dir, progress=False, max_workers=2)
+    n = len(FREQUENCIES)
+    fem = [r["e1_2fp"] for r in res[:n]]
+    ana = [r["e1_2fp"] for r in res[n:]]
+    result = {"fp": list(FREQUENCIES), "fem": fem, "ana": ana,
+              "ratio": [a / f for a, f in zip(ana, fem)], "paper": dict(PAPER)}
+    logger.info("Table 2 in %.1f s", time.perf_counter() - t0)
+    if out is not None:
+        out = Path(out)
+        out.mkdir(parents=True, exist_ok=True)
+        f1 = linear_frequency(1, 0.01)
+        with (out / "table2.csv").open("w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["f_p_Hz", "f_p_over_f1", "fem", "ana", "ana_over_fem", "paper_fem", "paper_ana",
+                        "paper_ana_over_fem", "fem_over_paper_fem", "ana_over_paper_ana"])
+            for i, f in enumerate(FREQUENCIES):
+                w.writerow([f, f / f1, fem[i], ana[i], result["ratio"][i], PAPER["fem"][i], PAPER["ana"][i],
+                            PAPER["ratio"][i], fem[i] / PAPER["fem"][i], ana[i] / PAPER["ana"][i]])
+    return result
+
+
+def mode_study(frequencies=(0.6, 0.8), modes=((5, 5), (5, 3), (5, 10), (8, 8))) -> list:
+    """E1(2 f_p) at the fairlead of GNL-ANA for several (M, N), 200 cycles (Δt ≤ 5 ms, RK4).
+
+    Returns a list of dicts ``{"M", "N", "f_p", "e1_2fp"}``.
+    """
+    rows = []
+    for m, n in modes:
+        rom = TautLineROM(TautLineParameters(), m, n)
+        for fp in frequencies:
+            spc = 100 * math.ceil(1.0 / (fp * 0.005) / 100)
+            dt = 1.0 / (spc * fp)
+            res = rom.simulate(FairleadExcitation(0.1, fp, 10), 200 / fp, dt=dt)
+            e1 = res.principal_strain([rom.params.length])[-100 * spc:, 0]
+            rows.append({"M": m, "N": n, "f_p": fp, "e1_2fp": amplitude_at(e1, dt, 2 * fp)})
+    return rows
+
+
+def benchmark(frequency: float = 0.6, cycles: int = 200) -> dict:
+    """Wall time of the same 200-cycle Table 2 case in GNL-FEM and GNL-ANA (M = N = 5), one process.
+
+    GNL-FEM: 100 quadratic elements, Δt = 1/(100 f_p), E1 at the fairlead recorded every step.
+    GNL-ANA: RK4 (compiled loop) at the paper's Δt ≈ 1e-3 s, and at Δt = 1/(100 f_p) (the FEM's step;
+    E1(2 f_p) changes by < 1e-4 relative, the RK4 stability limit of the 5th axial mode is ≈ 0.02 s),
+    E1 at the fairlead every step.  The ANA is warmed up first (numba compilation excluded); the FEM's
+    kernels are compiled on import of the case.
+
+    Returns
+    -------
+    dict
+        ``fem_s``, ``ana_paper_dt_s``, ``ana_fem_dt_s`` [s], the speed ratios, and the E1(2 f_p) of each.
+    """
+    # warm-up of both (compilation)
+    taut_fem.strain_point(frequency, cycles=2, window_cycles=1, ramp_cycles=1, probes=(1.0,))
+    t0 = time.perf_counter()
+    fem = taut_fem.strain_point(frequency, cycles=cycles, window_cycles=cycles // 2, probes=(1.0,))
+    fem_s = time.perf_counter() - t0
+    rom = TautLineROM(TautLineParameters(), 5, 5)
+    ex = FairleadExcitation(0.1, frequency, 10)
+    out = {"frequency": frequency, "cycles": cycles, "fem_s": fem_s, "fem_e1_2fp": fem["e1_2fp"][0],
+           "fem_newton_per_step": fem["newton_per_step"]}
+    for tag, spc in (("paper_dt", taut_ana._step(frequency)[1]), ("fem_dt", 100)):
+        dt = 1.0 / (spc * frequency)
+        rom.simulate(ex, 2 / frequency, dt=dt)
+        t0 = time.perf_counter()
+        res = rom.simulate(ex, cycles / frequency, dt=dt)
+        e1 = res.principal_strain([rom.params.length])[:, 0]
+        wall = time.perf_counter() - t0
+        out[f"ana_{tag}_s"] = wall
+        out[f"ana_{tag}_dt"] = dt
+        out[f"ana_{tag}_e1_2fp"] = amplitude_at(e1[-spc * (cycles // 2):], dt, 2 * frequency)
+        out[f"speedup_{tag}"] = fem_s / wall
+    return out
+
+
+if __name__ == "__main__":  # pragma: no cover
+    import json
+
+    logging.basicConfig(level=logging.INFO)
+    print(json.dumps(run(out="table2_out"), indent=1))
+    print(json.dumps(benchmark(), indent=1))
