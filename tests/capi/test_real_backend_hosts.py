@@ -225,3 +225,22 @@ def test_two_pthreads_on_the_real_backend(hosts, real_hosts, tmp_path):
         fm = np.array([float(v) for v in m[j][6:]])
         assert np.linalg.norm(fo - fm) / np.linalg.norm(fm) < 0.03
     assert o[0][6:] != o[1][6:]
+
+
+# ---------------------------------------------------------------------- benchmark smoke test
+def test_capi_rtf_benchmark_runs(capi, real_lib):
+    """benchmarks/capi_rtf.py:main (``pymoorfem bench capi``), tiny settings."""
+    import sys
+    from capi_helpers import REPO
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    try:
+        from capi_rtf import main
+    finally:
+        sys.path.pop(0)
+    res = main(n=200, t_sim=0.25, lib=capi["lib"], with_fake=False, rounds=1)
+    assert res["overhead"]["c_step_us"] > 0 and res["overhead"]["python_step_us"] > 0
+    ours, md = res["rtf"]["pymoorfem"], res["rtf"]["moordyn"]
+    assert ours["steps"] == md["steps"] == 20
+    assert ours["rtf"] > 0 and md["rtf"] > 0
+    for a, b in zip(ours["final_fairten_N"], md["final_fairten_N"]):
+        assert abs(a - b) / b < 0.05
