@@ -111,3 +111,51 @@ def scaling(n_elements=(25, 50, 100, 200, 400, 800, 1600), orders=(1, 2, 3), cyc
                          "us_per_step_per_element": 1e3 * r["ms_per_step"] / n})
             log.info("p=%d N=%d: %.3f ms/step", p, n, r["ms_per_step"])
     return rows
+
+
+def _repo_case(relative: str):
+    from pathlib import Path
+    path = Path(__file__).resolve().parents[1] / "r-test-cases" / relative
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: the benchmark needs the repository's r-test-cases folder "
+                                "(install pymoorfem from a checkout, e.g. pip install -e .)")
+    return path
+
+
+OC4 = "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
+
+
+def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period: float = 10.0) -> dict:
+    """The OC4 three-line system: static solve, then ``t_end`` s of harmonic platform surge coupled at
+    ``dt`` (a typical OpenFAST step), pymoorfem against MoorDyn with the file's settings (dtM = 1e-3 s)."""
+    import shutil
+    from .compare import stdout_to_stderr
+    from .driver import PrescribedMotion, run_driver
+    from .io.motion import parse_harmonic
+    from .io.moordyn_input import read
+    from . import moordyn as pm
+    src = _repo_case(OC4)
+    model = read(src)
+    # the three fairleads move together, as on a platform surging
+    harmonics = [parse_harmonic(f"point{p}_x:{amplitude}:{period}", ramp_cycles=2) for p in (4, 5, 6)]
+    motion = PrescribedMotion(model, harmonics)
+    out = {"case": f"OC4 semi, 3 lines, {t_end} s of {amplitude} m surge at {period} s, dt = {dt} s",
+           "machine": describe()}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = shutil.copy(src, tmp)
+        text = open(path).read().replace("------------------------ OUTPUTS", "1 disableOutput\n"
+                                                                              "------------------------ OUTPUTS")
+        open(path, "w").write(text)
+        ours = run_driver(pm, path, motion, t_end, dt)
+        out.update({"static_s": ours.init_s, "wall_s": ours.wall_s, "ms_per_step": 1e3 * ours.wall_s * dt / t_end,
+                    "real_time_factor": t_end / ours.wall_s})
+        try:
+            import moordyn as md
+        except ImportError:
+            return out
+        with stdout_to_stderr():
+            ref = run_driver(md, path, motion, t_end, dt)
+    out.update({"moordyn_static_s": ref.init_s, "moordyn_wall_s": ref.wall_s,
+                "moordyn_real_time_factor": t_end / ref.wall_s, "static_ratio": ours.init_s / ref.init_s,
+                "ratio": ours.wall_s / ref.wall_s})
+    return out

@@ -1,4 +1,4 @@
-"""The ``pymoorfem`` command line.
+"""pymoorfem: finite-strain mooring lines behind MoorDyn's interfaces.
 
     pymoorfem run INPUT [--motion FILE | --harmonic DOF:AMP:PERIOD ...] [--tmax T] [--dt DT]
                                                                a standalone run with MoorDyn's output files
@@ -8,6 +8,7 @@
     pymoorfem bench catenary|scaling [--json]                  speed against the real MoorDyn
     pymoorfem check INPUT                                      what a MoorDyn file holds, and what is supported
     pymoorfem build-capi --out DIR                             build libmoordyn.so.2 and its headers
+    pymoorfem build-fmu INPUT -o NAME.fmu [--fmi 2|3]          an FMI co-simulation FMU of a MoorDyn file
 
 Run ``pymoorfem COMMAND --help`` for the options of each command.
 """
@@ -29,6 +30,10 @@ REPRODUCTIONS = {
     "convergence": ("pymoorfem.reproduce.convergence", "§4.1 h/p/Δt convergence (Figs. 5–7)"),
     "taut-ana": ("pymoorfem.reproduce.taut_ana", "GNL-ANA taut line (Figs. 12–13, Table 2 ANA column)"),
     "catenary-moordyn": ("pymoorfem.reproduce.catenary_moordyn", "§4.4 catenary vs MoorDyn (Table 4, Figs. 17–20)"),
+    "taut-fem": ("pymoorfem.reproduce.taut_fem", "GNL-FEM taut line (Figs. 9–11)"),
+    "table2": ("pymoorfem.reproduce.table2", "Table 2: E1 at 2 f_p, GNL-FEM and GNL-ANA"),
+    "sweep": ("pymoorfem.reproduce.sweep", "frequency sweeps of both models (Figs. 14–15)"),
+    "energy": ("pymoorfem.reproduce.energy", "GNL-ANA energy rates along the line (Fig. 16)"),
 }
 
 
@@ -65,7 +70,13 @@ def cmd_reproduce(args):
     if args.name not in REPRODUCTIONS:
         raise SystemExit(f"unknown reproduction '{args.name}'; choose one of: {', '.join(REPRODUCTIONS)}")
     module = importlib.import_module(REPRODUCTIONS[args.name][0])
-    result = module.run(out=args.out, quick=args.quick)
+    kwargs = {"out": args.out, "quick": args.quick}
+    if args.scheduler:
+        import inspect
+        if "scheduler" not in inspect.signature(module.run).parameters:
+            raise SystemExit(f"reproduce {args.name} does not run on a Dask cluster (--scheduler is for 'sweep')")
+        kwargs["scheduler"] = args.scheduler
+    result = module.run(**kwargs)
     _print(result, args.json)
     if args.out and not args.json:
         print(f"files written to {args.out}")
@@ -75,6 +86,15 @@ def cmd_bench(args):
     from . import bench
     if args.case == "catenary":
         result = bench.catenary()
+    elif args.case == "oc4":
+        result = bench.oc4(t_end=args.tmax)
+    elif args.case in ("capi", "fmu"):
+        import runpy
+        from pathlib import Path
+        script = Path(__file__).resolve().parents[1] / "benchmarks" / f"{args.case}_overhead.py"
+        if not script.exists():
+            raise SystemExit(f"{script} not found: run the benchmark from a checkout of pymoorfem")
+        result = runpy.run_path(str(script))["main"]()
     else:
         rows = bench.scaling(n_elements=args.elements, orders=args.orders)
         result = {"scaling": rows}
@@ -178,6 +198,12 @@ def cmd_compare(args):
         print(f"plot: {res['plot']}")
 
 
+def cmd_build_fmu(args):
+    from .fmu_build import build_fmu
+    path = build_fmu(args.input, args.output, fmi_version=args.fmi)
+    print(f"built {path} (FMI {args.fmi}.0 co-simulation)")
+
+
 def cmd_build_capi(args):
     from .capi_build import build_capi
     path = build_capi(args.out)
@@ -185,7 +211,7 @@ def cmd_build_capi(args):
 
 
 def make_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="pymoorfem", description=__doc__.split("\n\n")[0],
+    p = argparse.ArgumentParser(prog="pymoorfem", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"pymoorfem {__version__}")
     p.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
@@ -198,13 +224,18 @@ def make_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", metavar="DIR", help="write CSV (and PNG, with matplotlib) into DIR")
     r.add_argument("--json", action="store_true", help="print the figures as one JSON object on stdout")
     r.add_argument("--quick", action="store_true", help="a faster, coarser variant (for CI)")
+    r.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                   help="run the sweep's points on this Dask scheduler (default: a local process pool)")
     r.set_defaults(func=cmd_reproduce)
 
     b = sub.add_parser("bench", help="speed against the real MoorDyn",
                        description="Benchmarks: 'catenary' runs the paper's catenary case in pymoorfem and in "
                                    "MoorDyn in one run and reports wall time, ms per step, Newton iterations per "
-                                   "step and the ratio; 'scaling' times the same case over meshes and orders.")
-    b.add_argument("case", choices=["catenary", "scaling"])
+                                   "step and the ratio; 'scaling' times the same case over meshes and orders; "
+                                   "'oc4' the static solve and a coupled run of the OC4 three-line system against "
+                                   "MoorDyn; 'capi' and 'fmu' the cost the C ABI and the FMU add per step.")
+    b.add_argument("case", choices=["catenary", "scaling", "oc4", "capi", "fmu"])
+    b.add_argument("--tmax", type=float, default=600.0, help="simulated time of 'oc4' [s] (default 600)")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     b.add_argument("--elements", type=int, nargs="+", default=[25, 50, 100, 200, 400, 800, 1600],
                    help="element counts for 'scaling'")
@@ -238,6 +269,16 @@ def make_parser() -> argparse.ArgumentParser:
     c = sub.add_parser("check", help="what a MoorDyn input file holds, and what of it is supported")
     c.add_argument("input", help="MoorDyn input file")
     c.set_defaults(func=cmd_check)
+
+    fm = sub.add_parser("build-fmu", help="an FMI 2.0 or 3.0 co-simulation FMU of a MoorDyn input file",
+                        description="Build a co-simulation FMU whose inputs are the coupled DOFs' positions and "
+                                    "velocities, whose outputs are the loads on them and every line's fairlead "
+                                    "and anchor tension, and whose parameters are pymoorfem's solver options. "
+                                    "The FMU runs in this Python environment (it starts it itself).")
+    fm.add_argument("input", help="MoorDyn input file")
+    fm.add_argument("-o", "--output", required=True, metavar="NAME.fmu", help="the FMU to write")
+    fm.add_argument("--fmi", type=int, choices=[2, 3], default=2, help="FMI version (default 2)")
+    fm.set_defaults(func=cmd_build_fmu)
 
     k = sub.add_parser("build-capi", help="build the MoorDyn-compatible C library (libmoordyn.so.2) and headers")
     k.add_argument("--out", required=True, metavar="DIR", help="output directory (DIR/lib, DIR/include)")

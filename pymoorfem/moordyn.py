@@ -189,7 +189,6 @@ def Create(filepath=""):
         from .recording import OutputFiles
         outputs = OutputFiles(system)
     except PymoorfemError as exc:
-        print(f"Error ({int(exc.code)}) during the Mooring System creation: {exc}", file=sys.stderr)
         raise MoorDynError("MoorDyn_Create() failed: " + str(exc), int(exc.code)) from exc
     except OSError as exc:
         raise MoorDynError(f"MoorDyn_Create() failed: {exc}", ERRCODE_INVALID_INPUT_FILE) from exc
@@ -625,6 +624,44 @@ SaveLineVTK = _non_implemented("SaveLineVTK")
 
 
 # ---------------------------------------------------------------------- pymoorfem extensions
+def SetOption(instance, name, value):
+    """Change a pymoorfem solver option before Init (extension, used by the FMU's parameters).
+
+    Accepted: pmf_order, pmf_elements_per_segment, pmf_material (the lines are rebuilt), pmf_rho_inf,
+    pmf_newton_tol, pmf_newton_maxit, pmf_dt, pmf_seabed_smoothing.
+    """
+    inst = _instance(instance)
+    s = inst.check()
+    if s.initialized:
+        _fail("options can only be changed before Init", ERRCODE_INVALID_VALUE)
+    _guard(lambda: _rebuild_with_option(inst, str(name), value), f"SetOption({name})")
+    return ERRCODE_SUCCESS
+
+
+def _rebuild_with_option(inst, name, value):
+    from .io.options import Material, spec_by_name
+    from .system import System
+    spec = spec_by_name(name)
+    if not spec.name.startswith("pmf_"):
+        _fail(f"option {name} cannot be changed after Create", ERRCODE_INVALID_VALUE)
+    if spec.name == "pmf_material" and not isinstance(value, Material):
+        value = Material(str(value).lower())
+    problem = spec.check(value) if getattr(spec, "check", None) is not None else None
+    if problem:
+        _fail(f"invalid {name} = {value!r}: {problem}", ERRCODE_INVALID_VALUE)
+    import dataclasses
+    import types
+    from .io.options import OptionValue
+    model = inst.system.model
+    given = dict(model.options.given)
+    given[spec.name] = OptionValue(spec, value, str(value), spec.name, 0)
+    options = dataclasses.replace(model.options, given=types.MappingProxyType(given))
+    inst.system = System.from_model(dataclasses.replace(model, options=options))
+    from .recording import OutputFiles
+    inst.outputs.close()
+    inst.outputs = OutputFiles(inst.system)
+
+
 def CoupledDOFNames(instance):
     """Names of the coupled DOFs in order: body<id>_x … body<id>_yaw, then point<id>_x … (extension)."""
     s = _instance(instance).check()

@@ -189,6 +189,14 @@ class System:
         self._acc = np.zeros(self.n_coupled_dof)
         self._t_start = 0.0
         self.newton_iterations = 0
+        # before Init the coupled objects sit where the file puts them and the lines on their initial
+        # shapes, so that every getter answers
+        self._set_coupled(0.0, self.file_coupled_state(), np.zeros(self.n_coupled_dof), np.zeros(self.n_coupled_dof))
+        q = self.initial_guess()
+        zero = np.zeros(self.n_unknowns)
+        self.prescribe(0.0, q, zero.copy(), zero.copy())
+        self.state = State(0.0, q, np.zeros(self.n_unknowns), np.zeros(self.n_unknowns))
+        self._refresh_forces()
 
     def _build_bodies(self):
         self.bodies: list[SystemBody] = []
@@ -298,6 +306,17 @@ class System:
                                   / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
 
     # ------------------------------------------------------------------ coupled kinematics
+    def file_coupled_state(self) -> np.ndarray:
+        """The coupled DOFs as the input file places them (bodies' poses, then coupled points)."""
+        x = np.zeros(self.n_coupled_dof)
+        for b in self.bodies:
+            if b.dof is not None:
+                x[b.dof:b.dof + 6] = b.pose
+        for p in self.points:
+            if p.kind is PointKind.COUPLED:
+                x[p.dof:p.dof + 3] = p.position
+        return x
+
     def _set_coupled(self, t0, x, xd, acc):
         self._t_start = t0
         self._x_start = np.array(x, dtype=float)
@@ -558,38 +577,33 @@ class System:
         a = self.state.a[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
         return a[::sl.nodes_per_segment].copy()
 
-    def _midpoint_operator(self, sl: SystemLine):
-        """d/dr at the middle of each MoorDyn segment as (element nodes (N, p+1), weights (N, p+1))."""
+    def _segment_operator(self, sl: SystemLine):
+        """Quadrature of each MoorDyn segment: (element index (N, k), quadrature weights (N, k, nq))."""
         if getattr(sl, "_mid", None) is None:
             b = sl.cable.basis
-            r = (np.arange(sl.n_segments) + 0.5) * sl.unstretched_length / sl.n_segments
-            e, xi = b.mesh.locate(r)
-            from .fem.lagrange import LagrangeElement
-            _, dphi = LagrangeElement(b.mesh.order).values(xi)
-            h = np.diff(b.mesh.vertices)[e]
-            nodes = b.connectivity[e]
-            weights = dphi * (2.0 / h)[:, None]
-            J = np.linalg.norm(np.einsum("na,nak->nk", weights, b.X_nodes[nodes]), axis=1)
-            sl._mid = (nodes, weights, J)
+            k = self.elements_per_segment
+            elems = np.arange(sl.n_segments * k).reshape(sl.n_segments, k)
+            w = b.weight_r[elems]
+            sl._mid = (elems, w / w.sum(axis=(1, 2))[:, None, None])
         return sl._mid
 
     def line_segment_tensions(self, i: int) -> np.ndarray:
-        """Axial force vectors [N] at the middle of MoorDyn's segments 1…N of line index i, (N, 3),
-        pointing from node j towards node j+1 (MoorDyn's T[j] + Td[j])."""
+        """Axial force vectors [N] of MoorDyn's segments 1…N of line index i, (N, 3): the mean of N t over
+        the segment (its Gauss points), pointing from node j towards node j+1 (MoorDyn's T[j] + Td[j]).
+
+        The mean along the segment, not a single point: the stretch at the middle of a quadratic element
+        is the chord's, short of the curve's by (hκ)²/24, which is a few per cent of a chain's strain.
+        """
         sl = self.lines[i]
-        cab = sl.cable
         x = self.state.q[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
         v = self.state.v[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
-        nodes, weights, J = self._midpoint_operator(sl)
-        j = np.einsum("na,nak->nk", weights, x[nodes])
-        jd = np.einsum("na,nak->nk", weights, v[nodes])
-        jn = np.linalg.norm(j, axis=1)
-        t = j / jn[:, None]
-        lam = jn / J
-        lam_dot = np.sum(jd * t, axis=1) / J
-        mat = cab.section.material
-        N = np.array([axial_force(int(mat.law), mat.ea, mat.curve_strain, mat.curve_tension, s)[0] for s in lam])
-        return (N + mat.ba * lam_dot)[:, None] * t
+        f = sl.cable.fields(x, v)
+        elems, w = self._segment_operator(sl)
+        b = sl.cable.basis
+        j = np.einsum("eqa,eak->eqk", b.dphi_dr, x[b.connectivity])
+        t = j / np.linalg.norm(j, axis=2)[..., None]
+        Nt = f["axial_force"][..., None] * t
+        return np.einsum("skq,skqc->sc", w, Nt[elems])
 
     def line_node_tensions(self, i: int) -> np.ndarray:
         """MoorDyn's GetLineNodeTen for nodes 0…N: end segments at the ends, mean of the two inside."""

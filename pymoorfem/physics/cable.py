@@ -37,7 +37,7 @@ P_EA, P_BA, P_LAW, P_M, P_MN, P_MT, P_CN, P_CT, P_STRETCHED, P_ZBED, P_KBED, P_C
 N_PAR = P_FB + 3
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss, pjd):
     """Axial force N t of the material law plus internal damping BA·Λ̇, weighted by dr (``w``)."""
     N_el, kN = axial_force(law, ea, cx, cy, lam)
@@ -63,7 +63,7 @@ def internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, 
     return N
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
                    cK, cC, cM, want_matrix, R, ab, kl, ku):
     """Residual ``R`` (3·n_nodes,) and, if ``want_matrix``, the combined Jacobian in ``ab`` (band)."""
@@ -106,9 +106,22 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
     G_ss = np.empty((3, 3))
     G_pp = np.empty((3, 3))
     G_px = np.empty((3, 3))
-    work = np.empty((6, 3, 3))
+    s_vr = np.empty(3)
+    s_w = np.empty(3)
+    s_f = np.empty(3)
+    s_Dvr = np.empty((3, 3))
+    s_Dw = np.empty((3, 3))
+    s_dfdt = np.empty((3, 3))
     pjd = np.empty(3)
+    nle = 3 * npe
+    Re = np.empty(nle)
+    Ke = np.empty((nle, nle))  # Ke[col, row]: each column contiguous, as the band
     for e in range(ne):
+        for i in range(nle):
+            Re[i] = 0.0
+            if want_matrix:
+                for k in range(nle):
+                    Ke[i, k] = 0.0
         for q in range(nq):
             w = wr[e, q]
             J = Jn[e, q]
@@ -132,11 +145,13 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
                     j[c] += ps * (x[node, c] - x[first, c])
                     jd[c] += ps * (v[node, c] - v[first, c])
             lam, jn = stretch_and_tangent(j, J, t)
-            f_phi[:] = 0.0
-            f_psi[:] = 0.0
-            G_ss[:, :] = 0.0
-            G_pp[:, :] = 0.0
-            G_px[:, :] = 0.0
+            for c in range(3):
+                f_phi[c] = 0.0
+                f_psi[c] = 0.0
+                for d in range(3):
+                    G_ss[c, d] = 0.0
+                    G_pp[c, d] = 0.0
+                    G_px[c, d] = 0.0
             internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss, pjd)
             inertia(aq, t, jn, m, m_n, m_t, dm, cK, cM, f_phi, G_pp, G_px)
             body_force(f_body, dm, f_phi)
@@ -144,29 +159,35 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
             if has_drag:
                 if has_current:
                     current_at(xq[2], cur_z, cur_u, U, dU)
-                drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp, G_px, work)
+                drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp, G_px,
+                     s_vr, s_w, s_f, s_Dvr, s_Dw, s_dfdt)
             for ka in range(npe):
-                na = conn[e, ka]
                 pa = phi[q, ka]
                 sa = dphi[e, q, ka]
                 for c in range(3):
-                    R[3 * na + c] += pa * f_phi[c] + sa * f_psi[c]
+                    Re[3 * ka + c] += pa * f_phi[c] + sa * f_psi[c]
                 if want_matrix:
                     for kb in range(npe):
-                        nb = conn[e, kb]
                         pb = phi[q, kb]
                         sb = dphi[e, q, kb]
                         ss = sa * sb
                         pp = pa * pb
                         px = pa * sb
                         for d in range(3):
-                            col = 3 * nb + d
                             for c in range(3):
-                                row = 3 * na + c
-                                ab[kv + row - col, col] += ss * G_ss[c, d] + pp * G_pp[c, d] + px * G_px[c, d]
+                                Ke[3 * kb + d, 3 * ka + c] += ss * G_ss[c, d] + pp * G_pp[c, d] + px * G_px[c, d]
+        # scatter the element's residual and (transposed) matrix into the band
+        base = 3 * conn[e, 0]
+        for i in range(nle):
+            R[base + i] += Re[i]
+        if want_matrix:
+            for jj in range(nle):
+                col = base + jj
+                for ii in range(nle):
+                    ab[kv + ii - jj, col] += Ke[jj, ii]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def cable_fields(x, v, conn, phi, dphi, wr, Jn, par, cx, cy, out):
     """Per quadrature point: out[e, q] = (Λ, N, W, kinetic energy density, x, y, z) [-, N, J/m, J/m, m…]."""
     ne, nq = wr.shape

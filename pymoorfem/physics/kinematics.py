@@ -18,7 +18,7 @@ from numba import njit
 __all__ = ["stretch_and_tangent", "green_strain", "engineering_strain"]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def stretch_and_tangent(j, J_norm, t):
     """Write the unit tangent t = j/|j| into ``t`` and return (Λ, |j|)."""
     jn = np.sqrt(j[0] * j[0] + j[1] * j[1] + j[2] * j[2])

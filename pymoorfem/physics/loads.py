@@ -18,7 +18,7 @@ from numba import njit
 __all__ = ["inertia", "body_force", "seabed", "drag", "current_at"]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def inertia(aq, t, jn, m, m_n, m_t, dm, cK, cM, f_phi, G_pp, G_px):
     """ρ₀A ü plus the added mass m_n (I − t⊗t) + m_t t⊗t acting on the acceleration ``aq`` [m/s²]."""
     ta = t[0] * aq[0] + t[1] * aq[1] + t[2] * aq[2]
@@ -40,14 +40,14 @@ def inertia(aq, t, jn, m, m_n, m_t, dm, cK, cM, f_phi, G_pp, G_px):
                 G_px[c, d] += cK * dm * dmt * s / jn
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def body_force(f_body, dm, f_phi):
     """A constant force per unit reference length [N/m]: weight minus buoyancy (Eqs. 19–20)."""
     for c in range(3):
         f_phi[c] -= dm * f_body[c]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def seabed(z, vz, z_bed, k, c, smoothing, dm, cK, cC, f_phi, G_pp):
     """Spring–damper seabed (Eq. 21): f_z = k δ − c ż s(δ) for a penetration δ = z_bed − z > 0.
 
@@ -82,7 +82,7 @@ def seabed(z, vz, z_bed, k, c, smoothing, dm, cK, cC, f_phi, G_pp):
     G_pp[2, 2] += dm * (cK * (dk - c * vz * ds) + cC * c * s)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def current_at(z, cur_z, cur_u, U, dU):
     """Steady current U(z) and dU/dz, linear between table rows and constant outside."""
     n = cur_z.size
@@ -106,24 +106,21 @@ def current_at(z, cur_z, cur_u, U, dU):
         dU[c] = (cur_u[k + 1, c] - cur_u[k, c]) / h
 
 
-@njit(cache=True, inline="always")
-def drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp, G_px, work):
+@njit(cache=True, inline="always", error_model="numpy")
+def drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp, G_px, vr, w, f, Dvr, Dw, dfdt):
     """Morison drag against the relative velocity v_r = U − u̇ (Eqs. 22–26), normal and tangential.
 
     f = c_n |v_rn| v_rn + c_t |v_rt| v_rt per unit deformed length when ``stretched`` (MoorDyn's choice:
     drag on the stretched segment), else per unit reference length (the paper's weak form).
-    ``work`` is a scratch array of shape (≥ 6, 3, 3).
+    ``vr, w, f`` (3,) and ``Dvr, Dw, dfdt`` (3, 3) are scratch arrays.
     """
-    vr = work[0, 0]
     for c in range(3):
         vr[c] = U[c] - vq[c]
     s = vr[0] * t[0] + vr[1] * t[1] + vr[2] * t[2]
-    w = work[0, 1]
     for c in range(3):
         w[c] = vr[c] - s * t[c]
     wn = np.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
     abs_s = abs(s)
-    f = work[0, 2]
     for c in range(3):
         f[c] = c_n * wn * w[c] + c_t * abs_s * s * t[c]
     L = lam if stretched else 1.0
@@ -133,8 +130,6 @@ def drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp,
     if cK == 0.0 and cC == 0.0:
         return
     # df/dv_r: normal c_n(|w| P + w wᵀ/|w|), tangential 2 c_t |s| t tᵀ  (P = I − t tᵀ)
-    Dvr = work[1]
-    Dw = work[2]
     for c in range(3):
         for d in range(3):
             delta = 1.0 if c == d else 0.0
@@ -149,7 +144,6 @@ def drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp,
     if cK == 0.0:
         return
     # through the tangent: df/dt = −Dw (t v_rᵀ + s I) + c_t(2|s| t v_rᵀ + |s| s I), dt/dj = P/|j|
-    dfdt = work[3]
     for c in range(3):
         for d in range(3):
             delta = 1.0 if c == d else 0.0

@@ -115,7 +115,7 @@ def Tabulated(strain, tension, ba: float = 0.0) -> AxialMaterial:
 SLACK_SMOOTHING = 1.0e-6
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _slack_blend(eps, slope):
     """The C¹ blend of a tension-only force of initial slope ``slope`` [N] near ε = 0: (N, dN/dε)."""
     es = SLACK_SMOOTHING
@@ -125,7 +125,7 @@ def _slack_blend(eps, slope):
     return slope * d * d / (4.0 * es), slope * d / (2.0 * es)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def axial_force(law, ea, cx, cy, stretch):
     """Axial force N(Λ) [N] and its derivative dN/dΛ [N] for the law code ``law``."""
     if law == 0:  # Saint Venant–Kirchhoff: N = EA e Λ, e = (Λ² − 1)/2
@@ -147,7 +147,7 @@ def axial_force(law, ea, cx, cy, stretch):
     return cy[k] + slope * (eps - cx[k]), slope
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def strain_energy_density(law, ea, cx, cy, stretch):
     """Strain energy per unit reference length W(Λ) [J/m], with dW/dΛ = N(Λ)."""
     if law == 0:

@@ -4,7 +4,8 @@ The first-order system integrated is, with y = (q, q̇) and the prescribed lift 
 
     m_j q̈_j = -F_j(q, a) - b_j ä(t) - D_j(q̇, ȧ),
 
-where F is the tensor internal force (:mod:`.modal_tensors`), b_j ä the Galerkin projection of
+where F is the internal force of the modal tensors (:mod:`.modal_tensors`, evaluated by the
+equivalent exact cosine-series kernel :func:`.modal_tensors.series_force`), b_j ä the Galerkin projection of
 ρ0A·Z/L0·ä (the lift's acceleration), and D_j the projection of the quadratic drag
 c_d |u̇| u̇ on U_j.  The drag is the only term that is not a polynomial of the state; it is
 integrated with a fixed Gauss–Legendre rule whose nodes and mode values are set up once.
@@ -24,7 +25,7 @@ from numba import njit
 from scipy.integrate import solve_ivp
 
 from ..errors import NaNError, ParameterError
-from .modal_tensors import ModalTensors, internal_force
+from .modal_tensors import ModalTensors, series_force
 
 __all__ = ["RomSystem", "lift_motion", "rhs", "integrate_rk4", "integrate_adaptive"]
 
@@ -82,8 +83,10 @@ class RomSystem:
 
     @property
     def packed(self) -> tuple:
-        """The tensors as passed to :func:`.modal_tensors.internal_force`."""
-        return self.tensors.packed()
+        """The packed tensors of :func:`.modal_tensors.internal_force` and, last, the
+        :meth:`~.modal_tensors.ModalTensors.series_parameters` of :func:`.modal_tensors.series_force`
+        (the kernel :func:`rhs` evaluates: the same force, 5–10× fewer operations)."""
+        return self.tensors.packed() + (self.tensors.series_parameters(),)
 
     def args(self) -> tuple:
         """The positional arguments of :func:`rhs` after (t, y)."""
@@ -105,8 +108,8 @@ def rhs(t, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift, 
     for i in range(n):
         r[i] = y[i]
     r[n] = a
-    internal_force(r, packed[0], packed[1], packed[2], packed[3], packed[4], packed[5], packed[6],
-                   packed[7], packed[8], force)
+    sp = packed[9]
+    series_force(r, int(sp[0]), int(sp[1]), sp[2], sp[3], sp[4], force)
     for i in range(n):
         force[i] += lift_inertia[i] * add
     if drag_factor > 0.0:

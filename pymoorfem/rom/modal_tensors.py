@@ -49,7 +49,8 @@ from numba import njit
 
 from ..errors import ParameterError
 
-__all__ = ["ModalTensors", "build_modal_tensors", "cosine_product_integral", "internal_force"]
+__all__ = ["ModalTensors", "build_modal_tensors", "cosine_product_integral", "internal_force",
+           "series_force"]
 
 logger = logging.getLogger(__name__)
 
@@ -101,6 +102,8 @@ class ModalTensors:
         κ_k and c_k [1/m] of every coordinate of r (last: the lift).
     is_axial : ndarray (M+N+1,) bool
         True where the coordinate enters w' (axial modes).
+    axial_stiffness : float
+        EA [N] (used by :func:`series_force`).
     """
 
     n_transverse: int
@@ -118,6 +121,7 @@ class ModalTensors:
     wavenumber: np.ndarray
     amplitude: np.ndarray
     is_axial: np.ndarray
+    axial_stiffness: float = float("nan")
 
     @property
     def n_modes(self) -> int:
@@ -142,6 +146,11 @@ class ModalTensors:
 
         return (ptr(self.lin_idx), self.lin_idx, self.lin_val, ptr(self.quad_idx), self.quad_idx,
                 self.quad_val, ptr(self.cub_idx), self.cub_idx, self.cub_val)
+
+    def series_parameters(self) -> np.ndarray:
+        """(M, N, L0, EA, ε0) as floats, the parameters of :func:`series_force`."""
+        return np.array([self.n_transverse, self.n_axial, self.length, self.axial_stiffness,
+                         self.prestretch], dtype=float)
 
     def stiffness(self) -> np.ndarray:
         """Linear stiffness matrix K [N/m] about the pre-stretched straight line (modal block)."""
@@ -168,6 +177,77 @@ def internal_force(r, lin_ptr, lin_idx, lin_val, quad_ptr, quad_idx, quad_val, c
         for i in range(cub_ptr[j], cub_ptr[j + 1]):
             s += cub_val[i] * r[cub_idx[i, 1]] * r[cub_idx[i, 2]] * r[cub_idx[i, 3]]
         out[j] = s
+
+
+@njit(cache=True)
+def series_force(r, n_t, n_a, length, ea, eps0, out):  # pragma: no cover
+    """The same F(q, a) as :func:`internal_force`, by exact cosine-series arithmetic [N].
+
+    With U = (a/L0, (mπ/L0) φ_m) the cosine coefficients of u' and W = (ε0, (nπ/L0) ψ_n) those of
+    w', the strain e = w' + ½(u'² + w'²) is a cosine series of wavenumbers ≤ 2 max(M, N), built with
+    cos iθ cos kθ = ½[cos (i−k)θ + cos (i+k)θ].  Then, exactly,
+
+        F_j = EA (jπ/L0)(L0/2) [e·u']_j         (transverse j),
+        F_j = EA (jπ/L0)(L0/2) [e·(1 + w')]_j   (axial j),
+
+    where [·]_j is the j-th cosine coefficient.  O((M + N)²) operations instead of the O((M + N)⁴)
+    entries of the cubic tensor; equal to :func:`internal_force` to round-off.
+    """
+    nu, nw = n_t + 1, n_a + 1
+    ne = 2 * max(n_t, n_a) + 1
+    wk = np.empty(nu + nw + ne)
+    U = wk[:nu]
+    W = wk[nu:nu + nw]
+    E = wk[nu + nw:]
+    pi_l = np.pi / length
+    U[0] = r[n_t + n_a] / length
+    for m in range(1, nu):
+        U[m] = m * pi_l * r[m - 1]
+    W[0] = eps0
+    for n in range(1, nw):
+        W[n] = n * pi_l * r[n_t + n - 1]
+    for p in range(ne):
+        E[p] = 0.0
+    for p in range(nw):
+        E[p] += W[p]
+    for i in range(nu):
+        for k in range(nu):
+            h = 0.25 * U[i] * U[k]
+            E[abs(i - k)] += h
+            E[i + k] += h
+    for i in range(nw):
+        for k in range(nw):
+            h = 0.25 * W[i] * W[k]
+            E[abs(i - k)] += h
+            E[i + k] += h
+    # [A·B]_j = ½ Σ_i A_i (B_{i−j} + B_{i+j} + B_{j−i}), B_k = 0 outside its range
+    scale = 0.25 * ea * length * pi_l
+    for j in range(1, nu):
+        s = 0.0
+        for i in range(ne):
+            k = i - j
+            if 0 <= k < nu:
+                s += E[i] * U[k]
+            k = i + j
+            if k < nu:
+                s += E[i] * U[k]
+            k = j - i
+            if 0 <= k < nu:
+                s += E[i] * U[k]
+        out[j - 1] = scale * j * s
+    for j in range(1, nw):
+        s = 0.0
+        for i in range(ne):
+            k = i - j
+            if 0 <= k < nw:
+                s += E[i] * (W[k] + (1.0 if k == 0 else 0.0))
+            k = i + j
+            if k < nw:
+                s += E[i] * W[k]
+            k = j - i
+            if 0 <= k < nw:
+                s += E[i] * (W[k] + (1.0 if k == 0 else 0.0))
+        out[n_t + j - 1] = scale * j * s
 
 
 def _pack(dense: np.ndarray, order: int, tol: float):
@@ -261,4 +341,4 @@ def build_modal_tensors(n_transverse: int, n_axial: int, *, mass_per_length: flo
     return ModalTensors(n_transverse=m_, n_axial=n_, length=length, prestretch=eps0, mass=mass,
                         lift_inertia=lift_inertia, lin_idx=lin_idx, lin_val=lin_val,
                         quad_idx=quad_idx, quad_val=quad_val, cub_idx=cub_idx, cub_val=cub_val,
-                        wavenumber=kappa, amplitude=amp, is_axial=axial)
+                        wavenumber=kappa, amplitude=amp, is_axial=axial, axial_stiffness=float(ea))

@@ -157,10 +157,9 @@ def test_oc4_static_fairten_refined_within_1_percent(hosts, real_hosts, tmp_path
         assert rel(ours["fast"][i][0], real["fast"][i][0]) < 0.01
 
 
-@pytest.mark.xfail(strict=True, reason="pymoorfem.system.line_segment_tensions takes the top-segment "
-                   "tension from the chord stretch of one quadratic element per MoorDyn segment: "
-                   "2.4 % below MoorDyn at OC4's 20 segments (fix belongs in system.py)")
 def test_oc4_static_fairten_unrefined(oc4):
+    """OC4 as shipped (20 segments): MoorDyn's lumped-mass segment tension is ~0.8 % low at 20 segments
+    (see the refined case), so the two agree within 1 %."""
     ours, real = oc4
     for a, b in zip(ours["static"], real["static"]):
         assert rel(a, b) < 0.01
