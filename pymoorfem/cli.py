@@ -141,14 +141,25 @@ def cmd_run(args):
     from . import moordyn as md
     from .driver import Progress, run_driver
     from .io.moordyn_input import read
-    model = read(args.input)
+    path = args.input
+    if args.outdir:
+        import shutil
+        from pathlib import Path
+        src = Path(args.input).resolve()
+        dest = Path(args.outdir)
+        dest.mkdir(parents=True, exist_ok=True)
+        for f in src.parent.iterdir():  # the input and the files beside it that it may refer to
+            if f.is_file() and f.suffix.lower() not in (".out", ".log") and f.stat().st_size < 20_000_000:
+                shutil.copy(f, dest / f.name)
+        path = str(dest / src.name)
+    model = read(path)
     motion = _motion(args, model)
     n = int(round(args.tmax / args.dt))
-    res = run_driver(md, args.input, motion, args.tmax, args.dt,
+    res = run_driver(md, path, motion, args.tmax, args.dt,
                      progress=Progress(n, "pymoorfem", force=args.progress))
     from .io.outputs import output_base
-    folder, base = output_base(args.input)
-    summary = {"input": str(args.input), "steps": n, "dt": args.dt, "tmax": args.tmax,
+    folder, base = output_base(path)
+    summary = {"input": str(path), "steps": n, "dt": args.dt, "tmax": args.tmax,
                "static_s": res.init_s, "wall_s": res.wall_s, "ms_per_step": 1e3 * res.wall_s / max(n, 1),
                "outputs": str(folder / f"{base}.out"),
                "lines": [{"line": i + 1, "fairlead_N": {"static": float(res.fairlead[0, i]),
@@ -249,6 +260,9 @@ def make_parser() -> argparse.ArgumentParser:
                                     "(<base>.out, <base>_Line<n>.out, <base>_Body<n>.out).")
     rn.add_argument("input", help="MoorDyn input file")
     _motion_args(rn)
+    rn.add_argument("--outdir", metavar="DIR",
+                    help="copy the input (and the files beside it) into DIR and write the outputs there "
+                         "(default: beside the input, as MoorDyn does)")
     rn.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     rn.add_argument("--progress", action="store_true", help="show the progress bar even when not on a terminal")
     rn.set_defaults(func=cmd_run)
