@@ -16,7 +16,8 @@ import numpy as np
 
 from .ends import ForceEnd, PrescribedEnd
 from .errors import ConvergenceError, ParameterError
-from .fem.banded import band_constrain, band_lu_solve, band_solve
+from .fem.banded import (band_constrain, band_factor_nopivot, band_factor_pivot, band_lu_solve, band_solve,
+                         band_substitute)
 from .physics.cable import Cable
 from .physics.catenary import catenary_positions
 from .physics.materials import MaterialLaw, SaintVenantKirchhoff
@@ -46,6 +47,7 @@ class LineProblem:
         self.constrained = ~self.free
         self._R = np.empty(3 * n)
         self._ab = cable.new_matrix()
+        self._work = cable.new_matrix()
         self._ipiv = np.zeros(3 * n, dtype=np.int64)
         self._zeros = np.zeros((n, 3))
         self._last = None
@@ -70,13 +72,35 @@ class LineProblem:
                 v[3 * node:3 * node + 3] = vel
                 a[3 * node:3 * node + 3] = acc
 
-    def linearize(self, t, q, v, a, cK, cC, cM):
+    def linearize(self, t, q, v, a, cK, cC, cM, want_matrix=True):
         n = self.cable.n_nodes
         R, ab = self.cable.assemble(q.reshape(n, 3), v.reshape(n, 3), a.reshape(n, 3), cK, cC, cM,
-                                    R=self._R, ab=self._ab)
+                                    R=self._R, ab=self._ab, want_matrix=want_matrix)
         self._apply_end_forces(R, t)
-        self._last = (t, q.copy(), v.copy(), a.copy(), cK, cC, cM)
+        if want_matrix:
+            self._last = (t, q.copy(), v.copy(), a.copy(), cK, cC, cM)
         return R, ab
+
+    def factorize(self, J):
+        """LU factors of the constrained Jacobian (J is kept; its factors go to a work array)."""
+        kl = self.cable.bandwidth
+        W = self._work
+        W[:, :] = J
+        band_constrain(W, np.zeros(W.shape[1]), self.constrained, kl, kl)
+        if band_factor_nopivot(W, kl, kl) == 0:
+            return W, False
+        W[:, :] = J
+        band_constrain(W, np.zeros(W.shape[1]), self.constrained, kl, kl)
+        if band_factor_pivot(W, kl, kl, self._ipiv) != 0:
+            raise np.linalg.LinAlgError("singular line Jacobian")
+        return W, True
+
+    def substitute(self, F, rhs):
+        W, pivoted = F
+        x = np.array(rhs, dtype=float)
+        x[self.constrained] = 0.0
+        band_substitute(W, self.cable.bandwidth, self.cable.bandwidth, self._ipiv, pivoted, x)
+        return x
 
     def solve(self, J, rhs):
         kl = self.cable.bandwidth
@@ -117,7 +141,7 @@ class _StaticView:
         self._zero = np.zeros(problem.cable.n_dof)
 
     def linearize(self, q, shift):
-        return self.p.linearize(self.t, q, self._zero, self._zero, 1.0, 0.0, shift)
+        return self.p.linearize(self.t, q, self._zero, self._zero, 1.0, 0.0, shift, want_matrix=True)
 
     def solve(self, J, rhs):
         return self.p.solve(J, rhs)

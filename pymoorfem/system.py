@@ -363,7 +363,7 @@ class System:
                     v[s:s + 3] = sp.velocity
                     a[s:s + 3] = sp.acceleration
 
-    def linearize(self, t, q, v, a, cK, cC, cM):
+    def linearize(self, t, q, v, a, cK, cC, cM, want_matrix=True):
         return self._solver.linearize(t, q, v, a, cK, cC, cM)
 
     def solve(self, J, rhs):

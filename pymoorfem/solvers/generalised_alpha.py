@@ -18,7 +18,8 @@ tension-only laws and seabed contact.
 The integrator sees a problem through four members (it never sees physics):
 ``prescribe(t, q, v, a)`` overwrites the constrained unknowns with their prescribed motion;
 ``linearize(t, q, v, a, cK, cC, cM) -> (R, J)``; ``solve(J, rhs) -> dq``; ``free`` (mask) and
-``force_scale(R)``; optionally ``step_tolerance``, a correction size below which a Newton
+``force_scale(R)``; optionally ``factorize(J) -> F`` and ``substitute(F, rhs) -> dq`` (with a
+``want_matrix`` keyword on ``linearize``) to reuse a factorisation within a step; optionally ``step_tolerance``, a correction size below which a Newton
 correction that is also ten times smaller than the one before ends the step without another
 residual evaluation (what remains after it is of the order of its square).
 """
@@ -79,6 +80,10 @@ class GeneralisedAlpha:
 
     max_backtracks = 8
     max_halvings = 6
+    #: reuse the factorised Jacobian of the first iterate of a step while Newton contracts by 10 per
+    #: iteration (the Jacobian barely changes within a step); needs ``factorize``/``substitute`` on the
+    #: problem and ``want_matrix`` in its ``linearize``
+    reuse_jacobian = True
 
     def advance(self, problem, state: State, dt: float) -> State:
         """Advance by ``dt`` [s]; a step whose Newton fails is retried as two half steps, down to
@@ -131,11 +136,16 @@ class GeneralisedAlpha:
         alpha = 0.0
         dq = None
         history = []
+        reuse = self.reuse_jacobian and hasattr(problem, "factorize")
+        F = None
         for it in range(self.max_iterations + 1):
             qa = (1.0 - af) * q1 + af * q0
             va = (1.0 - af) * v1 + af * v0
             aa = (1.0 - am) * a1 + am * a0
-            R, J = problem.linearize(ta, qa, va, aa, cK, cC, cM)
+            if reuse:
+                R, J = problem.linearize(ta, qa, va, aa, cK, cC, cM, want_matrix=F is None)
+            else:
+                R, J = problem.linearize(ta, qa, va, aa, cK, cC, cM)
             rfree = np.abs(R[free])
             rnorm = float(rfree.max()) if rfree.size else 0.0
             if not np.isfinite(rnorm):
@@ -153,8 +163,17 @@ class GeneralisedAlpha:
                 self._update(q1, v1, a1, -alpha * dq, g, b, dt)
                 backtracks += 1
                 continue
+            if reuse and F is not None and rnorm > 0.1 * r_accepted:
+                # the factorised Jacobian of an earlier iterate no longer contracts fast: refresh it here
+                R, J = problem.linearize(ta, qa, va, aa, cK, cC, cM, want_matrix=True)
+                F = None
             r_accepted = rnorm
-            dq = problem.solve(J, -R)
+            if reuse:
+                if F is None:
+                    F = problem.factorize(J)
+                dq = problem.substitute(F, -R)
+            else:
+                dq = problem.solve(J, -R)
             alpha = 1.0
             self._update(q1, v1, a1, dq, g, b, dt)
             dq_norm = float(np.max(np.abs(dq)))
