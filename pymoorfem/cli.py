@@ -91,10 +91,14 @@ def cmd_bench(args):
     elif args.case in ("capi", "fmu"):
         import runpy
         from pathlib import Path
-        script = Path(__file__).resolve().parents[1] / "benchmarks" / f"{args.case}_overhead.py"
-        if not script.exists():
-            raise SystemExit(f"{script} not found: run the benchmark from a checkout of pymoorfem")
-        result = runpy.run_path(str(script))["main"]()
+        folder = Path(__file__).resolve().parents[1] / "benchmarks"
+        scripts = {"capi": ["capi_overhead.py", "capi_rtf.py"], "fmu": ["fmu_overhead.py"]}[args.case]
+        result = {}
+        for name in scripts:
+            script = folder / name
+            if not script.exists():
+                raise SystemExit(f"{script} not found: run the benchmark from a checkout of pymoorfem")
+            result[name[:-3]] = runpy.run_path(str(script))["main"]()
     else:
         rows = bench.scaling(n_elements=args.elements, orders=args.orders)
         result = {"scaling": rows}
