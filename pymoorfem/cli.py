@@ -59,6 +59,11 @@ def _print(result, as_json: bool):
             if isinstance(v, dict):
                 print(" " * indent + f"{k}:")
                 show(v, indent + 2)
+            elif isinstance(v, list) and v and all(isinstance(x, dict) for x in v):
+                print(" " * indent + f"{k}:")
+                for i, x in enumerate(v):
+                    print(" " * (indent + 2) + f"- [{i}]")
+                    show(x, indent + 4)
             elif isinstance(v, float):
                 print(" " * indent + f"{k}: {v:.13g}")
             else:
