@@ -364,10 +364,16 @@ class System:
                     a[s:s + 3] = sp.acceleration
 
     def linearize(self, t, q, v, a, cK, cC, cM, want_matrix=True):
-        return self._solver.linearize(t, q, v, a, cK, cC, cM)
+        return self._solver.linearize(t, q, v, a, cK, cC, cM, want_matrix)
 
     def solve(self, J, rhs):
         return self._solver.solve(J, rhs)
+
+    def factorize(self, J):
+        return self._solver.factorize(J)
+
+    def substitute(self, F, rhs):
+        return self._solver.substitute(F, rhs)
 
     def force_scale(self, R) -> float:
         scale = self._element_load
@@ -739,7 +745,7 @@ class _SystemLinearAlgebra:
         self.point_rows = [np.array([3 * fp_index[pi] + c for _, pi in ends for c in range(3)], dtype=np.int64)
                            for ends in self.boundary]
 
-    def linearize(self, t, q, v, a, cK, cC, cM):
+    def linearize(self, t, q, v, a, cK, cC, cM, want_matrix=True):
         s = self.s
         R = self.R
         R[:] = 0.0
@@ -747,7 +753,7 @@ class _SystemLinearAlgebra:
             sl_slice = slice(sl.offset, sl.offset + sl.n_dof)
             n = sl.n_nodes
             Rl, _ = sl.cable.assemble(q[sl_slice].reshape(n, 3), v[sl_slice].reshape(n, 3), a[sl_slice].reshape(n, 3),
-                                      cK, cC, cM, R=self.line_R[k], ab=self.mats[k])
+                                      cK, cC, cM, R=self.line_R[k], ab=self.mats[k], want_matrix=want_matrix)
             R[sl_slice] = Rl
         g = s.environment.gravity
         rho = s.environment.water_density
@@ -775,73 +781,91 @@ class _SystemLinearAlgebra:
             self.point_jac[pi] = Jp
         return R, None
 
-    def solve(self, J, rhs):
+    def factorize(self, J=None):
+        """LU factors of every line's interior block and of the condensed free-point matrix."""
         s = self.s
-        dx = np.zeros(s.n_unknowns)
-        ys, Zs, KBIs = [], [], []
         n_fp = len(s._free_points)
-        fp_index = {pi: i for i, pi in enumerate(s._free_points)}
         A = np.zeros((3 * n_fp, 3 * n_fp))
-        b = np.zeros(3 * n_fp)
         for i, pi in enumerate(s._free_points):
-            u = s.points[pi].unknown
-            b[3 * i:3 * i + 3] = rhs[u:u + 3]
             A[3 * i:3 * i + 3, 3 * i:3 * i + 3] += self.point_jac[pi]
+        lines = []
+        zero_rhs = None
         for k, sl in enumerate(s.lines):
             kl = sl.cable.bandwidth
             K = self.mats[k]
             nd = sl.n_dof
-            bnd = self.boundary[k]
-            bdofs = self.bdofs[k]
-            if bnd:
-                # only interior unknowns within a bandwidth of the boundary couple to it
-                near = self.near[k]
-                KIB = band_get(K, kl, kl, near, bdofs)
-                KBI = band_get(K, kl, kl, bdofs, near)
-                KBB = band_get(K, kl, kl, bdofs, bdofs)
-            y = rhs[sl.offset:sl.offset + nd].copy()
             W = self.work[k]
             W[:, :] = K
-            band_constrain(W, y, self.not_interior[k], kl, kl)
+            if zero_rhs is None or zero_rhs.size != nd:
+                zero_rhs = np.zeros(nd)
+            band_constrain(W, zero_rhs, self.not_interior[k], kl, kl)
             pivoted = False
-            saved = W.copy()
             if band_factor_nopivot(W, kl, kl) != 0:
-                W[:, :] = saved
+                W[:, :] = K
+                band_constrain(W, zero_rhs, self.not_interior[k], kl, kl)
                 if band_factor_pivot(W, kl, kl, self.ipiv[k]) != 0:
                     raise np.linalg.LinAlgError(f"singular Jacobian of line {sl.id}")
                 pivoted = True
-            band_substitute(W, kl, kl, self.ipiv[k], pivoted, y)
-            if not bnd:
-                dx[sl.offset:sl.offset + nd] = y
-                continue
-            Z = np.zeros((nd, bdofs.size))
-            for c in range(bdofs.size):
-                col = np.zeros(nd)
-                col[near] = -KIB[:, c]
-                band_substitute(W, kl, kl, self.ipiv[k], pivoted, col)
-                Z[:, c] = col
-            ys.append((k, y))
-            Zs.append(Z)
-            # Schur contributions to the free-point equations
-            rows = self.point_rows[k]
-            A[np.ix_(rows, rows)] += KBB + KBI @ Z[near]
-            b[rows] -= KBI @ y[near]
-            KBIs.append((rows, bdofs))
+            entry = [W, pivoted, None, None]
+            if self.boundary[k]:
+                # only interior unknowns within a bandwidth of the boundary couple to it
+                near, bdofs = self.near[k], self.bdofs[k]
+                KIB = band_get(K, kl, kl, near, bdofs)
+                KBI = band_get(K, kl, kl, bdofs, near)
+                KBB = band_get(K, kl, kl, bdofs, bdofs)
+                Z = np.zeros((nd, bdofs.size))
+                for c in range(bdofs.size):
+                    col = np.zeros(nd)
+                    col[near] = -KIB[:, c]
+                    band_substitute(W, kl, kl, self.ipiv[k], pivoted, col)
+                    Z[:, c] = col
+                rows = self.point_rows[k]
+                A[np.ix_(rows, rows)] += KBB + KBI @ Z[near]
+                entry[2], entry[3] = Z, KBI
+            lines.append(entry)
         if n_fp:
-            dxp = np.linalg.solve(A, b)
+            import scipy.linalg
+            A = scipy.linalg.lu_factor(A)
+        return lines, A
+
+    def substitute(self, F, rhs):
+        """J⁻¹ rhs from :meth:`factorize`'s factors (prescribed ends stay put)."""
+        s = self.s
+        lines, A = F
+        dx = np.zeros(s.n_unknowns)
+        n_fp = len(s._free_points)
+        b = np.zeros(3 * n_fp)
+        for i, pi in enumerate(s._free_points):
+            u = s.points[pi].unknown
+            b[3 * i:3 * i + 3] = rhs[u:u + 3]
+        ys = []
+        for k, sl in enumerate(s.lines):
+            W, pivoted, Z, KBI = lines[k]
+            nd = sl.n_dof
+            kl = sl.cable.bandwidth
+            y = rhs[sl.offset:sl.offset + nd].copy()
+            y[self.not_interior[k]] = 0.0
+            band_substitute(W, kl, kl, self.ipiv[k], pivoted, y)
+            if Z is None:
+                dx[sl.offset:sl.offset + nd] = y
+            else:
+                b[self.point_rows[k]] -= KBI @ y[self.near[k]]
+                ys.append((k, y))
+        if n_fp:
+            import scipy.linalg
+            dxp = scipy.linalg.lu_solve(A, b)
             for i, pi in enumerate(s._free_points):
                 u = s.points[pi].unknown
                 dx[u:u + 3] = dxp[3 * i:3 * i + 3]
-            for (k, y), Z, (rows, bdofs) in zip(ys, Zs, KBIs):
+            for k, y in ys:
                 sl = s.lines[k]
+                Z = lines[k][2]
+                rows, bdofs = self.point_rows[k], self.bdofs[k]
                 dB = dxp[rows]
                 line_dx = y + Z @ dB
                 line_dx[bdofs] = dB
                 dx[sl.offset:sl.offset + sl.n_dof] = line_dx
-        # ends at prescribed points stay put; ends at free points were set with their point
-        for sl in s.lines:
-            for end, pi in ((0, sl.point_a), (1, sl.point_b)):
-                if s.points[pi].kind is not PointKind.FREE:
-                    e = sl.offset + (0 if end == 0 else sl.n_dof - 3)
-                    dx[e:e + 3] = 0.0
         return dx
+
+    def solve(self, J, rhs):
+        return self.substitute(self.factorize(J), rhs)
