@@ -51,7 +51,7 @@ from .fem.mesh import Mesh1D
 from .io import features
 from .io.model import (AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind)
 from .io.options import Material
-from .physics.cable import Cable
+from .physics.cable import Cable, CableStack
 from .physics.catenary import catenary_positions
 from .physics.environment import CurrentProfile, Environment
 from .physics.materials import (MaterialLaw, MoorDynLinear, SaintVenantKirchhoff, Tabulated,
@@ -299,6 +299,7 @@ class System:
             if sp.kind is PointKind.FREE:
                 self.free[sp.unknown:sp.unknown + 3] = True
         self._free_points = [i for i, sp in enumerate(self.points) if sp.kind is PointKind.FREE]
+        self.stack = CableStack([sl.cable for sl in self.lines])
         self._solver = _SystemLinearAlgebra(self)
         self.step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
                                    for sl in self.lines] + [1e-6])
@@ -520,16 +521,14 @@ class System:
     def _refresh_forces(self):
         """End reactions of every line at the current state, then point and body loads."""
         s = self.state
-        self._reactions = []
-        for sl in self.lines:
-            x = s.q[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
-            v = s.v[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
-            a = s.a[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
-            R, _ = sl.cable.assemble(x, v, a, want_matrix=False)
-            if not np.all(np.isfinite(R)):
-                raise NaNError(f"non-finite force in line {sl.id}", time=self.time)
-            # force of the line on its end points
-            self._reactions.append((-R[:3].copy(), -R[-3:].copy()))
+        nl = self._n_line_dof
+        R, _ = self.stack.assemble(s.q[:nl].reshape(-1, 3), s.v[:nl].reshape(-1, 3), s.a[:nl].reshape(-1, 3),
+                                   want_matrix=False)
+        if not np.all(np.isfinite(R)):
+            raise NaNError("non-finite line force", time=self.time)
+        # force of each line on its end points
+        self._reactions = [(-R[sl.offset:sl.offset + 3].copy(), -R[sl.offset + sl.n_dof - 3:sl.offset + sl.n_dof].copy())
+                           for sl in self.lines]
         g = self.environment.gravity
         rho = self.environment.water_density
         for sp in self.points:
@@ -705,56 +704,55 @@ class _StaticView:
 class _SystemLinearAlgebra:
     """Residual, Jacobian and the condensed solve of the whole system.
 
-    Each line's interior unknowns are eliminated with its banded LU; what remains is a small dense
-    system for the free points' unknowns (empty when there are none, and then every line is solved
-    on its own).
+    The lines' unknowns are stacked into one block-banded matrix (one assembly, one banded LU for all
+    lines); the unknowns of free points are condensed onto a small dense matrix (empty when there are
+    none).
     """
 
     def __init__(self, system: System):
         self.s = system
+        stack = system.stack
+        nl = system._n_line_dof
+        self.nl = nl
+        self.kl = stack.bandwidth
         self.R = np.zeros(system.n_unknowns)
-        self.mats = [sl.cable.new_matrix() for sl in system.lines]
-        self.work = [sl.cable.new_matrix() for sl in system.lines]
-        self.ipiv = [np.zeros(sl.n_dof, dtype=np.int64) for sl in system.lines]
-        self.line_R = [np.zeros(sl.n_dof) for sl in system.lines]
-        self.not_interior = []
-        self.boundary = []   # per line: list of (end, free-point index)
+        self.R_lines = np.zeros(nl)
+        self.mat = stack.new_matrix()
+        self.work = stack.new_matrix()
+        self.ipiv = np.zeros(nl, dtype=np.int64)
+        self.not_interior = np.zeros(nl, dtype=bool)
         for sl in system.lines:
-            mask = np.zeros(sl.n_dof, dtype=bool)
-            mask[:3] = True
-            mask[-3:] = True
-            self.not_interior.append(mask)
-            ends = []
-            for end, pi in ((0, sl.point_a), (1, sl.point_b)):
-                if system.points[pi].kind is PointKind.FREE:
-                    ends.append((end, pi))
-            self.boundary.append(ends)
-        self.point_jac = {}
-        self.near = []
-        for sl, ends in zip(system.lines, self.boundary):
-            kl = sl.cable.bandwidth
-            nd = sl.n_dof
-            rows = set()
-            for end, _ in ends:
-                lo, hi = (3, min(3 + kl, nd - 3)) if end == 0 else (max(nd - 3 - kl, 3), nd - 3)
-                rows.update(range(lo, hi))
-            self.near.append(np.array(sorted(rows), dtype=np.int64))
+            self.not_interior[sl.offset:sl.offset + 3] = True
+            self.not_interior[sl.offset + sl.n_dof - 3:sl.offset + sl.n_dof] = True
+        self._zero = np.zeros(nl)
         fp_index = {pi: i for i, pi in enumerate(system._free_points)}
-        self.bdofs = [np.array([d for end, _ in ends for d in (range(3) if end == 0 else range(sl.n_dof - 3, sl.n_dof))],
-                               dtype=np.int64) for sl, ends in zip(system.lines, self.boundary)]
-        self.point_rows = [np.array([3 * fp_index[pi] + c for _, pi in ends for c in range(3)], dtype=np.int64)
-                           for ends in self.boundary]
+        # per line attached to free points: its boundary unknowns, the interior unknowns near them
+        # (within a bandwidth: the only ones coupled to them) and the rows of the condensed matrix
+        self.boundary = []
+        for k, sl in enumerate(system.lines):
+            ends = [(end, pi) for end, pi in ((0, sl.point_a), (1, sl.point_b))
+                    if system.points[pi].kind is PointKind.FREE]
+            if not ends:
+                continue
+            nd, o = sl.n_dof, sl.offset
+            bdofs, near, rows = [], set(), []
+            for end, pi in ends:
+                local = range(3) if end == 0 else range(nd - 3, nd)
+                bdofs += [o + d for d in local]
+                lo, hi = (3, min(3 + self.kl, nd - 3)) if end == 0 else (max(nd - 3 - self.kl, 3), nd - 3)
+                near.update(o + r for r in range(lo, hi))
+                rows += [3 * fp_index[pi] + c for c in range(3)]
+            self.boundary.append((k, np.array(bdofs, dtype=np.int64), np.array(sorted(near), dtype=np.int64),
+                                  np.array(rows, dtype=np.int64)))
+        self.point_jac = {}
 
     def linearize(self, t, q, v, a, cK, cC, cM, want_matrix=True):
         s = self.s
+        nl = self.nl
         R = self.R
-        R[:] = 0.0
-        for k, sl in enumerate(s.lines):
-            sl_slice = slice(sl.offset, sl.offset + sl.n_dof)
-            n = sl.n_nodes
-            Rl, _ = sl.cable.assemble(q[sl_slice].reshape(n, 3), v[sl_slice].reshape(n, 3), a[sl_slice].reshape(n, 3),
-                                      cK, cC, cM, R=self.line_R[k], ab=self.mats[k], want_matrix=want_matrix)
-            R[sl_slice] = Rl
+        s.stack.assemble(q[:nl].reshape(-1, 3), v[:nl].reshape(-1, 3), a[:nl].reshape(-1, 3), cK, cC, cM,
+                         R=self.R_lines, ab=self.mat, want_matrix=want_matrix)
+        R[:nl] = self.R_lines
         g = s.environment.gravity
         rho = s.environment.water_density
         for pi in s._free_points:
@@ -782,89 +780,68 @@ class _SystemLinearAlgebra:
         return R, None
 
     def factorize(self, J=None):
-        """LU factors of every line's interior block and of the condensed free-point matrix."""
+        """LU factors of the lines' interior block and of the condensed free-point matrix."""
         s = self.s
+        kl = self.kl
+        K = self.mat
+        W = self.work
+        W[:, :] = K
+        band_constrain(W, self._zero, self.not_interior, kl, kl)
+        pivoted = False
+        if band_factor_nopivot(W, kl, kl) != 0:
+            W[:, :] = K
+            band_constrain(W, self._zero, self.not_interior, kl, kl)
+            if band_factor_pivot(W, kl, kl, self.ipiv) != 0:
+                raise np.linalg.LinAlgError("singular line Jacobian")
+            pivoted = True
         n_fp = len(s._free_points)
         A = np.zeros((3 * n_fp, 3 * n_fp))
         for i, pi in enumerate(s._free_points):
             A[3 * i:3 * i + 3, 3 * i:3 * i + 3] += self.point_jac[pi]
-        lines = []
-        zero_rhs = None
-        for k, sl in enumerate(s.lines):
-            kl = sl.cable.bandwidth
-            K = self.mats[k]
-            nd = sl.n_dof
-            W = self.work[k]
-            W[:, :] = K
-            if zero_rhs is None or zero_rhs.size != nd:
-                zero_rhs = np.zeros(nd)
-            band_constrain(W, zero_rhs, self.not_interior[k], kl, kl)
-            pivoted = False
-            if band_factor_nopivot(W, kl, kl) != 0:
-                W[:, :] = K
-                band_constrain(W, zero_rhs, self.not_interior[k], kl, kl)
-                if band_factor_pivot(W, kl, kl, self.ipiv[k]) != 0:
-                    raise np.linalg.LinAlgError(f"singular Jacobian of line {sl.id}")
-                pivoted = True
-            entry = [W, pivoted, None, None]
-            if self.boundary[k]:
-                # only interior unknowns within a bandwidth of the boundary couple to it
-                near, bdofs = self.near[k], self.bdofs[k]
-                KIB = band_get(K, kl, kl, near, bdofs)
-                KBI = band_get(K, kl, kl, bdofs, near)
-                KBB = band_get(K, kl, kl, bdofs, bdofs)
-                Z = np.zeros((nd, bdofs.size))
-                for c in range(bdofs.size):
-                    col = np.zeros(nd)
-                    col[near] = -KIB[:, c]
-                    band_substitute(W, kl, kl, self.ipiv[k], pivoted, col)
-                    Z[:, c] = col
-                rows = self.point_rows[k]
-                A[np.ix_(rows, rows)] += KBB + KBI @ Z[near]
-                entry[2], entry[3] = Z, KBI
-            lines.append(entry)
+        coupling = []
+        for k, bdofs, near, rows in self.boundary:
+            KIB = band_get(K, kl, kl, near, bdofs)
+            KBI = band_get(K, kl, kl, bdofs, near)
+            KBB = band_get(K, kl, kl, bdofs, bdofs)
+            Z = np.zeros((self.nl, bdofs.size))
+            for c in range(bdofs.size):
+                col = Z[:, c].copy()
+                col[near] = -KIB[:, c]
+                band_substitute(W, kl, kl, self.ipiv, pivoted, col)
+                Z[:, c] = col
+            A[np.ix_(rows, rows)] += KBB + KBI @ Z[near]
+            coupling.append((Z, KBI))
         if n_fp:
             import scipy.linalg
             A = scipy.linalg.lu_factor(A)
-        return lines, A
+        return pivoted, A, coupling
 
     def substitute(self, F, rhs):
         """J⁻¹ rhs from :meth:`factorize`'s factors (prescribed ends stay put)."""
         s = self.s
-        lines, A = F
+        pivoted, A, coupling = F
         dx = np.zeros(s.n_unknowns)
-        n_fp = len(s._free_points)
-        b = np.zeros(3 * n_fp)
-        for i, pi in enumerate(s._free_points):
-            u = s.points[pi].unknown
-            b[3 * i:3 * i + 3] = rhs[u:u + 3]
-        ys = []
-        for k, sl in enumerate(s.lines):
-            W, pivoted, Z, KBI = lines[k]
-            nd = sl.n_dof
-            kl = sl.cable.bandwidth
-            y = rhs[sl.offset:sl.offset + nd].copy()
-            y[self.not_interior[k]] = 0.0
-            band_substitute(W, kl, kl, self.ipiv[k], pivoted, y)
-            if Z is None:
-                dx[sl.offset:sl.offset + nd] = y
-            else:
-                b[self.point_rows[k]] -= KBI @ y[self.near[k]]
-                ys.append((k, y))
-        if n_fp:
+        y = rhs[:self.nl].copy()
+        y[self.not_interior] = 0.0
+        band_substitute(self.work, self.kl, self.kl, self.ipiv, pivoted, y)
+        dx[:self.nl] = y
+        if s._free_points:
             import scipy.linalg
+            n_fp = len(s._free_points)
+            b = np.zeros(3 * n_fp)
+            for i, pi in enumerate(s._free_points):
+                u = s.points[pi].unknown
+                b[3 * i:3 * i + 3] = rhs[u:u + 3]
+            for (k, bdofs, near, rows), (Z, KBI) in zip(self.boundary, coupling):
+                b[rows] -= KBI @ y[near]
             dxp = scipy.linalg.lu_solve(A, b)
             for i, pi in enumerate(s._free_points):
                 u = s.points[pi].unknown
                 dx[u:u + 3] = dxp[3 * i:3 * i + 3]
-            for k, y in ys:
-                sl = s.lines[k]
-                Z = lines[k][2]
-                rows, bdofs = self.point_rows[k], self.bdofs[k]
+            for (k, bdofs, near, rows), (Z, KBI) in zip(self.boundary, coupling):
                 dB = dxp[rows]
-                line_dx = y + Z @ dB
-                line_dx[bdofs] = dB
-                dx[sl.offset:sl.offset + sl.n_dof] = line_dx
+                dx[:self.nl] += Z @ dB
+                dx[bdofs] = dB
         return dx
 
     def solve(self, J, rhs):

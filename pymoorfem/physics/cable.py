@@ -30,7 +30,7 @@ from .loads import body_force, current_at, drag, inertia, seabed
 from .materials import axial_force, strain_energy_density
 from .section import LineSection
 
-__all__ = ["Cable", "assemble_cable"]
+__all__ = ["Cable", "CableStack", "assemble_cables"]
 
 # layout of the packed parameter vector handed to the compiled kernels
 P_EA, P_BA, P_LAW, P_M, P_MN, P_MT, P_CN, P_CT, P_STRETCHED, P_ZBED, P_KBED, P_CBED, P_SMOOTH, P_FB = range(14)
@@ -64,10 +64,14 @@ def internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, 
 
 
 @njit(cache=True, error_model="numpy")
-def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
-                   cK, cC, cM, want_matrix, R, ab, kl, ku):
-    """Residual ``R`` (3·n_nodes,) and, if ``want_matrix``, the combined Jacobian in ``ab`` (band)."""
-    ne, nq = wr.shape
+def assemble_cables(x, v, a, line_elements, conn, phi, dphi, wr, Jn, par, cx_all, cy_all, curve_offsets,
+                    cur_z, cur_u, cK, cC, cM, want_matrix, R, ab, kl, ku):
+    """Residual ``R`` and, if ``want_matrix``, the combined Jacobian in ``ab`` (band) of one or several
+    cables whose unknowns are stacked: cable k owns the elements line_elements[k]:line_elements[k+1]
+    (``conn`` holds global node numbers), the parameters ``par[k]`` and the curve
+    ``cx_all/cy_all[curve_offsets[k]:curve_offsets[k+1]]``. Cables never share a node, so the stacked
+    matrix is block-banded with the bandwidth of one cable."""
+    nq = wr.shape[1]
     npe = conn.shape[1]
     kv = kl + ku
     R[:] = 0.0
@@ -77,22 +81,7 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
         cK = 0.0
         cC = 0.0
         cM = 0.0
-    law = int(par[P_LAW])
-    ea = par[P_EA]
-    ba = par[P_BA]
-    m = par[P_M]
-    m_n = par[P_MN]
-    m_t = par[P_MT]
-    c_n = par[P_CN]
-    c_t = par[P_CT]
-    stretched = par[P_STRETCHED] != 0.0
-    z_bed = par[P_ZBED]
-    k_bed = par[P_KBED]
-    c_bed = par[P_CBED]
-    smooth = par[P_SMOOTH]
-    f_body = par[P_FB:P_FB + 3]
     has_current = cur_z.size > 1 or cur_u[0, 0] != 0.0 or cur_u[0, 1] != 0.0 or cur_u[0, 2] != 0.0
-    has_drag = c_n != 0.0 or c_t != 0.0
     xq = np.empty(3)
     vq = np.empty(3)
     aq = np.empty(3)
@@ -116,7 +105,35 @@ def assemble_cable(x, v, a, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u,
     nle = 3 * npe
     Re = np.empty(nle)
     Ke = np.empty((nle, nle))  # Ke[col, row]: each column contiguous, as the band
-    for e in range(ne):
+    for line in range(line_elements.size - 1):
+        _assemble_line(x, v, a, line_elements[line], line_elements[line + 1], conn, phi, dphi, wr, Jn,
+                       par[line], cx_all[curve_offsets[line]:curve_offsets[line + 1]],
+                       cy_all[curve_offsets[line]:curve_offsets[line + 1]], cur_z, cur_u, has_current,
+                       cK, cC, cM, want_matrix, R, ab, kv, nq, npe, nle, Re, Ke, xq, vq, aq, j, jd, t, U, dU,
+                       f_phi, f_psi, G_ss, G_pp, G_px, s_vr, s_w, s_f, s_Dvr, s_Dw, s_dfdt, pjd)
+
+
+@njit(cache=True, error_model="numpy")
+def _assemble_line(x, v, a, e0, e1, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u, has_current,
+                   cK, cC, cM, want_matrix, R, ab, kv, nq, npe, nle, Re, Ke, xq, vq, aq, j, jd, t, U, dU,
+                   f_phi, f_psi, G_ss, G_pp, G_px, s_vr, s_w, s_f, s_Dvr, s_Dw, s_dfdt, pjd):
+    """Elements e0…e1 of one cable (Eq. 48 at every quadrature point, scattered into R and ab)."""
+    law = int(par[P_LAW])
+    ea = par[P_EA]
+    ba = par[P_BA]
+    m = par[P_M]
+    m_n = par[P_MN]
+    m_t = par[P_MT]
+    c_n = par[P_CN]
+    c_t = par[P_CT]
+    stretched = par[P_STRETCHED] != 0.0
+    z_bed = par[P_ZBED]
+    k_bed = par[P_KBED]
+    c_bed = par[P_CBED]
+    smooth = par[P_SMOOTH]
+    f_body = par[P_FB:P_FB + 3]
+    has_drag = c_n != 0.0 or c_t != 0.0
+    for e in range(e0, e1):
         for i in range(nle):
             Re[i] = 0.0
             if want_matrix:
@@ -274,6 +291,8 @@ class Cable:
         object.__setattr__(self, "_cur_u", np.ascontiguousarray(env.current.velocity))
         p = self.basis.mesh.order
         object.__setattr__(self, "bandwidth", 3 * (p + 1) - 1)
+        object.__setattr__(self, "_elements", np.array([0, self.basis.mesh.n_elements], dtype=np.int64))
+        object.__setattr__(self, "_curves", np.array([0, self.section.material.curve_strain.size], dtype=np.int64))
 
     # ------------------------------------------------------------------ sizes
     @property
@@ -316,10 +335,11 @@ class Cable:
             R = np.empty(self.n_dof)
         if ab is None:
             ab = self.new_matrix() if want_matrix else np.zeros((1, 1), order="F")
-        assemble_cable(x, v, a, b.connectivity, b.phi, b.dphi_dr, b.weight_r, b.J_norm, self._par,
-                       self.section.material.curve_strain, self.section.material.curve_tension,
-                       self._cur_z, self._cur_u, float(cK), float(cC), float(cM), bool(want_matrix),
-                       R, ab, self.bandwidth, self.bandwidth)
+        mat = self.section.material
+        assemble_cables(x, v, a, self._elements, b.connectivity, b.phi, b.dphi_dr, b.weight_r, b.J_norm,
+                        self._par[None, :], mat.curve_strain, mat.curve_tension, self._curves,
+                        self._cur_z, self._cur_u, float(cK), float(cC), float(cM), bool(want_matrix),
+                        R, ab, self.bandwidth, self.bandwidth)
         return R, (ab if want_matrix else None)
 
     # ------------------------------------------------------------------ post-processing
@@ -384,3 +404,52 @@ class Cable:
         """∫ |j| dr = ∫ Λ |J| dr [m]."""
         f = self.fields(x)
         return float(np.sum(f["stretch"] * f["weight"]))
+
+
+class CableStack:
+    """Several cables whose nodal unknowns are stacked one after the other (a mooring system's lines),
+    assembled by one call of the compiled kernel into one residual and one block-banded matrix.
+
+    All cables must share the element order and the quadrature (the same bandwidth) and the
+    environment's current.
+    """
+
+    def __init__(self, cables):
+        cables = list(cables)
+        if not cables:
+            raise ValueError("a CableStack needs at least one cable")
+        first = cables[0]
+        for c in cables:
+            if c.bandwidth != first.bandwidth or c.basis.n_quad != first.basis.n_quad:
+                raise ValueError("the cables of a stack need the same element order and quadrature")
+        self.cables = cables
+        self.bandwidth = first.bandwidth
+        node_offsets = np.cumsum([0] + [c.n_nodes for c in cables])
+        self.node_offsets = node_offsets
+        self.n_nodes = int(node_offsets[-1])
+        self.n_dof = 3 * self.n_nodes
+        self._elements = np.cumsum([0] + [c.basis.mesh.n_elements for c in cables]).astype(np.int64)
+        self._conn = np.concatenate([c.basis.connectivity + off for c, off in zip(cables, node_offsets)])
+        self._phi = first.basis.phi
+        self._dphi = np.concatenate([c.basis.dphi_dr for c in cables])
+        self._wr = np.concatenate([c.basis.weight_r for c in cables])
+        self._Jn = np.concatenate([c.basis.J_norm for c in cables])
+        self._par = np.stack([c._par for c in cables])
+        self._cx = np.concatenate([c.section.material.curve_strain for c in cables])
+        self._cy = np.concatenate([c.section.material.curve_tension for c in cables])
+        self._curves = np.cumsum([0] + [c.section.material.curve_strain.size for c in cables]).astype(np.int64)
+        self._cur_z, self._cur_u = first._cur_z, first._cur_u
+
+    def new_matrix(self) -> np.ndarray:
+        return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
+
+    def assemble(self, x, v, a, cK=1.0, cC=0.0, cM=0.0, R=None, ab=None, want_matrix=True):
+        """As :meth:`Cable.assemble` for the stacked nodal arrays (n_nodes, 3)."""
+        if R is None:
+            R = np.empty(self.n_dof)
+        if ab is None:
+            ab = self.new_matrix() if want_matrix else np.zeros((1, 1), order="F")
+        assemble_cables(x, v, a, self._elements, self._conn, self._phi, self._dphi, self._wr, self._Jn, self._par,
+                        self._cx, self._cy, self._curves, self._cur_z, self._cur_u, float(cK), float(cC),
+                        float(cM), bool(want_matrix), R, ab, self.bandwidth, self.bandwidth)
+        return R, (ab if want_matrix else None)
