@@ -115,40 +115,47 @@ def mode_study(frequencies=(0.6, 0.8), modes=((5, 5), (5, 3), (5, 10), (8, 8))) 
     return rows
 
 
-def benchmark(frequency: float = 0.6, cycles: int = 200) -> dict:
+def benchmark(frequency: float = 0.6, cycles: int = 200, repeats: int = 3) -> dict:
     """Wall time of the same 200-cycle Table 2 case in GNL-FEM and GNL-ANA (M = N = 5), one process.
 
-    GNL-FEM: 100 quadratic elements, Δt = 1/(100 f_p), E1 at the fairlead recorded every step.
-    GNL-ANA: RK4 (compiled loop) at the paper's Δt ≈ 1e-3 s, and at Δt = 1/(100 f_p) (the FEM's step;
-    E1(2 f_p) changes by < 1e-4 relative, the RK4 stability limit of the 5th axial mode is ≈ 0.02 s),
-    E1 at the fairlead every step.  The ANA is warmed up first (numba compilation excluded); the FEM's
-    kernels are compiled on import of the case.
+    GNL-FEM: 100 quadratic elements, Δt = 1/(100 f_p), generalised-α, E1 at the fairlead every step.
+    GNL-ANA: RK4 (compiled loop) at the paper's Δt ≈ 1e-3 s, and at Δt = 1/(100 f_p), the FEM's step
+    (E1(2 f_p) changes by < 2e-4 relative; the RK4 stability limit of the 5th axial mode, ≈ 21 Hz, is
+    Δt ≈ 0.02 s), E1 at the fairlead every step.  Both are compiled before timing; each time is the
+    best of ``repeats`` runs (the machine is shared: the best run is the least disturbed).
 
     Returns
     -------
     dict
-        ``fem_s``, ``ana_paper_dt_s``, ``ana_fem_dt_s`` [s], the speed ratios, and the E1(2 f_p) of each.
+        ``fem_s``, ``ana_paper_dt_s``, ``ana_fem_dt_s`` [s] (best of ``repeats``), all runs
+        (``*_runs_s``), the speed ratios ``speedup_paper_dt`` and ``speedup_fem_dt`` and the E1(2 f_p)
+        of each.
     """
-    # warm-up of both (compilation)
     taut_fem.strain_point(frequency, cycles=2, window_cycles=1, ramp_cycles=1, probes=(1.0,))
-    t0 = time.perf_counter()
-    fem = taut_fem.strain_point(frequency, cycles=cycles, window_cycles=cycles // 2, probes=(1.0,))
-    fem_s = time.perf_counter() - t0
+    runs = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fem = taut_fem.strain_point(frequency, cycles=cycles, window_cycles=cycles // 2, probes=(1.0,))
+        runs.append(time.perf_counter() - t0)
+    fem_s = min(runs)
     rom = TautLineROM(TautLineParameters(), 5, 5)
     ex = FairleadExcitation(0.1, frequency, 10)
-    out = {"frequency": frequency, "cycles": cycles, "fem_s": fem_s, "fem_e1_2fp": fem["e1_2fp"][0],
-           "fem_newton_per_step": fem["newton_per_step"]}
+    out = {"frequency": frequency, "cycles": cycles, "fem_s": fem_s, "fem_runs_s": runs,
+           "fem_e1_2fp": fem["e1_2fp"][0], "fem_newton_per_step": fem["newton_per_step"]}
     for tag, spc in (("paper_dt", taut_ana._step(frequency)[1]), ("fem_dt", 100)):
         dt = 1.0 / (spc * frequency)
         rom.simulate(ex, 2 / frequency, dt=dt)
-        t0 = time.perf_counter()
-        res = rom.simulate(ex, cycles / frequency, dt=dt)
-        e1 = res.principal_strain([rom.params.length])[:, 0]
-        wall = time.perf_counter() - t0
-        out[f"ana_{tag}_s"] = wall
+        runs = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            res = rom.simulate(ex, cycles / frequency, dt=dt)
+            e1 = res.principal_strain([rom.params.length])[:, 0]
+            runs.append(time.perf_counter() - t0)
+        out[f"ana_{tag}_s"] = min(runs)
+        out[f"ana_{tag}_runs_s"] = runs
         out[f"ana_{tag}_dt"] = dt
         out[f"ana_{tag}_e1_2fp"] = amplitude_at(e1[-spc * (cycles // 2):], dt, 2 * frequency)
-        out[f"speedup_{tag}"] = fem_s / wall
+        out[f"speedup_{tag}"] = fem_s / min(runs)
     return out
 
 

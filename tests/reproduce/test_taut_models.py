@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from pymoorfem.cases import linear_frequency
 from pymoorfem.reproduce import taut_ana, taut_fem
 from pymoorfem.sweeps import run_sweep
 
@@ -40,4 +41,7 @@ def test_gnl_ana_agrees_with_gnl_fem_below_first_frequency():
     t_f, u_f = np.asarray(fem["series"]["t"]), np.asarray(fem["series"]["u@0.5"])
     u_a = np.interp(t_f, ana["series"]["t"], ana["series"]["u@0.5"])
     assert np.max(np.abs(u_a - u_f)) < 0.02 * np.max(np.abs(u_f))
-    assert np.max(np.abs(u_f)) == pytest.approx(0.05, rel=0.3)  # about a_p/2 (quasi-static chord)
+    # the linear string driven at one end: u(Z) = a_p sin(kZ)/sin(kL0), kL0 = π f_p/f1' with the SVK
+    # f1' = f1 √(1 + ε0/2) (f1 of Eq. 53); at Z = L0/2: 0.068 m (the quasi-static chord gives 0.05 m)
+    kl = np.pi * 0.2 / (linear_frequency(1, 0.01) * np.sqrt(1.005))
+    assert np.max(np.abs(u_f)) == pytest.approx(0.1 * np.sin(kl / 2) / np.sin(kl), rel=0.02)
