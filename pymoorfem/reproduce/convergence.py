@@ -3,9 +3,11 @@
 * Setup 1 (Fig. 5): the pre-stretched line (ε₀ = 0.01) released from u₀ = [a_p sin(πr/L₀), ε₀ r]
   (a_p = 0.1 m) with both ends held, Δt = 10⁻⁶ s, error after 1000 steps.
 * Setup 2 (Fig. 6): the fairlead moved as u_FL = [a_p sin(2π f_p t), ε₀ L₀] (f_p = 0.8 Hz),
-  Δt = 1/(500 f_p), error after two cycles. The line starts straight with the velocity of the
-  quasi-static lift a_p ω (Z/L₀) (GNL-ANA's U₀, Eq. 49), so that the motion starts smoothly: an
-  impulsive start sends a kink down the line and caps every rate near 1.
+  Δt = 1/(500 f_p), error after two cycles. The line starts at rest and the fairlead amplitude grows
+  over the first cycle as u⁴(35 − 84u + 70u² − 20u³) (u = t f_p), so that the motion starts with three
+  vanishing time derivatives. An abrupt start is not compatible with the line at rest: a start with a
+  jump in velocity sends a kink down the line (every rate ≈ 1), and even a start with the velocity of
+  the linear lift a_p ω Z/L₀ leaves a jump in the third derivative that caps p = 3 near 3.2.
 * Fig. 7: Δt-refinement of setup 2 with 2000 linear elements, T/Δt ∈ {10 … 160}.
 
 Errors are L²(Ω_r) norms of the displacement against a reference solution (N = 320, p = 3 in space;
@@ -19,7 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cases import TAUT, linear_frequency, taut_fairlead_motion, taut_line
+from ..cases import TAUT, linear_frequency, taut_line
+from ..ends import PrescribedEnd
 
 log = logging.getLogger(__name__)
 
@@ -28,8 +31,16 @@ EPS0 = 0.01
 F_P = 0.8
 
 
+def _exact_newton(line):
+    """Newton to the round-off level at every step (a convergence study must not measure its tolerance)."""
+    line.problem.step_tolerance = 0.0
+    line.integrator.reuse_jacobian = False
+    line.integrator.rtol = 1e-10
+    return line
+
+
 def _release(order, n_elements, dt=1e-6, n_steps=1000):
-    line = taut_line(order, n_elements, EPS0, rtol=1e-10)
+    line = _exact_newton(taut_line(order, n_elements, EPS0, rtol=1e-10))
     X = line.cable.basis.X_nodes
     r = X[:, 2]
     x0 = X.copy()
@@ -41,16 +52,36 @@ def _release(order, n_elements, dt=1e-6, n_steps=1000):
     return line
 
 
+def _smooth_start(t):
+    """s(u) = u⁴(35 − 84u + 70u² − 20u³) over the first period (u = t f_p), and its two derivatives [1/s]."""
+    T = 1.0 / F_P
+    if t >= T:
+        return 1.0, 0.0, 0.0
+    u = t / T
+    s = u ** 4 * (35 - 84 * u + 70 * u ** 2 - 20 * u ** 3)
+    ds = 140 * u ** 3 * (1 - u) ** 3 / T
+    dds = 420 * u ** 2 * (1 - u) ** 2 * (1 - 2 * u) / T ** 2
+    return s, ds, dds
+
+
+def fairlead_motion(t):
+    """u_FL = [a_p s(t) sin(2π f_p t), ε₀ L₀] with the C³ start s of :func:`_smooth_start`."""
+    s, ds, dds = _smooth_start(t)
+    w = 2 * np.pi * F_P
+    sn, cs = np.sin(w * t), np.cos(w * t)
+    top = TAUT["length"] * (1.0 + EPS0)
+    pos = np.array([A_P * s * sn, 0.0, top])
+    vel = np.array([A_P * (ds * sn + s * w * cs), 0.0, 0.0])
+    acc = np.array([A_P * (dds * sn + 2 * ds * w * cs - s * w * w * sn), 0.0, 0.0])
+    return pos, vel, acc
+
+
 def _fairlead(order, n_elements, dt, cycles=2.0):
-    line = taut_line(order, n_elements, EPS0, fairlead=taut_fairlead_motion(A_P, F_P, EPS0), rtol=1e-10)
+    line = _exact_newton(taut_line(order, n_elements, EPS0, fairlead=PrescribedEnd(fairlead_motion)))
     X = line.cable.basis.X_nodes
     x0 = X.copy()
     x0[:, 2] *= 1.0 + EPS0
-    # start with the velocity of the quasi-static lift U₀ = a_p (Z/L₀) sin(ωt) (the GNL-ANA lift,
-    # Eq. 49): without it the fairlead's velocity jumps at t = 0 and a kink travels down the line
-    v0 = np.zeros_like(X)
-    v0[:, 0] = A_P * 2 * np.pi * F_P * X[:, 2] / TAUT["length"]
-    line.set_state(x0, v0)
+    line.set_state(x0)
     n_steps = int(round(cycles / (F_P * dt)))
     for _ in range(n_steps):
         line.step(dt)
@@ -72,13 +103,19 @@ def fitted_rate(sizes, errors) -> float:
     return float(np.polyfit(np.log(sizes), np.log(errors), 1)[0])
 
 
-def h_refinement(setup: str, orders=(1, 2, 3), n_elements=None, reference=(320, 3)) -> dict:
-    """Errors and fitted rates of setup ``'release'`` or ``'fairlead'`` under h-refinement per order p."""
+def h_refinement(setup: str, orders=(1, 2, 3), n_elements=None, reference=(320, 3),
+                 steps_per_period: int = 500) -> dict:
+    """Errors and fitted rates of setup ``'release'`` or ``'fairlead'`` under h-refinement per order p.
+
+    ``steps_per_period`` sets the fairlead setup's Δt = T/steps (the paper: 500). At the paper's Δt the
+    time-integration error (~1e-6 m, not the same on every mesh because each resolves other modes)
+    reaches the cubic elements' spatial error near N = 40 and flattens their curve.
+    """
     if setup == "release":
         run = lambda p, n: _release(p, n)
         n_elements = n_elements or {1: [2, 4, 8, 16, 32, 64], 2: [2, 4, 8, 16, 32], 3: [2, 4, 8, 16]}
     elif setup == "fairlead":
-        run = lambda p, n: _fairlead(p, n, 1.0 / (500 * F_P))
+        run = lambda p, n: _fairlead(p, n, 1.0 / (steps_per_period * F_P))
         n_elements = n_elements or {p: [10, 20, 40, 80, 160] for p in orders}
     else:
         raise ValueError(setup)
