@@ -20,7 +20,7 @@ def test_moving_fairlead_rates():
 
 
 def test_time_step_rate_is_two():
-    res = c.dt_refinement(n_elements=400, steps_per_period=(20, 40, 80), reference=320)
+    res = c.dt_refinement(n_elements=200, steps_per_period=(40, 80, 160), reference=640)
     assert abs(res["rate"] - 2.0) <= 0.3, res
 
 
