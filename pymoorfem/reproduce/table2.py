@@ -13,13 +13,27 @@ unit reference length on the transverse/normal velocity, d = √(4A/π); see
 
 ``ratio`` is GNL-ANA / GNL-FEM (the paper prints |ANA/FEM − 1|).
 
-Measured here (200 cycles): GNL-FEM 2.946e-7, 3.901e-5, 2.747e-6, 4.163e-5 (paper 2.94e-7, 3.66e-5,
-2.75e-6, 4.09e-5); GNL-ANA 2.993e-7, 3.708e-5, 2.953e-6, 4.337e-5 (paper 3.04e-7, 3.90e-5, 2.51e-6,
-3.57e-5).  The GNL-ANA column of the paper is not reproduced at 0.6 and 0.8 Hz (+18 %, +21 %); the
-damping cannot be the cause (C_d = 0 or 0.02 changes E1(2 f_p) at 0.6 Hz by < 0.1 %), while the
-number of *axial* modes moves it by tens of per cent (M = 5: N = 3 gives 2.51e-6 at 0.6 Hz but
-8.0e-5 at 0.8 Hz; N = 10 gives 2.75e-6 and 3.91e-5): the fairlead strain of a sine-series w
-converges slowly in N.  See :func:`mode_study`.
+Measured here (200 cycles, the paper's Δt = 1/(100 f_p)): GNL-FEM 2.946e-7, 3.901e-5, 2.747e-6,
+4.163e-5 (paper 2.94e-7, 3.66e-5, 2.75e-6, 4.09e-5: +0.2, +6.6, −0.1, +1.8 %); GNL-ANA 2.993e-7,
+3.708e-5, 2.953e-6, 4.337e-5 (paper 3.04e-7, 3.90e-5, 2.51e-6, 3.57e-5: −1.5, −4.9, +17.6, +21.5 %).
+
+Which model is off, and by how much (see :func:`time_step_study` and :func:`mode_study`):
+
+* GNL-FEM at Δt = 1/(100 f_p) is not converged in time near resonance: halving Δt twice gives
+  (Richardson) 2.941e-7, 3.672e-5, 2.752e-6, 3.894e-5, i.e. −0.2, −5.9, +0.2, −6.5 % from the paper's
+  step (generalised-α with ρ∞ = 0 has the largest period error of the family: ρ∞ = 1 gives 3.71e-5 at
+  0.4 Hz).  The paper's GNL-FEM column is within 0.3 % of these converged values at 0.2, 0.4 and
+  0.6 Hz (−4.8 % at 0.8 Hz).
+* GNL-ANA (M = N = 5) against the converged GNL-FEM: +1.8, +1.0, +7.3, +11.4 %: the error of the
+  truncated modal basis grows with the frequency, as the paper says, but it is an over-estimate
+  here and an under-estimate in the paper (−8.7, −12.7 % at 0.6, 0.8 Hz).  With more modes GNL-ANA
+  converges to GNL-FEM (M = N = 12: 2.954e-7, 3.681e-5, 2.812e-6, 3.979e-5).
+* The damping is not the cause of the difference from the paper's GNL-ANA: at 0.6 Hz, C_d = 0 or
+  0.02, or the drag on the velocity relative to the moving chord (without the lift), change
+  E1(2 f_p) by < 0.1 %; at 0.8 Hz C_d ∈ {0, 0.02} gives 4.03e-5, 4.27e-5.  The fairlead strain is,
+  on the other hand, sensitive to the number of *axial* modes (M = 5, N = 3: 2.51e-6 at 0.6 Hz but
+  8.0e-5 at 0.8 Hz; N = 10: 2.75e-6, 3.91e-5): the paper's GNL-ANA column probably reflects details
+  of its modal basis that are not published.
 """
 from __future__ import annotations
 
@@ -34,7 +48,7 @@ from ..rom import FairleadExcitation, TautLineParameters, TautLineROM, amplitude
 from ..sweeps import run_sweep
 from . import taut_ana, taut_fem
 
-__all__ = ["run", "benchmark", "mode_study", "PAPER"]
+__all__ = ["run", "benchmark", "mode_study", "time_step_study", "PAPER"]
 
 logger = logging.getLogger(__name__)
 
@@ -112,6 +126,34 @@ def mode_study(frequencies=(0.6, 0.8), modes=((5, 5), (5, 3), (5, 10), (8, 8))) 
             res = rom.simulate(FairleadExcitation(0.1, fp, 10), 200 / fp, dt=dt)
             e1 = res.principal_strain([rom.params.length])[-100 * spc:, 0]
             rows.append({"M": m, "N": n, "f_p": fp, "e1_2fp": amplitude_at(e1, dt, 2 * fp)})
+    return rows
+
+
+def _fem_dt_point(frequency: float, steps_per_cycle: int, cycles: int, window_cycles: int) -> dict:
+    r = taut_fem.strain_point(frequency, cycles=cycles, window_cycles=window_cycles,
+                              steps_per_cycle=steps_per_cycle, probes=(1.0,), series_cycles=0)
+    return {"e1_2fp": r["e1_2fp"][0], "wall_time": r["wall_time"]}
+
+
+def time_step_study(frequencies=FREQUENCIES, steps_per_cycle=(100, 200, 400), cycles: int = 100,
+                    window_cycles: int = 50, executor: str = "process", cache_dir=None) -> list:
+    """GNL-FEM E1(2 f_p) at the fairlead against the time step Δt = 1/(S f_p), S ∈ ``steps_per_cycle``.
+
+    100 cycles, the last 50 analysed (within 0.5 % of 200/100 at the paper's step).  The last entry of
+    each row is the Richardson extrapolation of the two finest steps for a second-order scheme,
+    e(S_max) + (e(S_max) − e(S_max/2))/3.
+
+    Returns a list of dicts ``{"f_p", "steps_per_cycle": [...], "e1_2fp": [...], "extrapolated"}``.
+    """
+    pts = [{"frequency": f, "steps_per_cycle": s, "cycles": cycles, "window_cycles": window_cycles}
+           for f in frequencies for s in steps_per_cycle]
+    res = run_sweep(_fem_dt_point, pts, executor=executor, cache_dir=cache_dir, progress=False, max_workers=2)
+    rows = []
+    k = len(steps_per_cycle)
+    for i, f in enumerate(frequencies):
+        e = [r["e1_2fp"] for r in res[i * k:(i + 1) * k]]
+        rows.append({"f_p": f, "steps_per_cycle": list(steps_per_cycle), "e1_2fp": e,
+                     "extrapolated": e[-1] + (e[-1] - e[-2]) / 3.0 if k > 1 else e[-1]})
     return rows
 
 
