@@ -24,6 +24,14 @@ vertex of the parabola through the best point and its two neighbours in log ampl
 is zoomed on its own peaks.  ``quick=True``: ε0 = 0.01, a_p = 0.1 m only, coarse points 0.8, 1.0,
 1.2, the first peak only, 40 cycles (last 20 analysed).
 
+Measured (full sweep, 536 points per model)
+-------------------------------------------
+GNL-FEM peaks for ε0 = 0.01, a_p = 0.1 m: 1.020, 2.064, 3.111, 4.159 (paper 1.01, 2.02, 3.09, 4.16);
+GNL-ANA 1.021, 2.069, 3.144, 4.195.  The first peak moves to 1.039, 1.081, 1.157 for a_p = 0.2, 0.4,
+0.8 m (ε0 = 0.01) and to 1.019, 1.030, 1.053 for ε0 = 0.04; the higher peaks shift more.  No peak at
+f_p/f1 = 2.62 appears for ε0 = 0.04 (the paper's unexplained one).  Wall time 18.5 min on the
+2 shared cores (other jobs were running).
+
 Execution
 ---------
 All points go through :func:`pymoorfem.sweeps.run_sweep`: a local process pool by default, a Dask

@@ -33,6 +33,12 @@ Single-sided amplitude with a rectangular window over exactly the last ``window_
 (:func:`pymoorfem.rom.amplitude_spectrum`): with an integer number of steps per cycle 2 f_p falls on
 a bin and no harmonic of f_p leaks.
 
+Time step
+---------
+Δt = 1/(100 f_p) is the paper's step; near resonance it is not converged: halving it twice moves
+E1(2 f_p) by −5.9 % (0.4 Hz) and −6.5 % (0.8 Hz), by < 0.2 % at 0.2 and 0.6 Hz
+(:func:`pymoorfem.reproduce.table2.time_step_study`).
+
 ``quick=True`` runs 40 cycles and analyses the last 20: the numbers then carry a little of the
 transient near resonance (±1.5 % at 0.4/0.8 Hz) and are indicative only.
 """
