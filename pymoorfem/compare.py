@@ -92,8 +92,8 @@ def compare(input_path, harmonics=(), series=None, t_end: float = 60.0, dt: floa
                                   "moordyn": float(ref.static_segment_tensions[i, 0])},
             "static_anchor_N": {"pymoorfem": float(ours.static_segment_tensions[i, 1]),
                                 "moordyn": float(ref.static_segment_tensions[i, 1])},
-            "static_fairlead_rel_diff": float(ours.static_segment_tensions[i, 0] / ref.static_segment_tensions[i, 0]
-                                              - 1.0),
+            "static_fairlead_rel_diff": (float(ours.static_segment_tensions[i, 0] / ref.static_segment_tensions[i, 0]
+                                               - 1.0) if ref.static_segment_tensions[i, 0] > 0 else None),
             "Pd_fairlead": difference_measure(ours.fairlead[k, i], ref.fairlead[k, i]),
             "Pd_anchor": difference_measure(ours.anchor[k, i], ref.anchor[k, i]),
         })
