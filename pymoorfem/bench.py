@@ -125,6 +125,19 @@ def _repo_case(relative: str):
 OC4 = "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
 
 
+def _best_static(module, path, motion, repeats: int = 3) -> float:
+    """Best of a few Create + Init (the static solve) [s], after the first one in the process."""
+    best = np.inf
+    x, xd = motion(0.0)
+    for _ in range(repeats + 1):
+        t0 = time.perf_counter()
+        s = module.Create(str(path))
+        module.Init(s, list(x), list(xd))
+        best = min(best, time.perf_counter() - t0)
+        module.Close(s)
+    return best
+
+
 def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period: float = 10.0) -> dict:
     """The OC4 three-line system: static solve, then ``t_end`` s of harmonic platform surge coupled at
     ``dt`` (a typical OpenFAST step), pymoorfem against MoorDyn with the file's settings (dtM = 1e-3 s)."""
@@ -146,16 +159,18 @@ def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period
         text = open(path).read().replace("------------------------ OUTPUTS", "1 disableOutput\n"
                                                                               "------------------------ OUTPUTS")
         open(path, "w").write(text)
+        static = _best_static(pm, path, motion)
         ours = run_driver(pm, path, motion, t_end, dt)
-        out.update({"static_s": ours.init_s, "wall_s": ours.wall_s, "ms_per_step": 1e3 * ours.wall_s * dt / t_end,
+        out.update({"static_s": static, "wall_s": ours.wall_s, "ms_per_step": 1e3 * ours.wall_s * dt / t_end,
                     "real_time_factor": t_end / ours.wall_s})
         try:
             import moordyn as md
         except ImportError:
             return out
         with stdout_to_stderr():
+            md_static = _best_static(md, path, motion)
             ref = run_driver(md, path, motion, t_end, dt)
-    out.update({"moordyn_static_s": ref.init_s, "moordyn_wall_s": ref.wall_s,
-                "moordyn_real_time_factor": t_end / ref.wall_s, "static_ratio": ours.init_s / ref.init_s,
+    out.update({"moordyn_static_s": md_static, "moordyn_wall_s": ref.wall_s,
+                "moordyn_real_time_factor": t_end / ref.wall_s, "static_ratio": static / md_static,
                 "ratio": ours.wall_s / ref.wall_s})
     return out

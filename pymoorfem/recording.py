@@ -142,8 +142,9 @@ class OutputFiles:
     """The .out files of a system, created and written with MoorDyn's timing.
 
     MoorDyn creates the line and body files at Create and the main file at Init; a row follows Init
-    (t = 0) and every Step, throttled by ``dtOut``. With ``enabled=False`` nothing is written.
-    The same main-file rows are kept as arrays in :attr:`recorder` (``as_arrays()``).
+    (t = 0) and every Step, throttled by ``dtOut``. With ``enabled=False`` (or ``disableOutput 1``)
+    nothing is evaluated or written. The same main-file rows are kept as arrays in :attr:`recorder`
+    (``as_arrays()``).
     """
 
     def __init__(self, system, enabled: bool = True):
@@ -180,10 +181,10 @@ class OutputFiles:
         self.write(0.0, 0.0)
 
     def write(self, t: float, dt: float):
+        if not self.enabled:  # disableOutput: MoorDyn evaluates nothing either
+            return
         values = self.evaluator.values()
         self.recorder.append(t, values, dt=dt)
-        if not self.enabled:
-            return
         if self.main is not None:
             self.main.write(t, values, dt=dt)
         for i, w in self.line_writers.items():

@@ -299,6 +299,7 @@ class System:
             if sp.kind is PointKind.FREE:
                 self.free[sp.unknown:sp.unknown + 3] = True
         self._free_points = [i for i, sp in enumerate(self.points) if sp.kind is PointKind.FREE]
+        self._constrained_index = np.flatnonzero(~self.free)
         self.stack = CableStack([sl.cable for sl in self.lines])
         self._solver = _SystemLinearAlgebra(self)
         self.step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
@@ -377,11 +378,11 @@ class System:
         return self._solver.substitute(F, rhs)
 
     def force_scale(self, R) -> float:
-        scale = self._element_load
-        c = ~self.free
-        if np.any(c):
-            scale = max(scale, float(np.max(np.abs(R[c]))))
-        return scale
+        """Largest support reaction, or the load on one element [N]."""
+        c = self._constrained_index
+        if c.size:
+            return max(self._element_load, float(np.max(np.abs(R[c]))))
+        return self._element_load
 
     # ------------------------------------------------------------------ MoorDyn life cycle
     def init(self, x=None, xd=None, solve_static: bool = True):
