@@ -18,7 +18,7 @@ from .ends import ForceEnd, PrescribedEnd
 from .errors import ConvergenceError, ParameterError
 from .fem.banded import (band_constrain, band_factor_nopivot, band_factor_pivot, band_lu_solve, band_solve,
                          band_substitute)
-from .physics.cable import Cable
+from .physics.cable import Cable, CableStack
 from .physics.catenary import catenary_positions
 from .physics.materials import MaterialLaw, SaintVenantKirchhoff
 from .solvers.generalised_alpha import GeneralisedAlpha, State
@@ -45,9 +45,11 @@ class LineProblem:
             if isinstance(end, PrescribedEnd):
                 self.free[3 * node:3 * node + 3] = False
         self.constrained = ~self.free
+        self.free_index = np.flatnonzero(self.free)
         self._R = np.empty(3 * n)
         self._ab = cable.new_matrix()
         self._work = cable.new_matrix()
+        self.end_stack = CableStack([cable])
         self._ipiv = np.zeros(3 * n, dtype=np.int64)
         self._zeros = np.zeros((n, 3))
         self._last = None
@@ -387,8 +389,11 @@ class LineSolver:
         more accurate than the stress at the end of the last element). At a force end it is the
         applied force.
         """
-        R = self.residual()
+        st = self.state
         n = self.cable.n_nodes
+        # only the end elements contribute to the end nodes' residual
+        R = self.problem.end_stack.end_residual(st.q.reshape(n, 3), st.v.reshape(n, 3), st.a.reshape(n, 3))
+        self.problem._apply_end_forces(R, st.t)
         out = []
         for end, node in zip(self.problem.ends, (0, n - 1)):
             if isinstance(end, ForceEnd):

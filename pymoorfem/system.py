@@ -300,7 +300,9 @@ class System:
                 self.free[sp.unknown:sp.unknown + 3] = True
         self._free_points = [i for i, sp in enumerate(self.points) if sp.kind is PointKind.FREE]
         self._constrained_index = np.flatnonzero(~self.free)
+        self.free_index = np.flatnonzero(self.free)
         self.stack = CableStack([sl.cable for sl in self.lines])
+        self._end_R = np.zeros(self.stack.n_dof)
         self._solver = _SystemLinearAlgebra(self)
         self.step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
                                    for sl in self.lines] + [1e-6])
@@ -523,8 +525,8 @@ class System:
         """End reactions of every line at the current state, then point and body loads."""
         s = self.state
         nl = self._n_line_dof
-        R, _ = self.stack.assemble(s.q[:nl].reshape(-1, 3), s.v[:nl].reshape(-1, 3), s.a[:nl].reshape(-1, 3),
-                                   want_matrix=False)
+        R = self.stack.end_residual(s.q[:nl].reshape(-1, 3), s.v[:nl].reshape(-1, 3), s.a[:nl].reshape(-1, 3),
+                                    self._end_R)
         if not np.all(np.isfinite(R)):
             raise NaNError("non-finite line force", time=self.time)
         # force of each line on its end points

@@ -439,6 +439,19 @@ class CableStack:
         self._cy = np.concatenate([c.section.material.curve_tension for c in cables])
         self._curves = np.cumsum([0] + [c.section.material.curve_strain.size for c in cables]).astype(np.int64)
         self._cur_z, self._cur_u = first._cur_z, first._cur_u
+        # the end elements of every cable alone: the residual at an end node only sums its own element,
+        # so the end reactions need one or two elements per cable, not all of them
+        ends = []
+        for k in range(len(cables)):
+            e0, e1 = int(self._elements[k]), int(self._elements[k + 1])
+            ends.append([e0] if e1 - e0 == 1 else [e0, e1 - 1])
+        idx = np.array([e for pair in ends for e in pair], dtype=np.int64)
+        self._end_elements = np.cumsum([0] + [len(pair) for pair in ends]).astype(np.int64)
+        self._end_conn = np.ascontiguousarray(self._conn[idx])
+        self._end_dphi = np.ascontiguousarray(self._dphi[idx])
+        self._end_wr = np.ascontiguousarray(self._wr[idx])
+        self._end_Jn = np.ascontiguousarray(self._Jn[idx])
+        self._no_matrix = np.zeros((1, 1), order="F")
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
@@ -453,3 +466,13 @@ class CableStack:
                         self._cx, self._cy, self._curves, self._cur_z, self._cur_u, float(cK), float(cC),
                         float(cM), bool(want_matrix), R, ab, self.bandwidth, self.bandwidth)
         return R, (ab if want_matrix else None)
+
+    def end_residual(self, x, v, a, R=None):
+        """The residual at every cable's end nodes [N] (entries of other nodes are partial sums): the
+        kernel over the end elements only, for the end reactions without a full assembly."""
+        if R is None:
+            R = np.empty(self.n_dof)
+        assemble_cables(x, v, a, self._end_elements, self._end_conn, self._phi, self._end_dphi, self._end_wr,
+                        self._end_Jn, self._par, self._cx, self._cy, self._curves, self._cur_z, self._cur_u,
+                        0.0, 0.0, 0.0, False, R, self._no_matrix, self.bandwidth, self.bandwidth)
+        return R

@@ -128,7 +128,9 @@ class GeneralisedAlpha:
         cC = (1.0 - af) * g / (b * dt)
         cM = (1.0 - am) / (b * dt * dt)
         ta = state.t + (1.0 - af) * dt
-        free = problem.free
+        free_index = getattr(problem, "free_index", None)
+        if free_index is None:
+            free_index = np.flatnonzero(problem.free)
         xtol = getattr(problem, "step_tolerance", 0.0)
         previous = np.inf
         r_accepted = np.inf
@@ -139,15 +141,17 @@ class GeneralisedAlpha:
         reuse = self.reuse_jacobian and hasattr(problem, "factorize")
         F = None
         for it in range(self.max_iterations + 1):
-            qa = (1.0 - af) * q1 + af * q0
-            va = (1.0 - af) * v1 + af * v0
+            if af == 0.0:  # ρ∞ = 0: the balance is taken at t_{n+1} itself
+                qa, va = q1, v1
+            else:
+                qa = (1.0 - af) * q1 + af * q0
+                va = (1.0 - af) * v1 + af * v0
             aa = (1.0 - am) * a1 + am * a0
             if reuse:
                 R, J = problem.linearize(ta, qa, va, aa, cK, cC, cM, want_matrix=F is None)
             else:
                 R, J = problem.linearize(ta, qa, va, aa, cK, cC, cM)
-            rfree = np.abs(R[free])
-            rnorm = float(rfree.max()) if rfree.size else 0.0
+            rnorm = float(np.max(np.abs(R[free_index]))) if free_index.size else 0.0
             if not np.isfinite(rnorm):
                 raise NaNError("non-finite residual in a generalised-α step", time=t1)
             history.append(rnorm)
