@@ -155,11 +155,14 @@ def run(out=None, quick: bool = False) -> dict:
     if quick:
         res = {
             "release": h_refinement("release", n_elements={1: [4, 8, 16], 2: [4, 8, 16], 3: [4, 8]}, reference=(96, 3)),
-            "fairlead": h_refinement("fairlead", n_elements={p: [10, 20, 40] for p in (1, 2, 3)}, reference=(160, 3)),
-            "dt": dt_refinement(n_elements=400, steps_per_period=(10, 20, 40), reference=160),
+            "fairlead": h_refinement("fairlead", n_elements={1: [10, 20, 40], 2: [8, 16, 32], 3: [6, 12, 24]},
+                                     reference=(120, 3), steps_per_period=2000),
+            "dt": dt_refinement(n_elements=200, steps_per_period=(40, 80, 160), reference=640),
         }
     else:
-        res = {"release": h_refinement("release"), "fairlead": h_refinement("fairlead"), "dt": dt_refinement()}
+        # the paper's meshes; Δt = T/2000 rather than T/500 for the moving fairlead (see h_refinement)
+        res = {"release": h_refinement("release"), "fairlead": h_refinement("fairlead", steps_per_period=2000),
+               "dt": dt_refinement()}
     res["frequency"] = first_frequency()
     res["rates"] = {
         "release": {p: v["rate"] for p, v in res["release"]["orders"].items()},
