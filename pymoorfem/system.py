@@ -544,10 +544,10 @@ class System:
                 u = self.environment.current.at([sp.position[2]])[0] - sp.velocity
                 f = f + 0.5 * rho * sp.cda * np.linalg.norm(u) * u
             sp.net_force = f
-        for b in self.bodies:
+        for k, b in enumerate(self.bodies):
             F = np.zeros(6)
             for sp in self.points:
-                if sp.kind is PointKind.BODY and sp.body == self.bodies.index(b):
+                if sp.kind is PointKind.BODY and sp.body == k:
                     F[:3] += sp.net_force
                     F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
             b.force = F
