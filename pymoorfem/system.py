@@ -302,6 +302,10 @@ class System:
         self._constrained_index = np.flatnonzero(~self.free)
         self.free_index = np.flatnonzero(self.free)
         self.stack = CableStack([sl.cable for sl in self.lines])
+        g, rho = self.environment.gravity, self.environment.water_density
+        # each point's own constant load: its constant force plus buoyancy minus weight [N]
+        self._point_loads = [sp.force_const + np.array([0.0, 0.0, (rho * sp.volume - sp.mass) * g])
+                             for sp in self.points]
         self._end_R = np.zeros(self.stack.n_dof)
         self._solver = _SystemLinearAlgebra(self)
         self.step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
@@ -532,12 +536,11 @@ class System:
         # force of each line on its end points
         self._reactions = [(-R[sl.offset:sl.offset + 3].copy(), -R[sl.offset + sl.n_dof - 3:sl.offset + sl.n_dof].copy())
                            for sl in self.lines]
-        g = self.environment.gravity
         rho = self.environment.water_density
-        for sp in self.points:
-            f = sp.force_const + np.array([0.0, 0.0, (rho * sp.volume - sp.mass) * g])
+        for sp, f0 in zip(self.points, self._point_loads):
+            f = f0.copy()
             for li, end in sp.attached:
-                f = f + self._reactions[li][end]
+                f += self._reactions[li][end]
             if sp.kind is PointKind.BODY:
                 f = f - sp.mass * sp.acceleration
             if sp.kind is PointKind.FREE and sp.cda > 0:
