@@ -61,6 +61,7 @@ from .physics.rigid import attached_point_kinematics, rotation
 from .physics.section import LineSection
 from .solvers.generalised_alpha import GeneralisedAlpha, State
 from .solvers.newton import NewtonOptions, damped_newton
+from .stack_step import CompiledStackStep
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -177,6 +178,9 @@ class System:
                                        seabed_smoothing=opts.pmf_seabed_smoothing, current=current)
         self._build_bodies()
         self._build_points()
+        self._coupled_bodies = [b for b in self.bodies if b.dof is not None]
+        self._coupled_points = [p for p in self.points if p.kind is PointKind.COUPLED]
+        self._body_points = [p for p in self.points if p.kind is PointKind.BODY]
         self._build_lines()
         self.n_coupled_dof = sum(6 for b in self.bodies if b.kind in (BodyKind.COUPLED, BodyKind.COUPLED_PINNED)) \
             + 3 * sum(1 for p in self.points if p.kind is PointKind.COUPLED)
@@ -312,6 +316,21 @@ class System:
                                    for sl in self.lines] + [1e-6])
         self._element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
                                   / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
+        # every line end in unknown order, with the point it follows
+        self._end_slots = [(sl.offset + (0 if end == 0 else sl.n_dof - 3), pi)
+                           for sl in self.lines for end, pi in ((0, sl.point_a), (1, sl.point_b))]
+        self._end_rows = np.array([r + c for r, _ in self._end_slots for c in range(3)], dtype=np.int64)
+        # which line ends load which point: net point force = constant load + incidence @ end forces
+        self._incidence = np.zeros((len(self.points), len(self._end_slots)))
+        for k, (_, pi) in enumerate(self._end_slots):
+            self._incidence[pi, k] = 1.0
+        self._point_loads = np.array(self._point_loads).reshape(len(self.points), 3)
+        #: with no free point the unknowns are the lines' alone and a step is one compiled call
+        #: (``GeneralisedAlpha`` hands it over); otherwise the Python loop with the condensed solve
+        self.compiled_step = None
+        if not self._free_points:
+            self.compiled_step = CompiledStackStep(self.stack, self._constrained_index, self._prescribed_ends,
+                                                   self._element_load, self.step_tolerance).step
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
@@ -336,24 +355,31 @@ class System:
         return self._x_start + self._xd * tau, self._xd, self._acc
 
     def _update_objects(self, t):
-        """Poses of coupled bodies, positions of coupled and body points at time t."""
+        """Poses of coupled bodies, positions of coupled and body points at time t.
+
+        The objects' arrays are views into the coupled vectors of this call (never written in place)."""
         x, xd, acc = self._coupled_at(t)
-        for b in self.bodies:
-            if b.dof is not None:
-                b.pose = x[b.dof:b.dof + 6].copy()
-                b.rates = xd[b.dof:b.dof + 6].copy()
-                b.accelerations = acc[b.dof:b.dof + 6].copy()
-        for p in self.points:
-            if p.kind is PointKind.COUPLED:
-                p.position = x[p.dof:p.dof + 3].copy()
-                p.velocity = xd[p.dof:p.dof + 3].copy()
-                p.acceleration = acc[p.dof:p.dof + 3].copy()
-            elif p.kind is PointKind.BODY:
-                b = self.bodies[p.body]
-                p.position, p.velocity, p.acceleration = attached_point_kinematics(
-                    b.pose, b.rates, b.accelerations, p.offset)
+        for b in self._coupled_bodies:
+            b.pose = x[b.dof:b.dof + 6]
+            b.rates = xd[b.dof:b.dof + 6]
+            b.accelerations = acc[b.dof:b.dof + 6]
+        for p in self._coupled_points:
+            p.position = x[p.dof:p.dof + 3]
+            p.velocity = xd[p.dof:p.dof + 3]
+            p.acceleration = acc[p.dof:p.dof + 3]
+        for p in self._body_points:
+            b = self.bodies[p.body]
+            p.position, p.velocity, p.acceleration = attached_point_kinematics(
+                b.pose, b.rates, b.accelerations, p.offset)
 
     # ------------------------------------------------------------------ problem protocol
+    def _prescribed_ends(self, t):
+        """Positions, velocities and accelerations of every line end at t, in unknown order."""
+        self._update_objects(t)
+        pts = [self.points[pi] for _, pi in self._end_slots]
+        return (np.concatenate([p.position for p in pts]), np.concatenate([p.velocity for p in pts]),
+                np.concatenate([p.acceleration for p in pts]))
+
     def prescribe(self, t, q, v, a):
         """Line ends at fixed, coupled and body points follow them; ends at free points copy the point."""
         self._update_objects(t)
@@ -531,35 +557,34 @@ class System:
         nl = self._n_line_dof
         R = self.stack.end_residual(s.q[:nl].reshape(-1, 3), s.v[:nl].reshape(-1, 3), s.a[:nl].reshape(-1, 3),
                                     self._end_R)
-        if not np.all(np.isfinite(R)):
+        # force of each line on its end points, (line, end, 3)
+        ends = -R[self._end_rows]
+        if not np.all(np.isfinite(ends)):
             raise NaNError("non-finite line force", time=self.time)
-        # force of each line on its end points
-        self._reactions = [(-R[sl.offset:sl.offset + 3].copy(), -R[sl.offset + sl.n_dof - 3:sl.offset + sl.n_dof].copy())
-                           for sl in self.lines]
+        ends = ends.reshape(len(self.lines), 2, 3)
+        self._reactions = ends
+        net = self._point_loads + self._incidence @ ends.reshape(-1, 3)
         rho = self.environment.water_density
-        for sp, f0 in zip(self.points, self._point_loads):
-            f = f0.copy()
-            for li, end in sp.attached:
-                f += self._reactions[li][end]
+        for i, sp in enumerate(self.points):
+            f = net[i]
             if sp.kind is PointKind.BODY:
                 f = f - sp.mass * sp.acceleration
-            if sp.kind is PointKind.FREE and sp.cda > 0:
-                u = self.environment.current.at([sp.position[2]])[0] - sp.velocity
-                f = f + 0.5 * rho * sp.cda * np.linalg.norm(u) * u
-            sp.net_force = f
-        for k, b in enumerate(self.bodies):
-            F = np.zeros(6)
-            for sp in self.points:
-                if sp.kind is PointKind.BODY and sp.body == k:
-                    F[:3] += sp.net_force
-                    F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
-            b.force = F
-        for sp in self.points:
-            if sp.kind is PointKind.FREE:
+            elif sp.kind is PointKind.FREE:
                 u = sp.unknown
                 sp.position = self.state.q[u:u + 3].copy()
                 sp.velocity = self.state.v[u:u + 3].copy()
                 sp.acceleration = self.state.a[u:u + 3].copy()
+                if sp.cda > 0:
+                    w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
+                    f = f + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
+            sp.net_force = f
+        for k, b in enumerate(self.bodies):
+            F = np.zeros(6)
+            for sp in self._body_points:
+                if sp.body == k:
+                    F[:3] += sp.net_force
+                    F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
+            b.force = F
 
     def forces(self) -> np.ndarray:
         """f: the loads on the coupled objects, in MoorDyn's coupled-DOF order [N, N·m]."""
@@ -627,7 +652,7 @@ class System:
 
     def line_end_forces(self, i: int) -> tuple[np.ndarray, np.ndarray]:
         """Force [N] of line index i on its end points A and B (support reactions)."""
-        return self._reactions[i]
+        return self._reactions[i][0].copy(), self._reactions[i][1].copy()
 
     def fast_tensions(self, n_lines: int):
         """GetFASTtens: fairlead horizontal/vertical and anchor horizontal/vertical tension per line."""

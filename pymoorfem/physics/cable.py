@@ -26,9 +26,10 @@ from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
 from .environment import Environment
 from .kinematics import stretch_and_tangent
-from .loads import body_force, current_at, drag, inertia, seabed
+from .loads import current_at, drag, inertia, seabed
 from .materials import axial_force, strain_energy_density
 from .section import LineSection
+from .vec3 import ZERO9, axpy, dot, identity, madd, mscale, outer, scale
 
 __all__ = ["Cable", "CableStack", "assemble_cables"]
 
@@ -38,29 +39,22 @@ N_PAR = P_FB + 3
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss, pjd):
-    """Axial force N t of the material law plus internal damping BA·Λ̇, weighted by dr (``w``)."""
+def internal_force(jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC):
+    """Axial force N t of the material law plus internal damping BA·Λ̇, weighted by dr (``w``).
+
+    Returns (N, f_ψ, G_ψψ)."""
     N_el, kN = axial_force(law, ea, cx, cy, lam)
-    tjd = t[0] * jd[0] + t[1] * jd[1] + t[2] * jd[2]
-    lam_dot = tjd / J
-    N = N_el + ba * lam_dot
-    for c in range(3):
-        f_psi[c] += w * N * t[c]
+    tjd = dot(t, jd)
+    N = N_el + ba * tjd / J
+    f_psi = scale(w * N, t)
     if cK == 0.0 and cC == 0.0:
-        return N
+        return N, f_psi, ZERO9
     # ∂(N t)/∂j = (kN/|J|) t tᵀ + (N/|j|)(I − t tᵀ) + (BA/(|j||J|)) t ⊗ (I − t tᵀ) j̇ ;  ∂/∂j̇ = (BA/|J|) t tᵀ
-    for d in range(3):
-        pjd[d] = jd[d] - tjd * t[d]
-    a1 = kN / J
-    a2 = N / jn
-    a3 = ba / (jn * J)
-    a4 = ba / J
-    for c in range(3):
-        for d in range(3):
-            delta = 1.0 if c == d else 0.0
-            tt = t[c] * t[d]
-            G_ss[c, d] += w * (cK * (a1 * tt + a2 * (delta - tt) + a3 * t[c] * pjd[d]) + cC * a4 * tt)
-    return N
+    pjd = axpy(-tjd, t, jd)
+    tt = outer(t, t)
+    G = madd(cK * kN / J - cK * N / jn + cC * ba / J, tt, identity(cK * N / jn))
+    G = madd(cK * ba / (jn * J), outer(t, pjd), G)
+    return N, f_psi, mscale(w, G)
 
 
 @njit(cache=True, error_model="numpy")
@@ -71,9 +65,6 @@ def assemble_cables(x, v, a, line_elements, conn, phi, dphi, wr, Jn, par, cx_all
     (``conn`` holds global node numbers), the parameters ``par[k]`` and the curve
     ``cx_all/cy_all[curve_offsets[k]:curve_offsets[k+1]]``. Cables never share a node, so the stacked
     matrix is block-banded with the bandwidth of one cable."""
-    nq = wr.shape[1]
-    npe = conn.shape[1]
-    kv = kl + ku
     R[:] = 0.0
     if want_matrix:
         ab[:, :] = 0.0
@@ -82,42 +73,24 @@ def assemble_cables(x, v, a, line_elements, conn, phi, dphi, wr, Jn, par, cx_all
         cC = 0.0
         cM = 0.0
     has_current = cur_z.size > 1 or cur_u[0, 0] != 0.0 or cur_u[0, 1] != 0.0 or cur_u[0, 2] != 0.0
-    xq = np.empty(3)
-    vq = np.empty(3)
-    aq = np.empty(3)
-    j = np.empty(3)
-    jd = np.empty(3)
-    t = np.empty(3)
-    U = np.zeros(3)
-    dU = np.zeros(3)
-    f_phi = np.empty(3)
-    f_psi = np.empty(3)
-    G_ss = np.empty((3, 3))
-    G_pp = np.empty((3, 3))
-    G_px = np.empty((3, 3))
-    s_vr = np.empty(3)
-    s_w = np.empty(3)
-    s_f = np.empty(3)
-    s_Dvr = np.empty((3, 3))
-    s_Dw = np.empty((3, 3))
-    s_dfdt = np.empty((3, 3))
-    pjd = np.empty(3)
-    nle = 3 * npe
+    nle = 3 * conn.shape[1]
     Re = np.empty(nle)
     Ke = np.empty((nle, nle))  # Ke[col, row]: each column contiguous, as the band
+    G = np.empty((3, 9))       # G_ψψ, G_φφ, G_φψ of one quadrature point
     for line in range(line_elements.size - 1):
+        c0, c1 = curve_offsets[line], curve_offsets[line + 1]
         _assemble_line(x, v, a, line_elements[line], line_elements[line + 1], conn, phi, dphi, wr, Jn,
-                       par[line], cx_all[curve_offsets[line]:curve_offsets[line + 1]],
-                       cy_all[curve_offsets[line]:curve_offsets[line + 1]], cur_z, cur_u, has_current,
-                       cK, cC, cM, want_matrix, R, ab, kv, nq, npe, nle, Re, Ke, xq, vq, aq, j, jd, t, U, dU,
-                       f_phi, f_psi, G_ss, G_pp, G_px, s_vr, s_w, s_f, s_Dvr, s_Dw, s_dfdt, pjd)
+                       par[line], cx_all[c0:c1], cy_all[c0:c1], cur_z, cur_u, has_current,
+                       cK, cC, cM, want_matrix, R, ab, kl + ku, Re, Ke, G)
 
 
 @njit(cache=True, error_model="numpy")
 def _assemble_line(x, v, a, e0, e1, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z, cur_u, has_current,
-                   cK, cC, cM, want_matrix, R, ab, kv, nq, npe, nle, Re, Ke, xq, vq, aq, j, jd, t, U, dU,
-                   f_phi, f_psi, G_ss, G_pp, G_px, s_vr, s_w, s_f, s_Dvr, s_Dw, s_dfdt, pjd):
+                   cK, cC, cM, want_matrix, R, ab, kv, Re, Ke, G):
     """Elements e0…e1 of one cable (Eq. 48 at every quadrature point, scattered into R and ab)."""
+    nq = wr.shape[1]
+    npe = conn.shape[1]
+    nle = 3 * npe
     law = int(par[P_LAW])
     ea = par[P_EA]
     ba = par[P_BA]
@@ -131,59 +104,73 @@ def _assemble_line(x, v, a, e0, e1, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z,
     k_bed = par[P_KBED]
     c_bed = par[P_CBED]
     smooth = par[P_SMOOTH]
-    f_body = par[P_FB:P_FB + 3]
+    f_body = (par[P_FB], par[P_FB + 1], par[P_FB + 2])
     has_drag = c_n != 0.0 or c_t != 0.0
+    U = (0.0, 0.0, 0.0)
+    dU = (0.0, 0.0, 0.0)
     for e in range(e0, e1):
         for i in range(nle):
             Re[i] = 0.0
             if want_matrix:
                 for k in range(nle):
                     Ke[i, k] = 0.0
+        first = conn[e, 0]
         for q in range(nq):
             w = wr[e, q]
             J = Jn[e, q]
             dm = w * J
-            for c in range(3):
-                xq[c] = 0.0
-                vq[c] = 0.0
-                aq[c] = 0.0
-                j[c] = 0.0
-                jd[c] = 0.0
-            first = conn[e, 0]
+            x0 = x1 = x2 = v0 = v1 = v2 = a0 = a1 = a2 = 0.0
+            j0 = j1 = j2 = jd0 = jd1 = jd2 = 0.0
             for k in range(npe):
                 node = conn[e, k]
                 ph = phi[q, k]
                 ps = dphi[e, q, k]
-                for c in range(3):
-                    xq[c] += ph * x[node, c]
-                    vq[c] += ph * v[node, c]
-                    aq[c] += ph * a[node, c]
-                    # differences within the element keep x' free of cancellation (Σψ_a = 0)
-                    j[c] += ps * (x[node, c] - x[first, c])
-                    jd[c] += ps * (v[node, c] - v[first, c])
-            lam, jn = stretch_and_tangent(j, J, t)
-            for c in range(3):
-                f_phi[c] = 0.0
-                f_psi[c] = 0.0
-                for d in range(3):
-                    G_ss[c, d] = 0.0
-                    G_pp[c, d] = 0.0
-                    G_px[c, d] = 0.0
-            internal_force(j, jd, J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC, f_psi, G_ss, pjd)
-            inertia(aq, t, jn, m, m_n, m_t, dm, cK, cM, f_phi, G_pp, G_px)
-            body_force(f_body, dm, f_phi)
-            seabed(xq[2], vq[2], z_bed, k_bed, c_bed, smooth, dm, cK, cC, f_phi, G_pp)
+                x0 += ph * x[node, 0]
+                x1 += ph * x[node, 1]
+                x2 += ph * x[node, 2]
+                v0 += ph * v[node, 0]
+                v1 += ph * v[node, 1]
+                v2 += ph * v[node, 2]
+                a0 += ph * a[node, 0]
+                a1 += ph * a[node, 1]
+                a2 += ph * a[node, 2]
+                # differences within the element keep x' free of cancellation (Σψ_a = 0)
+                j0 += ps * (x[node, 0] - x[first, 0])
+                j1 += ps * (x[node, 1] - x[first, 1])
+                j2 += ps * (x[node, 2] - x[first, 2])
+                jd0 += ps * (v[node, 0] - v[first, 0])
+                jd1 += ps * (v[node, 1] - v[first, 1])
+                jd2 += ps * (v[node, 2] - v[first, 2])
+            vq = (v0, v1, v2)
+            lam, jn, t = stretch_and_tangent((j0, j1, j2), J)
+            _, f_psi, G_ss = internal_force((jd0, jd1, jd2), J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC)
+            f_phi, G_pp, G_px = inertia((a0, a1, a2), t, jn, m, m_n, m_t, dm, cK, cM)
+            f_phi = axpy(-dm, f_body, f_phi)                           # weight and buoyancy (Eqs. 19–20)
+            fz, gzz = seabed(x2, v2, z_bed, k_bed, c_bed, smooth, dm, cK, cC)
+            f_phi = (f_phi[0], f_phi[1], f_phi[2] + fz)
             if has_drag:
                 if has_current:
-                    current_at(xq[2], cur_z, cur_u, U, dU)
-                drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC, f_phi, G_pp, G_px,
-                     s_vr, s_w, s_f, s_Dvr, s_Dw, s_dfdt)
+                    U, dU = current_at(x2, cur_z, cur_u)
+                fd, Gd_pp, Gd_px = drag(vq, U, dU, t, lam, jn, J, c_n, c_t, stretched, dm, cK, cC)
+                f_phi = axpy(1.0, fd, f_phi)
+                if want_matrix:
+                    G_pp = madd(1.0, Gd_pp, G_pp)
+                    G_px = madd(1.0, Gd_px, G_px)
             for ka in range(npe):
                 pa = phi[q, ka]
                 sa = dphi[e, q, ka]
-                for c in range(3):
-                    Re[3 * ka + c] += pa * f_phi[c] + sa * f_psi[c]
-                if want_matrix:
+                Re[3 * ka] += pa * f_phi[0] + sa * f_psi[0]
+                Re[3 * ka + 1] += pa * f_phi[1] + sa * f_psi[1]
+                Re[3 * ka + 2] += pa * f_phi[2] + sa * f_psi[2]
+            if want_matrix:
+                for i in range(9):
+                    G[0, i] = G_ss[i]
+                    G[1, i] = G_pp[i]
+                    G[2, i] = G_px[i]
+                G[1, 8] += gzz
+                for ka in range(npe):
+                    pa = phi[q, ka]
+                    sa = dphi[e, q, ka]
                     for kb in range(npe):
                         pb = phi[q, kb]
                         sb = dphi[e, q, kb]
@@ -192,7 +179,8 @@ def _assemble_line(x, v, a, e0, e1, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z,
                         px = pa * sb
                         for d in range(3):
                             for c in range(3):
-                                Ke[3 * kb + d, 3 * ka + c] += ss * G_ss[c, d] + pp * G_pp[c, d] + px * G_px[c, d]
+                                Ke[3 * kb + d, 3 * ka + c] += ss * G[0, 3 * c + d] + pp * G[1, 3 * c + d] \
+                                    + px * G[2, 3 * c + d]
         # scatter the element's residual and (transposed) matrix into the band
         base = 3 * conn[e, 0]
         for i in range(nle):
@@ -210,17 +198,14 @@ def cable_fields(x, v, conn, phi, dphi, wr, Jn, par, cx, cy, out):
     ne, nq = wr.shape
     npe = conn.shape[1]
     law = int(par[P_LAW])
-    j = np.empty(3)
-    jd = np.empty(3)
-    t = np.empty(3)
     for e in range(ne):
+        first = conn[e, 0]
         for q in range(nq):
             J = Jn[e, q]
-            j[:] = 0.0
-            jd[:] = 0.0
-            vq = np.zeros(3)
-            xq = np.zeros(3)
-            first = conn[e, 0]
+            j = [0.0, 0.0, 0.0]
+            jd = [0.0, 0.0, 0.0]
+            vq = [0.0, 0.0, 0.0]
+            xq = [0.0, 0.0, 0.0]
             for k in range(npe):
                 node = conn[e, k]
                 for c in range(3):
@@ -228,7 +213,7 @@ def cable_fields(x, v, conn, phi, dphi, wr, Jn, par, cx, cy, out):
                     jd[c] += dphi[e, q, k] * (v[node, c] - v[first, c])
                     vq[c] += phi[q, k] * v[node, c]
                     xq[c] += phi[q, k] * x[node, c]
-            lam, jn = stretch_and_tangent(j, J, t)
+            lam, jn, t = stretch_and_tangent((j[0], j[1], j[2]), J)
             N_el, _ = axial_force(law, par[P_EA], cx, cy, lam)
             lam_dot = (t[0] * jd[0] + t[1] * jd[1] + t[2] * jd[2]) / J
             out[e, q, 0] = lam

@@ -19,14 +19,11 @@ __all__ = ["stretch_and_tangent", "green_strain", "engineering_strain"]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def stretch_and_tangent(j, J_norm, t):
-    """Write the unit tangent t = j/|j| into ``t`` and return (Λ, |j|)."""
+def stretch_and_tangent(j, J_norm):
+    """Stretch, |j| and unit tangent of the deformed tangent ``j`` (a 3-tuple): (Λ, |j|, t)."""
     jn = np.sqrt(j[0] * j[0] + j[1] * j[1] + j[2] * j[2])
     inv = 1.0 / jn
-    t[0] = j[0] * inv
-    t[1] = j[1] * inv
-    t[2] = j[2] * inv
-    return jn / J_norm, jn
+    return jn / J_norm, jn, (j[0] * inv, j[1] * inv, j[2] * inv)
 
 
 def green_strain(stretch):

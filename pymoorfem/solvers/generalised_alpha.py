@@ -21,7 +21,10 @@ The integrator sees a problem through four members (it never sees physics):
 ``force_scale(R)``; optionally ``factorize(J) -> F`` and ``substitute(F, rhs) -> dq`` (with a
 ``want_matrix`` keyword on ``linearize``) to reuse a factorisation within a step; optionally ``step_tolerance``, a correction size below which a Newton
 correction that is also ten times smaller than the one before ends the step without another
-residual evaluation (what remains after it is of the order of its square).
+residual evaluation (what remains after it is of the order of its square); optionally
+``compiled_step(integrator, state, dt) -> State``, the whole step compiled for that problem with this
+integrator's coefficients and settings (it must behave as :meth:`GeneralisedAlpha.step`: same
+iterates, ``last_iterations`` set, ConvergenceError/NaNError raised).
 """
 from __future__ import annotations
 
@@ -116,6 +119,9 @@ class GeneralisedAlpha:
         """Advance ``state`` by ``dt`` [s]; returns the new state (``state`` is not modified)."""
         if not (dt > 0 and np.isfinite(dt)):
             raise ParameterError("dt", dt, "a positive, finite time step [s]")
+        compiled = getattr(problem, "compiled_step", None)
+        if compiled is not None:
+            return compiled(self, state, dt)
         am, af, g, b = self.alpha_m, self.alpha_f, self.gamma, self.beta
         q0, v0, a0 = state.q, state.v, state.a
         t1 = state.t + dt

@@ -18,6 +18,12 @@ def test_relocated_library_finds_the_enclosing_venv(tmp_path):
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", "--system-site-packages", str(venv)],
                    check=True)
+    # the new venv sees the base interpreter's packages; let it also see this environment's (numba,
+    # scipy, … may live only here), as a venv layered on this one would
+    import sysconfig
+    site = venv / "lib" / f"python{sys.version_info[0]}.{sys.version_info[1]}" / "site-packages"
+    paths = {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]}
+    (site / "_pymoorfem_test_parent_env.pth").write_text("\n".join(sorted(paths)) + "\n")
     lib = build_capi(venv / "lib" / "moordyn-capi", python="")
     include = lib.parent.parent / "include"
     exe = tmp_path / "md_host"

@@ -1,0 +1,198 @@
+"""One generalised-α step of a stack of cables whose end nodes are prescribed, compiled whole.
+
+This is :meth:`pymoorfem.solvers.generalised_alpha.GeneralisedAlpha.step` (same predictor, balance at
+the α-levels, Newton with the factorised Jacobian of the first iterate reused while it contracts by
+10, halving back-tracks, the residual and correction-size tests) for the one problem where the
+Python loop costs more than the arithmetic: the lines of a mooring system with every end on a fixed,
+coupled or body point (a host's coupled step, every 10 ms or so). Everything between the predictor
+and the converged state is one compiled call, assembly (:func:`pymoorfem.physics.cable.assemble_cables`)
+and banded LU included. Problems with other unknowns (free points) take the Python loop.
+
+``tests/system/test_compiled_step.py`` checks that both give the same states.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .errors import ConvergenceError, NaNError
+from .fem.banded import band_constrain, band_factor_nopivot, band_factor_pivot, band_substitute
+from .physics.cable import CableStack, assemble_cables
+from .solvers.generalised_alpha import GeneralisedAlpha, State
+
+__all__ = ["CompiledStackStep"]
+
+#: status codes of :func:`_alpha_step`
+OK, NOT_CONVERGED, NON_FINITE, SINGULAR = 0, 1, 2, 3
+
+
+@njit(cache=True, error_model="numpy")
+def _factorize(mat, work, ipiv, constrained, zero, kl):
+    """LU of the Jacobian with the prescribed rows/columns replaced by the identity: (status, pivoted)."""
+    work[:, :] = mat
+    band_constrain(work, zero, constrained, kl, kl)
+    if band_factor_nopivot(work, kl, kl) == 0:
+        return 0, False
+    work[:, :] = mat
+    band_constrain(work, zero, constrained, kl, kl)
+    if band_factor_pivot(work, kl, kl, ipiv) != 0:
+        return 1, True
+    return 0, True
+
+
+@njit(cache=True, error_model="numpy")
+def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
+                am, af, g, b, rtol, atol, element_load, max_iterations, max_backtracks, xtol, reuse,
+                elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
+                mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history):
+    """Advance (q0, v0, a0) by dt into (q1, v1, a1); returns (status, iterations, history length)."""
+    n = q0.size
+    for i in range(n):
+        a1[i] = a0[i]
+        v1[i] = v0[i] + dt * a0[i]
+        q1[i] = q0[i] + dt * v0[i] + 0.5 * dt * dt * a0[i]
+    for k in range(cidx.size):
+        i = cidx[k]
+        q1[i] = qc[k]
+        v1[i] = vc[k]
+        a1[i] = ac[k]
+    cK = 1.0 - af
+    cC = (1.0 - af) * g / (b * dt)
+    cM = (1.0 - am) / (b * dt * dt)
+    cv = g / (b * dt)
+    ca = 1.0 / (b * dt * dt)
+    previous = np.inf
+    r_accepted = np.inf
+    backtracks = 0
+    alpha = 0.0
+    have_dq = False
+    have_F = False
+    pivoted = False
+    x = qa.reshape(-1, 3)
+    xv = va.reshape(-1, 3)
+    xa = aa.reshape(-1, 3)
+    for it in range(max_iterations + 1):
+        for i in range(n):
+            if af == 0.0:
+                qa[i] = q1[i]
+                va[i] = v1[i]
+            else:
+                qa[i] = (1.0 - af) * q1[i] + af * q0[i]
+                va[i] = (1.0 - af) * v1[i] + af * v0[i]
+            aa[i] = (1.0 - am) * a1[i] + am * a0[i]
+        want = (not have_F) or (not reuse)
+        assemble_cables(x, xv, xa, elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u,
+                        cK, cC, cM, want, R, mat, kl, kl)
+        rnorm = 0.0
+        for k in range(free_idx.size):
+            r = abs(R[free_idx[k]])
+            if not np.isfinite(r):
+                return NON_FINITE, it, it
+            if r > rnorm:
+                rnorm = r
+        history[it] = rnorm
+        scale = element_load
+        for k in range(cidx.size):
+            r = abs(R[cidx[k]])
+            if r > scale:
+                scale = r
+        if rnorm <= rtol * scale + atol:
+            return OK, it, it + 1
+        if it == max_iterations:
+            break
+        if rnorm >= r_accepted and backtracks < max_backtracks and have_dq:
+            # the last correction did not reduce the residual (a kink of the tension-only law or of the
+            # seabed lies in between): take back half of it and look again
+            alpha *= 0.5
+            for i in range(n):
+                d = -alpha * dq[i]
+                q1[i] += d
+                v1[i] += cv * d
+                a1[i] += ca * d
+            backtracks += 1
+            continue
+        if reuse and have_F and rnorm > 0.1 * r_accepted:
+            # the factors of an earlier iterate no longer contract fast: refresh them here
+            assemble_cables(x, xv, xa, elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u,
+                            cK, cC, cM, True, R, mat, kl, kl)
+            have_F = False
+        r_accepted = rnorm
+        if not have_F:
+            status, pivoted = _factorize(mat, work, ipiv, constrained, zero, kl)
+            if status != 0:
+                return SINGULAR, it, it + 1
+            have_F = True
+        for i in range(n):
+            dq[i] = 0.0 if constrained[i] else -R[i]
+        band_substitute(work, kl, kl, ipiv, pivoted, dq)
+        have_dq = True
+        alpha = 1.0
+        dq_norm = 0.0
+        for i in range(n):
+            d = dq[i]
+            q1[i] += d
+            v1[i] += cv * d
+            a1[i] += ca * d
+            if abs(d) > dq_norm:
+                dq_norm = abs(d)
+        if dq_norm <= xtol and dq_norm <= 0.1 * previous:
+            # Newton contracts quadratically: what remains is of the order of this correction's square
+            return OK, it + 1, it + 1
+        previous = dq_norm
+    return NOT_CONVERGED, max_iterations, max_iterations + 1
+
+
+class CompiledStackStep:
+    """The compiled generalised-α step of a :class:`CableStack` with the nodes ``constrained`` prescribed.
+
+    ``prescribed(t) -> (q, v, a)`` gives the constrained unknowns' values at t (in ``constrained``
+    order); ``element_load`` [N] is the force floor of the convergence test (as ``force_scale``) and
+    ``step_tolerance`` [m] the correction size that ends a quadratically converging Newton.
+    """
+
+    def __init__(self, stack: CableStack, constrained: np.ndarray, prescribed, element_load: float,
+                 step_tolerance: float):
+        self.stack = stack
+        n = stack.n_dof
+        self.constrained = np.zeros(n, dtype=bool)
+        self.constrained[constrained] = True
+        self.cidx = np.flatnonzero(self.constrained)
+        self.free_idx = np.flatnonzero(~self.constrained)
+        self.prescribed = prescribed
+        self.element_load = float(element_load)
+        self.step_tolerance = float(step_tolerance)
+        self.mat = stack.new_matrix()
+        self.work = stack.new_matrix()
+        self.ipiv = np.zeros(n, dtype=np.int64)
+        self.zero = np.zeros(n)
+        self._scratch = [np.empty(n) for _ in range(4)]
+        self._history = np.empty(1)
+
+    def step(self, integrator: GeneralisedAlpha, state: State, dt: float) -> State:
+        """Advance ``state`` by ``dt`` [s] with the scheme and Newton settings of ``integrator``."""
+        s = self.stack
+        t1 = state.t + dt
+        qc, vc, ac = self.prescribed(t1)
+        n = s.n_dof
+        q1, v1, a1 = np.empty(n), np.empty(n), np.empty(n)
+        qa, va, aa, dq = self._scratch
+        R = np.empty(n)
+        if self._history.size < integrator.max_iterations + 1:
+            self._history = np.empty(integrator.max_iterations + 1)
+        reuse = bool(integrator.reuse_jacobian)
+        status, iterations, nh = _alpha_step(
+            state.q, state.v, state.a, float(dt), self.cidx, qc, vc, ac, self.constrained, self.free_idx,
+            integrator.alpha_m, integrator.alpha_f, integrator.gamma, integrator.beta, integrator.rtol,
+            integrator.atol, self.element_load, integrator.max_iterations, integrator.max_backtracks,
+            self.step_tolerance, reuse, s._elements, s._conn, s._phi, s._dphi, s._wr, s._Jn, s._par, s._cx,
+            s._cy, s._curves, s._cur_z, s._cur_u, s.bandwidth, self.mat, self.work, self.ipiv, self.zero,
+            q1, v1, a1, qa, va, aa, R, dq, self._history)
+        integrator.last_iterations = int(iterations)
+        if status == OK:
+            return State(t1, q1, v1, a1)
+        if status == NON_FINITE:
+            raise NaNError("non-finite residual in a generalised-α step", time=t1)
+        if status == SINGULAR:
+            raise np.linalg.LinAlgError("singular line Jacobian")
+        raise ConvergenceError("generalised-α Newton did not converge",
+                               residual_history=list(self._history[:nh]), time=t1)

@@ -1,0 +1,72 @@
+"""The compiled generalised-α step of a system's lines against the integrator's Python loop.
+
+Both solve the same equations with the same Newton; their states must agree to the Newton tolerance
+along a coupled run, and they must fail the same way.
+"""
+import numpy as np
+import pytest
+
+from pymoorfem.errors import ConvergenceError, NaNError
+from pymoorfem.system import System
+
+OC4 = "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
+
+
+def _surge(s, t):
+    """The three fairleads surging together, 2 m at 10 s, ramped over 10 s."""
+    x = s.file_coupled_state().copy()
+    xd = np.zeros_like(x)
+    ramp = min(t / 10.0, 1.0)
+    x[0::3] += 2.0 * ramp * np.sin(0.2 * np.pi * t)
+    xd[0::3] = 2.0 * ramp * 0.2 * np.pi * np.cos(0.2 * np.pi * t)
+    return x, xd
+
+
+def _run(path, compiled: bool, n_steps: int, dt: float):
+    s = System.from_file(path)
+    assert s.compiled_step is not None  # the OC4 lines end on fixed and coupled points only
+    if not compiled:
+        s.compiled_step = None
+    s.init(*_surge(s, 0.0))
+    forces, iterations = [], []
+    for k in range(n_steps):
+        forces.append(s.step(*_surge(s, k * dt), dt))
+        iterations.append(s.newton_iterations)
+    return s, np.array(forces), iterations
+
+
+def test_compiled_and_python_steps_agree_along_a_coupled_run(case):
+    path = case(OC4)
+    fast, f_fast, it_fast = _run(path, True, 120, 0.0125)
+    slow, f_slow, it_slow = _run(path, False, 120, 0.0125)
+    scale = np.max(np.abs(f_slow))
+    assert scale > 1e5   # fairlead loads of the order of MN
+    np.testing.assert_allclose(f_fast, f_slow, rtol=0, atol=1e-7 * scale)
+    np.testing.assert_allclose(fast.state.q, slow.state.q, rtol=0, atol=1e-8)
+    # the same Newton: the same iteration counts, step by step
+    assert it_fast == it_slow
+    # and the motion did load the lines: the fairlead force changed by more than the tolerance
+    assert np.ptp(f_fast[:, 0]) > 1e3
+
+
+def test_compiled_step_raises_as_the_python_loop(case):
+    path = case(OC4)
+    for compiled in (True, False):
+        s = System.from_file(path)
+        if not compiled:
+            s.compiled_step = None
+        s.init(*_surge(s, 0.0))
+        s.integrator.max_iterations = 1
+        s.integrator.max_halvings = 0
+        x, xd = _surge(s, 0.0)
+        x[0] += 5.0  # a 5 m jump of one fairlead in one step: one Newton iteration is not enough
+        with pytest.raises(ConvergenceError) as info:
+            s.step(x, xd, 0.0125)
+        assert len(info.value.residual_history) == 2
+        s = System.from_file(path)
+        if not compiled:
+            s.compiled_step = None
+        s.init(*_surge(s, 0.0))
+        s.state.v[10] = np.nan
+        with pytest.raises(NaNError):
+            s.step(*_surge(s, 0.0), 0.0125)
