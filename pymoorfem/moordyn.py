@@ -139,6 +139,8 @@ def _instance(instance) -> _Instance:
 
 
 def _vec(values, n, which):
+    if type(values) is np.ndarray and values.dtype == np.float64 and values.ndim == 1 and values.size == n:
+        return values.copy()
     try:
         arr = np.asarray(list(values), dtype=float).ravel()
     except (TypeError, ValueError):
@@ -261,7 +263,7 @@ def Step(instance, x, v, t, dt):
     f = _guard(lambda: s.step(x, v, float(dt)), "MoorDyn reported an error integrating")
     if dt > 0:
         _guard(lambda: inst.outputs.write(s.time, float(dt)), "MoorDyn reported an error writing outputs")
-    return tuple(float(c) for c in f)
+    return tuple(f.tolist())
 
 
 def GetTime(instance):

@@ -44,13 +44,17 @@ def _factorize(mat, work, ipiv, constrained, zero, kl):
 def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
                 am, af, g, b, rtol, atol, element_load, max_iterations, max_backtracks, xtol, reuse,
                 elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
-                mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history):
-    """Advance (q0, v0, a0) by dt into (q1, v1, a1); returns (status, iterations, history length)."""
+                mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history, kept, kept_pivoted, a_guess):
+    """Advance (q0, v0, a0) by dt into (q1, v1, a1).
+
+    ``kept``: ``work`` holds the factors of an earlier step with the same dt and scheme (pivoted or not),
+    used as the first iterate's. ``a_guess``: the predicted end-of-step acceleration (a0 for the
+    same-acceleration predictor); q and v are predicted from it by the Newmark updates. Returns (status, iterations, history length, factors held, pivoted)."""
     n = q0.size
     for i in range(n):
-        a1[i] = a0[i]
-        v1[i] = v0[i] + dt * a0[i]
-        q1[i] = q0[i] + dt * v0[i] + 0.5 * dt * dt * a0[i]
+        a1[i] = a_guess[i]
+        v1[i] = v0[i] + dt * ((1.0 - g) * a0[i] + g * a_guess[i])
+        q1[i] = q0[i] + dt * v0[i] + dt * dt * ((0.5 - b) * a0[i] + b * a_guess[i])
     for k in range(cidx.size):
         i = cidx[k]
         q1[i] = qc[k]
@@ -66,8 +70,9 @@ def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
     backtracks = 0
     alpha = 0.0
     have_dq = False
-    have_F = False
-    pivoted = False
+    have_F = kept and reuse
+    pivoted = kept_pivoted
+    fresh = False  # factorised in this step (Newton proper) rather than kept from an earlier one
     x = qa.reshape(-1, 3)
     xv = va.reshape(-1, 3)
     xa = aa.reshape(-1, 3)
@@ -87,7 +92,7 @@ def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
         for k in range(free_idx.size):
             r = abs(R[free_idx[k]])
             if not np.isfinite(r):
-                return NON_FINITE, it, it
+                return NON_FINITE, it, it, False, False
             if r > rnorm:
                 rnorm = r
         history[it] = rnorm
@@ -97,7 +102,7 @@ def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
             if r > scale:
                 scale = r
         if rnorm <= rtol * scale + atol:
-            return OK, it, it + 1
+            return OK, it, it + 1, have_F, pivoted
         if it == max_iterations:
             break
         if rnorm >= r_accepted and backtracks < max_backtracks and have_dq:
@@ -120,8 +125,9 @@ def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
         if not have_F:
             status, pivoted = _factorize(mat, work, ipiv, constrained, zero, kl)
             if status != 0:
-                return SINGULAR, it, it + 1
+                return SINGULAR, it, it + 1, False, False
             have_F = True
+            fresh = True
         for i in range(n):
             dq[i] = 0.0 if constrained[i] else -R[i]
         band_substitute(work, kl, kl, ipiv, pivoted, dq)
@@ -135,11 +141,12 @@ def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
             a1[i] += ca * d
             if abs(d) > dq_norm:
                 dq_norm = abs(d)
-        if dq_norm <= xtol and dq_norm <= 0.1 * previous:
+        if fresh and dq_norm <= xtol and dq_norm <= 0.1 * previous:
             # Newton contracts quadratically: what remains is of the order of this correction's square
-            return OK, it + 1, it + 1
+            # (with kept factors the contraction is linear: only the residual ends the step)
+            return OK, it + 1, it + 1, have_F, pivoted
         previous = dq_norm
-    return NOT_CONVERGED, max_iterations, max_iterations + 1
+    return NOT_CONVERGED, max_iterations, max_iterations + 1, False, False
 
 
 class CompiledStackStep:
@@ -148,7 +155,19 @@ class CompiledStackStep:
     ``prescribed(t) -> (q, v, a)`` gives the constrained unknowns' values at t (in ``constrained``
     order); ``element_load`` [N] is the force floor of the convergence test (as ``force_scale``) and
     ``step_tolerance`` [m] the correction size that ends a quadratically converging Newton.
+
+    With ``keep_factors`` (the default) the factorised Jacobian of one step starts the next step of the
+    same dt, and is refreshed, as within a step, when a correction does not reduce the residual by 10:
+    a coupled run at a host's fixed step then factorises a few times per hundred steps. The converged
+    states are those of the Python loop to its tolerance; :meth:`reset` forgets the factors (after a
+    jump of the state, and when a state is saved or restored, so that a continuation from a saved state
+    repeats bit for bit).
     """
+
+    keep_factors = True
+    #: predict a step's acceleration by linear extrapolation from the two before it (same dt), rather
+    #: than the same-acceleration predictor of the Python loop: the first residual is smaller
+    extrapolate = True
 
     def __init__(self, stack: CableStack, constrained: np.ndarray, prescribed, element_load: float,
                  step_tolerance: float):
@@ -167,6 +186,13 @@ class CompiledStackStep:
         self.zero = np.zeros(n)
         self._scratch = [np.empty(n) for _ in range(4)]
         self._history = np.empty(1)
+        self._kept = None  # (dt, scheme, pivoted) of the factors held in ``work``
+        self._last = None  # (dt, scheme), start and end accelerations of the last step
+
+    def reset(self):
+        """Forget the factors and the accelerations kept from earlier steps."""
+        self._kept = None
+        self._last = None
 
     def step(self, integrator: GeneralisedAlpha, state: State, dt: float) -> State:
         """Advance ``state`` by ``dt`` [s] with the scheme and Newton settings of ``integrator``."""
@@ -180,13 +206,21 @@ class CompiledStackStep:
         if self._history.size < integrator.max_iterations + 1:
             self._history = np.empty(integrator.max_iterations + 1)
         reuse = bool(integrator.reuse_jacobian)
-        status, iterations, nh = _alpha_step(
+        key = (float(dt), integrator.alpha_m, integrator.alpha_f)
+        kept = self.keep_factors and reuse and self._kept is not None and self._kept[0] == key
+        a_guess = state.a
+        if self.extrapolate and self._last is not None and self._last[0] == key and state.a is self._last[2]:
+            # the step right after the last one, of the same dt: extrapolate the acceleration linearly
+            a_guess = 2.0 * state.a - self._last[1]
+        status, iterations, nh, held, pivoted = _alpha_step(
             state.q, state.v, state.a, float(dt), self.cidx, qc, vc, ac, self.constrained, self.free_idx,
             integrator.alpha_m, integrator.alpha_f, integrator.gamma, integrator.beta, integrator.rtol,
             integrator.atol, self.element_load, integrator.max_iterations, integrator.max_backtracks,
             self.step_tolerance, reuse, s._elements, s._conn, s._phi, s._dphi, s._wr, s._Jn, s._par, s._cx,
             s._cy, s._curves, s._cur_z, s._cur_u, s.bandwidth, self.mat, self.work, self.ipiv, self.zero,
-            q1, v1, a1, qa, va, aa, R, dq, self._history)
+            q1, v1, a1, qa, va, aa, R, dq, self._history, kept, kept and self._kept[1], a_guess)
+        self._kept = (key, bool(pivoted)) if held and self.keep_factors else None
+        self._last = (key, state.a, a1) if status == OK else None
         integrator.last_iterations = int(iterations)
         if status == OK:
             return State(t1, q1, v1, a1)

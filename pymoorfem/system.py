@@ -195,6 +195,8 @@ class System:
         self.newton_iterations = 0
         # before Init the coupled objects sit where the file puts them and the lines on their initial
         # shapes, so that every getter answers
+        self._file_x = None
+        self._file_x = self.file_coupled_state()  # before anything moves the coupled objects
         self._set_coupled(0.0, self.file_coupled_state(), np.zeros(self.n_coupled_dof), np.zeros(self.n_coupled_dof))
         q = self.initial_guess()
         zero = np.zeros(self.n_unknowns)
@@ -325,16 +327,35 @@ class System:
         for k, (_, pi) in enumerate(self._end_slots):
             self._incidence[pi, k] = 1.0
         self._point_loads = np.array(self._point_loads).reshape(len(self.points), 3)
+        # without bodies a line end is either fixed or follows a coupled DOF directly
+        self._slot_coupled = None
+        if not self.bodies and not self._free_points:
+            fixed = np.zeros(3 * len(self._end_slots))
+            rows, dofs = [], []
+            for k, (_, pi) in enumerate(self._end_slots):
+                sp = self.points[pi]
+                if sp.kind is PointKind.COUPLED:
+                    rows += [3 * k + c for c in range(3)]
+                    dofs += [sp.dof + c for c in range(3)]
+                else:
+                    fixed[3 * k:3 * k + 3] = sp.position
+            self._slot_fixed = fixed
+            self._slot_zero = np.zeros_like(fixed)
+            self._slot_coupled = (np.array(rows, dtype=np.int64), np.array(dofs, dtype=np.int64))
         #: with no free point the unknowns are the lines' alone and a step is one compiled call
         #: (``GeneralisedAlpha`` hands it over); otherwise the Python loop with the condensed solve
         self.compiled_step = None
+        self._compiled = None
         if not self._free_points:
-            self.compiled_step = CompiledStackStep(self.stack, self._constrained_index, self._prescribed_ends,
-                                                   self._element_load, self.step_tolerance).step
+            self._compiled = CompiledStackStep(self.stack, self._constrained_index, self._prescribed_ends,
+                                               self._element_load, self.step_tolerance)
+            self.compiled_step = self._compiled.step
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
         """The coupled DOFs as the input file places them (bodies' poses, then coupled points)."""
+        if getattr(self, "_file_x", None) is not None:
+            return self._file_x.copy()
         x = np.zeros(self.n_coupled_dof)
         for b in self.bodies:
             if b.dof is not None:
@@ -375,6 +396,12 @@ class System:
     # ------------------------------------------------------------------ problem protocol
     def _prescribed_ends(self, t):
         """Positions, velocities and accelerations of every line end at t, in unknown order."""
+        if self._slot_coupled is not None:  # no bodies: fixed ends, and ends on coupled points
+            x, xd, acc = self._coupled_at(t)
+            i, k = self._slot_coupled
+            q, v, a = self._slot_fixed.copy(), self._slot_zero.copy(), self._slot_zero.copy()
+            q[i], v[i], a[i] = x[k], xd[k], acc[k]
+            return q, v, a
         self._update_objects(t)
         pts = [self.points[pi] for _, pi in self._end_slots]
         return (np.concatenate([p.position for p in pts]), np.concatenate([p.velocity for p in pts]),
@@ -442,7 +469,13 @@ class System:
         self.state = State(0.0, q, v, a)
         self.time = 0.0
         self.initialized = True
+        self._forget_factors()
         self._refresh_forces()
+
+    def _forget_factors(self):
+        """The compiled step's kept Jacobian factors belong to the run they came from."""
+        if self._compiled is not None:
+            self._compiled.reset()
 
     def _solve_static(self, q0):
         """Static equilibrium: damped Newton from the catenary guess; when that fails (slack or buoyant
@@ -526,7 +559,7 @@ class System:
         xd = np.asarray(xd, dtype=float).ravel()
         if x.size != n or xd.size != n:
             raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
-        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(xd))):
+        if not np.isfinite(x).all() or not np.isfinite(xd).all():
             raise NaNError("non-finite coupled state passed to Step", time=self.time)
         if not (dt > 0):
             return self.forces()
@@ -559,25 +592,25 @@ class System:
                                     self._end_R)
         # force of each line on its end points, (line, end, 3)
         ends = -R[self._end_rows]
-        if not np.all(np.isfinite(ends)):
+        if not np.isfinite(ends).all():
             raise NaNError("non-finite line force", time=self.time)
         ends = ends.reshape(len(self.lines), 2, 3)
         self._reactions = ends
         net = self._point_loads + self._incidence @ ends.reshape(-1, 3)
-        rho = self.environment.water_density
-        for i, sp in enumerate(self.points):
-            f = net[i]
-            if sp.kind is PointKind.BODY:
-                f = f - sp.mass * sp.acceleration
-            elif sp.kind is PointKind.FREE:
-                u = sp.unknown
-                sp.position = self.state.q[u:u + 3].copy()
-                sp.velocity = self.state.v[u:u + 3].copy()
-                sp.acceleration = self.state.a[u:u + 3].copy()
-                if sp.cda > 0:
-                    w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
-                    f = f + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
+        for sp, f in zip(self.points, net):
             sp.net_force = f
+        rho = self.environment.water_density
+        for sp in self._body_points:
+            sp.net_force = sp.net_force - sp.mass * sp.acceleration
+        for pi in self._free_points:
+            sp = self.points[pi]
+            u = sp.unknown
+            sp.position = self.state.q[u:u + 3].copy()
+            sp.velocity = self.state.v[u:u + 3].copy()
+            sp.acceleration = self.state.a[u:u + 3].copy()
+            if sp.cda > 0:
+                w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
+                sp.net_force = sp.net_force + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
         for k, b in enumerate(self.bodies):
             F = np.zeros(6)
             for sp in self._body_points:
@@ -669,6 +702,9 @@ class System:
     def serialize(self) -> bytes:
         """The whole dynamic state as bytes (restores bit-identically with :meth:`deserialize`)."""
         s = self.state
+        # a continuation from here must not depend on factors kept from earlier steps, so that it
+        # repeats bit for bit after deserialize
+        self._forget_factors()
         arrays = [np.array([self.time, self._t_start]), s.q, s.v, s.a, self._x_start, self._xd, self._acc,
                   self._xd_prev]
         buf = io.BytesIO()
@@ -694,6 +730,7 @@ class System:
         self.state = State(self.time, parts[1], parts[2], parts[3])
         self._x_start, self._xd, self._acc, self._xd_prev = parts[4], parts[5], parts[6], parts[7]
         self.initialized = True
+        self._forget_factors()
         self._update_objects(self.time)
         self._refresh_forces()
 
