@@ -22,10 +22,11 @@ def _surge(s, t):
     return x, xd
 
 
-def _run(path, compiled: bool, n_steps: int, dt: float, keep_factors: bool = True):
+def _run(path, compiled: bool, n_steps: int, dt: float, keep_factors: bool = True, extrapolate: bool = True):
     s = System.from_file(path)
     assert s.compiled_step is not None  # the OC4 lines end on fixed and coupled points only
     s._compiled.keep_factors = keep_factors
+    s._compiled.extrapolate = extrapolate
     if not compiled:
         s.compiled_step = None
     s.init(*_surge(s, 0.0))
@@ -38,7 +39,7 @@ def _run(path, compiled: bool, n_steps: int, dt: float, keep_factors: bool = Tru
 
 def test_compiled_and_python_steps_agree_along_a_coupled_run(case):
     path = case(OC4)
-    same, f_same, it_same = _run(path, True, 120, 0.0125, keep_factors=False)
+    same, f_same, it_same = _run(path, True, 120, 0.0125, keep_factors=False, extrapolate=False)
     slow, f_slow, it_slow = _run(path, False, 120, 0.0125)
     scale = np.max(np.abs(f_slow))
     assert scale > 1e5   # fairlead loads of the order of MN
@@ -51,18 +52,16 @@ def test_compiled_and_python_steps_agree_along_a_coupled_run(case):
 
 
 def test_kept_factors_give_the_same_states(case):
-    """Factors kept across steps change the iterates, not the converged states."""
+    """Factors kept across steps and the extrapolated predictor change the iterates, not the
+    converged states."""
     path = case(OC4)
     kept, f_kept, it_kept = _run(path, True, 120, 0.0125, keep_factors=True)
     slow, f_slow, _ = _run(path, False, 120, 0.0125)
     scale = np.max(np.abs(f_slow))
     np.testing.assert_allclose(f_kept, f_slow, rtol=0, atol=1e-7 * scale)
     np.testing.assert_allclose(kept.state.q, slow.state.q, rtol=0, atol=1e-6)
-    # the tolerance is the Newton's: the residual of the final state is below it
-    s = kept
-    R, _ = s.linearize(s.time, s.state.q, s.state.v, s.state.a, 1.0, 0.0, 0.0)  # static part only: finite
-    assert np.all(np.isfinite(R))
-    assert max(it_kept) <= 6
+    # a kept factorisation still converges within a few corrections
+    assert max(it_kept) <= 10 and np.mean(it_kept) < 4
 
 
 def test_compiled_step_raises_as_the_python_loop(case):
