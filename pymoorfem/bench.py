@@ -125,25 +125,61 @@ def _repo_case(relative: str):
 OC4 = "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
 
 
-def _best_static(module, path, motion, repeats: int = 3) -> float:
-    """Best of a few Create + Init (the static solve) [s], after the first one in the process."""
-    best = np.inf
+def _static_times(modules, path, motion, repeats: int = 3) -> list[float]:
+    """Best of a few Create + Init (the static solve) [s] per module, the modules taking turns."""
+    best = [np.inf] * len(modules)
     x, xd = motion(0.0)
     for _ in range(repeats + 1):
-        t0 = time.perf_counter()
-        s = module.Create(str(path))
-        module.Init(s, list(x), list(xd))
-        best = min(best, time.perf_counter() - t0)
-        module.Close(s)
+        for k, module in enumerate(modules):
+            t0 = time.perf_counter()
+            s = module.Create(str(path))
+            module.Init(s, list(x), list(xd))
+            best[k] = min(best[k], time.perf_counter() - t0)
+            module.Close(s)
     return best
 
 
-def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period: float = 10.0) -> dict:
+def _interleaved_run(modules, path, motion, t_end: float, dt: float, progress=None):
+    """Create/Init every module, then step them side by side, each Step timed on its own, so that
+    a busy machine slows both alike. Returns per module (Step seconds, fairlead force norms, handle)."""
+    n_steps = int(round(t_end / dt))
+    handles = []
+    x, xd = motion(0.0)
+    for module in modules:
+        h = module.Create(str(path))
+        module.Init(h, list(x), list(xd))
+        handles.append(h)
+    wall = [0.0] * len(modules)
+    forces = [np.zeros((n_steps, len(x))) for _ in modules]
+    clock = time.perf_counter
+    t = 0.0
+    for k in range(n_steps):
+        x, xd = motion(t)
+        xl, xdl = list(x), list(xd)
+        for m, (module, h) in enumerate(zip(modules, handles)):
+            t0 = clock()
+            f = module.Step(h, xl, xdl, t, dt)
+            wall[m] += clock() - t0
+            forces[m][k] = f
+        t += dt
+        if progress is not None:
+            progress(k + 1)
+    return wall, forces, handles
+
+
+def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period: float = 10.0,
+        progress=None) -> dict:
     """The OC4 three-line system: static solve, then ``t_end`` s of harmonic platform surge coupled at
-    ``dt`` (a typical OpenFAST step), pymoorfem against MoorDyn with the file's settings (dtM = 1e-3 s)."""
+    ``dt`` (a typical OpenFAST step), pymoorfem against MoorDyn with the file's settings (dtM = 1e-3 s).
+
+    The two take turns step by step and only their Step calls are timed, so that the ratio holds on a
+    shared machine. Reported: seconds of Step, ms per coupling step, real-time factors, the ratio,
+    Newton corrections and Jacobian factorisations per step, and the largest difference of the coupled
+    forces between the two over the run (relative to the largest force).
+    """
     import shutil
     from .compare import stdout_to_stderr
-    from .driver import PrescribedMotion, run_driver
+    from .driver import PrescribedMotion
     from .io.motion import parse_harmonic
     from .io.moordyn_input import read
     from . import moordyn as pm
@@ -152,25 +188,36 @@ def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period
     # the three fairleads move together, as on a platform surging
     harmonics = [parse_harmonic(f"point{p}_x:{amplitude}:{period}", ramp_cycles=2) for p in (4, 5, 6)]
     motion = PrescribedMotion(model, harmonics)
+    n_steps = int(round(t_end / dt))
     out = {"case": f"OC4 semi, 3 lines, {t_end} s of {amplitude} m surge at {period} s, dt = {dt} s",
-           "machine": describe()}
+           "machine": describe(), "steps": n_steps}
+    try:
+        import moordyn as md
+    except ImportError:
+        md = None
+    modules = [pm] if md is None else [pm, md]
     with tempfile.TemporaryDirectory() as tmp:
         path = shutil.copy(src, tmp)
         text = open(path).read().replace("------------------------ OUTPUTS", "1 disableOutput\n"
                                                                               "------------------------ OUTPUTS")
         open(path, "w").write(text)
-        static = _best_static(pm, path, motion)
-        ours = run_driver(pm, path, motion, t_end, dt)
-        out.update({"static_s": static, "wall_s": ours.wall_s, "ms_per_step": 1e3 * ours.wall_s * dt / t_end,
-                    "real_time_factor": t_end / ours.wall_s})
-        try:
-            import moordyn as md
-        except ImportError:
-            return out
         with stdout_to_stderr():
-            md_static = _best_static(md, path, motion)
-            ref = run_driver(md, path, motion, t_end, dt)
-    out.update({"moordyn_static_s": md_static, "moordyn_wall_s": ref.wall_s,
-                "moordyn_real_time_factor": t_end / ref.wall_s, "static_ratio": static / md_static,
-                "ratio": ours.wall_s / ref.wall_s})
+            static = _static_times(modules, path, motion)
+            wall, forces, handles = _interleaved_run(modules, path, motion, t_end, dt, progress)
+    system = pm.GetSystem(handles[0])
+    counts = system._compiled.counts if system._compiled is not None else None
+    out.update({"static_s": static[0], "wall_s": wall[0], "ms_per_step": 1e3 * wall[0] / n_steps,
+                "real_time_factor": t_end / wall[0]})
+    if counts is not None:
+        out.update({"residuals_per_step": float(counts[1]) / n_steps,
+                    "factorisations_per_step": float(counts[0]) / n_steps})
+    for module, h in zip(modules, handles):
+        module.Close(h)
+    if md is None:
+        return out
+    scale = float(np.max(np.abs(forces[1])))
+    out.update({"moordyn_static_s": static[1], "moordyn_wall_s": wall[1],
+                "moordyn_ms_per_step": 1e3 * wall[1] / n_steps, "moordyn_real_time_factor": t_end / wall[1],
+                "static_ratio": static[0] / static[1], "ratio": wall[0] / wall[1],
+                "max_force_difference": float(np.max(np.abs(forces[0] - forces[1]))) / scale})
     return out

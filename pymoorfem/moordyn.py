@@ -141,6 +141,13 @@ def _instance(instance) -> _Instance:
 def _vec(values, n, which):
     if type(values) is np.ndarray and values.dtype == np.float64 and values.ndim == 1 and values.size == n:
         return values.copy()
+    if type(values) in (list, tuple):
+        try:
+            arr = np.array(values, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"{which} argument must be a sequence of {n} numbers") from None
+        if arr.ndim == 1 and arr.size == n:
+            return arr
     try:
         arr = np.asarray(list(values), dtype=float).ravel()
     except (TypeError, ValueError):

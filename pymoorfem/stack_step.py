@@ -44,12 +44,35 @@ def _factorize(mat, work, ipiv, constrained, zero, kl):
 def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
                 am, af, g, b, rtol, atol, element_load, max_iterations, max_backtracks, xtol, reuse,
                 elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
-                mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history, kept, kept_pivoted, a_guess):
+                mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history, kept, kept_pivoted, a_guess,
+                counts, end_elements, end_conn, end_dphi, end_wr, end_Jn, R_end):
+    """:func:`_newton` and, when it converged, the residual at the end nodes of the new state in
+    ``R_end`` (entries of other nodes are partial sums): the lines' end reactions."""
+    out = _newton(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
+                  am, af, g, b, rtol, atol, element_load, max_iterations, max_backtracks, xtol, reuse,
+                  elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
+                  mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history, kept, kept_pivoted, a_guess,
+                  counts)
+    if out[0] == OK:
+        assemble_cables(q1.reshape(-1, 3), v1.reshape(-1, 3), a1.reshape(-1, 3), end_elements, end_conn, phi,
+                        end_dphi, end_wr, end_Jn, par, cx, cy, curves, cur_z, cur_u, 0.0, 0.0, 0.0, False, R_end,
+                        mat, kl, kl)
+    return out
+
+
+@njit(cache=True, error_model="numpy")
+def _newton(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
+            am, af, g, b, rtol, atol, element_load, max_iterations, max_backtracks, xtol, reuse,
+            elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
+            mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history, kept, kept_pivoted, a_guess,
+            counts):
     """Advance (q0, v0, a0) by dt into (q1, v1, a1).
 
     ``kept``: ``work`` holds the factors of an earlier step with the same dt and scheme (pivoted or not),
     used as the first iterate's. ``a_guess``: the predicted end-of-step acceleration (a0 for the
-    same-acceleration predictor); q and v are predicted from it by the Newmark updates. Returns (status, iterations, history length, factors held, pivoted)."""
+    same-acceleration predictor); q and v are predicted from it by the Newmark updates. ``counts[0]``
+    is incremented per factorisation, ``counts[1]`` per residual evaluation. Returns (status,
+    iterations, history length, factors held, pivoted)."""
     n = q0.size
     for i in range(n):
         a1[i] = a_guess[i]
@@ -86,6 +109,7 @@ def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
                 va[i] = (1.0 - af) * v1[i] + af * v0[i]
             aa[i] = (1.0 - am) * a1[i] + am * a0[i]
         want = (not have_F) or (not reuse)
+        counts[1] += 1
         assemble_cables(x, xv, xa, elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u,
                         cK, cC, cM, want, R, mat, kl, kl)
         rnorm = 0.0
@@ -121,9 +145,12 @@ def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
             assemble_cables(x, xv, xa, elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u,
                             cK, cC, cM, True, R, mat, kl, kl)
             have_F = False
+        # contraction of the residual by the last correction (0 before the first one)
+        theta = rnorm / r_accepted if r_accepted < np.inf else np.inf
         r_accepted = rnorm
         if not have_F:
             status, pivoted = _factorize(mat, work, ipiv, constrained, zero, kl)
+            counts[0] += 1
             if status != 0:
                 return SINGULAR, it, it + 1, False, False
             have_F = True
@@ -143,7 +170,13 @@ def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
                 dq_norm = abs(d)
         if fresh and dq_norm <= xtol and dq_norm <= 0.1 * previous:
             # Newton contracts quadratically: what remains is of the order of this correction's square
-            # (with kept factors the contraction is linear: only the residual ends the step)
+            return OK, it + 1, it + 1, have_F, pivoted
+        if not fresh and backtracks == 0 and theta <= 0.1 \
+                and theta / (1.0 - theta) * rnorm <= rtol * scale + atol:
+            # kept factors contract linearly, by theta per correction: the residual after this one is
+            # about theta·rnorm, and the corrections still to come sum to theta/(1 − theta)·rnorm, which
+            # is within the tolerance (the stopping rule of simplified Newton iterations, Hairer &
+            # Wanner IV.8, with the residual for the error)
             return OK, it + 1, it + 1, have_F, pivoted
         previous = dq_norm
     return NOT_CONVERGED, max_iterations, max_iterations + 1, False, False
@@ -188,11 +221,17 @@ class CompiledStackStep:
         self._history = np.empty(1)
         self._kept = None  # (dt, scheme, pivoted) of the factors held in ``work``
         self._last = None  # (dt, scheme), start and end accelerations of the last step
+        #: factorisations and residual evaluations since construction (for benchmarks)
+        self.counts = np.zeros(2, dtype=np.int64)
+        #: the residual at the lines' end nodes of ``end_state``, the last state returned [N]
+        self.end_R = np.zeros(n)
+        self.end_state = None
 
     def reset(self):
         """Forget the factors and the accelerations kept from earlier steps."""
         self._kept = None
         self._last = None
+        self.end_state = None
 
     def step(self, integrator: GeneralisedAlpha, state: State, dt: float) -> State:
         """Advance ``state`` by ``dt`` [s] with the scheme and Newton settings of ``integrator``."""
@@ -218,12 +257,14 @@ class CompiledStackStep:
             integrator.atol, self.element_load, integrator.max_iterations, integrator.max_backtracks,
             self.step_tolerance, reuse, s._elements, s._conn, s._phi, s._dphi, s._wr, s._Jn, s._par, s._cx,
             s._cy, s._curves, s._cur_z, s._cur_u, s.bandwidth, self.mat, self.work, self.ipiv, self.zero,
-            q1, v1, a1, qa, va, aa, R, dq, self._history, kept, kept and self._kept[1], a_guess)
+            q1, v1, a1, qa, va, aa, R, dq, self._history, kept, kept and self._kept[1], a_guess,
+            self.counts, s._end_elements, s._end_conn, s._end_dphi, s._end_wr, s._end_Jn, self.end_R)
         self._kept = (key, bool(pivoted)) if held and self.keep_factors else None
         self._last = (key, state.a, a1) if status == OK else None
         integrator.last_iterations = int(iterations)
         if status == OK:
-            return State(t1, q1, v1, a1)
+            self.end_state = State(t1, q1, v1, a1)
+            return self.end_state
         if status == NON_FINITE:
             raise NaNError("non-finite residual in a generalised-α step", time=t1)
         if status == SINGULAR:

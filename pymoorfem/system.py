@@ -588,8 +588,11 @@ class System:
         """End reactions of every line at the current state, then point and body loads."""
         s = self.state
         nl = self._n_line_dof
-        R = self.stack.end_residual(s.q[:nl].reshape(-1, 3), s.v[:nl].reshape(-1, 3), s.a[:nl].reshape(-1, 3),
-                                    self._end_R)
+        if self._compiled is not None and self._compiled.end_state is s:  # the step computed them
+            R = self._compiled.end_R
+        else:
+            R = self.stack.end_residual(s.q[:nl].reshape(-1, 3), s.v[:nl].reshape(-1, 3),
+                                        s.a[:nl].reshape(-1, 3), self._end_R)
         # force of each line on its end points, (line, end, 3)
         ends = -R[self._end_rows]
         if not np.isfinite(ends).all():

@@ -75,7 +75,7 @@ def assemble_cables(x, v, a, line_elements, conn, phi, dphi, wr, Jn, par, cx_all
     has_current = cur_z.size > 1 or cur_u[0, 0] != 0.0 or cur_u[0, 1] != 0.0 or cur_u[0, 2] != 0.0
     nle = 3 * conn.shape[1]
     Re = np.empty(nle)
-    Ke = np.empty((nle, nle))  # Ke[col, row]: each column contiguous, as the band
+    Ke = np.empty((conn.shape[1], conn.shape[1], 9))  # Ke[a, b]: the 3×3 block of nodes a, b, row-major
     G = np.empty((3, 9))       # G_ψψ, G_φφ, G_φψ of one quadrature point
     for line in range(line_elements.size - 1):
         c0, c1 = curve_offsets[line], curve_offsets[line + 1]
@@ -111,9 +111,8 @@ def _assemble_line(x, v, a, e0, e1, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z,
     for e in range(e0, e1):
         for i in range(nle):
             Re[i] = 0.0
-            if want_matrix:
-                for k in range(nle):
-                    Ke[i, k] = 0.0
+        if want_matrix:
+            Ke[:, :, :] = 0.0
         first = conn[e, 0]
         for q in range(nq):
             w = wr[e, q]
@@ -168,6 +167,7 @@ def _assemble_line(x, v, a, e0, e1, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z,
                     G[1, i] = G_pp[i]
                     G[2, i] = G_px[i]
                 G[1, 8] += gzz
+                # block (a, b) of the element matrix: ψ_aψ_b G_ψψ + φ_aφ_b G_φφ + φ_aψ_b G_φψ, as 9 entries
                 for ka in range(npe):
                     pa = phi[q, ka]
                     sa = dphi[e, q, ka]
@@ -177,19 +177,20 @@ def _assemble_line(x, v, a, e0, e1, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z,
                         ss = sa * sb
                         pp = pa * pb
                         px = pa * sb
-                        for d in range(3):
-                            for c in range(3):
-                                Ke[3 * kb + d, 3 * ka + c] += ss * G[0, 3 * c + d] + pp * G[1, 3 * c + d] \
-                                    + px * G[2, 3 * c + d]
-        # scatter the element's residual and (transposed) matrix into the band
+                        for i in range(9):
+                            Ke[ka, kb, i] += ss * G[0, i] + pp * G[1, i] + px * G[2, i]
+        # scatter the element's residual and matrix (row 3a + c, column 3b + d) into the band
         base = 3 * conn[e, 0]
         for i in range(nle):
             R[base + i] += Re[i]
         if want_matrix:
-            for jj in range(nle):
-                col = base + jj
-                for ii in range(nle):
-                    ab[kv + ii - jj, col] += Ke[jj, ii]
+            for kb in range(npe):
+                for d in range(3):
+                    jj = 3 * kb + d
+                    col = base + jj
+                    for ka in range(npe):
+                        for c in range(3):
+                            ab[kv + 3 * ka + c - jj, col] += Ke[ka, kb, 3 * c + d]
 
 
 @njit(cache=True, error_model="numpy")
