@@ -41,18 +41,19 @@ def _factorize(mat, work, ipiv, constrained, zero, kl):
 
 
 @njit(cache=True, error_model="numpy")
-def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
-                am, af, g, b, rtol, atol, element_load, max_iterations, max_backtracks, xtol, reuse,
+def _alpha_step(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted, q1, v1, a1,
+                am, af, g, b, rtol, atol, max_iterations, max_backtracks, reuse,
+                cidx, constrained, free_idx, element_load, xtol,
                 elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
-                mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history, kept, kept_pivoted, a_guess,
-                counts, end_elements, end_conn, end_dphi, end_wr, end_Jn, R_end):
+                mat, work, ipiv, zero, qa, va, aa, R, dq, history, counts,
+                end_elements, end_conn, end_dphi, end_wr, end_Jn, R_end):
     """:func:`_newton` and, when it converged, the residual at the end nodes of the new state in
     ``R_end`` (entries of other nodes are partial sums): the lines' end reactions."""
-    out = _newton(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
-                  am, af, g, b, rtol, atol, element_load, max_iterations, max_backtracks, xtol, reuse,
+    out = _newton(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted, q1, v1, a1,
+                  am, af, g, b, rtol, atol, max_iterations, max_backtracks, reuse,
+                  cidx, constrained, free_idx, element_load, xtol,
                   elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
-                  mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history, kept, kept_pivoted, a_guess,
-                  counts)
+                  mat, work, ipiv, zero, qa, va, aa, R, dq, history, counts)
     if out[0] == OK:
         assemble_cables(q1.reshape(-1, 3), v1.reshape(-1, 3), a1.reshape(-1, 3), end_elements, end_conn, phi,
                         end_dphi, end_wr, end_Jn, par, cx, cy, curves, cur_z, cur_u, 0.0, 0.0, 0.0, False, R_end,
@@ -61,23 +62,25 @@ def _alpha_step(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
 
 
 @njit(cache=True, error_model="numpy")
-def _newton(q0, v0, a0, dt, cidx, qc, vc, ac, constrained, free_idx,
-            am, af, g, b, rtol, atol, element_load, max_iterations, max_backtracks, xtol, reuse,
+def _newton(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted, q1, v1, a1,
+            am, af, g, b, rtol, atol, max_iterations, max_backtracks, reuse,
+            cidx, constrained, free_idx, element_load, xtol,
             elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
-            mat, work, ipiv, zero, q1, v1, a1, qa, va, aa, R, dq, history, kept, kept_pivoted, a_guess,
-            counts):
+            mat, work, ipiv, zero, qa, va, aa, R, dq, history, counts):
     """Advance (q0, v0, a0) by dt into (q1, v1, a1).
 
     ``kept``: ``work`` holds the factors of an earlier step with the same dt and scheme (pivoted or not),
-    used as the first iterate's. ``a_guess``: the predicted end-of-step acceleration (a0 for the
-    same-acceleration predictor); q and v are predicted from it by the Newmark updates. ``counts[0]``
+    used as the first iterate's. The predicted end-of-step acceleration is a0 (the same-acceleration
+    predictor) or, with ``extrapolate``, 2 a0 − ``a_prev`` (linear in time from the step before, of the
+    same dt); q and v are predicted from it by the Newmark updates. ``counts[0]``
     is incremented per factorisation, ``counts[1]`` per residual evaluation. Returns (status,
     iterations, history length, factors held, pivoted)."""
     n = q0.size
     for i in range(n):
-        a1[i] = a_guess[i]
-        v1[i] = v0[i] + dt * ((1.0 - g) * a0[i] + g * a_guess[i])
-        q1[i] = q0[i] + dt * v0[i] + dt * dt * ((0.5 - b) * a0[i] + b * a_guess[i])
+        guess = 2.0 * a0[i] - a_prev[i] if extrapolate else a0[i]
+        a1[i] = guess
+        v1[i] = v0[i] + dt * ((1.0 - g) * a0[i] + g * guess)
+        q1[i] = q0[i] + dt * v0[i] + dt * dt * ((0.5 - b) * a0[i] + b * guess)
     for k in range(cidx.size):
         i = cidx[k]
         q1[i] = qc[k]
@@ -217,7 +220,8 @@ class CompiledStackStep:
         self.work = stack.new_matrix()
         self.ipiv = np.zeros(n, dtype=np.int64)
         self.zero = np.zeros(n)
-        self._scratch = [np.empty(n) for _ in range(4)]
+        self._scratch = [np.empty(n) for _ in range(4)]   # qa, va, aa and dq
+        self._R = np.empty(n)
         self._history = np.empty(1)
         self._kept = None  # (dt, scheme, pivoted) of the factors held in ``work``
         self._last = None  # (dt, scheme), start and end accelerations of the last step
@@ -226,6 +230,7 @@ class CompiledStackStep:
         #: the residual at the lines' end nodes of ``end_state``, the last state returned [N]
         self.end_R = np.zeros(n)
         self.end_state = None
+        self._const = self._constants(0)
 
     def reset(self):
         """Forget the factors and the accelerations kept from earlier steps."""
@@ -233,32 +238,36 @@ class CompiledStackStep:
         self._last = None
         self.end_state = None
 
+    def _constants(self, max_iterations: int) -> tuple:
+        """The kernel's arguments that stay from step to step (built again when the history grows)."""
+        s = self.stack
+        if self._history.size < max_iterations + 1:
+            self._history = np.empty(max_iterations + 1)
+        return (self.cidx, self.constrained, self.free_idx, self.element_load, self.step_tolerance,
+                s._elements, s._conn, s._phi, s._dphi, s._wr, s._Jn, s._par, s._cx, s._cy, s._curves,
+                s._cur_z, s._cur_u, s.bandwidth, self.mat, self.work, self.ipiv, self.zero, *self._scratch[:3],
+                self._R, self._scratch[3], self._history, self.counts, s._end_elements, s._end_conn, s._end_dphi, s._end_wr,
+                s._end_Jn, self.end_R)
+
     def step(self, integrator: GeneralisedAlpha, state: State, dt: float) -> State:
         """Advance ``state`` by ``dt`` [s] with the scheme and Newton settings of ``integrator``."""
-        s = self.stack
         t1 = state.t + dt
         qc, vc, ac = self.prescribed(t1)
-        n = s.n_dof
+        n = self.stack.n_dof
         q1, v1, a1 = np.empty(n), np.empty(n), np.empty(n)
-        qa, va, aa, dq = self._scratch
-        R = np.empty(n)
         if self._history.size < integrator.max_iterations + 1:
-            self._history = np.empty(integrator.max_iterations + 1)
+            self._const = self._constants(integrator.max_iterations)
         reuse = bool(integrator.reuse_jacobian)
         key = (float(dt), integrator.alpha_m, integrator.alpha_f)
         kept = self.keep_factors and reuse and self._kept is not None and self._kept[0] == key
-        a_guess = state.a
-        if self.extrapolate and self._last is not None and self._last[0] == key and state.a is self._last[2]:
-            # the step right after the last one, of the same dt: extrapolate the acceleration linearly
-            a_guess = 2.0 * state.a - self._last[1]
+        last = self._last
+        # right after the last step, of the same dt: extrapolate the acceleration linearly
+        extrapolate = self.extrapolate and last is not None and last[0] == key and state.a is last[2]
         status, iterations, nh, held, pivoted = _alpha_step(
-            state.q, state.v, state.a, float(dt), self.cidx, qc, vc, ac, self.constrained, self.free_idx,
+            state.q, state.v, state.a, float(dt), qc, vc, ac, last[1] if extrapolate else state.a,
+            extrapolate, kept, kept and self._kept[1], q1, v1, a1,
             integrator.alpha_m, integrator.alpha_f, integrator.gamma, integrator.beta, integrator.rtol,
-            integrator.atol, self.element_load, integrator.max_iterations, integrator.max_backtracks,
-            self.step_tolerance, reuse, s._elements, s._conn, s._phi, s._dphi, s._wr, s._Jn, s._par, s._cx,
-            s._cy, s._curves, s._cur_z, s._cur_u, s.bandwidth, self.mat, self.work, self.ipiv, self.zero,
-            q1, v1, a1, qa, va, aa, R, dq, self._history, kept, kept and self._kept[1], a_guess,
-            self.counts, s._end_elements, s._end_conn, s._end_dphi, s._end_wr, s._end_Jn, self.end_R)
+            integrator.atol, integrator.max_iterations, integrator.max_backtracks, reuse, *self._const)
         self._kept = (key, bool(pivoted)) if held and self.keep_factors else None
         self._last = (key, state.a, a1) if status == OK else None
         integrator.last_iterations = int(iterations)

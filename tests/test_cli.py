@@ -73,3 +73,16 @@ def test_reproduce_static_rope_json(capsys):
     res = json.loads(capsys.readouterr().out)
     assert res["elongation"] == pytest.approx(1.1053648264096, rel=1e-11)
     assert res["energy"] == pytest.approx(0.7528302282958, rel=1e-11)
+
+
+def test_bench_oc4_short_run_agrees_with_moordyn():
+    """The coupled benchmark's two runs are the same physics: their coupled forces agree."""
+    pytest.importorskip("moordyn")
+    from pymoorfem import bench
+    res = bench.oc4(t_end=2.0)
+    assert res["steps"] == 160
+    for key in ("static_s", "wall_s", "moordyn_wall_s", "ratio", "static_ratio"):
+        assert res[key] > 0
+    # fairlead loads of MN; the two models within 2 % of the largest over the ramp-up
+    assert res["max_force_difference"] < 0.02
+    assert 1.0 <= res["residuals_per_step"] <= 6.0
