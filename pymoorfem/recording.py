@@ -45,8 +45,39 @@ class ChannelEvaluator:
             if c.object_kind is OutputObject.ROD:
                 raise UnsupportedFeatureError("rod output channel", system.model.path, c.line, c.name_as_typed)
 
+        # line-end tensions (FairTen, AnchTen, L<n>NAT, …: the commonest channels) are read together
+        # from the system's end reactions; every other channel goes through :meth:`value`
+        ends = [(k, self._line_end(c)) for k, c in enumerate(self.channels)]
+        self._end_slot = np.array([k for k, e in ends if e is not None], dtype=np.int64)
+        self._end_line = np.array([e[0] for _, e in ends if e is not None], dtype=np.int64)
+        self._end_side = np.array([e[1] for _, e in ends if e is not None], dtype=np.int64)
+        self._others = [k for k, e in ends if e is None]
+
+    def _line_end(self, c):
+        """(line index, 0 | 1) when channel c is the tension at a line end, else None."""
+        if c.object_kind is not OutputObject.LINE or c.quantity.value not in ("TEN", "TENA", "TENB"):
+            return None
+        i = c.object_id - 1
+        if not 0 <= i < len(self.system.lines):
+            return None  # value() reports it
+        N = self.system.lines[i].n_segments
+        node = c.node
+        if c.end is not None:
+            node = 0 if c.end is RodEnd.A else N
+        if c.quantity.value == "TENA":
+            node = 0
+        elif c.quantity.value == "TENB":
+            node = N
+        return (i, 0 if node == 0 else 1) if node in (0, N) else None
+
     def values(self) -> np.ndarray:
-        return np.array([self.value(c) for c in self.channels])
+        out = np.empty(len(self.channels))
+        if self._end_slot.size:
+            f = self.system._reactions[self._end_line, self._end_side]   # (k, 3) [N]
+            out[self._end_slot] = np.sqrt(np.einsum("ij,ij->i", f, f))
+        for k in self._others:
+            out[k] = self.value(self.channels[k])
+        return out
 
     def value(self, c) -> float:
         s = self.system
