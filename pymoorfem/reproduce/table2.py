@@ -34,6 +34,16 @@ Which model is off, and by how much (see :func:`time_step_study` and :func:`mode
   on the other hand, sensitive to the number of *axial* modes (M = 5, N = 3: 2.51e-6 at 0.6 Hz but
   8.0e-5 at 0.8 Hz; N = 10: 2.75e-6, 3.91e-5): the paper's GNL-ANA column probably reflects details
   of its modal basis that are not published.
+* Other readings of the published formulation, all M = N = 5, E1(2 f_p) at 0.6 / 0.8 Hz against the
+  paper's 2.51e-6 / 3.57e-5: E1 from the stretch of the last 0.5–5 m instead of the series' derivative
+  at L0 (2.95–2.91e-6, 4.34–4.26e-5); engineering instead of Green strain (2.97e-6, 4.27e-5); Hann
+  window, mean removed, 50 or 190 cycles (≤ 1 % change); Δt = 1e-3 s exactly; the lift without its
+  ramp terms or without a ramp (2.95e-6, 4.34e-5); W0 left out of the axial nonlinear terms
+  (2.99e-6, 4.31e-5); quadratic damping per mode (c |φ̇| φ̇) instead of on the physical velocity, or
+  no damping (2.95e-6, 4.03–4.34e-5).  None moves 0.6 Hz below +16 %.  Two variants do meet 15 %,
+  and neither is the paper's: E1 at r = 0.9 L0 (the Fig. 12 probe; Table 2 says r = L0) and E1
+  recovered from the fairlead reaction of the weak form (2.747e-6, 3.923e-5: this reproduces GNL-FEM
+  to 1 %, not the paper's GNL-ANA).
 """
 from __future__ import annotations
 
