@@ -120,7 +120,6 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     ``pymoorfem.moordyn`` (checked by ``tests/capi/test_ctypes_real.py``), -7 with an
     "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``,
     ``BreakLine``, ``SaveVTK``, ``GetCFL``, ``SetCFL``, ``SetTimeScheme`` (generalised-alpha only),
-    ``GetLineNode{Force,BendStiff,Weight,Drag,FroudeKrilov,SeabedForce,M}``,
     ``SetLineUnstretchedLength(Vel)``, ``SetLineConstantEA``, ``SetLinePressBend``,
     ``SetLinePressInt``, ``Save{Line,Point,Body}VTK``, ``GetBodyM``; NULL: ``GetWaves``,
     ``GetSeafloor``, ``GetRod`` (no rods: count 0), hence -6 from every ``Waves.h``,

@@ -12,6 +12,12 @@ return tuples; ``Step`` returns the NCoupledDOF forces (the caller keeps its own
 Extensions (used by the C ABI and the FMU, harmless for scripts): ``GetTime`` (the system's own clock),
 ``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.System`).
 
+The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``,
+``…M``, ``…Force``) apply MoorDyn's lump definitions to the finite-element vertices that are its nodes
+(:mod:`pymoorfem.lumped`); ``…BendStiff`` and ``…FroudeKrilov`` are zero (no bending stiffness, no
+waves).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
+acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped masses.
+
 What the finite-strain model does not support (rods, waves, seafloor files, VTK output, line breaking,
 bending stiffness …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
 """
@@ -603,13 +609,42 @@ def GetLineNodeTen(instance, i):
     return tuple(map(float, l.sys.line_node_tensions(l.index)[_node(l, i)]))
 
 
-GetLineNodeForce = _non_implemented("GetLineNodeForce")
-GetLineNodeBendStiff = _non_implemented("GetLineNodeBendStiff")
-GetLineNodeWeight = _non_implemented("GetLineNodeWeight")
-GetLineNodeDrag = _non_implemented("GetLineNodeDrag")
-GetLineNodeFroudeKrilov = _non_implemented("GetLineNodeFroudeKrilov")
-GetLineNodeSeabedForce = _non_implemented("GetLineNodeSeabedForce")
-GetLineNodeM = _non_implemented("GetLineNodeM")
+def _node_vector(getter_name):
+    def get(instance, i):
+        l = _l(instance)
+        k = _node(l, i)
+        return tuple(map(float, getattr(l.sys, getter_name)(l.index)[k]))
+    return get
+
+
+GetLineNodeForce = _node_vector("line_node_forces")
+GetLineNodeForce.__doc__ = ("Net node force [N]: at the ends the line's force on its end point, inside the "
+                            "node lump's mass times its acceleration (pymoorfem.lumped).")
+GetLineNodeWeight = _node_vector("line_node_weights")
+GetLineNodeWeight.__doc__ = "Weight plus buoyancy of MoorDyn's node lump [N] (pymoorfem.lumped)."
+GetLineNodeDrag = _node_vector("line_node_drag")
+GetLineNodeDrag.__doc__ = "Morison drag of MoorDyn's node lump at the node's state [N] (pymoorfem.lumped)."
+GetLineNodeSeabedForce = _node_vector("line_node_seabed_forces")
+GetLineNodeSeabedForce.__doc__ = "Seabed force of MoorDyn's node lump at the node's state [N] (pymoorfem.lumped)."
+
+
+def GetLineNodeBendStiff(instance, i):
+    """Bending-stiffness force [N]: zero (lines carry no bending stiffness in this model)."""
+    _node(_l(instance), i)
+    return (0.0, 0.0, 0.0)
+
+
+def GetLineNodeFroudeKrilov(instance, i):
+    """Froude–Krylov force [N]: zero (no waves; a steady current has no acceleration)."""
+    _node(_l(instance), i)
+    return (0.0, 0.0, 0.0)
+
+
+def GetLineNodeM(instance, i):
+    """Mass plus added mass of MoorDyn's node lump [kg], 3×3 as nested tuples (pymoorfem.lumped)."""
+    l = _l(instance)
+    k = _node(l, i)
+    return tuple(tuple(map(float, row)) for row in l.sys.line_node_masses(l.index)[k])
 
 
 def GetLineNodeCurv(instance, i):

@@ -7,8 +7,8 @@ The main ``<base>.out`` carries the OUTPUTS channels; ``<base>_Line<n>.out`` the
   on its end point (MoorDyn's end-node |Fnet|; here the support reaction);
 * interior-node ``T``: the mean of the two neighbouring segment tensions;
 * node positions/velocities/accelerations at MoorDyn's nodes (finite-element vertices);
-* line-node forces ``FX…`` at the ends: the line's force on the end point; inside the line: the
-  lumped node mass times its acceleration (MoorDyn's net node force in motion);
+* line-node forces ``FX…``: GetLineNodeForce (:mod:`pymoorfem.lumped`): at the ends the line's force
+  on the end point; inside the line the node lump's mass (with added mass) times its acceleration;
 * point ``F…``: the net force on the point (lines, weight, buoyancy, constant force);
 * body ``F…``/``M…``: the load on the body about its reference point; angles in degrees.
 
@@ -105,11 +105,7 @@ class ChannelEvaluator:
             if q.startswith("A") and len(q) == 2:
                 return float(s.line_accelerations(i)[node][comp])
             if q.startswith("F") and len(q) == 2:
-                if node in (0, N):
-                    return float(s.line_end_forces(i)[0 if node == 0 else 1][comp])
-                sec = sl.cable.section
-                m_node = sec.mass_per_length * sl.unstretched_length / N
-                return float(m_node * s.line_accelerations(i)[node][comp])
+                return float(s.line_node_forces(i)[node][comp])
             raise UnsupportedFeatureError(f"line output quantity {q}", s.model.path, c.line, c.name_as_typed)
         if c.object_kind is OutputObject.POINT:
             p = s.points[c.object_id - 1]

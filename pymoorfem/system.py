@@ -48,6 +48,7 @@ from .fem.banded import (band_constrain, band_factor_nopivot, band_factor_pivot,
                          band_substitute)
 from .fem.basis import LineBasis
 from .fem.mesh import Mesh1D
+from . import lumped
 from .io import features
 from .io.model import (AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind)
 from .io.options import Material
@@ -685,6 +686,37 @@ class System:
         out[-1] = T[-1]
         out[1:-1] = 0.5 * (T[:-1] + T[1:])
         return out
+
+    # MoorDyn's lumped per-node quantities (pymoorfem.lumped), at the vertices that are its nodes
+    def line_node_weights(self, i: int) -> np.ndarray:
+        """GetLineNodeWeight: weight plus buoyancy of MoorDyn's node lumps [N], (N+1, 3)."""
+        sl = self.lines[i]
+        return lumped.node_weights(sl.cable.section, self.environment, sl.unstretched_length, sl.n_segments)
+
+    def line_node_seabed_forces(self, i: int) -> np.ndarray:
+        """GetLineNodeSeabedForce [N], (N+1, 3)."""
+        sl = self.lines[i]
+        return lumped.node_seabed_forces(sl.cable.section, self.environment, sl.unstretched_length,
+                                         self.line_positions(i), self.line_velocities(i))
+
+    def line_node_drag(self, i: int) -> np.ndarray:
+        """GetLineNodeDrag [N], (N+1, 3)."""
+        sl = self.lines[i]
+        return lumped.node_drag(sl.cable.section, self.environment, self.line_positions(i),
+                                self.line_velocities(i))
+
+    def line_node_masses(self, i: int) -> np.ndarray:
+        """GetLineNodeM: mass plus added mass of MoorDyn's node lumps [kg], (N+1, 3, 3)."""
+        sl = self.lines[i]
+        return lumped.node_masses(sl.cable.section, self.environment, sl.unstretched_length,
+                                  self.line_positions(i))
+
+    def line_node_forces(self, i: int) -> np.ndarray:
+        """GetLineNodeForce [N], (N+1, 3): at the ends the line's force on its end points, inside
+        the node lump's mass (with added mass) times its acceleration."""
+        f = np.einsum("nij,nj->ni", self.line_node_masses(i), self.line_accelerations(i))
+        f[0], f[-1] = self.line_end_forces(i)
+        return f
 
     def line_end_forces(self, i: int) -> tuple[np.ndarray, np.ndarray]:
         """Force [N] of line index i on its end points A and B (support reactions)."""

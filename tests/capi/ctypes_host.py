@@ -439,13 +439,6 @@ def scenario_real(L, path):
         "GetCFL": L.MoorDyn_GetCFL(s, C.byref(d)),
         "SetCFL": L.MoorDyn_SetCFL(s, 0.5),
         "SetTimeScheme": L.MoorDyn_SetTimeScheme(s, b"rk4"),
-        "GetLineNodeForce": L.MoorDyn_GetLineNodeForce(line, 1, pos),
-        "GetLineNodeBendStiff": L.MoorDyn_GetLineNodeBendStiff(line, 1, pos),
-        "GetLineNodeWeight": L.MoorDyn_GetLineNodeWeight(line, 1, pos),
-        "GetLineNodeDrag": L.MoorDyn_GetLineNodeDrag(line, 1, pos),
-        "GetLineNodeFroudeKrilov": L.MoorDyn_GetLineNodeFroudeKrilov(line, 1, pos),
-        "GetLineNodeSeabedForce": L.MoorDyn_GetLineNodeSeabedForce(line, 1, pos),
-        "GetLineNodeM": L.MoorDyn_GetLineNodeM(line, 1, darr(9)),
         "SetLineUnstretchedLength": L.MoorDyn_SetLineUnstretchedLength(line, 800.0),
         "SetLineUnstretchedLengthVel": L.MoorDyn_SetLineUnstretchedLengthVel(line, 0.1),
         "SetLineConstantEA": L.MoorDyn_SetLineConstantEA(line, 1e9),
@@ -455,6 +448,14 @@ def scenario_real(L, path):
         "SavePointVTK": L.MoorDyn_SavePointVTK(point2, b"x.vtp"),
     }
     r["non_implemented"] = ni
+    # MoorDyn's lumped node quantities at node 1
+    nodes = {}
+    for name in ("Force", "BendStiff", "Weight", "Drag", "FroudeKrilov", "SeabedForce"):
+        out3 = darr(3)
+        nodes[name] = (getattr(L, f"MoorDyn_GetLineNode{name}")(line, 1, out3), list(out3))
+    m9 = darr(9)
+    nodes["M"] = (L.MoorDyn_GetLineNodeM(line, 1, m9), list(m9))
+    r["node_getters"] = nodes
     r["press_bend"] = (L.MoorDyn_IsLinePressBend(line, C.byref(i)), i.value)
     r["curv"] = (L.MoorDyn_GetLineNodeCurv(line, 1, C.byref(d)), d.value)
     r["v1_wavekin"] = L.externalWaveKinInit()

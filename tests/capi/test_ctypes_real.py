@@ -19,8 +19,6 @@ INVALID, NON_IMPLEMENTED, NAN, UNHANDLED = -6, -7, -4, -255
 NON_IMPLEMENTED_CODES = (
     "ExternalWaveKinInit", "ExternalWaveKinGetN", "ExternalWaveKinGetCoordinates", "ExternalWaveKinSet",
     "BreakLine", "SaveVTK", "GetCFL", "SetCFL", "SetTimeScheme",
-    "GetLineNodeForce", "GetLineNodeBendStiff", "GetLineNodeWeight", "GetLineNodeDrag",
-    "GetLineNodeFroudeKrilov", "GetLineNodeSeabedForce", "GetLineNodeM",
     "SetLineUnstretchedLength", "SetLineUnstretchedLengthVel", "SetLineConstantEA", "SetLinePressBend",
     "SetLinePressInt", "SaveLineVTK", "SavePointVTK",
 )
@@ -127,6 +125,16 @@ def test_non_implemented_with_the_real_backend(real):
     for name in NULL_HANDLES:
         assert ni[name] is None, name
     assert "Error (-7) in MoorDyn_GetWaves" in err
+    # MoorDyn's lumped node quantities at node 1 of the catenary (100 segments of 8.3535 m):
+    # submerged weight (113.35 − 1025·π·0.0766²/4)·9.80665 N/m per node length, mass m·l (Ca = 0)
+    nodes = r["node_getters"]
+    assert all(code == 0 for code, _ in nodes.values()), nodes
+    l_node = 835.35 / 100
+    w = (113.35 - 1025.0 * 3.141592653589793 * 0.0766 ** 2 / 4) * 9.80665
+    assert nodes["Weight"][1] == pytest.approx([0.0, 0.0, -w * l_node], rel=1e-12, abs=1e-9)
+    assert nodes["BendStiff"][1] == [0.0, 0.0, 0.0] and nodes["FroudeKrilov"][1] == [0.0, 0.0, 0.0]
+    m = nodes["M"][1]
+    assert m[0] == pytest.approx(113.35 * l_node, rel=1e-12) and m[1] == 0.0 and m[4] == m[0] == m[8]
     # implemented with constant answers: no pressure bending, straight-line curvature 0
     assert r["press_bend"] == [0, 0] and r["curv"] == [0, 0.0]
     assert r["v1_wavekin"] == 0 and r["v1_wavekin_live"] == 0

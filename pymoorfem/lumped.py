@@ -1,0 +1,97 @@
+"""MoorDyn's per-node line quantities, evaluated on the finite-element state.
+
+MoorDyn is a lumped-mass model: each of its nodes 0…N carries half of each neighbouring segment, and
+its getters (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``, ``…M``, ``…Force``) report the loads of
+those half-segments. The finite-element model has no such lumps (its loads are integrals against the
+shape functions), so these are MoorDyn's definitions applied to the positions and velocities of the
+finite-element vertices that are MoorDyn's nodes:
+
+* node length l_i: half the unstretched length of each adjacent segment (L/N inside, L/2N at the ends);
+  stretched length λ_i: half of each adjacent chord |r_{i±1} − r_i|;
+* node tangent q_i: the mean of the adjacent chords' directions (the chord itself at the ends);
+* weight and buoyancy W_i = −(m − ρ_w A) g l_i e_z (fully submerged nodes);
+* seabed B_i = (k_b δ − c_b ż) d l_i e_z for a penetration δ = z_bed − z > 0 (no smoothing, no friction);
+* drag D_i = ½ρ_w Cd d λ_i |v_n| v_n + ½ρ_w CdAx π d λ_i |v_t| v_t, v = U(z) − ṙ split along q_i;
+* mass M_i = m l_i I + ρ_w A l_i [Ca (I − q qᵀ) + CaAx q qᵀ];
+* net force: at the ends the line's force on its end point (its support reaction, what MoorDyn's end
+  node transmits), inside M_i a_i (a static line: zero).
+
+Symbols: m mass per unit unstretched length [kg/m], A = π d²/4 [m²], d diameter [m], g [m/s²],
+ρ_w water density [kg/m³], k_b [Pa/m], c_b [Pa·s/m] MoorDyn's kBot, cBot.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["node_lengths", "node_tangents", "node_weights", "node_seabed_forces", "node_drag",
+           "node_masses"]
+
+
+def node_lengths(length: float, n_segments: int) -> np.ndarray:
+    """Unstretched length carried by each of the N+1 nodes [m]."""
+    l = np.full(n_segments + 1, length / n_segments)
+    l[[0, -1]] *= 0.5
+    return l
+
+
+def _stretched_lengths(pos: np.ndarray) -> np.ndarray:
+    chords = np.linalg.norm(np.diff(pos, axis=0), axis=1)
+    lam = np.zeros(pos.shape[0])
+    lam[:-1] += 0.5 * chords
+    lam[1:] += 0.5 * chords
+    return lam
+
+
+def node_tangents(pos: np.ndarray) -> np.ndarray:
+    """Unit tangents at the nodes (N+1, 3): the mean direction of the adjacent chords."""
+    chords = np.diff(pos, axis=0)
+    chords /= np.linalg.norm(chords, axis=1)[:, None]
+    q = np.empty_like(pos)
+    q[0] = chords[0]
+    q[-1] = chords[-1]
+    q[1:-1] = chords[:-1] + chords[1:]
+    return q / np.linalg.norm(q, axis=1)[:, None]
+
+
+def node_weights(section, environment, length: float, n_segments: int) -> np.ndarray:
+    """Weight plus buoyancy of each node [N], (N+1, 3)."""
+    w = section.submerged_weight(environment.gravity, environment.water_density)
+    out = np.zeros((n_segments + 1, 3))
+    out[:, 2] = -w * node_lengths(length, n_segments)
+    return out
+
+
+def node_seabed_forces(section, environment, length: float, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
+    """Seabed contact force on each node [N], (N+1, 3)."""
+    l = node_lengths(length, pos.shape[0] - 1)
+    pen = environment.seabed_z - pos[:, 2]
+    out = np.zeros_like(pos)
+    touching = pen > 0
+    d = section.diameter
+    out[touching, 2] = (environment.seabed_stiffness * pen[touching]
+                        - environment.seabed_damping * vel[touching, 2]) * d * l[touching]
+    return out
+
+
+def node_drag(section, environment, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
+    """Morison drag on each node [N], (N+1, 3), against the current at the node."""
+    q = node_tangents(pos)
+    lam = _stretched_lengths(pos)
+    vr = environment.current.at(pos[:, 2]) - vel
+    vt = np.einsum("ij,ij->i", vr, q)[:, None] * q
+    vn = vr - vt
+    rho, d = environment.water_density, section.diameter
+    cn = 0.5 * rho * section.cd * d * lam
+    ct = 0.5 * rho * section.cdax * np.pi * d * lam
+    return (cn * np.linalg.norm(vn, axis=1))[:, None] * vn + (ct * np.linalg.norm(vt, axis=1))[:, None] * vt
+
+
+def node_masses(section, environment, length: float, pos: np.ndarray) -> np.ndarray:
+    """Mass plus added mass of each node [kg], (N+1, 3, 3)."""
+    l = node_lengths(length, pos.shape[0] - 1)
+    q = node_tangents(pos)
+    qq = np.einsum("ni,nj->nij", q, q)
+    eye = np.eye(3)[None]
+    va = environment.water_density * section.displaced_area * l
+    return (section.mass_per_length * l)[:, None, None] * eye \
+        + va[:, None, None] * (section.ca * (eye - qq) + section.caax * qq)
