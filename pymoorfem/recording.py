@@ -12,10 +12,10 @@ The main ``<base>.out`` carries the OUTPUTS channels; ``<base>_Line<n>.out`` the
 * point ``F…``: the net force on the point (lines, weight, buoyancy, constant force);
 * body ``F…``/``M…``: the load on the body about its reference point; angles in degrees.
 
-Line-file flags supported: p v U K (0: no bending stiffness) V (0: no VIV) t c s d; segment quantities
-are MoorDyn's: strain from the chord between nodes, |T| without damping, damping force BA·ε̇ along the
-chord. The nodal drag (D) and seabed (b) forces are not split out of the weak form yet: requesting them
-raises UnsupportedFeatureError.
+Line-file flags: p v U K (0: no bending stiffness) V (0: no VIV) t c s d D b; segment quantities are
+MoorDyn's: strain from the chord between nodes, |T| without damping, damping force BA·ε̇ along the
+chord; the nodal drag (D) and seabed (b) forces are MoorDyn's lumps at the node states
+(:mod:`pymoorfem.lumped`).
 """
 from __future__ import annotations
 
@@ -162,6 +162,8 @@ def line_file_data(system, i: int) -> dict:
         "damping": (ba * strain_rate)[:, None] * unit,
         "strain": strain,
         "strain_rate": strain_rate,
+        "drag": system.line_node_drag(i),
+        "seabed": system.line_node_seabed_forces(i),
     }
 
 
@@ -185,10 +187,6 @@ class OutputFiles:
         self.main = None
         self.line_writers = {}
         self.body_writers = {}
-        for ln in model.lines:
-            if any(f in ln.output_flags for f in "Db"):
-                raise UnsupportedFeatureError("line output flags D/b (nodal drag and seabed forces)", model.path,
-                                              ln.line, "LineOutputs")
         if not self.enabled:
             return
         paths = output_paths(model.path, [ln.id for ln in model.lines], [b.id for b in model.bodies])

@@ -75,3 +75,35 @@ def test_drag_in_motion_against_moordyn(tmp_path):
     total_ref, total = ref["Drag"].sum(axis=0), ours["Drag"].sum(axis=0)
     assert np.linalg.norm(total_ref) > 1e3   # the line is being dragged through the water
     np.testing.assert_allclose(total, total_ref, rtol=0, atol=0.01 * np.linalg.norm(total_ref))
+
+
+def test_line_file_drag_and_seabed_columns_as_moordyn(tmp_path):
+    """LineOutputs ``pDb``: the same columns as MoorDyn's line file, the seabed lumps carrying the
+    same grounded weight and the drag lumps the same total in motion."""
+    from pathlib import Path
+    from pymoorfem.io.outputs import read_out_file
+    src = Path(__file__).resolve().parents[2] / "r-test-cases" / "paper_catenary" / "catenary.dat"
+    text = src.read_text()
+    head, rest = text.split("---------------------- LINES", 1)
+    rows = rest.splitlines()
+    # the line's row ends with its output flags
+    k = next(i for i, r in enumerate(rows) if r.split() and r.split()[0] == "1")
+    rows[k] = " ".join(rows[k].split()[:-1] + ["pDb"])
+    files = {}
+    for name, module in (("ref", md), ("ours", pm)):
+        folder = tmp_path / name
+        folder.mkdir()
+        path = folder / "catenary.dat"
+        path.write_text(head + "---------------------- LINES" + "\n".join(rows) + "\n")
+        with stdout_to_stderr():
+            _node_values(module, path, steps=200)
+        files[name] = read_out_file(folder / "catenary_Line1.out")
+    (names_ref, units_ref, ref), (names, units, ours) = files["ref"], files["ours"]
+    assert names == names_ref and units == units_ref
+    bz = [j for j, n in enumerate(names) if n.endswith("bz")]
+    dx = [j for j, n in enumerate(names) if n.endswith("Dx")]
+    assert len(bz) == len(dx) == 101
+    # first row (t = 0): at rest on the seabed; last row: 2.5 s into the surge
+    assert ours[0, bz].sum() == pytest.approx(ref[0, bz].sum(), rel=0.01)
+    assert abs(ref[-1, dx].sum()) > 100.0
+    assert ours[-1, dx].sum() == pytest.approx(ref[-1, dx].sum(), rel=0.05)
