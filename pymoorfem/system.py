@@ -62,7 +62,7 @@ from .physics.rigid import attached_point_kinematics, rotation
 from .physics.section import LineSection
 from .solvers.generalised_alpha import GeneralisedAlpha, State
 from .solvers.newton import NewtonOptions, damped_newton
-from .stack_step import CompiledStackStep
+from .stack_step import CompiledStackStep, FreePoints
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -323,6 +323,10 @@ class System:
         self._end_slots = [(sl.offset + (0 if end == 0 else sl.n_dof - 3), pi)
                            for sl in self.lines for end, pi in ((0, sl.point_a), (1, sl.point_b))]
         self._end_rows = np.array([r + c for r, _ in self._end_slots for c in range(3)], dtype=np.int64)
+        # the line ends that follow a fixed, coupled or body point (prescribed) and those that move with
+        # a free point (slaved to its unknowns)
+        self._prescribed_slots = [(dof, pi) for dof, pi in self._end_slots
+                                  if self.points[pi].kind is not PointKind.FREE]
         # which line ends load which point: net point force = constant load + incidence @ end forces
         self._incidence = np.zeros((len(self.points), len(self._end_slots)))
         for k, (_, pi) in enumerate(self._end_slots):
@@ -330,10 +334,10 @@ class System:
         self._point_loads = np.array(self._point_loads).reshape(len(self.points), 3)
         # without bodies a line end is either fixed or follows a coupled DOF directly
         self._slot_coupled = None
-        if not self.bodies and not self._free_points:
-            fixed = np.zeros(3 * len(self._end_slots))
+        if not self.bodies:
+            fixed = np.zeros(3 * len(self._prescribed_slots))
             rows, dofs = [], []
-            for k, (_, pi) in enumerate(self._end_slots):
+            for k, (_, pi) in enumerate(self._prescribed_slots):
                 sp = self.points[pi]
                 if sp.kind is PointKind.COUPLED:
                     rows += [3 * k + c for c in range(3)]
@@ -345,12 +349,22 @@ class System:
             self._slot_coupled = (np.array(rows, dtype=np.int64), np.array(dofs, dtype=np.int64))
         #: with no free point the unknowns are the lines' alone and a step is one compiled call
         #: (``GeneralisedAlpha`` hands it over); otherwise the Python loop with the condensed solve
-        self.compiled_step = None
-        self._compiled = None
-        if not self._free_points:
-            self._compiled = CompiledStackStep(self.stack, self._constrained_index, self._prescribed_ends,
-                                               self._element_load, self.step_tolerance)
-            self.compiled_step = self._compiled.step
+        prescribed_index = np.array([dof + c for dof, _ in self._prescribed_slots for c in range(3)],
+                                    dtype=np.int64)
+        fp_index = {pi: k for k, pi in enumerate(self._free_points)}
+        slaves = [(dof, fp_index[pi]) for dof, pi in self._end_slots if pi in fp_index]
+        properties = np.zeros((len(self._free_points), 5))
+        for k, pi in enumerate(self._free_points):
+            sp = self.points[pi]
+            properties[k] = [sp.mass + rho * sp.volume * sp.ca, *self._point_loads[pi], 0.5 * rho * sp.cda]
+        points = FreePoints(np.array([d for d, _ in slaves], dtype=np.int64),
+                            np.array([k for _, k in slaves], dtype=np.int64), properties)
+        #: a step is one compiled call (``GeneralisedAlpha`` hands it over); set it to None for the
+        #: integrator's Python loop over :meth:`linearize`/:meth:`factorize`/:meth:`substitute`
+        self._compiled = CompiledStackStep(self.stack, [dof + c for dof, _ in self._end_slots for c in range(3)],
+                                           prescribed_index, self.free_index, self._prescribed_ends,
+                                           self._element_load, self.step_tolerance, points)
+        self.compiled_step = self._compiled.step
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
@@ -404,7 +418,9 @@ class System:
             q[i], v[i], a[i] = x[k], xd[k], acc[k]
             return q, v, a
         self._update_objects(t)
-        pts = [self.points[pi] for _, pi in self._end_slots]
+        pts = [self.points[pi] for _, pi in self._prescribed_slots]
+        if not pts:
+            return np.zeros(0), np.zeros(0), np.zeros(0)
         return (np.concatenate([p.position for p in pts]), np.concatenate([p.velocity for p in pts]),
                 np.concatenate([p.acceleration for p in pts]))
 

@@ -85,3 +85,45 @@ def test_compiled_step_raises_as_the_python_loop(case):
         s.state.v[10] = np.nan
         with pytest.raises(NaNError):
             s.step(*_surge(s, 0.0), 0.0125)
+
+
+RM3 = "wecsim_RM3_v2/lines.txt"
+
+
+def _rm3_run(path, compiled: bool, n_steps: int, keep_factors: bool, extrapolate: bool):
+    """RM3: a coupled body (surge and pitch) holding six lines, three of them through free buoys."""
+    from pymoorfem.driver import PrescribedMotion
+    from pymoorfem.io.motion import parse_harmonic
+    from pymoorfem.io.moordyn_input import read
+    model = read(path)
+    motion = PrescribedMotion(model, [parse_harmonic("body1_x:2:8", ramp_cycles=1),
+                                      parse_harmonic("body1_pitch:3:8", ramp_cycles=1)])
+    s = System.from_model(model)
+    assert s._free_points, "the case has free points"
+    s._compiled.keep_factors = keep_factors
+    s._compiled.extrapolate = extrapolate
+    if not compiled:
+        s.compiled_step = None
+    s.init(*motion(0.0))
+    forces, iterations = [], []
+    for k in range(n_steps):
+        forces.append(s.step(*motion(k * 0.05), 0.05))
+        iterations.append(s.newton_iterations)
+    buoys = np.array([s.points[pi].position for pi in s._free_points])
+    return s, np.array(forces), iterations, buoys
+
+
+def test_free_points_compiled_and_python_steps_agree(case):
+    path = case(RM3)
+    same, f_same, it_same, b_same = _rm3_run(path, True, 80, keep_factors=False, extrapolate=False)
+    slow, f_slow, it_slow, b_slow = _rm3_run(path, False, 80, keep_factors=False, extrapolate=False)
+    scale = np.max(np.abs(f_slow))
+    np.testing.assert_allclose(f_same, f_slow, rtol=0, atol=1e-7 * scale)
+    np.testing.assert_allclose(b_same, b_slow, rtol=0, atol=1e-7)
+    assert it_same == it_slow
+    # the buoys did move with the body
+    s0 = System.from_file(path)
+    assert np.max(np.abs(b_same - np.array([s0.points[pi].position for pi in s0._free_points]))) > 0.05
+    kept, f_kept, it_kept, b_kept = _rm3_run(path, True, 80, keep_factors=True, extrapolate=True)
+    np.testing.assert_allclose(f_kept, f_slow, rtol=0, atol=1e-6 * scale)
+    np.testing.assert_allclose(b_kept, b_slow, rtol=0, atol=1e-5)
