@@ -137,34 +137,46 @@ class ChannelEvaluator:
         raise UnsupportedFeatureError(f"{c.object_kind.value} output", s.model.path, c.line, c.name_as_typed)
 
 
-def line_file_data(system, i: int) -> dict:
-    """The per-node and per-segment quantities of MoorDyn's line file for line index i."""
+def line_file_data(system, i: int, flags: str = "pvUKVtcsdDb") -> dict:
+    """The per-node and per-segment quantities of MoorDyn's line file for line index i; only those the
+    LineOutputs ``flags`` ask for."""
     sl = system.lines[i]
+    out = {}
     pos = system.line_positions(i)
+    if "p" in flags:
+        out["positions"] = pos
+    if "K" in flags:
+        out["curvature"] = np.zeros(sl.n_segments + 1)
+    if "U" in flags:
+        out["fluid_velocity"] = system.environment.current.at(pos[:, 2])
+    if "V" in flags:
+        out["viv"] = np.zeros((sl.n_segments + 1, 3))
+    if "D" in flags:
+        out["drag"] = system.line_node_drag(i)
+    if "b" in flags:
+        out["seabed"] = system.line_node_seabed_forces(i)
+    if not any(f in flags for f in "vtcsd"):
+        return out
     vel = system.line_velocities(i)
+    if "v" in flags:
+        out["velocities"] = vel
     chord = np.diff(pos, axis=0)
     lengths = np.linalg.norm(chord, axis=1)
     l0 = sl.unstretched_length / sl.n_segments
     rate = np.sum(np.diff(vel, axis=0) * chord, axis=1) / lengths
-    strain = lengths / l0 - 1.0
     strain_rate = rate / l0
     ba = sl.cable.section.material.ba
-    T = system.line_segment_tensions(i)
-    tension = np.linalg.norm(T, axis=1) - ba * strain_rate * np.sign(np.einsum("ij,ij->i", T, chord))
-    unit = chord / lengths[:, None]
-    return {
-        "positions": pos,
-        "velocities": vel,
-        "curvature": np.zeros(sl.n_segments + 1),
-        "fluid_velocity": system.environment.current.at(pos[:, 2]),
-        "viv": np.zeros((sl.n_segments + 1, 3)),
-        "segment_tension": np.abs(tension),
-        "damping": (ba * strain_rate)[:, None] * unit,
-        "strain": strain,
-        "strain_rate": strain_rate,
-        "drag": system.line_node_drag(i),
-        "seabed": system.line_node_seabed_forces(i),
-    }
+    if "s" in flags:
+        out["strain"] = lengths / l0 - 1.0
+    if "d" in flags:
+        out["strain_rate"] = strain_rate
+    if "c" in flags:
+        out["damping"] = (ba * strain_rate)[:, None] * (chord / lengths[:, None])
+    if "t" in flags:
+        T = system.line_segment_tensions(i)
+        tension = np.linalg.norm(T, axis=1) - ba * strain_rate * np.sign(np.einsum("ij,ij->i", T, chord))
+        out["segment_tension"] = np.abs(tension)
+    return out
 
 
 class OutputFiles:
@@ -213,7 +225,7 @@ class OutputFiles:
         if self.main is not None:
             self.main.write(t, values, dt=dt)
         for i, w in self.line_writers.items():
-            w.write(t, dt=dt, **line_file_data(self.system, i))
+            w.write(t, dt=dt, **line_file_data(self.system, i, w.flags))
         for k, w in self.body_writers.items():
             b = self.system.bodies[k]
             w.write(t, b.pose[:3], b.pose[3:], dt=dt)

@@ -150,8 +150,16 @@ def _header_row(first: str, cells: Sequence[str]) -> str:
     return f"{first:>{TIME_WIDTH}}" + "".join(f"{c:>{COLUMN_WIDTH}}" for c in cells) + "\n"
 
 
+_ROW_FORMATS: dict[int, str] = {}
+
+
 def _data_row(t: float, values) -> str:
-    return _fmt_time(t) + "".join(_fmt_value(v) for v in values) + "\n"
+    """The time and the values in MoorDyn's widths (one printf-style format per row length)."""
+    values = tuple(float(v) for v in values)
+    fmt = _ROW_FORMATS.get(len(values))
+    if fmt is None:
+        fmt = _ROW_FORMATS[len(values)] = f"%{TIME_WIDTH}.4f" + f"%{COLUMN_WIDTH}.7e" * len(values) + "\n"
+    return fmt % ((float(t),) + values)
 
 
 class _FileWriter:
