@@ -116,7 +116,6 @@ class SystemLine:
     offset: int                 # first unknown
     nodes_per_segment: int      # vertex stride k·p
     unstretched_length: float
-    _mid: tuple | None = None   # cached segment-midpoint derivative operator
 
     @property
     def n_nodes(self) -> int:
@@ -666,16 +665,6 @@ class System:
         a = self.state.a[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
         return a[::sl.nodes_per_segment].copy()
 
-    def _segment_operator(self, sl: SystemLine):
-        """Quadrature of each MoorDyn segment: (element index (N, k), quadrature weights (N, k, nq))."""
-        if getattr(sl, "_mid", None) is None:
-            b = sl.cable.basis
-            k = self.elements_per_segment
-            elems = np.arange(sl.n_segments * k).reshape(sl.n_segments, k)
-            w = b.weight_r[elems]
-            sl._mid = (elems, w / w.sum(axis=(1, 2))[:, None, None])
-        return sl._mid
-
     def line_segment_tensions(self, i: int) -> np.ndarray:
         """Axial force vectors [N] of MoorDyn's segments 1…N of line index i, (N, 3): the mean of N t over
         the segment (its Gauss points), pointing from node j towards node j+1 (MoorDyn's T[j] + Td[j]).
@@ -686,13 +675,7 @@ class System:
         sl = self.lines[i]
         x = self.state.q[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
         v = self.state.v[sl.offset:sl.offset + sl.n_dof].reshape(-1, 3)
-        f = sl.cable.fields(x, v)
-        elems, w = self._segment_operator(sl)
-        b = sl.cable.basis
-        j = np.einsum("eqa,eak->eqk", b.dphi_dr, x[b.connectivity])
-        t = j / np.linalg.norm(j, axis=2)[..., None]
-        Nt = f["axial_force"][..., None] * t
-        return np.einsum("skq,skqc->sc", w, Nt[elems])
+        return sl.cable.segment_axial_forces(x, v, self.elements_per_segment)
 
     def line_node_tensions(self, i: int) -> np.ndarray:
         """MoorDyn's GetLineNodeTen for nodes 0…N: end segments at the ends, mean of the two inside."""

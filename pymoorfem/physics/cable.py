@@ -226,6 +226,44 @@ def cable_fields(x, v, conn, phi, dphi, wr, Jn, par, cx, cy, out):
             out[e, q, 6] = xq[2]
 
 
+@njit(cache=True, error_model="numpy")
+def segment_axial_forces(x, v, conn, dphi, wr, Jn, par, cx, cy, k, out):
+    """out[s] = the mean of the axial force N t over the quadrature points (weights in r) of the k
+    elements s·k … s·k + k − 1 [N]: a segment's tension vector, material law plus damping BA·Λ̇."""
+    ne, nq = wr.shape
+    npe = conn.shape[1]
+    law = int(par[P_LAW])
+    ea = par[P_EA]
+    ba = par[P_BA]
+    for seg in range(ne // k):
+        f0 = f1 = f2 = wsum = 0.0
+        for e in range(seg * k, seg * k + k):
+            first = conn[e, 0]
+            for q in range(nq):
+                j0 = j1 = j2 = d0 = d1 = d2 = 0.0
+                for a in range(npe):
+                    node = conn[e, a]
+                    ps = dphi[e, q, a]
+                    j0 += ps * (x[node, 0] - x[first, 0])
+                    j1 += ps * (x[node, 1] - x[first, 1])
+                    j2 += ps * (x[node, 2] - x[first, 2])
+                    d0 += ps * (v[node, 0] - v[first, 0])
+                    d1 += ps * (v[node, 1] - v[first, 1])
+                    d2 += ps * (v[node, 2] - v[first, 2])
+                J = Jn[e, q]
+                lam, jn, t = stretch_and_tangent((j0, j1, j2), J)
+                N_el, _ = axial_force(law, ea, cx, cy, lam)
+                N = N_el + ba * dot(t, (d0, d1, d2)) / J
+                w = wr[e, q]
+                wsum += w
+                f0 += w * N * t[0]
+                f1 += w * N * t[1]
+                f2 += w * N * t[2]
+        out[seg, 0] = f0 / wsum
+        out[seg, 1] = f1 / wsum
+        out[seg, 2] = f2 / wsum
+
+
 @dataclass(frozen=True, eq=False)
 class Cable:
     """A discretised cable: basis (mesh, element, reference curve) + section + environment + loads.
@@ -355,6 +393,16 @@ class Cable:
             "position": out[..., 4:7],
             "weight": b.weight_r * b.J_norm,
         }
+
+    def segment_axial_forces(self, x, v, elements_per_segment: int) -> np.ndarray:
+        """The mean axial force vector N t over each group of ``elements_per_segment`` elements [N],
+        (n_elements / k, 3): MoorDyn's segment tensions."""
+        b = self.basis
+        k = int(elements_per_segment)
+        out = np.empty((b.mesh.n_elements // k, 3))
+        segment_axial_forces(x, v, b.connectivity, b.dphi_dr, b.weight_r, b.J_norm, self._par,
+                             self.section.material.curve_strain, self.section.material.curve_tension, k, out)
+        return out
 
     def strain_energy(self, x) -> float:
         """∫ W(Λ) |J| dr [J]."""
