@@ -7,6 +7,11 @@ RK2 (5e-3 s diverges; it needs its segment damping BA = −1 to be stable at all
 are timed from their static state to the end of the run, MoorDyn through its Python module.
 
 ``scaling``: the cost per time step of the same case over N = 25…1600 elements and p = 1…3.
+
+``oc4``: the OC4 semi's three lines, the static solve (Create + Init) and a coupled run at a host's
+step, pymoorfem and MoorDyn (its file settings, dtM = 1e-3 s) taking turns step by step with each Step
+timed on its own (the ratio then holds on a busy machine; both pay for the other evicting their caches,
+as a host's own work between calls would).
 """
 from __future__ import annotations
 
