@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from pymoorfem.errors import ConvergenceError, NaNError
+from pymoorfem.io.model import PointKind
 from pymoorfem.system import System
 
 OC4 = "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
@@ -127,3 +128,32 @@ def test_free_points_compiled_and_python_steps_agree(case):
     kept, f_kept, it_kept, b_kept = _rm3_run(path, True, 80, keep_factors=True, extrapolate=True)
     np.testing.assert_allclose(f_kept, f_slow, rtol=0, atol=1e-6 * scale)
     np.testing.assert_allclose(b_kept, b_slow, rtol=0, atol=1e-5)
+
+
+def test_line_between_two_free_points_compiled_as_python(case):
+    """md_cable: a line whose both ends are free points (the Schur complement couples them through the
+    line) under a moving coupled point: the same iterates as the Python loop."""
+    path = case("md_cable/moordyn.dat")
+    runs = []
+    for compiled in (True, False):
+        s = System.from_file(path)
+        assert any(s.points[sl.point_a].kind is s.points[sl.point_b].kind is PointKind.FREE for sl in s.lines)
+        s._compiled.keep_factors = False
+        s._compiled.extrapolate = False
+        if not compiled:
+            s.compiled_step = None
+        x0 = s.file_coupled_state()
+        s.init(x0, np.zeros_like(x0))
+        forces, iterations = [], []
+        for k in range(60):
+            t = 0.05 * k
+            x, xd = x0.copy(), np.zeros_like(x0)
+            x[0] += np.sin(0.5 * t) * min(t / 2, 1.0)
+            xd[0] = 0.5 * np.cos(0.5 * t) * min(t / 2, 1.0)
+            forces.append(s.step(x, xd, 0.05))
+            iterations.append(s.newton_iterations)
+        runs.append((np.array(forces), iterations, s.state.q.copy()))
+    (f_fast, it_fast, q_fast), (f_slow, it_slow, q_slow) = runs
+    assert it_fast == it_slow and max(it_fast) > 1
+    np.testing.assert_allclose(f_fast, f_slow, rtol=0, atol=1e-7 * np.max(np.abs(f_slow)))
+    np.testing.assert_allclose(q_fast, q_slow, rtol=0, atol=1e-8)
