@@ -10,7 +10,8 @@ finite-element vertices that are MoorDyn's nodes:
   stretched length λ_i: half of each adjacent chord |r_{i±1} − r_i|;
 * node tangent q_i: the mean of the adjacent chords' directions (the chord itself at the ends);
 * weight and buoyancy W_i = −(m − ρ_w A) g l_i e_z (fully submerged nodes);
-* seabed B_i = (k_b δ − c_b ż) d l_i e_z for a penetration δ = z_bed − z > 0 (no smoothing, no friction);
+* seabed B_i = (k_b δ − c_b ż) d l_i e_z for a penetration δ = z_bed − z > 0 (no smoothing), plus the
+  friction −min(μ·FricDamp·|v_h|, μ|B_z|) v_h/|v_h| along the seabed;
 * drag D_i = ½ρ_w Cd d λ_i |v_n| v_n + ½ρ_w CdAx π d λ_i |v_t| v_t, v = U(z) − ṙ split along q_i;
 * mass M_i = m l_i I + ρ_w A l_i [Ca (I − q qᵀ) + CaAx q qᵀ];
 * net force: at the ends the line's force on its end point (its support reaction, what MoorDyn's end
@@ -70,6 +71,12 @@ def node_seabed_forces(section, environment, length: float, pos: np.ndarray, vel
     d = section.diameter
     out[touching, 2] = (environment.seabed_stiffness * pen[touching]
                         - environment.seabed_damping * vel[touching, 2]) * d * l[touching]
+    mu = environment.seabed_friction
+    if mu > 0:
+        vh = np.linalg.norm(vel[:, :2], axis=1)
+        moving = touching & (vh > 0)
+        F = np.minimum(mu * environment.seabed_friction_damping * vh, mu * np.abs(out[:, 2]))
+        out[moving, :2] = -(F[moving] / vh[moving])[:, None] * vel[moving, :2]
     return out
 
 

@@ -175,7 +175,9 @@ class System:
         self.environment = Environment(gravity=float(opts["g"]), water_density=float(opts["rho"]),
                                        depth=depth if depth > 0 else np.inf,
                                        seabed_stiffness=float(opts["kBot"]), seabed_damping=float(opts["cBot"]),
-                                       seabed_smoothing=opts.pmf_seabed_smoothing, current=current)
+                                       seabed_smoothing=opts.pmf_seabed_smoothing, current=current,
+                                       seabed_friction=float(opts["FrictionCoefficient"]),
+                                       seabed_friction_damping=float(opts["FricDamp"]))
         self._build_bodies()
         self._build_points()
         self._coupled_bodies = [b for b in self.bodies if b.dof is not None]
@@ -285,7 +287,9 @@ class System:
             direction = B - A if np.linalg.norm(B - A) > 0 else np.array([1.0, 0.0, 0.0])
             mesh = Mesh1D.uniform(L, ln.n_segments * k, p)
             basis = LineBasis.build(mesh, straight(A, A + direction, L))
-            cable = Cable(basis, self._section(ln.line_type, ln.n_segments, L), self.environment)
+            # MoorDyn's friction damping acts per node, i.e. per segment length L/N
+            cable = Cable(basis, self._section(ln.line_type, ln.n_segments, L), self.environment,
+                          friction_length=L / ln.n_segments)
             sl = SystemLine(ln.id, cable, ln.n_segments, ends[0], ends[1], offset, k * p, L)
             self.points[ends[0]].attached.append((len(self.lines), 0))
             self.points[ends[1]].attached.append((len(self.lines), 1))

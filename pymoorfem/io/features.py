@@ -6,8 +6,8 @@ are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem co
 equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
 Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
-Fixed, Coupled, Free and Body points (on Coupled bodies); Coupled bodies; seabed contact without
-friction; steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
+Fixed, Coupled, Free and Body points (on Coupled bodies); Coupled bodies; seabed contact with
+MoorDyn-C's friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
 on lines, points and bodies.
 
 Line-type properties are checked only for line types used by at least one line.
@@ -105,9 +105,12 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
             f"Currents = {opts['Currents']}; only 0 and the steady profile 1/3 are supported")
     if opts.is_set("SeafloorFile") and opts["SeafloorFile"]:
         add("3-D seafloor bathymetry", opts.line_of("SeafloorFile"), "SeafloorFile", opts["SeafloorFile"])
-    for name in ("FrictionCoefficient", "MU_KT", "MU_KA"):
+    if opts["FrictionCoefficient"] > 0 and opts["StatDynFricScale"] != 1:
+        add("static/dynamic seabed friction (StatDynFricScale != 1)", opts.line_of("StatDynFricScale"),
+            "StatDynFricScale", f"StatDynFricScale = {opts['StatDynFricScale']:g}; only 1 is supported")
+    for name in ("MU_KT", "MU_KA"):
         if opts[name] > 0:
-            add("seabed friction", opts.line_of(name), name, f"{name} = {opts[name]:g}")
+            add("MoorDyn-F seabed friction (MU_KT/MU_KA)", opts.line_of(name), name, f"{name} = {opts[name]:g}")
 
     out.sort(key=lambda e: (e.line is None, e.line or 0))
     return out

@@ -26,7 +26,7 @@ from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
 from .environment import Environment
 from .kinematics import stretch_and_tangent
-from .loads import current_at, drag, inertia, seabed
+from .loads import current_at, drag, inertia, seabed_friction, seabed_normal
 from .materials import axial_force, strain_energy_density
 from .section import LineSection
 from .vec3 import ZERO9, axpy, dot, identity, madd, mscale, outer, scale
@@ -35,7 +35,8 @@ __all__ = ["Cable", "CableStack", "assemble_cables"]
 
 # layout of the packed parameter vector handed to the compiled kernels
 P_EA, P_BA, P_LAW, P_M, P_MN, P_MT, P_CN, P_CT, P_STRETCHED, P_ZBED, P_KBED, P_CBED, P_SMOOTH, P_FB = range(14)
-N_PAR = P_FB + 3
+P_FMU, P_FLIN = P_FB + 3, P_FB + 4   # seabed friction: μ, and its linear damping a [N·s/m²]
+N_PAR = P_FLIN + 1
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -104,6 +105,8 @@ def _assemble_line(x, v, a, e0, e1, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z,
     k_bed = par[P_KBED]
     c_bed = par[P_CBED]
     smooth = par[P_SMOOTH]
+    mu_bed = par[P_FMU]
+    a_bed = par[P_FLIN]
     f_body = (par[P_FB], par[P_FB + 1], par[P_FB + 2])
     has_drag = c_n != 0.0 or c_t != 0.0
     U = (0.0, 0.0, 0.0)
@@ -145,8 +148,14 @@ def _assemble_line(x, v, a, e0, e1, conn, phi, dphi, wr, Jn, par, cx, cy, cur_z,
             _, f_psi, G_ss = internal_force((jd0, jd1, jd2), J, t, jn, lam, law, ea, ba, cx, cy, w, cK, cC)
             f_phi, G_pp, G_px = inertia((a0, a1, a2), t, jn, m, m_n, m_t, dm, cK, cM)
             f_phi = axpy(-dm, f_body, f_phi)                           # weight and buoyancy (Eqs. 19–20)
-            fz, gzz = seabed(x2, v2, z_bed, k_bed, c_bed, smooth, dm, cK, cC)
-            f_phi = (f_phi[0], f_phi[1], f_phi[2] + fz)
+            fn, dfn_dpen, dfn_dvz = seabed_normal(x2, v2, z_bed, k_bed, c_bed, smooth)   # Eq. 21
+            f_phi = (f_phi[0], f_phi[1], f_phi[2] - dm * fn)
+            gzz = dm * (cK * dfn_dpen - cC * dfn_dvz)
+            if mu_bed > 0.0 and fn != 0.0:
+                ff, Gf = seabed_friction(vq, fn, -dfn_dpen, dfn_dvz, mu_bed, a_bed, dm, cK, cC)
+                f_phi = axpy(1.0, ff, f_phi)
+                if want_matrix:
+                    G_pp = madd(1.0, Gf, G_pp)
             if has_drag:
                 if has_current:
                     U, dU = current_at(x2, cur_z, cur_u)
@@ -280,6 +289,9 @@ class Cable:
         Force per unit reference length [N/m]; by default the submerged weight −(m − ρ_w A_d) g ẑ.
     drag_on_stretched_length : bool
         Drag per unit stretched length (MoorDyn, default) or per unit reference length (the paper).
+    friction_length : float or None
+        The length [m] over which MoorDyn's seabed-friction damping μ·FricDamp (a force per node
+        and m/s) is spread: MoorDyn's segment length L/N; by default the element length.
     """
 
     basis: LineBasis
@@ -287,6 +299,7 @@ class Cable:
     environment: Environment
     body_force: np.ndarray | None = None
     drag_on_stretched_length: bool = True
+    friction_length: float | None = None
 
     def __post_init__(self):
         sec, env = self.section, self.environment
@@ -310,6 +323,13 @@ class Cable:
         else:
             fb = np.asarray(self.body_force, dtype=float).reshape(3)
         par[P_FB:P_FB + 3] = fb
+        if env.seabed_friction > 0:
+            length = self.friction_length
+            if length is None:
+                mesh = self.basis.mesh
+                length = float(np.sum(self.basis.weight_r * self.basis.J_norm)) / mesh.n_elements
+            par[P_FMU] = env.seabed_friction
+            par[P_FLIN] = env.seabed_friction * env.seabed_friction_damping / length
         object.__setattr__(self, "_par", par)
         object.__setattr__(self, "_cur_z", np.ascontiguousarray(env.current.z))
         object.__setattr__(self, "_cur_u", np.ascontiguousarray(env.current.velocity))

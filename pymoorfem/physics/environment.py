@@ -70,6 +70,10 @@ class Environment:
     seabed_damping : float     c_b [Pa·s/m]
     seabed_smoothing : float   penetration over which the seabed damping is phased in linearly [m]
                                (keeps Newton from cycling between contact states; 0 = a step)
+    seabed_friction : float    μ, MoorDyn's FrictionCoefficient [-] (0: no friction)
+    seabed_friction_damping : float
+                               MoorDyn's FricDamp [N·s/m per node]: below saturation the friction
+                               force of a node is μ·FricDamp·|v_h|
     current : CurrentProfile
     """
 
@@ -79,13 +83,17 @@ class Environment:
     seabed_stiffness: float = 3.0e6
     seabed_damping: float = 3.0e5
     seabed_smoothing: float = 1.0e-3
+    seabed_friction: float = 0.0
+    seabed_friction_damping: float = 200.0
     current: CurrentProfile = field(default_factory=CurrentProfile.still)
 
     def __post_init__(self):
         for name, value in (("gravity", self.gravity), ("water_density", self.water_density),
                             ("seabed_stiffness", self.seabed_stiffness),
                             ("seabed_damping", self.seabed_damping),
-                            ("seabed_smoothing", self.seabed_smoothing)):
+                            ("seabed_smoothing", self.seabed_smoothing),
+                            ("seabed_friction", self.seabed_friction),
+                            ("seabed_friction_damping", self.seabed_friction_damping)):
             if not np.isfinite(value) or value < 0:
                 raise ParameterError(name, value, "a finite, non-negative value")
         if not (self.depth > 0):

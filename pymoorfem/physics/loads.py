@@ -19,7 +19,7 @@ from numba import njit
 
 from .vec3 import ZERO9, axpy, dot, identity, madd, matvec, mscale, outer, scale
 
-__all__ = ["inertia", "seabed", "drag", "current_at"]
+__all__ = ["inertia", "seabed_normal", "seabed_friction", "drag", "current_at"]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -40,18 +40,18 @@ def inertia(aq, t, jn, m, m_n, m_t, dm, cK, cM):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def seabed(z, vz, z_bed, k, c, smoothing, dm, cK, cC):
-    """Spring–damper seabed (Eq. 21): f_z = k δ − c ż s(δ) for a penetration δ = z_bed − z > 0.
+def seabed_normal(z, vz, z_bed, k, c, smoothing):
+    """Seabed normal force per unit reference length (Eq. 21) f_z = k δ − c ż s(δ) for a penetration
+    δ = z_bed − z, and its derivatives (f_z, ∂f_z/∂δ, ∂f_z/∂ż) [N/m, N/m², N·s/m²].
 
     Both terms are rounded off over ``smoothing`` (δ_s) so that Newton does not cycle between contact
     states: the damping is phased in by the C¹ step s(δ) = 3u² − 2u³, u = min(δ/δ_s, 1), and the
     spring is the C¹ blend k (δ + δ_s/2)²/(2δ_s) for |δ| < δ_s/2 (exactly k δ deeper than δ_s/2).
-    Returns the z-components (f_φ,z, G_φφ,zz).
     """
     pen = z_bed - z
     h = 0.5 * smoothing
     if pen <= -h or (smoothing == 0.0 and pen <= 0.0):
-        return 0.0, 0.0
+        return 0.0, 0.0, 0.0
     if pen < h:
         d = pen + h
         fk = k * d * d / (2.0 * smoothing)
@@ -69,8 +69,55 @@ def seabed(z, vz, z_bed, k, c, smoothing, dm, cK, cC):
     else:
         s = 1.0
         ds = 0.0
-    fz = fk - c * vz * s
-    return -dm * fz, dm * (cK * (dk - c * vz * ds) + cC * c * s)
+    return fk - c * vz * s, dk - c * vz * ds, -c * s
+
+
+#: half-width of the C¹ blend between the linear and the saturated friction, relative to saturation
+FRICTION_BLEND = 0.02
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def seabed_friction(vq, fz, dfz_dz, dfz_dvz, mu, a, dm, cK, cC):
+    """MoorDyn's seabed friction (saturated damping) per unit reference length, horizontal:
+    f = −F v_h/|v_h| with F = min(a |v_h|, μ |f_z|), v_h = (u̇_x, u̇_y, 0) and f_z the seabed normal
+    force [N/m]; ``a`` = μ·FricDamp / (MoorDyn's node length) [N·s/m²].
+
+    The kink where the damping meets the saturation is rounded off (C¹) over ±FRICTION_BLEND of it.
+    Returns (f_φ, G_φφ)."""
+    fmax = mu * abs(fz)
+    if fmax <= 0.0 or a <= 0.0:
+        return (0.0, 0.0, 0.0), ZERO9
+    sgn = 1.0 if fz > 0.0 else -1.0
+    sh = np.sqrt(vq[0] * vq[0] + vq[1] * vq[1])
+    r = a * sh / fmax
+    lo = 1.0 - FRICTION_BLEND
+    if r <= lo:  # linear damping: f = −a v_h, smooth through v_h = 0
+        f_phi = (dm * a * vq[0], dm * a * vq[1], 0.0)
+        G = (cC * dm * a, 0.0, 0.0, 0.0, cC * dm * a, 0.0, 0.0, 0.0, 0.0)
+        return f_phi, G
+    if r >= 1.0 + FRICTION_BLEND:
+        h = 1.0
+        dh = 0.0
+    else:
+        e = r - lo
+        h = r - e * e / (4.0 * FRICTION_BLEND)
+        dh = 1.0 - e / (2.0 * FRICTION_BLEND)
+    F = fmax * h
+    dF_ds = a * dh                 # ∂F/∂|v_h|
+    dF_dfmax = h - r * dh          # ∂F/∂F_max
+    ex = vq[0] / sh
+    ey = vq[1] / sh
+    f_phi = (dm * F * ex, dm * F * ey, 0.0)   # −(−F ê) per reference length: residual sign
+    # ∂(F ê)/∂v_h = F'(s) ê êᵀ + (F/s)(I − ê êᵀ);  through F_max = μ|f_z|: ∂/∂z and ∂/∂ż of f_z
+    Fs = F / sh
+    gxx = dF_ds * ex * ex + Fs * (1.0 - ex * ex)
+    gxy = dF_ds * ex * ey - Fs * ex * ey
+    gyy = dF_ds * ey * ey + Fs * (1.0 - ey * ey)
+    cz = dF_dfmax * mu * sgn
+    G = (cC * dm * gxx, cC * dm * gxy, dm * cz * ex * (cK * dfz_dz + cC * dfz_dvz),
+         cC * dm * gxy, cC * dm * gyy, dm * cz * ey * (cK * dfz_dz + cC * dfz_dvz),
+         0.0, 0.0, 0.0)
+    return f_phi, G
 
 
 @njit(cache=True, inline="always", error_model="numpy")

@@ -17,7 +17,7 @@ MATERIALS = {
 }
 
 
-def make_cable(material, order, stretched=True, current=True):
+def make_cable(material, order, stretched=True, current=True, friction=0.0, friction_damping=200.0):
     mesh = Mesh1D.uniform(30.0, 5, order)
     curve = lambda r: np.stack([r, 0.2 * r, -20.0 + 0.3 * np.sin(r / 10.0)], axis=1)
     basis = LineBasis.build(mesh, curve)
@@ -26,7 +26,8 @@ def make_cable(material, order, stretched=True, current=True):
     cur = (CurrentProfile(np.array([-30.0, -10.0, 0.0]),
                           np.array([[0.1, 0.0, 0.0], [0.6, 0.3, 0.05], [0.9, -0.2, 0.0]]))
            if current else CurrentProfile.still())
-    env = Environment(depth=20.3, seabed_stiffness=3e6, seabed_damping=3e5, seabed_smoothing=0.05, current=cur)
+    env = Environment(depth=20.3, seabed_stiffness=3e6, seabed_damping=3e5, seabed_smoothing=0.05, current=cur,
+                      seabed_friction=friction, seabed_friction_damping=friction_damping)
     return Cable(basis, section, env, drag_on_stretched_length=stretched)
 
 
@@ -40,12 +41,7 @@ def random_state(cable, seed):
     return x, v, a
 
 
-@pytest.mark.parametrize("law", sorted(MATERIALS))
-@pytest.mark.parametrize("order", [1, 2, 3])
-@pytest.mark.parametrize("stretched", [True, False])
-def test_jacobian_matches_finite_difference(law, order, stretched):
-    cable = make_cable(MATERIALS[law], order, stretched=stretched)
-    x, v, a = random_state(cable, seed=order)
+def _check_tangent(cable, x, v, a):
     n = cable.n_dof
     kl = cable.bandwidth
     for which, (cK, cC, cM) in {"x": (1, 0, 0), "v": (0, 1, 0), "a": (0, 0, 1)}.items():
@@ -66,6 +62,34 @@ def test_jacobian_matches_finite_difference(law, order, stretched):
         err = np.abs(Jac - fd).max() / scale
         # kinks (seabed touch-down, tension-only, table corners) may sit inside a difference interval
         assert err < 2e-6, f"d/d{which}: relative error {err:.2e}"
+
+
+@pytest.mark.parametrize("law", sorted(MATERIALS))
+@pytest.mark.parametrize("order", [1, 2, 3])
+@pytest.mark.parametrize("stretched", [True, False])
+def test_jacobian_matches_finite_difference(law, order, stretched):
+    cable = make_cable(MATERIALS[law], order, stretched=stretched)
+    _check_tangent(cable, *random_state(cable, seed=order))
+
+
+@pytest.mark.parametrize("order", [1, 2, 3])
+@pytest.mark.parametrize("friction_damping", [200.0, 2.0e5])
+def test_seabed_friction_tangent(order, friction_damping):
+    """MoorDyn's saturated-damping friction: with FricDamp 200 every contact point is in the linear
+    (damping) regime, with 2e5 most are saturated at μ|f_z| and some sit in the blend."""
+    from pymoorfem.physics.cable import P_FLIN, P_FMU
+    cable = make_cable(MATERIALS["moordyn"], order, friction=0.5, friction_damping=friction_damping)
+    element = np.sum(cable.basis.weight_r * cable.basis.J_norm) / 5   # default: the element's length
+    assert cable._par[P_FMU] == 0.5 and cable._par[P_FLIN] == pytest.approx(0.5 * friction_damping / element)
+    x, v, a = random_state(cable, seed=10 + order)
+    x[:, 2] -= 0.4   # most of the line in the seabed
+    # friction acts: the residual differs from the frictionless cable's at the grounded nodes
+    plain = make_cable(MATERIALS["moordyn"], order)
+    R1, _ = cable.assemble(x, v, a, want_matrix=False)
+    R0, _ = plain.assemble(x, v, a, want_matrix=False)
+    diff = (R1 - R0).reshape(-1, 3)
+    assert np.abs(diff[:, :2]).max() > 1.0 and np.abs(diff[:, 2]).max() == 0.0
+    _check_tangent(cable, x, v, a)
 
 
 def test_band_combination_is_linear():

@@ -15,6 +15,9 @@ MAIN_INPUTS = [
     "mdc_example_driver/body.txt", "moorpy_cases/case6.dat", "moorpy_cases/case8.dat", "moorpy_cases/case9.dat",
     "IEA-15-240-RWT-UMaineSemi/IEA-15-240-RWT-UMaineSemi_MoorDyn.dat", "wecsim_RM3_v2/lines.txt",
     "wecsim_RM3_v1/lines.txt", "wecsim_MOST_IEA15_v1/lines.txt", "paper_catenary/catenary.dat",
+    # with seabed friction
+    "mdc_polyester/simple.txt", "mdc_quasi_static_chain/WD0050_Chain.txt",
+    "mdc_quasi_static_chain/WD0200_Chain.txt", "mdc_quasi_static_chain/WD0600_Chain.txt",
 ]
 
 
