@@ -23,6 +23,7 @@ from .physics.catenary import catenary_positions
 from .physics.materials import MaterialLaw, SaintVenantKirchhoff
 from .solvers.generalised_alpha import GeneralisedAlpha, State
 from .solvers.newton import NewtonOptions, damped_newton
+from .stack_step import CompiledStackStep
 
 __all__ = ["LineProblem", "LineSolver", "LineResults"]
 
@@ -58,6 +59,23 @@ class LineProblem:
         self.step_tolerance = 1e-6 * cable.basis.reference_length / cable.basis.mesh.n_elements
         self._element_load = float(np.linalg.norm(fb)) * cable.basis.reference_length / cable.basis.mesh.n_elements
         self.t = 0.0
+        # both ends prescribed: a generalised-α step is one compiled call, with the Python loop's own
+        # iterates (no factors kept across steps, the same predictor), so that every study of the
+        # paper gives the numbers it gave through the loop
+        self.compiled_step = None
+        if all(isinstance(end, PrescribedEnd) for end in self.ends):
+            ends = np.array([3 * node + c for node in self.end_nodes for c in range(3)], dtype=np.int64)
+            self._compiled = CompiledStackStep(self.end_stack, ends, ends, self.free_index, self._prescribed_ends,
+                                               self._element_load, self.step_tolerance)
+            self._compiled.keep_factors = False
+            self._compiled.extrapolate = False
+            self.compiled_step = self._compiled.step
+
+    def _prescribed_ends(self, t):
+        """Positions, velocities and accelerations of both (prescribed) ends at t, node 0 first."""
+        k = [end.kinematics(t) for end in self.ends]
+        return (np.concatenate([k[0][0], k[1][0]]), np.concatenate([k[0][1], k[1][1]]),
+                np.concatenate([k[0][2], k[1][2]]))
 
     # --------------------------------------------------------------- shared
     def _apply_end_forces(self, R, t):

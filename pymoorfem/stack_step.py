@@ -9,6 +9,10 @@ predictor and the converged state is one compiled call: assembly
 (:func:`pymoorfem.physics.cable.assemble_cables`), the free points' own terms, the banded LU of the
 lines and the free points' Schur complement.
 
+Used by :class:`pymoorfem.system.System` (every mooring system) and by
+:class:`pymoorfem.line.LineProblem` when both ends are prescribed (there with the Python loop's own
+iterates: no factors kept across steps, the same-acceleration predictor). The Python loop remains for
+lines with a force end and whenever ``compiled_step`` is set to None.
 ``tests/system/test_compiled_step.py`` checks that both give the same states.
 """
 from __future__ import annotations
@@ -294,6 +298,8 @@ def _newton(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted,
             r = abs(R[cidx[k]])
             if r > scale:
                 scale = r
+        if scale <= 0.0:
+            scale = 1.0
         if rnorm <= rtol * scale + atol:
             return OK, it, it + 1, have_F, pivoted
         if it == max_iterations:

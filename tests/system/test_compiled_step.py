@@ -157,3 +157,23 @@ def test_line_between_two_free_points_compiled_as_python(case):
     assert it_fast == it_slow and max(it_fast) > 1
     np.testing.assert_allclose(f_fast, f_slow, rtol=0, atol=1e-7 * np.max(np.abs(f_slow)))
     np.testing.assert_allclose(q_fast, q_slow, rtol=0, atol=1e-8)
+
+
+def test_line_solver_compiled_step_repeats_the_python_loop():
+    """A LineSolver with both ends prescribed steps through the compiled call with the loop's own
+    iterates: the same end tensions as the Python loop, to round-off."""
+    from pymoorfem.cases import catenary_surge, paper_catenary
+    runs = []
+    for compiled in (True, False):
+        line = paper_catenary(n_elements=40, fairlead=catenary_surge(3.0, 1 / 12.1, ramp_cycles=1.0))
+        assert line.problem.compiled_step is not None
+        if not compiled:
+            line.problem.compiled_step = None
+        line.solve_static()
+        res = line.run(30.0, 0.0826)
+        runs.append(res)
+    fast, slow = runs
+    np.testing.assert_array_equal(fast.newton_iterations, slow.newton_iterations)
+    np.testing.assert_allclose(fast.force_b, slow.force_b, rtol=0,
+                               atol=1e-9 * np.abs(slow.force_b).max())
+    assert np.ptp(slow.tension_b) > 1e5   # the 3 m surge loads the line
