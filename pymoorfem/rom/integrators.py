@@ -25,7 +25,7 @@ from numba import njit
 from scipy.integrate import solve_ivp
 
 from ..errors import NaNError, ParameterError
-from .modal_tensors import ModalTensors, series_force
+from .modal_tensors import ModalTensors, series_force_work
 
 __all__ = ["RomSystem", "lift_motion", "rhs", "integrate_rk4", "integrate_adaptive"]
 
@@ -98,18 +98,27 @@ class RomSystem:
 @njit(cache=True)
 def rhs(t, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift, gauss_weights,
         amplitude, omega, ramp_time, r, force, dydt, left=False):  # pragma: no cover
-    """dy/dt of y = (q, q̇) into ``dydt``; ``r`` (n+1) and ``force`` (n) are work arrays.
+    """dy/dt of y = (q, q̇) into ``dydt``; ``r`` (≥ 5n + 5) and ``force`` (n) are work arrays.
 
     ``left`` selects the left-hand limit of the lift acceleration at its jumps (t = 0, T_ramp).
     """
+    _rhs(t, y, mass, lift_inertia, packed[9], drag_factor, gauss_modes, gauss_lift, gauss_weights,
+         amplitude, omega, ramp_time, r, force, dydt, left)
+
+
+@njit(cache=True)
+def _rhs(t, y, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift, gauss_weights,
+         amplitude, omega, ramp_time, r, force, dydt, left):  # pragma: no cover
+    """:func:`rhs` with the series parameters ``sp`` alone (the loops pass no tuple of arrays:
+    each array handed to a call costs a reference-count update)."""
     n = mass.shape[0]
     n_t = gauss_modes.shape[1]
     a, ad, add = lift_motion(t, amplitude, omega, ramp_time, left)
     for i in range(n):
         r[i] = y[i]
     r[n] = a
-    sp = packed[9]
-    series_force(r, int(sp[0]), int(sp[1]), sp[2], sp[3], sp[4], force)
+    n_tr, n_ax = int(sp[0]), int(sp[1])
+    series_force_work(r, n_tr, n_ax, sp[2], sp[3], sp[4], force, r[n + 1:])
     for i in range(n):
         force[i] += lift_inertia[i] * add
     if drag_factor > 0.0:
@@ -126,7 +135,7 @@ def rhs(t, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift, 
 
 
 @njit(cache=True)
-def _rk4_step(t, h, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift,
+def _rk4_step(t, h, y, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift,
               gauss_weights, amplitude, omega, ramp_time, r, f, k1, k2, k3, k4, yt):  # pragma: no cover
     """One classic RK4 step of size h from t, in place on y.
 
@@ -134,19 +143,19 @@ def _rk4_step(t, h, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gau
     limit at t, so a step that ends or starts on a jump of ä integrates a smooth function.
     """
     n_y = y.shape[0]
-    rhs(t, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift, gauss_weights,
+    _rhs(t, y, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift, gauss_weights,
         amplitude, omega, ramp_time, r, f, k1, False)
     for i in range(n_y):
         yt[i] = y[i] + 0.5 * h * k1[i]
-    rhs(t + 0.5 * h, yt, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift,
+    _rhs(t + 0.5 * h, yt, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift,
         gauss_weights, amplitude, omega, ramp_time, r, f, k2, False)
     for i in range(n_y):
         yt[i] = y[i] + 0.5 * h * k2[i]
-    rhs(t + 0.5 * h, yt, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift,
+    _rhs(t + 0.5 * h, yt, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift,
         gauss_weights, amplitude, omega, ramp_time, r, f, k3, False)
     for i in range(n_y):
         yt[i] = y[i] + h * k3[i]
-    rhs(t + h, yt, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift,
+    _rhs(t + h, yt, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift,
         gauss_weights, amplitude, omega, ramp_time, r, f, k4, True)
     for i in range(n_y):
         y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
@@ -160,7 +169,7 @@ def _rk4_loop(y0, t0, dt, n_steps, save_every, mass, lift_inertia, packed, drag_
     n_out = n_steps // save_every + 1
     ys = np.empty((n_out, n_y))
     ts = np.empty(n_out)
-    r = np.empty(n + 1)
+    r = np.empty(5 * n + 5)   # (q, a) and the series kernel's work array
     f = np.empty(n)
     k1 = np.empty(n_y)
     k2 = np.empty(n_y)
@@ -168,6 +177,7 @@ def _rk4_loop(y0, t0, dt, n_steps, save_every, mass, lift_inertia, packed, drag_
     k4 = np.empty(n_y)
     yt = np.empty(n_y)
     y = y0.copy()
+    sp = packed[9]
     ys[0] = y
     ts[0] = t0
     j = 1
@@ -177,14 +187,14 @@ def _rk4_loop(y0, t0, dt, n_steps, save_every, mass, lift_inertia, packed, drag_
         if ramp_time > 0.0 and t + tol < ramp_time < t + dt - tol:
             # the ramp ends inside this step: split it there so each part is smooth
             h1 = ramp_time - t
-            _rk4_step(t, h1, y, mass, lift_inertia, packed, drag_factor, gauss_modes,
+            _rk4_step(t, h1, y, mass, lift_inertia, sp, drag_factor, gauss_modes,
                       gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k1, k2, k3,
                       k4, yt)
-            _rk4_step(ramp_time, dt - h1, y, mass, lift_inertia, packed, drag_factor,
+            _rk4_step(ramp_time, dt - h1, y, mass, lift_inertia, sp, drag_factor,
                       gauss_modes, gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f,
                       k1, k2, k3, k4, yt)
         else:
-            _rk4_step(t, dt, y, mass, lift_inertia, packed, drag_factor, gauss_modes,
+            _rk4_step(t, dt, y, mass, lift_inertia, sp, drag_factor, gauss_modes,
                       gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k1, k2, k3,
                       k4, yt)
         if (step + 1) % save_every == 0:
@@ -257,7 +267,7 @@ def integrate_adaptive(system: RomSystem, y0, t_eval, *, method: str = "DOP853",
     """
     t_eval = np.asarray(t_eval, dtype=float)
     n = system.tensors.n_modes
-    r, f = np.empty(n + 1), np.empty(n)
+    r, f = np.empty(5 * n + 5), np.empty(n)
     args = system.args()
 
     def fun(t, y):

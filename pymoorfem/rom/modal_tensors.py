@@ -49,7 +49,7 @@ from numba import njit
 
 from ..errors import ParameterError
 
-__all__ = ["ModalTensors", "build_modal_tensors", "cosine_product_integral", "internal_force",
+__all__ = ["ModalTensors", "build_modal_tensors", "cosine_product_integral", "internal_force", "series_force_work",
            "series_force"]
 
 logger = logging.getLogger(__name__)
@@ -195,7 +195,15 @@ def series_force(r, n_t, n_a, length, ea, eps0, out):  # pragma: no cover
     """
     nu, nw = n_t + 1, n_a + 1
     ne = 2 * max(n_t, n_a) + 1
-    wk = np.empty(nu + nw + ne)
+    series_force_work(r, n_t, n_a, length, ea, eps0, out, np.empty(nu + 2 * nw + ne))
+
+
+@njit(cache=True)
+def series_force_work(r, n_t, n_a, length, ea, eps0, out, wk):  # pragma: no cover
+    """:func:`series_force` with its work array ``wk`` (size ≥ n_t + 2 n_a + 2 max(n_t, n_a) + 4)
+    supplied, for loops that call it many times."""
+    nu, nw = n_t + 1, n_a + 1
+    ne = 2 * max(n_t, n_a) + 1
     U = wk[:nu]
     W = wk[nu:nu + nw]
     E = wk[nu + nw:]
@@ -220,33 +228,22 @@ def series_force(r, n_t, n_a, length, ea, eps0, out):  # pragma: no cover
             h = 0.25 * W[i] * W[k]
             E[abs(i - k)] += h
             E[i + k] += h
-    # [A·B]_j = ½ Σ_i A_i (B_{i−j} + B_{i+j} + B_{j−i}), B_k = 0 outside its range
+    # [A·B]_j = ½ Σ_i A_i (B_{i−j} + B_{i+j} + B_{j−i}), B_k = 0 outside its range; over B's index k
+    # (0 ≤ k < len B, and k + j < len A always): Σ_k B_k (A_{k+j} + A_{|k−j|}) + B_j A_0
     scale = 0.25 * ea * length * pi_l
     for j in range(1, nu):
-        s = 0.0
-        for i in range(ne):
-            k = i - j
-            if 0 <= k < nu:
-                s += E[i] * U[k]
-            k = i + j
-            if k < nu:
-                s += E[i] * U[k]
-            k = j - i
-            if 0 <= k < nu:
-                s += E[i] * U[k]
+        s = U[j] * E[0]
+        for k in range(nu):
+            s += U[k] * (E[k + j] + E[k - j if k >= j else j - k])
         out[j - 1] = scale * j * s
+    B = wk[nu + nw + ne:nu + 2 * nw + ne]   # 1 + w'
+    for k in range(nw):
+        B[k] = W[k]
+    B[0] += 1.0
     for j in range(1, nw):
-        s = 0.0
-        for i in range(ne):
-            k = i - j
-            if 0 <= k < nw:
-                s += E[i] * (W[k] + (1.0 if k == 0 else 0.0))
-            k = i + j
-            if k < nw:
-                s += E[i] * W[k]
-            k = j - i
-            if 0 <= k < nw:
-                s += E[i] * (W[k] + (1.0 if k == 0 else 0.0))
+        s = B[j] * E[0]
+        for k in range(nw):
+            s += B[k] * (E[k + j] + E[k - j if k >= j else j - k])
         out[n_t + j - 1] = scale * j * s
 
 

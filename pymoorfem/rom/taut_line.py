@@ -159,7 +159,7 @@ class TautLineROM:
         """q̈ [m/s²] from the equations of motion at the states (t_i, q_i, q̇_i)."""
         args = self.system(excitation).args()
         n = self.n_modes
-        r, f, dydt = np.empty(n + 1), np.empty(n), np.empty(2 * n)
+        r, f, dydt = np.empty(5 * n + 5), np.empty(n), np.empty(2 * n)
         out = np.empty_like(np.asarray(q, dtype=float))
         for i, ti in enumerate(np.asarray(t, dtype=float)):
             rhs(float(ti), np.concatenate([q[i], qdot[i]]), *args, r, f, dydt)

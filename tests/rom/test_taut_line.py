@@ -44,6 +44,22 @@ def test_tensor_force_equals_projected_eq39(m_t, n_a, length, ea, eps0, scale):
                                    atol=1e-10 * np.abs(ref).max())
 
 
+@pytest.mark.parametrize("m_t,n_a,length,ea,eps0,scale", [
+    (5, 5, 100.0, 1.0e7, 0.01, 0.5), (3, 4, 1.0, 1.0, 0.2, 0.1), (1, 2, 2.0, 3.0, 0.0, 0.3), (6, 2, 5.0, 2.0, 0.05, 0.2),
+])
+def test_series_kernel_equals_projected_eq39(m_t, n_a, length, ea, eps0, scale):
+    """The cosine-series force kernel the integrators use is Eq. 39 projected, as the tensors are."""
+    from pymoorfem.rom.modal_tensors import series_force
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        q = rng.normal(size=m_t + n_a) * scale * length / 10
+        a = rng.normal() * scale * length / 10
+        ref = projected_eq39(m_t, n_a, length, ea, eps0, q, a)
+        out = np.empty(m_t + n_a)
+        series_force(np.append(q, a), m_t, n_a, length, ea, eps0, out)
+        np.testing.assert_allclose(out, ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+
+
 @pytest.mark.parametrize("ks", [(1, 2, 3), (2, 2), (1, 1, 1, 1), (0, 3, 3), (1, 2, 4, 5), (0,), (1, 3)])
 def test_cosine_product_integral_exact(ks):
     x, w = np.polynomial.legendre.leggauss(80)
