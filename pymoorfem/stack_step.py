@@ -209,30 +209,8 @@ def _alpha_step(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivo
                 mat, work, ipiv, zero, qa, va, aa, R, dq, history, counts,
                 slaved, slave_point, pt, pjac, Z, A, Apiv, bvec,
                 end_elements, end_conn, end_dphi, end_wr, end_Jn, R_end):
-    """:func:`_newton` and, when it converged, the residual at the end nodes of the new state in
-    ``R_end`` (entries of other nodes are partial sums): the lines' end reactions."""
-    out = _newton(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted, q1, v1, a1,
-                  am, af, g, b, rtol, atol, max_iterations, max_backtracks, reuse,
-                  cidx, constrained, free_idx, element_load, xtol,
-                  elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
-                  mat, work, ipiv, zero, qa, va, aa, R, dq, history, counts,
-                  slaved, slave_point, pt, pjac, Z, A, Apiv, bvec)
-    if out[0] == OK:
-        nl = mat.shape[1]
-        assemble_cables(q1[:nl].reshape(-1, 3), v1[:nl].reshape(-1, 3), a1[:nl].reshape(-1, 3), end_elements, end_conn, phi,
-                        end_dphi, end_wr, end_Jn, par, cx, cy, curves, cur_z, cur_u, 0.0, 0.0, 0.0, False, R_end,
-                        mat, kl, kl)
-    return out
-
-
-@njit(cache=True, error_model="numpy")
-def _newton(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted, q1, v1, a1,
-            am, af, g, b, rtol, atol, max_iterations, max_backtracks, reuse,
-            cidx, constrained, free_idx, element_load, xtol,
-            elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
-            mat, work, ipiv, zero, qa, va, aa, R, dq, history, counts,
-            slaved, slave_point, pt, pjac, Z, A, Apiv, bvec):
-    """Advance (q0, v0, a0) by dt into (q1, v1, a1).
+    """Advance (q0, v0, a0) by dt into (q1, v1, a1); when it converged, the residual at the end nodes
+    of the new state goes to ``R_end`` (entries of other nodes are partial sums): the end reactions.
 
     ``kept``: ``work`` holds the factors of an earlier step with the same dt and scheme (pivoted or not),
     used as the first iterate's. The predicted end-of-step acceleration is a0 (the same-acceleration
@@ -267,6 +245,7 @@ def _newton(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted,
     have_F = kept and reuse
     pivoted = kept_pivoted
     fresh = False  # factorised in this step (Newton proper) rather than kept from an earlier one
+    status_out, iterations, n_history = NOT_CONVERGED, max_iterations, max_iterations + 1
     x = qa[:nl].reshape(-1, 3)
     xv = va[:nl].reshape(-1, 3)
     xa = aa[:nl].reshape(-1, 3)
@@ -301,7 +280,8 @@ def _newton(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted,
         if scale <= 0.0:
             scale = 1.0
         if rnorm <= rtol * scale + atol:
-            return OK, it, it + 1, have_F, pivoted
+            status_out, iterations, n_history = OK, it, it + 1
+            break
         if it == max_iterations:
             break
         if rnorm >= r_accepted and backtracks < max_backtracks and have_dq:
@@ -348,16 +328,23 @@ def _newton(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted,
                 dq_norm = abs(d)
         if fresh and dq_norm <= xtol and dq_norm <= 0.1 * previous:
             # Newton contracts quadratically: what remains is of the order of this correction's square
-            return OK, it + 1, it + 1, have_F, pivoted
+            status_out, iterations, n_history = OK, it + 1, it + 1
+            break
         if not fresh and backtracks == 0 and theta <= 0.1 \
                 and theta / (1.0 - theta) * rnorm <= rtol * scale + atol:
             # kept factors contract linearly, by theta per correction: the residual after this one is
             # about theta·rnorm, and the corrections still to come sum to theta/(1 − theta)·rnorm, which
             # is within the tolerance (the stopping rule of simplified Newton iterations, Hairer &
             # Wanner IV.8, with the residual for the error)
-            return OK, it + 1, it + 1, have_F, pivoted
+            status_out, iterations, n_history = OK, it + 1, it + 1
+            break
         previous = dq_norm
-    return NOT_CONVERGED, max_iterations, max_iterations + 1, False, False
+    if status_out != OK:
+        return NOT_CONVERGED, max_iterations, max_iterations + 1, False, False
+    assemble_cables(q1[:nl].reshape(-1, 3), v1[:nl].reshape(-1, 3), a1[:nl].reshape(-1, 3), end_elements, end_conn,
+                    phi, end_dphi, end_wr, end_Jn, par, cx, cy, curves, cur_z, cur_u, 0.0, 0.0, 0.0, False, R_end,
+                    mat, kl, kl)
+    return OK, iterations, n_history, have_F, pivoted
 
 
 @dataclass(frozen=True)

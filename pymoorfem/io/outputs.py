@@ -138,14 +138,6 @@ class _Throttle:
         return output_due(t, float(dt), self.dt_out)
 
 
-def _fmt_time(t: float) -> str:
-    return f"{t:{TIME_WIDTH}.4f}"
-
-
-def _fmt_value(v: float) -> str:
-    return f"{v:{COLUMN_WIDTH}.7e}"
-
-
 def _header_row(first: str, cells: Sequence[str]) -> str:
     return f"{first:>{TIME_WIDTH}}" + "".join(f"{c:>{COLUMN_WIDTH}}" for c in cells) + "\n"
 
