@@ -77,7 +77,7 @@ def main(n: int = 100_000, lib: str | os.PathLike | None = None) -> dict:
     with tempfile.TemporaryDirectory(prefix="capi-bench-") as tmp:
         tmp = Path(tmp)
         if lib is None:
-            from pymoorfem.capi_build import build_capi
+            from pymoorfem.abi.capi_build import build_capi
             lib = build_capi(tmp / "capi")
         lib = Path(lib)
         inp = tmp / "fake.txt"

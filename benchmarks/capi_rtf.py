@@ -139,11 +139,11 @@ def main(n: int = 5000, t_sim: float = 60.0, dt: float = 0.0125, lib: str | os.P
     ``lib``: an already built ``libmoordyn.so.2`` (with its headers in ``../include``); by default
     the library is built into a temporary directory.
     """
-    from pymoorfem.machine import describe
+    from pymoorfem.studies.machine import describe
     with tempfile.TemporaryDirectory(prefix="capi-rtf-") as tmp:
         tmp = Path(tmp)
         if lib is None:
-            from pymoorfem.capi_build import build_capi
+            from pymoorfem.abi.capi_build import build_capi
             lib = build_capi(tmp / "capi")
         lib = Path(lib)
         include = lib.parent.parent / "include"

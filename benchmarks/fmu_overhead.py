@@ -39,7 +39,7 @@ def _helpers():
 
 
 def _python_us(input_path: Path, n: int, repeats: int = 3) -> tuple[float, float]:
-    from pymoorfem.fmu import load_backend
+    from pymoorfem.abi.fmu import load_backend
 
     fb = load_backend(str(TESTS / "fake_backend.py"))
     s = fb.Create(str(input_path))
@@ -95,7 +95,7 @@ def _c_us(fmu: Path, version: int, host: Path, n: int, workdir: Path, env: dict,
 
 def main(n: int = 20_000) -> dict:
     """Measure; returns a dict of microseconds per step (best of 3 runs each)."""
-    from pymoorfem.fmu_build import build_fmu
+    from pymoorfem.abi.fmu_build import build_fmu
 
     H = _helpers()
     with tempfile.TemporaryDirectory(prefix="pymoorfem-fmu-bench-") as tmp:

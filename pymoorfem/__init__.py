@@ -9,9 +9,9 @@ __version__ = "0.1.0"
 
 from .errors import ConvergenceError, InputError, NaNError, PymoorfemError  # noqa: E402
 from .io.moordyn_input import read  # noqa: E402
-from .line import LineSolver  # noqa: E402
+from .system.line import LineSolver  # noqa: E402
 from .physics.cable import Cable  # noqa: E402
-from .system import System  # noqa: E402
+from .system.system import System  # noqa: E402
 
 __all__ = ["__version__", "read", "System", "Cable", "LineSolver", "PymoorfemError", "InputError",
            "ConvergenceError", "NaNError"]

@@ -26,14 +26,14 @@ from . import __version__
 from .errors import PymoorfemError
 
 REPRODUCTIONS = {
-    "static-rope": ("pymoorfem.reproduce.static_rope", "§4.2 static parabolic rope (Fig. 8)"),
-    "convergence": ("pymoorfem.reproduce.convergence", "§4.1 h/p/Δt convergence (Figs. 5–7)"),
-    "taut-ana": ("pymoorfem.reproduce.taut_ana", "GNL-ANA taut line (Figs. 12–13, Table 2 ANA column)"),
-    "catenary-moordyn": ("pymoorfem.reproduce.catenary_moordyn", "§4.4 catenary vs MoorDyn (Table 4, Figs. 17–20)"),
-    "taut-fem": ("pymoorfem.reproduce.taut_fem", "GNL-FEM taut line (Figs. 9–11)"),
-    "table2": ("pymoorfem.reproduce.table2", "Table 2: E1 at 2 f_p, GNL-FEM and GNL-ANA"),
-    "sweep": ("pymoorfem.reproduce.sweep", "frequency sweeps of both models (Figs. 14–15)"),
-    "energy": ("pymoorfem.reproduce.energy", "GNL-ANA energy rates along the line (Fig. 16)"),
+    "static-rope": ("pymoorfem.studies.reproduce.static_rope", "§4.2 static parabolic rope (Fig. 8)"),
+    "convergence": ("pymoorfem.studies.reproduce.convergence", "§4.1 h/p/Δt convergence (Figs. 5–7)"),
+    "taut-ana": ("pymoorfem.studies.reproduce.taut_ana", "GNL-ANA taut line (Figs. 12–13, Table 2 ANA column)"),
+    "catenary-moordyn": ("pymoorfem.studies.reproduce.catenary_moordyn", "§4.4 catenary vs MoorDyn (Table 4, Figs. 17–20)"),
+    "taut-fem": ("pymoorfem.studies.reproduce.taut_fem", "GNL-FEM taut line (Figs. 9–11)"),
+    "table2": ("pymoorfem.studies.reproduce.table2", "Table 2: E1 at 2 f_p, GNL-FEM and GNL-ANA"),
+    "sweep": ("pymoorfem.studies.reproduce.sweep", "frequency sweeps of both models (Figs. 14–15)"),
+    "energy": ("pymoorfem.studies.reproduce.energy", "GNL-ANA energy rates along the line (Fig. 16)"),
 }
 
 
@@ -88,7 +88,7 @@ def cmd_reproduce(args):
 
 
 def cmd_bench(args):
-    from . import bench
+    from .studies import bench
     if args.case == "catenary":
         result = bench.catenary()
     elif args.case == "oc4":
@@ -139,7 +139,7 @@ def _motion_args(p):
 
 
 def _motion(args, model):
-    from .driver import PrescribedMotion
+    from .studies.driver import PrescribedMotion
     from .io.motion import parse_harmonic, read_motion_file
     series = read_motion_file(args.motion, angle_unit=args.angles) if args.motion else None
     harmonics = [parse_harmonic(h, ramp_cycles=args.ramp) for h in args.harmonic]
@@ -148,7 +148,7 @@ def _motion(args, model):
 
 def cmd_run(args):
     from . import moordyn as md
-    from .driver import Progress, run_driver
+    from .studies.driver import Progress, run_driver
     from .io.moordyn_input import read
     path = args.input
     if args.outdir:
@@ -181,7 +181,7 @@ def cmd_run(args):
 
 
 def cmd_compare(args):
-    from .compare import compare, plot
+    from .studies.compare import compare, plot
     from .io.moordyn_input import read
     model = read(args.input)
     motion = _motion(args, model)
@@ -219,13 +219,13 @@ def cmd_compare(args):
 
 
 def cmd_build_fmu(args):
-    from .fmu_build import build_fmu
+    from .abi.fmu_build import build_fmu
     path = build_fmu(args.input, args.output, fmi_version=args.fmi)
     print(f"built {path} (FMI {args.fmi}.0 co-simulation)")
 
 
 def cmd_build_capi(args):
-    from .capi_build import build_capi
+    from .abi.capi_build import build_capi
     path = build_capi(args.out)
     print(f"built {path}")
 

@@ -16,6 +16,7 @@ __all__ = [
     "UnsupportedFeatureError",
     "ConvergenceError",
     "NaNError",
+    "to_code",
 ]
 
 
@@ -110,3 +111,28 @@ class NaNError(PymoorfemError, FloatingPointError):
         self.time = time
         at = "" if time is None else f" at t = {time:.6g} s"
         super().__init__(f"{message}{at}")
+
+
+_CODES = frozenset(int(c) for c in MoorDynCode)
+
+
+def to_code(exc: BaseException) -> MoorDynCode:
+    """The MoorDyn code an exception maps to at an edge (the C ABI, the FMUs, the ``moordyn`` module).
+
+    A :class:`PymoorfemError` carries its own code; so does any exception with an integer ``code``
+    attribute that is a MoorDyn code (the ``moordyn`` module's ``MoorDynError``); ``NotImplementedError``
+    is ``NON_IMPLEMENTED``, ``MemoryError`` is ``MEM_ERROR``, ``FloatingPointError`` is ``NAN_ERROR``;
+    anything else is ``UNHANDLED_ERROR``, never a success.
+    """
+    if isinstance(exc, PymoorfemError):
+        return MoorDynCode(exc.code)
+    code = getattr(exc, "code", None)
+    if isinstance(code, int) and not isinstance(code, bool) and code in _CODES and code != 0:
+        return MoorDynCode(code)
+    if isinstance(exc, NotImplementedError):
+        return MoorDynCode.NON_IMPLEMENTED
+    if isinstance(exc, MemoryError):
+        return MoorDynCode.MEM_ERROR
+    if isinstance(exc, FloatingPointError):
+        return MoorDynCode.NAN_ERROR
+    return MoorDynCode.UNHANDLED_ERROR

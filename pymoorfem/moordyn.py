@@ -10,11 +10,11 @@ return tuples; ``Step`` returns the NCoupledDOF forces (the caller keeps its own
 ``.code``); ``Init`` returns 0 or an error code; a wrong number of coupled values raises ValueError.
 
 Extensions (used by the C ABI and the FMU, harmless for scripts): ``GetTime`` (the system's own clock),
-``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.System`).
+``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.system.System`).
 
 The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``,
 ``…M``, ``…Force``) apply MoorDyn's lump definitions to the finite-element vertices that are its nodes
-(:mod:`pymoorfem.lumped`); ``…BendStiff`` and ``…FroudeKrilov`` are zero (no bending stiffness, no
+(:mod:`pymoorfem.physics.lumped`); ``…BendStiff`` and ``…FroudeKrilov`` are zero (no bending stiffness, no
 waves).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
 acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped masses.
 
@@ -194,7 +194,7 @@ def _code(func, inst: _Instance, what: str) -> int:
 # ---------------------------------------------------------------------- MoorDyn2.h
 def Create(filepath=""):
     """Read a MoorDyn input file and build the system; raises RuntimeError on any error."""
-    from .system import System
+    from .system.system import System
     path = filepath or os.path.join("Mooring", "lines.txt")
 
     def build():
@@ -202,7 +202,7 @@ def Create(filepath=""):
 
     try:
         system = build()
-        from .recording import OutputFiles
+        from .system.recording import OutputFiles
         outputs = OutputFiles(system)
     except PymoorfemError as exc:
         raise MoorDynError("MoorDyn_Create() failed: " + str(exc), int(exc.code)) from exc
@@ -619,13 +619,13 @@ def _node_vector(getter_name):
 
 GetLineNodeForce = _node_vector("line_node_forces")
 GetLineNodeForce.__doc__ = ("Net node force [N]: at the ends the line's force on its end point, inside the "
-                            "node lump's mass times its acceleration (pymoorfem.lumped).")
+                            "node lump's mass times its acceleration (pymoorfem.physics.lumped).")
 GetLineNodeWeight = _node_vector("line_node_weights")
-GetLineNodeWeight.__doc__ = "Weight plus buoyancy of MoorDyn's node lump [N] (pymoorfem.lumped)."
+GetLineNodeWeight.__doc__ = "Weight plus buoyancy of MoorDyn's node lump [N] (pymoorfem.physics.lumped)."
 GetLineNodeDrag = _node_vector("line_node_drag")
-GetLineNodeDrag.__doc__ = "Morison drag of MoorDyn's node lump at the node's state [N] (pymoorfem.lumped)."
+GetLineNodeDrag.__doc__ = "Morison drag of MoorDyn's node lump at the node's state [N] (pymoorfem.physics.lumped)."
 GetLineNodeSeabedForce = _node_vector("line_node_seabed_forces")
-GetLineNodeSeabedForce.__doc__ = "Seabed force of MoorDyn's node lump at the node's state [N] (pymoorfem.lumped)."
+GetLineNodeSeabedForce.__doc__ = "Seabed force of MoorDyn's node lump at the node's state [N] (pymoorfem.physics.lumped)."
 
 
 def GetLineNodeBendStiff(instance, i):
@@ -641,7 +641,7 @@ def GetLineNodeFroudeKrilov(instance, i):
 
 
 def GetLineNodeM(instance, i):
-    """Mass plus added mass of MoorDyn's node lump [kg], 3×3 as nested tuples (pymoorfem.lumped)."""
+    """Mass plus added mass of MoorDyn's node lump [kg], 3×3 as nested tuples (pymoorfem.physics.lumped)."""
     l = _l(instance)
     k = _node(l, i)
     return tuple(tuple(map(float, row)) for row in l.sys.line_node_masses(l.index)[k])
@@ -685,7 +685,7 @@ def SetOption(instance, name, value):
 
 def _rebuild_with_option(inst, name, value):
     from .io.options import Material, spec_by_name
-    from .system import System
+    from .system.system import System
     spec = spec_by_name(name)
     if not spec.name.startswith("pmf_"):
         _fail(f"option {name} cannot be changed after Create", ERRCODE_INVALID_VALUE)
@@ -702,22 +702,14 @@ def _rebuild_with_option(inst, name, value):
     given[spec.name] = OptionValue(spec, value, str(value), spec.name, 0)
     options = dataclasses.replace(model.options, given=types.MappingProxyType(given))
     inst.system = System.from_model(dataclasses.replace(model, options=options))
-    from .recording import OutputFiles
+    from .system.recording import OutputFiles
     inst.outputs.close()
     inst.outputs = OutputFiles(inst.system)
 
 
 def CoupledDOFNames(instance):
     """Names of the coupled DOFs in order: body<id>_x … body<id>_yaw, then point<id>_x … (extension)."""
-    s = _instance(instance).check()
-    names = []
-    for b in s.bodies:
-        if b.dof is not None:
-            names += [f"body{b.id}_{c}" for c in ("x", "y", "z", "roll", "pitch", "yaw")]
-    for p in s.points:
-        if p.dof is not None:
-            names += [f"point{p.id}_{c}" for c in ("x", "y", "z")]
-    return names
+    return _instance(instance).check().coupled.names
 
 
 def GetOutputs(instance):
@@ -726,5 +718,5 @@ def GetOutputs(instance):
 
 
 def GetSystem(instance):
-    """The underlying :class:`pymoorfem.system.System` (extension)."""
+    """The underlying :class:`pymoorfem.system.system.System` (extension)."""
     return _instance(instance).check()

@@ -78,7 +78,7 @@ def test_reproduce_static_rope_json(capsys):
 def test_bench_oc4_short_run_agrees_with_moordyn():
     """The coupled benchmark's two runs are the same physics: their coupled forces agree."""
     pytest.importorskip("moordyn")
-    from pymoorfem import bench
+    from pymoorfem.studies import bench
     res = bench.oc4(t_end=2.0)
     assert res["steps"] == 160
     for key in ("static_s", "wall_s", "moordyn_wall_s", "ratio", "static_ratio"):

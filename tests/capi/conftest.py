@@ -29,7 +29,7 @@ def capi(tmp_path_factory):
     """The built library: ``{"root", "lib", "include", "libdir"}``."""
     if shutil.which(os.environ.get("CC", "cc")) is None:
         pytest.skip("no C compiler")
-    from pymoorfem.capi_build import build_capi
+    from pymoorfem.abi.capi_build import build_capi
 
     root = tmp_path_factory.mktemp("capi")
     lib = build_capi(root)

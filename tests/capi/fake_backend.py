@@ -1,4 +1,4 @@
-"""A tiny backend with exactly known physics, to test the C ABI layer (pymoorfem.capi) for real.
+"""A tiny backend with exactly known physics, to test the C ABI layer (pymoorfem.abi.capi) for real.
 
 Input file (one keyword per row, ``#`` starts a comment)::
 

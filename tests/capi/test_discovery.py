@@ -13,7 +13,7 @@ def test_baked_interpreter_is_the_building_one(capi, hosts, fake_input):
 
 def test_relocated_library_finds_the_enclosing_venv(tmp_path):
     """Nothing baked in, no environment variable: the .so walks up to the venv's pyvenv.cfg."""
-    from pymoorfem.capi_build import build_capi
+    from pymoorfem.abi.capi_build import build_capi
 
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", "--system-site-packages", str(venv)],

@@ -5,8 +5,8 @@ import subprocess
 
 import pytest
 
-from pymoorfem import capi as capi_py
-from pymoorfem.capi_build import HEADERS, SONAME, parse_prototypes
+from pymoorfem.abi import capi as capi_py
+from pymoorfem.abi.capi_build import HEADERS, SONAME, parse_prototypes
 
 # moordyn-reference.md section 3: the unmangled functions of MoorDyn 2.7's libmoordyn
 MOORDYN_FUNCTIONS = """

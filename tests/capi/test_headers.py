@@ -5,7 +5,7 @@ import subprocess
 
 import pytest
 
-from pymoorfem.capi_build import CAPI_SOURCE_DIR, HEADERS
+from pymoorfem.abi.capi_build import CAPI_SOURCE_DIR, HEADERS
 from pymoorfem.errors import MoorDynCode
 
 INCLUDE = CAPI_SOURCE_DIR / "include"

@@ -16,7 +16,7 @@ CAPI_FILES = sorted(str(p.relative_to(REPO / "capi")) for p in (REPO / "capi").r
 def test_the_package_link_points_at_capi():
     link = REPO / "pymoorfem" / "_capi"
     assert link.is_symlink() and link.resolve() == (REPO / "capi").resolve()
-    from pymoorfem.capi_build import CAPI_SOURCE_DIR
+    from pymoorfem.abi.capi_build import CAPI_SOURCE_DIR
     assert CAPI_SOURCE_DIR == (REPO / "capi").resolve()
 
 
@@ -33,7 +33,7 @@ def test_build_capi_from_a_non_editable_install(tmp_path):
     assert installed.is_dir() and not installed.is_symlink()
     got = sorted(str(p.relative_to(installed)) for p in installed.rglob("*") if p.is_file())
     assert got == CAPI_FILES
-    code = ("import sys; from pymoorfem.capi_build import CAPI_SOURCE_DIR, build_capi\n"
+    code = ("import sys; from pymoorfem.abi.capi_build import CAPI_SOURCE_DIR, build_capi\n"
             "print('SRC', CAPI_SOURCE_DIR)\n"
             "print('LIB', build_capi(sys.argv[1]))\n")
     proc = run([sys.executable, "-c", code, tmp_path / "out"], clean_env(PYTHONPATH=lib),

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from pymoorfem.cases import CATENARY, paper_catenary
+from pymoorfem.studies.cases import CATENARY, paper_catenary
 from pymoorfem.physics.catenary import solve_catenary
 
 
@@ -64,10 +64,10 @@ def test_agrees_with_moorpy_catenary():
 
 def test_line_swapped_end_to_end_gives_the_same_tensions():
     """Defining the line fairlead → anchor swaps the end forces (MoorPy's test_tensions_swap idea)."""
-    from pymoorfem.ends import FixedEnd
+    from pymoorfem.physics.ends import FixedEnd
     from pymoorfem.fem.basis import LineBasis
     from pymoorfem.fem.mesh import Mesh1D
-    from pymoorfem.line import LineSolver
+    from pymoorfem.system.line import LineSolver
     from pymoorfem.physics.cable import Cable
     from pymoorfem.physics.reference_curves import straight
     ref = paper_catenary()

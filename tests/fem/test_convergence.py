@@ -2,7 +2,7 @@
 first linear natural frequency of the pre-stretched line (Eq. 53)."""
 import pytest
 
-from pymoorfem.reproduce import convergence as c
+from pymoorfem.studies.reproduce import convergence as c
 
 
 def test_release_setup_rates():

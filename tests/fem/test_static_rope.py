@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from pymoorfem.cases import static_rope
+from pymoorfem.studies.cases import static_rope
 from pymoorfem.solvers.newton import NewtonOptions
 
 

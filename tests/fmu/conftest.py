@@ -31,7 +31,7 @@ def fmus(fake_input, tmp_path_factory):
     """{2: path, 3: path} of the fake-input FMUs."""
     if shutil.which(os.environ.get("CC", "cc")) is None:
         pytest.skip("no C compiler")
-    from pymoorfem.fmu_build import build_fmu
+    from pymoorfem.abi.fmu_build import build_fmu
 
     d = tmp_path_factory.mktemp("fmus")
     return {v: build_fmu(fake_input, d / f"fake{v}.fmu", v) for v in (2, 3)}

@@ -1,4 +1,4 @@
-"""A backend with simple, exactly known physics, to test the FMU layer (pymoorfem.fmu) for real.
+"""A backend with simple, exactly known physics, to test the FMU layer (pymoorfem.abi.fmu) for real.
 
 It reads a real MoorDyn input file with :func:`pymoorfem.io.moordyn_input.read` and has the
 functions of the ``moordyn`` package the FMU uses.  The coupled DOFs are those of the file, in

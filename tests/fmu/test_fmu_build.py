@@ -9,8 +9,8 @@ import fmpy.validation
 import pytest
 
 from fmu_helpers import OC4
-from pymoorfem.fmu import variables
-from pymoorfem.fmu_build import build_fmu, model_identifier_for, referenced_files
+from pymoorfem.abi.fmu import variables
+from pymoorfem.abi.fmu_build import build_fmu, model_identifier_for, referenced_files
 from pymoorfem.io.moordyn_input import read
 
 FMI2_CS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance

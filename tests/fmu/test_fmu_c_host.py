@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from fmu_helpers import HERE, REPO, communication_points, compile_c, drive_backend, fake_env
-from pymoorfem.fmu import load_backend
+from pymoorfem.abi.fmu import load_backend
 from fmu_helpers import FAKE_BACKEND
 
 PLAT = {2: "linux64", 3: "x86_64-linux"}

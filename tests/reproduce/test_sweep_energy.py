@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from pymoorfem.reproduce import energy, sweep
-from pymoorfem.sweeps import run_sweep
+from pymoorfem.studies.reproduce import energy, sweep
+from pymoorfem.studies.sweeps import run_sweep
 
 
 def test_quick_sweep_finds_first_peak(tmp_path):

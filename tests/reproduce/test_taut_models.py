@@ -2,9 +2,9 @@
 import numpy as np
 import pytest
 
-from pymoorfem.cases import linear_frequency
-from pymoorfem.reproduce import taut_ana, taut_fem
-from pymoorfem.sweeps import run_sweep
+from pymoorfem.studies.cases import linear_frequency
+from pymoorfem.studies.reproduce import taut_ana, taut_fem
+from pymoorfem.studies.sweeps import run_sweep
 
 # the paper's Table 2, GNL-FEM column: amplitude of E1 at 2 f_p at the fairlead
 PAPER_FEM = {0.2: 2.94e-7, 0.4: 3.66e-5, 0.6: 2.75e-6, 0.8: 4.09e-5}

@@ -4,7 +4,7 @@ import os
 import pytest
 
 from pymoorfem.errors import ParameterError
-from pymoorfem.sweeps import point_key, run_sweep
+from pymoorfem.studies.sweeps import point_key, run_sweep
 
 from ._sweep_funcs import noisy_square
 

@@ -161,7 +161,7 @@ PAPER = {0.2: (2.94e-7, 3.04e-7), 0.4: (3.66e-5, 3.90e-5), 0.6: (2.75e-6, 2.51e-
 
 @pytest.fixture(scope="module")
 def table2():
-    from pymoorfem.reproduce.taut_ana import strain_point
+    from pymoorfem.studies.reproduce.taut_ana import strain_point
     return {f: strain_point(f, n_modes=5, probes=(1.0,), series_cycles=1)["e1_2fp"][0]
             for f in PAPER}
 

@@ -93,7 +93,7 @@ RM3 = "wecsim_RM3_v2/lines.txt"
 
 def _rm3_run(path, compiled: bool, n_steps: int, keep_factors: bool, extrapolate: bool):
     """RM3: a coupled body (surge and pitch) holding six lines, three of them through free buoys."""
-    from pymoorfem.driver import PrescribedMotion
+    from pymoorfem.studies.driver import PrescribedMotion
     from pymoorfem.io.motion import parse_harmonic
     from pymoorfem.io.moordyn_input import read
     model = read(path)
@@ -162,7 +162,7 @@ def test_line_between_two_free_points_compiled_as_python(case):
 def test_line_solver_compiled_step_repeats_the_python_loop():
     """A LineSolver with both ends prescribed steps through the compiled call with the loop's own
     iterates: the same end tensions as the Python loop, to round-off."""
-    from pymoorfem.cases import catenary_surge, paper_catenary
+    from pymoorfem.studies.cases import catenary_surge, paper_catenary
     runs = []
     for compiled in (True, False):
         line = paper_catenary(n_elements=40, fairlead=catenary_surge(3.0, 1 / 12.1, ramp_cycles=1.0))

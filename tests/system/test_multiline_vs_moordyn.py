@@ -4,7 +4,7 @@ import pytest
 
 pytest.importorskip("moordyn")
 
-from pymoorfem.compare import compare  # noqa: E402
+from pymoorfem.studies.compare import compare  # noqa: E402
 from pymoorfem.io.motion import parse_harmonic  # noqa: E402
 
 

@@ -1,9 +1,9 @@
-"""MoorDyn's lumped node getters (pymoorfem.lumped) against the real MoorDyn on the paper's catenary."""
+"""MoorDyn's lumped node getters (pymoorfem.physics.lumped) against the real MoorDyn on the paper's catenary."""
 import numpy as np
 import pytest
 
 import pymoorfem.moordyn as pm
-from pymoorfem.compare import stdout_to_stderr
+from pymoorfem.studies.compare import stdout_to_stderr
 
 md = pytest.importorskip("moordyn")
 

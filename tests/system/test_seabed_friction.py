@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import pymoorfem.moordyn as pm
-from pymoorfem.compare import stdout_to_stderr
+from pymoorfem.studies.compare import stdout_to_stderr
 
 md = pytest.importorskip("moordyn")
 

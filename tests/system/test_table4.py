@@ -4,7 +4,7 @@ import pytest
 
 pytest.importorskip("moordyn")
 
-from pymoorfem.reproduce.catenary_moordyn import CASES, run_case  # noqa: E402
+from pymoorfem.studies.reproduce.catenary_moordyn import CASES, run_case  # noqa: E402
 
 
 def test_static_fairlead_tension_within_0p1_percent_of_moordyn(case):

@@ -19,9 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import moordyn as pm
+from .. import moordyn as pm
 from .driver import Progress, PrescribedMotion, run_driver
-from .io.moordyn_input import read
+from ..io.moordyn_input import read
 
 __all__ = ["difference_measure", "compare"]
 

@@ -11,15 +11,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from .ends import FixedEnd, HarmonicMotion, PrescribedEnd
-from .fem.basis import LineBasis
-from .fem.mesh import Mesh1D
-from .line import LineSolver
-from .physics.cable import Cable
-from .physics.environment import Environment
-from .physics.materials import MoorDynLinear, SaintVenantKirchhoff
-from .physics.reference_curves import parametric, straight
-from .physics.section import LineSection
+from ..physics.ends import FixedEnd, HarmonicMotion, PrescribedEnd
+from ..fem.basis import LineBasis
+from ..fem.mesh import Mesh1D
+from ..system.line import LineSolver
+from ..physics.cable import Cable
+from ..physics.environment import Environment
+from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff
+from ..physics.reference_curves import parametric, straight
+from ..physics.section import LineSection
 
 __all__ = ["static_rope", "taut_line", "paper_catenary", "TAUT", "CATENARY"]
 

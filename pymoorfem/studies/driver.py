@@ -19,25 +19,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InputError
-from .io.model import BodyKind, Model, PointKind
-from .physics.rigid import rotation
+from ..errors import InputError
+from ..system.dofmap import CoupledLayout
+from ..io.model import BodyKind, Model, PointKind
+from ..physics.rigid import rotation
 
 __all__ = ["coupled_layout", "PrescribedMotion", "run_driver", "Progress"]
 
 
 def coupled_layout(model: Model) -> tuple[list[str], np.ndarray]:
-    """Names and initial values of the coupled DOFs in MoorDyn's order (bodies, then points)."""
-    names, x0 = [], []
-    for b in model.bodies:
-        if b.kind in (BodyKind.COUPLED, BodyKind.COUPLED_PINNED):
-            names += [f"body{b.id}_{c}" for c in ("x", "y", "z", "roll", "pitch", "yaw")]
-            x0 += list(b.position) + list(b.angles_rad)
-    for p in model.points:
-        if p.kind is PointKind.COUPLED:
-            names += [f"point{p.id}_{c}" for c in ("x", "y", "z")]
-            x0 += list(p.position)
-    return names, np.array(x0, dtype=float)
+    """Names and initial values of the coupled DOFs in MoorDyn's order (:class:`CoupledLayout`)."""
+    layout = CoupledLayout.from_model(model)
+    return layout.names, layout.start()
 
 
 class PrescribedMotion:

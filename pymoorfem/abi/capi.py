@@ -1,4 +1,4 @@
-"""The Python side of pymoorfem's MoorDyn C ABI (``libmoordyn.so.2``, built by :mod:`pymoorfem.capi_build`).
+"""The Python side of pymoorfem's MoorDyn C ABI (``libmoordyn.so.2``, built by :mod:`pymoorfem.abi.capi_build`).
 
 Every exported C function of MoorDyn's headers (``capi/include``) is a thin C wrapper that starts
 the embedded interpreter if needed (``capi/embed_common.c``) and calls the cffi ``extern "Python"``
@@ -1107,7 +1107,7 @@ def bind(ffi, signatures, backend=None) -> Binding:
     b = Binding(ffi, backend)
     missing = [name for name, _ in signatures if not hasattr(b, "c_" + name)]
     if missing:
-        raise RuntimeError(f"pymoorfem.capi has no implementation for: {', '.join(missing)}")
+        raise RuntimeError(f"pymoorfem.abi.capi has no implementation for: {', '.join(missing)}")
 
     def onerror(exc_type, exc_value, tb):  # last resort; callbacks catch everything themselves
         try:

@@ -1,7 +1,7 @@
 """Kinetic and potential energy rates along the taut line with GNL-ANA: the paper's Fig. 16 (§4.3.4).
 
 ε0 = 0.01, a_p = 0.8 m, f_p/f1 ∈ {1, 2, 3} (f1 from Eq. 53), M = N = 5, RK4 with Δt ≈ 1e-3 s (as
-:mod:`pymoorfem.reproduce.taut_ana`), C_d = 0.01, ``cycles`` = 60 (10 of ramp: the sweep shows a steady
+:mod:`pymoorfem.studies.reproduce.taut_ana`), C_d = 0.01, ``cycles`` = 60 (10 of ramp: the sweep shows a steady
 state by cycle 40 at the resonance peaks), the last ``last_cycles`` = 2 shown.
 
 Per unit reference length (:class:`pymoorfem.rom.TautLineResult`):
@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 from scipy.integrate import simpson
 
-from ..rom import FairleadExcitation, TautLineParameters, TautLineResult, TautLineROM
+from ...rom import FairleadExcitation, TautLineParameters, TautLineResult, TautLineROM
 from ..sweeps import run_sweep
 from .taut_ana import _step
 
@@ -184,7 +184,7 @@ def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=N
     quick : bool
         20 cycles instead of 60 (not yet steady near resonance: indicative only).
     executor, cache_dir
-        Passed to :func:`pymoorfem.sweeps.run_sweep`.
+        Passed to :func:`pymoorfem.studies.sweeps.run_sweep`.
 
     Returns
     -------

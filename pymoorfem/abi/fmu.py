@@ -1,4 +1,4 @@
-"""The Python side of pymoorfem's co-simulation FMUs (FMI 2.0 and 3.0), built by :mod:`pymoorfem.fmu_build`.
+"""The Python side of pymoorfem's co-simulation FMUs (FMI 2.0 and 3.0), built by :mod:`pymoorfem.abi.fmu_build`.
 
 An FMU wraps one mooring system read from a MoorDyn input file (shipped in the FMU's
 ``resources/``).  Its binary is a cffi-embedded library (``capi/fmu/``): every FMI function is a
@@ -78,6 +78,7 @@ from typing import Any
 
 from pymoorfem.errors import PymoorfemError, UnsupportedFeatureError
 from pymoorfem.io.model import BodyKind, Model, PointKind, RodKind
+from pymoorfem.system.dofmap import CoupledLayout
 from pymoorfem.io.options import OPTIONS, Dialect, Material, OptionSpec, OptionType
 
 __all__ = ["Variable", "Causality", "variables", "coupled_dof_names", "parameter_specs", "token",
@@ -166,24 +167,18 @@ _UNITS = {"m": "m", "s": "s", "-": None}
 
 
 def _coupled_objects(model: Model) -> list[tuple[str, int, tuple[float, ...]]]:
-    """(prefix, number of DOFs, start positions) of each coupled object, in MoorDyn's DOF order."""
-    objs = []
-    for b in model.bodies:
-        if b.kind in (BodyKind.COUPLED, BodyKind.COUPLED_PINNED):
-            objs.append((f"body{b.id}", 6, tuple(float(v) for v in (*b.position, *b.angles_rad))))
+    """(prefix, number of DOFs, start positions) of each coupled object, in MoorDyn's DOF order
+    (:class:`pymoorfem.system.dofmap.CoupledLayout`)."""
     for r in model.rods:
         if r.kind in (RodKind.COUPLED, RodKind.COUPLED_PINNED):
             raise UnsupportedFeatureError("coupled rods in an FMU", model.path, r.line,
                                           detail=f"rod {r.id} is {r.kind.value}")
-    for p in model.points:
-        if p.kind is PointKind.COUPLED:
-            objs.append((f"point{p.id}", 3, tuple(float(v) for v in p.position)))
-    return objs
+    return [(f"{o.kind.value}{o.id}", o.size, o.start) for o in CoupledLayout.from_model(model).objects]
 
 
 def coupled_dof_names(model: Model) -> list[str]:
     """The position input names, in coupled-DOF order (``body1_x`` … ``point6_z``)."""
-    return [f"{prefix}_{_BODY_POS[j][0]}" for prefix, n, _ in _coupled_objects(model) for j in range(n)]
+    return CoupledLayout.from_model(model).names
 
 
 def parameter_specs() -> tuple[OptionSpec, ...]:
@@ -984,7 +979,7 @@ def bind(ffi, lib, *, fmi_version: int, model_identifier: str, token: str, input
     known = {name: (f2, f3) for name, f2, f3 in _CALLBACKS}
     missing = [name for name in callbacks if name not in known or not hasattr(b, name)]
     if missing:
-        raise RuntimeError(f"pymoorfem.fmu has no implementation for: {', '.join(missing)}")
+        raise RuntimeError(f"pymoorfem.abi.fmu has no implementation for: {', '.join(missing)}")
     for name in callbacks:
         fmi_name = known[name][0 if b.fmi_version == 2 else 1]
         void = name == "_pmf_free_instance"

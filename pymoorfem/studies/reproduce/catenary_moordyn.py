@@ -18,12 +18,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import moordyn as pm
+from ... import moordyn as pm
 from ..cases import CATENARY, paper_catenary_moordyn_input
 from ..compare import difference_measure, stdout_to_stderr
 from ..driver import run_driver
-from ..ends import HarmonicMotion
-from ..io.moordyn_input import read
+from ...physics.ends import HarmonicMotion
+from ...io.moordyn_input import read
 
 # f_p [Hz], a_p [m], MoorDyn dtM [s], paper's P_d (anchor, fairlead)
 CASES = [

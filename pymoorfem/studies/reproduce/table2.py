@@ -3,13 +3,13 @@
 ε0 = 0.01, a_p = 0.1 m, f_p ∈ {0.2, 0.4, 0.6, 0.8} Hz, 200 cycles with a 10-cycle ramp, rectangular
 spectrum of the last 100 cycles, C_d = 0.01 (the same drag in both models: ½ ρ_w C_d d |v| v per
 unit reference length on the transverse/normal velocity, d = √(4A/π); see
-:mod:`pymoorfem.reproduce.taut_fem`).  The material law is the paper's Saint Venant–Kirchhoff law
+:mod:`pymoorfem.studies.reproduce.taut_fem`).  The material law is the paper's Saint Venant–Kirchhoff law
 (pretension EA(ε0 + ε0²/2)(1 + ε0) = 101.5 kN, physics notes): the compared quantity is E1
 (Eq. 55), the Green strain along the line, not an engineering strain or a tension.
 
-* GNL-FEM: :func:`pymoorfem.reproduce.taut_fem.strain_point` (100 quadratic elements,
+* GNL-FEM: :func:`pymoorfem.studies.reproduce.taut_fem.strain_point` (100 quadratic elements,
   Δt = 1/(100 f_p), generalised-α ρ∞ = 0);
-* GNL-ANA: :func:`pymoorfem.reproduce.taut_ana.strain_point` (M = N = 5, RK4, Δt ≈ 1e-3 s).
+* GNL-ANA: :func:`pymoorfem.studies.reproduce.taut_ana.strain_point` (M = N = 5, RK4, Δt ≈ 1e-3 s).
 
 ``ratio`` is GNL-ANA / GNL-FEM (the paper prints |ANA/FEM − 1|).
 
@@ -54,7 +54,7 @@ import time
 from pathlib import Path
 
 from ..cases import linear_frequency
-from ..rom import FairleadExcitation, TautLineParameters, TautLineROM, amplitude_at
+from ...rom import FairleadExcitation, TautLineParameters, TautLineROM, amplitude_at
 from ..sweeps import run_sweep
 from . import taut_ana, taut_fem
 
@@ -89,7 +89,7 @@ def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=N
     quick : bool
         40 cycles, the last 20 analysed (indicative near resonance).
     executor, cache_dir
-        Passed to :func:`pymoorfem.sweeps.run_sweep`.
+        Passed to :func:`pymoorfem.studies.sweeps.run_sweep`.
 
     Returns
     -------

@@ -10,7 +10,7 @@ from typing import Callable
 
 import numpy as np
 
-from .errors import ParameterError
+from ..errors import ParameterError
 
 __all__ = ["FixedEnd", "PrescribedEnd", "ForceEnd", "HarmonicMotion"]
 

@@ -1,6 +1,6 @@
 """GNL-FEM on the taut vertical line: the paper's Figs. 9–11 and the GNL-FEM column of Table 2 (§4.3.1).
 
-Setting (paper §4.3.1): Table 1 line (:func:`pymoorfem.cases.taut_line`), ε0 = 0.01, body forces
+Setting (paper §4.3.1): Table 1 line (:func:`pymoorfem.studies.cases.taut_line`), ε0 = 0.01, body forces
 neglected, 100 quadratic elements, fairlead u_FL = [a_p r(t) sin(2π f_p t), ε0 L0] (Eq. 34b) with
 a_p = 0.1 m and a linear ramp r(t) over 10 cycles, Δt = 1/(100 f_p), generalised-α with ρ∞ = 0,
 200 cycles, spectra over the last 100 cycles.
@@ -37,7 +37,7 @@ Time step
 ---------
 Δt = 1/(100 f_p) is the paper's step; near resonance it is not converged: halving it twice moves
 E1(2 f_p) by −5.9 % (0.4 Hz) and −6.5 % (0.8 Hz), by < 0.2 % at 0.2 and 0.6 Hz
-(:func:`pymoorfem.reproduce.table2.time_step_study`).
+(:func:`pymoorfem.studies.reproduce.table2.time_step_study`).
 
 ``quick=True`` runs 40 cycles and analyses the last 20: the numbers then carry a little of the
 transient near resonance (±1.5 % at 0.4/0.8 Hz) and are indicative only.
@@ -53,8 +53,8 @@ from pathlib import Path
 import numpy as np
 
 from ..cases import TAUT, linear_frequency, taut_fairlead_motion, taut_line
-from ..line import LineSolver
-from ..rom import amplitude_spectrum
+from ...system.line import LineSolver
+from ...rom import amplitude_spectrum
 from ..sweeps import run_sweep
 
 __all__ = ["run", "build_line", "strain_point", "FREQUENCIES"]
@@ -284,7 +284,7 @@ def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=N
     quick : bool
         40 cycles, the last 20 analysed (a few seconds per frequency).
     executor : str
-        Passed to :func:`pymoorfem.sweeps.run_sweep` ("process", "serial" or "dask").
+        Passed to :func:`pymoorfem.studies.sweeps.run_sweep` ("process", "serial" or "dask").
     cache_dir : path-like, optional
         Per-run cache (resumable).
 

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..rom import (FairleadExcitation, TautLineParameters, TautLineResult, TautLineROM,
+from ...rom import (FairleadExcitation, TautLineParameters, TautLineResult, TautLineROM,
                    amplitude_spectrum)
 from ..sweeps import run_sweep
 
@@ -226,7 +226,7 @@ def run(out=None, quick: bool = False, *, executor: str = "serial", cache_dir=No
     quick : bool
         40 cycles (last 20 analysed), no Fig. 16: finishes in seconds.
     executor : str
-        Passed to :func:`pymoorfem.sweeps.run_sweep` ("serial", "process" or "dask").
+        Passed to :func:`pymoorfem.studies.sweeps.run_sweep` ("serial", "process" or "dask").
     cache_dir : path-like, optional
         Per-run cache of the sweep (resumable).
 

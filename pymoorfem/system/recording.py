@@ -7,7 +7,7 @@ The main ``<base>.out`` carries the OUTPUTS channels; ``<base>_Line<n>.out`` the
   on its end point (MoorDyn's end-node |Fnet|; here the support reaction);
 * interior-node ``T``: the mean of the two neighbouring segment tensions;
 * node positions/velocities/accelerations at MoorDyn's nodes (finite-element vertices);
-* line-node forces ``FX…``: GetLineNodeForce (:mod:`pymoorfem.lumped`): at the ends the line's force
+* line-node forces ``FX…``: GetLineNodeForce (:mod:`pymoorfem.physics.lumped`): at the ends the line's force
   on the end point; inside the line the node lump's mass (with added mass) times its acceleration;
 * point ``F…``: the net force on the point (lines, weight, buoyancy, constant force);
 * body ``F…``/``M…``: the load on the body about its reference point; angles in degrees.
@@ -15,7 +15,7 @@ The main ``<base>.out`` carries the OUTPUTS channels; ``<base>_Line<n>.out`` the
 Line-file flags: p v U K (0: no bending stiffness) V (0: no VIV) t c s d D b; segment quantities are
 MoorDyn's: strain from the chord between nodes, |T| without damping, damping force BA·ε̇ along the
 chord; the nodal drag (D) and seabed (b) forces are MoorDyn's lumps at the node states
-(:mod:`pymoorfem.lumped`).
+(:mod:`pymoorfem.physics.lumped`).
 """
 from __future__ import annotations
 
@@ -23,9 +23,9 @@ import logging
 
 import numpy as np
 
-from .errors import UnsupportedFeatureError
-from .io.model import OutputObject, OutputQuantity, PointKind, RodEnd
-from .io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter, OutputRecorder,
+from ..errors import UnsupportedFeatureError
+from ..io.model import OutputObject, OutputQuantity, PointKind, RodEnd
+from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter, OutputRecorder,
                          line_file_wanted, output_paths)
 
 __all__ = ["ChannelEvaluator", "OutputFiles"]

@@ -120,7 +120,7 @@ def scaling(n_elements=(25, 50, 100, 200, 400, 800, 1600), orders=(1, 2, 3), cyc
 
 def _repo_case(relative: str):
     from pathlib import Path
-    path = Path(__file__).resolve().parents[1] / "r-test-cases" / relative
+    path = Path(__file__).resolve().parents[2] / "r-test-cases" / relative
     if not path.exists():
         raise FileNotFoundError(f"{path}: the benchmark needs the repository's r-test-cases folder "
                                 "(install pymoorfem from a checkout, e.g. pip install -e .)")
@@ -185,9 +185,9 @@ def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period
     import shutil
     from .compare import stdout_to_stderr
     from .driver import PrescribedMotion
-    from .io.motion import parse_harmonic
-    from .io.moordyn_input import read
-    from . import moordyn as pm
+    from ..io.motion import parse_harmonic
+    from ..io.moordyn_input import read
+    from .. import moordyn as pm
     src = _repo_case(OC4)
     model = read(src)
     # the three fairleads move together, as on a platform surging

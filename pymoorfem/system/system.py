@@ -43,26 +43,27 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import ConvergenceError, InputError, NaNError, ParameterError, UnsupportedFeatureError
-from .fem.banded import (band_constrain, band_factor_nopivot, band_factor_pivot, band_get,
+from ..errors import ConvergenceError, InputError, NaNError, ParameterError, UnsupportedFeatureError
+from ..fem.banded import (band_constrain, band_factor_nopivot, band_factor_pivot, band_get,
                          band_substitute)
-from .fem.basis import LineBasis
-from .fem.mesh import Mesh1D
-from . import lumped
-from .io import features
-from .io.model import (AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind)
-from .io.options import Material
-from .physics.cable import Cable, CableStack
-from .physics.catenary import catenary_positions
-from .physics.environment import CurrentProfile, Environment
-from .physics.materials import (MaterialLaw, MoorDynLinear, SaintVenantKirchhoff, Tabulated,
+from ..fem.basis import LineBasis
+from ..fem.mesh import Mesh1D
+from ..physics import lumped
+from ..io import features
+from ..io.model import (AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind)
+from ..io.options import Material
+from ..physics.cable import Cable, CableStack
+from ..physics.catenary import catenary_positions
+from ..physics.environment import CurrentProfile, Environment
+from ..physics.materials import (MaterialLaw, MoorDynLinear, SaintVenantKirchhoff, Tabulated,
                                 axial_force)
-from .physics.reference_curves import straight
-from .physics.rigid import attached_point_kinematics, rotation
-from .physics.section import LineSection
-from .solvers.generalised_alpha import GeneralisedAlpha, State
-from .solvers.newton import NewtonOptions, damped_newton
-from .stack_step import CompiledStackStep, FreePoints
+from ..physics.reference_curves import straight
+from ..physics.rigid import attached_point_kinematics, rotation
+from ..physics.section import LineSection
+from ..solvers.generalised_alpha import GeneralisedAlpha, State
+from ..solvers.newton import NewtonOptions, damped_newton
+from .dofmap import CoupledLayout
+from .problem import CompiledStackStep, FreePoints
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -135,7 +136,7 @@ class System:
     # ------------------------------------------------------------------ building
     @classmethod
     def from_file(cls, path) -> "System":
-        from .io.moordyn_input import read
+        from ..io.moordyn_input import read
         return cls.from_model(read(path))
 
     @classmethod
@@ -184,8 +185,9 @@ class System:
         self._coupled_points = [p for p in self.points if p.kind is PointKind.COUPLED]
         self._body_points = [p for p in self.points if p.kind is PointKind.BODY]
         self._build_lines()
-        self.n_coupled_dof = sum(6 for b in self.bodies if b.kind in (BodyKind.COUPLED, BodyKind.COUPLED_PINNED)) \
-            + 3 * sum(1 for p in self.points if p.kind is PointKind.COUPLED)
+        #: MoorDyn's coupled DOFs (order, names, file values)
+        self.coupled = CoupledLayout.from_model(model)
+        self.n_coupled_dof = self.coupled.n_dof
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=self.newton_rtol, max_iterations=self.newton_maxit)
         self.time = 0.0
         self.initialized = False
@@ -197,8 +199,6 @@ class System:
         self.newton_iterations = 0
         # before Init the coupled objects sit where the file puts them and the lines on their initial
         # shapes, so that every getter answers
-        self._file_x = None
-        self._file_x = self.file_coupled_state()  # before anything moves the coupled objects
         self._set_coupled(0.0, self.file_coupled_state(), np.zeros(self.n_coupled_dof), np.zeros(self.n_coupled_dof))
         q = self.initial_guess()
         zero = np.zeros(self.n_unknowns)
@@ -372,16 +372,7 @@ class System:
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
         """The coupled DOFs as the input file places them (bodies' poses, then coupled points)."""
-        if getattr(self, "_file_x", None) is not None:
-            return self._file_x.copy()
-        x = np.zeros(self.n_coupled_dof)
-        for b in self.bodies:
-            if b.dof is not None:
-                x[b.dof:b.dof + 6] = b.pose
-        for p in self.points:
-            if p.kind is PointKind.COUPLED:
-                x[p.dof:p.dof + 3] = p.position
-        return x
+        return self.coupled.start()
 
     def _set_coupled(self, t0, x, xd, acc):
         self._t_start = t0
@@ -644,14 +635,7 @@ class System:
 
     def forces(self) -> np.ndarray:
         """f: the loads on the coupled objects, in MoorDyn's coupled-DOF order [N, N·m]."""
-        f = np.zeros(self.n_coupled_dof)
-        for b in self.bodies:
-            if b.dof is not None:
-                f[b.dof:b.dof + 6] = b.force
-        for p in self.points:
-            if p.kind is PointKind.COUPLED:
-                f[p.dof:p.dof + 3] = p.net_force
-        return f
+        return self.coupled.pack([b.force for b in self._coupled_bodies] + [p.net_force for p in self._coupled_points])
 
     def line_positions(self, i: int) -> np.ndarray:
         """Positions of MoorDyn's nodes 0…N of line index i [m], shape (N+1, 3)."""
@@ -690,7 +674,7 @@ class System:
         out[1:-1] = 0.5 * (T[:-1] + T[1:])
         return out
 
-    # MoorDyn's lumped per-node quantities (pymoorfem.lumped), at the vertices that are its nodes
+    # MoorDyn's lumped per-node quantities (pymoorfem.physics.lumped), at the vertices that are its nodes
     def line_node_weights(self, i: int) -> np.ndarray:
         """GetLineNodeWeight: weight plus buoyancy of MoorDyn's node lumps [N], (N+1, 3)."""
         sl = self.lines[i]

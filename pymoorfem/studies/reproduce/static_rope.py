@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ..cases import static_rope
-from ..solvers.newton import NewtonOptions
+from ...solvers.newton import NewtonOptions
 
 PAPER = {"reference_length": 1.1540019835742, "deformed_length": 1.2755932022498,
          "elongation": 1.1053648264096, "energy": 0.7528302282958}

@@ -4,7 +4,7 @@ Amplitude of the principal strain E1 (Eq. 55) at 2 f_p at the fairlead r = L0 ag
 f_p/f1 ∈ (0, 7), f1 = 1/(2L0) √(EA ε0/ρ0A) (Eq. 53), for ε0 ∈ {0.01, 0.04} and a_p ∈ {0.1, 0.2, 0.4,
 0.8} m, with GNL-FEM (100 quadratic elements, Δt = 1/(100 f_p)) and GNL-ANA (M = N = 5, RK4 with
 Δt = min(1/(100 f_p), ≈5 ms)), both with the drag C_d = 0.01 per unit reference length and the SVK law
-(see :mod:`pymoorfem.reproduce.taut_fem`).  The paper finds the GNL-FEM peaks of ε0 = 0.01, a_p = 0.1 m at
+(see :mod:`pymoorfem.studies.reproduce.taut_fem`).  The paper finds the GNL-FEM peaks of ε0 = 0.01, a_p = 0.1 m at
 f_p/f1 = 1.01, 2.02, 3.09 and 4.16.
 
 Run length
@@ -34,7 +34,7 @@ f_p/f1 = 2.62 appears for ε0 = 0.04 (the paper's unexplained one).  Wall time 1
 
 Execution
 ---------
-All points go through :func:`pymoorfem.sweeps.run_sweep`: a local process pool by default, a Dask
+All points go through :func:`pymoorfem.studies.sweeps.run_sweep`: a local process pool by default, a Dask
 cluster with ``scheduler="tcp://HOST:PORT"``, with an on-disk cache per point (``out/cache``, or
 ``~/.cache/pymoorfem/sweep`` without ``out``), so an interrupted sweep resumes where it stopped.
 The point functions are pure: the same numbers come out of every executor.
@@ -51,8 +51,8 @@ from pathlib import Path
 import numpy as np
 
 from ..cases import linear_frequency
-from ..errors import PymoorfemError
-from ..rom import FairleadExcitation, TautLineParameters, TautLineROM, amplitude_at
+from ...errors import PymoorfemError
+from ...rom import FairleadExcitation, TautLineParameters, TautLineROM, amplitude_at
 from ..sweeps import run_sweep
 from . import taut_fem
 

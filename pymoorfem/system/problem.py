@@ -9,8 +9,8 @@ predictor and the converged state is one compiled call: assembly
 (:func:`pymoorfem.physics.cable.assemble_cables`), the free points' own terms, the banded LU of the
 lines and the free points' Schur complement.
 
-Used by :class:`pymoorfem.system.System` (every mooring system) and by
-:class:`pymoorfem.line.LineProblem` when both ends are prescribed (there with the Python loop's own
+Used by :class:`pymoorfem.system.system.System` (every mooring system) and by
+:class:`pymoorfem.system.line.LineProblem` when both ends are prescribed (there with the Python loop's own
 iterates: no factors kept across steps, the same-acceleration predictor). The Python loop remains for
 lines with a force end and whenever ``compiled_step`` is set to None.
 ``tests/system/test_compiled_step.py`` checks that both give the same states.
@@ -22,11 +22,11 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .errors import ConvergenceError, NaNError
-from .fem.banded import band_constrain, band_factor_nopivot, band_factor_pivot, band_substitute
-from .physics.cable import CableStack, assemble_cables
-from .physics.loads import current_at
-from .solvers.generalised_alpha import GeneralisedAlpha, State
+from ..errors import ConvergenceError, NaNError
+from ..fem.banded import band_constrain, band_factor_nopivot, band_factor_pivot, band_substitute
+from ..physics.cable import CableStack, assemble_cables
+from ..physics.loads import current_at
+from ..solvers.generalised_alpha import GeneralisedAlpha, State
 
 __all__ = ["CompiledStackStep", "FreePoints"]
 

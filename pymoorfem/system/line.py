@@ -14,16 +14,16 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .ends import ForceEnd, PrescribedEnd
-from .errors import ConvergenceError, ParameterError
-from .fem.banded import (band_constrain, band_factor_nopivot, band_factor_pivot, band_lu_solve, band_solve,
+from ..physics.ends import ForceEnd, PrescribedEnd
+from ..errors import ConvergenceError, ParameterError
+from ..fem.banded import (band_constrain, band_factor_nopivot, band_factor_pivot, band_lu_solve, band_solve,
                          band_substitute)
-from .physics.cable import Cable, CableStack
-from .physics.catenary import catenary_positions
-from .physics.materials import MaterialLaw, SaintVenantKirchhoff
-from .solvers.generalised_alpha import GeneralisedAlpha, State
-from .solvers.newton import NewtonOptions, damped_newton
-from .stack_step import CompiledStackStep
+from ..physics.cable import Cable, CableStack
+from ..physics.catenary import catenary_positions
+from ..physics.materials import MaterialLaw, SaintVenantKirchhoff
+from ..solvers.generalised_alpha import GeneralisedAlpha, State
+from ..solvers.newton import NewtonOptions, damped_newton
+from .problem import CompiledStackStep
 
 __all__ = ["LineProblem", "LineSolver", "LineResults"]
 
@@ -328,7 +328,7 @@ class LineSolver:
         included) and the consistent mass M. Mode shapes are returned as (n_modes, n_nodes, 3).
         """
         from scipy.linalg import eigh
-        from .fem.banded import band_to_dense
+        from ..fem.banded import band_to_dense
         s = self.state
         kl = self.cable.bandwidth
         zero = np.zeros_like(s.q)

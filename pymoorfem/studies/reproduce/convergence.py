@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ..cases import TAUT, linear_frequency, taut_line
-from ..ends import PrescribedEnd
+from ...physics.ends import PrescribedEnd
 
 log = logging.getLogger(__name__)
 

@@ -1,0 +1,2 @@
+"""Runs on top of the library: the paper's cases, host-like drivers, comparisons with the real MoorDyn,
+benchmarks, parameter sweeps and the paper's tables and figures. Nothing in the library imports it."""
