@@ -117,7 +117,7 @@ def cmd_bench(args):
 
 
 def cmd_check(args):
-    from .io.features import describe
+    from .system.support import describe
     from .io.moordyn_input import read
     model = read(args.input)
     print(describe(model))

@@ -29,8 +29,12 @@ import sys
 
 import numpy as np
 
-from .errors import MoorDynCode, PymoorfemError
+from .errors import MoorDynCode, PymoorfemError, to_code
 from .io.model import BodyKind, PointKind
+from .physics.materials import MaterialLaw
+from .system.build import with_option
+from .system.recording import OutputFiles
+from .system.system import System
 
 log = logging.getLogger(__name__)
 
@@ -65,8 +69,10 @@ ENDPOINT_B = ENDPOINT_TOP = 1
 
 _POINT_TYPES = {PointKind.COUPLED: POINT_TYPE_COUPLED, PointKind.FREE: POINT_TYPE_FREE,
                 PointKind.FIXED: POINT_TYPE_FIXED, PointKind.BODY: POINT_TYPE_FIXED}
+#: MoorDyn-C reports a CoupledPinned body with type 2 (it has no named constant for it)
+BODY_TYPE_COUPLED_PINNED = 2
 _BODY_TYPES = {BodyKind.COUPLED: BODY_TYPE_COUPLED, BodyKind.FREE: BODY_TYPE_FREE, BodyKind.FIXED: BODY_TYPE_FIXED,
-               BodyKind.COUPLED_PINNED: 2}
+               BodyKind.COUPLED_PINNED: BODY_TYPE_COUPLED_PINNED}
 
 
 class MoorDynError(RuntimeError):
@@ -100,8 +106,10 @@ class _Instance:
         return self.system
 
     def log(self, level, msg):
+        """MoorDyn's console and log-file semantics: a message at ``level`` goes to stderr when it is at or
+        above the verbosity, and to the log file when at or above the log level."""
         if level >= self.verbosity and self.verbosity != LEVEL_NONE:
-            print(msg, file=sys.stderr)
+            sys.stderr.write(msg.rstrip("\n") + "\n")
         if self.log_file is not None and level >= self.log_level and self.log_level != LEVEL_NONE:
             with open(self.log_file, "a") as f:
                 f.write(msg + "\n")
@@ -164,16 +172,19 @@ def _vec(values, n, which):
 
 
 def _guard(func, what: str):
+    """Run ``func``; errors become :class:`MoorDynError` with MoorDyn's code (ValueError and TypeError for
+    bad arguments pass through, as the ``moordyn`` package raises them)."""
     try:
         return func()
     except MoorDynError:
         raise
-    except PymoorfemError as exc:
-        raise MoorDynError(f"{what}: {exc}", int(exc.code)) from exc
-    except (ValueError, TypeError):
-        raise
+    except (ValueError, TypeError) as exc:
+        if not isinstance(exc, PymoorfemError):
+            raise
+        raise MoorDynError(f"{what}: {exc}", int(to_code(exc))) from exc
     except Exception as exc:  # never a silent success
-        raise MoorDynError(f"{what}: {type(exc).__name__}: {exc}", ERRCODE_UNHANDLED_ERROR) from exc
+        detail = str(exc) if isinstance(exc, PymoorfemError) else f"{type(exc).__name__}: {exc}"
+        raise MoorDynError(f"{what}: {detail}", int(to_code(exc))) from exc
 
 
 def _code(func, inst: _Instance, what: str) -> int:
@@ -181,28 +192,19 @@ def _code(func, inst: _Instance, what: str) -> int:
     try:
         func()
         return ERRCODE_SUCCESS
-    except (PymoorfemError, MoorDynError) as exc:
-        code = int(exc.code)
-        msg = f"Error ({code}) {what}: {exc}"
     except Exception as exc:  # an unexpected failure is still an error, never a success
-        code = ERRCODE_UNHANDLED_ERROR
-        msg = f"Error ({code}) {what}: {type(exc).__name__}: {exc}"
-    inst.log(LEVEL_ERR, msg)
+        code = int(to_code(exc))
+        detail = str(exc) if isinstance(exc, (PymoorfemError, MoorDynError)) else f"{type(exc).__name__}: {exc}"
+    inst.log(LEVEL_ERR, f"Error ({code}) {what}: {detail}")
     return code
 
 
 # ---------------------------------------------------------------------- MoorDyn2.h
 def Create(filepath=""):
     """Read a MoorDyn input file and build the system; raises RuntimeError on any error."""
-    from .system.system import System
     path = filepath or os.path.join("Mooring", "lines.txt")
-
-    def build():
-        return System.from_file(path)
-
     try:
-        system = build()
-        from .system.recording import OutputFiles
+        system = System.from_file(path)
         outputs = OutputFiles(system)
     except PymoorfemError as exc:
         raise MoorDynError("MoorDyn_Create() failed: " + str(exc), int(exc.code)) from exc
@@ -365,26 +367,13 @@ def GetLine(instance, line):
 
 
 def GetFASTtens(instance, n_lines):
-    """Fairlead and anchor horizontal/vertical tensions per line (MoorDyn's definitions, see below).
-
-    Horizontal: |F_xy| of the line's force at the end; vertical: F_z − M_node·g with M_node the mass
-    MoorDyn lumps at the end node (half a segment, added mass included), as MoorDyn reports them.
-    """
+    """Fairlead and anchor horizontal/vertical tensions per line, as float32 values (MoorDyn's definitions:
+    :meth:`pymoorfem.system.System.fast_tensions`)."""
     s = _instance(instance).check()
     n = int(n_lines)
     if n > len(s.lines) or n < 0:
         _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
-    fh, fv, ah, av = s.fast_tensions(n)
-    g = s.environment.gravity
-    rho = s.environment.water_density
-    for i in range(n):
-        sec = s.lines[i].cable.section
-        m_node = 0.5 * (sec.mass_per_length + rho * sec.displaced_area * sec.ca) \
-            * s.lines[i].unstretched_length / s.lines[i].n_segments
-        fv[i] -= m_node * g
-        av[i] -= m_node * g
-    to32 = lambda a: tuple(float(np.float32(v)) for v in a)
-    return to32(fh), to32(fv), to32(ah), to32(av)
+    return tuple(tuple(float(np.float32(v)) for v in values) for values in s.fast_tensions(n))
 
 
 def GetDt(instance):
@@ -515,10 +504,9 @@ def GetPointForce(instance):
 
 
 def GetPointM(instance):
+    """Mass plus added mass of the point [kg], 3×3."""
     p = _p(instance)
-    sp = p.point
-    s = p.inst.system
-    m = sp.mass + s.environment.water_density * sp.volume * sp.ca
+    m = p.point.inertia(p.inst.system.environment)
     return tuple(tuple(float(v) for v in row) for row in m * np.eye(3))
 
 
@@ -573,7 +561,6 @@ SetLineUnstretchedLengthVel = _non_implemented("SetLineUnstretchedLengthVel")
 
 
 def IsLineConstantEA(instance):
-    from .physics.materials import MaterialLaw
     return _l(instance).line.cable.section.material.law is not MaterialLaw.TABULATED
 
 
@@ -684,25 +671,7 @@ def SetOption(instance, name, value):
 
 
 def _rebuild_with_option(inst, name, value):
-    from .io.options import Material, spec_by_name
-    from .system.system import System
-    spec = spec_by_name(name)
-    if not spec.name.startswith("pmf_"):
-        _fail(f"option {name} cannot be changed after Create", ERRCODE_INVALID_VALUE)
-    if spec.name == "pmf_material" and not isinstance(value, Material):
-        value = Material(str(value).lower())
-    problem = spec.check(value) if getattr(spec, "check", None) is not None else None
-    if problem:
-        _fail(f"invalid {name} = {value!r}: {problem}", ERRCODE_INVALID_VALUE)
-    import dataclasses
-    import types
-    from .io.options import OptionValue
-    model = inst.system.model
-    given = dict(model.options.given)
-    given[spec.name] = OptionValue(spec, value, str(value), spec.name, 0)
-    options = dataclasses.replace(model.options, given=types.MappingProxyType(given))
-    inst.system = System.from_model(dataclasses.replace(model, options=options))
-    from .system.recording import OutputFiles
+    inst.system = System.from_model(with_option(inst.system.model, name, value))
     inst.outputs.close()
     inst.outputs = OutputFiles(inst.system)
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["band_zeros", "band_factor_nopivot", "band_factor_pivot", "band_substitute", "band_solve",
+__all__ = ["band_zeros", "band_factor_nopivot", "band_factor_pivot", "band_factor", "band_substitute", "band_solve",
            "band_lu_solve", "band_to_dense", "band_constrain", "band_get"]
 
 
@@ -89,6 +89,24 @@ def band_factor_pivot(ab, kl, ku, ipiv):
 
 
 @njit(cache=True)
+def band_factor(matrix, factors, ipiv, constrained, kl):
+    """LU factors of ``matrix`` (square band, kl = ku) into ``factors``, with the rows and columns of the
+    ``constrained`` unknowns replaced by the identity: without row interchanges when every pivot is
+    large enough, else again with partial pivoting. ``matrix`` is kept.
+
+    Returns (status, pivoted): status 0, or 1 when the matrix is singular."""
+    factors[:, :] = matrix
+    _identity_rows(factors, constrained, kl, kl)
+    if band_factor_nopivot(factors, kl, kl) == 0:
+        return 0, False
+    factors[:, :] = matrix
+    _identity_rows(factors, constrained, kl, kl)
+    if band_factor_pivot(factors, kl, kl, ipiv) != 0:
+        return 1, True
+    return 0, True
+
+
+@njit(cache=True)
 def band_substitute(ab, kl, ku, ipiv, pivoted, b):
     """Overwrite ``b`` (n,) with A⁻¹ b from the factors in ``ab`` (``pivoted``: from band_factor_pivot)."""
     n = ab.shape[1]
@@ -136,8 +154,8 @@ def band_lu_solve(ab, b, kl, ku, ipiv):
 
 
 @njit(cache=True)
-def band_constrain(ab, rhs, constrained, kl, ku):
-    """Replace the rows and columns of the ``constrained`` dofs by the identity and zero their rhs."""
+def _identity_rows(ab, constrained, kl, ku):
+    """Replace the rows and columns of the ``constrained`` dofs by the identity."""
     n = ab.shape[1]
     kv = kl + ku
     for j in range(n):
@@ -147,6 +165,14 @@ def band_constrain(ab, rhs, constrained, kl, ku):
             for c in range(max(0, j - kl), min(n, j + ku + 1)):
                 ab[kv + j - c, c] = 0.0
             ab[kv, j] = 1.0
+
+
+@njit(cache=True)
+def band_constrain(ab, rhs, constrained, kl, ku):
+    """Replace the rows and columns of the ``constrained`` dofs by the identity and zero their rhs."""
+    _identity_rows(ab, constrained, kl, ku)
+    for j in range(ab.shape[1]):
+        if constrained[j]:
             rhs[j] = 0.0
 
 

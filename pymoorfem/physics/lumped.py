@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["node_lengths", "node_tangents", "node_weights", "node_seabed_forces", "node_drag",
-           "node_masses"]
+           "node_masses", "end_node_mass"]
 
 
 def node_lengths(length: float, n_segments: int) -> np.ndarray:
@@ -102,3 +102,10 @@ def node_masses(section, environment, length: float, pos: np.ndarray) -> np.ndar
     va = environment.water_density * section.displaced_area * l
     return (section.mass_per_length * l)[:, None, None] * eye \
         + va[:, None, None] * (section.ca * (eye - qq) + section.caax * qq)
+
+
+def end_node_mass(section, environment, length: float, n_segments: int) -> float:
+    """The mass of an end node that MoorDyn's GetFASTtens takes off the vertical end tensions (as
+    M_node·g): (m + ρ_w A Ca)·L/(2N) [kg]."""
+    return (section.mass_per_length + environment.water_density * section.displaced_area * section.ca) \
+        * node_lengths(length, n_segments)[0]

@@ -210,7 +210,7 @@ def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period
             static = _static_times(modules, path, motion)
             wall, forces, handles = _interleaved_run(modules, path, motion, t_end, dt, progress)
     system = pm.GetSystem(handles[0])
-    counts = system._compiled.counts if system._compiled is not None else None
+    counts = system.problem.counts
     out.update({"static_s": static[0], "wall_s": wall[0], "ms_per_step": 1e3 * wall[0] / n_steps,
                 "real_time_factor": t_end / wall[0]})
     if counts is not None:

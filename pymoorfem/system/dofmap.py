@@ -22,7 +22,7 @@ import numpy as np
 
 from ..io.model import BodyKind, Model, PointKind, RodKind
 
-__all__ = ["CoupledKind", "CoupledObject", "CoupledLayout", "BODY_COMPONENTS", "POINT_COMPONENTS"]
+__all__ = ["CoupledKind", "CoupledObject", "CoupledLayout", "DofMap", "BODY_COMPONENTS", "POINT_COMPONENTS"]
 
 #: names of the six values of a coupled body or rod, and of the three of a point
 BODY_COMPONENTS = ("x", "y", "z", "roll", "pitch", "yaw")
@@ -141,3 +141,67 @@ def _rod_angles(end_a, end_b) -> tuple[float, float, float]:
     if n == 0.0:
         return 0.0, 0.0, 0.0
     return 0.0, float(np.arccos(np.clip(d[2] / n, -1.0, 1.0))), float(np.arctan2(d[1], d[0]))
+
+
+class DofMap:
+    """The unknowns of a system: each line's nodal positions (node-major, 3 per node) stacked in line order,
+    then 3 per free point in point order (the border).
+
+    Every line end is held: *prescribed* when its point is fixed, coupled or on a body (its values are
+    data at each step), *slaved* when its point is free (it moves with the point's unknowns).
+
+    Parameters
+    ----------
+    line_sizes : sequence of int
+        Unknowns of each line (3 × its nodes).
+    line_points : sequence of (int, int)
+        The point (index) at end A and end B of each line.
+    free_points : sequence of bool
+        Per point: whether it is free (has unknowns).
+    """
+
+    def __init__(self, line_sizes, line_points, free_points):
+        sizes = np.asarray(line_sizes, dtype=np.int64)
+        self.line_offsets = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
+        self.line_sizes = sizes
+        self.n_line_dof = int(sizes.sum())
+        free = [i for i, f in enumerate(free_points) if f]
+        #: index of the free object of each point (−1 when the point is not free)
+        self.object_of_point = np.full(len(free_points), -1, dtype=np.int64)
+        self.object_of_point[free] = np.arange(len(free))
+        self.free_points = np.array(free, dtype=np.int64)
+        self.object_dof = self.n_line_dof + 3 * np.arange(len(free), dtype=np.int64)
+        self.n = self.n_line_dof + 3 * len(free)
+        #: (first unknown, point) of every line end, in the order line 0 A, line 0 B, line 1 A, …
+        self.end_slots = [(int(o + (0 if end == 0 else n - 3)), int(pts[end]))
+                          for o, n, pts in zip(self.line_offsets, sizes, line_points) for end in (0, 1)]
+        self.end_rows = np.array([d + c for d, _ in self.end_slots for c in range(3)], dtype=np.int64)
+        prescribed = [(d, pt) for d, pt in self.end_slots if self.object_of_point[pt] < 0]
+        slaved = [(d, pt) for d, pt in self.end_slots if self.object_of_point[pt] >= 0]
+        #: the prescribed line unknowns (3 per end) and the point each end follows
+        self.prescribed_index = np.array([d + c for d, _ in prescribed for c in range(3)], dtype=np.int64)
+        self.prescribed_point = np.array([pt for _, pt in prescribed], dtype=np.int64)
+        #: the line ends slaved to a free point: first unknown and object index
+        self.slaved_dof = np.array([d for d, _ in slaved], dtype=np.int64)
+        self.slaved_object = np.array([self.object_of_point[pt] for _, pt in slaved], dtype=np.int64)
+
+    def line_slice(self, i: int) -> slice:
+        """The unknowns of line i."""
+        o = int(self.line_offsets[i])
+        return slice(o, o + int(self.line_sizes[i]))
+
+    def line_nodes(self, vector, i: int) -> np.ndarray:
+        """Line i's nodal values of a state vector, (n_nodes, 3) (a view)."""
+        return vector[self.line_slice(i)].reshape(-1, 3)
+
+    def point_slice(self, point: int) -> slice:
+        """The unknowns of a free point."""
+        u = int(self.object_dof[self.object_of_point[point]])
+        return slice(u, u + 3)
+
+    def prescribed_values(self, positions, velocities, accelerations):
+        """Positions, velocities and accelerations of the prescribed line unknowns, from those of every
+        point (n_points, 3): three flat arrays in :attr:`prescribed_index` order."""
+        p = self.prescribed_point
+        return (np.ascontiguousarray(positions[p]).ravel(), np.ascontiguousarray(velocities[p]).ravel(),
+                np.ascontiguousarray(accelerations[p]).ravel())

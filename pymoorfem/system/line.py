@@ -1,9 +1,10 @@
 """One cable with its two end conditions, posed for the solvers: static equilibrium and dynamics.
 
-:class:`LineProblem` adapts a :class:`~pymoorfem.physics.cable.Cable` and its ends to the protocols of
-:mod:`pymoorfem.solvers` (it is the only place where physics meets algebra). :class:`LineSolver` is
-the user-facing driver: static equilibrium, then generalised-α steps, with results (node positions,
-end tensions as support reactions, strain, stress, energies).
+:class:`LineProblem` poses a :class:`~pymoorfem.physics.cable.Cable` and its ends as the same implicit
+problem a mooring system is (:class:`~pymoorfem.system.problem.Problem`, with no border): a prescribed
+end holds its node (its motion is data at each step), a force end leaves its node free and loads it.
+:class:`LineSolver` is the user-facing driver: static equilibrium, then generalised-α steps, with
+results (node positions, end tensions as support reactions, strain, stress, energies).
 
 End A is node 0 (MoorDyn's anchor end), end B is the last node (the fairlead end).
 """
@@ -14,16 +15,15 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..physics.ends import ForceEnd, PrescribedEnd
-from ..errors import ConvergenceError, ParameterError
-from ..fem.banded import (band_constrain, band_factor_nopivot, band_factor_pivot, band_lu_solve, band_solve,
-                         band_substitute)
-from ..physics.cable import Cable, CableStack
+from ..errors import ParameterError
+from ..physics.cable import Cable
 from ..physics.catenary import catenary_positions
+from ..physics.ends import ForceEnd, PrescribedEnd
 from ..physics.materials import MaterialLaw, SaintVenantKirchhoff
-from ..solvers.generalised_alpha import GeneralisedAlpha, State
-from ..solvers.newton import NewtonOptions, damped_newton
-from .problem import CompiledStackStep
+from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
+from ..solvers.newton import NewtonOptions
+from ..solvers.static import solve_static
+from .problem import HeldValues, NodalLoads, Problem, StaticView
 
 __all__ = ["LineProblem", "LineSolver", "LineResults"]
 
@@ -31,7 +31,7 @@ log = logging.getLogger(__name__)
 
 
 class LineProblem:
-    """The algebraic problem of one line: unknowns are the 3·n nodal positions (node-major)."""
+    """One line as an implicit problem: the unknowns are its 3·n nodal positions (node-major)."""
 
     def __init__(self, cable: Cable, end_a, end_b):
         for name, end in (("end_a", end_a), ("end_b", end_b)):
@@ -41,144 +41,60 @@ class LineProblem:
         self.ends = (end_a, end_b)
         n = cable.n_nodes
         self.end_nodes = (0, n - 1)
-        self.free = np.ones(3 * n, dtype=bool)
-        for end, node in zip(self.ends, self.end_nodes):
-            if isinstance(end, PrescribedEnd):
-                self.free[3 * node:3 * node + 3] = False
-        self.constrained = ~self.free
-        self.free_index = np.flatnonzero(self.free)
-        self._R = np.empty(3 * n)
-        self._ab = cable.new_matrix()
-        self._work = cable.new_matrix()
-        self.end_stack = CableStack([cable])
-        self._ipiv = np.zeros(3 * n, dtype=np.int64)
-        self._zeros = np.zeros((n, 3))
-        self._last = None
+        dofs = [np.arange(3 * node, 3 * node + 3) for node in self.end_nodes]
+        self._prescribed = [(end, d) for end, d in zip(self.ends, dofs) if isinstance(end, PrescribedEnd)]
+        self._forced = [(end, d) for end, d in zip(self.ends, dofs) if isinstance(end, ForceEnd)]
+        prescribed = np.concatenate([d for _, d in self._prescribed] + [np.zeros(0, np.int64)]).astype(np.int64)
+        loaded = np.concatenate([d for _, d in self._forced] + [np.zeros(0, np.int64)]).astype(np.int64)
         fb = cable.body_force_per_length
+        length, n_el = cable.basis.reference_length, cable.basis.mesh.n_elements
         # a contracting Newton correction below 1e-6 of an element's length ends a time step [m]
-        self.step_tolerance = 1e-6 * cable.basis.reference_length / cable.basis.mesh.n_elements
-        self._element_load = float(np.linalg.norm(fb)) * cable.basis.reference_length / cable.basis.mesh.n_elements
-        self.t = 0.0
-        # both ends prescribed: a generalised-α step is one compiled call, with the Python loop's own
-        # iterates (no factors kept across steps, the same predictor), so that every study of the
-        # paper gives the numbers it gave through the loop
-        self.compiled_step = None
-        if all(isinstance(end, PrescribedEnd) for end in self.ends):
-            ends = np.array([3 * node + c for node in self.end_nodes for c in range(3)], dtype=np.int64)
-            self._compiled = CompiledStackStep(self.end_stack, ends, ends, self.free_index, self._prescribed_ends,
-                                               self._element_load, self.step_tolerance)
-            self._compiled.keep_factors = False
-            self._compiled.extrapolate = False
-            self.compiled_step = self._compiled.step
+        self.problem = Problem(cable.stack, prescribed, loaded=loaded,
+                               element_load=float(np.linalg.norm(fb)) * length / n_el,
+                               step_tolerance=1e-6 * length / n_el)
+        self.free = self.problem.free
+        self.constrained = ~self.free
 
-    def _prescribed_ends(self, t):
-        """Positions, velocities and accelerations of both (prescribed) ends at t, node 0 first."""
-        k = [end.kinematics(t) for end in self.ends]
-        return (np.concatenate([k[0][0], k[1][0]]), np.concatenate([k[0][1], k[1][1]]),
-                np.concatenate([k[0][2], k[1][2]]))
+    @property
+    def step_tolerance(self) -> float:
+        """Correction size that ends a quadratically converging Newton [m] (0: the residual test only)."""
+        return self.problem.step_tolerance
 
-    # --------------------------------------------------------------- shared
-    def _apply_end_forces(self, R, t):
-        for end, node in zip(self.ends, self.end_nodes):
-            if isinstance(end, ForceEnd):
-                R[3 * node:3 * node + 3] -= end.at(t)
+    @step_tolerance.setter
+    def step_tolerance(self, value: float):
+        self.problem.step_tolerance = float(value)
+
+    def held_at(self, t: float) -> HeldValues:
+        """Positions, velocities and accelerations of the prescribed end nodes at t."""
+        k = [end.kinematics(t) for end, _ in self._prescribed]
+        return HeldValues(self.problem.prescribed, *(np.concatenate([kk[i] for kk in k] + [np.zeros(0)])
+                                                    for i in range(3)))
+
+    def loads_at(self, t: float) -> NodalLoads:
+        """The forces of the force ends at t [N]."""
+        return NodalLoads(self.problem.loaded, np.concatenate([end.at(t) for end, _ in self._forced]
+                                                              + [np.zeros(0)]))
 
     def prescribe(self, t, q, v, a):
         """Overwrite the prescribed end nodes of (q, v, a) with their motion at time t."""
-        for end, node in zip(self.ends, self.end_nodes):
-            if isinstance(end, PrescribedEnd):
-                p, vel, acc = end.kinematics(t)
-                q[3 * node:3 * node + 3] = p
-                v[3 * node:3 * node + 3] = vel
-                a[3 * node:3 * node + 3] = acc
+        h = self.held_at(t)
+        q[h.index], v[h.index], a[h.index] = h.q, h.v, h.a
 
-    def linearize(self, t, q, v, a, cK, cC, cM, want_matrix=True):
-        n = self.cable.n_nodes
-        R, ab = self.cable.assemble(q.reshape(n, 3), v.reshape(n, 3), a.reshape(n, 3), cK, cC, cM,
-                                    R=self._R, ab=self._ab, want_matrix=want_matrix)
-        self._apply_end_forces(R, t)
-        if want_matrix:
-            self._last = (t, q.copy(), v.copy(), a.copy(), cK, cC, cM)
-        return R, ab
+    def step(self, integrator: GeneralisedAlpha, state: State, dt: float) -> State:
+        """One generalised-α step (the ends' motion at t + dt, their forces at t + (1 − αf) dt)."""
+        loads = self.loads_at(state.t + (1.0 - integrator.alpha_f) * dt) if self._forced else None
+        return self.problem.step(integrator, state, dt, self.held_at(state.t + dt), loads)
 
-    def factorize(self, J):
-        """LU factors of the constrained Jacobian (J is kept; its factors go to a work array)."""
-        kl = self.cable.bandwidth
-        W = self._work
-        W[:, :] = J
-        band_constrain(W, np.zeros(W.shape[1]), self.constrained, kl, kl)
-        if band_factor_nopivot(W, kl, kl) == 0:
-            return W, False
-        W[:, :] = J
-        band_constrain(W, np.zeros(W.shape[1]), self.constrained, kl, kl)
-        if band_factor_pivot(W, kl, kl, self._ipiv) != 0:
-            raise np.linalg.LinAlgError("singular line Jacobian")
-        return W, True
+    def static_view(self, t: float = 0.0) -> StaticView:
+        """The static problem R(q) = 0 at time t for :func:`pymoorfem.solvers.newton.damped_newton`."""
+        return StaticView(self.problem, self.loads_at(t) if self._forced else None)
 
-    def substitute(self, F, rhs):
-        W, pivoted = F
-        x = np.array(rhs, dtype=float)
-        x[self.constrained] = 0.0
-        band_substitute(W, self.cable.bandwidth, self.cable.bandwidth, self._ipiv, pivoted, x)
-        return x
-
-    def solve(self, J, rhs):
-        kl = self.cable.bandwidth
-        x = np.array(rhs, dtype=float)
-        band_constrain(J, x, self.constrained, kl, kl)
-        if band_solve(J, x, kl, kl) != 0:
-            t, q, v, a, cK, cC, cM = self._last
-            self.linearize(t, q, v, a, cK, cC, cM)
-            x = np.array(rhs, dtype=float)
-            band_constrain(self._ab, x, self.constrained, kl, kl)
-            if band_lu_solve(self._ab, x, kl, kl, self._ipiv) != 0:
-                raise np.linalg.LinAlgError("singular line Jacobian")
-        return x
-
-    def force_scale(self, R) -> float:
-        """Largest support reaction or applied end force, or else the load on one element [N]."""
-        scale = self._element_load
-        if np.any(self.constrained):
-            scale = max(scale, float(np.max(np.abs(R[self.constrained]))))
-        for end in self.ends:
-            if isinstance(end, ForceEnd):
-                scale = max(scale, float(np.max(np.abs(end.at(self.t)))))
-        return scale if scale > 0 else 1.0
-
-    # --------------------------------------------------------------- static protocol
-    def static_view(self, t=0.0):
-        return _StaticView(self, t)
-
-
-class _StaticView:
-    """The static problem R(q) = 0 at time t (no inertia, no velocity) for :func:`damped_newton`."""
-
-    def __init__(self, problem: LineProblem, t: float):
-        self.p = problem
-        self.t = t
-        self.free = problem.free
-        self.conservative = problem.cable.environment.current.is_still
-        self._zero = np.zeros(problem.cable.n_dof)
-
-    def linearize(self, q, shift):
-        return self.p.linearize(self.t, q, self._zero, self._zero, 1.0, 0.0, shift, want_matrix=True)
-
-    def solve(self, J, rhs):
-        return self.p.solve(J, rhs)
-
-    def force_scale(self, R):
-        return self.p.force_scale(R)
-
-    def merit(self, q):
-        if not self.conservative:
-            return None
-        n = self.p.cable.n_nodes
-        x = q.reshape(n, 3)
-        e = self.p.cable.potential_energy(x)
-        for end, node in zip(self.p.ends, self.p.end_nodes):
-            if isinstance(end, ForceEnd):
-                e -= float(end.at(self.t) @ x[node])
-        return e
+    def end_residual(self, state: State) -> np.ndarray:
+        """Residual at the end nodes of ``state`` (inertia + internal − external − applied end forces) [N]."""
+        R = self.problem.end_residual(state).copy()
+        for end, d in self._forced:
+            R[d] -= end.at(state.t)
+        return R
 
 
 @dataclass
@@ -268,9 +184,12 @@ class LineSolver:
         raise ParameterError("initial_guess", kind, "'catenary', 'straight' or 'reference'")
 
     def solve_static(self, initial="catenary", t: float = 0.0, options: NewtonOptions | None = None) -> State:
-        """Static equilibrium at time ``t`` by damped Newton; sets and returns :attr:`state`.
+        """Static equilibrium at time ``t`` (:func:`pymoorfem.solvers.static.solve_static`); sets and
+        returns :attr:`state`.
 
-        ``initial`` is a kind for :meth:`initial_guess` or an array of nodal positions (n_nodes, 3).
+        ``initial`` is a kind for :meth:`initial_guess` or an array of nodal positions (n_nodes, 3). From a
+        start other than the catenary, a tension-only line is first solved with the Saint Venant–Kirchhoff
+        law (which resists compression), so that the descent cannot settle in a folded local minimum.
         """
         opts = NewtonOptions() if options is None else options
         if isinstance(initial, str):
@@ -280,27 +199,25 @@ class LineSolver:
             if q0.size != self.cable.n_dof:
                 raise ParameterError("initial", q0.shape, f"{self.cable.n_nodes} nodal positions")
         self.problem.prescribe(t, q0, np.zeros_like(q0), np.zeros_like(q0))
-        iterations = 0
         material = self.cable.section.material
+        warm = None
         if material.law != MaterialLaw.SVK and not (isinstance(initial, str) and initial == "catenary"):
-            # A tension-only law stores no energy in compression, so from a crude start the energy
-            # descent can settle in a folded local minimum. The Saint Venant–Kirchhoff law resists
-            # compression; its equilibrium of a hanging line is within ~0.1 % of the tension-only
-            # one and a safe start for it.
             svk = replace(self.cable, section=replace(self.cable.section,
                                                       material=SaintVenantKirchhoff(material.ea, material.ba)))
-            first = damped_newton(LineProblem(svk, *self.problem.ends).static_view(t), q0, opts)
-            q0, iterations = first.q, first.iterations
-        result = damped_newton(self.problem.static_view(t), q0, opts)
-        self.static_iterations = iterations + result.iterations
-        if self._is_folded(result.q):
-            raise ConvergenceError("static Newton converged to a folded configuration (the line turns back "
-                                   "on itself); start from initial='catenary' or 'straight'",
-                                   residual_history=[])
+            warm = LineProblem(svk, *self.problem.ends).static_view(t)
+        relax_integrator = GeneralisedAlpha(0.0, rtol=1e-6, max_iterations=self.integrator.max_iterations)
+        held = self.problem.held_at(t)
+        loads = self.problem.loads_at(t)
+
+        def relax_step(state, h):
+            return advance(lambda st, hh: self.problem.problem.step(relax_integrator, st, hh, held, loads),
+                           state, h, relax_integrator)
+
+        result = solve_static(self.problem.static_view(t), q0, opts, warm_start=warm, relax_step=relax_step,
+                              is_folded=self._is_folded, what="line")
+        self.static_iterations = result.iterations
         n = self.cable.n_dof
-        v = np.zeros(n)
-        a = np.zeros(n)
-        q = result.q
+        q, v, a = result.q, np.zeros(n), np.zeros(n)
         # the ends may move at t: take their prescribed velocity and acceleration
         self.problem.prescribe(t, q, v, a)
         self.state = State(t, q, v, a)
@@ -316,8 +233,9 @@ class LineSolver:
             raise ParameterError("positions/velocities", (q.size, v.size), f"{self.cable.n_nodes} nodal vectors")
         a = np.zeros(n)
         self.problem.prescribe(t, q, v, a)
-        R, M = self.problem.linearize(t, q, v, a, 0.0, 0.0, 1.0)
-        a += self.problem.solve(M, -R)
+        lp = self.problem
+        R = lp.problem.residual(q, v, a, (0.0, 0.0, 1.0), lp.loads_at(t) if lp._forced else None)
+        a += lp.problem.solve(-R)
         self.state = State(t, q, v, a)
         return self.state
 
@@ -353,9 +271,9 @@ class LineSolver:
 
     # --------------------------------------------------------------- dynamics
     def step(self, dt: float) -> State:
-        """One generalised-α step of ``dt`` [s]."""
-        self.problem.t = self.state.t
-        self.state = self.integrator.advance(self.problem, self.state, dt)
+        """One generalised-α step of ``dt`` [s] (retried in halves when Newton fails)."""
+        self.state = advance(lambda st, h: self.problem.step(self.integrator, st, h), self.state, dt,
+                             self.integrator)
         return self.state
 
     def run(self, t_end: float, dt: float, save_positions_every: int = 0, progress=None) -> LineResults:
@@ -395,10 +313,8 @@ class LineSolver:
     def residual(self) -> np.ndarray:
         """Residual at the current state (inertia + internal − external − applied end forces) [N]."""
         s = self.state
-        n = self.cable.n_nodes
-        R, _ = self.cable.assemble(s.q.reshape(n, 3), s.v.reshape(n, 3), s.a.reshape(n, 3), want_matrix=False)
-        self.problem._apply_end_forces(R, s.t)
-        return R
+        lp = self.problem
+        return lp.problem.residual(s.q, s.v, s.a, (0.0, 0.0, 0.0), lp.loads_at(s.t) if lp._forced else None)
 
     def end_forces(self) -> tuple[np.ndarray, np.ndarray]:
         """Force [N] the line exerts on the support at end A and at end B (minus the support reaction).
@@ -408,16 +324,10 @@ class LineSolver:
         applied force.
         """
         st = self.state
-        n = self.cable.n_nodes
-        # only the end elements contribute to the end nodes' residual
-        R = self.problem.end_stack.end_residual(st.q.reshape(n, 3), st.v.reshape(n, 3), st.a.reshape(n, 3))
-        self.problem._apply_end_forces(R, st.t)
+        R = self.problem.end_residual(st)
         out = []
-        for end, node in zip(self.problem.ends, (0, n - 1)):
-            if isinstance(end, ForceEnd):
-                out.append(end.at(self.state.t))
-            else:
-                out.append(-R[3 * node:3 * node + 3].copy())
+        for end, node in zip(self.problem.ends, self.problem.end_nodes):
+            out.append(end.at(st.t) if isinstance(end, ForceEnd) else -R[3 * node:3 * node + 3].copy())
         return out[0], out[1]
 
     def end_tensions(self) -> tuple[float, float]:

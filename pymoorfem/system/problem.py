@@ -1,81 +1,148 @@
-"""One generalised-α step of a mooring system's lines and free points, compiled whole.
+"""The implicit problem of a mooring system: its residual, its tangent, the condensation of the border of
+object unknowns, and THE generalised-α Newton step, compiled whole.
 
-This is :meth:`pymoorfem.solvers.generalised_alpha.GeneralisedAlpha.step` (same predictor, balance at
-the α-levels, Newton with the factorised Jacobian of the first iterate reused while it contracts by
-10, halving back-tracks, the residual and correction-size tests) for the one problem where the
-Python loop costs more than the arithmetic: the lines of a mooring system with every end on a fixed,
-coupled, body or free point (a host's coupled step, every 10 ms or so). Everything between the
-predictor and the converged state is one compiled call: assembly
-(:func:`pymoorfem.physics.cable.assemble_cables`), the free points' own terms, the banded LU of the
-lines and the free points' Schur complement.
+Unknowns (:class:`pymoorfem.system.dofmap.DofMap`): the stacked nodal positions of the lines (one banded
+block per line), then a border of object unknowns (3 per free point). Line ends are *held*: either
+prescribed (they follow a fixed, coupled or body point; their values at the end of a step are given as
+data) or slaved to an object (they move with a free point). The Newton matrix of the lines with their
+ends held is factorised once (banded LU); each object's unknowns are then coupled to it through the
+Schur complement of the slaved ends, a small dense matrix (:func:`_condense`).
 
-Used by :class:`pymoorfem.system.system.System` (every mooring system) and by
-:class:`pymoorfem.system.line.LineProblem` when both ends are prescribed (there with the Python loop's own
-iterates: no factors kept across steps, the same-acceleration predictor). The Python loop remains for
-lines with a force end and whenever ``compiled_step`` is set to None.
-``tests/system/test_compiled_step.py`` checks that both give the same states.
+A step (:func:`newton_alpha_step`) is the generalised-α method of Chung & Hulbert (1993):
+
+* predictor: the Newmark update from a guessed end-of-step acceleration, a_{n+1} = 2a_n − a_{n−1}
+  (linear extrapolation from the step before, of the same Δt) or a_n when there is no such step;
+* the balance is enforced at q_{n+1−αf}, v_{n+1−αf}, a_{n+1−αm} by Newton on q_{n+1}, with the combined
+  Jacobian (1 − αf)K + (1 − αf)γ/(βΔt) C + (1 − αm)/(βΔt²) M;
+* simplified Newton: the factors of the first iterate (or of an earlier step of the same Δt) are kept
+  while the residual contracts by 10 per correction, refreshed otherwise; a correction that does not
+  reduce the residual is halved (up to ``max_backtracks`` times), which carries Newton over the kinks
+  of tension-only laws and seabed contact;
+* stopping rule: the residual of the free unknowns is within rtol·(force scale) + atol; or, right
+  after a correction from fresh factors that is below ``step_tolerance`` and ten times smaller than
+  the one before, Newton is quadratic and what is left is of the order of its square; or, with kept
+  factors contracting linearly by θ ≤ 0.1, the corrections still to come sum to θ/(1 − θ)·|R|
+  (Hairer & Wanner IV.8), within the tolerance.
+
+The same kernels give the static Newton its residual, tangent and solve (:class:`Problem`).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
 from ..errors import ConvergenceError, NaNError
-from ..fem.banded import band_constrain, band_factor_nopivot, band_factor_pivot, band_substitute
-from ..physics.cable import CableStack, assemble_cables
+from ..fem.banded import band_factor, band_substitute
+from ..fem.dense import dense_lu, dense_solve
+from ..physics.cable import CableStack
+from ..physics.cable_kernel import NodalState, assemble_cables
 from ..physics.loads import current_at
+from ..solvers.compiled import CompiledCall, as_vector
 from ..solvers.generalised_alpha import GeneralisedAlpha, State
 
-__all__ = ["CompiledStackStep", "FreePoints"]
+__all__ = ["Problem", "StaticView", "Border", "HeldValues", "NodalLoads", "Lines"]
 
-#: status codes of :func:`_alpha_step`
+#: status codes of :func:`newton_alpha_step`
 OK, NOT_CONVERGED, NON_FINITE, SINGULAR = 0, 1, 2, 3
 
 
+class Lines(NamedTuple):
+    """The stacked cables as the kernels read them (:class:`pymoorfem.physics.cable.CableStack`)."""
+
+    mesh: object
+    sections: object
+    water: object
+    end_mesh: object
+    bandwidth: int
+
+
+class Border(NamedTuple):
+    """The free objects (today: free points) whose unknowns follow the lines' in the state vector.
+
+    ``slaved_dof[k]`` is the first line unknown of the k-th line end that moves with object
+    ``slaved_object[k]``; object p owns the unknowns ``object_dof[p]…+3``. A point's own terms are its
+    mass plus added mass M [kg], its constant load f₀ (weight, buoyancy, the file's force) [N] and its
+    drag factor ½ρ CdA [kg/m].
+    """
+
+    slaved_dof: np.ndarray      # (k,) int64
+    slaved_object: np.ndarray   # (k,) int64
+    object_dof: np.ndarray      # (n_objects,) int64
+    mass: np.ndarray            # (n_objects,) [kg]
+    load: np.ndarray            # (n_objects, 3) [N]
+    drag: np.ndarray            # (n_objects,) [kg/m]
+
+
+class HeldValues(NamedTuple):
+    """The prescribed line unknowns and their values at the end of a step (1-D float64 arrays, C order,
+    as :class:`~pymoorfem.system.dofmap.DofMap` and :class:`~pymoorfem.system.line.LineProblem` make them)."""
+
+    index: np.ndarray   # (m,) int64
+    q: np.ndarray       # (m,) [m]
+    v: np.ndarray       # (m,) [m/s]
+    a: np.ndarray       # (m,) [m/s²]
+
+
+class NodalLoads(NamedTuple):
+    """Forces applied to free unknowns (a line's force end), taken at t_{n+1−αf} for a step (1-D float64
+    arrays, C order)."""
+
+    index: np.ndarray   # (m,) int64
+    force: np.ndarray   # (m,) [N]
+
+
+class Workspace(NamedTuple):
+    """Arrays a step writes into (allocated once per problem)."""
+
+    matrix: np.ndarray      # band Jacobian of the lines
+    factors: np.ndarray     # its LU factors, held rows and columns replaced by the identity
+    ipiv: np.ndarray
+    held: np.ndarray        # (n_line_dof,) bool: prescribed or slaved line unknowns
+    qa: np.ndarray          # α-level state and work vectors (n,)
+    va: np.ndarray
+    aa: np.ndarray
+    R: np.ndarray
+    dq: np.ndarray
+    history: np.ndarray     # residual norm per iteration
+    counts: np.ndarray      # [factorisations, residual evaluations]
+    object_jac: np.ndarray  # (n_objects, 3, 3) the objects' own Newton blocks
+    Z: np.ndarray           # (3k, n_line_dof) −W⁻¹ K[:, b] per slaved line-end unknown b
+    A: np.ndarray           # (3n_objects, 3n_objects) condensed border matrix (LU)
+    A_piv: np.ndarray
+    b: np.ndarray           # (3n_objects,) border right-hand side
+    R_end: np.ndarray       # residual at the lines' end nodes of the last converged state
+
+
+# ---------------------------------------------------------------------------------- residual, tangent
 @njit(cache=True, error_model="numpy")
-def _factorize(mat, work, ipiv, constrained, zero, kl):
-    """LU of the Jacobian with the prescribed rows/columns replaced by the identity: (status, pivoted)."""
-    work[:, :] = mat
-    band_constrain(work, zero, constrained, kl, kl)
-    if band_factor_nopivot(work, kl, kl) == 0:
-        return 0, False
-    work[:, :] = mat
-    band_constrain(work, zero, constrained, kl, kl)
-    if band_factor_pivot(work, kl, kl, ipiv) != 0:
-        return 1, True
-    return 0, True
-
-
-@njit(cache=True, error_model="numpy")
-def _point_terms(qa, va, aa, R, nl, slaved, slave_point, pt, cur_z, cur_u, cC, cM, want, pjac):
-    """Free points (unknowns nl + 3p…): the residual of their lines' ends moved onto them, then their
-    inertia (mass plus added mass), constant load and drag ½ρ CdA |u| u against the current; with
-    ``want`` their 3×3 Jacobian blocks c_M M I + c_C ∂(drag)/∂v in ``pjac``.
-
-    ``pt[p]`` = (M [kg], constant load f0 (3) [N], ½ρ CdA [kg/m])."""
-    for e in range(slaved.size):
-        s = slaved[e]
-        u = nl + 3 * slave_point[e]
+def _object_terms(qa, va, aa, R, border, water, cC, cM, want, object_jac):
+    """Move the residual of slaved line ends onto their objects, then add each object's inertia
+    M a, constant load −f₀ and drag −½ρCdA|u|u against the current (u = U(z) − v); with ``want`` the
+    objects' 3×3 Newton blocks c_M M I + c_C ∂(drag)/∂v go to ``object_jac``."""
+    for k in range(border.slaved_dof.size):
+        s = border.slaved_dof[k]
+        u = border.object_dof[border.slaved_object[k]]
         for c in range(3):
             R[u + c] += R[s + c]
             R[s + c] = 0.0
-    has_current = cur_z.size > 1 or cur_u[0, 0] != 0.0 or cur_u[0, 1] != 0.0 or cur_u[0, 2] != 0.0
-    for p in range(pt.shape[0]):
-        u = nl + 3 * p
-        M = pt[p, 0]
-        cd = pt[p, 4]
+    uz = water.current_velocity
+    has_current = water.current_z.size > 1 or uz[0, 0] != 0.0 or uz[0, 1] != 0.0 or uz[0, 2] != 0.0
+    for p in range(border.object_dof.size):
+        u = border.object_dof[p]
+        M = border.mass[p]
+        cd = border.drag[p]
         for c in range(3):
-            R[u + c] += M * aa[u + c] - pt[p, 1 + c]
+            R[u + c] += M * aa[u + c] - border.load[p, c]
         if want:
             for c in range(3):
                 for d in range(3):
-                    pjac[p, c, d] = cM * M if c == d else 0.0
+                    object_jac[p, c, d] = cM * M if c == d else 0.0
         if cd > 0.0:
             U = (0.0, 0.0, 0.0)
             if has_current:
-                U, _ = current_at(qa[u + 2], cur_z, cur_u)
+                U, _ = current_at(qa[u + 2], water.current_z, water.current_velocity)
             ur = (U[0] - va[u], U[1] - va[u + 1], U[2] - va[u + 2])
             un = np.sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2])
             for c in range(3):
@@ -86,389 +153,450 @@ def _point_terms(qa, va, aa, R, nl, slaved, slave_point, pt, cur_z, cur_u, cC, c
                         dd = un if c == d else 0.0
                         if un > 0.0:
                             dd += ur[c] * ur[d] / un
-                        pjac[p, c, d] += cC * cd * dd
+                        object_jac[p, c, d] += cC * cd * dd
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def _residual(lines, border, loads, coefficients, work):
+    """Residual (and, with non-zero coefficients, the tangent) at the state in work.qa/va/aa."""
+    nl = work.matrix.shape[1]
+    state = NodalState(work.qa[:nl].reshape(-1, 3), work.va[:nl].reshape(-1, 3), work.aa[:nl].reshape(-1, 3))
+    assemble_cables(state, lines.mesh, lines.sections, lines.water, coefficients, work.R, work.matrix,
+                    lines.bandwidth)
+    if border.object_dof.size > 0:
+        want = coefficients[0] != 0.0 or coefficients[1] != 0.0 or coefficients[2] != 0.0
+        _object_terms(work.qa, work.va, work.aa, work.R, border, lines.water, coefficients[1], coefficients[2],
+                      want, work.object_jac)
+    for k in range(loads.index.size):
+        work.R[loads.index[k]] -= loads.force[k]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _force_scale(R, prescribed_index, loads, floor):
+    """The largest support reaction or applied load, or the load on one element [N]."""
+    scale = floor
+    for k in range(prescribed_index.size):
+        scale = max(scale, abs(R[prescribed_index[k]]))
+    for k in range(loads.force.size):
+        scale = max(scale, abs(loads.force[k]))
+    return scale if scale > 0.0 else 1.0
+
+
+# ---------------------------------------------------------------------------------- linear algebra
 @njit(cache=True, error_model="numpy")
-def _dense_lu(A, piv):
-    """LU with partial pivoting of a small dense matrix, in place. Returns 0, or 1 if singular."""
-    n = A.shape[0]
-    for k in range(n):
-        p = k
-        for i in range(k + 1, n):
-            if abs(A[i, k]) > abs(A[p, k]):
-                p = i
-        if A[p, k] == 0.0:
-            return 1
-        piv[k] = p
-        if p != k:
-            for j in range(n):
-                tmp = A[k, j]
-                A[k, j] = A[p, j]
-                A[p, j] = tmp
-        for i in range(k + 1, n):
-            A[i, k] /= A[k, k]
-            for j in range(k + 1, n):
-                A[i, j] -= A[i, k] * A[k, j]
-    return 0
-
-
-@njit(cache=True, error_model="numpy")
-def _dense_solve(A, piv, b):
-    """Overwrite b with A⁻¹ b from :func:`_dense_lu`'s factors."""
-    n = A.shape[0]
-    for k in range(n):
-        p = piv[k]
-        if p != k:
-            tmp = b[k]
-            b[k] = b[p]
-            b[p] = tmp
-    for i in range(n):
-        for j in range(i):
-            b[i] -= A[i, j] * b[j]
-    for i in range(n - 1, -1, -1):
-        for j in range(i + 1, n):
-            b[i] -= A[i, j] * b[j]
-        b[i] /= A[i, i]
-
-
-@njit(cache=True, error_model="numpy")
-def _condense(mat, work, ipiv, pivoted, constrained, kl, slaved, slave_point, pjac, Z, A, Apiv):
-    """The free points' Schur complement: Z[j] = −W⁻¹ K[:, b_j] for every slaved line-end unknown b_j
-    (W the lines' matrix with their ends held), A = blockdiag(pjac) + Σ K[b, b'] + K[b, :] Z[j'],
+def _condense(work, pivoted, border, kl):
+    """The border's Schur complement: Z[j] = −W⁻¹ K[:, b_j] for every slaved line-end unknown b_j (W the
+    lines' matrix with their ends held), A = blockdiag(object_jac) + Σ K[b, b'] + K[b, :] Z[j'],
     LU-factorised. Returns 0, or 1 if A is singular."""
+    mat, Z, A = work.matrix, work.Z, work.A
     nl = mat.shape[1]
     kv = 2 * kl
-    ns3 = 3 * slaved.size
+    held = work.held
+    ns3 = 3 * border.slaved_dof.size
     for j in range(ns3):
-        b = slaved[j // 3] + j % 3
+        b = border.slaved_dof[j // 3] + j % 3
         z = Z[j]
         z[:] = 0.0
         for i in range(max(0, b - kl), min(nl, b + kl + 1)):
-            if not constrained[i]:
+            if not held[i]:
                 z[i] = -mat[kv + i - b, b]
-        band_substitute(work, kl, kl, ipiv, pivoted, z)
+        band_substitute(work.factors, kl, kl, work.ipiv, pivoted, z)
     A[:, :] = 0.0
-    for p in range(pjac.shape[0]):
+    for p in range(border.object_dof.size):
         for c in range(3):
             for d in range(3):
-                A[3 * p + c, 3 * p + d] = pjac[p, c, d]
+                A[3 * p + c, 3 * p + d] = work.object_jac[p, c, d]
     for jr in range(ns3):
-        br = slaved[jr // 3] + jr % 3
-        rr = 3 * slave_point[jr // 3] + jr % 3
+        br = border.slaved_dof[jr // 3] + jr % 3
+        rr = 3 * border.slaved_object[jr // 3] + jr % 3
         for jc in range(ns3):
-            bc = slaved[jc // 3] + jc % 3
-            rc = 3 * slave_point[jc // 3] + jc % 3
+            bc = border.slaved_dof[jc // 3] + jc % 3
+            rc = 3 * border.slaved_object[jc // 3] + jc % 3
             val = mat[kv + br - bc, bc] if abs(br - bc) <= kl else 0.0
             for i in range(max(0, br - kl), min(nl, br + kl + 1)):
-                if not constrained[i]:
+                if not held[i]:
                     val += mat[kv + br - i, i] * Z[jc, i]
             A[rr, rc] += val
-    return _dense_lu(A, Apiv)
+    return dense_lu(A, work.A_piv)
 
 
 @njit(cache=True, error_model="numpy")
-def _substitute(work, mat, kl, ipiv, pivoted, constrained, R, dq, slaved, slave_point, Z, A, Apiv, bvec):
-    """dq = −J⁻¹ R: the lines' interiors by the banded factors, the free points by their Schur complement
-    (the line ends at a free point move with it; prescribed ends stay put)."""
+def _factorize(work, border, kl):
+    """LU of the held-end line matrix, then the border's Schur complement: (status, pivoted)."""
+    status, pivoted = band_factor(work.matrix, work.factors, work.ipiv, work.held, kl)
+    work.counts[0] += 1
+    if status == 0 and border.object_dof.size > 0:
+        status = _condense(work, pivoted, border, kl)
+    return status, pivoted
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _solve(work, pivoted, border, kl, rhs, dq):
+    """dq = J⁻¹ rhs: the lines' interiors by the banded factors, the objects by their Schur complement;
+    line ends slaved to an object move with it, prescribed ends stay put."""
+    mat = work.matrix
     nl = mat.shape[1]
     kv = 2 * kl
+    held = work.held
     for i in range(nl):
-        dq[i] = 0.0 if constrained[i] else -R[i]
+        dq[i] = 0.0 if held[i] else rhs[i]
     y = dq[:nl]
-    band_substitute(work, kl, kl, ipiv, pivoted, y)
-    if bvec.size == 0:
+    band_substitute(work.factors, kl, kl, work.ipiv, pivoted, y)
+    b = work.b
+    if b.size == 0:
         return
-    for r in range(bvec.size):
-        bvec[r] = -R[nl + r]
-    ns3 = 3 * slaved.size
+    for r in range(b.size):
+        b[r] = rhs[nl + r]
+    ns3 = 3 * border.slaved_dof.size
     for jr in range(ns3):
-        br = slaved[jr // 3] + jr % 3
-        rr = 3 * slave_point[jr // 3] + jr % 3
+        br = border.slaved_dof[jr // 3] + jr % 3
+        rr = 3 * border.slaved_object[jr // 3] + jr % 3
         acc = 0.0
         for i in range(max(0, br - kl), min(nl, br + kl + 1)):
-            if not constrained[i]:
+            if not held[i]:
                 acc += mat[kv + br - i, i] * y[i]
-        bvec[rr] -= acc
-    _dense_solve(A, Apiv, bvec)
+        b[rr] -= acc
+    dense_solve(work.A, work.A_piv, b)
     for j in range(ns3):
-        dB = bvec[3 * slave_point[j // 3] + j % 3]
+        dB = b[3 * border.slaved_object[j // 3] + j % 3]
         for i in range(nl):
-            y[i] += Z[j, i] * dB
+            y[i] += work.Z[j, i] * dB
     for j in range(ns3):
-        y[slaved[j // 3] + j % 3] = bvec[3 * slave_point[j // 3] + j % 3]
-    for r in range(bvec.size):
-        dq[nl + r] = bvec[r]
+        y[border.slaved_dof[j // 3] + j % 3] = b[3 * border.slaved_object[j // 3] + j % 3]
+    for r in range(b.size):
+        dq[nl + r] = b[r]
+
+
+# ---------------------------------------------------------------------------------- the step
+@njit(cache=True, inline="always", error_model="numpy")
+def _predict(start, a_guess, dt, scheme, held, end):
+    """The Newmark update from the guessed end-of-step acceleration; held unknowns take their values."""
+    q0, v0, a0 = start
+    q1, v1, a1 = end
+    g, b = scheme.gamma, scheme.beta
+    for i in range(q0.size):
+        a1[i] = a_guess[i]
+        v1[i] = v0[i] + dt * ((1.0 - g) * a0[i] + g * a_guess[i])
+        q1[i] = q0[i] + dt * v0[i] + dt * dt * ((0.5 - b) * a0[i] + b * a_guess[i])
+    for k in range(held.index.size):
+        i = held.index[k]
+        q1[i] = held.q[k]
+        v1[i] = held.v[k]
+        a1[i] = held.a[k]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _alpha_levels(start, end, scheme, work):
+    """q_{n+1−αf}, v_{n+1−αf}, a_{n+1−αm} into the workspace."""
+    q0, v0, a0 = start
+    q1, v1, a1 = end
+    af, am = scheme.alpha_f, scheme.alpha_m
+    for i in range(q0.size):
+        if af == 0.0:
+            work.qa[i] = q1[i]
+            work.va[i] = v1[i]
+        else:
+            work.qa[i] = (1.0 - af) * q1[i] + af * q0[i]
+            work.va[i] = (1.0 - af) * v1[i] + af * v0[i]
+        work.aa[i] = (1.0 - am) * a1[i] + am * a0[i]
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _correct(end, dq, alpha, dt, scheme):
+    """q += α dq with the Newmark-consistent v and a; returns max |α dq|."""
+    q1, v1, a1 = end
+    cv = scheme.gamma / (scheme.beta * dt)
+    ca = 1.0 / (scheme.beta * dt * dt)
+    size = 0.0
+    for i in range(q1.size):
+        d = alpha * dq[i]
+        q1[i] += d
+        v1[i] += cv * d
+        a1[i] += ca * d
+        size = max(size, abs(d))
+    return size
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _free_norm(R, free_index):
+    """max |R| over the free unknowns, or −1 when one is not finite."""
+    r = 0.0
+    for k in range(free_index.size):
+        x = abs(R[free_index[k]])
+        if not np.isfinite(x):
+            return -1.0
+        r = max(r, x)
+    return r
 
 
 @njit(cache=True, error_model="numpy")
-def _alpha_step(q0, v0, a0, dt, qc, vc, ac, a_prev, extrapolate, kept, kept_pivoted, q1, v1, a1,
-                am, af, g, b, rtol, atol, max_iterations, max_backtracks, reuse,
-                cidx, constrained, free_idx, element_load, xtol,
-                elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u, kl,
-                mat, work, ipiv, zero, qa, va, aa, R, dq, history, counts,
-                slaved, slave_point, pt, pjac, Z, A, Apiv, bvec,
-                end_elements, end_conn, end_dphi, end_wr, end_Jn, R_end):
-    """Advance (q0, v0, a0) by dt into (q1, v1, a1); when it converged, the residual at the end nodes
-    of the new state goes to ``R_end`` (entries of other nodes are partial sums): the end reactions.
+def newton_alpha_step(scheme, dt, lines, border, held, loads, free_index, start, a_guess, end, work, kept):
+    """Advance ``start`` = (q0, v0, a0) by dt into ``end`` = (q1, v1, a1) (see the module docstring).
 
-    ``kept``: ``work`` holds the factors of an earlier step with the same dt and scheme (pivoted or not),
-    used as the first iterate's. The predicted end-of-step acceleration is a0 (the same-acceleration
-    predictor) or, with ``extrapolate``, 2 a0 − ``a_prev`` (linear in time from the step before, of the
-    same dt); q and v are predicted from it by the Newmark updates. ``counts[0]``
-    is incremented per factorisation, ``counts[1]`` per residual evaluation. Returns (status,
-    iterations, history length, factors held, pivoted). The unknowns are the lines' (``mat`` columns,
-    nl) followed by 3 per free point (``pt`` rows; none for a system of lines alone)."""
-    n = q0.size
-    nl = mat.shape[1]
-    has_points = pt.shape[0] > 0
-    for i in range(n):
-        guess = 2.0 * a0[i] - a_prev[i] if extrapolate else a0[i]
-        a1[i] = guess
-        v1[i] = v0[i] + dt * ((1.0 - g) * a0[i] + g * guess)
-        q1[i] = q0[i] + dt * v0[i] + dt * dt * ((0.5 - b) * a0[i] + b * guess)
-    for k in range(cidx.size):
-        i = cidx[k]
-        q1[i] = qc[k]
-        v1[i] = vc[k]
-        a1[i] = ac[k]
-    cK = 1.0 - af
-    cC = (1.0 - af) * g / (b * dt)
-    cM = (1.0 - am) / (b * dt * dt)
-    cv = g / (b * dt)
-    ca = 1.0 / (b * dt * dt)
-    previous = np.inf
-    r_accepted = np.inf
+    ``kept`` = (held, pivoted): ``work.factors`` holds the factors of an earlier step of the same dt and
+    scheme. On success the residual at the lines' end nodes of the new state goes to ``work.R_end`` (the
+    end reactions). Returns (status, iterations, history length, factors held, pivoted)."""
+    kl = lines.bandwidth
+    _predict(start, a_guess, dt, scheme, held, end)
+    coefficients = ((1.0 - scheme.alpha_f), (1.0 - scheme.alpha_f) * scheme.gamma / (scheme.beta * dt),
+                    (1.0 - scheme.alpha_m) / (scheme.beta * dt * dt))
+    none = (0.0, 0.0, 0.0)
+    have_F = kept[0] and scheme.reuse
+    pivoted = kept[1]
+    fresh = False          # factorised in this step (Newton proper) rather than kept from an earlier one
+    previous = np.inf      # size of the last correction
+    r_accepted = np.inf    # residual before the last correction
     backtracks = 0
     alpha = 0.0
-    have_dq = False
-    have_F = kept and reuse
-    pivoted = kept_pivoted
-    fresh = False  # factorised in this step (Newton proper) rather than kept from an earlier one
-    status_out, iterations, n_history = NOT_CONVERGED, max_iterations, max_iterations + 1
-    x = qa[:nl].reshape(-1, 3)
-    xv = va[:nl].reshape(-1, 3)
-    xa = aa[:nl].reshape(-1, 3)
-    for it in range(max_iterations + 1):
-        for i in range(n):
-            if af == 0.0:
-                qa[i] = q1[i]
-                va[i] = v1[i]
-            else:
-                qa[i] = (1.0 - af) * q1[i] + af * q0[i]
-                va[i] = (1.0 - af) * v1[i] + af * v0[i]
-            aa[i] = (1.0 - am) * a1[i] + am * a0[i]
-        want = (not have_F) or (not reuse)
-        counts[1] += 1
-        assemble_cables(x, xv, xa, elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u,
-                        cK, cC, cM, want, R, mat, kl, kl)
-        if has_points:
-            _point_terms(qa, va, aa, R, nl, slaved, slave_point, pt, cur_z, cur_u, cC, cM, want, pjac)
-        rnorm = 0.0
-        for k in range(free_idx.size):
-            r = abs(R[free_idx[k]])
-            if not np.isfinite(r):
-                return NON_FINITE, it, it, False, False
-            if r > rnorm:
-                rnorm = r
-        history[it] = rnorm
-        scale = element_load
-        for k in range(cidx.size):
-            r = abs(R[cidx[k]])
-            if r > scale:
-                scale = r
-        if scale <= 0.0:
-            scale = 1.0
-        if rnorm <= rtol * scale + atol:
-            status_out, iterations, n_history = OK, it, it + 1
+    converged = False
+    it = 0
+    scale = 1.0
+    for it in range(scheme.max_iterations + 1):
+        _alpha_levels(start, end, scheme, work)
+        work.counts[1] += 1
+        _residual(lines, border, loads, none if (have_F and scheme.reuse) else coefficients, work)
+        rnorm = _free_norm(work.R, free_index)
+        if rnorm < 0.0:
+            return NON_FINITE, it, it, False, False
+        work.history[it] = rnorm
+        scale = _force_scale(work.R, held.index, loads, scheme.force_floor)
+        tol = scheme.rtol * scale + scheme.atol
+        if rnorm <= tol:
+            converged = True
             break
-        if it == max_iterations:
+        if it == scheme.max_iterations:
             break
-        if rnorm >= r_accepted and backtracks < max_backtracks and have_dq:
+        if rnorm >= r_accepted and backtracks < scheme.max_backtracks and alpha > 0.0:
             # the last correction did not reduce the residual (a kink of the tension-only law or of the
             # seabed lies in between): take back half of it and look again
             alpha *= 0.5
-            for i in range(n):
-                d = -alpha * dq[i]
-                q1[i] += d
-                v1[i] += cv * d
-                a1[i] += ca * d
+            _correct(end, work.dq, -alpha, dt, scheme)
             backtracks += 1
             continue
-        if reuse and have_F and rnorm > 0.1 * r_accepted:
-            # the factors of an earlier iterate no longer contract fast: refresh them here
-            assemble_cables(x, xv, xa, elements, conn, phi, dphi, wr, Jn, par, cx, cy, curves, cur_z, cur_u,
-                            cK, cC, cM, True, R, mat, kl, kl)
-            if has_points:
-                _point_terms(qa, va, aa, R, nl, slaved, slave_point, pt, cur_z, cur_u, cC, cM, True, pjac)
+        if have_F and rnorm > 0.1 * r_accepted:
+            # the kept factors no longer contract fast: refresh them here
+            _residual(lines, border, loads, coefficients, work)
             have_F = False
-        # contraction of the residual by the last correction (0 before the first one)
         theta = rnorm / r_accepted if r_accepted < np.inf else np.inf
         r_accepted = rnorm
         if not have_F:
-            status, pivoted = _factorize(mat, work, ipiv, constrained, zero, kl)
-            counts[0] += 1
-            if status == 0 and has_points:
-                status = _condense(mat, work, ipiv, pivoted, constrained, kl, slaved, slave_point, pjac, Z, A,
-                                   Apiv)
+            status, pivoted = _factorize(work, border, kl)
             if status != 0:
                 return SINGULAR, it, it + 1, False, False
             have_F = True
             fresh = True
-        _substitute(work, mat, kl, ipiv, pivoted, constrained, R, dq, slaved, slave_point, Z, A, Apiv, bvec)
-        have_dq = True
+        for i in range(work.R.size):
+            work.R[i] = -work.R[i]
+        _solve(work, pivoted, border, kl, work.R, work.dq)
         alpha = 1.0
-        dq_norm = 0.0
-        for i in range(n):
-            d = dq[i]
-            q1[i] += d
-            v1[i] += cv * d
-            a1[i] += ca * d
-            if abs(d) > dq_norm:
-                dq_norm = abs(d)
-        if fresh and dq_norm <= xtol and dq_norm <= 0.1 * previous:
-            # Newton contracts quadratically: what remains is of the order of this correction's square
-            status_out, iterations, n_history = OK, it + 1, it + 1
+        size = _correct(end, work.dq, 1.0, dt, scheme)
+        if fresh and size <= scheme.step_tolerance and size <= 0.1 * previous:
+            it += 1
+            converged = True
             break
-        if not fresh and backtracks == 0 and theta <= 0.1 \
-                and theta / (1.0 - theta) * rnorm <= rtol * scale + atol:
-            # kept factors contract linearly, by theta per correction: the residual after this one is
-            # about theta·rnorm, and the corrections still to come sum to theta/(1 − theta)·rnorm, which
-            # is within the tolerance (the stopping rule of simplified Newton iterations, Hairer &
-            # Wanner IV.8, with the residual for the error)
-            status_out, iterations, n_history = OK, it + 1, it + 1
+        if not fresh and backtracks == 0 and theta <= 0.1 and theta / (1.0 - theta) * rnorm <= tol:
+            it += 1
+            converged = True
             break
-        previous = dq_norm
-    if status_out != OK:
-        return NOT_CONVERGED, max_iterations, max_iterations + 1, False, False
-    assemble_cables(q1[:nl].reshape(-1, 3), v1[:nl].reshape(-1, 3), a1[:nl].reshape(-1, 3), end_elements, end_conn,
-                    phi, end_dphi, end_wr, end_Jn, par, cx, cy, curves, cur_z, cur_u, 0.0, 0.0, 0.0, False, R_end,
-                    mat, kl, kl)
-    return OK, iterations, n_history, have_F, pivoted
+        if not scheme.reuse:
+            have_F = False
+        previous = size
+    if not converged:
+        return NOT_CONVERGED, scheme.max_iterations, scheme.max_iterations + 1, False, False
+    q1, v1, a1 = end
+    nl = work.matrix.shape[1]
+    state = NodalState(q1[:nl].reshape(-1, 3), v1[:nl].reshape(-1, 3), a1[:nl].reshape(-1, 3))
+    assemble_cables(state, lines.end_mesh, lines.sections, lines.water, none, work.R_end, work.matrix, kl)
+    return OK, it, min(it + 1, scheme.max_iterations + 1), have_F and scheme.reuse, pivoted
 
 
-@dataclass(frozen=True)
-class FreePoints:
-    """The free points of a system for :class:`CompiledStackStep`: unknowns 3p… after the lines'.
+@njit(cache=True, error_model="numpy")
+def _end_residual(q, v, a, lines, work):
+    nl = work.matrix.shape[1]
+    state = NodalState(q[:nl].reshape(-1, 3), v[:nl].reshape(-1, 3), a[:nl].reshape(-1, 3))
+    assemble_cables(state, lines.end_mesh, lines.sections, lines.water, (0.0, 0.0, 0.0), work.R_end,
+                    work.matrix, lines.bandwidth)
 
-    ``slaved`` (k,): first line unknown of each line end attached to a free point, ``slave_point`` (k,)
-    its point; ``properties`` (n_points, 5): M = m + ρ V Ca [kg], constant load f0 (3) (weight,
-    buoyancy and the file's force) [N], ½ ρ CdA [kg/m].
+
+# ---------------------------------------------------------------------------------- the Python face
+class Problem:
+    """The cables of a :class:`CableStack` and the objects of a :class:`Border`, as one implicit problem.
+
+    Parameters
+    ----------
+    stack : CableStack
+    prescribed : array of int
+        The line unknowns given as data at each step (3 per line end on a fixed, coupled or body point).
+    border : Border or None
+        The free objects and the line ends slaved to them.
+    loaded : array of int
+        The free line unknowns that carry an applied force (a line's force end).
+    element_load : float
+        The force floor of the residual test [N] (the weight of one element).
+    step_tolerance : float
+        Correction size that ends a quadratically converging Newton [m].
     """
 
-    slaved: np.ndarray
-    slave_point: np.ndarray
-    properties: np.ndarray
-
-    @classmethod
-    def none(cls) -> "FreePoints":
-        return cls(np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros((0, 5)))
-
-
-class CompiledStackStep:
-    """The compiled generalised-α step of the lines of a :class:`CableStack` and of free points.
-
-    The unknowns are the stack's, then three per free point (``points``). ``line_ends``: the line
-    unknowns held in the banded solve (every line end: prescribed, or moving with a free point);
-    ``prescribed_index`` those of them prescribed, whose values at t ``prescribed(t) -> (q, v, a)``
-    gives in that order; ``free_index`` the unknowns whose residual must vanish; ``element_load`` [N] is
-    the force floor of the convergence test (as ``force_scale``) and ``step_tolerance`` [m] the
-    correction size that ends a quadratically converging Newton.
-
-    With ``keep_factors`` (the default) the factorised Jacobian of one step starts the next step of the
-    same dt, and is refreshed, as within a step, when a correction does not reduce the residual by 10:
-    a coupled run at a host's fixed step then factorises a few times per hundred steps. The converged
-    states are those of the Python loop to its tolerance; :meth:`reset` forgets the factors (after a
-    jump of the state, and when a state is saved or restored, so that a continuation from a saved state
-    repeats bit for bit).
-    """
-
-    keep_factors = True
-    #: predict a step's acceleration by linear extrapolation from the two before it (same dt), rather
-    #: than the same-acceleration predictor of the Python loop: the first residual is smaller
-    extrapolate = True
-
-    def __init__(self, stack: CableStack, line_ends, prescribed_index, free_index, prescribed,
-                 element_load: float, step_tolerance: float, points: FreePoints | None = None):
+    def __init__(self, stack: CableStack, prescribed, border: Border | None = None, loaded=(),
+                 element_load: float = 1.0, step_tolerance: float = 0.0):
         self.stack = stack
+        self.lines = Lines(stack.mesh, stack.sections, stack.water, stack.end_mesh, stack.bandwidth)
+        self.border = border if border is not None else Border(
+            np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 3)),
+            np.zeros(0))
         nl = stack.n_dof
-        self.points = FreePoints.none() if points is None else points
-        n_fp = self.points.properties.shape[0]
-        self.n = nl + 3 * n_fp
-        self.constrained = np.zeros(nl, dtype=bool)
-        self.constrained[np.asarray(line_ends, dtype=np.int64)] = True
-        self.cidx = np.asarray(prescribed_index, dtype=np.int64)
-        self.free_idx = np.asarray(free_index, dtype=np.int64)
-        self.prescribed = prescribed
+        n_obj = self.border.object_dof.size
+        self.n = nl + 3 * n_obj
+        self.prescribed = np.asarray(prescribed, dtype=np.int64)
+        self.loaded = np.asarray(loaded, dtype=np.int64)
+        held = np.zeros(nl, dtype=bool)
+        held[self.prescribed] = True
+        for s in self.border.slaved_dof:
+            held[s:s + 3] = True
+        self.free = np.ones(self.n, dtype=bool)
+        self.free[:nl] = ~held
+        self.free_index = np.flatnonzero(self.free)
+        self.constrained_index = np.flatnonzero(~self.free)
         self.element_load = float(element_load)
         self.step_tolerance = float(step_tolerance)
-        self.mat = stack.new_matrix()
-        self.work = stack.new_matrix()
-        self.ipiv = np.zeros(nl, dtype=np.int64)
-        self.zero = np.zeros(nl)
-        n = self.n
-        self._scratch = [np.empty(n) for _ in range(4)]   # qa, va, aa and dq
-        self._R = np.empty(n)
-        self._history = np.empty(1)
-        ns3 = 3 * self.points.slaved.size
-        self._condensed = (np.zeros((n_fp, 3, 3)), np.zeros((ns3, nl)), np.zeros((3 * n_fp, 3 * n_fp)),
-                           np.zeros(3 * n_fp, dtype=np.int64), np.zeros(3 * n_fp))
-        self._kept = None  # (dt, scheme, pivoted) of the factors held in ``work``
-        self._last = None  # (dt, scheme), start and end accelerations of the last step
-        #: factorisations and residual evaluations since construction (for benchmarks)
-        self.counts = np.zeros(2, dtype=np.int64)
-        #: the residual at the lines' end nodes of ``end_state``, the last state returned [N]
-        self.end_R = np.zeros(nl)
+        ns3 = 3 * self.border.slaved_dof.size
+        self.work = Workspace(stack.new_matrix(), stack.new_matrix(), np.zeros(nl, np.int64), held,
+                              np.zeros(self.n), np.zeros(self.n), np.zeros(self.n), np.zeros(self.n),
+                              np.zeros(self.n), np.zeros(1), np.zeros(2, np.int64), np.zeros((n_obj, 3, 3)),
+                              np.zeros((ns3, nl)), np.zeros((3 * n_obj, 3 * n_obj)), np.zeros(3 * n_obj, np.int64),
+                              np.zeros(3 * n_obj), np.zeros(nl))
+        self._no_loads = NodalLoads(self.loaded, np.zeros(self.loaded.size))
+        self._kept = None     # (dt, αm, αf, pivoted) of the factors held in work.factors
+        self._last = None     # ((dt, αm, αf), a_n, a_{n+1}) of the last step
+        #: the state whose end reactions ``work.R_end`` holds
         self.end_state = None
-        self._const = self._constants(0)
+        self._newton_alpha_step = CompiledCall(newton_alpha_step)
+        self._end_residual = CompiledCall(_end_residual)
 
-    def reset(self):
-        """Forget the factors and the accelerations kept from earlier steps."""
+    @property
+    def counts(self) -> np.ndarray:
+        """Factorisations and residual evaluations since construction (for benchmarks)."""
+        return self.work.counts
+
+    def forget(self):
+        """Forget the factors and accelerations kept from earlier steps (after a jump of the state, and
+        when a state is saved or restored, so that a continuation repeats bit for bit)."""
         self._kept = None
         self._last = None
         self.end_state = None
 
-    def _constants(self, max_iterations: int) -> tuple:
-        """The kernel's arguments that stay from step to step (built again when the history grows)."""
-        s = self.stack
-        if self._history.size < max_iterations + 1:
-            self._history = np.empty(max_iterations + 1)
-        qa, va, aa, dq = self._scratch
-        fp = self.points
-        return (self.cidx, self.constrained, self.free_idx, self.element_load, self.step_tolerance,
-                s._elements, s._conn, s._phi, s._dphi, s._wr, s._Jn, s._par, s._cx, s._cy, s._curves,
-                s._cur_z, s._cur_u, s.bandwidth, self.mat, self.work, self.ipiv, self.zero, qa, va, aa,
-                self._R, dq, self._history, self.counts, fp.slaved, fp.slave_point, fp.properties,
-                *self._condensed, s._end_elements, s._end_conn, s._end_dphi, s._end_wr, s._end_Jn, self.end_R)
-
-    def step(self, integrator: GeneralisedAlpha, state: State, dt: float) -> State:
-        """Advance ``state`` by ``dt`` [s] with the scheme and Newton settings of ``integrator``."""
-        t1 = state.t + dt
-        qc, vc, ac = self.prescribed(t1)
+    # ------------------------------------------------------------------ dynamics
+    def step(self, integrator: GeneralisedAlpha, state: State, dt: float, held: HeldValues,
+             loads: NodalLoads | None = None) -> State:
+        """One generalised-α step of ``dt`` [s] from ``state``; ``held`` gives the prescribed unknowns
+        at t + dt, ``loads`` the applied forces at t + (1 − αf) dt. Sets ``integrator.last_iterations``.
+        Raises ConvergenceError, NaNError or numpy.linalg.LinAlgError (singular Jacobian)."""
+        if self.work.history.size < integrator.max_iterations + 1:
+            self.work = self.work._replace(history=np.zeros(integrator.max_iterations + 1))
+            self._newton_alpha_step = CompiledCall(newton_alpha_step)
+        dt = float(dt)
+        key = (dt, integrator.alpha_m, integrator.alpha_f)
+        kept = integrator.reuse_jacobian and self._kept is not None and self._kept[0] == key
+        q0, v0, a0 = as_vector(state.q), as_vector(state.v), as_vector(state.a)
+        last = self._last
+        if last is not None and last[0] == key and state.a is last[2]:
+            a_guess = 2.0 * a0 - last[1]   # linear in time from the step before, of the same dt
+        else:
+            a_guess = a0
         n = self.n
         q1, v1, a1 = np.empty(n), np.empty(n), np.empty(n)
-        if self._history.size < integrator.max_iterations + 1:
-            self._const = self._constants(integrator.max_iterations)
-        reuse = bool(integrator.reuse_jacobian)
-        key = (float(dt), integrator.alpha_m, integrator.alpha_f)
-        kept = self.keep_factors and reuse and self._kept is not None and self._kept[0] == key
-        last = self._last
-        # right after the last step, of the same dt: extrapolate the acceleration linearly
-        extrapolate = self.extrapolate and last is not None and last[0] == key and state.a is last[2]
-        status, iterations, nh, held, pivoted = _alpha_step(
-            state.q, state.v, state.a, float(dt), qc, vc, ac, last[1] if extrapolate else state.a,
-            extrapolate, kept, kept and self._kept[1], q1, v1, a1,
-            integrator.alpha_m, integrator.alpha_f, integrator.gamma, integrator.beta, integrator.rtol,
-            integrator.atol, integrator.max_iterations, integrator.max_backtracks, reuse, *self._const)
-        self._kept = (key, bool(pivoted)) if held and self.keep_factors else None
-        self._last = (key, state.a, a1) if status == OK else None
+        loads = self._no_loads if loads is None else loads
+        status, iterations, nh, factors_held, pivoted = self._newton_alpha_step(
+            integrator.scheme(self.step_tolerance, self.element_load), dt, self.lines, self.border, held, loads,
+            self.free_index, (q0, v0, a0), a_guess, (q1, v1, a1), self.work, (kept, kept and self._kept[1]))
+        self._kept = (key, bool(pivoted)) if factors_held else None
         integrator.last_iterations = int(iterations)
+        t1 = state.t + dt
         if status == OK:
+            self._last = (key, a0, a1)
             self.end_state = State(t1, q1, v1, a1)
             return self.end_state
+        self._last = None
         if status == NON_FINITE:
             raise NaNError("non-finite residual in a generalised-α step", time=t1)
         if status == SINGULAR:
             raise np.linalg.LinAlgError("singular line Jacobian")
         raise ConvergenceError("generalised-α Newton did not converge",
-                               residual_history=list(self._history[:nh]), time=t1)
+                               residual_history=list(self.work.history[:nh]), time=t1)
+
+    def end_residual(self, state: State) -> np.ndarray:
+        """The residual at the lines' end nodes of ``state`` [N] (other entries are partial sums)."""
+        if self.end_state is not state:
+            self._end_residual(as_vector(state.q), as_vector(state.v), as_vector(state.a), self.lines, self.work)
+            self.end_state = state
+        return self.work.R_end
+
+    # ------------------------------------------------------------------ residual, tangent, solve
+    def residual(self, q, v, a, coefficients=(1.0, 0.0, 0.0), loads: NodalLoads | None = None) -> np.ndarray:
+        """R(q, v, a) (a copy) and, with non-zero ``coefficients`` = (c_K, c_C, c_M), the tangent
+        c_K K + c_C C + c_M M for :meth:`solve`."""
+        w = self.work
+        w.qa[:] = q
+        w.va[:] = v
+        w.aa[:] = a
+        _residual(self.lines, self.border, self._no_loads if loads is None else loads,
+                  tuple(float(c) for c in coefficients), w)
+        return w.R.copy()
+
+    def static_residual(self, q, shift: float = 0.0, loads: NodalLoads | None = None) -> np.ndarray:
+        """R(q) of the static problem (no velocity, no acceleration) and the tangent K + shift·M."""
+        zero = np.zeros(self.n)
+        return self.residual(q, zero, zero, (1.0, 0.0, float(shift)), loads)
+
+    def solve(self, rhs) -> np.ndarray:
+        """J⁻¹ rhs with the tangent of the last :meth:`residual` (held unknowns get 0, slaved line ends
+        move with their objects)."""
+        status, pivoted = _factorize(self.work, self.border, self.lines.bandwidth)
+        if status != 0:
+            raise np.linalg.LinAlgError("singular tangent")
+        dq = np.zeros(self.n)
+        _solve(self.work, pivoted, self.border, self.lines.bandwidth, np.ascontiguousarray(rhs, dtype=float), dq)
+        self._kept = None  # these factors are not a step's
+        return dq
+
+    def force_scale(self, R, loads=None) -> float:
+        """The largest support reaction or applied load, or the load on one element [N]."""
+        return float(_force_scale(R, self.prescribed, self._no_loads if loads is None else loads,
+                                  self.element_load))
+
+    def potential_energy(self, q, loads=None) -> float:
+        """Σ cable potential (strain, body force, seabed) − Σ f₀·x of the objects − Σ applied loads·q [J]:
+        the merit of the static Newton when the water is still."""
+        e = 0.0
+        for cable, o in zip(self.stack.cables, self.stack.node_offsets):
+            e += cable.potential_energy(q[3 * o:3 * o + cable.n_dof].reshape(-1, 3))
+        for u, f in zip(self.border.object_dof, self.border.load):
+            e -= float(f @ q[u:u + 3])
+        if loads is not None and loads.index.size:
+            e -= float(loads.force @ q[loads.index])
+        return e
+
+
+class StaticView:
+    """The static problem R(q) = 0 of a :class:`Problem` (with optional applied loads), in the protocol
+    of :func:`pymoorfem.solvers.newton.damped_newton`: the merit is the potential energy when the water
+    is still (the problem is then conservative), else ½|R|²."""
+
+    def __init__(self, problem: Problem, loads: NodalLoads | None = None):
+        self.problem = problem
+        self.loads = loads
+        self.free = problem.free
+        water = problem.lines.water
+        self.conservative = not np.any(water.current_velocity)
+
+    def linearize(self, q, shift):
+        return self.problem.static_residual(q, shift, self.loads), None
+
+    def solve(self, J, rhs):
+        return self.problem.solve(rhs)
+
+    def force_scale(self, R):
+        return self.problem.force_scale(R, self.loads)
+
+    def merit(self, q):
+        return self.problem.potential_energy(q, self.loads) if self.conservative else None

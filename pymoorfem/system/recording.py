@@ -73,7 +73,7 @@ class ChannelEvaluator:
     def values(self) -> np.ndarray:
         out = np.empty(len(self.channels))
         if self._end_slot.size:
-            f = self.system._reactions[self._end_line, self._end_side]   # (k, 3) [N]
+            f = self.system.end_reactions[self._end_line, self._end_side]   # (k, 3) [N]
             out[self._end_slot] = np.sqrt(np.einsum("ij,ij->i", f, f))
         for k in self._others:
             out[k] = self.value(self.channels[k])

@@ -77,10 +77,10 @@ def test_jacobian_matches_finite_difference(law, order, stretched):
 def test_seabed_friction_tangent(order, friction_damping):
     """MoorDyn's saturated-damping friction: with FricDamp 200 every contact point is in the linear
     (damping) regime, with 2e5 most are saturated at μ|f_z| and some sit in the blend."""
-    from pymoorfem.physics.cable import P_FLIN, P_FMU
     cable = make_cable(MATERIALS["moordyn"], order, friction=0.5, friction_damping=friction_damping)
     element = np.sum(cable.basis.weight_r * cable.basis.J_norm) / 5   # default: the element's length
-    assert cable._par[P_FMU] == 0.5 and cable._par[P_FLIN] == pytest.approx(0.5 * friction_damping / element)
+    assert cable.properties["friction_coefficient"] == 0.5
+    assert cable.properties["friction_damping"] == pytest.approx(0.5 * friction_damping / element)
     x, v, a = random_state(cable, seed=10 + order)
     x[:, 2] -= 0.4   # most of the line in the seabed
     # friction acts: the residual differs from the frictionless cable's at the grounded nodes

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from pymoorfem.io import read
-from pymoorfem.io.features import unsupported_features
+from pymoorfem.system.support import unsupported_features
 from pymoorfem.system import System
 
 CASES = Path(__file__).resolve().parents[2] / "r-test-cases"
@@ -26,15 +26,9 @@ def test_supported_corpus_file_reaches_equilibrium(name, case):
     model = read(case(name))
     assert unsupported_features(model) == []
     s = System(model)
-    x0 = []
-    for b in s.bodies:
-        if b.dof is not None:
-            x0 += list(b.pose)
-    for p in s.points:
-        if p.dof is not None:
-            x0 += list(p.position)
-    s.init(np.array(x0), np.zeros(s.n_coupled_dof))
-    R, _ = s.linearize(0.0, s.state.q, 0 * s.state.q, 0 * s.state.q, 1.0, 0.0, 0.0)
+    x0 = s.file_coupled_state()
+    s.init(x0, np.zeros(s.n_coupled_dof))
+    R = s.static_residual()
     if float(model.options["TmaxIC"]) > 0:
         assert np.max(np.abs(R[s.free])) <= 1e-7 * s.force_scale(R)
     else:  # TmaxIC 0: no IC, as MoorDyn; the lines start from their catenary (or straight) shapes

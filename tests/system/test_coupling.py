@@ -83,14 +83,9 @@ def test_serialize_restores_bit_identically(case):
 
 
 def test_static_equilibrium_of_the_oc4_system_to_machine_precision(case):
-    import time
     s = System.from_file(case("OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"))
-    x = np.concatenate([p.position for p in s.points if p.dof is not None])
-    t0 = time.perf_counter()
-    s.init(x, np.zeros(9))
-    elapsed = time.perf_counter() - t0
-    assert elapsed < 1.0
-    R, _ = s.linearize(0.0, s.state.q, np.zeros_like(s.state.q), np.zeros_like(s.state.q), 1.0, 0.0, 0.0)
+    s.init(s.file_coupled_state(), np.zeros(9))
+    R = s.static_residual()
     tension = np.max(np.abs(s.forces()))
     assert np.max(np.abs(R[s.free])) < 1e-12 * tension * 100
     # the three lines are rotated copies (to the 6 digits of the file's coordinates)

@@ -5,7 +5,7 @@ import pytest
 
 from io_cases import CASES, MINIMAL
 from pymoorfem.errors import MoorDynCode, UnsupportedFeatureError
-from pymoorfem.io.features import describe, feature_warnings, unsupported_features
+from pymoorfem.system.support import describe, feature_warnings, unsupported_features
 from pymoorfem.io.moordyn_input import read
 
 # case → [(feature, line, field)] in file order

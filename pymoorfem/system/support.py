@@ -17,8 +17,8 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass
 
-from pymoorfem.errors import UnsupportedFeatureError
-from pymoorfem.io.model import (
+from ..errors import UnsupportedFeatureError
+from ..io.model import (
     AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind,
 )
 

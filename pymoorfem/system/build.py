@@ -1,0 +1,251 @@
+"""A parsed MoorDyn file (:class:`pymoorfem.io.model.Model`) becomes the objects of a system: the
+environment, bodies, points and finite-element lines, validated against each other with file:line.
+
+Mapping of MoorDyn's line discretisation
+-----------------------------------------
+A line of NumSegs = N segments becomes N·k finite elements of order p (k = ``pmf_elements_per_segment``,
+default 1; p = ``pmf_order``, default 2), on a straight stress-free reference of the unstretched length.
+MoorDyn's node i (0…N) is the finite-element vertex i·k, so node queries return the same points along
+the line as MoorDyn's.
+"""
+from __future__ import annotations
+
+import dataclasses
+import logging
+import types
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError, ParameterError, UnsupportedFeatureError
+from ..fem.basis import LineBasis
+from ..fem.mesh import Mesh1D
+from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind
+from ..io.options import Material, OptionValue, spec_by_name
+from ..physics.cable import Cable
+from ..physics.environment import CurrentProfile, Environment
+from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated
+from ..physics.reference_curves import straight
+from ..physics.rigid import attached_point_kinematics
+from ..physics.section import LineSection
+from .support import unsupported_features
+
+__all__ = ["SystemBody", "SystemPoint", "SystemLine", "Objects", "build", "check_supported", "with_option"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class SystemBody:
+    """A body: Coupled (pose from the host) or Fixed (pose from the file)."""
+
+    id: int
+    kind: BodyKind
+    pose: np.ndarray            # (6,) [m, rad]
+    rates: np.ndarray           # (6,) [m/s, rad/s]
+    accelerations: np.ndarray   # (6,)
+    force: np.ndarray = field(default_factory=lambda: np.zeros(6))
+
+
+@dataclass
+class SystemPoint:
+    """A point: fixed, coupled, free (unknown), or fixed to a body."""
+
+    id: int
+    kind: PointKind
+    position: np.ndarray        # global [m]
+    mass: float                 # [kg]
+    volume: float               # [m³]
+    force_const: np.ndarray     # the file's constant force [N]
+    cda: float                  # drag area CdA [m²]
+    ca: float                   # added-mass coefficient [-]
+    body: int | None = None     # index of the body it is fixed to (BODY points)
+    offset: np.ndarray | None = None   # its position in the body frame (BODY points) [m]
+    velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    acceleration: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    attached: list = field(default_factory=list)   # (line index, end 0|1)
+    net_force: np.ndarray = field(default_factory=lambda: np.zeros(3))
+
+    def constant_load(self, environment: Environment) -> np.ndarray:
+        """The file's force plus buoyancy minus weight, f₀ = F + (ρV − m) g ẑ [N]."""
+        g, rho = environment.gravity, environment.water_density
+        return self.force_const + np.array([0.0, 0.0, (rho * self.volume - self.mass) * g])
+
+    def inertia(self, environment: Environment) -> float:
+        """Mass plus added mass, m + ρ V Ca [kg]."""
+        return self.mass + environment.water_density * self.volume * self.ca
+
+
+@dataclass
+class SystemLine:
+    """A line: its cable, its two end points (indices into the system's points) and its segments."""
+
+    id: int
+    cable: Cable
+    n_segments: int
+    point_a: int
+    point_b: int
+    nodes_per_segment: int      # vertex stride k·p
+    unstretched_length: float   # [m]
+
+    @property
+    def n_nodes(self) -> int:
+        return self.cable.n_nodes
+
+    @property
+    def n_dof(self) -> int:
+        return self.cable.n_dof
+
+
+@dataclass
+class Objects:
+    """What :func:`build` makes of a Model."""
+
+    environment: Environment
+    bodies: list
+    points: list
+    lines: list
+
+
+def check_supported(model: Model) -> None:
+    """Raise the first feature of ``model`` the finite-strain model does not support (naming all of them)."""
+    unsupported = unsupported_features(model)
+    if not unsupported:
+        return
+    first = unsupported[0]
+    if len(unsupported) > 1:
+        names = "; ".join(f"{u.feature} (line {u.line})" for u in unsupported)
+        raise UnsupportedFeatureError(first.feature, path=first.path, line=first.line, field=first.field,
+                                      detail=f"{len(unsupported)} unsupported features: {names}")
+    raise first
+
+
+def build(model: Model) -> Objects:
+    """The environment, bodies, points and lines of ``model`` (supported features only)."""
+    check_supported(model)
+    environment = _environment(model)
+    bodies = _bodies(model)
+    points = _points(model, bodies)
+    lines = _lines(model, environment, points)
+    return Objects(environment, bodies, points, lines)
+
+
+def with_option(model: Model, name: str, value) -> Model:
+    """``model`` with the pymoorfem option ``name`` set to ``value`` (as if the file said so)."""
+    spec = spec_by_name(name)
+    if not spec.name.startswith("pmf_"):
+        raise ParameterError(name, value, "a pymoorfem option (pmf_…): the others are fixed once the file is read")
+    if spec.name == "pmf_material" and not isinstance(value, Material):
+        value = Material(str(value).lower())
+    problem = spec.check(value) if getattr(spec, "check", None) is not None else None
+    if problem:
+        raise ParameterError(name, value, problem)
+    given = dict(model.options.given)
+    given[spec.name] = OptionValue(spec, value, str(value), spec.name, 0)
+    options = dataclasses.replace(model.options, given=types.MappingProxyType(given))
+    return dataclasses.replace(model, options=options)
+
+
+# ---------------------------------------------------------------------------------- the pieces
+def _environment(model: Model) -> Environment:
+    opts = model.options
+    depth = float(opts["WtrDpth"])
+    deepest = max([-p.position[2] for p in model.points
+                   if p.kind in (PointKind.FIXED, PointKind.COUPLED, PointKind.FREE)] + [0.0])
+    if depth < deepest:
+        if depth > 0:
+            log.warning("%s: WtrDpth = %g m raised to the deepest point, %g m (as MoorDyn does)",
+                        model.path, depth, deepest)
+        depth = deepest
+    current = CurrentProfile.still()
+    if model.current_profile is not None and int(opts["Currents"]) in (1, 3):
+        cp = model.current_profile
+        current = CurrentProfile(np.asarray(cp.z), np.column_stack([cp.ux, cp.uy, cp.uz]))
+    return Environment(gravity=float(opts["g"]), water_density=float(opts["rho"]),
+                       depth=depth if depth > 0 else np.inf,
+                       seabed_stiffness=float(opts["kBot"]), seabed_damping=float(opts["cBot"]),
+                       seabed_smoothing=opts.pmf_seabed_smoothing, current=current,
+                       seabed_friction=float(opts["FrictionCoefficient"]),
+                       seabed_friction_damping=float(opts["FricDamp"]))
+
+
+def _bodies(model: Model) -> list[SystemBody]:
+    bodies = []
+    for b in model.bodies:
+        if b.kind not in (BodyKind.COUPLED, BodyKind.FIXED):
+            raise UnsupportedFeatureError(f"{b.kind.value} body", model.path, b.line)
+        pose = np.array(list(b.position) + list(b.angles_rad), dtype=float)
+        bodies.append(SystemBody(b.id, b.kind, pose, np.zeros(6), np.zeros(6)))
+    return bodies
+
+
+def _points(model: Model, bodies: list[SystemBody]) -> list[SystemPoint]:
+    points = []
+    for p in model.points:
+        sp = SystemPoint(p.id, p.kind, np.array(p.position, dtype=float), p.mass, p.volume,
+                         np.array(p.force, dtype=float), p.cda, p.ca)
+        if p.kind is PointKind.BODY:
+            if p.body_id is None or not (1 <= p.body_id <= len(bodies)):
+                raise InputError(f"point {p.id} is attached to body {p.body_id}, which does not exist",
+                                 model.path, p.line, "Attachment")
+            sp.body = p.body_id - 1
+            sp.offset = np.array(p.position, dtype=float)
+            body = bodies[sp.body]
+            sp.position, _, _ = attached_point_kinematics(body.pose, body.rates, body.accelerations, sp.offset)
+        elif p.kind not in (PointKind.FIXED, PointKind.COUPLED, PointKind.FREE):
+            raise UnsupportedFeatureError(f"{p.kind.value} point", model.path, p.line)
+        points.append(sp)
+    return points
+
+
+def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
+    ea = lt.ea
+    if lt.ba.kind is DampingKind.CRITICAL_FRACTION:
+        # MoorDyn: BA = ζ·(L/N)·√(EA·m), per segment of the MoorDyn discretisation
+        ba = lt.ba.zeta * (length / n_segments) * np.sqrt(ea.value * lt.mass_per_length)
+    elif lt.ba.kind is DampingKind.CONSTANT:
+        ba = lt.ba.value
+    else:
+        raise UnsupportedFeatureError(f"{lt.ba.kind.value} BA", model.path, lt.line, "BA/-zeta")
+    if ea.kind is StiffnessKind.CURVE:
+        material = Tabulated(ea.curve.x, ea.curve.y, ba)
+    elif ea.kind is StiffnessKind.CONSTANT:
+        material = (SaintVenantKirchhoff(ea.value, ba) if model.options.pmf_material is Material.SVK
+                    else MoorDynLinear(ea.value, ba))
+    else:
+        raise UnsupportedFeatureError(f"{ea.kind.value} EA", model.path, lt.line, "EA")
+    return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca, caax=lt.caax)
+
+
+def _line_ends(model: Model, ln, n_points: int) -> list[int]:
+    ends = []
+    for end, name in ((ln.end_a, "AttachA"), (ln.end_b, "AttachB")):
+        if end.kind is not AttachmentKind.POINT:
+            raise UnsupportedFeatureError("line attached to a rod end", model.path, ln.line, name)
+        if not (1 <= end.id <= n_points):
+            raise InputError(f"line {ln.id} refers to point {end.id}, which does not exist", model.path, ln.line, name)
+        ends.append(end.id - 1)
+    return ends
+
+
+def _lines(model: Model, environment: Environment, points: list[SystemPoint]) -> list[SystemLine]:
+    p = model.options.pmf_order
+    k = model.options.pmf_elements_per_segment
+    lines = []
+    for ln in model.lines:
+        a, b = _line_ends(model, ln, len(points))
+        A, B = points[a].position, points[b].position
+        L = ln.unstretched_length
+        if not (L > 0):
+            raise InputError(f"unstretched length {L} must be positive", model.path, ln.line, "UnstrLen")
+        if ln.n_segments < 1:
+            raise InputError(f"NumSegs {ln.n_segments} must be >= 1", model.path, ln.line, "NumSegs")
+        direction = B - A if np.linalg.norm(B - A) > 0 else np.array([1.0, 0.0, 0.0])
+        basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
+        # MoorDyn's friction damping acts per node, i.e. per segment length L/N
+        cable = Cable(basis, _section(model, ln.line_type, ln.n_segments, L), environment,
+                      friction_length=L / ln.n_segments)
+        points[a].attached.append((len(lines), 0))
+        points[b].attached.append((len(lines), 1))
+        lines.append(SystemLine(ln.id, cable, ln.n_segments, a, b, k * p, L))
+    return lines
