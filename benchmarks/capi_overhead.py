@@ -1,6 +1,6 @@
 """Cost the C ABI adds to a MoorDyn_Step call, over the same call made directly in Python.
 
-Both sides use the fake backend of the C ABI tests (tests/capi/fake_backend.py: two linear
+Both sides use the fake backend of the C ABI tests (tests/abi/capi/fake_backend.py: two linear
 springs, 6 coupled DOFs), so the difference is the edge alone: C wrapper, cffi callback, GIL,
 handle lookup, array unpacking, force copy-out, time read-back and NaN check.
 
@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
-FAKE_DIR = REPO / "tests" / "capi"
+FAKE_DIR = REPO / "tests" / "abi" / "capi"
 FAKE_INPUT = """k 1000.0
 segments 4
 line 10 0 -100   0 0 -10

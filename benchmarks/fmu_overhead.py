@@ -1,11 +1,11 @@
 """Cost the FMU adds per coupling step, over calling the same backend directly in Python.
 
-Both sides use the fake backend of the FMU tests (tests/fmu/fake_backend.py over the test input
-of tests/fmu/fmu_helpers.py: a coupled body and a coupled point, 9 coupled DOFs, 3 lines), so the
+Both sides use the fake backend of the FMU tests (tests/abi/fmu/fake_backend.py over the test input
+of tests/abi/fmu/fmu_helpers.py: a coupled body and a coupled point, 9 coupled DOFs, 3 lines), so the
 difference is the FMU edge alone: the C exports, cffi callbacks, GIL, instance lookup, value
 reference checks, input/output copies, the NaN check of the loads.
 
-* C side: tests/fmu/fmu_host.c (dlopen, no Python in the host process) times n steps of
+* C side: tests/abi/fmu/fmu_host.c (dlopen, no Python in the host process) times n steps of
   ``SetReal`` (all 18 inputs) + ``DoStep`` + ``GetReal`` (all 15 outputs).
 * Python side: the backend's ``Step`` with fresh lists, plus (second figure) the six line-tension
   getters the FMU calls per step to refresh its tension outputs.
@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
-TESTS = REPO / "tests" / "fmu"
+TESTS = REPO / "tests" / "abi" / "fmu"
 
 
 def _helpers():
@@ -39,7 +39,7 @@ def _helpers():
 
 
 def _python_us(input_path: Path, n: int, repeats: int = 3) -> tuple[float, float]:
-    from pymoorfem.abi.fmu import load_backend
+    from pymoorfem.abi.embedding import load_backend
 
     fb = load_backend(str(TESTS / "fake_backend.py"))
     s = fb.Create(str(input_path))
@@ -101,7 +101,7 @@ def main(n: int = 20_000) -> dict:
     with tempfile.TemporaryDirectory(prefix="pymoorfem-fmu-bench-") as tmp:
         tmp = Path(tmp)
         input_path = H.write_fake_input(tmp / "input")
-        host = H.compile_c(TESTS / "fmu_host.c", tmp / "fmu_host", REPO / "capi" / "fmu" / "include")
+        host = H.compile_c(TESTS / "fmu_host.c", tmp / "fmu_host", REPO / "capi" / "fmu" / "third_party")
         env = H.fake_env()
         result = {"steps": n}
         py_step, py_all = _python_us(input_path, n)

@@ -1,6 +1,6 @@
 /*
  * callbacks.h -- the boundary between the C FMI exports of a pymoorfem FMU and its Python side
- * (pymoorfem/fmu.py).  Every function below is a cffi extern "Python" callback; pymoorfem.fmu_build
+ * (pymoorfem/abi/fmu.py).  Every function below is a cffi extern "Python" callback; pymoorfem.abi.fmu_build
  * reads this file both as the cffi cdef (inside extern "Python" { ... }) and, prefixed with
  * "static", as the forward declarations the C code needs.  One declaration per line.
  *

@@ -19,8 +19,11 @@
 #ifndef __MOORDYN2_H__
 #define __MOORDYN2_H__
 
-#include <stddef.h>
-#include <stdint.h>
+#include <stdlib.h>   /* size_t (and malloc/free for the hosts' buffers) */
+#include <stdint.h>   /* uint64_t of MoorDyn_Serialize() */
+#ifdef WIN32
+#include <windows.h>
+#endif
 
 #include "MoorDynAPI.h"
 #include "Waves.h"

@@ -1,8 +1,10 @@
 /*
  * pymoorfem -- MoorDyn-compatible C API: shared definitions.
  *
- * Return codes, log levels and the export macros used by every other header
- * (MoorDyn2.h, MoorDyn.h, Line.h, Point.h, Body.h, Rod.h, Waves.h, Seafloor.h).
+ * Return codes, log levels and the macros used by every other header
+ * (MoorDyn2.h, MoorDyn.h, Line.h, Point.h, Body.h, Rod.h, Waves.h, Seafloor.h)
+ * and offered to hosts: DECLDIR, PARAM_UNUSED, DEPRECATED, __FUNC_NAME__,
+ * __PRETTY_FUNC_NAME__, XSTR, STR.  Version macros are in Config.h.
  * The names and values are those of MoorDyn v2 so that hosts written against
  * MoorDyn compile and link against libmoordyn.so.2 from pymoorfem unchanged.
  */
@@ -42,6 +44,7 @@
 #  define DEPRECATED
 #endif
 
+/* __FUNC_NAME__: the name of the enclosing function, as a string. */
 #ifndef __FUNC_NAME__
 #  ifdef _MSC_VER
 #    define __FUNC_NAME__ __FUNCTION__
@@ -50,6 +53,19 @@
 #  endif
 #endif
 
+/* __PRETTY_FUNC_NAME__: the full signature of the enclosing function, as a
+ * string (the compiler's decorated name: argument types, C++ scope). */
+#ifndef __PRETTY_FUNC_NAME__
+#  ifdef _MSC_VER
+#    define __PRETTY_FUNC_NAME__ __FUNCSIG__
+#  elif defined(__GNUC__) || defined(__clang__)
+#    define __PRETTY_FUNC_NAME__ __PRETTY_FUNCTION__
+#  else
+#    define __PRETTY_FUNC_NAME__ __func__
+#  endif
+#endif
+
+/* XSTR(x): x macro-expanded, then made a string; STR(x): x as written. */
 #ifndef XSTR
 #  define XSTR(s) STR(s)
 #endif

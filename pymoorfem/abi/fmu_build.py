@@ -5,7 +5,7 @@
 
 The FMU holds::
 
-    modelDescription.xml                       generated from pymoorfem.abi.fmu.variables(model)
+    modelDescription.xml                       generated from pymoorfem.abi.fmu_variables.variables(model)
     binaries/linux64/<id>.so                   FMI 2 (binaries/x86_64-linux/<id>.so for FMI 3)
     resources/<input file>                     the input file, byte for byte
     resources/<every file it refers to>        curve files of line types, Syrope files,
@@ -16,8 +16,8 @@ How the binary is put together (the recipe of ``embedding.md`` and :mod:`pymoorf
 * cffi embedding mode with no cffi exports: the Python side is the ``extern "Python"`` callbacks of
   ``capi/fmu/callbacks.h``; the exports are written in C (``capi/fmu/fmi2.c`` or ``fmi3.c``), each
   gated by ``emb_ensure()`` of ``capi/embed_common.c`` (version guard, interpreter discovery,
-  ``Py_InitializeFromConfig``), and the official headers (``capi/fmu/include``, vendored from fmpy
-  with their BSD-2 licence) are included first so the compiler checks every signature.
+  ``Py_InitializeFromConfig``), and the official headers (``capi/fmu/third_party``, vendored from
+  fmpy with their BSD-2 licence) are included first so the compiler checks every signature.
 * Every other function typedef'd in ``fmi2FunctionTypes.h`` / ``fmi3FunctionTypes.h`` gets a
   generated stub that logs "… is not supported" and returns Error: hosts such as fmpy look up all
   of them (34 FMI 2 CS functions, 75 FMI 3 functions; here all 44 / 75 typedefs are exported).
@@ -46,14 +46,17 @@ import zipfile
 from pathlib import Path
 
 from pymoorfem.abi.capi_build import CAPI_SOURCE_DIR, _c_string, _python_link_flags
-from pymoorfem.abi.fmu import LOG_CATEGORIES, Causality, token, variables
+from pymoorfem.abi.fmu import LOG_CATEGORIES
+from pymoorfem.abi.fmu_variables import Causality, token, variables
 from pymoorfem.io.model import Model
 
 __all__ = ["build_fmu", "model_description", "referenced_files", "model_identifier_for", "c_source",
-           "FMU_SOURCE_DIR", "PLATFORM_DIR"]
+           "FMU_SOURCE_DIR", "FMI_HEADERS_DIR", "PLATFORM_DIR"]
 
-#: ``capi/fmu``: callbacks.h, fmu_common.c, fmi2.c, fmi3.c, include/ (official FMI headers).
+#: ``capi/fmu``: callbacks.h, fmu_common.c, fmi2.c, fmi3.c, third_party/ (official FMI headers).
 FMU_SOURCE_DIR = CAPI_SOURCE_DIR / "fmu"
+#: The vendored FMI standard headers (Modelica Association, BSD-2-Clause).
+FMI_HEADERS_DIR = FMU_SOURCE_DIR / "third_party"
 #: Binary folder inside the FMU, per FMI version.
 PLATFORM_DIR = {2: "linux64", 3: "x86_64-linux"}
 
@@ -227,7 +230,7 @@ _DEFINITION = re.compile(r"^[A-Za-z][\w \t\*]*?\b(fmi[23][A-Z]\w*)\s*\([^;{]*\)\
 
 def _typedefs(fmi_version: int) -> list[tuple[str, str, str]]:
     """(return type, name, parameter list) of every function typedef of the official header."""
-    text = (FMU_SOURCE_DIR / "include" / f"fmi{fmi_version}FunctionTypes.h").read_text()
+    text = (FMI_HEADERS_DIR / f"fmi{fmi_version}FunctionTypes.h").read_text()
     text = _COMMENT.sub(" ", text)
     return [(" ".join(r.split()), n, " ".join(p.split())) for r, n, p in _TYPEDEF.findall(text)]
 
@@ -342,7 +345,7 @@ def _compile_binary(out: Path, fmi_version: int, model_identifier: str, tok: str
         with contextlib.redirect_stdout(io.StringIO()):
             ffi.emit_c_code(str(c_file))
         cmd = [*compiler, "-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-Wall", "-Wno-unused-function",
-               *includes, f"-I{FMU_SOURCE_DIR / 'include'}", f"-I{FMU_SOURCE_DIR}", f"-I{CAPI_SOURCE_DIR}",
+               *includes, f"-I{FMI_HEADERS_DIR}", f"-I{FMU_SOURCE_DIR}", f"-I{CAPI_SOURCE_DIR}",
                str(c_file), "-o", str(out), *link, "-ldl", "-lpthread", "-lm",
                "-Wl,-z,nodelete", "-Wl,-z,defs"]
         if verbose:

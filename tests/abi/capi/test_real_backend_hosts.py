@@ -17,7 +17,6 @@ at 1 element per segment is taken from the element's chord stretch, which is 2-3
 """
 from __future__ import annotations
 
-import re
 import shutil
 
 import numpy as np

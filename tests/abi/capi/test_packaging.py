@@ -9,8 +9,8 @@ import pytest
 
 from capi_helpers import REPO, clean_env, run
 
-CAPI_FILES = sorted(str(p.relative_to(REPO / "capi")) for p in (REPO / "capi").rglob("*")
-                    if p.is_file() and p.suffix in (".c", ".h"))
+#: Every file of capi/: our C sources and headers, and the vendored FMI headers with their licence.
+CAPI_FILES = sorted(str(p.relative_to(REPO / "capi")) for p in (REPO / "capi").rglob("*") if p.is_file())
 
 
 def test_the_package_link_points_at_capi():

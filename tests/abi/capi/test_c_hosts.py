@@ -1,6 +1,6 @@
 """Plain C hosts (no Python in them) driving libmoordyn.so.2, each as its own process.
 
-With the fake backend the physics is exactly known (tests/capi/fake_backend.py): a fairlead at r,
+With the fake backend the physics is exactly known (tests/abi/capi/fake_backend.py): a fairlead at r,
 anchored at a, pulls the host with f = -k (r - a); Step moves it to x + xd*dt.  The same hosts are
 compiled against MoorDyn's own library, which proves they and our headers are ABI-exact.
 """

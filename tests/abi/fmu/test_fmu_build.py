@@ -9,7 +9,7 @@ import fmpy.validation
 import pytest
 
 from fmu_helpers import OC4
-from pymoorfem.abi.fmu import variables
+from pymoorfem.abi.fmu_variables import variables
 from pymoorfem.abi.fmu_build import build_fmu, model_identifier_for, referenced_files
 from pymoorfem.io.moordyn_input import read
 

@@ -1,4 +1,4 @@
-"""A C FMI host (tests/fmu/fmu_host.c: dlopen, no Python in the process) runs the FMUs: same
+"""A C FMI host (tests/abi/fmu/fmu_host.c: dlopen, no Python in the process) runs the FMUs: same
 tension series as the backend driven directly, bit-identical continuation after a state restore
 (in place and through serialize/deserialize into a second instance), several instances."""
 from __future__ import annotations
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from fmu_helpers import HERE, REPO, communication_points, compile_c, drive_backend, fake_env
-from pymoorfem.abi.fmu import load_backend
+from pymoorfem.abi.embedding import load_backend
 from fmu_helpers import FAKE_BACKEND
 
 PLAT = {2: "linux64", 3: "x86_64-linux"}
@@ -20,7 +20,7 @@ PLAT = {2: "linux64", 3: "x86_64-linux"}
 @pytest.fixture(scope="session")
 def host(tmp_path_factory):
     return compile_c(HERE / "fmu_host.c", tmp_path_factory.mktemp("host") / "fmu_host",
-                     REPO / "capi" / "fmu" / "include")
+                     REPO / "capi" / "fmu" / "third_party")
 
 
 def _args(extracted_dir, version):

@@ -14,7 +14,7 @@ from pathlib import Path
 
 
 HERE = Path(__file__).resolve().parent
-REPO = HERE.parent.parent
+REPO = HERE.parents[2]
 EXAMPLES = REPO / "capi" / "examples"
 OC4 = REPO / "r-test-cases" / "OC4Semi_WSt_WavesWN" / "NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
 CATENARY = REPO / "r-test-cases" / "paper_catenary" / "catenary.dat"

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from fmu_helpers import FAKE_BACKEND, OC4, communication_points, drive_backend, surge_signal
-from pymoorfem.abi.fmu import load_backend
+from pymoorfem.abi.embedding import load_backend
 from pymoorfem.abi.fmu_build import build_fmu
 
 HAVE_REAL = importlib.util.find_spec("pymoorfem.moordyn") is not None

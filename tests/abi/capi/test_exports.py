@@ -75,7 +75,21 @@ def test_headers_declare_exactly_the_exports():
     assert names == EXPECTED
 
 
-def test_every_forwarded_export_has_a_python_implementation():
-    names = {p.name for p in parse_prototypes()} - {"WaveNumber"}
-    missing = [n for n in names if not hasattr(capi_py.Binding, "c_" + n)]
-    assert missing == []
+def test_the_entry_point_table_is_exactly_the_forwarded_exports():
+    """One row per forwarded export, no row without an export (WaveNumber is plain C)."""
+    assert set(capi_py.ENTRY_POINTS) == {p.name for p in parse_prototypes()} - {"WaveNumber"}
+
+
+def test_every_implementation_takes_the_arguments_of_its_prototype():
+    """The generated and hand-written implementations accept exactly the C parameters."""
+    import inspect
+
+    import cffi
+
+    binding = capi_py.Binding(cffi.FFI())
+    for proto in parse_prototypes():
+        if proto.name == "WaveNumber":
+            continue
+        impl = binding.implementation(proto.name)
+        assert len(inspect.signature(impl).parameters) == len(proto.args), proto.name
+        assert capi_py.ENTRY_POINTS[proto.name].arity in (None, len(proto.args)), proto.name

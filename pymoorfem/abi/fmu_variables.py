@@ -1,0 +1,242 @@
+"""The variables of a mooring FMU: the single source of truth of the build and of the binary.
+
+:func:`variables` computes the variable list from the parsed :class:`~pymoorfem.io.model.Model`.
+The build (:mod:`pymoorfem.abi.fmu_build`) writes ``modelDescription.xml`` from it, and the binary
+(:mod:`pymoorfem.abi.fmu`) recomputes it at instantiation from the input file in ``resources/``;
+the instantiation token (:func:`token`, the FMI 2 GUID) is a hash of that list, so an XML, a
+binary and resources that do not belong together are refused.
+
+* value reference 0: ``time`` (FMI 3 only: the independent variable);
+* inputs, in MoorDyn's coupled-DOF order (:class:`pymoorfem.system.dofmap.CoupledLayout`: bodies,
+  then points, each in file order): positions ``body<i>_x, _y, _z, _roll, _pitch, _yaw`` (m, rad;
+  start = the file's values) and ``point<j>_x, _y, _z``; then the velocities ``body<i>_vx …
+  _vyaw``, ``point<j>_vx …`` (start 0);
+* outputs: the load of the mooring on each coupled DOF, ``body<i>_fx, _fy, _fz, _mroll, _mpitch,
+  _myaw``, ``point<j>_fx, _fy, _fz`` (N, N·m, global frame), then ``line<k>_fairlead_tension`` and
+  ``line<k>_anchor_tension`` for every line (N);
+* parameters: every pymoorfem option of the option table (:data:`pymoorfem.io.options.OPTIONS`,
+  dialect ``pymoorfem``), start = the file's value or the table default, checked with the table's
+  own range check when set (:func:`check_parameter`).  ``pmf_material`` is a String parameter.
+
+:class:`Layout` holds the value-reference tables the binary derives from the list.
+"""
+from __future__ import annotations
+
+import enum
+import hashlib
+import itertools
+import math
+import uuid
+from dataclasses import dataclass
+from typing import Any
+
+from pymoorfem.errors import UnsupportedFeatureError
+from pymoorfem.io.model import Model, RodKind
+from pymoorfem.io.options import OPTIONS, Dialect, Material, OptionSpec, OptionType
+from pymoorfem.system.dofmap import CoupledLayout
+
+__all__ = ["Causality", "Variable", "VarKind", "variables", "coupled_dof_names", "parameter_specs", "token",
+           "Layout", "check_parameter", "option_value"]
+
+
+class Causality(str, enum.Enum):
+    INDEPENDENT = "independent"
+    INPUT = "input"
+    OUTPUT = "output"
+    PARAMETER = "parameter"
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One FMU variable.
+
+    ``type`` is ``"Real"``, ``"Integer"`` or ``"String"`` (FMI 3: Float64, Int32, String).
+    ``role`` says where the value lives: ``"time"``, ``"x"`` / ``"xd"`` (coupled position /
+    velocity ``index``), ``"f"`` (load ``index``), ``"fairlead"`` / ``"anchor"`` (line ``index``,
+    0-based) or ``"option"`` (the option ``option``).
+    """
+
+    name: str
+    vr: int
+    type: str
+    causality: Causality
+    variability: str
+    start: Any
+    unit: str | None
+    description: str
+    role: str
+    index: int = -1
+    option: str | None = None
+
+    @property
+    def initial(self) -> str | None:
+        if self.causality is Causality.OUTPUT:
+            return "calculated"
+        if self.causality is Causality.PARAMETER:
+            return "exact"
+        return None
+
+
+_BODY_POS = (("x", "m", "surge position"), ("y", "m", "sway position"), ("z", "m", "heave position"),
+             ("roll", "rad", "roll angle"), ("pitch", "rad", "pitch angle"), ("yaw", "rad", "yaw angle"))
+_BODY_VEL = (("vx", "m/s", "surge velocity"), ("vy", "m/s", "sway velocity"), ("vz", "m/s", "heave velocity"),
+             ("vroll", "rad/s", "roll rate"), ("vpitch", "rad/s", "pitch rate"), ("vyaw", "rad/s", "yaw rate"))
+_BODY_LOAD = (("fx", "N", "force x"), ("fy", "N", "force y"), ("fz", "N", "force z"),
+              ("mroll", "N.m", "moment about x"), ("mpitch", "N.m", "moment about y"),
+              ("myaw", "N.m", "moment about z"))
+_UNITS = {"m": "m", "s": "s", "-": None}
+
+
+def _coupled_objects(model: Model) -> list[tuple[str, int, tuple[float, ...]]]:
+    """(prefix, number of DOFs, start positions) of each coupled object, in MoorDyn's DOF order
+    (:class:`pymoorfem.system.dofmap.CoupledLayout`)."""
+    for r in model.rods:
+        if r.kind in (RodKind.COUPLED, RodKind.COUPLED_PINNED):
+            raise UnsupportedFeatureError("coupled rods in an FMU", model.path, r.line,
+                                          detail=f"rod {r.id} is {r.kind.value}")
+    return [(f"{o.kind.value}{o.id}", o.size, o.start) for o in CoupledLayout.from_model(model).objects]
+
+
+def coupled_dof_names(model: Model) -> list[str]:
+    """The position input names, in coupled-DOF order (``body1_x`` … ``point6_z``)."""
+    return CoupledLayout.from_model(model).names
+
+
+def parameter_specs() -> tuple[OptionSpec, ...]:
+    """The options exposed as FMU parameters: pymoorfem's own rows of the option table."""
+    return tuple(s for s in OPTIONS if s.dialect is Dialect.PYMOORFEM)
+
+
+def _option_start(spec: OptionSpec, value) -> Any:
+    if spec.kind is OptionType.MATERIAL:
+        return value.value if isinstance(value, Material) else str(value)
+    if spec.kind is OptionType.INT:
+        return int(value)
+    if spec.kind is OptionType.FLOAT:
+        return float(value)
+    return str(value)
+
+
+_FMI_TYPE = {OptionType.INT: "Integer", OptionType.FLOAT: "Real", OptionType.MATERIAL: "String",
+             OptionType.STRING: "String"}
+
+
+def variables(model: Model) -> tuple[Variable, ...]:
+    """Every variable of the FMU of ``model``, ordered by value reference (vr 0 is ``time``)."""
+    objs = _coupled_objects(model)
+    out = [Variable("time", 0, "Real", Causality.INDEPENDENT, "continuous", None, "s",
+                    "simulation time", "time")]
+    vr = itertools.count(1)
+    dof = 0
+    for prefix, n, start in objs:
+        for j in range(n):
+            name, unit, what = _BODY_POS[j]
+            out.append(Variable(f"{prefix}_{name}", next(vr), "Real", Causality.INPUT, "continuous",
+                                start[j], unit, f"{prefix} {what} (global frame)", "x", dof))
+            dof += 1
+    dof = 0
+    for prefix, n, _ in objs:
+        for j in range(n):
+            name, unit, what = _BODY_VEL[j]
+            out.append(Variable(f"{prefix}_{name}", next(vr), "Real", Causality.INPUT, "continuous",
+                                0.0, unit, f"{prefix} {what} (global frame)", "xd", dof))
+            dof += 1
+    dof = 0
+    for prefix, n, _ in objs:
+        for j in range(n):
+            name, unit, what = _BODY_LOAD[j]
+            out.append(Variable(f"{prefix}_{name}", next(vr), "Real", Causality.OUTPUT, "continuous",
+                                None, unit, f"mooring load on {prefix}: {what} (global frame)", "f", dof))
+            dof += 1
+    for k, line in enumerate(model.lines):
+        out.append(Variable(f"line{line.id}_fairlead_tension", next(vr), "Real", Causality.OUTPUT,
+                            "continuous", None, "N", f"line {line.id} tension at end B (fairlead)",
+                            "fairlead", k))
+    for k, line in enumerate(model.lines):
+        out.append(Variable(f"line{line.id}_anchor_tension", next(vr), "Real", Causality.OUTPUT,
+                            "continuous", None, "N", f"line {line.id} tension at end A (anchor)",
+                            "anchor", k))
+    for spec in parameter_specs():
+        out.append(Variable(spec.name, next(vr), _FMI_TYPE[spec.kind], Causality.PARAMETER, "fixed",
+                            _option_start(spec, model.options[spec.name]), _UNITS.get(spec.unit),
+                            spec.doc, "option", option=spec.name))
+    return tuple(out)
+
+
+def token(model_identifier: str, fmi_version: int, variables_: tuple[Variable, ...]) -> str:
+    """The FMI 2 GUID / FMI 3 instantiation token: a hash of everything the binary relies on."""
+    h = hashlib.sha256(f"pymoorfem-fmu/1|{model_identifier}|{int(fmi_version)}".encode())
+    for v in variables_:
+        h.update(f"\n{v.vr}|{v.name}|{v.type}|{v.causality.value}|{v.variability}|{v.start!r}".encode())
+    return "{" + str(uuid.UUID(bytes=h.digest()[:16], version=4)) + "}"
+
+
+class VarKind(enum.IntEnum):
+    """Where a value reference's value goes, for the fast paths of get/set."""
+
+    TIME = 0
+    INPUT = 1
+    OUTPUT = 2
+    PARAMETER = 3
+
+
+class Layout:
+    """Per-FMU constants: the variables and the value-reference tables derived from them.
+
+    The values of an instance are one list indexed by value reference: ``[0]`` time, then
+    ``[x0:xd0]`` the coupled positions, ``[xd0:f0]`` the velocities, ``[f0:fair0]`` the loads,
+    ``[fair0:anch0]`` the fairlead tensions, ``[anch0:anch0 + nlines]`` the anchor tensions, then
+    the parameters.
+    """
+
+    def __init__(self, model: Model, model_identifier: str, fmi_version: int):
+        self.model = model
+        self.variables = variables(model)
+        self.token = token(model_identifier, fmi_version, self.variables)
+        vs = self.variables
+        if any(v.vr != i for i, v in enumerate(vs)):
+            raise RuntimeError("FMU variables must be numbered 0, 1, 2, ... in order")
+        self.n = sum(1 for v in vs if v.role == "x")
+        self.nlines = len(model.lines)
+        self.x0 = 1
+        self.xd0 = 1 + self.n
+        self.f0 = 1 + 2 * self.n
+        self.fair0 = 1 + 3 * self.n
+        self.anch0 = self.fair0 + self.nlines
+        self.nvr = len(vs)
+        self.type = [v.type for v in vs]
+        self.kind = [VarKind.TIME if v.role == "time" else
+                     VarKind.INPUT if v.causality is Causality.INPUT else
+                     VarKind.OUTPUT if v.causality is Causality.OUTPUT else VarKind.PARAMETER for v in vs]
+        self.starts = [0.0 if v.start is None else v.start for v in vs]
+        self.by_type = {t: frozenset(v.vr for v in vs if v.type == t) for t in ("Real", "Integer", "String")}
+        self.inputs = frozenset(v.vr for v in vs if v.causality is Causality.INPUT)
+        self.outputs = frozenset(v.vr for v in vs if v.causality is Causality.OUTPUT)
+        self.params = [v for v in vs if v.role == "option"]
+        self.spec = {s.name: s for s in parameter_specs()}
+        self.file_values = {v.option: v.start for v in self.params}
+
+
+def check_parameter(var: Variable, value):
+    """``value`` for parameter ``var`` as stored, after the option table's own check; ValueError
+    naming the parameter and what was expected otherwise."""
+    spec = next(s for s in parameter_specs() if s.name == var.option)
+    if spec.kind is OptionType.MATERIAL:
+        try:
+            return Material(str(value).lower()).value
+        except ValueError:
+            raise ValueError(f"invalid {var.name} = {value!r}: expected "
+                             f"{' or '.join(m.value for m in Material)}") from None
+    if spec.kind is OptionType.FLOAT and not math.isfinite(value):
+        raise ValueError(f"invalid {var.name} = {value!r}: expected a finite number")
+    if spec.check is not None:
+        problem = spec.check(value)
+        if problem is not None:
+            raise ValueError(f"invalid {var.name} = {value!r}: expected {problem}")
+    return value
+
+
+def option_value(spec: OptionSpec, value):
+    """The Python value handed to the backend's ``SetOption`` (as :class:`~pymoorfem.io.options.Options`
+    would give it)."""
+    return Material(value) if spec.kind is OptionType.MATERIAL else value
