@@ -54,11 +54,13 @@
 #endif
 
 /* __PRETTY_FUNC_NAME__: the full signature of the enclosing function, as a
- * string (the compiler's decorated name: argument types, C++ scope). */
+ * string (the compiler's decorated name: C++ scope and argument types).  C has
+ * no decorated names: there it is the plain name, as GCC's __PRETTY_FUNCTION__
+ * is in C (spelled __func__ here so that -pedantic C stays quiet). */
 #ifndef __PRETTY_FUNC_NAME__
 #  ifdef _MSC_VER
 #    define __PRETTY_FUNC_NAME__ __FUNCSIG__
-#  elif defined(__GNUC__) || defined(__clang__)
+#  elif defined(__cplusplus) && (defined(__GNUC__) || defined(__clang__))
 #    define __PRETTY_FUNC_NAME__ __PRETTY_FUNCTION__
 #  else
 #    define __PRETTY_FUNC_NAME__ __func__
