@@ -37,6 +37,7 @@ How the library is put together
 """
 from __future__ import annotations
 
+import argparse
 import contextlib
 import io
 import os
@@ -49,10 +50,12 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
+import cffi
+
 from pymoorfem.abi.handles import C_TYPE
 
-__all__ = ["build_capi", "parse_prototypes", "Prototype", "CAPI_SOURCE_DIR", "HEADERS",
-           "EXTENSION_MODULE", "SONAME"]
+__all__ = ["build_capi", "compile_embedded", "c_string", "parse_prototypes", "Prototype", "CAPI_SOURCE_DIR",
+           "HEADERS", "EXTENSION_MODULE", "SONAME"]
 
 
 def _capi_source_dir() -> Path:
@@ -148,7 +151,8 @@ def _error_return(proto: Prototype) -> str:
     return "return MOORDYN_UNHANDLED_ERROR;"
 
 
-def _c_string(s: str) -> str:
+def c_string(s: str) -> str:
+    """``s`` as a C string literal."""
     return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
@@ -159,7 +163,7 @@ def _c_source(protos: list[Prototype], default_python: str) -> str:
         '#include "MoorDyn.h"',
         '#define EMB_PRODUCT "pymoorfem libmoordyn"',
         '#define EMB_PYTHON_ENV "PYMOORFEM_PYTHON"',
-        f"static const char EMB_DEFAULT_PYTHON[] = {_c_string(default_python)};",
+        f"static const char EMB_DEFAULT_PYTHON[] = {c_string(default_python)};",
         '#include "embed_common.c"',
         "",
         "/* cffi's extern \"Python\" callbacks are static: declare them before use */",
@@ -216,6 +220,42 @@ def _python_link_flags() -> tuple[list[str], list[str]]:
     return includes, link
 
 
+def compile_embedded(ffi, module: str, output: Path, include_dirs, *, soname: str | None = None,
+                     cc: str | None = None, verbose: bool = False, keep_c: Path | None = None) -> Path:
+    """Emit the C code of the embedding ``ffi`` (module ``module``) and compile it into ``output``.
+
+    The flags are those of ``embedding.md`` §1.2: ``-fvisibility=hidden`` (only ``DECLDIR`` exports
+    leave), libpython with its rpath, ``-Wl,-z,nodelete`` (hosts dlclose us while Python keeps our
+    module), ``-Wl,-z,defs``, and the SONAME when given.  ``output`` is replaced atomically (a
+    process may have the old file mapped); ``keep_c`` receives a copy of the C file.
+    """
+    includes, link = _python_link_flags()
+    compiler = (cc or os.environ.get("CC") or "cc").split()
+    output.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="pymoorfem-embed-") as tmp:
+        c_file = Path(tmp) / f"{module}.c"
+        with contextlib.redirect_stdout(io.StringIO()):   # cffi prints "generating ..."
+            ffi.emit_c_code(str(c_file))
+        built = Path(tmp) / output.name
+        cmd = [*compiler, "-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-Wall", "-Wno-unused-function",
+               *includes, *(f"-I{d}" for d in include_dirs), str(c_file), "-o", str(built), *link,
+               "-ldl", "-lpthread", "-lm", "-Wl,-z,nodelete", "-Wl,-z,defs"]
+        if soname:
+            cmd.append(f"-Wl,-soname,{soname}")
+        if verbose:
+            print(" ".join(cmd), file=sys.stderr)
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise RuntimeError(f"compiling {output.name} failed ({' '.join(cmd)}):\n{proc.stderr}")
+        if keep_c is not None:
+            keep_c.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(c_file, keep_c)
+        staged = output.with_name(output.name + ".tmp")
+        shutil.copy2(built, staged)
+        os.replace(staged, output)
+    return output
+
+
 def build_capi(out_dir: str | os.PathLike, *, python: str | None = None, cc: str | None = None,
                source_dir: str | os.PathLike | None = None, keep_c: bool = False,
                verbose: bool = False) -> Path:
@@ -242,8 +282,6 @@ def build_capi(out_dir: str | os.PathLike, *, python: str | None = None, cc: str
     pathlib.Path
         The path of ``out_dir/lib/libmoordyn.so.2``.
     """
-    import cffi
-
     if not sys.platform.startswith("linux"):
         raise RuntimeError("build_capi currently targets Linux (ELF shared object)")
     src = Path(source_dir) if source_dir is not None else CAPI_SOURCE_DIR
@@ -258,32 +296,10 @@ def build_capi(out_dir: str | os.PathLike, *, python: str | None = None, cc: str
     ffi.set_source(EXTENSION_MODULE, _c_source(protos, default_python))
     ffi.embedding_init_code(_init_code(protos, str(Path(__file__).resolve().parents[2])))
 
-    includes, link = _python_link_flags()
-    compiler = (cc or os.environ.get("CC") or "cc").split()
-    (out / "lib").mkdir(parents=True, exist_ok=True)
+    target = compile_embedded(ffi, EXTENSION_MODULE, out / "lib" / SONAME, (include_dir, src), soname=SONAME,
+                              cc=cc, verbose=verbose,
+                              keep_c=out / "src" / f"{EXTENSION_MODULE}.c" if keep_c else None)
     (out / "include").mkdir(parents=True, exist_ok=True)
-    target = out / "lib" / SONAME
-    with tempfile.TemporaryDirectory(prefix="pymoorfem-capi-") as tmp:
-        c_file = Path(tmp) / f"{EXTENSION_MODULE}.c"
-        with contextlib.redirect_stdout(io.StringIO()):   # cffi prints "generating ..."
-            ffi.emit_c_code(str(c_file))
-        tmp_lib = Path(tmp) / SONAME
-        cmd = [*compiler, "-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-Wall",
-               "-Wno-unused-function", *includes, f"-I{include_dir}", f"-I{src}",
-               str(c_file), "-o", str(tmp_lib), *link, "-ldl", "-lpthread", "-lm",
-               "-Wl,-z,nodelete", "-Wl,-z,defs", f"-Wl,-soname,{SONAME}"]
-        if verbose:
-            print(" ".join(cmd), file=sys.stderr)
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-        if proc.returncode != 0:
-            raise RuntimeError(f"compiling {SONAME} failed ({' '.join(cmd)}):\n{proc.stderr}")
-        if keep_c:
-            (out / "src").mkdir(exist_ok=True)
-            shutil.copy2(c_file, out / "src" / c_file.name)
-        # replace atomically: a process may have the old file mapped
-        staged = target.with_name(target.name + ".tmp")
-        shutil.copy2(tmp_lib, staged)
-        os.replace(staged, target)
     link_name = out / "lib" / "libmoordyn.so"
     if link_name.is_symlink() or link_name.exists():
         link_name.unlink()
@@ -295,8 +311,6 @@ def build_capi(out_dir: str | os.PathLike, *, python: str | None = None, cc: str
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m pymoorfem.abi.capi_build --out DIR``: build the library (see :func:`build_capi`)."""
-    import argparse
-
     ap = argparse.ArgumentParser(prog="python -m pymoorfem.abi.capi_build", description=__doc__.splitlines()[0])
     ap.add_argument("--out", required=True, help="output directory (lib/ and include/ are created)")
     ap.add_argument("--python", help="interpreter to bake in (default: this one)")

@@ -32,23 +32,24 @@ How the binary is put together (the recipe of ``embedding.md`` and :mod:`pymoorf
 """
 from __future__ import annotations
 
-import contextlib
+import argparse
 import datetime
-import io
 import os
 import re
-import shutil
-import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
-from pymoorfem.abi.capi_build import CAPI_SOURCE_DIR, _c_string, _python_link_flags
+import cffi
+
+from pymoorfem import __version__
+from pymoorfem.abi.capi_build import CAPI_SOURCE_DIR, c_string, compile_embedded
 from pymoorfem.abi.fmu import LOG_CATEGORIES
 from pymoorfem.abi.fmu_variables import Causality, token, variables
 from pymoorfem.io.model import Model
+from pymoorfem.io.moordyn_input import read
 
 __all__ = ["build_fmu", "model_description", "referenced_files", "model_identifier_for", "c_source",
            "FMU_SOURCE_DIR", "FMI_HEADERS_DIR", "PLATFORM_DIR"]
@@ -126,31 +127,9 @@ def _units(vs) -> list[str]:
     return sorted({v.unit for v in vs if v.unit}, key=lambda u: list(_UNIT_BASE).index(u))
 
 
-def model_description(model: Model, model_identifier: str, fmi_version: int,
-                      step_size: float | None = None) -> str:
-    """The text of ``modelDescription.xml`` (FMI 2.0 or 3.0) for ``model``."""
-    import pymoorfem
-
-    if fmi_version not in (2, 3):
-        raise ValueError(f"fmi_version must be 2 or 3, got {fmi_version!r}")
-    vs = variables(model)
-    tok = token(model_identifier, fmi_version, vs)
-    stamp = os.environ.get("SOURCE_DATE_EPOCH")
-    now = (datetime.datetime.fromtimestamp(int(stamp), datetime.timezone.utc) if stamp
-           else datetime.datetime.now(datetime.timezone.utc))
-    version = getattr(pymoorfem, "__version__", "0")
-    root = ET.Element("fmiModelDescription", {
-        "fmiVersion": "2.0" if fmi_version == 2 else "3.0",
-        "modelName": model_identifier,
-        ("guid" if fmi_version == 2 else "instantiationToken"): tok,
-        "description": f"pymoorfem finite-strain mooring system of {Path(model.path).name}"
-                       + (f": {model.title}" if model.title else ""),
-        "generationTool": f"pymoorfem {version}",
-        "generationDateAndTime": now.strftime("%Y-%m-%dT%H:%M:%SZ"),
-        "variableNamingConvention": "flat",
-    })
+def _cosimulation(root: ET.Element, model_identifier: str, fmi_version: int) -> None:
+    """The ``CoSimulation`` element: what the binary can do (FMU states yes, derivatives no)."""
     if fmi_version == 2:
-        root.set("numberOfEventIndicators", "0")
         ET.SubElement(root, "CoSimulation", {
             "modelIdentifier": model_identifier, "needsExecutionTool": "true",
             "canHandleVariableCommunicationStepSize": "true", "canInterpolateInputs": "false",
@@ -167,19 +146,11 @@ def model_description(model: Model, model_identifier: str, fmi_version: int,
             "maxOutputDerivativeOrder": "0", "providesIntermediateUpdate": "false",
             "mightReturnEarlyFromDoStep": "false", "canReturnEarlyAfterIntermediateUpdate": "false",
             "canHandleVariableCommunicationStepSize": "true", "hasEventMode": "false"})
-    units = ET.SubElement(root, "UnitDefinitions")
-    for u in _units(vs):
-        unit = ET.SubElement(units, "Unit", {"name": u})
-        ET.SubElement(unit, "BaseUnit", {k: str(e) for k, e in _UNIT_BASE[u].items()})
-    cats = ET.SubElement(root, "LogCategories")
-    for name, doc in LOG_CATEGORIES.items():
-        ET.SubElement(cats, "Category", {"name": name, "description": doc})
-    if step_size is None:
-        dtm = model.options["dtM"]
-        step_size = max(dtm, 0.01) if dtm else 0.01
-    ET.SubElement(root, "DefaultExperiment", {"startTime": "0.0", "stepSize": _fmt(float(step_size))})
+
+
+def _model_variables(root: ET.Element, listed, fmi_version: int) -> None:
+    """The ``ModelVariables`` element (FMI 2 ``ScalarVariable``s, FMI 3 typed elements)."""
     mv = ET.SubElement(root, "ModelVariables")
-    listed = [v for v in vs if fmi_version == 3 or v.role != "time"]
     for v in listed:
         attrs = {"name": v.name, "valueReference": str(v.vr), "description": v.description,
                  "causality": v.causality.value, "variability": v.variability}
@@ -202,11 +173,15 @@ def model_description(model: Model, model_identifier: str, fmi_version: int,
             el = ET.SubElement(mv, tag, attrs)
             if v.type == "String" and v.start is not None:
                 ET.SubElement(el, "Start", {"value": str(v.start)})
+
+
+def _model_structure(root: ET.Element, vs, listed, fmi_version: int) -> None:
+    """The ``ModelStructure``: every output, with no direct feedthrough (an output changes only in
+    DoStep and at initialisation)."""
     ms = ET.SubElement(root, "ModelStructure")
     outputs = [v for v in vs if v.causality is Causality.OUTPUT]
-    index = {v.vr: i + 1 for i, v in enumerate(listed)}
     if fmi_version == 2:
-        # no direct feedthrough: an output changes only in DoStep (and at initialisation)
+        index = {v.vr: i + 1 for i, v in enumerate(listed)}
         out_el = ET.SubElement(ms, "Outputs")
         for v in outputs:
             ET.SubElement(out_el, "Unknown", {"index": str(index[v.vr]), "dependencies": ""})
@@ -218,6 +193,45 @@ def model_description(model: Model, model_identifier: str, fmi_version: int,
             ET.SubElement(ms, "Output", {"valueReference": str(v.vr), "dependencies": ""})
         for v in outputs:
             ET.SubElement(ms, "InitialUnknown", {"valueReference": str(v.vr)})
+
+
+def model_description(model: Model, model_identifier: str, fmi_version: int,
+                      step_size: float | None = None) -> str:
+    """The text of ``modelDescription.xml`` (FMI 2.0 or 3.0) for ``model``."""
+    if fmi_version not in (2, 3):
+        raise ValueError(f"fmi_version must be 2 or 3, got {fmi_version!r}")
+    vs = variables(model)
+    tok = token(model_identifier, fmi_version, vs)
+    stamp = os.environ.get("SOURCE_DATE_EPOCH")
+    now = (datetime.datetime.fromtimestamp(int(stamp), datetime.timezone.utc) if stamp
+           else datetime.datetime.now(datetime.timezone.utc))
+    root = ET.Element("fmiModelDescription", {
+        "fmiVersion": "2.0" if fmi_version == 2 else "3.0",
+        "modelName": model_identifier,
+        ("guid" if fmi_version == 2 else "instantiationToken"): tok,
+        "description": f"pymoorfem finite-strain mooring system of {Path(model.path).name}"
+                       + (f": {model.title}" if model.title else ""),
+        "generationTool": f"pymoorfem {__version__}",
+        "generationDateAndTime": now.strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "variableNamingConvention": "flat",
+    })
+    if fmi_version == 2:
+        root.set("numberOfEventIndicators", "0")
+    _cosimulation(root, model_identifier, fmi_version)
+    units = ET.SubElement(root, "UnitDefinitions")
+    for u in _units(vs):
+        unit = ET.SubElement(units, "Unit", {"name": u})
+        ET.SubElement(unit, "BaseUnit", {k: str(e) for k, e in _UNIT_BASE[u].items()})
+    cats = ET.SubElement(root, "LogCategories")
+    for name, doc in LOG_CATEGORIES.items():
+        ET.SubElement(cats, "Category", {"name": name, "description": doc})
+    if step_size is None:
+        dtm = model.options["dtM"]
+        step_size = max(dtm, 0.01) if dtm else 0.01
+    ET.SubElement(root, "DefaultExperiment", {"startTime": "0.0", "stepSize": _fmt(float(step_size))})
+    listed = [v for v in vs if fmi_version == 3 or v.role != "time"]
+    _model_variables(root, listed, fmi_version)
+    _model_structure(root, vs, listed, fmi_version)
     ET.indent(root, "  ")
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
@@ -290,10 +304,10 @@ def c_source(fmi_version: int, model_identifier: str, default_python: str) -> st
         f"/* generated by pymoorfem.abi.fmu_build: FMI {fmi_version}.0 CS exports of {model_identifier} */",
         f'#include "fmi{fmi_version}Functions.h"',
         f"#define PMF_FMI_VERSION {fmi_version}",
-        f"#define EMB_PRODUCT {_c_string('pymoorfem FMU ' + model_identifier)}",
+        f"#define EMB_PRODUCT {c_string('pymoorfem FMU ' + model_identifier)}",
         '#define EMB_PYTHON_ENV "PYMOORFEM_PYTHON"',
-        f"static const char EMB_DEFAULT_PYTHON[] = {_c_string(default_python)};",
-        f"static const char PMF_MODEL_IDENTIFIER[] = {_c_string(model_identifier)};",
+        f"static const char EMB_DEFAULT_PYTHON[] = {c_string(default_python)};",
+        f"static const char PMF_MODEL_IDENTIFIER[] = {c_string(model_identifier)};",
         '#include "embed_common.c"',
         '#include "fmu_common.c"',
         "",
@@ -329,8 +343,6 @@ _fmu.bind(ffi, lib, fmi_version={fmi_version}, model_identifier={model_identifie
 
 def _compile_binary(out: Path, fmi_version: int, model_identifier: str, tok: str, input_name: str,
                     python: str, cc: str | None, verbose: bool, keep_c: Path | None) -> Path:
-    import cffi
-
     module = f"_pmf_fmu{fmi_version}_{model_identifier}"
     ffi = cffi.FFI()
     ffi.embedding_api("")
@@ -338,24 +350,8 @@ def _compile_binary(out: Path, fmi_version: int, model_identifier: str, tok: str
     ffi.cdef(_CDEF_STRUCT + 'extern "Python" {\n' + "\n".join(decls) + "\n}\n")
     ffi.set_source(module, c_source(fmi_version, model_identifier, python))
     ffi.embedding_init_code(_init_code(module, fmi_version, model_identifier, tok, input_name))
-    includes, link = _python_link_flags()
-    compiler = (cc or os.environ.get("CC") or "cc").split()
-    with tempfile.TemporaryDirectory(prefix="pymoorfem-fmu-") as tmp:
-        c_file = Path(tmp) / f"{module}.c"
-        with contextlib.redirect_stdout(io.StringIO()):
-            ffi.emit_c_code(str(c_file))
-        cmd = [*compiler, "-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-Wall", "-Wno-unused-function",
-               *includes, f"-I{FMI_HEADERS_DIR}", f"-I{FMU_SOURCE_DIR}", f"-I{CAPI_SOURCE_DIR}",
-               str(c_file), "-o", str(out), *link, "-ldl", "-lpthread", "-lm",
-               "-Wl,-z,nodelete", "-Wl,-z,defs"]
-        if verbose:
-            print(" ".join(cmd), file=sys.stderr)
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-        if proc.returncode != 0:
-            raise RuntimeError(f"compiling the FMU binary failed ({' '.join(cmd)}):\n{proc.stderr}")
-        if keep_c is not None:
-            shutil.copy2(c_file, keep_c)
-    return out
+    return compile_embedded(ffi, module, out, (FMI_HEADERS_DIR, FMU_SOURCE_DIR, CAPI_SOURCE_DIR), cc=cc,
+                            verbose=verbose, keep_c=keep_c)
 
 
 # ================================================================================ entry point
@@ -391,8 +387,6 @@ def build_fmu(input_path: str | os.PathLike, output_fmu: str | os.PathLike, fmi_
     pathlib.Path
         ``output_fmu``.
     """
-    from pymoorfem.io.moordyn_input import read
-
     if fmi_version not in (2, 3):
         raise ValueError(f"fmi_version must be 2 or 3, got {fmi_version!r}")
     if not sys.platform.startswith("linux"):
@@ -426,8 +420,6 @@ def build_fmu(input_path: str | os.PathLike, output_fmu: str | os.PathLike, fmi_
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m pymoorfem.abi.fmu_build INPUT -o NAME.fmu [--fmi 2|3]``."""
-    import argparse
-
     ap = argparse.ArgumentParser(prog="python -m pymoorfem.abi.fmu_build", description=__doc__.splitlines()[0])
     ap.add_argument("input", help="MoorDyn input file")
     ap.add_argument("-o", "--output", required=True, help="FMU file to write")

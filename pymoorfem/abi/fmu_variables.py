@@ -121,33 +121,30 @@ _FMI_TYPE = {OptionType.INT: "Integer", OptionType.FLOAT: "Real", OptionType.MAT
              OptionType.STRING: "String"}
 
 
+def _dof_variables(objs, table, role: str, vr) -> list[Variable]:
+    """One Real variable per coupled DOF: positions (``role`` "x", start = the file's value),
+    velocities ("xd", start 0) or loads ("f", outputs)."""
+    out, dof = [], 0
+    causality = Causality.OUTPUT if role == "f" else Causality.INPUT
+    for prefix, n, start in objs:
+        for j in range(n):
+            name, unit, what = table[j]
+            value = start[j] if role == "x" else 0.0 if role == "xd" else None
+            text = f"mooring load on {prefix}: {what}" if role == "f" else f"{prefix} {what}"
+            out.append(Variable(f"{prefix}_{name}", next(vr), "Real", causality, "continuous", value, unit,
+                                f"{text} (global frame)", role, dof))
+            dof += 1
+    return out
+
+
 def variables(model: Model) -> tuple[Variable, ...]:
     """Every variable of the FMU of ``model``, ordered by value reference (vr 0 is ``time``)."""
     objs = _coupled_objects(model)
     out = [Variable("time", 0, "Real", Causality.INDEPENDENT, "continuous", None, "s",
                     "simulation time", "time")]
     vr = itertools.count(1)
-    dof = 0
-    for prefix, n, start in objs:
-        for j in range(n):
-            name, unit, what = _BODY_POS[j]
-            out.append(Variable(f"{prefix}_{name}", next(vr), "Real", Causality.INPUT, "continuous",
-                                start[j], unit, f"{prefix} {what} (global frame)", "x", dof))
-            dof += 1
-    dof = 0
-    for prefix, n, _ in objs:
-        for j in range(n):
-            name, unit, what = _BODY_VEL[j]
-            out.append(Variable(f"{prefix}_{name}", next(vr), "Real", Causality.INPUT, "continuous",
-                                0.0, unit, f"{prefix} {what} (global frame)", "xd", dof))
-            dof += 1
-    dof = 0
-    for prefix, n, _ in objs:
-        for j in range(n):
-            name, unit, what = _BODY_LOAD[j]
-            out.append(Variable(f"{prefix}_{name}", next(vr), "Real", Causality.OUTPUT, "continuous",
-                                None, unit, f"mooring load on {prefix}: {what} (global frame)", "f", dof))
-            dof += 1
+    for table, role in ((_BODY_POS, "x"), (_BODY_VEL, "xd"), (_BODY_LOAD, "f")):
+        out += _dof_variables(objs, table, role, vr)
     for k, line in enumerate(model.lines):
         out.append(Variable(f"line{line.id}_fairlead_tension", next(vr), "Real", Causality.OUTPUT,
                             "continuous", None, "N", f"line {line.id} tension at end B (fairlead)",
