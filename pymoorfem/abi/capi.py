@@ -188,7 +188,10 @@ class Binding:
         owner, report, CData = self.registry.owner, self.report, self.ffi.CData
 
         def on_error(exc, args):
-            system = owner(args[0]) if args and isinstance(args[0], CData) else None
+            try:
+                system = owner(args[0]) if args and isinstance(args[0], CData) else None
+            except Exception:
+                system = None
             code = report(cname, exc, system)
             return code if is_code else error
 

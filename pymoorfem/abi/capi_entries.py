@@ -87,39 +87,39 @@ def _flag(value) -> int:
     return 1 if value else 0
 
 
-def scalar(kind: Kind, backend: str, convert: Callable, node: bool = False) -> EntryPoint:
+def _scalar(kind: Kind, backend: str, convert: Callable, node: bool = False) -> EntryPoint:
     return EntryPoint(kind, backend, Shape.SCALAR, convert, node=node)
 
 
-def vector(kind: Kind, backend: str, n: int, node: bool = False) -> EntryPoint:
+def _vector(kind: Kind, backend: str, n: int, node: bool = False) -> EntryPoint:
     return EntryPoint(kind, backend, Shape.VECTOR, size=n, node=node)
 
 
-def matrix(kind: Kind, backend: str, k: int, node: bool = False) -> EntryPoint:
+def _matrix(kind: Kind, backend: str, k: int, node: bool = False) -> EntryPoint:
     return EntryPoint(kind, backend, Shape.MATRIX, size=k * k, node=node)
 
 
-def setter(kind: Kind, backend: str, convert: Callable) -> EntryPoint:
+def _setter(kind: Kind, backend: str, convert: Callable) -> EntryPoint:
     return EntryPoint(kind, backend, Shape.SETTER, convert)
 
 
-def text(kind: Kind, backend: str) -> EntryPoint:
+def _text(kind: Kind, backend: str) -> EntryPoint:
     return EntryPoint(kind, backend, Shape.TEXT)
 
 
-def count(child: Kind) -> EntryPoint:
+def _count(child: Kind) -> EntryPoint:
     return EntryPoint(Kind.SYSTEM, COUNTER[child], Shape.COUNT, child=child)
 
 
-def child(kind: Kind) -> EntryPoint:
+def _child(kind: Kind) -> EntryPoint:
     return EntryPoint(Kind.SYSTEM, GETTER[kind], Shape.CHILD, child=kind)
 
 
-def segments(kind: Kind) -> EntryPoint:
+def _segments(kind: Kind) -> EntryPoint:
     return EntryPoint(kind, SEGMENTS[kind], Shape.SEGMENTS)
 
 
-def custom(kind: Kind | None, backend: str | None, method: str) -> EntryPoint:
+def _custom(kind: Kind | None, backend: str | None, method: str) -> EntryPoint:
     return EntryPoint(kind, backend, Shape.CUSTOM, method=method)
 
 
@@ -129,128 +129,128 @@ SYSTEM, LINE, POINT, BODY, ROD, WAVES, SEAFLOOR = (Kind.SYSTEM, Kind.LINE, Kind.
 #: Every forwarded C function: its handle kind, backend function and argument shape.
 ENTRY_POINTS: dict[str, EntryPoint] = {
     # ---------------------------------------------------------------- MoorDyn2.h: the system
-    "MoorDyn_Create": custom(None, "Create", "create"),
-    "MoorDyn_NCoupledDOF": custom(SYSTEM, "NCoupledDOF", "ncoupled_dof"),
-    "MoorDyn_SetVerbosity": setter(SYSTEM, "SetVerbosity", int),
-    "MoorDyn_SetLogFile": text(SYSTEM, "SetLogFile"),
-    "MoorDyn_SetLogLevel": setter(SYSTEM, "SetLogLevel", int),
-    "MoorDyn_Log": custom(SYSTEM, "Log", "log_message"),
-    "MoorDyn_Init": custom(SYSTEM, "Init", "init"),
-    "MoorDyn_Init_NoIC": custom(SYSTEM, "Init_NoIC", "init_no_ic"),
-    "MoorDyn_Step": custom(SYSTEM, "Step", "step"),
-    "MoorDyn_Close": custom(SYSTEM, "Close", "close"),
-    "MoorDyn_GetWaves": child(WAVES),
-    "MoorDyn_GetSeafloor": child(SEAFLOOR),
-    "MoorDyn_ExternalWaveKinInit": scalar(SYSTEM, "ExternalWaveKinInit", int),
-    "MoorDyn_ExternalWaveKinGetN": scalar(SYSTEM, "ExternalWaveKinGetN", int),
-    "MoorDyn_ExternalWaveKinGetCoordinates": custom(SYSTEM, "ExternalWaveKinGetCoordinates",
+    "MoorDyn_Create": _custom(None, "Create", "create"),
+    "MoorDyn_NCoupledDOF": _custom(SYSTEM, "NCoupledDOF", "ncoupled_dof"),
+    "MoorDyn_SetVerbosity": _setter(SYSTEM, "SetVerbosity", int),
+    "MoorDyn_SetLogFile": _text(SYSTEM, "SetLogFile"),
+    "MoorDyn_SetLogLevel": _setter(SYSTEM, "SetLogLevel", int),
+    "MoorDyn_Log": _custom(SYSTEM, "Log", "log_message"),
+    "MoorDyn_Init": _custom(SYSTEM, "Init", "init"),
+    "MoorDyn_Init_NoIC": _custom(SYSTEM, "Init_NoIC", "init_no_ic"),
+    "MoorDyn_Step": _custom(SYSTEM, "Step", "step"),
+    "MoorDyn_Close": _custom(SYSTEM, "Close", "close"),
+    "MoorDyn_GetWaves": _child(WAVES),
+    "MoorDyn_GetSeafloor": _child(SEAFLOOR),
+    "MoorDyn_ExternalWaveKinInit": _scalar(SYSTEM, "ExternalWaveKinInit", int),
+    "MoorDyn_ExternalWaveKinGetN": _scalar(SYSTEM, "ExternalWaveKinGetN", int),
+    "MoorDyn_ExternalWaveKinGetCoordinates": _custom(SYSTEM, "ExternalWaveKinGetCoordinates",
                                                     "external_wavekin_coordinates"),
-    "MoorDyn_ExternalWaveKinSet": custom(SYSTEM, "ExternalWaveKinSet", "external_wavekin_set"),
-    "MoorDyn_GetNumberBodies": count(BODY),
-    "MoorDyn_GetBody": child(BODY),
-    "MoorDyn_GetNumberRods": count(ROD),
-    "MoorDyn_GetRod": child(ROD),
-    "MoorDyn_GetNumberPoints": count(POINT),
-    "MoorDyn_GetPoint": child(POINT),
-    "MoorDyn_GetNumberLines": count(LINE),
-    "MoorDyn_GetLine": child(LINE),
-    "MoorDyn_GetFASTtens": custom(SYSTEM, "GetFASTtens", "get_fast_tens"),
-    "MoorDyn_BreakLine": custom(SYSTEM, "BreakLine", "break_line"),
-    "MoorDyn_GetDt": scalar(SYSTEM, "GetDt", float),
-    "MoorDyn_SetDt": setter(SYSTEM, "SetDt", float),
-    "MoorDyn_GetCFL": scalar(SYSTEM, "GetCFL", float),
-    "MoorDyn_SetCFL": setter(SYSTEM, "SetCFL", float),
-    "MoorDyn_GetTimeScheme": custom(SYSTEM, "GetTimeScheme", "get_time_scheme"),
-    "MoorDyn_SetTimeScheme": text(SYSTEM, "SetTimeScheme"),
-    "MoorDyn_SaveState": text(SYSTEM, "SaveState"),
-    "MoorDyn_LoadState": text(SYSTEM, "LoadState"),
-    "MoorDyn_Serialize": custom(SYSTEM, "Serialize", "serialize"),
-    "MoorDyn_Deserialize": custom(SYSTEM, "Deserialize", "deserialize"),
-    "MoorDyn_Save": text(SYSTEM, "Save"),
-    "MoorDyn_Load": text(SYSTEM, "Load"),
-    "MoorDyn_SaveVTK": text(SYSTEM, "SaveVTK"),
+    "MoorDyn_ExternalWaveKinSet": _custom(SYSTEM, "ExternalWaveKinSet", "external_wavekin_set"),
+    "MoorDyn_GetNumberBodies": _count(BODY),
+    "MoorDyn_GetBody": _child(BODY),
+    "MoorDyn_GetNumberRods": _count(ROD),
+    "MoorDyn_GetRod": _child(ROD),
+    "MoorDyn_GetNumberPoints": _count(POINT),
+    "MoorDyn_GetPoint": _child(POINT),
+    "MoorDyn_GetNumberLines": _count(LINE),
+    "MoorDyn_GetLine": _child(LINE),
+    "MoorDyn_GetFASTtens": _custom(SYSTEM, "GetFASTtens", "get_fast_tens"),
+    "MoorDyn_BreakLine": _custom(SYSTEM, "BreakLine", "break_line"),
+    "MoorDyn_GetDt": _scalar(SYSTEM, "GetDt", float),
+    "MoorDyn_SetDt": _setter(SYSTEM, "SetDt", float),
+    "MoorDyn_GetCFL": _scalar(SYSTEM, "GetCFL", float),
+    "MoorDyn_SetCFL": _setter(SYSTEM, "SetCFL", float),
+    "MoorDyn_GetTimeScheme": _custom(SYSTEM, "GetTimeScheme", "get_time_scheme"),
+    "MoorDyn_SetTimeScheme": _text(SYSTEM, "SetTimeScheme"),
+    "MoorDyn_SaveState": _text(SYSTEM, "SaveState"),
+    "MoorDyn_LoadState": _text(SYSTEM, "LoadState"),
+    "MoorDyn_Serialize": _custom(SYSTEM, "Serialize", "serialize"),
+    "MoorDyn_Deserialize": _custom(SYSTEM, "Deserialize", "deserialize"),
+    "MoorDyn_Save": _text(SYSTEM, "Save"),
+    "MoorDyn_Load": _text(SYSTEM, "Load"),
+    "MoorDyn_SaveVTK": _text(SYSTEM, "SaveVTK"),
     # ---------------------------------------------------------------- Line.h
-    "MoorDyn_GetLineID": scalar(LINE, "GetLineID", int),
-    "MoorDyn_GetLineN": segments(LINE),
-    "MoorDyn_GetLineNumberNodes": scalar(LINE, "GetLineNumberNodes", int),
-    "MoorDyn_GetLineUnstretchedLength": scalar(LINE, "GetLineUnstretchedLength", float),
-    "MoorDyn_SetLineUnstretchedLength": setter(LINE, "SetLineUnstretchedLength", float),
-    "MoorDyn_SetLineUnstretchedLengthVel": setter(LINE, "SetLineUnstretchedLengthVel", float),
-    "MoorDyn_IsLineConstantEA": scalar(LINE, "IsLineConstantEA", _flag),
-    "MoorDyn_GetLineConstantEA": scalar(LINE, "GetLineConstantEA", float),
-    "MoorDyn_SetLineConstantEA": setter(LINE, "SetLineConstantEA", float),
-    "MoorDyn_IsLinePressBend": scalar(LINE, "IsLinePressBend", _flag),
-    "MoorDyn_SetLinePressBend": setter(LINE, "SetLinePressBend", bool),
-    "MoorDyn_SetLinePressInt": custom(LINE, "SetLinePressInt", "set_line_press_int"),
-    "MoorDyn_GetLineNodePos": vector(LINE, "GetLineNodePos", 3, node=True),
-    "MoorDyn_GetLineNodeVel": vector(LINE, "GetLineNodeVel", 3, node=True),
-    "MoorDyn_GetLineNodeForce": vector(LINE, "GetLineNodeForce", 3, node=True),
-    "MoorDyn_GetLineNodeTen": vector(LINE, "GetLineNodeTen", 3, node=True),
-    "MoorDyn_GetLineNodeBendStiff": vector(LINE, "GetLineNodeBendStiff", 3, node=True),
-    "MoorDyn_GetLineNodeWeight": vector(LINE, "GetLineNodeWeight", 3, node=True),
-    "MoorDyn_GetLineNodeDrag": vector(LINE, "GetLineNodeDrag", 3, node=True),
-    "MoorDyn_GetLineNodeFroudeKrilov": vector(LINE, "GetLineNodeFroudeKrilov", 3, node=True),
-    "MoorDyn_GetLineNodeSeabedForce": vector(LINE, "GetLineNodeSeabedForce", 3, node=True),
-    "MoorDyn_GetLineNodeCurv": scalar(LINE, "GetLineNodeCurv", float, node=True),
-    "MoorDyn_GetLineNodeM": matrix(LINE, "GetLineNodeM", 3, node=True),
-    "MoorDyn_GetLineFairTen": scalar(LINE, "GetLineFairTen", float),
-    "MoorDyn_GetLineMaxTen": scalar(LINE, "GetLineMaxTen", float),
-    "MoorDyn_SaveLineVTK": text(LINE, "SaveLineVTK"),
+    "MoorDyn_GetLineID": _scalar(LINE, "GetLineID", int),
+    "MoorDyn_GetLineN": _segments(LINE),
+    "MoorDyn_GetLineNumberNodes": _scalar(LINE, "GetLineNumberNodes", int),
+    "MoorDyn_GetLineUnstretchedLength": _scalar(LINE, "GetLineUnstretchedLength", float),
+    "MoorDyn_SetLineUnstretchedLength": _setter(LINE, "SetLineUnstretchedLength", float),
+    "MoorDyn_SetLineUnstretchedLengthVel": _setter(LINE, "SetLineUnstretchedLengthVel", float),
+    "MoorDyn_IsLineConstantEA": _scalar(LINE, "IsLineConstantEA", _flag),
+    "MoorDyn_GetLineConstantEA": _scalar(LINE, "GetLineConstantEA", float),
+    "MoorDyn_SetLineConstantEA": _setter(LINE, "SetLineConstantEA", float),
+    "MoorDyn_IsLinePressBend": _scalar(LINE, "IsLinePressBend", _flag),
+    "MoorDyn_SetLinePressBend": _setter(LINE, "SetLinePressBend", bool),
+    "MoorDyn_SetLinePressInt": _custom(LINE, "SetLinePressInt", "set_line_press_int"),
+    "MoorDyn_GetLineNodePos": _vector(LINE, "GetLineNodePos", 3, node=True),
+    "MoorDyn_GetLineNodeVel": _vector(LINE, "GetLineNodeVel", 3, node=True),
+    "MoorDyn_GetLineNodeForce": _vector(LINE, "GetLineNodeForce", 3, node=True),
+    "MoorDyn_GetLineNodeTen": _vector(LINE, "GetLineNodeTen", 3, node=True),
+    "MoorDyn_GetLineNodeBendStiff": _vector(LINE, "GetLineNodeBendStiff", 3, node=True),
+    "MoorDyn_GetLineNodeWeight": _vector(LINE, "GetLineNodeWeight", 3, node=True),
+    "MoorDyn_GetLineNodeDrag": _vector(LINE, "GetLineNodeDrag", 3, node=True),
+    "MoorDyn_GetLineNodeFroudeKrilov": _vector(LINE, "GetLineNodeFroudeKrilov", 3, node=True),
+    "MoorDyn_GetLineNodeSeabedForce": _vector(LINE, "GetLineNodeSeabedForce", 3, node=True),
+    "MoorDyn_GetLineNodeCurv": _scalar(LINE, "GetLineNodeCurv", float, node=True),
+    "MoorDyn_GetLineNodeM": _matrix(LINE, "GetLineNodeM", 3, node=True),
+    "MoorDyn_GetLineFairTen": _scalar(LINE, "GetLineFairTen", float),
+    "MoorDyn_GetLineMaxTen": _scalar(LINE, "GetLineMaxTen", float),
+    "MoorDyn_SaveLineVTK": _text(LINE, "SaveLineVTK"),
     # ---------------------------------------------------------------- Point.h
-    "MoorDyn_GetPointID": scalar(POINT, "GetPointID", int),
-    "MoorDyn_GetPointType": scalar(POINT, "GetPointType", int),
-    "MoorDyn_GetPointPos": vector(POINT, "GetPointPos", 3),
-    "MoorDyn_GetPointVel": vector(POINT, "GetPointVel", 3),
-    "MoorDyn_GetPointForce": vector(POINT, "GetPointForce", 3),
-    "MoorDyn_GetPointM": matrix(POINT, "GetPointM", 3),
-    "MoorDyn_GetPointNAttached": scalar(POINT, "GetPointNAttached", int),
-    "MoorDyn_GetPointAttached": custom(POINT, "GetPointAttached", "point_attached"),
-    "MoorDyn_SavePointVTK": text(POINT, "SavePointVTK"),
+    "MoorDyn_GetPointID": _scalar(POINT, "GetPointID", int),
+    "MoorDyn_GetPointType": _scalar(POINT, "GetPointType", int),
+    "MoorDyn_GetPointPos": _vector(POINT, "GetPointPos", 3),
+    "MoorDyn_GetPointVel": _vector(POINT, "GetPointVel", 3),
+    "MoorDyn_GetPointForce": _vector(POINT, "GetPointForce", 3),
+    "MoorDyn_GetPointM": _matrix(POINT, "GetPointM", 3),
+    "MoorDyn_GetPointNAttached": _scalar(POINT, "GetPointNAttached", int),
+    "MoorDyn_GetPointAttached": _custom(POINT, "GetPointAttached", "point_attached"),
+    "MoorDyn_SavePointVTK": _text(POINT, "SavePointVTK"),
     # ---------------------------------------------------------------- Body.h
-    "MoorDyn_GetBodyID": scalar(BODY, "GetBodyID", int),
-    "MoorDyn_GetBodyType": scalar(BODY, "GetBodyType", int),
-    "MoorDyn_GetBodyState": custom(BODY, "GetBodyState", "body_state"),
-    "MoorDyn_GetBodyPos": vector(BODY, "GetBodyPos", 3),
-    "MoorDyn_GetBodyAngle": vector(BODY, "GetBodyAngle", 3),
-    "MoorDyn_GetBodyVel": vector(BODY, "GetBodyVel", 3),
-    "MoorDyn_GetBodyAngVel": vector(BODY, "GetBodyAngVel", 3),
-    "MoorDyn_GetBodyForce": vector(BODY, "GetBodyForce", 6),
-    "MoorDyn_GetBodyM": matrix(BODY, "GetBodyM", 6),
-    "MoorDyn_SaveBodyVTK": text(BODY, "SaveBodyVTK"),
+    "MoorDyn_GetBodyID": _scalar(BODY, "GetBodyID", int),
+    "MoorDyn_GetBodyType": _scalar(BODY, "GetBodyType", int),
+    "MoorDyn_GetBodyState": _custom(BODY, "GetBodyState", "body_state"),
+    "MoorDyn_GetBodyPos": _vector(BODY, "GetBodyPos", 3),
+    "MoorDyn_GetBodyAngle": _vector(BODY, "GetBodyAngle", 3),
+    "MoorDyn_GetBodyVel": _vector(BODY, "GetBodyVel", 3),
+    "MoorDyn_GetBodyAngVel": _vector(BODY, "GetBodyAngVel", 3),
+    "MoorDyn_GetBodyForce": _vector(BODY, "GetBodyForce", 6),
+    "MoorDyn_GetBodyM": _matrix(BODY, "GetBodyM", 6),
+    "MoorDyn_SaveBodyVTK": _text(BODY, "SaveBodyVTK"),
     # ---------------------------------------------------------------- Rod.h
-    "MoorDyn_GetRodID": scalar(ROD, "GetRodID", int),
-    "MoorDyn_GetRodType": scalar(ROD, "GetRodType", int),
-    "MoorDyn_GetRodForce": vector(ROD, "GetRodForce", 6),
-    "MoorDyn_GetRodM": matrix(ROD, "GetRodM", 6),
-    "MoorDyn_GetRodN": segments(ROD),
-    "MoorDyn_GetRodNumberNodes": scalar(ROD, "GetRodNumberNodes", int),
-    "MoorDyn_GetRodNodePos": vector(ROD, "GetRodNodePos", 3, node=True),
-    "MoorDyn_GetRodNodeVel": vector(ROD, "GetRodNodeVel", 3, node=True),
-    "MoorDyn_SaveRodVTK": text(ROD, "SaveRodVTK"),
+    "MoorDyn_GetRodID": _scalar(ROD, "GetRodID", int),
+    "MoorDyn_GetRodType": _scalar(ROD, "GetRodType", int),
+    "MoorDyn_GetRodForce": _vector(ROD, "GetRodForce", 6),
+    "MoorDyn_GetRodM": _matrix(ROD, "GetRodM", 6),
+    "MoorDyn_GetRodN": _segments(ROD),
+    "MoorDyn_GetRodNumberNodes": _scalar(ROD, "GetRodNumberNodes", int),
+    "MoorDyn_GetRodNodePos": _vector(ROD, "GetRodNodePos", 3, node=True),
+    "MoorDyn_GetRodNodeVel": _vector(ROD, "GetRodNodeVel", 3, node=True),
+    "MoorDyn_SaveRodVTK": _text(ROD, "SaveRodVTK"),
     # ---------------------------------------------------------------- Waves.h, Seafloor.h
-    "MoorDyn_GetWavesKin": custom(WAVES, "GetWavesKin", "waves_kin"),
-    "MoorDyn_GetDepthAt": custom(SEAFLOOR, "GetDepthAt", "depth_at"),
-    "MoorDyn_GetAverageDepth": scalar(SEAFLOOR, "GetAverageDepth", float),
-    "MoorDyn_GetMinDepth": scalar(SEAFLOOR, "GetMinDepth", float),
+    "MoorDyn_GetWavesKin": _custom(WAVES, "GetWavesKin", "waves_kin"),
+    "MoorDyn_GetDepthAt": _custom(SEAFLOOR, "GetDepthAt", "depth_at"),
+    "MoorDyn_GetAverageDepth": _scalar(SEAFLOOR, "GetAverageDepth", float),
+    "MoorDyn_GetMinDepth": _scalar(SEAFLOOR, "GetMinDepth", float),
     # ---------------------------------------------------------------- MoorDyn.h: legacy v1 (capi_legacy)
-    "MoorDynInit": custom(None, "Init", "legacy.init"),
-    "MoorDynStep": custom(None, "Step", "legacy.step"),
-    "MoorDynClose": custom(None, "Close", "legacy.close"),
-    "externalWaveKinInit": custom(None, "ExternalWaveKinInit", "legacy.external_wavekin_init"),
-    "getWaveKinCoordinates": custom(None, "ExternalWaveKinGetCoordinates", "legacy.wavekin_coordinates"),
-    "setWaveKin": custom(None, "ExternalWaveKinSet", "legacy.set_wavekin"),
-    "GetFairTen": custom(None, "GetLineFairTen", "legacy.fair_tension"),
-    "GetFASTtens": custom(None, "GetFASTtens", "legacy.fast_tensions"),
-    "GetPointPos": custom(None, "GetPointPos", "legacy.point_pos"),
-    "GetPointForce": custom(None, "GetPointForce", "legacy.point_force"),
-    "GetNodePos": custom(None, "GetLineNodePos", "legacy.node_pos"),
-    "AllOutput": custom(None, None, "legacy.all_output"),
-    "SetDisableConsole": custom(None, None, "legacy.set_disable_console"),
+    "MoorDynInit": _custom(None, "Init", "legacy.init"),
+    "MoorDynStep": _custom(None, "Step", "legacy.step"),
+    "MoorDynClose": _custom(None, "Close", "legacy.close"),
+    "externalWaveKinInit": _custom(None, "ExternalWaveKinInit", "legacy.external_wavekin_init"),
+    "getWaveKinCoordinates": _custom(None, "ExternalWaveKinGetCoordinates", "legacy.wavekin_coordinates"),
+    "setWaveKin": _custom(None, "ExternalWaveKinSet", "legacy.set_wavekin"),
+    "GetFairTen": _custom(None, "GetLineFairTen", "legacy.fair_tension"),
+    "GetFASTtens": _custom(None, "GetFASTtens", "legacy.fast_tensions"),
+    "GetPointPos": _custom(None, "GetPointPos", "legacy.point_pos"),
+    "GetPointForce": _custom(None, "GetPointForce", "legacy.point_force"),
+    "GetNodePos": _custom(None, "GetLineNodePos", "legacy.node_pos"),
+    "AllOutput": _custom(None, None, "legacy.all_output"),
+    "SetDisableConsole": _custom(None, None, "legacy.set_disable_console"),
 }
 
 
 # ====================================================================== generated implementations
-def _getter(b, entry: EntryPoint):
+def _make_getter(b, entry: EntryPoint):
     """SCALAR, VECTOR and MATRIX rows: ``(handle[, node], out)``, one backend call, out written."""
     reg, name, kind, size, convert = b.registry, entry.backend, entry.kind, entry.size, entry.convert
     fn, need, put, cast = b.fn, b.need, b.put, b.ffi.cast
@@ -282,7 +282,7 @@ def _getter(b, entry: EntryPoint):
     return impl
 
 
-def _setter(b, entry: EntryPoint):
+def _make_setter(b, entry: EntryPoint):
     """SETTER rows: ``(handle, value)`` → ``backend(object, convert(value))``, a status."""
     name, kind, convert, target, fn = entry.backend, entry.kind, entry.convert, b.target, b.fn
 
@@ -291,7 +291,7 @@ def _setter(b, entry: EntryPoint):
     return impl
 
 
-def _text(b, entry: EntryPoint):
+def _make_text(b, entry: EntryPoint):
     """TEXT rows: ``(handle, const char*)`` → ``backend(object, str)``, a status."""
     name, kind, target, fn, string = entry.backend, entry.kind, b.target, b.fn, b.string
 
@@ -301,7 +301,7 @@ def _text(b, entry: EntryPoint):
     return impl
 
 
-def _count(b, entry: EntryPoint):
+def _make_count(b, entry: EntryPoint):
     """COUNT rows: ``(system, unsigned int* n)``: the number of objects of ``entry.child``."""
     reg, child, need = b.registry, entry.child, b.need
 
@@ -313,7 +313,7 @@ def _count(b, entry: EntryPoint):
     return impl
 
 
-def _child(b, entry: EntryPoint):
+def _make_child(b, entry: EntryPoint):
     """CHILD rows: ``(system[, unsigned int i])`` → the handle of object i (1-based) of ``entry.child``."""
     reg, child = b.registry, entry.child
     if entry.numbered:
@@ -325,7 +325,7 @@ def _child(b, entry: EntryPoint):
     return impl
 
 
-def _segments(b, entry: EntryPoint):
+def _make_segments(b, entry: EntryPoint):
     """SEGMENTS rows: ``(handle, unsigned int* n)``: N, the node range being 0..N (cached)."""
     reg, kind, need = b.registry, entry.kind, b.need
 
@@ -337,10 +337,9 @@ def _segments(b, entry: EntryPoint):
     return impl
 
 
-_GENERATORS = {Shape.SCALAR: _getter, Shape.VECTOR: _getter, Shape.MATRIX: _getter, Shape.SETTER: _setter,
-               Shape.TEXT: _text, Shape.COUNT: _count, Shape.CHILD: _child, Shape.SEGMENTS: _segments}
-
-
+_GENERATORS = {Shape.SCALAR: _make_getter, Shape.VECTOR: _make_getter, Shape.MATRIX: _make_getter,
+               Shape.SETTER: _make_setter, Shape.TEXT: _make_text, Shape.COUNT: _make_count,
+               Shape.CHILD: _make_child, Shape.SEGMENTS: _make_segments}
 
 
 def generate(b, entry: EntryPoint) -> Callable:
