@@ -162,6 +162,7 @@ class Binding:
         self.fn = self.backend.fn
         self.registry = Registry(ffi, self.backend)
         self.legacy = Legacy(self)
+        self.gettime = None           # the backend's GetTime (looked up when a system is created)
 
     # ------------------------------------------------------------------ callbacks
     def implementation(self, cname: str):
@@ -279,6 +280,7 @@ class Binding:
             except Exception:
                 pass
             return self.NULL
+        self.gettime = self.backend.optional("GetTime")
         return self.registry.add_system(s, ndof).cdata
 
     def ncoupled_dof(self, system, n):
@@ -319,7 +321,7 @@ class Binding:
             forces = step(e.s, xs, xds, t[0], h)
             if h > 0.0:
                 e.clock += h
-                gettime = self.backend.optional("GetTime")
+                gettime = self.gettime
                 now = float(gettime(e.s)) if gettime is not None else e.clock
         vals = self.put(f, e.ndof, forces, "forces") if e.ndof else []
         if h > 0.0:
