@@ -1,46 +1,47 @@
 """The OPTIONS section of a MoorDyn input file, as data.
 
-Each option row reads ``value name [free text]``. Names are matched case-insensitively against an
-explicit set of aliases per option (no substring matching). The table below holds, for every option
-MoorDyn-C v2 knows, its canonical MoorDyn name, aliases, type, unit and default; MoorDyn-F-only
-options (which MoorDyn-C only warns about) and pymoorfem's own ``pmf_*`` options live in the same
-table, so an input file carrying them stays valid for MoorDyn.
+Each option row reads ``value name [free text]``. Names are matched case-insensitively (ASCII case
+folding, as MoorDyn-C v2.7 and MoorDyn-F do) against an explicit set of spellings per option. The
+table :data:`OPTIONS` holds every option MoorDyn-C v2.7 or MoorDyn-F (OpenFAST) reads, and
+pymoorfem's own ``pmf_*`` options, with canonical name, aliases, type, unit, default and meaning.
+Where the two MoorDyn codes name the same quantity differently, the names are aliases of one option
+(MoorDyn-F's ``rhoW``, ``WaterDepth``/``depth``, ``CV`` and ``MC`` are MoorDyn-C's ``rho``,
+``WtrDpth``, ``FricDamp`` and ``StatDynFricScale``), so the value reaches the model under the
+canonical name the system reads (``options["rho"]``).
 
-Behaviour, as in MoorDyn:
+Every option says how pymoorfem treats it (:class:`Support`): honoured (the system acts on the value),
+checked (only the values the model supports are accepted; the system builder refuses others as an
+unsupported feature) or not honoured (accepted, but the value has no effect). An option that is not
+honoured draws a warning naming file:line when the file sets it to a value whose MoorDyn meaning
+pymoorfem does not reproduce, and is listed in :attr:`Options.not_honoured`, so no setting that changes
+MoorDyn's physics is silently ignored.
 
-* an unknown option name draws a ``logging`` warning and is kept in :attr:`Options.unknown`;
-* a MoorDyn-F-only option is stored (so :mod:`pymoorfem.io.features` can report it) and draws a warning;
-* a repeated option overrides the earlier value, with a warning.
+Dialects: a MoorDyn-F spelling or option draws a warning that MoorDyn-C does not read it (the file
+then describes two systems: MoorDyn-C keeps its default). A MoorDyn-F file takes ``g``, ``rho`` and
+``WtrDpth`` from its host (OpenFAST or the MoorDyn-F driver file) when it does not set them; pymoorfem
+cannot know the host's values and uses MoorDyn-C's defaults, and says so (also in ``not_honoured``).
 
-Unlike MoorDyn (``atof``/``atoi`` turn junk into 0), a value that does not parse as its type, or is
-out of range, raises :class:`~pymoorfem.errors.InputError` naming the file, line and option.
+As in MoorDyn, an unknown option name draws a warning (kept in :attr:`Options.unknown`) and a repeated
+option overrides the earlier value, with a warning. Unlike MoorDyn (``atof`` turns junk into 0), a
+value that is not a number as :mod:`pymoorfem.io.numbers` reads it, or is out of range, raises
+:class:`~pymoorfem.errors.InputError` naming the file, line and option.
 """
 from __future__ import annotations
 
 import enum
 import logging
-import math
 import re
 import types
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 from pymoorfem.errors import InputError
+from pymoorfem.io.numbers import NumberSyntaxError, is_float, looks_numeric, read_float, read_int
 
 __all__ = [
-    "OptionType",
-    "Dialect",
-    "Material",
-    "OptionSpec",
-    "OptionValue",
-    "UnknownOption",
-    "Options",
-    "OPTIONS",
-    "lookup",
-    "parse_option_value",
-    "TIME_SCHEMES",
-    "parse_float",
-    "spec_by_name",
+    "OptionType", "Dialect", "Support", "Material", "OptionSpec", "OptionValue", "UnknownOption", "OptionNote",
+    "Options", "OPTIONS", "MOORDYN_F_NAMES", "lookup", "parse_option_value", "read_options", "TIME_SCHEMES",
+    "parse_float", "spec_by_name",
 ]
 
 _log = logging.getLogger(__name__)
@@ -63,6 +64,17 @@ class Dialect(enum.Enum):
     PYMOORFEM = "pymoorfem"
 
 
+class Support(enum.Enum):
+    """How pymoorfem treats an option."""
+
+    HONOURED = "honoured"
+    """The value reaches the model and the system acts on it as MoorDyn does."""
+    CHECKED = "checked"
+    """Only the values the model supports are accepted; the system builder refuses any other."""
+    NOT_HONOURED = "not honoured"
+    """Accepted, but the value has no effect: a warning names file:line, and Options.not_honoured lists it."""
+
+
 class Material(enum.Enum):
     """Axial material law of the finite-element line (option ``pmf_material``)."""
 
@@ -72,8 +84,8 @@ class Material(enum.Enum):
     """Saint Venant–Kirchhoff law of the paper (second Piola–Kirchhoff stress ∝ Green strain)."""
 
 
-_TIME_SCHEME_RE = re.compile(r"^(EULER|LEULER|HEUN|RK2|RK4|AB[234]|LAB[234]|(BEULER|MIDPOINT|ACA|WILSON)\d+)$",
-                             re.IGNORECASE)
+_TIME_SCHEME_RE = re.compile(r"(EULER|LEULER|HEUN|RK2|RK4|AB[234]|LAB[234]|(BEULER|MIDPOINT|ACA|WILSON)[0-9]+)",
+                             re.IGNORECASE | re.ASCII)
 TIME_SCHEMES = "Euler, LEuler, Heun, RK2, RK4, AB2..4, LAB2..4, BEuler<N>, Midpoint<N>, ACA<N>, Wilson<N>"
 
 
@@ -99,6 +111,15 @@ class OptionSpec:
         MoorDyn-C, MoorDyn-F only, or pymoorfem.
     check : callable or None
         ``check(value) -> str | None``: returns a description of the valid range when the value is invalid.
+    support : Support
+        How pymoorfem treats the option.
+    note : str
+        For CHECKED and NOT_HONOURED options: what pymoorfem does instead.
+    agrees : callable or None
+        For NOT_HONOURED options: ``agrees(value)`` is True for the values whose MoorDyn meaning pymoorfem's
+        behaviour already matches (``writeLog 0``: no log file), which draw no warning.
+    f_aliases : frozenset of str
+        The spellings (lower case) only MoorDyn-F reads; MoorDyn-C ignores them.
     """
 
     name: str
@@ -109,6 +130,10 @@ class OptionSpec:
     doc: str
     dialect: Dialect = Dialect.MOORDYN
     check: Callable[[Any], str | None] | None = None
+    support: Support = Support.HONOURED
+    note: str = ""
+    agrees: Callable[[Any], bool] | None = None
+    f_aliases: frozenset = frozenset()
 
 
 def _at_least(lo: float, strict: bool = False) -> Callable[[Any], str | None]:
@@ -136,56 +161,88 @@ def _wavekin(v):
     return None if 0 <= v <= 7 else "an integer in 0..7"
 
 
-def _spec(name, kind, default, unit, doc, aliases=(), dialect=Dialect.MOORDYN, check=None) -> OptionSpec:
-    names = frozenset({name.lower(), *(a.lower() for a in aliases)})
-    return OptionSpec(name, names, kind, default, unit, doc, dialect, check)
+def _spec(name, kind, default, unit, doc, aliases=(), dialect=Dialect.MOORDYN, check=None, *,
+          support=Support.HONOURED, note="", agrees=None, f_aliases=()) -> OptionSpec:
+    f_names = frozenset(a.lower() for a in f_aliases)
+    names = frozenset({name.lower(), *(a.lower() for a in aliases)}) | f_names
+    return OptionSpec(name, names, kind, default, unit, doc, dialect, check, support, note, agrees, f_names)
 
 
 _I, _F, _S = OptionType.INT, OptionType.FLOAT, OptionType.STRING
 _MF, _PM = Dialect.MOORDYN_F, Dialect.PYMOORFEM
+_NO, _CHK = Support.NOT_HONOURED, Support.CHECKED
+_IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme, one step per coupling step "
+             "(or pmf_dt)")
+_IC = "MoorDyn's dynamic-relaxation setting; pymoorfem solves the static equilibrium with Newton instead"
+_NO_WAVES = "waves are not modelled (WaveKin must be 0)"
+_REFUSED = "any other value is refused when the system is built (unsupported feature)"
 
 OPTIONS: tuple[OptionSpec, ...] = (
-    # --- MoorDyn-C v2 (reference §4.5) ---
+    # --- MoorDyn-C v2.7 (reference §4.5); the MoorDyn-F spellings of the same quantity are aliases ---
     _spec("dtM", _F, None, "s", "maximum internal time step; when set, CFL is ignored", ("dt",),
-          check=_at_least(0, True)),
-    _spec("CFL", _F, 0.5, "-", "target Courant number, used only when dtM is unset", (), check=_at_least(0, True)),
-    _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})"),
-    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",)),
-    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_at_least(0)),
-    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", ("depth",),
-          check=_at_least(0)),
+          check=_at_least(0, True), support=_NO, note=f"{_IMPLICIT}; dtM does not set its step"),
+    _spec("CFL", _F, 0.5, "-", "target Courant number, used only when dtM is unset", (), check=_at_least(0, True),
+          support=_NO, note=f"{_IMPLICIT}; CFL does not set its step"),
+    _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})", support=_NO,
+          note=f"{_IMPLICIT}, whatever tScheme names"),
+    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_at_least(0)),
+    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_at_least(0), f_aliases=("rhoW",)),
+    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", check=_at_least(0),
+          f_aliases=("WaterDepth", "depth")),
     _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),
     _spec("cBot", _F, 3.0e5, "Pa*s/m", "seabed damping", ("cb",), check=_at_least(0)),
-    _spec("dtIC", _F, 1.0, "s", "IC convergence window", ("ICdt",), check=_at_least(0)),
-    _spec("TmaxIC", _F, 120.0, "s", "maximum IC time", ("ICTmax",), check=_at_least(0)),
-    _spec("CdScaleIC", _F, 5.0, "-", "drag scale during dynamic IC", ("ICDfac",), check=_at_least(0)),
-    _spec("threshIC", _F, 0.001, "-", "IC convergence threshold", ("ICthresh",), check=_at_least(0)),
+    _spec("dtIC", _F, 1.0, "s", "IC convergence window (MoorDyn-F default 2)", ("ICdt",), check=_at_least(0),
+          support=_NO, note=f"{_IC} (dtIC only sets the step of its dynamic-relaxation fallback)"),
+    _spec("TmaxIC", _F, 120.0, "s", "maximum IC time (MoorDyn-F default 60); 0 skips the IC", ("ICTmax",),
+          check=_at_least(0), note="0 skips the static solve, as in MoorDyn; otherwise it bounds the "
+                                   "dynamic-relaxation fallback of the static solve"),
+    _spec("CdScaleIC", _F, 5.0, "-", "drag scale during dynamic IC (MoorDyn-F default 4)", ("ICDfac",),
+          check=_at_least(0), support=_NO, note=_IC),
+    _spec("threshIC", _F, 0.001, "-", "IC convergence threshold (MoorDyn-F default 0.01)", ("ICthresh",),
+          check=_at_least(0), support=_NO, note=f"{_IC}, converged to its own tolerance"),
     _spec("ICgenDynamic", _I, 0, "-", "0 stationary IC solver, 1 legacy dynamic relaxation", ("genDynamicIC",),
-          check=_flag),
-    _spec("fileIC", _S, "", "-", "binary state file loaded before the IC solve", ("ICfile",)),
-    _spec("WaveKin", _I, 0, "-", "wave kinematics mode 0..7", (), check=_wavekin),
-    _spec("dtWave", _F, 0.25, "s", "wave grid time step", (), check=_at_least(0)),
-    _spec("Currents", _I, 0, "-", "current mode 0..5", (), check=_currents),
-    _spec("UnifyCurrentGrid", _I, 1, "-", "merge the current grid with the wave grid", (), check=_flag),
+          check=_flag, support=_NO, note=_IC, agrees=lambda v: v == 0),
+    _spec("fileIC", _S, "", "-", "binary state file loaded before the IC solve", ("ICfile",), support=_NO,
+          note="the state file is not loaded; pymoorfem computes its own static equilibrium",
+          agrees=lambda v: not v),
+    _spec("WaveKin", _I, 0, "-", "wave kinematics mode 0..7", (), check=_wavekin, support=_CHK,
+          note=f"only 0 (no waves) is modelled; {_REFUSED}"),
+    _spec("dtWave", _F, 0.25, "s", "wave grid time step", (), check=_at_least(0), support=_NO, note=_NO_WAVES),
+    _spec("WaveKin_rampT", _F, 0.0, "s", "ramp time of the wave kinematics (0: no ramp)", (), check=_at_least(0),
+          support=_NO, note=_NO_WAVES, agrees=lambda v: v == 0),
+    _spec("Currents", _I, 0, "-", "current mode 0..5", (), check=_currents, support=_CHK,
+          note=f"0 and the steady profiles 1 and 3 are modelled; {_REFUSED}"),
+    _spec("UnifyCurrentGrid", _I, 1, "-", "merge the current grid with the wave grid", (), check=_flag,
+          support=_NO, note=_NO_WAVES),
     _spec("WriteUnits", _I, 1, "-", "write the units row in .out files", (), check=_flag),
-    _spec("writeLog", _I, 0, "-", "> 0 writes <base>.log (1 warnings, 2 messages, >= 3 debug)", (),
-          check=_at_least(0)),
+    _spec("writeLog", _I, 0, "-", "> 0 writes <base>.log (1 warnings, 2 messages, >= 3 debug; MoorDyn-F "
+          "default -1)", (), support=_NO, agrees=lambda v: v <= 0,
+          note="no <base>.log file is written; pymoorfem reports through Python's logging"),
     _spec("FrictionCoefficient", _F, 0.0, "-", "seabed friction coefficient", (), check=_at_least(0)),
-    _spec("FricDamp", _F, 200.0, "-", "seabed friction damping", (), check=_at_least(0)),
-    _spec("StatDynFricScale", _F, 1.0, "-", "static/dynamic friction ratio", (), check=_at_least(0)),
+    _spec("FricDamp", _F, 200.0, "-", "seabed friction damping", (), check=_at_least(0), f_aliases=("CV",)),
+    _spec("StatDynFricScale", _F, 1.0, "-", "static/dynamic friction ratio", (), check=_at_least(0),
+          f_aliases=("MC",), support=_CHK, note=f"only 1 is modelled when there is friction; {_REFUSED}"),
     _spec("dtOut", _F, 0.0, "s", "output period (0: every coupling step)", (), check=_at_least(0)),
-    _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file"),
+    _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file", support=_CHK,
+          note=f"a flat seabed only; {_REFUSED}"),
     _spec("disableOutput", _I, 0, "-", "1 suppresses file and console output", (), check=_flag),
-    _spec("disableOutTime", _I, 0, "-", "1 suppresses the console time print", (), check=_flag),
+    _spec("disableOutTime", _I, 0, "-", "1 suppresses the console time print", (), check=_flag,
+          note="pymoorfem never prints the time to the console"),
     # --- MoorDyn-F only (MoorDyn-C warns "Unrecognized option") ---
-    _spec("WaterKin", _S, "", "-", "MoorDyn-F water kinematics file or SEASTATE", (), _MF),
-    _spec("MU_KT", _F, 0.0, "-", "MoorDyn-F transverse seabed friction coefficient", (), _MF, _at_least(0)),
-    _spec("MU_KA", _F, 0.0, "-", "MoorDyn-F axial seabed friction coefficient", (), _MF, _at_least(0)),
-    _spec("MC", _F, 0.0, "-", "MoorDyn-F static/dynamic friction ratio", (), _MF),
-    _spec("inertialF", _I, 0, "-", "MoorDyn-F inertial coupling forces flag", (), _MF),
-    _spec("inertialF_rampT", _F, 0.0, "s", "MoorDyn-F inertial force ramp time", (), _MF),
-    _spec("OutSwitch", _I, 1, "-", "MoorDyn-F switch for the MD.out file", (), _MF),
-    _spec("Echo", _S, "", "-", "MoorDyn-F echo flag", (), _MF),
+    _spec("WaterKin", _S, "", "-", "MoorDyn-F water kinematics file or SEASTATE", (), _MF, support=_CHK,
+          note=f"no water kinematics are modelled; {_REFUSED}"),
+    _spec("MU_KT", _F, 0.0, "-", "MoorDyn-F transverse seabed friction coefficient", (), _MF, _at_least(0),
+          support=_CHK, note=f"only 0 is modelled (MoorDyn-C's FrictionCoefficient is); {_REFUSED}"),
+    _spec("MU_KA", _F, 0.0, "-", "MoorDyn-F axial seabed friction coefficient", (), _MF, _at_least(0),
+          support=_CHK, note=f"only 0 is modelled (MoorDyn-C's FrictionCoefficient is); {_REFUSED}"),
+    _spec("inertialF", _I, 0, "-", "MoorDyn-F: include inertial terms in coupled-object forces (0, 1, 2 ramped)",
+          (), _MF, _between(0, 2), support=_NO, note="the coupled forces are MoorDyn-C's"),
+    _spec("inertialF_rampT", _F, 30.0, "s", "MoorDyn-F ramp time of the inertial forces (inertialF = 2)", (), _MF,
+          _at_least(0), support=_NO, note="the coupled forces are MoorDyn-C's"),
+    _spec("OutSwitch", _I, 1, "-", "MoorDyn-F: 0 suppresses the MD.out main output file", (), _MF, _flag,
+          support=_NO, agrees=lambda v: v == 1, note="the main .out file is written, as MoorDyn-C does"),
+    _spec("Echo", _S, "", "-", "MoorDyn-F echo flag (MoorDyn-F ignores it too)", (), _MF, support=_NO,
+          agrees=lambda v: True),
     # --- pymoorfem's own options ---
     _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, _at_least(1)),
     _spec("pmf_elements_per_segment", _I, 1, "-", "finite elements (of order p) per MoorDyn segment", (), _PM,
@@ -206,21 +263,34 @@ _BY_NAME: Mapping[str, OptionSpec] = types.MappingProxyType({spec.name: spec for
 if len(_LOOKUP) != sum(len(s.aliases) for s in OPTIONS):  # pragma: no cover - table consistency
     raise RuntimeError("duplicate option alias in OPTIONS")
 
+#: what MoorDyn-F's host calls the quantities it hands to MoorDyn-F when the file does not set them
+_HOST_NAMES = {"g": "Gravity", "rho": "rhoW (driver) or WtrDens (OpenFAST)", "WtrDpth": "WtrDpth"}
+_ASCII_LOWER = str.maketrans("ABCDEFGHIJKLMNOPQRSTUVWXYZ", "abcdefghijklmnopqrstuvwxyz")
+#: every option spelling MoorDyn-F (OpenFAST, MoorDyn.f90) reads; it warns about any other and ignores it
+MOORDYN_F_NAMES = frozenset({
+    "writelog", "dtm", "g", "rhow", "rho", "wtrdpth", "depth", "waterdepth", "kbot", "kb", "cbot", "cb", "dtic",
+    "tmaxic", "cdscaleic", "threshic", "waterkin", "dtout", "mu_kt", "mu_ka", "mc", "cv", "inertialf",
+    "inertialf_rampt", "outswitch"})
+
 
 def lookup(name: str) -> OptionSpec | None:
-    """Option spec for a name or alias (case-insensitive), or None when unknown."""
-    return _LOOKUP.get(name.lower())
-
-
-_FLOAT_RE = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eEdD][+-]?\d+)?$")
+    """Option spec for a name or alias (ASCII case-insensitive, as MoorDyn), or None when unknown."""
+    return _LOOKUP.get(name.translate(_ASCII_LOWER)) if name.isascii() else None
 
 
 def parse_float(text: str) -> float | None:
-    """A finite float from ``text`` (Fortran ``D`` exponents accepted), or None."""
-    if not _FLOAT_RE.match(text):
-        return None
-    value = float(text.replace("d", "e").replace("D", "e"))
-    return value if math.isfinite(value) else None
+    """A finite float from ``text`` as :func:`pymoorfem.io.numbers.read_float` reads it, or None."""
+    return read_float(text) if is_float(text) else None
+
+
+def _number(spec: OptionSpec, text: str) -> int | float:
+    """The number of an INT or FLOAT option; raises NumberSyntaxError."""
+    if spec.kind is OptionType.INT:
+        return read_int(text)
+    if spec.name == "WtrDpth" and not looks_numeric(text):
+        raise NumberSyntaxError(text, "MoorDyn-F's bathymetry file in WtrDpth is not supported; give the "
+                                      "depth in m")
+    return read_float(text)
 
 
 def parse_option_value(spec: OptionSpec, text: str, path=None, line: int | None = None):
@@ -243,20 +313,16 @@ def parse_option_value(spec: OptionSpec, text: str, path=None, line: int | None 
         except ValueError:
             raise bad(" or ".join(m.value for m in Material)) from None
     else:
-        number = parse_float(text)
-        if number is None:
-            raise bad("an integer" if spec.kind is OptionType.INT else "a number")
-        if spec.kind is OptionType.INT:
-            if number != int(number):
-                raise bad("an integer")
-            value = int(number)
-        else:
-            value = number
+        try:
+            value = _number(spec, text)
+        except NumberSyntaxError as exc:
+            kind = "an integer" if spec.kind is OptionType.INT else "a number"
+            raise bad(f"{kind}; {exc.reason}") from None
     if spec.check is not None:
         problem = spec.check(value)
         if problem is not None:
             raise bad(problem)
-    if spec.name == "tScheme" and not _TIME_SCHEME_RE.match(value):
+    if spec.name == "tScheme" and not _TIME_SCHEME_RE.fullmatch(value):
         _log.warning("%s:%s: unknown time scheme %r (MoorDyn falls back to RK2; expected one of %s)",
                      path, line, value, TIME_SCHEMES)
     return value
@@ -295,16 +361,50 @@ class UnknownOption:
 
 
 @dataclass(frozen=True)
+class OptionNote:
+    """An option whose MoorDyn meaning pymoorfem does not reproduce.
+
+    Attributes
+    ----------
+    name : str
+        Canonical option name.
+    path : str
+        The input file.
+    line : int or None
+        The line setting it; None when the note is about an option the file does not set (a MoorDyn-F
+        host default).
+    text : str
+        The value as written ("" when not set).
+    reason : str
+        What pymoorfem does instead.
+    """
+
+    name: str
+    path: str
+    line: int | None
+    text: str
+    reason: str
+
+    def __str__(self) -> str:
+        where = self.path if self.line is None else f"{self.path}:{self.line}"
+        what = f"option {self.name} = {self.text}" if self.line is not None else f"option {self.name} (not set)"
+        return f"{where}: {what} is not honoured: {self.reason}"
+
+
+@dataclass(frozen=True)
 class Options:
     """The options of one input file: the values given, with the defaults of everything else.
 
     ``options["kBot"]``, ``options["kb"]`` and ``options.get("KBOT")`` all give the same value (the
     given one, else the default). ``options.given`` maps canonical names to :class:`OptionValue`
-    (with the file line); ``options.is_set(name)`` tells whether the file sets it.
+    (with the file line); ``options.is_set(name)`` tells whether the file sets it;
+    ``options.not_honoured`` lists the settings pymoorfem accepts but does not act on (each already
+    logged once as a warning by the reader).
     """
 
     given: Mapping[str, OptionValue] = field(default_factory=lambda: types.MappingProxyType({}))
     unknown: tuple[UnknownOption, ...] = ()
+    not_honoured: tuple[OptionNote, ...] = ()
 
     def _spec(self, name: str) -> OptionSpec:
         spec = lookup(name)
@@ -373,3 +473,88 @@ class Options:
 def spec_by_name(name: str) -> OptionSpec:
     """The spec with this canonical name (KeyError otherwise)."""
     return _BY_NAME[name]
+
+
+def _dialect_warnings(spec: OptionSpec, typed: str, path, line: int) -> bool:
+    """Warn about a MoorDyn-F name; True when the row is MoorDyn-F's."""
+    if spec.dialect is Dialect.MOORDYN_F:
+        _log.warning("%s:%d: option %r is MoorDyn-F only (MoorDyn-C ignores it)", path, line, typed)
+        return True
+    if typed.translate(_ASCII_LOWER) in spec.f_aliases:
+        _log.warning("%s:%d: %r is MoorDyn-F's name of %s; MoorDyn-C does not recognise it and keeps its "
+                     "default %s %s, so MoorDyn-C and MoorDyn-F read different systems from this file; "
+                     "pymoorfem reads it as MoorDyn-F does", path, line, typed, spec.name, spec.default, spec.unit)
+        return True
+    return False
+
+
+def _not_honoured(given: Mapping[str, OptionValue], path: str) -> list[OptionNote]:
+    notes = []
+    for ov in given.values():
+        spec = ov.spec
+        if spec.support is Support.NOT_HONOURED and not (spec.agrees is not None and spec.agrees(ov.value)):
+            notes.append(OptionNote(spec.name, path, ov.line, ov.text, spec.note))
+    return notes
+
+
+def _moordyn_c_names_in_f_file(given: Mapping[str, OptionValue], path) -> None:
+    for ov in given.values():
+        typed = ov.name_as_typed.translate(_ASCII_LOWER)
+        if ov.spec.dialect is Dialect.MOORDYN and typed not in MOORDYN_F_NAMES:
+            f_names = sorted(a for a in ov.spec.aliases if a in MOORDYN_F_NAMES)
+            hint = f" (MoorDyn-F's name: {', '.join(f_names)})" if f_names else ""
+            _log.warning("%s:%d: this is a MoorDyn-F file, but MoorDyn-F does not read option %r%s and ignores "
+                         "it; pymoorfem reads it as MoorDyn-C does", path, ov.line, ov.name_as_typed, hint)
+
+
+def _host_defaults(given: Mapping[str, OptionValue], path: str) -> list[OptionNote]:
+    notes = []
+    for name, host in _HOST_NAMES.items():
+        if name not in given:
+            spec = _BY_NAME[name]
+            default = "the deepest point" if name == "WtrDpth" else f"{spec.default} {spec.unit}"
+            notes.append(OptionNote(name, path, None, "", f"MoorDyn-F takes {name} from its host ({host}) when "
+                                    f"the file does not set it; pymoorfem uses MoorDyn-C's default, {default}; "
+                                    f"set {name} in OPTIONS to make the file mean one system"))
+    return notes
+
+
+def read_options(entries: Iterable[tuple[int, str, str]], path, moordyn_f_file: bool = False) -> Options:
+    """The :class:`Options` of a file from its option rows.
+
+    Parameters
+    ----------
+    entries : iterable of (line, value text, name as typed)
+        The option rows in file order.
+    path : path-like
+        The input file (messages and notes).
+    moordyn_f_file : bool
+        The file uses MoorDyn-F-only sections; with a MoorDyn-F option name it makes the file a MoorDyn-F
+        file, whose unset g, rho and WtrDpth come from its host.
+
+    Raises
+    ------
+    InputError
+        A value that is not of its option's type or is out of range.
+    """
+    given: dict[str, OptionValue] = {}
+    unknown: list[UnknownOption] = []
+    for line, value_text, name in entries:
+        spec = lookup(name)
+        if spec is None:
+            _log.warning("%s:%d: unrecognized option %r (ignored, as MoorDyn does)", path, line, name)
+            unknown.append(UnknownOption(name, value_text, line))
+            continue
+        moordyn_f_file |= _dialect_warnings(spec, name, path, line)
+        value = parse_option_value(spec, value_text, path, line)
+        if spec.name in given:
+            _log.warning("%s:%d: option %s set again (line %d); the later value %r is used", path, line,
+                         spec.name, given[spec.name].line, value_text)
+        given[spec.name] = OptionValue(spec, value, value_text, name, line)
+    notes = _not_honoured(given, str(path))
+    if moordyn_f_file:
+        _moordyn_c_names_in_f_file(given, path)
+        notes += _host_defaults(given, str(path))
+    for note in notes:
+        _log.warning("%s", note)
+    return Options(types.MappingProxyType(given), tuple(unknown), tuple(notes))

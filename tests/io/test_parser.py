@@ -325,10 +325,9 @@ def test_end_before_closing_line(write):
     assert [o.name_as_typed for o in m.outputs] == ["FairTen1", "AnchTen1"]
 
 
-def test_v1_line_outputs_on_one_row_and_fortran_exponent(write):
-    text = MINIMAL.replace("1.0e9", "1.0D9").replace("FairTen1\nAnchTen1\n", "FairTen1 AnchTen1 L1N20PZ\n")
+def test_v1_line_outputs_on_one_row(write):
+    text = MINIMAL.replace("FairTen1\nAnchTen1\n", "FairTen1 AnchTen1 L1N20PZ\n")
     m = read(write(text))
-    assert m.line_types[0].ea.value == 1.0e9
     assert [o.node for o in m.outputs] == [None, None, 20]
 
 
@@ -399,12 +398,12 @@ def test_pmf_option_defaults(write):
 
 
 def test_unknown_option_is_a_warning(write, caplog):
-    text = MINIMAL.replace("100.0  WtrDpth", "100.0  WtrDpth\n1000 rhoW  water density, not a MoorDyn name")
+    text = MINIMAL.replace("100.0  WtrDpth", "100.0  WtrDpth\n1000 rhoWater  water density, not a MoorDyn name")
     with caplog.at_level(logging.WARNING):
         m = read(write(text))
     assert m.options["rho"] == 1025.0
-    assert [(u.name, u.text, u.line) for u in m.options.unknown] == [("rhoW", "1000", 19)]
-    assert any("unrecognized option 'rhoW'" in r.getMessage() and r.levelno == logging.WARNING
+    assert [(u.name, u.text, u.line) for u in m.options.unknown] == [("rhoWater", "1000", 19)]
+    assert any("unrecognized option 'rhoWater'" in r.getMessage() and r.levelno == logging.WARNING
                for r in caplog.records)
 
 
