@@ -58,7 +58,12 @@ def c_atof(text: str) -> float:
         return 0.0
     token = m.group(0)
     if _HEX_RE.fullmatch(token):
-        return float.fromhex(token)
+        try:
+            return float.fromhex(token)
+        except OverflowError:
+            return -math.inf if token.startswith("-") else math.inf
+    if _NONFINITE_RE.fullmatch(token):
+        return float(token.split("(")[0])
     return float(token)
 
 

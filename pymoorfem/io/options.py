@@ -242,7 +242,7 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("OutSwitch", _I, 1, "-", "MoorDyn-F: 0 suppresses the MD.out main output file", (), _MF, _flag,
           support=_NO, agrees=lambda v: v == 1, note="the main .out file is written, as MoorDyn-C does"),
     _spec("Echo", _S, "", "-", "MoorDyn-F echo flag (MoorDyn-F ignores it too)", (), _MF, support=_NO,
-          agrees=lambda v: True),
+          agrees=lambda v: True, note="the input is not echoed; MoorDyn-F ignores Echo too"),
     # --- pymoorfem's own options ---
     _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, _at_least(1)),
     _spec("pmf_elements_per_segment", _I, 1, "-", "finite elements (of order p) per MoorDyn segment", (), _PM,

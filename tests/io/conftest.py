@@ -16,3 +16,9 @@ def write(tmp_path):
             p.write_bytes(text.encode("utf-8"))
         return p
     return _write
+
+
+@pytest.fixture
+def real_moordyn():
+    """The real MoorDyn-C (the `moordyn` wheel); the test is skipped without it."""
+    return pytest.importorskip("moordyn")
