@@ -111,8 +111,8 @@ class RodMaterial:
                 (self.name, self.d, self.w, self.cdn, self.can, self.cdt, self.cat)]
 
 
-class BodyPoint:
-    """How a body is attached: fixed (default), coupled (to the host), or free when neither."""
+class _Held:
+    """Fixed (the default) or coupled to the host; setting one clears the other; neither means free."""
 
     def __init__(self):
         self._fixed, self._coupled = True, False
@@ -136,6 +136,10 @@ class BodyPoint:
         self._coupled = bool(value)
         if value:
             self._fixed = False
+
+
+class BodyPoint(_Held):
+    """How a body is attached: fixed (default), coupled (to the host), or free when neither."""
 
     def __str__(self) -> str:
         return "FIXED" if self._fixed else ("COUPLED" if self._coupled else "FREE")
@@ -165,21 +169,12 @@ class Body:
                 _bars(self.cda, what), _bars(self.ca, what)]
 
 
-class RodPoint:
+class RodPoint(_Held):
     """How a rod is attached: fixed (default) or coupled or free, pinned or not, or to a body."""
 
     def __init__(self):
-        self._fixed, self._pinned, self._coupled, self._body = True, False, False, None
-
-    @property
-    def fixed(self) -> bool:
-        return self._fixed
-
-    @fixed.setter
-    def fixed(self, value: bool):
-        self._fixed = bool(value)
-        if value:
-            self._coupled = False
+        super().__init__()
+        self._pinned, self._body = False, None
 
     @property
     def pinned(self) -> bool:
@@ -188,16 +183,6 @@ class RodPoint:
     @pinned.setter
     def pinned(self, value: bool):
         self._pinned = bool(value)
-
-    @property
-    def coupled(self) -> bool:
-        return self._coupled
-
-    @coupled.setter
-    def coupled(self, value: bool):
-        self._coupled = bool(value)
-        if value:
-            self._fixed = False
 
     @property
     def body(self):

@@ -35,7 +35,7 @@ Format detection (``model.format_version``):
 
 MoorDyn-F-only sections (CONTROL, EXTERNAL LOADS) are kept verbatim in ``model.extra_sections``
 (:mod:`pymoorfem.io.features` reports them); they also mark the file as MoorDyn-F's for the options
-(:func:`pymoorfem.io.options.read_options`).
+(:func:`pymoorfem.io.option_rows.read_options`).
 """
 from __future__ import annotations
 
@@ -55,7 +55,8 @@ from pymoorfem.io.model import (
     Attachment, AttachmentKind, AxialDamping, AxialStiffness, BendingStiffness, Body, BodyKind, ExtraSection,
     Failure, Line, LineType, Model, Point, PointKind, Rod, RodEnd, RodKind, RodType, SyropeIC,
 )
-from pymoorfem.io.options import Options, read_options
+from pymoorfem.io.option_rows import read_options
+from pymoorfem.io.options import Options
 from pymoorfem.io.output_channels import ObjectCounts, read_outputs
 
 __all__ = ["read", "read_text", "SectionKind", "SECTION_KEYWORDS"]

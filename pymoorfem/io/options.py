@@ -22,7 +22,8 @@ then describes two systems: MoorDyn-C keeps its default). A MoorDyn-F file takes
 cannot know the host's values and uses MoorDyn-C's defaults, and says so (also in ``not_honoured``).
 
 As in MoorDyn, an unknown option name draws a warning (kept in :attr:`Options.unknown`) and a repeated
-option overrides the earlier value, with a warning. Unlike MoorDyn (``atof`` turns junk into 0), a
+option overrides the earlier value, with a warning. :func:`pymoorfem.io.option_rows.read_options` turns the
+rows of a file into :class:`Options` with these warnings and notes. Unlike MoorDyn (``atof`` turns junk into 0), a
 value that is not a number as :mod:`pymoorfem.io.numbers` reads it, or is out of range, raises
 :class:`~pymoorfem.errors.InputError` naming the file, line and option.
 """
@@ -33,14 +34,15 @@ import logging
 import re
 import types
 from dataclasses import dataclass, field
-from typing import Any, Callable, Iterable, Mapping
+from typing import Any, Callable, Mapping
 
 from pymoorfem.errors import InputError
+from pymoorfem.io.lexer import ascii_lower
 from pymoorfem.io.numbers import NumberSyntaxError, is_float, looks_numeric, read_float, read_int
 
 __all__ = [
     "OptionType", "Dialect", "Support", "Material", "OptionSpec", "OptionValue", "UnknownOption", "OptionNote",
-    "Options", "OPTIONS", "MOORDYN_F_NAMES", "lookup", "parse_option_value", "read_options", "TIME_SCHEMES",
+    "Options", "OPTIONS", "MOORDYN_F_NAMES", "lookup", "parse_option_value", "TIME_SCHEMES",
     "parse_float", "spec_by_name",
 ]
 
@@ -263,9 +265,6 @@ _BY_NAME: Mapping[str, OptionSpec] = types.MappingProxyType({spec.name: spec for
 if len(_LOOKUP) != sum(len(s.aliases) for s in OPTIONS):  # pragma: no cover - table consistency
     raise RuntimeError("duplicate option alias in OPTIONS")
 
-#: what MoorDyn-F's host calls the quantities it hands to MoorDyn-F when the file does not set them
-_HOST_NAMES = {"g": "Gravity", "rho": "rhoW (driver) or WtrDens (OpenFAST)", "WtrDpth": "WtrDpth"}
-_ASCII_LOWER = str.maketrans("ABCDEFGHIJKLMNOPQRSTUVWXYZ", "abcdefghijklmnopqrstuvwxyz")
 #: every option spelling MoorDyn-F (OpenFAST, MoorDyn.f90) reads; it warns about any other and ignores it
 MOORDYN_F_NAMES = frozenset({
     "writelog", "dtm", "g", "rhow", "rho", "wtrdpth", "depth", "waterdepth", "kbot", "kb", "cbot", "cb", "dtic",
@@ -275,7 +274,7 @@ MOORDYN_F_NAMES = frozenset({
 
 def lookup(name: str) -> OptionSpec | None:
     """Option spec for a name or alias (ASCII case-insensitive, as MoorDyn), or None when unknown."""
-    return _LOOKUP.get(name.translate(_ASCII_LOWER)) if name.isascii() else None
+    return _LOOKUP.get(ascii_lower(name)) if name.isascii() else None
 
 
 def parse_float(text: str) -> float | None:
@@ -473,88 +472,3 @@ class Options:
 def spec_by_name(name: str) -> OptionSpec:
     """The spec with this canonical name (KeyError otherwise)."""
     return _BY_NAME[name]
-
-
-def _dialect_warnings(spec: OptionSpec, typed: str, path, line: int) -> bool:
-    """Warn about a MoorDyn-F name; True when the row is MoorDyn-F's."""
-    if spec.dialect is Dialect.MOORDYN_F:
-        _log.warning("%s:%d: option %r is MoorDyn-F only (MoorDyn-C ignores it)", path, line, typed)
-        return True
-    if typed.translate(_ASCII_LOWER) in spec.f_aliases:
-        _log.warning("%s:%d: %r is MoorDyn-F's name of %s; MoorDyn-C does not recognise it and keeps its "
-                     "default %s %s, so MoorDyn-C and MoorDyn-F read different systems from this file; "
-                     "pymoorfem reads it as MoorDyn-F does", path, line, typed, spec.name, spec.default, spec.unit)
-        return True
-    return False
-
-
-def _not_honoured(given: Mapping[str, OptionValue], path: str) -> list[OptionNote]:
-    notes = []
-    for ov in given.values():
-        spec = ov.spec
-        if spec.support is Support.NOT_HONOURED and not (spec.agrees is not None and spec.agrees(ov.value)):
-            notes.append(OptionNote(spec.name, path, ov.line, ov.text, spec.note))
-    return notes
-
-
-def _moordyn_c_names_in_f_file(given: Mapping[str, OptionValue], path) -> None:
-    for ov in given.values():
-        typed = ov.name_as_typed.translate(_ASCII_LOWER)
-        if ov.spec.dialect is Dialect.MOORDYN and typed not in MOORDYN_F_NAMES:
-            f_names = sorted(a for a in ov.spec.aliases if a in MOORDYN_F_NAMES)
-            hint = f" (MoorDyn-F's name: {', '.join(f_names)})" if f_names else ""
-            _log.warning("%s:%d: this is a MoorDyn-F file, but MoorDyn-F does not read option %r%s and ignores "
-                         "it; pymoorfem reads it as MoorDyn-C does", path, ov.line, ov.name_as_typed, hint)
-
-
-def _host_defaults(given: Mapping[str, OptionValue], path: str) -> list[OptionNote]:
-    notes = []
-    for name, host in _HOST_NAMES.items():
-        if name not in given:
-            spec = _BY_NAME[name]
-            default = "the deepest point" if name == "WtrDpth" else f"{spec.default} {spec.unit}"
-            notes.append(OptionNote(name, path, None, "", f"MoorDyn-F takes {name} from its host ({host}) when "
-                                    f"the file does not set it; pymoorfem uses MoorDyn-C's default, {default}; "
-                                    f"set {name} in OPTIONS to make the file mean one system"))
-    return notes
-
-
-def read_options(entries: Iterable[tuple[int, str, str]], path, moordyn_f_file: bool = False) -> Options:
-    """The :class:`Options` of a file from its option rows.
-
-    Parameters
-    ----------
-    entries : iterable of (line, value text, name as typed)
-        The option rows in file order.
-    path : path-like
-        The input file (messages and notes).
-    moordyn_f_file : bool
-        The file uses MoorDyn-F-only sections; with a MoorDyn-F option name it makes the file a MoorDyn-F
-        file, whose unset g, rho and WtrDpth come from its host.
-
-    Raises
-    ------
-    InputError
-        A value that is not of its option's type or is out of range.
-    """
-    given: dict[str, OptionValue] = {}
-    unknown: list[UnknownOption] = []
-    for line, value_text, name in entries:
-        spec = lookup(name)
-        if spec is None:
-            _log.warning("%s:%d: unrecognized option %r (ignored, as MoorDyn does)", path, line, name)
-            unknown.append(UnknownOption(name, value_text, line))
-            continue
-        moordyn_f_file |= _dialect_warnings(spec, name, path, line)
-        value = parse_option_value(spec, value_text, path, line)
-        if spec.name in given:
-            _log.warning("%s:%d: option %s set again (line %d); the later value %r is used", path, line,
-                         spec.name, given[spec.name].line, value_text)
-        given[spec.name] = OptionValue(spec, value, value_text, name, line)
-    notes = _not_honoured(given, str(path))
-    if moordyn_f_file:
-        _moordyn_c_names_in_f_file(given, path)
-        notes += _host_defaults(given, str(path))
-    for note in notes:
-        _log.warning("%s", note)
-    return Options(types.MappingProxyType(given), tuple(unknown), tuple(notes))
