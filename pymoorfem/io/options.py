@@ -22,10 +22,10 @@ then describes two systems: MoorDyn-C keeps its default). A MoorDyn-F file takes
 cannot know the host's values and uses MoorDyn-C's defaults, and says so (also in ``not_honoured``).
 
 As in MoorDyn, an unknown option name draws a warning (kept in :attr:`Options.unknown`) and a repeated
-option overrides the earlier value, with a warning. :func:`pymoorfem.io.option_rows.read_options` turns the
-rows of a file into :class:`Options` with these warnings and notes. Unlike MoorDyn (``atof`` turns junk into 0), a
-value that is not a number as :mod:`pymoorfem.io.numbers` reads it, or is out of range, raises
-:class:`~pymoorfem.errors.InputError` naming the file, line and option.
+option overrides the earlier value, with a warning. :func:`pymoorfem.io.option_rows.read_options` turns
+the rows of a file into :class:`Options` with these warnings and notes. Unlike MoorDyn (``atof`` turns
+junk into 0), a value that is not a number as :mod:`pymoorfem.io.numbers` reads it, or is out of range,
+raises :class:`~pymoorfem.errors.InputError` naming the file, line and option.
 """
 from __future__ import annotations
 
