@@ -240,7 +240,7 @@ def numbers(fields, path, line: int, name: str) -> list[float]:
 def increasing(values, path, line: int, field: str) -> np.ndarray:
     arr = np.asarray(values, dtype=float)
     if arr.size > 1 and not np.all(np.diff(arr) > 0):
-        raise InputError(f"values must be strictly increasing, got {list(arr)}", path, line, field)
+        raise InputError(f"values must be strictly increasing, got {[float(v) for v in arr]}", path, line, field)
     return frozen(arr)
 
 
@@ -393,7 +393,8 @@ def index_on_axis(axis: np.ndarray, value: float, path, line: int, field: str) -
     i = int(np.argmin(np.abs(axis - value)))
     span = float(axis[-1] - axis[0]) if axis.size > 1 else 1.0
     if abs(axis[i] - value) > 1e-6 * max(span, 1.0):
-        raise InputError(f"{field} = {value} is not on the grid axis {list(axis)}", path, line, field)
+        raise InputError(f"{field} = {value} is not on the grid axis ({axis.size} values from {float(axis[0])} to "
+                         f"{float(axis[-1])})", path, line, field)
     return i
 
 
