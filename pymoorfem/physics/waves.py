@@ -10,9 +10,10 @@ E = A e^{iθ}:
 
     C = cosh k(z+h) / sinh kh,    S = sinh k(z+h) / sinh kh,    P = cosh k(z+h) / cosh kh,
 
-with the dispersion relation ω² = g k tanh kh. Above z = 0 the kinematics use Wheeler stretching:
-z_s = h̄ (z − b)/(ζ − b) − h̄ with b the local seabed elevation and h̄ the mean depth (MoorDyn-C's
-``WaveGrid::getWaveKin`` and ``SpectrumKin::getWaveKin``).
+with the dispersion relation ω² = g k tanh kh. The kinematics of a point at z are those of linear theory
+at Wheeler's stretched elevation z_s = h̄ (z − b)/(ζ − b) − h̄, which maps the water column [b, ζ] onto
+[−h̄, 0] (b the local seabed elevation, h̄ the mean depth; MoorDyn-C's ``WaveGrid::getWaveKin`` and
+``SpectrumKin::getWaveKin``).
 
 MoorDyn-C's wave modes reduce to two representations:
 
@@ -30,7 +31,8 @@ The depth h of the dispersion relation and of C, S, P is the mean depth h̄: Wtr
 minus the mean grid elevation over a 3-D seabed (what the ``moordyn`` 2.7 package computes, in every mode).
 
 In every mode a point above the instantaneous surface takes the surface values (z_s clamped at 0; for
-WaveKin 7 this is what the ``moordyn`` 2.7 package computes, not the zero of MoorDyn's later sources);
+WaveKin 7 this is what the ``moordyn`` 2.7 package computes, not the zero that one revision of MoorDyn's
+sources writes);
 below the seabed z_s < −h̄ and the formulas are evaluated there (components) or the grid is clamped at
 its lowest z (grids).
 
