@@ -30,6 +30,7 @@ import sys
 import numpy as np
 
 from .errors import MoorDynCode, PymoorfemError, to_code
+from .io import generator as Generator  # noqa: F401  (moordyn.Generator: MoorDyn's input-file generator)
 from .io.model import BodyKind, PointKind
 from .physics.materials import MaterialLaw
 from .system.build import with_option

@@ -16,7 +16,7 @@ import pytest
 
 from io_cases import CASES, MINIMAL, line_number
 from pymoorfem.errors import InputError
-from pymoorfem.io.features import unsupported_features
+from pymoorfem.system.support import unsupported_features
 from pymoorfem.io.moordyn_input import read
 from pymoorfem.io.options import (
     MOORDYN_F_NAMES, OPTIONS, Dialect, Material, OptionType, Support, lookup, spec_by_name,
