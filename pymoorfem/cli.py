@@ -5,7 +5,7 @@
     pymoorfem compare INPUT [motion options] [--json] [--out DIR]
                                                                pymoorfem and the real MoorDyn side by side
     pymoorfem reproduce NAME [--out DIR] [--json] [--quick]   regenerate a table or figure of the paper
-    pymoorfem bench catenary|scaling [--json]                  speed against the real MoorDyn
+    pymoorfem bench catenary|scaling|oc4|capi|fmu [--json]     speed beside accuracy, against the real MoorDyn
     pymoorfem check INPUT                                      what a MoorDyn file holds, and what is supported
     pymoorfem build-capi --out DIR                             build libmoordyn.so.2 and its headers
     pymoorfem build-fmu INPUT -o NAME.fmu [--fmi 2|3]          an FMI co-simulation FMU of a MoorDyn file
@@ -19,6 +19,7 @@ import importlib
 import json
 import logging
 import sys
+import textwrap
 
 import numpy as np
 
@@ -32,7 +33,7 @@ REPRODUCTIONS = {
     "catenary-moordyn": ("pymoorfem.studies.reproduce.catenary_moordyn", "§4.4 catenary vs MoorDyn (Table 4, Figs. 17–20)"),
     "taut-fem": ("pymoorfem.studies.reproduce.taut_fem", "GNL-FEM taut line (Figs. 9–11)"),
     "table2": ("pymoorfem.studies.reproduce.table2", "Table 2: E1 at 2 f_p, GNL-FEM and GNL-ANA"),
-    "sweep": ("pymoorfem.studies.reproduce.sweep", "frequency sweeps of both models (Figs. 14–15)"),
+    "sweep": ("pymoorfem.studies.reproduce.frequency_sweep", "frequency sweeps of both models (Figs. 14–15)"),
     "energy": ("pymoorfem.studies.reproduce.energy", "GNL-ANA energy rates along the line (Fig. 16)"),
 }
 
@@ -89,30 +90,22 @@ def cmd_reproduce(args):
 
 def cmd_bench(args):
     from .studies import bench
-    if args.case == "catenary":
-        result = bench.catenary()
+    if args.case == "scaling":
+        rows = bench.scaling(n_elements=args.elements, orders=args.orders)
+        if not args.json:
+            print(f"{'p':>2} {'N':>6} {'dofs':>6} {'ms/step':>9} {'Newton/step':>12} {'us/step/element':>16} "
+                  f"{'range vs finest [%]':>22}")
+            for r in rows:
+                d = r["range_difference_pct_vs_finest"]
+                print(f"{r['order']:>2} {r['n_elements']:>6} {r['n_dof']:>6} {r['ms_per_step']:>9.3f} "
+                      f"{r['newton_per_step']:>12.2f} {r['us_per_step_per_element']:>16.3f} "
+                      f"{d['min_pct']:>10.3f} {d['max_pct']:>10.3f}")
+            return
+        result = {"scaling": rows}
     elif args.case == "oc4":
         result = bench.oc4(t_end=args.tmax)
-    elif args.case in ("capi", "fmu"):
-        import runpy
-        from pathlib import Path
-        folder = Path(__file__).resolve().parents[1] / "benchmarks"
-        scripts = {"capi": ["capi_overhead.py", "capi_rtf.py"], "fmu": ["fmu_overhead.py"]}[args.case]
-        result = {}
-        for name in scripts:
-            script = folder / name
-            if not script.exists():
-                raise SystemExit(f"{script} not found: run the benchmark from a checkout of pymoorfem")
-            result[name[:-3]] = runpy.run_path(str(script))["main"]()
     else:
-        rows = bench.scaling(n_elements=args.elements, orders=args.orders)
-        result = {"scaling": rows}
-        if not args.json:
-            print(f"{'p':>2} {'N':>6} {'dofs':>6} {'ms/step':>9} {'Newton/step':>12} {'us/step/element':>16}")
-            for r in rows:
-                print(f"{r['order']:>2} {r['n_elements']:>6} {r['n_dof']:>6} {r['ms_per_step']:>9.3f} "
-                      f"{r['newton_per_step']:>12.2f} {r['us_per_step_per_element']:>16.3f}")
-            return
+        result = bench.CASES[args.case][0]()
     _print(result, args.json)
 
 
@@ -138,17 +131,16 @@ def _motion_args(p):
     p.add_argument("--dt", type=float, default=0.01, metavar="DT", help="coupling time step [s] (default 0.01)")
 
 
-def _motion(args, model):
-    from .studies.driver import PrescribedMotion
+def _motion_inputs(args):
+    """The parsed ``--harmonic`` specs and ``--motion`` file of a run."""
     from .io.motion import parse_harmonic, read_motion_file
     series = read_motion_file(args.motion, angle_unit=args.angles) if args.motion else None
-    harmonics = [parse_harmonic(h, ramp_cycles=args.ramp) for h in args.harmonic]
-    return PrescribedMotion(model, harmonics, series)
+    return [parse_harmonic(h, ramp_cycles=args.ramp) for h in args.harmonic], series
 
 
 def cmd_run(args):
     from . import moordyn as md
-    from .studies.driver import Progress, run_driver
+    from .studies.driver import PrescribedMotion, Progress, run_driver
     from .io.moordyn_input import read
     path = args.input
     if args.outdir:
@@ -161,8 +153,7 @@ def cmd_run(args):
             if f.is_file() and f.suffix.lower() not in (".out", ".log") and f.stat().st_size < 20_000_000:
                 shutil.copy(f, dest / f.name)
         path = str(dest / src.name)
-    model = read(path)
-    motion = _motion(args, model)
+    motion = PrescribedMotion(read(path), *_motion_inputs(args))
     n = int(round(args.tmax / args.dt))
     res = run_driver(md, path, motion, args.tmax, args.dt,
                      progress=Progress(n, "pymoorfem", force=args.progress))
@@ -182,11 +173,9 @@ def cmd_run(args):
 
 def cmd_compare(args):
     from .studies.compare import compare, plot
-    from .io.moordyn_input import read
-    model = read(args.input)
-    motion = _motion(args, model)
-    res = compare(args.input, motion.harmonics and [h for _, h in motion.harmonics], motion.series,
-                  args.tmax, args.dt, steady_from=args.steady_from, progress=args.progress)
+    harmonics, motion_file = _motion_inputs(args)
+    res = compare(args.input, harmonics, motion_file, args.tmax, args.dt, steady_from=args.steady_from,
+                  progress=args.progress)
     series = res.pop("series")
     if args.out:
         from pathlib import Path
@@ -230,6 +219,11 @@ def cmd_build_capi(args):
     print(f"built {path}")
 
 
+def _bench_cases() -> dict:
+    from .studies.bench import CASES
+    return CASES
+
+
 def make_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pymoorfem", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -248,13 +242,17 @@ def make_parser() -> argparse.ArgumentParser:
                    help="run the sweep's points on this Dask scheduler (default: a local process pool)")
     r.set_defaults(func=cmd_reproduce)
 
-    b = sub.add_parser("bench", help="speed against the real MoorDyn",
-                       description="Benchmarks: 'catenary' runs the paper's catenary case in pymoorfem and in "
-                                   "MoorDyn in one run and reports wall time, ms per step, Newton iterations per "
-                                   "step and the ratio; 'scaling' times the same case over meshes and orders; "
-                                   "'oc4' the static solve and a coupled run of the OC4 three-line system against "
-                                   "MoorDyn; 'capi' and 'fmu' the cost the C ABI and the FMU add per step.")
-    b.add_argument("case", choices=["catenary", "scaling", "oc4", "capi", "fmu"])
+    b = sub.add_parser("bench", help="speed beside accuracy, against the real MoorDyn",
+                       formatter_class=argparse.RawDescriptionHelpFormatter,
+                       description="Benchmarks. Every case runs its work once untimed before it times it and "
+                                   "reports that first run ('first_run': its time, what numba compiled and how "
+                                   "long compiling took), and reports the accuracy of what it timed beside the "
+                                   "speed ('accuracy'). Other agents on a shared machine make the times noisy; "
+                                   "the ratios come from one run, the two codes taking turns where they can.",
+                       epilog="cases:\n" + "\n".join(textwrap.fill(doc, 110, initial_indent=f"  {name:9s} ",
+                                                                    subsequent_indent=" " * 12)
+                                                      for name, (_, doc) in _bench_cases().items()))
+    b.add_argument("case", choices=list(_bench_cases()))
     b.add_argument("--tmax", type=float, default=600.0, help="simulated time of 'oc4' [s] (default 600)")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     b.add_argument("--elements", type=int, nargs="+", default=[25, 50, 100, 200, 400, 800, 1600],

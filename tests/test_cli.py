@@ -1,9 +1,7 @@
 """The command line: every command does its job and reports numbers that can be checked."""
 import json
-import shutil
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from pymoorfem.cli import main

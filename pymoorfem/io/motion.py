@@ -9,7 +9,7 @@ that names the file, the line and the field (or the spec text):
   tabs or commas, line ends LF or CRLF. Angles are in **degrees** in the current OpenFAST driver;
   older revisions used radians, so the unit is an explicit argument.
   → :class:`MotionSeries` with linear interpolation.
-* :func:`parse_harmonic` — ``"DOF:AMP:PERIOD"`` specs of the CLI → :class:`HarmonicMotion`.
+* :func:`parse_harmonic` — ``"DOF:AMP:PERIOD"`` specs of the CLI → :class:`HarmonicSpec`.
 * :func:`read_driver_file` — the MoorDyn-F driver input (``md_driver.inp`` / ``.dvr``)
   → :class:`DriverInput`.
 
@@ -34,7 +34,7 @@ __all__ = [
     "PLATFORM_DOFS",
     "MotionSeries",
     "read_motion_file",
-    "HarmonicMotion",
+    "HarmonicSpec",
     "parse_harmonic",
     "DriverInput",
     "read_driver_file",
@@ -231,12 +231,12 @@ _DOF_RE = re.compile(r"^(body|point|rod)(\d+)_([a-z]+)$", re.IGNORECASE)
 
 
 @dataclass(frozen=True)
-class HarmonicMotion:
-    """A sinusoidal displacement of one coupled DOF, with an optional smooth ramp.
+class HarmonicSpec:
+    """A parsed ``DOF:AMP:PERIOD`` spec: a sinusoid of one coupled DOF, ramped in over some periods.
 
-    ``d(t) = A · r(t) · sin(ω t)`` for t ≥ 0 (0 before), ``ω = 2π / period``, with the ramp
-    ``r(t) = (1 − cos(π t / T_r)) / 2`` for ``t < T_r = ramp_cycles · period`` and 1 after (no
-    ramp when ramp_cycles = 0). The velocity is the exact derivative. Add d to the initial position.
+    Only the data: the motion it stands for, d(t) = A·r(t)·sin(2π t / period) added to the DOF's
+    initial value, is evaluated outside ``io`` (:class:`pymoorfem.studies.driver.PrescribedMotion`,
+    with the cosine ramp of :class:`pymoorfem.physics.ends.HarmonicMotion`).
 
     Attributes
     ----------
@@ -256,6 +256,7 @@ class HarmonicMotion:
         [m] for translations, [rad] for rotations (the spec gives degrees).
     period : float [s]
     ramp_cycles : float [-]
+        Periods of the amplitude ramp (0: none).
     """
 
     spec: str
@@ -272,29 +273,8 @@ class HarmonicMotion:
     def is_angle(self) -> bool:
         return self.component is not None and self.component >= 3
 
-    @property
-    def omega(self) -> float:
-        """Angular frequency [rad/s]."""
-        return 2.0 * math.pi / self.period
 
-    def at(self, t: float) -> tuple[float, float]:
-        """(displacement, velocity) at time t [s], in [m, m/s] or [rad, rad/s]."""
-        if t <= 0.0:
-            return 0.0, 0.0
-        w = self.omega
-        s, c = math.sin(w * t), math.cos(w * t)
-        t_ramp = self.ramp_cycles * self.period
-        if t_ramp > 0.0 and t < t_ramp:
-            a = math.pi / t_ramp
-            r = 0.5 * (1.0 - math.cos(a * t))
-            dr = 0.5 * a * math.sin(a * t)
-        else:
-            r, dr = 1.0, 0.0
-        amp = self.amplitude
-        return amp * r * s, amp * (dr * s + r * w * c)
-
-
-def parse_harmonic(spec: str, ramp_cycles: float = 0.0) -> HarmonicMotion:
+def parse_harmonic(spec: str, ramp_cycles: float = 0.0) -> HarmonicSpec:
     """Parse ``"DOF:AMP:PERIOD"``.
 
     DOF is ``body<n>_<x|y|z|rx|ry|rz|surge|sway|heave|roll|pitch|yaw>``, ``rod<n>_…`` (same
@@ -336,7 +316,7 @@ def parse_harmonic(spec: str, ramp_cycles: float = 0.0) -> HarmonicMotion:
                          field="ramp")
     if comp is not None and comp >= 3:
         amp = math.radians(amp)
-    return HarmonicMotion(text, dof, kind, obj_id, comp, index, amp, period, ramp)
+    return HarmonicSpec(text, dof, kind, obj_id, comp, index, amp, period, ramp)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -450,6 +430,110 @@ def _value_and_name(line: str) -> tuple[str, str] | None:
     return value, rest[0]
 
 
+@dataclass
+class _DriverScan:
+    """What a pass over a driver file's lines found: the ``value name`` fields by canonical key
+    (text, line number), the other named values, the problems, and the initial-position rows."""
+
+    fields: dict[str, tuple[str, int]] = field(default_factory=dict)
+    extra: dict[str, str] = field(default_factory=dict)
+    unread: list[str] = field(default_factory=list)
+    initial_rows: list[tuple[int, str]] = field(default_factory=list)
+    initial_units: str = ""
+
+
+def _scan_driver_lines(lines: list[str]) -> _DriverScan:
+    """Sort the lines of a driver file into :class:`_DriverScan` (see :func:`read_driver_file`)."""
+    lookup = {alias: key for key, aliases in _DRIVER_KEYS.items() for alias in aliases}
+    scan = _DriverScan()
+    i, n = 0, len(lines)
+    while i < n:
+        line = lines[i].strip()
+        lineno = i + 1
+        i += 1
+        if not line or line.startswith("!") or line.startswith("#"):
+            continue
+        if "---" in line:
+            if "INITIAL POSITION" in line.upper():
+                i = _scan_initial_positions(lines, i, scan)
+            continue
+        if line.upper().startswith("END"):
+            break
+        if lineno <= 2:  # the two free-text title lines
+            continue
+        vn = _value_and_name(line)
+        if vn is None:
+            scan.unread.append(f"line {lineno}: not a 'value name' line: {line[:60]!r}")
+            continue
+        value, name = vn
+        key = lookup.get(name.lower())
+        if key is None:
+            scan.extra[name] = value
+        else:
+            scan.fields[key] = (value, lineno)
+    return scan
+
+
+def _scan_initial_positions(lines: list[str], i: int, scan: _DriverScan) -> int:
+    """The "Initial Positions" section from line index ``i`` on: two header lines (names, units),
+    then rows until END or the next section. Returns the index of the line after it."""
+    n = len(lines)
+    if i < n:
+        i += 1
+    if i < n:
+        scan.initial_units = lines[i]
+        i += 1
+    while i < n:
+        row = lines[i].strip()
+        if "---" in row or row.upper().startswith("END"):
+            break
+        if row:
+            scan.initial_rows.append((i + 1, row))
+        i += 1
+    return i
+
+
+def _driver_number(scan: _DriverScan, key: str, kind=float):
+    """The field ``key`` as a number (None when absent; noted in ``unread`` when not a number)."""
+    if key not in scan.fields:
+        return None
+    text, lineno = scan.fields[key]
+    try:
+        return kind(float(text)) if kind is int else kind(text)
+    except ValueError:
+        scan.unread.append(f"line {lineno}: {key} {text!r} is not a number")
+        return None
+
+
+def _driver_path(scan: _DriverScan, key: str, folder: Path) -> str | None:
+    """The file named by field ``key``, resolved against the driver's ``folder`` (None when empty)."""
+    if key not in scan.fields:
+        return None
+    text = _unquote(scan.fields[key][0])
+    if not text:
+        return None
+    p = Path(text)
+    return os.path.normpath(p if p.is_absolute() else (folder / p))
+
+
+def _initial_positions(scan: _DriverScan, n_rows: int, factor: float) -> tuple[tuple[float, ...], ...]:
+    """The first ``n_rows`` initial-position rows (ref_X ref_Y surge sway heave roll pitch yaw), the
+    angles times ``factor`` (to radians); bad or missing rows are noted in ``unread``."""
+    positions = []
+    for lineno, row in scan.initial_rows[:n_rows]:
+        vals = [_as_float(tok) for tok in row.split()]
+        if len(vals) < 8 or any(v is None for v in vals[:8]):
+            scan.unread.append(f"line {lineno}: initial position row needs 8 numbers "
+                               f"(ref_X ref_Y surge sway heave roll pitch yaw): {row[:60]!r}")
+            continue
+        v = [float(x) for x in vals[:8]]
+        v[5:8] = [a * factor for a in v[5:8]]
+        positions.append(tuple(v))
+    if len(scan.initial_rows) < n_rows:
+        scan.unread.append(f"{len(scan.initial_rows)} initial position rows for max(1, NumTurbines) = {n_rows}")
+    return tuple(positions)
+
+
 def read_driver_file(path, *, angle_unit: str | None = None) -> DriverInput:
     """Read a MoorDyn-F driver input file (``md_driver.inp``, ``md_driver.dvr``), leniently.
 
@@ -472,117 +556,35 @@ def read_driver_file(path, *, angle_unit: str | None = None) -> DriverInput:
         raise InputFileError(f"cannot read driver file: {exc.strerror or exc}", path=path) from None
     if angle_unit is not None:
         _angle_factor(angle_unit, str(path))
-    lookup = {alias: key for key, aliases in _DRIVER_KEYS.items() for alias in aliases}
-    raw: dict[str, tuple[str, int]] = {}
-    extra: dict[str, str] = {}
-    unread: list[str] = []
-    init_rows: list[tuple[int, str]] = []
-    init_units = ""
-    i = 0
-    n = len(lines)
-    while i < n:
-        line = lines[i].strip()
-        lineno = i + 1
-        i += 1
-        if not line or line.startswith("!") or line.startswith("#"):
-            continue
-        if "---" in line:
-            if "INITIAL POSITION" in line.upper():
-                # 2 header lines (names, units), then rows until END / next section
-                if i < n:
-                    i += 1
-                if i < n:
-                    init_units = lines[i]
-                    i += 1
-                while i < n:
-                    row = lines[i].strip()
-                    if "---" in row or row.upper().startswith("END"):
-                        break
-                    if row:
-                        init_rows.append((i + 1, row))
-                    i += 1
-            continue
-        if line.upper().startswith("END"):
-            break
-        if lineno <= 2:  # the two free-text title lines
-            continue
-        vn = _value_and_name(line)
-        if vn is None:
-            unread.append(f"line {lineno}: not a 'value name' line: {line[:60]!r}")
-            continue
-        value, name = vn
-        key = lookup.get(name.lower())
-        if key is None:
-            extra[name] = value
-            continue
-        raw[key] = (value, lineno)
-    if not raw:
+    scan = _scan_driver_lines(lines)
+    if not scan.fields:
         raise InputError("no MoorDyn driver fields found (expected lines such as "
                          "'\"moordyn.dat\" MDInputFile' and '60 TMax')", path=path)
-
-    def number(key, kind=float):
-        if key not in raw:
-            return None
-        text, lineno = raw[key]
-        try:
-            return kind(float(text)) if kind is int else kind(text)
-        except ValueError:
-            unread.append(f"line {lineno}: {key} {text!r} is not a number")
-            return None
-
-    def file_field(key):
-        if key not in raw:
-            return None
-        text = _unquote(raw[key][0])
-        if not text:
-            return None
-        p = Path(text)
-        return os.path.normpath(p if p.is_absolute() else (path.parent / p))
-
     for key in _REQUIRED:
-        if key not in raw:
-            unread.append(f"missing required field {_DRIVER_KEYS[key][0]}")
-
-    echo_text = _unquote(raw["echo"][0]).lower() if "echo" in raw else "false"
-    num_turbines = number("num_turbines", int)
+        if key not in scan.fields:
+            scan.unread.append(f"missing required field {_DRIVER_KEYS[key][0]}")
+    fields = scan.fields
+    echo_text = _unquote(fields["echo"][0]).lower() if "echo" in fields else "false"
+    num_turbines = _driver_number(scan, "num_turbines", int)
     num_turbines = 0 if num_turbines is None else num_turbines
-    inputs_mode = number("inputs_mode", int)
-    inputs_mode = 0 if inputs_mode is None else inputs_mode
-
-    units_text = init_units.lower()
+    inputs_mode = _driver_number(scan, "inputs_mode", int)
     if angle_unit is None:
-        angle_unit = "rad" if "(rad)" in units_text else "deg"
-    factor = _ANGLE_UNITS[angle_unit.lower()]
-    positions = []
-    for lineno, row in init_rows[:max(1, num_turbines)]:
-        vals = [_as_float(tok) for tok in row.split()]
-        if len(vals) < 8 or any(v is None for v in vals[:8]):
-            unread.append(f"line {lineno}: initial position row needs 8 numbers "
-                          f"(ref_X ref_Y surge sway heave roll pitch yaw): {row[:60]!r}")
-            continue
-        v = [float(x) for x in vals[:8]]
-        v[5:8] = [a * factor for a in v[5:8]]
-        positions.append(tuple(v))
-    if len(init_rows) < max(1, num_turbines):
-        unread.append(f"{len(init_rows)} initial position rows for "
-                      f"max(1, NumTurbines) = {max(1, num_turbines)}")
-    for msg in unread:
+        angle_unit = "rad" if "(rad)" in scan.initial_units.lower() else "deg"
+    positions = _initial_positions(scan, max(1, num_turbines), _ANGLE_UNITS[angle_unit.lower()])
+    numbers = {key: _driver_number(scan, key) for key in ("t_max", "dt_c", "gravity", "water_density", "water_depth")}
+    for msg in scan.unread:
         log.warning("%s: %s", path, msg)
     return DriverInput(
         path=str(path),
-        md_input_file=file_field("md_input_file"),
-        out_root_name=_unquote(raw["out_root_name"][0]) if "out_root_name" in raw else None,
-        t_max=number("t_max"),
-        dt_c=number("dt_c"),
-        inputs_mode=inputs_mode,
-        inputs_file=file_field("inputs_file"),
+        md_input_file=_driver_path(scan, "md_input_file", path.parent),
+        out_root_name=_unquote(fields["out_root_name"][0]) if "out_root_name" in fields else None,
+        inputs_mode=0 if inputs_mode is None else inputs_mode,
+        inputs_file=_driver_path(scan, "inputs_file", path.parent),
         num_turbines=num_turbines,
-        gravity=number("gravity"),
-        water_density=number("water_density"),
-        water_depth=number("water_depth"),
-        initial_positions=tuple(positions),
+        initial_positions=positions,
         angle_unit=angle_unit.lower(),
         echo=echo_text in ("true", "t", "1"),
-        extra=dict(extra),
-        unread=tuple(unread),
+        extra=dict(scan.extra),
+        unread=tuple(scan.unread),
+        **numbers,
     )

@@ -6,13 +6,15 @@ a force end leaves the end node free and applies a force H(t) to it (Neumann).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import IntEnum
 from typing import Callable
 
 import numpy as np
+from numba import njit
 
 from ..errors import ParameterError
 
-__all__ = ["FixedEnd", "PrescribedEnd", "ForceEnd", "HarmonicMotion"]
+__all__ = ["FixedEnd", "PrescribedEnd", "ForceEnd", "HarmonicMotion", "Ramp", "harmonic_kinematics"]
 
 
 @dataclass(frozen=True)
@@ -33,42 +35,107 @@ def FixedEnd(position) -> PrescribedEnd:
     return PrescribedEnd(lambda t: (p, zero, zero))
 
 
-@dataclass(frozen=True)
-class HarmonicMotion:
-    """x(t) = x₀ + r(t)·A·sin(2π f t) with the amplitude ramped linearly over ``ramp_cycles`` periods.
+class Ramp(IntEnum):
+    """Shape of the amplitude ramp r(t) of a :class:`HarmonicMotion` over its ramp time T_r.
+
+    ``LINEAR``: r = t/T_r (the paper's studies, §4.3–4.4); ṙ jumps at 0 and T_r.
+    ``COSINE``: r = (1 − cos(π t/T_r))/2 (``pymoorfem run --harmonic``); ṙ is continuous, r̈ jumps.
+    """
+
+    LINEAR = 0
+    COSINE = 1
+
+
+@njit(cache=True)
+def harmonic_kinematics(t, omega, ramp_time, ramp, left=False):  # pragma: no cover
+    """s(t) = r(t)·sin(ωt) and its first two time derivatives, for a unit amplitude.
+
+    The motion starts at t = 0: s = 0 before. The amplitude ramp r(t) of shape ``ramp`` (a
+    :class:`Ramp`) rises from 0 to 1 over ``ramp_time`` = T_r [s] (T_r ≤ 0: no ramp, r = 1); after
+    it, s = sin ωt. Where a derivative jumps (t = 0, t = T_r) the right-hand limit is returned, or
+    the left-hand one if ``left``.
 
     Parameters
     ----------
-    origin : (3,) [m]       mean position x₀
-    amplitude : (3,) [m]    amplitude vector A
-    frequency : float [Hz]  f
-    ramp_cycles : float     number of periods of the linear ramp r(t) = min(t f / n, 1) (0: none)
+    t : float [s]
+    omega : float [rad/s]
+    ramp_time : float [s]
+    ramp : Ramp
+    left : bool
+
+    Returns
+    -------
+    (s [-], ṡ [1/s], s̈ [1/s²]), with ṡ = ṙ s₀ + r ω c₀ and s̈ = r̈ s₀ + 2 ṙ ω c₀ − r ω² s₀ for
+    s₀ = sin ωt, c₀ = cos ωt.
+    """
+    if t < 0.0 or (left and t <= 0.0):
+        return 0.0, 0.0, 0.0
+    s = np.sin(omega * t)
+    c = np.cos(omega * t)
+    if ramp_time > 0.0 and (t < ramp_time or (left and t <= ramp_time)):
+        if ramp == Ramp.COSINE:
+            k = np.pi / ramp_time
+            r = 0.5 * (1.0 - np.cos(k * t))
+            dr = 0.5 * k * np.sin(k * t)
+            ddr = 0.5 * k * k * np.cos(k * t)
+        else:
+            r = t / ramp_time
+            dr = 1.0 / ramp_time
+            ddr = 0.0
+        return (r * s, dr * s + r * omega * c, ddr * s + 2.0 * dr * omega * c - r * omega * omega * s)
+    return s, omega * c, -omega * omega * s
+
+
+@dataclass(frozen=True)
+class HarmonicMotion:
+    """x(t) = x₀ + A·r(t)·sin(2π f t), the amplitude ramped in over ``ramp_cycles`` periods.
+
+    Evaluated by :func:`harmonic_kinematics` (zero before t = 0). Callable as a
+    :class:`PrescribedEnd` motion: ``motion(t) -> (position, velocity, acceleration)``.
+
+    Parameters
+    ----------
+    origin : (3,) or float [m]      mean position x₀ (a float for one coupled DOF)
+    amplitude : (3,) or float [m]   amplitude A (vector or scalar, as ``origin``)
+    frequency : float [Hz]          f
+    ramp_cycles : float             periods of the ramp, T_r = ramp_cycles / f (0: none)
+    ramp : Ramp                     shape of the ramp (default linear, as in the paper)
     """
 
-    origin: tuple
-    amplitude: tuple
+    origin: tuple | float
+    amplitude: tuple | float
     frequency: float
     ramp_cycles: float = 0.0
+    ramp: Ramp = Ramp.LINEAR
 
     def __post_init__(self):
         if not (self.frequency > 0):
             raise ParameterError("frequency", self.frequency, "a positive frequency [Hz]")
-        if self.ramp_cycles < 0:
+        if not (self.ramp_cycles >= 0):
             raise ParameterError("ramp_cycles", self.ramp_cycles, "a non-negative number of cycles")
+        if not isinstance(self.ramp, Ramp):
+            raise ParameterError("ramp", self.ramp, "a Ramp (Ramp.LINEAR or Ramp.COSINE)")
 
-    def __call__(self, t: float):
+    @property
+    def omega(self) -> float:
+        """ω = 2π f [rad/s]."""
+        return 2.0 * np.pi * self.frequency
+
+    @property
+    def ramp_time(self) -> float:
+        """T_r = ramp_cycles / f [s]."""
+        return self.ramp_cycles / self.frequency
+
+    def at(self, t: float, left: bool = False):
+        """(position [m], velocity [m/s], acceleration [m/s²]) at t [s]; ``left``: the left-hand
+        limits where the motion's derivatives jump (its start at t = 0, the end of a linear ramp)."""
+        s, ds, dds = harmonic_kinematics(float(t), self.omega, self.ramp_time, self.ramp, left)
         x0 = np.asarray(self.origin, dtype=float)
         A = np.asarray(self.amplitude, dtype=float)
-        w = 2.0 * np.pi * self.frequency
-        if self.ramp_cycles > 0 and t < self.ramp_cycles / self.frequency:
-            r, dr = t * self.frequency / self.ramp_cycles, self.frequency / self.ramp_cycles
-        else:
-            r, dr = 1.0, 0.0
-        s, c = np.sin(w * t), np.cos(w * t)
-        pos = x0 + A * r * s
-        vel = A * (dr * s + r * w * c)
-        acc = A * (2.0 * dr * w * c - r * w * w * s)
-        return pos, vel, acc
+        return x0 + A * s, A * ds, A * dds
+
+    def __call__(self, t: float):
+        return self.at(t)
 
 
 @dataclass(frozen=True)

@@ -4,9 +4,10 @@ The first-order system integrated is, with y = (q, q̇) and the prescribed lift 
 
     m_j q̈_j = -F_j(q, a) - b_j ä(t) - D_j(q̇, ȧ),
 
-where F is the internal force of the modal tensors (:mod:`.modal_tensors`, evaluated by the
-equivalent exact cosine-series kernel :func:`.modal_tensors.series_force`), b_j ä the Galerkin projection of
-ρ0A·Z/L0·ä (the lift's acceleration), and D_j the projection of the quadratic drag
+where F is the exact generalised internal force (:func:`.modal_tensors.series_force`), b_j ä the
+Galerkin projection of ρ0A·Z/L0·ä (the lift's acceleration, a(t) of
+:func:`pymoorfem.physics.ends.harmonic_kinematics` with the linear ramp), and D_j the projection of the
+quadratic drag
 c_d |u̇| u̇ on U_j.  The drag is the only term that is not a polynomial of the state; it is
 integrated with a fixed Gauss–Legendre rule whose nodes and mode values are set up once.
 
@@ -25,31 +26,31 @@ from numba import njit
 from scipy.integrate import solve_ivp
 
 from ..errors import NaNError, ParameterError
+from ..physics.ends import Ramp, harmonic_kinematics
 from .modal_tensors import ModalTensors, series_force_work
 
-__all__ = ["RomSystem", "lift_motion", "rhs", "integrate_rk4", "integrate_adaptive"]
+__all__ = ["RomSystem", "lift_motion", "lift_history", "rhs", "integrate_rk4", "integrate_adaptive"]
 
 logger = logging.getLogger(__name__)
 
 
 @njit(cache=True)
 def lift_motion(t, amplitude, omega, ramp_time, left=False):  # pragma: no cover
-    """Fairlead amplitude a(t) = a_p r(t) sin ωt and its first two time derivatives [m, m/s, m/s²].
+    """Fairlead amplitude a(t) = a_p r(t) sin ωt and its first two time derivatives [m, m/s, m/s²]:
+    :func:`pymoorfem.physics.ends.harmonic_kinematics` with the paper's linear ramp
+    (r = clip(t / ramp_time, 0, 1); ramp_time <= 0: no ramp; ``left``: the left-hand limits of ä
+    at its jumps t = 0 and t = ramp_time)."""
+    s, ds, dds = harmonic_kinematics(t, omega, ramp_time, Ramp.LINEAR, left)
+    return amplitude * s, amplitude * ds, amplitude * dds
 
-    r(t) = clip(t / ramp_time, 0, 1); ramp_time <= 0 means no ramp.  ä jumps at t = 0 and at
-    t = ramp_time: there the right-hand limit is returned, or the left-hand one if ``left``.
-    """
-    if ramp_time > 0.0 and (t < 0.0 or (left and t <= 0.0)):
-        return 0.0, 0.0, 0.0
-    s = np.sin(omega * t)
-    c = np.cos(omega * t)
-    if ramp_time > 0.0 and (t < ramp_time or (left and t <= ramp_time)):
-        r = t / ramp_time
-        dr = 1.0 / ramp_time
-        return (amplitude * r * s,
-                amplitude * (dr * s + r * omega * c),
-                amplitude * (2.0 * dr * omega * c - r * omega * omega * s))
-    return amplitude * s, amplitude * omega * c, -amplitude * omega * omega * s
+
+@njit(cache=True)
+def lift_history(t, amplitude, omega, ramp_time):  # pragma: no cover
+    """:func:`lift_motion` (right-hand limits) at the times ``t`` (nt,): an array (nt, 3)."""
+    out = np.empty((t.shape[0], 3))
+    for i in range(t.shape[0]):
+        out[i, 0], out[i, 1], out[i, 2] = lift_motion(t[i], amplitude, omega, ramp_time, False)
+    return out
 
 
 @dataclass(frozen=True)
@@ -81,44 +82,29 @@ class RomSystem:
     omega: float
     ramp_time: float
 
-    @property
-    def packed(self) -> tuple:
-        """The packed tensors of :func:`.modal_tensors.internal_force` and, last, the
-        :meth:`~.modal_tensors.ModalTensors.series_parameters` of :func:`.modal_tensors.series_force`
-        (the kernel :func:`rhs` evaluates: the same force, 5–10× fewer operations)."""
-        return self.tensors.packed() + (self.tensors.series_parameters(),)
-
     def args(self) -> tuple:
         """The positional arguments of :func:`rhs` after (t, y)."""
         tt = self.tensors
-        return (tt.mass, tt.lift_inertia, self.packed, self.drag_factor, self.gauss_modes,
+        return (tt.mass, tt.lift_inertia, tt.series_parameters(), self.drag_factor, self.gauss_modes,
                 self.gauss_lift, self.gauss_weights, self.amplitude, self.omega, self.ramp_time)
 
 
 @njit(cache=True)
-def rhs(t, y, mass, lift_inertia, packed, drag_factor, gauss_modes, gauss_lift, gauss_weights,
+def rhs(t, y, mass, lift_inertia, series, drag_factor, gauss_modes, gauss_lift, gauss_weights,
         amplitude, omega, ramp_time, r, force, dydt, left=False):  # pragma: no cover
     """dy/dt of y = (q, q̇) into ``dydt``; ``r`` (≥ 5n + 5) and ``force`` (n) are work arrays.
 
+    ``series`` holds the parameters (M, N, L0, EA, ε0) of :func:`.modal_tensors.series_force`;
     ``left`` selects the left-hand limit of the lift acceleration at its jumps (t = 0, T_ramp).
     """
-    _rhs(t, y, mass, lift_inertia, packed[9], drag_factor, gauss_modes, gauss_lift, gauss_weights,
-         amplitude, omega, ramp_time, r, force, dydt, left)
-
-
-@njit(cache=True)
-def _rhs(t, y, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift, gauss_weights,
-         amplitude, omega, ramp_time, r, force, dydt, left):  # pragma: no cover
-    """:func:`rhs` with the series parameters ``sp`` alone (the loops pass no tuple of arrays:
-    each array handed to a call costs a reference-count update)."""
     n = mass.shape[0]
     n_t = gauss_modes.shape[1]
     a, ad, add = lift_motion(t, amplitude, omega, ramp_time, left)
     for i in range(n):
         r[i] = y[i]
     r[n] = a
-    n_tr, n_ax = int(sp[0]), int(sp[1])
-    series_force_work(r, n_tr, n_ax, sp[2], sp[3], sp[4], force, r[n + 1:])
+    n_tr, n_ax = int(series[0]), int(series[1])
+    series_force_work(r, n_tr, n_ax, series[2], series[3], series[4], force, r[n + 1:])
     for i in range(n):
         force[i] += lift_inertia[i] * add
     if drag_factor > 0.0:
@@ -135,7 +121,7 @@ def _rhs(t, y, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift, gau
 
 
 @njit(cache=True)
-def _rk4_step(t, h, y, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift,
+def _rk4_step(t, h, y, mass, lift_inertia, series, drag_factor, gauss_modes, gauss_lift,
               gauss_weights, amplitude, omega, ramp_time, r, f, k1, k2, k3, k4, yt):  # pragma: no cover
     """One classic RK4 step of size h from t, in place on y.
 
@@ -143,26 +129,26 @@ def _rk4_step(t, h, y, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_l
     limit at t, so a step that ends or starts on a jump of ä integrates a smooth function.
     """
     n_y = y.shape[0]
-    _rhs(t, y, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift, gauss_weights,
+    rhs(t, y, mass, lift_inertia, series, drag_factor, gauss_modes, gauss_lift, gauss_weights,
         amplitude, omega, ramp_time, r, f, k1, False)
     for i in range(n_y):
         yt[i] = y[i] + 0.5 * h * k1[i]
-    _rhs(t + 0.5 * h, yt, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift,
+    rhs(t + 0.5 * h, yt, mass, lift_inertia, series, drag_factor, gauss_modes, gauss_lift,
         gauss_weights, amplitude, omega, ramp_time, r, f, k2, False)
     for i in range(n_y):
         yt[i] = y[i] + 0.5 * h * k2[i]
-    _rhs(t + 0.5 * h, yt, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift,
+    rhs(t + 0.5 * h, yt, mass, lift_inertia, series, drag_factor, gauss_modes, gauss_lift,
         gauss_weights, amplitude, omega, ramp_time, r, f, k3, False)
     for i in range(n_y):
         yt[i] = y[i] + h * k3[i]
-    _rhs(t + h, yt, mass, lift_inertia, sp, drag_factor, gauss_modes, gauss_lift,
+    rhs(t + h, yt, mass, lift_inertia, series, drag_factor, gauss_modes, gauss_lift,
         gauss_weights, amplitude, omega, ramp_time, r, f, k4, True)
     for i in range(n_y):
         y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 
 
 @njit(cache=True)
-def _rk4_loop(y0, t0, dt, n_steps, save_every, mass, lift_inertia, packed, drag_factor,
+def _rk4_loop(y0, t0, dt, n_steps, save_every, mass, lift_inertia, series, drag_factor,
               gauss_modes, gauss_lift, gauss_weights, amplitude, omega, ramp_time):  # pragma: no cover
     n = mass.shape[0]
     n_y = y0.shape[0]
@@ -177,7 +163,6 @@ def _rk4_loop(y0, t0, dt, n_steps, save_every, mass, lift_inertia, packed, drag_
     k4 = np.empty(n_y)
     yt = np.empty(n_y)
     y = y0.copy()
-    sp = packed[9]
     ys[0] = y
     ts[0] = t0
     j = 1
@@ -187,14 +172,14 @@ def _rk4_loop(y0, t0, dt, n_steps, save_every, mass, lift_inertia, packed, drag_
         if ramp_time > 0.0 and t + tol < ramp_time < t + dt - tol:
             # the ramp ends inside this step: split it there so each part is smooth
             h1 = ramp_time - t
-            _rk4_step(t, h1, y, mass, lift_inertia, sp, drag_factor, gauss_modes,
+            _rk4_step(t, h1, y, mass, lift_inertia, series, drag_factor, gauss_modes,
                       gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k1, k2, k3,
                       k4, yt)
-            _rk4_step(ramp_time, dt - h1, y, mass, lift_inertia, sp, drag_factor,
+            _rk4_step(ramp_time, dt - h1, y, mass, lift_inertia, series, drag_factor,
                       gauss_modes, gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f,
                       k1, k2, k3, k4, yt)
         else:
-            _rk4_step(t, dt, y, mass, lift_inertia, sp, drag_factor, gauss_modes,
+            _rk4_step(t, dt, y, mass, lift_inertia, series, drag_factor, gauss_modes,
                       gauss_lift, gauss_weights, amplitude, omega, ramp_time, r, f, k1, k2, k3,
                       k4, yt)
         if (step + 1) % save_every == 0:

@@ -34,10 +34,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from ..errors import ParameterError
-from .integrators import RomSystem, integrate_adaptive, integrate_rk4, rhs
+from .integrators import RomSystem, integrate_adaptive, integrate_rk4, lift_history, rhs
 from .modal_tensors import ModalTensors, build_modal_tensors
 from .parameters import FairleadExcitation, TautLineParameters
 
@@ -110,11 +109,10 @@ class TautLineROM:
         axial : ndarray (N,)
             n/(2L0)·sqrt(EA (1 + 3ε0 + 3ε0²/2)/ρ0A).
         """
-        k = self.tensors.stiffness()
-        lam, vec = scipy.linalg.eigh(k, np.diag(self.tensors.mass))
-        freq = np.sqrt(np.maximum(lam, 0.0)) / (2.0 * math.pi)
-        axial = np.abs(vec[self.n_transverse:, :]).sum(axis=0) > np.abs(vec[:self.n_transverse, :]).sum(axis=0)
-        return np.sort(freq[~axial]), np.sort(freq[axial])
+        tt = self.tensors
+        # K and the mass are diagonal: each mode is its own oscillator
+        freq = np.sqrt(tt.linear_stiffness / tt.mass) / (2.0 * math.pi)
+        return freq[:tt.n_transverse], freq[tt.n_transverse:]
 
     def simulate(self, excitation: FairleadExcitation, t_end: float, *, dt: float = 1e-3,
                  method: str = "rk4", save_every: int = 1, y0=None, rtol: float = 1e-10,
@@ -151,7 +149,8 @@ class TautLineROM:
             max_step = system.ramp_time / 4.0 if system.ramp_time > 0.0 else np.inf
             t, y = integrate_adaptive(system, y0, t_eval, method=method, rtol=rtol, atol=atol,
                                       max_step=max_step)
-        lift = _lift_series(t, system.amplitude, system.omega, system.ramp_time)
+        lift = lift_history(np.ascontiguousarray(t, dtype=float), system.amplitude, system.omega,
+                            system.ramp_time)
         return TautLineResult(model=self, excitation=excitation, t=t, q=y[:, :n], qdot=y[:, n:],
                               lift=lift)
 
@@ -165,25 +164,6 @@ class TautLineROM:
             rhs(float(ti), np.concatenate([q[i], qdot[i]]), *args, r, f, dydt)
             out[i] = dydt[n:]
         return out
-
-
-def _lift_series(t, amplitude: float, omega: float, ramp_time: float) -> np.ndarray:
-    """a, ȧ, ä of :func:`.integrators.lift_motion` (right-hand limits) at the times ``t``, vectorised.
-
-    Returns an array (nt, 3) [m, m/s, m/s²].
-    """
-    t = np.asarray(t, dtype=float)
-    s, c = np.sin(omega * t), np.cos(omega * t)
-    if ramp_time > 0.0:
-        r = np.clip(t / ramp_time, 0.0, 1.0)
-        dr = np.where((t >= 0.0) & (t < ramp_time), 1.0 / ramp_time, 0.0)
-    else:
-        r, dr = np.ones_like(t), np.zeros_like(t)
-    out = np.empty((t.size, 3))
-    out[:, 0] = amplitude * r * s
-    out[:, 1] = amplitude * (dr * s + r * omega * c)
-    out[:, 2] = amplitude * (2.0 * dr * omega * c - r * omega * omega * s)
-    return out
 
 
 @dataclass(frozen=True)

@@ -1,29 +1,52 @@
-"""Speed of pymoorfem against the real MoorDyn, side by side in one run (``pymoorfem bench``).
+"""Speed beside accuracy, pymoorfem against the real MoorDyn in one run (``pymoorfem bench CASE``).
+
+Every case runs its work once untimed before it times it, and reports that first run (``first_run``:
+its wall time, what numba compiled and how long compiling took: on a fresh install the kernels are
+compiled, afterwards they load from numba's cache), so the timed figures never include the compiler.
+Each case reports the accuracy of what it timed beside the speed (``accuracy``).
+
+Cases (:data:`CASES`, also listed by ``pymoorfem bench --help``):
 
 ``catenary``: the paper's catenary case (Table 3 line, f_p = 1/7.5 Hz, a_p = 0.5 m surge ramped over
 5 cycles, Δt = 1/(100 f_p), 20 cycles, 100 quadratic elements, in 3-D) against MoorDyn (the
 ``moordyn`` package) on the same case at its largest stable internal step, 3e-3 s with its default
 RK2 (5e-3 s diverges; it needs its segment damping BA = −1 to be stable at all at that step). Both
-are timed from their static state to the end of the run, MoorDyn through its Python module.
+are timed from their static state to the end of the run, MoorDyn through its Python module. Accuracy:
+the fairlead-force range over the last 5 cycles against MoorDyn's, the difference in % of MoorDyn's
+range, and the paper's P_d over the same cycles.
 
-``scaling``: the cost per time step of the same case over N = 25…1600 elements and p = 1…3.
+``scaling``: the cost per time step of the same case over N = 25…1600 elements and p = 1…3 (the
+first 2 cycles). Accuracy: each mesh's fairlead-force range against the finest mesh's.
 
 ``oc4``: the OC4 semi's three lines, the static solve (Create + Init) and a coupled run at a host's
 step, pymoorfem and MoorDyn (its file settings, dtM = 1e-3 s) taking turns step by step with each Step
 timed on its own (the ratio then holds on a busy machine; both pay for the other evicting their caches,
-as a host's own work between calls would).
+as a host's own work between calls would). Accuracy: the largest difference of the coupled forces and
+each fairlead's force range against MoorDyn's.
+
+``capi`` and ``fmu``: the cost the C ABI and the FMU add per step (:mod:`pymoorfem.studies.bench_abi`).
 """
 from __future__ import annotations
 
 import logging
 import os
+import shutil
 import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
+from .. import moordyn as pm
+from ..io.moordyn_input import read
+from ..io.motion import parse_harmonic
+from .bench_abi import capi, fmu
+from .bench_measure import CompileRecord, FirstRun, describe_machine, range_difference, value_range
 from .cases import CATENARY, catenary_surge, paper_catenary, paper_catenary_moordyn_input
-from .machine import describe
+from .compare import difference_measure, stdout_to_stderr
+from .driver import PrescribedMotion
+
+__all__ = ["CASES", "catenary", "scaling", "oc4", "capi", "fmu", "run_pymoorfem", "run_moordyn"]
 
 log = logging.getLogger(__name__)
 
@@ -31,6 +54,8 @@ F_P = 1.0 / 7.5
 A_P = 0.5
 CYCLES = 20
 RAMP = 5
+#: Steps of the untimed first run of the catenary case (every kernel of a run is called in them).
+WARMUP_STEPS = 20
 
 
 def _motion(t):
@@ -38,23 +63,35 @@ def _motion(t):
 
 
 def run_pymoorfem(order=2, n_elements=100, cycles=CYCLES, steps_per_cycle=100) -> dict:
-    """Static solve, then the dynamic run; wall time of the dynamic part only."""
+    """The catenary case in pymoorfem: a first run (static solve and :data:`WARMUP_STEPS` steps), the
+    same again warm, then the static solve and the timed dynamic run from it.
+
+    Returns wall time, ms per step, Newton iterations per step, the warm static solve [s], the fairlead
+    force range over the last 5 cycles and its series, and the :class:`FirstRun`.
+    """
     line = paper_catenary(order, n_elements, fairlead=catenary_surge(A_P, F_P, RAMP))
+    dt = 1.0 / (steps_per_cycle * F_P)
+    n = int(cycles * steps_per_cycle)
+    first = FirstRun()
+    with CompileRecord() as compiled:
+        t0 = time.perf_counter()
+        line.solve_static()
+        line.run(WARMUP_STEPS * dt, dt)
+        first.cold_s = time.perf_counter() - t0
+    first.compiled = compiled.summary()
     t0 = time.perf_counter()
     line.solve_static()
     static_s = time.perf_counter() - t0
-    dt = 1.0 / (steps_per_cycle * F_P)
-    n = int(cycles * steps_per_cycle)
-    line.step(dt)  # first step outside the clock (JIT specialisations are compiled on first use)
+    line.run(WARMUP_STEPS * dt, dt)
+    first.warm_s = time.perf_counter() - t0
     line.solve_static()
     t0 = time.perf_counter()
     res = line.run(n * dt, dt)
     wall = time.perf_counter() - t0
     steady = res.time >= (cycles - 5) / F_P
     return {"wall_s": wall, "ms_per_step": 1e3 * wall / n, "newton_per_step": float(res.newton_iterations.mean()),
-            "steps": n, "static_s": static_s, "fairlead_range_N": [float(res.tension_b[steady].min()),
-                                                                   float(res.tension_b[steady].max())],
-            "n_dof": line.cable.n_dof}
+            "steps": n, "static_s": static_s, "fairlead_range_N": value_range(res.tension_b[steady]),
+            "n_dof": line.cable.n_dof, "fairlead_N": res.tension_b[1:], "first_run": first}
 
 
 def run_moordyn(dtm=3.0e-3, n_segments=100, cycles=CYCLES, steps_per_cycle=100) -> dict | None:
@@ -65,14 +102,12 @@ def run_moordyn(dtm=3.0e-3, n_segments=100, cycles=CYCLES, steps_per_cycle=100) 
         return None
     dt = 1.0 / (steps_per_cycle * F_P)
     n = int(cycles * steps_per_cycle)
-    from .compare import stdout_to_stderr
     with tempfile.TemporaryDirectory() as tmp, stdout_to_stderr():
         path = os.path.join(tmp, "catenary.txt")
         with open(path, "w") as f:
             f.write(paper_catenary_moordyn_input(n_segments, ba=-1.0, dtm=dtm, extra_options="1 disableOutput\n"))
         system = moordyn.Create(path)
-        x0 = list(CATENARY["fairlead"])
-        moordyn.Init(system, x0, [0.0, 0.0, 0.0])
+        moordyn.Init(system, list(CATENARY["fairlead"]), [0.0, 0.0, 0.0])
         ten = np.empty(n)
         t = 0.0
         t0 = time.perf_counter()
@@ -85,7 +120,7 @@ def run_moordyn(dtm=3.0e-3, n_segments=100, cycles=CYCLES, steps_per_cycle=100) 
         moordyn.Close(system)
     steady = np.arange(1, n + 1) * dt >= (cycles - 5) / F_P
     return {"wall_s": wall, "ms_per_step": 1e3 * wall / n, "dtM": dtm,
-            "fairlead_range_N": [float(ten[steady].min()), float(ten[steady].max())]}
+            "fairlead_range_N": value_range(ten[steady]), "fairlead_N": ten, "steady": steady}
 
 
 def catenary(cycles: int = CYCLES) -> dict:
@@ -95,31 +130,42 @@ def catenary(cycles: int = CYCLES) -> dict:
     out = {"case": "paper catenary (Table 3), f_p = 1/7.5 Hz, a_p = 0.5 m, dt = 1/(100 f_p)",
            "ms_per_step": ours["ms_per_step"], "newton_per_step": ours["newton_per_step"],
            "wall_s": ours["wall_s"], "steps": ours["steps"], "static_s": ours["static_s"],
-           "fairlead_range_N": ours["fairlead_range_N"], "machine": describe()}
-    if md is not None:
-        out.update({"moordyn_wall_s": md["wall_s"], "moordyn_ms_per_step": md["ms_per_step"],
-                    "moordyn_dtM": md["dtM"], "moordyn_fairlead_range_N": md["fairlead_range_N"],
-                    "ratio": ours["wall_s"] / md["wall_s"]})
-    else:
-        out.update({"moordyn_wall_s": None, "ratio": None})
+           "fairlead_range_N": ours["fairlead_range_N"], "machine": describe_machine(),
+           "first_run": ours["first_run"].report(steps=WARMUP_STEPS)}
+    if md is None:
+        out.update({"moordyn_wall_s": None, "ratio": None, "accuracy": None})
+        return out
+    out.update({"moordyn_wall_s": md["wall_s"], "moordyn_ms_per_step": md["ms_per_step"],
+                "moordyn_dtM": md["dtM"], "moordyn_fairlead_range_N": md["fairlead_range_N"],
+                "ratio": ours["wall_s"] / md["wall_s"]})
+    steady = md["steady"]
+    out["accuracy"] = {
+        "reference": "MoorDyn, the fairlead force over the last 5 cycles",
+        "fairlead_range_difference_pct_of_range": range_difference(ours["fairlead_range_N"], md["fairlead_range_N"]),
+        "fairlead_Pd": difference_measure(ours["fairlead_N"][steady], md["fairlead_N"][steady])}
     return out
 
 
 def scaling(n_elements=(25, 50, 100, 200, 400, 800, 1600), orders=(1, 2, 3), cycles: int = 2) -> list[dict]:
-    """ms per step of the catenary case over meshes and element orders (the first cycles of the ramp)."""
+    """ms per step of the catenary case over meshes and element orders (the first cycles of the ramp),
+    each mesh's fairlead-force range against the finest mesh's (highest order, most elements)."""
     rows = []
     for p in orders:
         for n in n_elements:
             r = run_pymoorfem(p, n, cycles=cycles)
             rows.append({"order": p, "n_elements": n, "n_dof": r["n_dof"], "ms_per_step": r["ms_per_step"],
                          "newton_per_step": r["newton_per_step"],
-                         "us_per_step_per_element": 1e3 * r["ms_per_step"] / n})
+                         "us_per_step_per_element": 1e3 * r["ms_per_step"] / n,
+                         "fairlead_range_N": r["fairlead_range_N"],
+                         "first_run_overhead_s": r["first_run"].cold_s - r["first_run"].warm_s})
             log.info("p=%d N=%d: %.3f ms/step", p, n, r["ms_per_step"])
+    finest = max(rows, key=lambda row: (row["order"], row["n_elements"]))
+    for row in rows:
+        row["range_difference_pct_vs_finest"] = range_difference(row["fairlead_range_N"], finest["fairlead_range_N"])
     return rows
 
 
-def _repo_case(relative: str):
-    from pathlib import Path
+def _repo_case(relative: str) -> Path:
     path = Path(__file__).resolve().parents[2] / "r-test-cases" / relative
     if not path.exists():
         raise FileNotFoundError(f"{path}: the benchmark needs the repository's r-test-cases folder "
@@ -128,25 +174,33 @@ def _repo_case(relative: str):
 
 
 OC4 = "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
+#: Coupling steps of the OC4 case's untimed first run.
+OC4_WARMUP_STEPS = 40
 
 
-def _static_times(modules, path, motion, repeats: int = 3) -> list[float]:
-    """Best of a few Create + Init (the static solve) [s] per module, the modules taking turns."""
+def _static_times(modules, path, motion, repeats: int = 3) -> tuple[list[float], list[float]]:
+    """(first, best of the ``repeats`` after it) Create + Init (the static solve) [s] per module, the
+    modules taking turns."""
+    first = [0.0] * len(modules)
     best = [np.inf] * len(modules)
     x, xd = motion(0.0)
-    for _ in range(repeats + 1):
+    for r in range(repeats + 1):
         for k, module in enumerate(modules):
             t0 = time.perf_counter()
             s = module.Create(str(path))
             module.Init(s, list(x), list(xd))
-            best[k] = min(best[k], time.perf_counter() - t0)
+            elapsed = time.perf_counter() - t0
+            if r == 0:
+                first[k] = elapsed
+            else:
+                best[k] = min(best[k], elapsed)
             module.Close(s)
-    return best
+    return first, best
 
 
 def _interleaved_run(modules, path, motion, t_end: float, dt: float, progress=None):
     """Create/Init every module, then step them side by side, each Step timed on its own, so that
-    a busy machine slows both alike. Returns per module (Step seconds, fairlead force norms, handle)."""
+    a busy machine slows both alike. Returns per module (Step seconds, coupled forces, handle)."""
     n_steps = int(round(t_end / dt))
     handles = []
     x, xd = motion(0.0)
@@ -172,45 +226,66 @@ def _interleaved_run(modules, path, motion, t_end: float, dt: float, progress=No
     return wall, forces, handles
 
 
+def _oc4_input(tmp: str) -> str:
+    """The OC4 input copied into ``tmp`` with MoorDyn's output files switched off."""
+    path = shutil.copy(_repo_case(OC4), tmp)
+    text = Path(path).read_text().replace("------------------------ OUTPUTS",
+                                          "1 disableOutput\n------------------------ OUTPUTS")
+    Path(path).write_text(text)
+    return path
+
+
+def _fairlead_ranges(forces: np.ndarray) -> list[list[float]]:
+    """[min, max] of |f| of each 3-DOF coupled point over the run."""
+    return [value_range(np.linalg.norm(forces[:, i:i + 3], axis=1)) for i in range(0, forces.shape[1], 3)]
+
+
+def _oc4_accuracy(forces) -> dict:
+    ours, ref = _fairlead_ranges(forces[0]), _fairlead_ranges(forces[1])
+    return {"reference": "MoorDyn, the coupled fairlead forces over the whole run",
+            "max_force_difference_of_largest": float(np.max(np.abs(forces[0] - forces[1])))
+            / float(np.max(np.abs(forces[1]))),
+            "fairlead_range_N": ours, "moordyn_fairlead_range_N": ref,
+            "fairlead_range_difference_pct_of_range": [range_difference(a, b) for a, b in zip(ours, ref)]}
+
+
 def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period: float = 10.0,
         progress=None) -> dict:
     """The OC4 three-line system: static solve, then ``t_end`` s of harmonic platform surge coupled at
     ``dt`` (a typical OpenFAST step), pymoorfem against MoorDyn with the file's settings (dtM = 1e-3 s).
 
-    The two take turns step by step and only their Step calls are timed, so that the ratio holds on a
-    shared machine. Reported: seconds of Step, ms per coupling step, real-time factors, the ratio,
-    Newton corrections and Jacobian factorisations per step, and the largest difference of the coupled
-    forces between the two over the run (relative to the largest force).
+    The first Create + Init and :data:`OC4_WARMUP_STEPS` coupling steps are an untimed first run; the
+    static solve reported is the best of three after it. The two take turns step by step and only their
+    Step calls are timed, so that the ratio holds on a shared machine. Reported: seconds of Step, ms per
+    coupling step, real-time factors, the ratio, Newton corrections and Jacobian factorisations per
+    step, and the accuracy (the largest difference of the coupled forces between the two over the run,
+    relative to the largest force, and each fairlead's force range against MoorDyn's).
     """
-    import shutil
-    from .compare import stdout_to_stderr
-    from .driver import PrescribedMotion
-    from ..io.motion import parse_harmonic
-    from ..io.moordyn_input import read
-    from .. import moordyn as pm
-    src = _repo_case(OC4)
-    model = read(src)
+    model = read(_repo_case(OC4))
     # the three fairleads move together, as on a platform surging
     harmonics = [parse_harmonic(f"point{p}_x:{amplitude}:{period}", ramp_cycles=2) for p in (4, 5, 6)]
     motion = PrescribedMotion(model, harmonics)
     n_steps = int(round(t_end / dt))
     out = {"case": f"OC4 semi, 3 lines, {t_end} s of {amplitude} m surge at {period} s, dt = {dt} s",
-           "machine": describe(), "steps": n_steps}
+           "machine": describe_machine(), "steps": n_steps}
     try:
         import moordyn as md
     except ImportError:
         md = None
     modules = [pm] if md is None else [pm, md]
-    with tempfile.TemporaryDirectory() as tmp:
-        path = shutil.copy(src, tmp)
-        text = open(path).read().replace("------------------------ OUTPUTS", "1 disableOutput\n"
-                                                                              "------------------------ OUTPUTS")
-        open(path, "w").write(text)
-        with stdout_to_stderr():
-            static = _static_times(modules, path, motion)
-            wall, forces, handles = _interleaved_run(modules, path, motion, t_end, dt, progress)
-    system = pm.GetSystem(handles[0])
-    counts = system._compiled.counts if system._compiled is not None else None
+    with tempfile.TemporaryDirectory() as tmp, stdout_to_stderr():
+        path = _oc4_input(tmp)
+        with CompileRecord() as compiled:
+            t0 = time.perf_counter()
+            first_static, _ = _static_times(modules[:1], path, motion, repeats=0)
+            first_steps, _, warm_handles = _interleaved_run(modules[:1], path, motion, OC4_WARMUP_STEPS * dt, dt)
+            cold = time.perf_counter() - t0
+        pm.Close(warm_handles[0])
+        _, static = _static_times(modules, path, motion)
+        wall, forces, handles = _interleaved_run(modules, path, motion, t_end, dt, progress)
+    out["first_run"] = FirstRun(cold, static[0] + wall[0] * OC4_WARMUP_STEPS / n_steps, compiled.summary()).report(
+        static_s=first_static[0], steps=OC4_WARMUP_STEPS, steps_s=first_steps[0])
+    counts = getattr(getattr(pm.GetSystem(handles[0]), "_compiled", None), "counts", None)
     out.update({"static_s": static[0], "wall_s": wall[0], "ms_per_step": 1e3 * wall[0] / n_steps,
                 "real_time_factor": t_end / wall[0]})
     if counts is not None:
@@ -220,9 +295,26 @@ def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period
         module.Close(h)
     if md is None:
         return out
-    scale = float(np.max(np.abs(forces[1])))
+    accuracy = _oc4_accuracy(forces)
     out.update({"moordyn_static_s": static[1], "moordyn_wall_s": wall[1],
                 "moordyn_ms_per_step": 1e3 * wall[1] / n_steps, "moordyn_real_time_factor": t_end / wall[1],
                 "static_ratio": static[0] / static[1], "ratio": wall[0] / wall[1],
-                "max_force_difference": float(np.max(np.abs(forces[0] - forces[1]))) / scale})
+                "max_force_difference": accuracy["max_force_difference_of_largest"], "accuracy": accuracy})
     return out
+
+
+#: ``pymoorfem bench`` cases: name → (function, what it measures).
+CASES = {
+    "catenary": (catenary, "the paper's catenary case (Table 3, 0.5 m surge at 1/7.5 Hz, 2000 steps) in pymoorfem "
+                           "and MoorDyn: wall time, ms/step, Newton iterations/step, the ratio; accuracy: the "
+                           "fairlead-force range against MoorDyn's (difference in % of its range) and P_d"),
+    "scaling": (scaling, "ms/step of the catenary case over meshes (--elements) and orders (--orders); "
+                         "accuracy: each mesh's fairlead-force range against the finest mesh's"),
+    "oc4": (oc4, "the OC4 semi's three lines: static solve and a coupled surge run (--tmax) against MoorDyn, "
+                 "step by step in turns; accuracy: coupled-force difference and fairlead ranges"),
+    "capi": (capi, "the C ABI: the cost a MoorDyn_Step call adds over the Python call (fake and real "
+                   "backends) and the OC4 real-time factor of a C host on ours and on MoorDyn's library; "
+                   "accuracy: the C host's fairlead-tension ranges against MoorDyn's library's"),
+    "fmu": (fmu, "the FMU: the cost an FMI 2 and FMI 3 co-simulation step adds over the backend's Python "
+                 "calls (the tests' fake backend, so no accuracy to report: it has no physics)"),
+}

@@ -4,12 +4,14 @@ It drives any module with the ``moordyn`` API (``pymoorfem.moordyn`` or the real
 same motion feeds both sides of a comparison. Motions:
 
 * harmonic specs ``DOF:AMP:PERIOD`` (:func:`pymoorfem.io.motion.parse_harmonic`) on named coupled DOFs
-  (``body1_x``, ``point4_z``, … or an index), ramped smoothly over ``ramp_cycles`` periods;
+  (``body1_x``, ``point4_z``, … or an index), evaluated by :class:`pymoorfem.physics.ends.HarmonicMotion`
+  with the cosine ramp (smooth velocity) over ``ramp_cycles`` periods;
 * a MoorDyn-F driver motion file (time, surge, sway, heave, roll, pitch, yaw), applied as a displacement
   of every coupled body and as a rigid motion (about the origin, the platform reference point) of
   every coupled point.
 
-The coupled state handed to ``Step`` is x(t) and ẋ(t) at the start of each coupling interval, as hosts do.
+The coupled state handed to ``Step`` is x(t) and ẋ(t) at the start of each coupling interval, as hosts do:
+the left-hand limits where the motion's velocity jumps, so the state at t = 0 (``Init``) is at rest.
 """
 from __future__ import annotations
 
@@ -21,10 +23,12 @@ import numpy as np
 
 from ..errors import InputError
 from ..system.dofmap import CoupledLayout
-from ..io.model import BodyKind, Model, PointKind
+from ..io.model import Model
+from ..io.motion import HarmonicSpec
+from ..physics.ends import HarmonicMotion, Ramp
 from ..physics.rigid import rotation
 
-__all__ = ["coupled_layout", "PrescribedMotion", "run_driver", "Progress"]
+__all__ = ["coupled_layout", "harmonic_motion", "PrescribedMotion", "run_driver", "Progress"]
 
 
 def coupled_layout(model: Model) -> tuple[list[str], np.ndarray]:
@@ -33,15 +37,28 @@ def coupled_layout(model: Model) -> tuple[list[str], np.ndarray]:
     return layout.names, layout.start()
 
 
+def harmonic_motion(spec: HarmonicSpec) -> HarmonicMotion:
+    """The displacement d(t) of a ``DOF:AMP:PERIOD`` spec: A·r(t)·sin(2π t/period), cosine ramp."""
+    return HarmonicMotion(0.0, spec.amplitude, 1.0 / spec.period, spec.ramp_cycles, Ramp.COSINE)
+
+
 class PrescribedMotion:
-    """x(t), ẋ(t) of the coupled DOFs: the initial values plus harmonic terms and/or a motion file."""
+    """x(t), ẋ(t) of the coupled DOFs: the initial values plus harmonic terms and/or a motion file.
+
+    Parameters
+    ----------
+    model : Model
+    harmonics : sequence of HarmonicSpec
+        Parsed ``DOF:AMP:PERIOD`` specs (:func:`pymoorfem.io.motion.parse_harmonic`).
+    series : MotionSeries, optional
+        A platform motion file.
+    """
 
     def __init__(self, model: Model, harmonics=(), series=None):
         self.names, self.x0 = coupled_layout(model)
         self.model = model
-        self.harmonics = []
-        for h in harmonics:
-            self.harmonics.append((self._index(h), h))
+        self.harmonics = [(self._index(h), h) for h in harmonics]
+        self._motions = [(idx, harmonic_motion(h)) for idx, h in self.harmonics]
         self.series = series
         self._body_slices = [i for i, n in enumerate(self.names) if n.endswith("_x") and n.startswith("body")]
         self._point_slices = [i for i, n in enumerate(self.names) if n.endswith("_x") and n.startswith("point")]
@@ -77,8 +94,8 @@ class PrescribedMotion:
                 arm = R @ p0
                 x[i:i + 3] = pos[:3] + arm
                 xd[i:i + 3] = vel[:3] + np.cross(vel[3:6], arm)
-        for idx, h in self.harmonics:
-            d, v = h.at(t)
+        for idx, motion in self._motions:
+            d, v, _ = motion.at(t, left=True)
             x[idx] += d
             xd[idx] += v
         return x, xd

@@ -3,7 +3,7 @@ import os
 import subprocess
 import sys
 
-from capi_helpers import EXAMPLES, FAKE_INPUT, REPO, fake_env, run, tagged
+from capi_helpers import EXAMPLES, FAKE_INPUT, fake_env, run, tagged
 
 
 def test_baked_interpreter_is_the_building_one(capi, hosts, fake_input):
@@ -43,10 +43,6 @@ def test_explicit_interpreter_variable_wins(capi, hosts, fake_input):
 
 
 def test_benchmark_overhead_is_within_target(capi):
-    sys.path.insert(0, str(REPO))
-    try:
-        from benchmarks.capi_overhead import main
-    finally:
-        sys.path.pop(0)
-    res = main(n=20_000, lib=capi["lib"])
+    from pymoorfem.studies.bench_abi import edge_overhead
+    res = edge_overhead(n=20_000, lib=capi["lib"])
     assert res["overhead_us"] < res["target_us"], res

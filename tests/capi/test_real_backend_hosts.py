@@ -228,15 +228,9 @@ def test_two_pthreads_on_the_real_backend(hosts, real_hosts, tmp_path):
 
 # ---------------------------------------------------------------------- benchmark smoke test
 def test_capi_rtf_benchmark_runs(capi, real_lib):
-    """benchmarks/capi_rtf.py:main (``pymoorfem bench capi``), tiny settings."""
-    import sys
-    from capi_helpers import REPO
-    sys.path.insert(0, str(REPO / "benchmarks"))
-    try:
-        from capi_rtf import main
-    finally:
-        sys.path.pop(0)
-    res = main(n=200, t_sim=0.25, lib=capi["lib"], with_fake=False, rounds=1)
+    """``pymoorfem bench capi`` on the real backend (pymoorfem.studies.bench_abi.real_backend), tiny settings."""
+    from pymoorfem.studies.bench_abi import real_backend
+    res = real_backend(n=200, t_sim=0.25, lib=capi["lib"], rounds=1)
     assert res["overhead"]["c_step_us"] > 0 and res["overhead"]["python_step_us"] > 0
     ours, md = res["rtf"]["pymoorfem"], res["rtf"]["moordyn"]
     assert ours["steps"] == md["steps"] == 20

@@ -112,18 +112,8 @@ def test_motion_file_missing(tmp_path):
 def test_parse_harmonic_translation_with_ramp():
     h = parse_harmonic("body1_x:2.0:10", ramp_cycles=1)
     assert (h.object_kind, h.object_id, h.component, h.index) == ("body", 1, 0, None)
-    assert h.amplitude == 2.0 and h.period == 10.0 and not h.is_angle
-    assert h.at(0.0) == (0.0, 0.0) and h.at(-1.0) == (0.0, 0.0)
-    # after the ramp: plain sine
-    d, v = h.at(12.5)
-    assert d == pytest.approx(2.0 * math.sin(2 * math.pi * 1.25))
-    assert v == pytest.approx(2.0 * h.omega * math.cos(2 * math.pi * 1.25))
-    # velocity is the derivative, also inside the ramp and across its end
-    for t in (0.7, 3.3, 9.99, 10.01):
-        eps = 1e-6
-        fd = (h.at(t + eps)[0] - h.at(t - eps)[0]) / (2 * eps)
-        assert h.at(t)[1] == pytest.approx(fd, rel=1e-6, abs=1e-9)
-    assert abs(h.at(2.5)[0]) < 2.0 * 0.5 + 1e-12      # ramp r(T/4) = 1/2
+    assert h.amplitude == 2.0 and h.period == 10.0 and h.ramp_cycles == 1.0 and not h.is_angle
+    assert h.spec == "body1_x:2.0:10" and h.dof == "body1_x"
 
 
 def test_parse_harmonic_angles_points_and_indices():

@@ -1,4 +1,4 @@
-"""GNL-ANA (paper §3.2): tensors vs Eq. (39), linear frequencies (Eq. 53), energy, Table 2."""
+"""GNL-ANA (paper §3.2): the force vs Eq. (39) and the tensor oracle, linear frequencies (Eq. 53), energy, Table 2."""
 import math
 
 import numpy as np
@@ -7,7 +7,8 @@ import pytest
 from pymoorfem.errors import ParameterError
 from pymoorfem.rom import (FairleadExcitation, TautLineParameters, TautLineROM, amplitude_at,
                            amplitude_spectrum, build_modal_tensors)
-from pymoorfem.rom.modal_tensors import cosine_product_integral
+
+from modal_tensor_oracle import TensorForce, cosine_product_integral
 
 
 def projected_eq39(m_t, n_a, length, ea, eps0, q, a, n_gauss=200):
@@ -27,37 +28,50 @@ def projected_eq39(m_t, n_a, length, ea, eps0, q, a, n_gauss=200):
     return np.concatenate([-(np.sin(m * z) * s_u * w).sum(1), -(np.sin(n * z) * s_w * w).sum(1)])
 
 
-@pytest.mark.parametrize("m_t,n_a,length,ea,eps0,scale", [
+CASES = [
     (5, 5, 100.0, 1.0e7, 0.01, 0.5),   # Table 1, large amplitudes
     (3, 4, 1.0, 1.0, 0.2, 0.1),        # unit line: cubic terms as large as linear ones
     (1, 2, 2.0, 3.0, 0.0, 0.3),
-])
-def test_tensor_force_equals_projected_eq39(m_t, n_a, length, ea, eps0, scale):
+    (6, 2, 5.0, 2.0, 0.05, 0.2),
+]
+
+
+def _states(m_t, n_a, length, scale, seed):
+    rng = np.random.default_rng(seed)
+    for _ in range(5):
+        yield rng.normal(size=m_t + n_a) * scale * length / 10, rng.normal() * scale * length / 10
+
+
+@pytest.mark.parametrize("m_t,n_a,length,ea,eps0,scale", CASES)
+def test_tensor_oracle_equals_projected_eq39(m_t, n_a, length, ea, eps0, scale):
+    """The oracle's tensors K, Q, C (Eq. 52 by exact integrals) give Eq. 39 projected."""
+    oracle = TensorForce(m_t, n_a, length, ea, eps0)
+    for q, a in _states(m_t, n_a, length, scale, 42):
+        ref = projected_eq39(m_t, n_a, length, ea, eps0, q, a)
+        np.testing.assert_allclose(oracle(q, a), ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+
+
+@pytest.mark.parametrize("m_t,n_a,length,ea,eps0,scale", CASES)
+def test_series_force_equals_projected_eq39_and_tensor_oracle(m_t, n_a, length, ea, eps0, scale):
+    """The cosine-series force the integrators use is Eq. 39 projected, and the tensor contraction."""
     tens = build_modal_tensors(m_t, n_a, mass_per_length=1.0, axial_stiffness=ea, length=length,
                                prestretch=eps0)
-    rng = np.random.default_rng(42)
-    for _ in range(5):
-        q = rng.normal(size=m_t + n_a) * scale * length / 10
-        a = rng.normal() * scale * length / 10
+    oracle = TensorForce(m_t, n_a, length, ea, eps0)
+    for q, a in _states(m_t, n_a, length, scale, 7):
         ref = projected_eq39(m_t, n_a, length, ea, eps0, q, a)
-        np.testing.assert_allclose(tens.internal_force(q, a), ref, rtol=0,
-                                   atol=1e-10 * np.abs(ref).max())
+        f = tens.internal_force(q, a)
+        np.testing.assert_allclose(f, ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+        np.testing.assert_allclose(f, oracle(q, a), rtol=0, atol=1e-12 * np.abs(ref).max())
 
 
-@pytest.mark.parametrize("m_t,n_a,length,ea,eps0,scale", [
-    (5, 5, 100.0, 1.0e7, 0.01, 0.5), (3, 4, 1.0, 1.0, 0.2, 0.1), (1, 2, 2.0, 3.0, 0.0, 0.3), (6, 2, 5.0, 2.0, 0.05, 0.2),
-])
-def test_series_kernel_equals_projected_eq39(m_t, n_a, length, ea, eps0, scale):
-    """The cosine-series force kernel the integrators use is Eq. 39 projected, as the tensors are."""
-    from pymoorfem.rom.modal_tensors import series_force
-    rng = np.random.default_rng(7)
-    for _ in range(5):
-        q = rng.normal(size=m_t + n_a) * scale * length / 10
-        a = rng.normal() * scale * length / 10
-        ref = projected_eq39(m_t, n_a, length, ea, eps0, q, a)
-        out = np.empty(m_t + n_a)
-        series_force(np.append(q, a), m_t, n_a, length, ea, eps0, out)
-        np.testing.assert_allclose(out, ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+@pytest.mark.parametrize("m_t,n_a,length,ea,eps0,scale", CASES)
+def test_linear_stiffness_is_the_oracle_k(m_t, n_a, length, ea, eps0, scale):
+    """K (diagonal) is the oracle's linear tensor; the lift column of K is zero."""
+    tens = build_modal_tensors(m_t, n_a, mass_per_length=1.0, axial_stiffness=ea, length=length,
+                               prestretch=eps0)
+    k = TensorForce(m_t, n_a, length, ea, eps0).K
+    np.testing.assert_allclose(tens.stiffness(), k[:, :-1], rtol=1e-13, atol=1e-13 * np.abs(k).max())
+    assert np.all(k[:, -1] == 0.0)
 
 
 @pytest.mark.parametrize("ks", [(1, 2, 3), (2, 2), (1, 1, 1, 1), (0, 3, 3), (1, 2, 4, 5), (0,), (1, 3)])

@@ -23,7 +23,6 @@ from ..cases import CATENARY, paper_catenary_moordyn_input
 from ..compare import difference_measure, stdout_to_stderr
 from ..driver import run_driver
 from ...physics.ends import HarmonicMotion
-from ...io.moordyn_input import read
 
 # f_p [Hz], a_p [m], MoorDyn dtM [s], paper's P_d (anchor, fairlead)
 CASES = [

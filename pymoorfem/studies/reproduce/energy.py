@@ -33,8 +33,8 @@ import numpy as np
 from scipy.integrate import simpson
 
 from ...rom import FairleadExcitation, TautLineParameters, TautLineResult, TautLineROM
-from ..sweeps import run_sweep
-from .taut_ana import _step
+from ..batch import run_batch
+from .taut_ana import time_step
 
 __all__ = ["run", "energy_point", "hotspots", "PAPER_HOTSPOTS"]
 
@@ -109,7 +109,7 @@ def energy_point(frequency_ratio: float, amplitude: float = 0.8, prestretch: flo
     params = TautLineParameters(prestretch=prestretch)
     f_p = frequency_ratio * params.string_frequency(1)
     rom = TautLineROM(params, n_modes, n_modes)
-    dt, steps = _step(f_p)
+    dt, steps = time_step(f_p)
     ex = FairleadExcitation(amplitude=amplitude, frequency=f_p, ramp_cycles=ramp_cycles)
     res = rom.simulate(ex, cycles / f_p, dt=dt, save_every=1)
     n_tail = last_cycles * steps + 1
@@ -184,7 +184,7 @@ def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=N
     quick : bool
         20 cycles instead of 60 (not yet steady near resonance: indicative only).
     executor, cache_dir
-        Passed to :func:`pymoorfem.studies.sweeps.run_sweep`.
+        Passed to :func:`pymoorfem.studies.batch.run_batch`.
 
     Returns
     -------
@@ -194,7 +194,7 @@ def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=N
     """
     cycles = 20 if quick else 60
     points = [{"frequency_ratio": x, "cycles": cycles} for x in (1.0, 2.0, 3.0)]
-    runs = run_sweep(energy_point, points, executor=executor, cache_dir=cache_dir, progress=False,
+    runs = run_batch(energy_point, points, executor=executor, cache_dir=cache_dir, progress=False,
                      max_workers=2)
     result = {"runs": runs, "hotspots": {f"{r['frequency_ratio']:g}": r["hotspots"] for r in runs},
               "paper_hotspots": {f"{k:g}": list(v) for k, v in PAPER_HOTSPOTS.items()},

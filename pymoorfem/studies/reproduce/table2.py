@@ -55,7 +55,7 @@ from pathlib import Path
 
 from ..cases import linear_frequency
 from ...rom import FairleadExcitation, TautLineParameters, TautLineROM, amplitude_at
-from ..sweeps import run_sweep
+from ..batch import run_batch
 from . import taut_ana, taut_fem
 
 __all__ = ["run", "benchmark", "mode_study", "time_step_study", "PAPER"]
@@ -89,7 +89,7 @@ def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=N
     quick : bool
         40 cycles, the last 20 analysed (indicative near resonance).
     executor, cache_dir
-        Passed to :func:`pymoorfem.studies.sweeps.run_sweep`.
+        Passed to :func:`pymoorfem.studies.batch.run_batch`.
 
     Returns
     -------
@@ -101,7 +101,7 @@ def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=N
             "prestretch": 0.01}
     points = [dict(base, model=m, frequency=f) for m in ("fem", "ana") for f in FREQUENCIES]
     t0 = time.perf_counter()
-    res = run_sweep(_dispatch, points, executor=executor, cache_dir=cache_dir, progress=False, max_workers=2)
+    res = run_batch(_dispatch, points, executor=executor, cache_dir=cache_dir, progress=False, max_workers=2)
     n = len(FREQUENCIES)
     fem = [r["e1_2fp"] for r in res[:n]]
     ana = [r["e1_2fp"] for r in res[n:]]
@@ -157,7 +157,7 @@ def time_step_study(frequencies=FREQUENCIES, steps_per_cycle=(100, 200, 400), cy
     """
     pts = [{"frequency": f, "steps_per_cycle": s, "cycles": cycles, "window_cycles": window_cycles}
            for f in frequencies for s in steps_per_cycle]
-    res = run_sweep(_fem_dt_point, pts, executor=executor, cache_dir=cache_dir, progress=False, max_workers=2)
+    res = run_batch(_fem_dt_point, pts, executor=executor, cache_dir=cache_dir, progress=False, max_workers=2)
     rows = []
     k = len(steps_per_cycle)
     for i, f in enumerate(frequencies):

@@ -44,7 +44,6 @@ transient near resonance (±1.5 % at 0.4/0.8 Hz) and are indicative only.
 """
 from __future__ import annotations
 
-import csv
 import logging
 import time
 from dataclasses import replace
@@ -54,8 +53,8 @@ import numpy as np
 
 from ..cases import TAUT, linear_frequency, taut_fairlead_motion, taut_line
 from ...system.line import LineSolver
-from ...rom import amplitude_spectrum
-from ..sweeps import run_sweep
+from ..batch import run_batch
+from .probes import probe_spectra, write_csv
 
 __all__ = ["run", "build_line", "strain_point", "FREQUENCIES"]
 
@@ -63,7 +62,6 @@ logger = logging.getLogger(__name__)
 
 #: Excitation frequencies of Figs. 9–11 and Table 2 [Hz].
 FREQUENCIES = (0.2, 0.4, 0.6, 0.8)
-_F_MAX_SPECTRUM = 4.0   # Hz kept in the returned spectra
 _FULL_STRIDE = 10       # decimation of the whole-record series (Fig. 9)
 
 
@@ -108,6 +106,40 @@ def _probe_rows(line: LineSolver, r) -> tuple[np.ndarray, np.ndarray]:
     return b.interpolate(eye, r), b.interpolate_derivative(eye, r)
 
 
+def _step_and_record(line: LineSolver, probes, dt: float, n_steps: int):
+    """Step ``line`` n_steps times by dt, recording E1 = (|x'|² − 1)/2 (Eq. 55) and u at the probes
+    (fractions of L0) after every step, the static state first.
+
+    Returns (E1 (n_steps + 1, n_probes), u (same), Newton iterations per step, wall time [s]).
+    """
+    rows, drows = _probe_rows(line, np.asarray(probes, dtype=float) * TAUT["length"])
+    e1 = np.empty((n_steps + 1, len(probes)))
+    u = np.empty((n_steps + 1, len(probes)))
+
+    def record(k):
+        x = line.state.q.reshape(-1, 3)
+        xp = drows @ x
+        e1[k] = 0.5 * (np.einsum("pk,pk->p", xp, xp) - 1.0)
+        u[k] = rows @ x[:, 0]
+
+    record(0)
+    iterations = 0
+    t0 = time.perf_counter()
+    for k in range(1, n_steps + 1):
+        line.step(dt)
+        iterations += line.integrator.last_iterations
+        record(k)
+    return e1, u, iterations / n_steps, time.perf_counter() - t0
+
+
+def _whole_record(e1_fairlead: np.ndarray, t: np.ndarray, frequency: float, cycles: int) -> dict:
+    """Fig. 9: E1 at the first probe over the whole record (every 10th step) and its per-cycle envelope."""
+    per = e1_fairlead[1:].reshape(cycles, -1)
+    return {"t": t[::_FULL_STRIDE].tolist(), "E1": e1_fairlead[::_FULL_STRIDE].tolist(),
+            "cycle_t": ((np.arange(cycles) + 0.5) / frequency).tolist(),
+            "envelope_max": per.max(axis=1).tolist(), "envelope_min": per.min(axis=1).tolist()}
+
+
 def strain_point(frequency: float, amplitude: float = 0.1, prestretch: float = 0.01,
                  cycles: int = 200, window_cycles: int = 100, ramp_cycles: int = 10,
                  n_elements: int = 100, order: int = 2, steps_per_cycle: int = 100,
@@ -132,7 +164,7 @@ def strain_point(frequency: float, amplitude: float = 0.1, prestretch: float = 0
     probes : sequence of float
         Positions r/L0 of the monitored points.
     series_cycles : int
-        Cycles of the time series kept in the result (the last ones).
+        Cycles of the time series kept in the result (the last ones, and the sample before them).
     full_series : bool
         Also keep E1 at the first probe over the whole record (every 10th step) and its per-cycle
         max/min envelope (Fig. 9).
@@ -145,79 +177,40 @@ def strain_point(frequency: float, amplitude: float = 0.1, prestretch: float = 0
         ``wall_time`` [s], ``newton_per_step``, ``e1_static``, and optionally ``full``.
     """
     line = build_line(frequency, amplitude, prestretch, ramp_cycles, n_elements, order, cd)
-    L0 = TAUT["length"]
-    rows, drows = _probe_rows(line, np.asarray(probes, dtype=float) * L0)
     dt = 1.0 / (steps_per_cycle * frequency)
     n_steps = steps_per_cycle * cycles
-    n_p = len(probes)
-    e1 = np.empty((n_steps + 1, n_p))
-    u = np.empty((n_steps + 1, n_p))
-
-    def record(k):
-        x = line.state.q.reshape(-1, 3)
-        xp = drows @ x
-        e1[k] = 0.5 * (np.einsum("pk,pk->p", xp, xp) - 1.0)
-        u[k] = rows @ x[:, 0]
-
-    record(0)
-    e1_static = float(e1[0, 0])
-    iterations = 0
-    t0 = time.perf_counter()
-    for k in range(1, n_steps + 1):
-        line.step(dt)
-        iterations += line.integrator.last_iterations
-        record(k)
-    wall = time.perf_counter() - t0
+    e1, u, newton, wall = _step_and_record(line, probes, dt, n_steps)
     t = np.arange(n_steps + 1) * dt
-    n_win = steps_per_cycle * window_cycles
     n_ser = steps_per_cycle * series_cycles + 1
-    k2 = 2 * window_cycles  # the bin of 2 f_p
+    # the window is the last samples: exactly window_cycles cycles, 2 f_p at bin 2·window_cycles
+    rec = probe_spectra(e1, u, probes, dt, steps_per_cycle * window_cycles, n_ser, 2 * window_cycles)
     out = {"frequency": frequency, "amplitude": amplitude, "prestretch": prestretch, "dt": dt,
            "cycles": cycles, "window_cycles": window_cycles, "wall_time": wall,
-           "newton_per_step": iterations / n_steps, "e1_static": e1_static, "probes": list(probes),
-           "e1_2fp": [], "spectra": {}, "series": {"t": t[-n_ser:].tolist()}}
-    for i, zr in enumerate(probes):
-        # the window is the last n_win samples: exactly window_cycles cycles
-        freq, a_e1 = amplitude_spectrum(e1[-n_win:, i], dt)
-        _, a_u = amplitude_spectrum(u[-n_win:, i], dt)
-        out["e1_2fp"].append(float(a_e1[k2]))
-        keep = freq <= _F_MAX_SPECTRUM
-        out["spectra"][f"{zr:g}"] = {"f": freq[keep].tolist(), "E1": a_e1[keep].tolist(),
-                                     "u": a_u[keep].tolist()}
-        out["series"][f"E1@{zr:g}"] = e1[-n_ser:, i].tolist()
-        out["series"][f"u@{zr:g}"] = u[-n_ser:, i].tolist()
+           "newton_per_step": newton, "e1_static": float(e1[0, 0]), "probes": list(probes),
+           "e1_2fp": rec["e1_2fp"], "spectra": rec["spectra"],
+           "series": {"t": t[-n_ser:].tolist(), **rec["series"]}}
     if full_series:
-        per = e1[1:, 0].reshape(cycles, steps_per_cycle)
-        out["full"] = {"t": t[::_FULL_STRIDE].tolist(), "E1": e1[::_FULL_STRIDE, 0].tolist(),
-                       "cycle_t": ((np.arange(cycles) + 0.5) / frequency).tolist(),
-                       "envelope_max": per.max(axis=1).tolist(), "envelope_min": per.min(axis=1).tolist()}
+        out["full"] = _whole_record(e1[:, 0], t, frequency, cycles)
     return out
-
-
-def _write_csv(path: Path, header, rows) -> None:
-    with path.open("w", newline="") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(header)
-        writer.writerows(rows)
 
 
 def _write_outputs(out: Path, result: dict) -> None:
     out.mkdir(parents=True, exist_ok=True)
-    _write_csv(out / "table2_gnl_fem.csv", ["f_p_Hz", "f_p_over_f1", "E1_2fp_fem", "paper_fem", "ratio_to_paper"],
+    write_csv(out / "table2_gnl_fem.csv", ["f_p_Hz", "f_p_over_f1", "E1_2fp_fem", "paper_fem", "ratio_to_paper"],
                [[r["f_p"], r["f_p_over_f1"], r["E1_2fp"], r["paper_fem"], r["ratio_to_paper"]]
                 for r in result["table2"]])
     for r in result["runs"]:
         name = f"fem_fp{r['frequency']:g}"
         s = r["series"]
         cols = [k for k in s if k != "t"]
-        _write_csv(out / f"{name}_series.csv", ["t_s"] + cols, zip(s["t"], *(s[c] for c in cols)))
+        write_csv(out / f"{name}_series.csv", ["t_s"] + cols, zip(s["t"], *(s[c] for c in cols)))
         for probe, sp in r["spectra"].items():
-            _write_csv(out / f"{name}_r{probe}_spectrum.csv", ["f_Hz", "E1_amp", "u_amp_m"],
+            write_csv(out / f"{name}_r{probe}_spectrum.csv", ["f_Hz", "E1_amp", "u_amp_m"],
                        zip(sp["f"], sp["E1"], sp["u"]))
         if "full" in r:
             f = r["full"]
-            _write_csv(out / f"fig9_fp{r['frequency']:g}_E1_fairlead.csv", ["t_s", "E1"], zip(f["t"], f["E1"]))
-            _write_csv(out / f"fig9_fp{r['frequency']:g}_envelope.csv", ["t_s", "E1_max", "E1_min"],
+            write_csv(out / f"fig9_fp{r['frequency']:g}_E1_fairlead.csv", ["t_s", "E1"], zip(f["t"], f["E1"]))
+            write_csv(out / f"fig9_fp{r['frequency']:g}_envelope.csv", ["t_s", "E1_max", "E1_min"],
                        zip(f["cycle_t"], f["envelope_max"], f["envelope_min"]))
     _plot(out, result)
 
@@ -284,7 +277,7 @@ def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=N
     quick : bool
         40 cycles, the last 20 analysed (a few seconds per frequency).
     executor : str
-        Passed to :func:`pymoorfem.studies.sweeps.run_sweep` ("process", "serial" or "dask").
+        Passed to :func:`pymoorfem.studies.batch.run_batch` ("process", "serial" or "dask").
     cache_dir : path-like, optional
         Per-run cache (resumable).
 
@@ -302,7 +295,7 @@ def run(out=None, quick: bool = False, *, executor: str = "process", cache_dir=N
             "prestretch": 0.01, "n_elements": 100, "order": 2, "steps_per_cycle": 100, "cd": 0.01}
     points = [dict(base, frequency=f, probes=[1.0, 0.9], full_series=(f == 0.4)) for f in FREQUENCIES]
     t0 = time.perf_counter()
-    runs = run_sweep(strain_point, points, executor=executor, cache_dir=cache_dir, progress=False,
+    runs = run_batch(strain_point, points, executor=executor, cache_dir=cache_dir, progress=False,
                      max_workers=2)
     f1 = linear_frequency(1, 0.01)
     table = []

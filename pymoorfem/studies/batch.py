@@ -1,19 +1,23 @@
-"""Parameter sweeps: sets of independent runs, each a pure function of its parameters.
+"""A batch of independent runs, each a pure function of its parameters: run serially, on a local
+process pool or on a Dask cluster, with an on-disk cache so that an interrupted batch resumes.
 
-A sweep is ``(func, param_list)``: ``func`` is a picklable top-level function called as
+This is the generic executor under every multi-run study: the paper's frequency sweeps
+(:mod:`pymoorfem.studies.reproduce.frequency_sweep`), its Table 2 and energy figures, and any set of load
+cases. It knows nothing of mooring lines.
+
+A batch is ``(func, param_list)``: ``func`` is a picklable top-level function called as
 ``func(**params)`` for every ``params`` dict of ``param_list``, returning a JSON-serialisable value
 (dicts, lists, numbers, strings; numpy arrays and scalars are converted to lists and floats).
-:func:`run_sweep` runs the points serially, on a local process pool, or on a Dask cluster, and
-returns the results in the order of ``param_list`` whichever executor ran them.
+:func:`run_batch` returns the results in the order of ``param_list`` whichever executor ran them.
 
 Cache
 -----
-With ``cache_dir``, every finished point is written to ``<cache_dir>/<key>.json`` as soon as it
-completes (atomically: written to a temporary file, then renamed), so an interrupted sweep
-resumes with the points still missing.  ``key`` is the SHA-256 of the function's qualified name
-(``module:qualname``) and the canonical JSON of the parameters (sorted keys).  Results are
-stored through JSON, so a cached result and a freshly computed one are the same Python value;
-every result is passed through the same JSON round trip, cache or not.
+With ``cache_dir``, every finished run is written to ``<cache_dir>/<key>.json`` as soon as it
+completes (atomically: written to a temporary file, then renamed), so an interrupted batch
+resumes with the runs still missing.  ``key`` (:func:`run_key`) is the SHA-256 of the function's
+qualified name (``module:qualname``) and the canonical JSON of the parameters (sorted keys).
+Results are stored through JSON, so a cached result and a freshly computed one are the same Python
+value; every result is passed through the same JSON round trip, cache or not.
 """
 from __future__ import annotations
 
@@ -31,7 +35,7 @@ import numpy as np
 
 from ..errors import ParameterError
 
-__all__ = ["run_sweep", "point_key"]
+__all__ = ["run_batch", "run_key"]
 
 logger = logging.getLogger(__name__)
 
@@ -59,8 +63,8 @@ def _func_name(func: Callable) -> str:
     return f"{func.__module__}:{func.__qualname__}"
 
 
-def point_key(func: Callable, params: dict) -> str:
-    """Stable cache key of one sweep point: SHA-256 of the function name and its parameters."""
+def run_key(func: Callable, params: dict) -> str:
+    """Stable cache key of one run: SHA-256 of the function name and its parameters."""
     text = _func_name(func) + "\n" + _canonical(params)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
@@ -70,7 +74,7 @@ def _normalise(result: Any) -> Any:
 
 
 def _call(func: Callable, params: dict) -> Any:
-    """Run one point (top level, so it pickles for process pools and Dask)."""
+    """Do one run (top level, so it pickles for process pools and Dask)."""
     return _normalise(func(**params))
 
 
@@ -111,7 +115,7 @@ def _read_cache(path: Path) -> tuple[bool, Any]:
     return True, payload["result"]
 
 
-def run_sweep(func: Callable, param_list: Iterable[dict], *, executor: str = "process",
+def run_batch(func: Callable, param_list: Iterable[dict], *, executor: str = "process",
               scheduler: str | None = None, cache_dir=None, progress: bool = True,
               max_workers: int | None = None) -> list:
     """Run ``func(**params)`` for every ``params`` in ``param_list``; results in input order.
@@ -121,7 +125,7 @@ def run_sweep(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
     func : callable
         A picklable top-level function (pure: its result depends on its parameters only).
     param_list : iterable of dict
-        One keyword dict per point; values must be JSON-serialisable (numbers, strings, lists).
+        One keyword dict per run; values must be JSON-serialisable (numbers, strings, lists).
     executor : {"process", "serial", "dask"}
         Local :class:`concurrent.futures.ProcessPoolExecutor` (all cores by default), the current
         process, or a Dask cluster.  Giving ``scheduler`` implies "dask".
@@ -130,7 +134,7 @@ def run_sweep(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
         the run connects with ``dask.distributed.Client(scheduler)``.  Dask is an optional
         extra (``pip install "pymoorfem[dask]"``).
     cache_dir : path-like, optional
-        Directory of the per-point cache (see the module docstring).
+        Directory of the per-run cache (see the module docstring).
     progress : bool
         Draw a text progress bar on stderr.
     max_workers : int, optional
@@ -155,7 +159,7 @@ def run_sweep(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
     paths: list[Path | None] = [None] * len(params)
     for i, p in enumerate(params):
         if cache is not None:
-            paths[i] = cache / f"{point_key(func, p)}.json"
+            paths[i] = cache / f"{run_key(func, p)}.json"
             found, value = _read_cache(paths[i])
             if found:
                 results[i] = value
@@ -163,7 +167,7 @@ def run_sweep(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
         todo.append(i)
     bar = _Progress(len(params), progress)
     bar.update(len(params) - len(todo))
-    logger.info("sweep %s: %d points, %d cached, executor %s", _func_name(func), len(params),
+    logger.info("batch %s: %d runs, %d cached, executor %s", _func_name(func), len(params),
                 len(params) - len(todo), executor)
 
     def finish(i: int, value: Any) -> None:

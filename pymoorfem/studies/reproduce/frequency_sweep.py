@@ -34,7 +34,7 @@ f_p/f1 = 2.62 appears for ε0 = 0.04 (the paper's unexplained one).  Wall time 1
 
 Execution
 ---------
-All points go through :func:`pymoorfem.studies.sweeps.run_sweep`: a local process pool by default, a Dask
+All points go through :func:`pymoorfem.studies.batch.run_batch`: a local process pool by default, a Dask
 cluster with ``scheduler="tcp://HOST:PORT"``, with an on-disk cache per point (``out/cache``, or
 ``~/.cache/pymoorfem/sweep`` without ``out``), so an interrupted sweep resumes where it stopped.
 The point functions are pure: the same numbers come out of every executor.
@@ -46,6 +46,7 @@ import logging
 import math
 import os
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -53,7 +54,7 @@ import numpy as np
 from ..cases import linear_frequency
 from ...errors import PymoorfemError
 from ...rom import FairleadExcitation, TautLineParameters, TautLineROM, amplitude_at
-from ..sweeps import run_sweep
+from ..batch import run_batch
 from . import taut_fem
 
 __all__ = ["run", "fem_point", "ana_point", "find_peaks", "PAPER_PEAKS", "AMPLITUDES", "PRESTRETCHES"]
@@ -154,6 +155,70 @@ def _default_cache(out) -> Path:
     return Path(base) / "pymoorfem" / "sweep"
 
 
+@dataclass(frozen=True)
+class SweepPlan:
+    """What a sweep runs: the (ε0, a_p) pairs, the coarse grid of f_p/f1, the peaks to zoom on and
+    the zoom half-widths, and the run length (see the module docstring)."""
+
+    combos: tuple
+    coarse: tuple
+    n_peaks: int
+    deltas: tuple
+    cycles: int
+    window_cycles: int
+
+    @classmethod
+    def paper(cls, quick: bool = False) -> "SweepPlan":
+        if quick:
+            return cls(((0.01, 0.1),), (0.8, 1.0, 1.2), 1, (0.1, 0.05, 0.025), 40, 20)
+        return cls(tuple((e, a) for e in PRESTRETCHES for a in AMPLITUDES),
+                   tuple(round(0.1 + 0.2 * i, 6) for i in range(35)), 4, (0.1, 0.05, 0.025, 0.0125), 60, 20)
+
+
+class _Samples:
+    """E1(2 f_p) sampled per (model, ε0, a_p) and f_p/f1, filled through :func:`run_batch`."""
+
+    def __init__(self, plan: SweepPlan, models, run_options: dict):
+        self.plan = plan
+        self.models = tuple(models)
+        self.options = run_options
+        self.values: dict[tuple, dict[float, float]] = {(m, e, a): {} for m in models for e, a in plan.combos}
+        self.cpu_time: dict[str, float] = {m: 0.0 for m in models}
+
+    def evaluate(self, todo) -> None:
+        """Run the points (model, ε0, a_p, ratio) not yet sampled, one batch per model."""
+        for m in self.models:
+            pts = sorted({(e, a, x) for (mm, e, a, x) in todo if mm == m and x not in self.values[(m, e, a)]})
+            if not pts:
+                continue
+            params = [{"ratio": x, "amplitude": a, "prestretch": e, "cycles": self.plan.cycles,
+                       "window_cycles": self.plan.window_cycles} for e, a, x in pts]
+            for (e, a, x), r in zip(pts, run_batch(_POINT[m], params, **self.options)):
+                self.values[(m, e, a)][x] = r["e1_2fp"]
+                self.cpu_time[m] += r["wall_time"]
+
+    def curve(self, key) -> tuple[list, list]:
+        xs = sorted(self.values[key])
+        return xs, [self.values[key][x] for x in xs]
+
+    def zoom(self) -> dict[tuple, list[float]]:
+        """Sample the coarse grid, then home in on each curve's first peaks; the best sample of each."""
+        plan = self.plan
+        self.evaluate([key + (x,) for key in self.values for x in plan.coarse])
+        centres = {}
+        for key in self.values:
+            xs, ys = self.curve(key)
+            centres[key] = [xs[i] for i in find_peaks(xs, ys, plan.n_peaks)]
+        for d in plan.deltas:
+            self.evaluate([key + (round(x, 6),) for key, cs in centres.items() for c in cs
+                           for x in (c - d, c + d) if 0.0 < x < 7.0])
+            for key, cs in centres.items():
+                s = self.values[key]
+                centres[key] = [max((x for x in s if abs(x - c) <= d + 1e-9),
+                                    key=lambda x: s[x] if np.isfinite(s[x]) else -np.inf) for c in cs]
+        return centres
+
+
 def run(out=None, quick: bool = False, scheduler=None, *, executor: str = "process", cache_dir=None,
         models=("fem", "ana"), progress: bool = True) -> dict:
     """Figs. 14–15: both models, all (ε0, a_p), peaks and their shift with amplitude.
@@ -182,74 +247,26 @@ def run(out=None, quick: bool = False, scheduler=None, *, executor: str = "proce
         ``peaks[model][eps0][a_p] = [{"ratio", "e1_2fp"}, ...]``, ``paper_peaks``, ``settings``.
     """
     t_start = time.perf_counter()
-    if quick:
-        combos = [(0.01, 0.1)]
-        coarse = [0.8, 1.0, 1.2]
-        n_peaks, cycles, window = 1, 40, 20
-    else:
-        combos = [(e, a) for e in PRESTRETCHES for a in AMPLITUDES]
-        coarse = [round(0.1 + 0.2 * i, 6) for i in range(35)]
-        n_peaks, cycles, window = 4, 60, 20
-    deltas = (0.1, 0.05, 0.025) if quick else (0.1, 0.05, 0.025, 0.0125)
+    plan = SweepPlan.paper(quick)
     cache = Path(cache_dir) if cache_dir is not None else _default_cache(out)
     if scheduler is not None:
         executor = "dask"
-    # samples[(model, eps0, a_p)] = {ratio: e1}
-    samples: dict[tuple, dict[float, float]] = {(m, e, a): {} for m in models for e, a in combos}
-    walls: dict[str, float] = {m: 0.0 for m in models}
-
-    def evaluate(todo):
-        """Run the points (model, eps0, a_p, ratio) not yet sampled, grouped per model."""
-        for m in models:
-            pts = sorted({(e, a, x) for (mm, e, a, x) in todo if mm == m and x not in samples[(m, e, a)]})
-            if not pts:
-                continue
-            params = [{"ratio": x, "amplitude": a, "prestretch": e, "cycles": cycles,
-                       "window_cycles": window} for e, a, x in pts]
-            res = run_sweep(_POINT[m], params, executor=executor, scheduler=scheduler, cache_dir=cache,
-                            progress=progress)
-            for (e, a, x), r in zip(pts, res):
-                samples[(m, e, a)][x] = r["e1_2fp"]
-                walls[m] += r["wall_time"]
-
-    evaluate([(m, e, a, x) for m in models for e, a in combos for x in coarse])
-    # peaks of the coarse curves, then zoom
-    centres: dict[tuple, list[float]] = {}
-    for key in samples:
-        xs = sorted(samples[key])
-        centres[key] = [xs[i] for i in find_peaks(xs, [samples[key][x] for x in xs], n_peaks)]
-    for d in deltas:
-        todo = []
-        for key, cs in centres.items():
-            for c in cs:
-                for x in (c - d, c + d):
-                    if 0.0 < x < 7.0:
-                        todo.append(key + (round(x, 6),))
-        evaluate(todo)
-        for key, cs in centres.items():
-            s = samples[key]
-            new = []
-            for c in cs:
-                near = [x for x in s if abs(x - c) <= d + 1e-9]
-                new.append(max(near, key=lambda x: s[x] if np.isfinite(s[x]) else -np.inf))
-            centres[key] = new
-
+    samples = _Samples(plan, models, {"executor": executor, "scheduler": scheduler, "cache_dir": cache,
+                                      "progress": progress})
+    centres = samples.zoom()
     curves, peaks = {}, {}
-    for (m, e, a), s in samples.items():
-        xs = sorted(s)
-        curves.setdefault(m, {}).setdefault(f"{e:g}", {})[f"{a:g}"] = {
-            "ratio": xs, "e1_2fp": [s[x] for x in xs]}
-        found = []
-        for c in centres[(m, e, a)]:
-            xv, yv = _vertex(xs, [s[x] for x in xs], c)
-            found.append({"ratio": xv, "e1_2fp": yv, "best_sample": c})
-        peaks.setdefault(m, {}).setdefault(f"{e:g}", {})[f"{a:g}"] = found
+    for (m, e, a) in samples.values:
+        xs, ys = samples.curve((m, e, a))
+        curves.setdefault(m, {}).setdefault(f"{e:g}", {})[f"{a:g}"] = {"ratio": xs, "e1_2fp": ys}
+        peaks.setdefault(m, {}).setdefault(f"{e:g}", {})[f"{a:g}"] = [
+            dict(zip(("ratio", "e1_2fp"), _vertex(xs, ys, c)), best_sample=c) for c in centres[(m, e, a)]]
     result = {"curves": curves, "peaks": peaks, "paper_peaks": list(PAPER_PEAKS),
-              "settings": {"quick": quick, "cycles": cycles, "window_cycles": window, "ramp_cycles": 10,
-                           "coarse": coarse, "zoom_deltas": list(deltas), "n_peaks": n_peaks,
-                           "executor": executor, "cache_dir": str(cache),
-                           "n_points": {m: sum(len(samples[(m, e, a)]) for e, a in combos) for m in models},
-                           "cpu_time_s": walls, "wall_time_s": time.perf_counter() - t_start}}
+              "settings": {"quick": quick, "cycles": plan.cycles, "window_cycles": plan.window_cycles,
+                           "ramp_cycles": 10, "coarse": list(plan.coarse), "zoom_deltas": list(plan.deltas),
+                           "n_peaks": plan.n_peaks, "executor": executor, "cache_dir": str(cache),
+                           "n_points": {m: sum(len(samples.values[(m, e, a)]) for e, a in plan.combos)
+                                        for m in models},
+                           "cpu_time_s": samples.cpu_time, "wall_time_s": time.perf_counter() - t_start}}
     if out is not None:
         _write(Path(out), result)
     return result

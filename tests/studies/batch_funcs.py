@@ -1,4 +1,4 @@
-"""Top-level (picklable) functions for the sweep tests."""
+"""Top-level (picklable) functions for the batch-executor tests."""
 import os
 
 import numpy as np

@@ -4,7 +4,7 @@ import pytest
 
 from pymoorfem.studies.cases import linear_frequency
 from pymoorfem.studies.reproduce import taut_ana, taut_fem
-from pymoorfem.studies.sweeps import run_sweep
+from pymoorfem.studies.batch import run_batch
 
 # the paper's Table 2, GNL-FEM column: amplitude of E1 at 2 f_p at the fairlead
 PAPER_FEM = {0.2: 2.94e-7, 0.4: 3.66e-5, 0.6: 2.75e-6, 0.8: 4.09e-5}
@@ -14,7 +14,7 @@ PAPER_FEM = {0.2: 2.94e-7, 0.4: 3.66e-5, 0.6: 2.75e-6, 0.8: 4.09e-5}
 def table2_fem():
     """The paper's setting exactly: 200 cycles (10 of ramp), last 100 analysed, Δt = 1/(100 f_p)."""
     points = [{"frequency": f, "probes": [1.0], "series_cycles": 0} for f in PAPER_FEM]
-    runs = run_sweep(taut_fem.strain_point, points, executor="process", progress=False, max_workers=2)
+    runs = run_batch(taut_fem.strain_point, points, executor="process", progress=False, max_workers=2)
     return {f: r for f, r in zip(PAPER_FEM, runs)}
 
 

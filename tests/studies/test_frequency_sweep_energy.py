@@ -2,13 +2,13 @@
 import numpy as np
 import pytest
 
-from pymoorfem.studies.reproduce import energy, sweep
-from pymoorfem.studies.sweeps import run_sweep
+from pymoorfem.studies.reproduce import energy, frequency_sweep
+from pymoorfem.studies.batch import run_batch
 
 
 def test_quick_sweep_finds_first_peak(tmp_path):
     """The paper: the first GNL-FEM peak of ε0 = 0.01, a_p = 0.1 m is at f_p/f1 = 1.01."""
-    res = sweep.run(quick=True, cache_dir=tmp_path / "cache", progress=False)
+    res = frequency_sweep.run(quick=True, cache_dir=tmp_path / "cache", progress=False)
     for model in ("fem", "ana"):
         peak = res["peaks"][model]["0.01"]["0.1"][0]
         assert peak["ratio"] == pytest.approx(1.01, rel=0.03), model
@@ -48,12 +48,12 @@ def test_dask_local_cluster_gives_serial_numbers():
     distributed = pytest.importorskip("dask.distributed")
     params = [{"ratio": x, "amplitude": 0.2, "prestretch": 0.01, "cycles": 12, "window_cycles": 2,
                "ramp_cycles": 4} for x in (0.7, 1.3)]
-    serial = {f.__name__: run_sweep(f, params, executor="serial", progress=False)
-              for f in (sweep.fem_point, sweep.ana_point)}
+    serial = {f.__name__: run_batch(f, params, executor="serial", progress=False)
+              for f in (frequency_sweep.fem_point, frequency_sweep.ana_point)}
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster:
-        dask = {f.__name__: run_sweep(f, params, scheduler=cluster.scheduler_address, progress=False)
-                for f in (sweep.fem_point, sweep.ana_point)}
+        dask = {f.__name__: run_batch(f, params, scheduler=cluster.scheduler_address, progress=False)
+                for f in (frequency_sweep.fem_point, frequency_sweep.ana_point)}
     for name in serial:
         assert [r["e1_2fp"] for r in dask[name]] == [r["e1_2fp"] for r in serial[name]]
         assert all(np.isfinite(r["e1_2fp"]) and r["e1_2fp"] > 0 for r in serial[name])
