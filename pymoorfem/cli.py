@@ -231,6 +231,14 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
     sub = p.add_subparsers(dest="command", required=True)
 
+    _add_study_commands(sub)
+    _add_run_commands(sub)
+    _add_build_commands(sub)
+    return p
+
+
+def _add_study_commands(sub) -> None:
+    """The commands of the studies: reproduce, bench."""
     r = sub.add_parser("reproduce", help="regenerate a table or figure of the paper",
                        description="Regenerate a table or figure of the paper. Names: " +
                        "; ".join(f"{k}: {v[1]}" for k, v in REPRODUCTIONS.items()))
@@ -260,6 +268,10 @@ def make_parser() -> argparse.ArgumentParser:
     b.add_argument("--orders", type=int, nargs="+", default=[1, 2, 3], help="element orders for 'scaling'")
     b.set_defaults(func=cmd_bench)
 
+
+
+def _add_run_commands(sub) -> None:
+    """The commands that run an input file: run, compare, check."""
     rn = sub.add_parser("run", help="a standalone run of a MoorDyn input file with prescribed motion",
                         description="Create, Init (static equilibrium) and Step a MoorDyn input file with the "
                                     "finite-strain model, driving the coupled objects with a harmonic motion or "
@@ -291,6 +303,10 @@ def make_parser() -> argparse.ArgumentParser:
     c.add_argument("input", help="MoorDyn input file")
     c.set_defaults(func=cmd_check)
 
+
+
+def _add_build_commands(sub) -> None:
+    """The commands that build an edge: build-fmu, build-capi."""
     fm = sub.add_parser("build-fmu", help="an FMI 2.0 or 3.0 co-simulation FMU of a MoorDyn input file",
                         description="Build a co-simulation FMU whose inputs are the coupled DOFs' positions and "
                                     "velocities, whose outputs are the loads on them and every line's fairlead "
@@ -304,7 +320,6 @@ def make_parser() -> argparse.ArgumentParser:
     k = sub.add_parser("build-capi", help="build the MoorDyn-compatible C library (libmoordyn.so.2) and headers")
     k.add_argument("--out", required=True, metavar="DIR", help="output directory (DIR/lib, DIR/include)")
     k.set_defaults(func=cmd_build_capi)
-    return p
 
 
 def main(argv=None) -> int:

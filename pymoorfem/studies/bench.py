@@ -3,7 +3,8 @@
 Every case runs its work once untimed before it times it, and reports that first run (``first_run``:
 its wall time, what numba compiled and how long compiling took: on a fresh install the kernels are
 compiled, afterwards they load from numba's cache), so the timed figures never include the compiler.
-Each case reports the accuracy of what it timed beside the speed (``accuracy``).
+Each case reports the accuracy of what it timed beside the speed (``accuracy``), and the in-process cases
+list what numba compiled while they timed (``compiled_while_timed``: empty, or the warm-up missed a kernel).
 
 Cases (:data:`CASES`, also listed by ``pymoorfem bench --help``):
 
@@ -85,13 +86,15 @@ def run_pymoorfem(order=2, n_elements=100, cycles=CYCLES, steps_per_cycle=100) -
     line.run(WARMUP_STEPS * dt, dt)
     first.warm_s = time.perf_counter() - t0
     line.solve_static()
-    t0 = time.perf_counter()
-    res = line.run(n * dt, dt)
-    wall = time.perf_counter() - t0
+    with CompileRecord() as late:
+        t0 = time.perf_counter()
+        res = line.run(n * dt, dt)
+        wall = time.perf_counter() - t0
     steady = res.time >= (cycles - 5) / F_P
     return {"wall_s": wall, "ms_per_step": 1e3 * wall / n, "newton_per_step": float(res.newton_iterations.mean()),
             "steps": n, "static_s": static_s, "fairlead_range_N": value_range(res.tension_b[steady]),
-            "n_dof": line.cable.n_dof, "fairlead_N": res.tension_b[1:], "first_run": first}
+            "n_dof": line.cable.n_dof, "fairlead_N": res.tension_b[1:], "first_run": first,
+            "compiled_while_timed": sorted(set(late.compiled))}
 
 
 def run_moordyn(dtm=3.0e-3, n_segments=100, cycles=CYCLES, steps_per_cycle=100) -> dict | None:
@@ -131,7 +134,8 @@ def catenary(cycles: int = CYCLES) -> dict:
            "ms_per_step": ours["ms_per_step"], "newton_per_step": ours["newton_per_step"],
            "wall_s": ours["wall_s"], "steps": ours["steps"], "static_s": ours["static_s"],
            "fairlead_range_N": ours["fairlead_range_N"], "machine": describe_machine(),
-           "first_run": ours["first_run"].report(steps=WARMUP_STEPS)}
+           "first_run": ours["first_run"].report(steps=WARMUP_STEPS),
+           "compiled_while_timed": ours["compiled_while_timed"]}
     if md is None:
         out.update({"moordyn_wall_s": None, "ratio": None, "accuracy": None})
         return out
@@ -281,10 +285,12 @@ def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period
             first_steps, _, warm_handles = _interleaved_run(modules[:1], path, motion, OC4_WARMUP_STEPS * dt, dt)
             cold = time.perf_counter() - t0
         pm.Close(warm_handles[0])
-        _, static = _static_times(modules, path, motion)
-        wall, forces, handles = _interleaved_run(modules, path, motion, t_end, dt, progress)
+        with CompileRecord() as late:
+            _, static = _static_times(modules, path, motion)
+            wall, forces, handles = _interleaved_run(modules, path, motion, t_end, dt, progress)
     out["first_run"] = FirstRun(cold, static[0] + wall[0] * OC4_WARMUP_STEPS / n_steps, compiled.summary()).report(
         static_s=first_static[0], steps=OC4_WARMUP_STEPS, steps_s=first_steps[0])
+    out["compiled_while_timed"] = sorted(set(late.compiled))
     counts = getattr(getattr(pm.GetSystem(handles[0]), "_compiled", None), "counts", None)
     out.update({"static_s": static[0], "wall_s": wall[0], "ms_per_step": 1e3 * wall[0] / n_steps,
                 "real_time_factor": t_end / wall[0]})

@@ -284,9 +284,9 @@ def _rtf(host: Path, host_real: Path | None, t_sim: float, dt: float, tmp: Path)
            "pymoorfem": ours, "moordyn": md, "ratio_wall": round(ours["wall_s"] / md["wall_s"], 3) if md else None}
     if md is not None:
         out["ratio_warm"] = round(ours["warm_ms_per_step"] / md["warm_ms_per_step"], 3)
+        pairs = zip(ours["fairlead_range_N"], md["fairlead_range_N"])
         out["accuracy"] = {"reference": "MoorDyn's library through the same host",
-                           "fairlead_range_difference_pct_of_range": [
-                               range_difference(a, b) for a, b in zip(ours["fairlead_range_N"], md["fairlead_range_N"])]}
+                           "fairlead_range_difference_pct_of_range": [range_difference(a, b) for a, b in pairs]}
     return out
 
 

@@ -70,9 +70,10 @@ class CompileRecord(event.Listener):
         return False
 
     def summary(self) -> dict:
-        """``{"functions": sorted unique names, "compilations": count, "compile_s": seconds}``."""
-        return {"functions": sorted(set(self.compiled)), "compilations": len(self.compiled),
-                "compile_s": self.seconds}
+        """``{"functions": pymoorfem's compiled functions (sorted, unique), "compilations": how many
+        compilations in all (numba's own library functions that ours call included), "compile_s": seconds}``."""
+        ours = sorted({name for name in self.compiled if name.startswith("pymoorfem.")})
+        return {"functions": ours, "compilations": len(self.compiled), "compile_s": self.seconds}
 
 
 @dataclass

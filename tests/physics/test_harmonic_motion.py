@@ -30,7 +30,10 @@ def test_velocity_and_acceleration_are_the_time_derivatives(ramp, t):
 def test_ramp_shapes(ramp):
     """r(T/4) and ṙ(T/2) of each shape (r(T/2) = 1/2 for both); r = 1 from the end of the ramp on."""
     T = 20.0
-    r_quarter, dr_half = (0.25, 1 / T) if ramp == Ramp.LINEAR else (0.5 * (1 - math.cos(math.pi / 4)), 0.5 * math.pi / T)
+    if ramp == Ramp.LINEAR:
+        r_quarter, dr_half = 0.25, 1 / T
+    else:
+        r_quarter, dr_half = 0.5 * (1 - math.cos(math.pi / 4)), 0.5 * math.pi / T
     s, v, _ = harmonic_kinematics(T / 4, W, T, ramp)
     assert s == pytest.approx(r_quarter * math.sin(W * T / 4), rel=1e-14)
     _, v, _ = harmonic_kinematics(T / 2, W, T, ramp)
