@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass
 
 from ..errors import ParameterError
+from ..physics.ends import HarmonicMotion, Ramp
 
 __all__ = ["TautLineParameters", "FairleadExcitation"]
 
@@ -95,9 +96,10 @@ class TautLineParameters:
             self.axial_stiffness * self.prestretch / self.mass_per_length)
 
 
-@dataclass(frozen=True)
-class FairleadExcitation:
-    """Transverse harmonic motion of the fairlead, u_FL = a(t) with a linear amplitude ramp.
+@dataclass(frozen=True, init=False)
+class FairleadExcitation(HarmonicMotion):
+    """Transverse harmonic motion of the fairlead, u_FL = a(t), with the paper's linear amplitude ramp:
+    the :class:`~pymoorfem.physics.ends.HarmonicMotion` of one DOF about 0 with ``Ramp.LINEAR``.
 
     ``a(t) = a_p · r(t) · sin(2π f_p t)`` with ``r(t) = min(t / T_ramp, 1)`` and
     ``T_ramp = ramp_cycles / f_p``.  Because sin(2π f_p T_ramp) = 0 for an integer number of
@@ -113,21 +115,8 @@ class FairleadExcitation:
         Number of excitation cycles of the ramp [-]; 0 switches the ramp off.
     """
 
-    amplitude: float = 0.1
-    frequency: float = 0.4
-    ramp_cycles: float = 10.0
-
-    def __post_init__(self) -> None:
-        _require_nonnegative("amplitude", self.amplitude)
-        _require_positive("frequency", self.frequency)
-        _require_nonnegative("ramp_cycles", self.ramp_cycles)
-
-    @property
-    def omega(self) -> float:
-        """Angular frequency ω = 2π f_p [rad/s]."""
-        return 2.0 * math.pi * self.frequency
-
-    @property
-    def ramp_time(self) -> float:
-        """T_ramp = ramp_cycles / f_p [s]."""
-        return self.ramp_cycles / self.frequency
+    def __init__(self, amplitude: float = 0.1, frequency: float = 0.4, ramp_cycles: float = 10.0):
+        _require_nonnegative("amplitude", amplitude)
+        _require_positive("frequency", frequency)
+        _require_nonnegative("ramp_cycles", ramp_cycles)
+        super().__init__(0.0, float(amplitude), float(frequency), float(ramp_cycles), Ramp.LINEAR)
