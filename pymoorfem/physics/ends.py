@@ -5,7 +5,7 @@ a force end leaves the end node free and applies a force H(t) to it (Neumann).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from enum import IntEnum
 from typing import Callable
 
@@ -60,7 +60,8 @@ def harmonic_kinematics(t, omega, ramp_time, ramp, left=False):  # pragma: no co
     t : float [s]
     omega : float [rad/s]
     ramp_time : float [s]
-    ramp : Ramp
+    ramp : Ramp or int
+        Its integer value from Python (numba types an enum member argument slowly, ~20 µs a call).
     left : bool
 
     Returns
@@ -108,6 +109,9 @@ class HarmonicMotion:
     ramp_cycles: float = 0.0
     ramp: Ramp = Ramp.LINEAR
 
+    _origin: np.ndarray = field(init=False, repr=False, compare=False)
+    _amplitude: np.ndarray = field(init=False, repr=False, compare=False)
+
     def __post_init__(self):
         if not (self.frequency > 0):
             raise ParameterError("frequency", self.frequency, "a positive frequency [Hz]")
@@ -115,6 +119,11 @@ class HarmonicMotion:
             raise ParameterError("ramp_cycles", self.ramp_cycles, "a non-negative number of cycles")
         if not isinstance(self.ramp, Ramp):
             raise ParameterError("ramp", self.ramp, "a Ramp (Ramp.LINEAR or Ramp.COSINE)")
+        # the arrays of x₀ and A, read-only, made once (the motion is evaluated every time step)
+        for name, value in (("_origin", self.origin), ("_amplitude", self.amplitude)):
+            array = np.array(value, dtype=float)
+            array.setflags(write=False)
+            object.__setattr__(self, name, array)
 
     @property
     def omega(self) -> float:
@@ -129,10 +138,9 @@ class HarmonicMotion:
     def at(self, t: float, left: bool = False):
         """(position [m], velocity [m/s], acceleration [m/s²]) at t [s]; ``left``: the left-hand
         limits where the motion's derivatives jump (its start at t = 0, the end of a linear ramp)."""
-        s, ds, dds = harmonic_kinematics(float(t), self.omega, self.ramp_time, self.ramp, left)
-        x0 = np.asarray(self.origin, dtype=float)
-        A = np.asarray(self.amplitude, dtype=float)
-        return x0 + A * s, A * ds, A * dds
+        s, ds, dds = harmonic_kinematics(float(t), self.omega, self.ramp_time, int(self.ramp), bool(left))
+        A = self._amplitude
+        return self._origin + A * s, A * ds, A * dds
 
     def __call__(self, t: float):
         return self.at(t)

@@ -59,10 +59,6 @@ RAMP = 5
 WARMUP_STEPS = 20
 
 
-def _motion(t):
-    return catenary_surge(A_P, F_P, RAMP).kinematics(t)
-
-
 def run_pymoorfem(order=2, n_elements=100, cycles=CYCLES, steps_per_cycle=100) -> dict:
     """The catenary case in pymoorfem: a first run (static solve and :data:`WARMUP_STEPS` steps), the
     same again warm, then the static solve and the timed dynamic run from it.
@@ -111,11 +107,12 @@ def run_moordyn(dtm=3.0e-3, n_segments=100, cycles=CYCLES, steps_per_cycle=100) 
             f.write(paper_catenary_moordyn_input(n_segments, ba=-1.0, dtm=dtm, extra_options="1 disableOutput\n"))
         system = moordyn.Create(path)
         moordyn.Init(system, list(CATENARY["fairlead"]), [0.0, 0.0, 0.0])
+        surge = catenary_surge(A_P, F_P, RAMP)
         ten = np.empty(n)
         t = 0.0
         t0 = time.perf_counter()
         for k in range(n):
-            p, v, _ = _motion(t)
+            p, v, _ = surge.kinematics(t)
             f = moordyn.Step(system, list(p), list(v), t, dt)
             t += dt
             ten[k] = np.linalg.norm(f)
