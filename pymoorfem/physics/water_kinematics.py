@@ -20,7 +20,7 @@ as MoorDyn's default ``UnifyCurrentGrid = 1`` does; otherwise currents are added
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np

@@ -24,7 +24,7 @@ import logging
 import numpy as np
 
 from ..errors import UnsupportedFeatureError
-from ..io.model import OutputObject, OutputQuantity, PointKind, RodEnd
+from ..io.model import OutputObject, RodEnd
 from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter, OutputRecorder,
                          line_file_wanted, output_paths)
 

@@ -1,0 +1,237 @@
+"""The ``moordyn`` module's per-object getters: MoorDyn's Body.h, Point.h and Line.h over pymoorfem's
+bodies, points and finite-element lines. Node indices are MoorDyn's 0…N; node quantities are taken at the
+element vertices that are MoorDyn's nodes (:mod:`pymoorfem.physics.lumped` for its lumped ones)."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..physics.materials import MaterialLaw
+from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _fail, _Line, _Point, _Body, _non_implemented)
+
+# ---------------------------------------------------------------------- Body.h
+def _b(instance) -> _Body:
+    if not isinstance(instance, _Body):
+        _fail("not a body", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def GetBodyID(instance):
+    return _b(instance).body.id
+
+
+def GetBodyType(instance):
+    return _BODY_TYPES[_b(instance).body.kind]
+
+
+def GetBodyState(instance):
+    b = _b(instance).body
+    return tuple(map(float, b.pose)), tuple(map(float, b.rates))
+
+
+def GetBodyPos(instance):
+    return tuple(map(float, _b(instance).body.pose[:3]))
+
+
+def GetBodyAngle(instance):
+    return tuple(map(float, _b(instance).body.pose[3:]))
+
+
+def GetBodyVel(instance):
+    return tuple(map(float, _b(instance).body.rates[:3]))
+
+
+def GetBodyAngVel(instance):
+    return tuple(map(float, _b(instance).body.rates[3:]))
+
+
+def GetBodyForce(instance):
+    return tuple(map(float, _b(instance).body.force))
+
+
+GetBodyM = _non_implemented("GetBodyM")
+SaveBodyVTK = _non_implemented("SaveBodyVTK")
+UseBodyVTK = _non_implemented("UseBodyVTK")
+GetRodID = GetRodType = GetRodForce = GetRodM = GetRodN = GetRodNumberNodes = _non_implemented("rods")
+GetRodNodePos = GetRodNodeVel = SaveRodVTK = _non_implemented("rods")
+
+
+# ---------------------------------------------------------------------- Point.h
+def _p(instance) -> _Point:
+    if not isinstance(instance, _Point):
+        _fail("not a point", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def GetPointID(instance):
+    return _p(instance).point.id
+
+
+def GetPointType(instance):
+    return _POINT_TYPES[_p(instance).point.kind]
+
+
+def GetPointPos(instance):
+    return tuple(map(float, _p(instance).point.position))
+
+
+def GetPointVel(instance):
+    return tuple(map(float, _p(instance).point.velocity))
+
+
+def GetPointForce(instance):
+    """Net force on the point from its lines and its own weight, buoyancy and loads [N]."""
+    return tuple(map(float, _p(instance).point.net_force))
+
+
+def GetPointM(instance):
+    """Mass plus added mass of the point [kg], 3×3."""
+    p = _p(instance)
+    m = p.point.inertia(p.inst.system.environment)
+    return tuple(tuple(float(v) for v in row) for row in m * np.eye(3))
+
+
+def GetPointNAttached(instance):
+    return len(_p(instance).point.attached)
+
+
+def GetPointAttached(instance, i):
+    p = _p(instance)
+    att = p.point.attached
+    if not (0 <= int(i) < len(att)):
+        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    li, end = att[int(i)]
+    return p.inst.lines[li], end
+
+
+SavePointVTK = _non_implemented("SavePointVTK")
+
+
+# ---------------------------------------------------------------------- Line.h
+def _l(instance) -> _Line:
+    if not isinstance(instance, _Line):
+        _fail("not a line", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def _node(line: _Line, i) -> int:
+    i = int(i)
+    if not (0 <= i <= line.line.n_segments):
+        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    return i
+
+
+def GetLineID(instance):
+    return _l(instance).line.id
+
+
+def GetLineN(instance):
+    return _l(instance).line.n_segments
+
+
+def GetLineNumberNodes(instance):
+    return _l(instance).line.n_segments + 1
+
+
+def GetLineUnstretchedLength(instance):
+    return float(_l(instance).line.unstretched_length)
+
+
+SetLineUnstretchedLength = _non_implemented("SetLineUnstretchedLength")
+SetLineUnstretchedLengthVel = _non_implemented("SetLineUnstretchedLengthVel")
+
+
+def IsLineConstantEA(instance):
+    return _l(instance).line.cable.section.material.law is not MaterialLaw.TABULATED
+
+
+def GetLineConstantEA(instance):
+    return float(_l(instance).line.cable.section.material.ea)
+
+
+SetLineConstantEA = _non_implemented("SetLineConstantEA")
+
+
+def IsLinePressBend(instance):
+    _l(instance)
+    return False
+
+
+SetLinePressBend = _non_implemented("SetLinePressBend")
+SetLinePressInt = _non_implemented("SetLinePressInt")
+
+
+def GetLineNodePos(instance, i):
+    l = _l(instance)
+    return tuple(map(float, l.sys.line_positions(l.index)[_node(l, i)]))
+
+
+def GetLineNodeVel(instance, i):
+    l = _l(instance)
+    return tuple(map(float, l.sys.line_velocities(l.index)[_node(l, i)]))
+
+
+def GetLineNodeTen(instance, i):
+    """MoorDyn's node tension: the end segment's at the ends, the mean of the two segments inside [N]."""
+    l = _l(instance)
+    return tuple(map(float, l.sys.line_node_tensions(l.index)[_node(l, i)]))
+
+
+def _node_vector(getter_name):
+    def get(instance, i):
+        l = _l(instance)
+        k = _node(l, i)
+        return tuple(map(float, getattr(l.sys, getter_name)(l.index)[k]))
+    return get
+
+
+GetLineNodeForce = _node_vector("line_node_forces")
+GetLineNodeForce.__doc__ = ("Net node force [N]: at the ends the line's force on its end point, inside the "
+                            "node lump's mass times its acceleration (pymoorfem.physics.lumped).")
+GetLineNodeWeight = _node_vector("line_node_weights")
+GetLineNodeWeight.__doc__ = "Weight plus buoyancy of MoorDyn's node lump [N] (pymoorfem.physics.lumped)."
+GetLineNodeDrag = _node_vector("line_node_drag")
+GetLineNodeDrag.__doc__ = "Morison drag of MoorDyn's node lump at the node's state [N] (pymoorfem.physics.lumped)."
+GetLineNodeSeabedForce = _node_vector("line_node_seabed_forces")
+GetLineNodeSeabedForce.__doc__ = "Seabed force of MoorDyn's node lump at the node's state [N] (pymoorfem.physics.lumped)."
+
+
+def GetLineNodeBendStiff(instance, i):
+    """Bending-stiffness force [N]: zero (lines carry no bending stiffness in this model)."""
+    _node(_l(instance), i)
+    return (0.0, 0.0, 0.0)
+
+
+def GetLineNodeFroudeKrilov(instance, i):
+    """Froude–Krylov force [N]: zero (no waves; a steady current has no acceleration)."""
+    _node(_l(instance), i)
+    return (0.0, 0.0, 0.0)
+
+
+def GetLineNodeM(instance, i):
+    """Mass plus added mass of MoorDyn's node lump [kg], 3×3 as nested tuples (pymoorfem.physics.lumped)."""
+    l = _l(instance)
+    k = _node(l, i)
+    return tuple(tuple(map(float, row)) for row in l.sys.line_node_masses(l.index)[k])
+
+
+def GetLineNodeCurv(instance, i):
+    l = _l(instance)
+    _node(l, i)
+    return 0.0
+
+
+def GetLineFairTen(instance):
+    """|GetLineNodeTen(N)|: the tension of the top segment [N] (as MoorDyn)."""
+    l = _l(instance)
+    return float(np.linalg.norm(l.sys.line_node_tensions(l.index)[-1]))
+
+
+def GetLineMaxTen(instance):
+    """max |GetLineNodeTen(i)| over i = 0 … N−1 (MoorDyn skips node N) [N]."""
+    l = _l(instance)
+    return float(np.max(np.linalg.norm(l.sys.line_node_tensions(l.index)[:-1], axis=1)))
+
+
+SaveLineVTK = _non_implemented("SaveLineVTK")
+
+
