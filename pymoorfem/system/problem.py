@@ -377,6 +377,15 @@ class Problem:
                   tuple(float(c) for c in coefficients), w)
         return w.R.copy()
 
+    def tangent(self, q, v, a, coefficients=(1.0, 0.0, 0.0), loads: NodalLoads | None = None):
+        """The residual and the combined tangent c_K K + c_C C + c_M M at (q, v, a), as copies:
+        (R (n,), the lines' band matrix (2·kl + kl + 1, n_line_dof) in LAPACK band storage with
+        kl = ku = ``stack.bandwidth`` (held rows and columns included, nothing condensed), and the free
+        objects' own 3×3 blocks (n_objects, 3, 3)). The residual of line ends slaved to an object is
+        already moved onto the object's rows, as the step sees it."""
+        R = self.residual(q, v, a, coefficients, loads)
+        return R, self.work.matrix.copy(order="F"), self.work.object_jac.copy()
+
     def static_residual(self, q, shift: float = 0.0, loads: NodalLoads | None = None) -> np.ndarray:
         """R(q) of the static problem (no velocity, no acceleration) and the tangent K + shift·M."""
         zero = np.zeros(self.n)
