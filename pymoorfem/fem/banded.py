@@ -1,17 +1,19 @@
-"""Banded matrices in LAPACK's general band storage, factorised and solved in compiled code.
+"""Banded matrices in LAPACK's general band storage, and their LU (in C: ``pymoorfem/kernels/banded.c``).
 
 A matrix A (n × n) with kl sub- and ku super-diagonals is stored in ``ab`` of shape
 (2·kl + ku + 1, n), column-major, as ``ab[kl + ku + i − j, j] = A[i, j]``; the top kl rows hold the
 fill-in of partial pivoting. The factorisations are unblocked LUs (as LAPACK's dgbtf2/dgbtrs): for
-the small bandwidths of 1-D elements they are as fast as LAPACK and run without leaving numba.
+the small bandwidths of 1-D elements they are as fast as LAPACK. The functions here check their
+arguments and call the C kernels that the solvers use.
 """
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ..kernels import ffi, lib
 
 __all__ = ["band_zeros", "band_factor_nopivot", "band_factor_pivot", "band_factor", "band_substitute", "band_solve",
-           "band_lu_solve", "band_to_dense", "band_constrain", "band_get"]
+           "band_lu_solve", "band_to_dense", "band_get"]
 
 
 def band_zeros(n: int, kl: int, ku: int) -> np.ndarray:
@@ -19,181 +21,105 @@ def band_zeros(n: int, kl: int, ku: int) -> np.ndarray:
     return np.zeros((2 * kl + ku + 1, n), order="F")
 
 
-@njit(cache=True)
-def band_factor_nopivot(ab, kl, ku):
+def _band(ab, kl, ku):
+    """``ab`` checked as band storage of (kl, ku), in column-major order (itself, or a column-major copy
+    to be written back with :func:`_write_back`)."""
+    if not (isinstance(ab, np.ndarray) and ab.dtype == np.float64 and ab.ndim == 2
+            and ab.shape[0] == 2 * kl + ku + 1):
+        raise ValueError(f"expected float64 band storage of {2 * kl + ku + 1} rows, got "
+                         f"{getattr(ab, 'dtype', type(ab).__name__)} {getattr(ab, 'shape', '')}")
+    return ab if ab.flags.f_contiguous else np.asfortranarray(ab)
+
+
+def _pointer(band):
+    return ffi.from_buffer("double[]", band.T)
+
+
+def _write_back(ab, band):
+    if band is not ab:
+        ab[...] = band
+
+
+def _vector(name, array, dtype, n, writable=True):
+    if not (isinstance(array, np.ndarray) and array.dtype == dtype and array.ndim == 1 and array.size >= n
+            and array.flags.c_contiguous and (array.flags.writeable or not writable)):
+        raise ValueError(f"{name}: expected a contiguous {np.dtype(dtype).name} vector of {n} entries")
+    ctype = {np.dtype(np.float64): "double[]", np.dtype(np.int64): "int64_t[]", np.dtype(np.bool_): "bool[]"}
+    return ffi.from_buffer(ctype[np.dtype(dtype)], array)
+
+
+def band_factor_nopivot(ab: np.ndarray, kl: int, ku: int) -> int:
     """LU without row interchanges, in place. Returns 0, or −1 (``ab`` destroyed) when a pivot is small
     relative to its column (then rebuild the matrix and use :func:`band_factor_pivot`).
 
     The matrices of mooring lines are dominated by their symmetric positive definite part, for which
     no pivoting is needed; skipping it halves the work.
     """
-    n = ab.shape[1]
-    kv = kl + ku
-    for j in range(n):
-        piv = ab[kv, j]
-        km = min(kl, n - 1 - j)
-        colmax = 0.0
-        for i in range(1, km + 1):
-            colmax = max(colmax, abs(ab[kv + i, j]))
-        if piv == 0.0 or abs(piv) <= 1e-3 * colmax:
-            return -1
-        inv = 1.0 / piv
-        for i in range(1, km + 1):
-            ab[kv + i, j] *= inv
-        ju = min(j + ku, n - 1)
-        for c in range(j + 1, ju + 1):
-            base = kv + j - c
-            ajc = ab[base, c]
-            if ajc != 0.0:
-                for i in range(1, km + 1):
-                    ab[base + i, c] -= ab[kv + i, j] * ajc
-    return 0
+    band = _band(ab, kl, ku)
+    status = int(lib.band_factor_nopivot(_pointer(band), band.shape[1], kl, ku))
+    _write_back(ab, band)
+    return status
 
 
-@njit(cache=True)
-def band_factor_pivot(ab, kl, ku, ipiv):
+def band_factor_pivot(ab: np.ndarray, kl: int, ku: int, ipiv: np.ndarray) -> int:
     """LU with partial pivoting, in place (dgbtf2). Returns 0, or j + 1 if U[j, j] = 0."""
-    n = ab.shape[1]
-    kv = kl + ku
-    ju = 0
-    for j in range(n):
-        km = min(kl, n - 1 - j)
-        p = 0
-        best = abs(ab[kv, j])
-        for i in range(1, km + 1):
-            val = abs(ab[kv + i, j])
-            if val > best:
-                best = val
-                p = i
-        ipiv[j] = j + p
-        if best == 0.0:
-            return j + 1
-        ju = max(ju, min(j + ku + p, n - 1))
-        if p != 0:
-            for c in range(j, ju + 1):
-                r1 = kv + j + p - c
-                r0 = kv + j - c
-                tmp = ab[r1, c]
-                ab[r1, c] = ab[r0, c]
-                ab[r0, c] = tmp
-        inv = 1.0 / ab[kv, j]
-        for i in range(1, km + 1):
-            ab[kv + i, j] *= inv
-        for c in range(j + 1, ju + 1):
-            ajc = ab[kv + j - c, c]
-            if ajc != 0.0:
-                base = kv + j - c
-                for i in range(1, km + 1):
-                    ab[base + i, c] -= ab[kv + i, j] * ajc
-    return 0
+    band = _band(ab, kl, ku)
+    n = band.shape[1]
+    status = int(lib.band_factor_pivot(_pointer(band), n, kl, ku, _vector("ipiv", ipiv, np.int64, n)))
+    _write_back(ab, band)
+    return status
 
 
-@njit(cache=True)
-def band_factor(matrix, factors, ipiv, constrained, kl):
+def band_factor(matrix: np.ndarray, factors: np.ndarray, ipiv: np.ndarray, constrained: np.ndarray, kl: int):
     """LU factors of ``matrix`` (square band, kl = ku) into ``factors``, with the rows and columns of the
     ``constrained`` unknowns replaced by the identity: without row interchanges when every pivot is
     large enough, else again with partial pivoting. ``matrix`` is kept.
 
     Returns (status, pivoted): status 0, or 1 when the matrix is singular."""
-    factors[:, :] = matrix
-    _identity_rows(factors, constrained, kl, kl)
-    if band_factor_nopivot(factors, kl, kl) == 0:
-        return 0, False
-    factors[:, :] = matrix
-    _identity_rows(factors, constrained, kl, kl)
-    if band_factor_pivot(factors, kl, kl, ipiv) != 0:
-        return 1, True
-    return 0, True
+    band = _band(matrix, kl, kl)
+    out = _band(factors, kl, kl)
+    n = band.shape[1]
+    if out.shape != band.shape:
+        raise ValueError(f"factors: expected the shape {band.shape} of the matrix, got {out.shape}")
+    pivoted = ffi.new("bool *")
+    status = lib.band_factor(_pointer(band), _pointer(out), n, kl, _vector("ipiv", ipiv, np.int64, n),
+                             _vector("constrained", constrained, np.bool_, n, writable=False), pivoted)
+    _write_back(factors, out)
+    return int(status), bool(pivoted[0])
 
 
-@njit(cache=True)
-def band_substitute(ab, kl, ku, ipiv, pivoted, b):
+def band_substitute(ab: np.ndarray, kl: int, ku: int, ipiv: np.ndarray, pivoted: bool, b: np.ndarray) -> None:
     """Overwrite ``b`` (n,) with A⁻¹ b from the factors in ``ab`` (``pivoted``: from band_factor_pivot)."""
-    n = ab.shape[1]
-    kv = kl + ku
-    for j in range(n - 1):
-        km = min(kl, n - 1 - j)
-        if pivoted:
-            p = ipiv[j]
-            if p != j:
-                tmp = b[p]
-                b[p] = b[j]
-                b[j] = tmp
-        bj = b[j]
-        if bj != 0.0:
-            for i in range(1, km + 1):
-                b[j + i] -= ab[kv + i, j] * bj
-    reach = kv if pivoted else ku
-    for j in range(n - 1, -1, -1):
-        b[j] /= ab[kv, j]
-        bj = b[j]
-        if bj != 0.0:
-            for i in range(max(0, j - reach), j):
-                b[i] -= ab[kv + i - j, j] * bj
+    band = _band(ab, kl, ku)
+    n = band.shape[1]
+    piv = _vector("ipiv", ipiv, np.int64, n if pivoted else 0, writable=False)
+    lib.band_substitute(_pointer(band), n, kl, ku, piv, bool(pivoted), _vector("b", b, np.float64, n))
 
 
-@njit(cache=True)
-def band_solve(ab, b, kl, ku):
+def band_solve(ab: np.ndarray, b: np.ndarray, kl: int, ku: int) -> int:
     """Solve A x = b in place without pivoting (``ab`` overwritten by its factors, ``b`` by x).
     Returns 0, or −1 when a pivot is too small (``ab`` and ``b`` are then unusable)."""
     status = band_factor_nopivot(ab, kl, ku)
-    if status != 0:
-        return status
-    band_substitute(ab, kl, ku, np.zeros(1, dtype=np.int64), False, b)
-    return 0
+    if status == 0:
+        band_substitute(ab, kl, ku, np.zeros(0, dtype=np.int64), False, b)
+    return status
 
 
-@njit(cache=True)
-def band_lu_solve(ab, b, kl, ku, ipiv):
+def band_lu_solve(ab: np.ndarray, b: np.ndarray, kl: int, ku: int, ipiv: np.ndarray) -> int:
     """Solve A x = b in place with partial pivoting. Returns 0, or j + 1 if the matrix is singular."""
     status = band_factor_pivot(ab, kl, ku, ipiv)
-    if status != 0:
-        return status
-    band_substitute(ab, kl, ku, ipiv, True, b)
-    return 0
-
-
-@njit(cache=True)
-def _identity_rows(ab, constrained, kl, ku):
-    """Replace the rows and columns of the ``constrained`` dofs by the identity."""
-    n = ab.shape[1]
-    kv = kl + ku
-    for j in range(n):
-        if constrained[j]:
-            for i in range(max(0, j - ku), min(n, j + kl + 1)):
-                ab[kv + i - j, j] = 0.0
-            for c in range(max(0, j - kl), min(n, j + ku + 1)):
-                ab[kv + j - c, c] = 0.0
-            ab[kv, j] = 1.0
-
-
-@njit(cache=True)
-def band_constrain(ab, rhs, constrained, kl, ku):
-    """Replace the rows and columns of the ``constrained`` dofs by the identity and zero their rhs."""
-    _identity_rows(ab, constrained, kl, ku)
-    for j in range(ab.shape[1]):
-        if constrained[j]:
-            rhs[j] = 0.0
-
-
-@njit(cache=True)
-def _band_block(ab, kl, ku, rows, cols, out):
-    kv = kl + ku
-    for a in range(rows.size):
-        i = rows[a]
-        for b in range(cols.size):
-            j = cols[b]
-            d = i - j
-            out[a, b] = ab[kv + d, j] if -ku <= d <= kl else 0.0
+    if status == 0:
+        band_substitute(ab, kl, ku, ipiv, True, b)
+    return status
 
 
 def band_get(ab: np.ndarray, kl: int, ku: int, rows, cols) -> np.ndarray:
     """The dense block A[rows, cols] (zero outside the band)."""
-    rows = np.ascontiguousarray(rows, dtype=np.int64)
-    cols = np.ascontiguousarray(cols, dtype=np.int64)
-    out = np.empty((rows.size, cols.size))
-    _band_block(ab, kl, ku, rows, cols, out)
-    return out
+    rows = np.asarray(rows, dtype=np.int64).reshape(-1, 1)
+    cols = np.asarray(cols, dtype=np.int64).reshape(1, -1)
+    d = rows - cols
+    inside = (d >= -ku) & (d <= kl)
+    return np.where(inside, ab[np.where(inside, kl + ku + d, 0), np.broadcast_to(cols, d.shape)], 0.0)
 
 
 def band_to_dense(ab: np.ndarray, kl: int, ku: int) -> np.ndarray:

@@ -9,7 +9,8 @@ positions), the discrete residual at node a is
 
 where N = N(Λ) + BA·Λ̇ is the axial force of the material law (K = F·S has magnitude N per unit
 reference area·A). With Q = J/|J|² and K = (N/A)(j/|j|) ⊗ T, the contraction (ψ_a ⊗ Q) : K |J|
-reduces to ψ_a N t, which is the term coded (in :mod:`pymoorfem.physics.cable_kernel`). The Jacobian is
+reduces to ψ_a N t, which is the term coded (in C: ``pymoorfem/kernels/cable.c``, reached through
+:mod:`pymoorfem.physics.cable_kernel`). The Jacobian is
 returned combined as c_K ∂R/∂x + c_C ∂R/∂v + c_M ∂R/∂a in banded storage, which is what Newton needs for
 a static solve (c_K = 1) and for a generalised-α step.
 
@@ -23,8 +24,7 @@ import numpy as np
 
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
-from .cable_kernel import (SECTION, LineMesh, LineSections, NodalState, Water, assemble_cables, cable_fields,
-                           segment_axial_forces)
+from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, Water
 from .environment import Environment
 from .section import LineSection
 
@@ -145,8 +145,7 @@ class Cable:
         b = self.basis
         v = np.zeros_like(x) if v is None else v
         out = np.empty(b.weight_r.shape + (7,))
-        st = self.stack
-        cable_fields(NodalState(x, v, v), st.mesh, st.sections, out)
+        self.stack.kernel.fields(0, x, v, out)
         lam = out[..., 0]
         return {
             "stretch": lam,
@@ -165,8 +164,7 @@ class Cable:
         (n_elements / k, 3): MoorDyn's segment tensions."""
         k = int(elements_per_segment)
         out = np.empty((self.basis.mesh.n_elements // k, 3))
-        st = self.stack
-        segment_axial_forces(NodalState(x, v, v), st.mesh, st.sections, k, out)
+        self.stack.kernel.segment_axial_forces(0, x, v, k, out)
         return out
 
     def strain_energy(self, x) -> float:
@@ -211,9 +209,9 @@ class CableStack:
     assembled by one call of the compiled kernel into one residual and one block-banded matrix.
 
     All cables must share the element order and the quadrature (the same bandwidth) and the
-    environment's water. :attr:`mesh`, :attr:`sections` and :attr:`water` are the kernel's data;
-    :attr:`end_mesh` holds only the end elements of each cable (the residual at an end node only sums
-    its own element, so the end reactions need one or two elements per cable, not all of them).
+    environment's water. :attr:`mesh`, :attr:`sections` and :attr:`water` are the kernel's data, read by
+    the C kernels through :attr:`kernel` (:class:`~pymoorfem.physics.cable_kernel.CableKernel`), which
+    points into these arrays: edit them in place, never replace them.
     """
 
     def __init__(self, cables):
@@ -246,15 +244,7 @@ class CableStack:
         current = first.environment.current
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
-        ends = []
-        for k in range(len(cables)):
-            e0, e1 = int(elements[k]), int(elements[k + 1])
-            ends.append([e0] if e1 - e0 == 1 else [e0, e1 - 1])
-        idx = np.array([e for pair in ends for e in pair], dtype=np.int64)
-        self.end_mesh = LineMesh(np.cumsum([0] + [len(pair) for pair in ends]).astype(np.int64),
-                                 np.ascontiguousarray(conn[idx]), phi, np.ascontiguousarray(dphi[idx]),
-                                 np.ascontiguousarray(wr[idx]), np.ascontiguousarray(Jn[idx]))
-        self._no_matrix = np.zeros((1, 1), order="F")
+        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes)
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
@@ -263,11 +253,10 @@ class CableStack:
         """As :meth:`Cable.assemble` for the stacked nodal arrays (n_nodes, 3)."""
         if R is None:
             R = np.empty(self.n_dof)
-        coefficients = (float(cK), float(cC), float(cM)) if want_matrix else (0.0, 0.0, 0.0)
-        if ab is None:
-            ab = self.new_matrix() if want_matrix else self._no_matrix
-        assemble_cables(NodalState(x, v, a), self.mesh, self.sections, self.water, coefficients, R, ab,
-                        self.bandwidth)
+        coefficients = (cK, cC, cM) if want_matrix else (0.0, 0.0, 0.0)
+        if ab is None and want_matrix:
+            ab = self.new_matrix()
+        self.kernel.assemble(x, v, a, coefficients, R, ab)
         return R, (ab if want_matrix else None)
 
     def end_residual(self, x, v, a, R=None):
@@ -275,6 +264,5 @@ class CableStack:
         kernel over the end elements only, for the end reactions without a full assembly."""
         if R is None:
             R = np.empty(self.n_dof)
-        assemble_cables(NodalState(x, v, a), self.end_mesh, self.sections, self.water, (0.0, 0.0, 0.0), R,
-                        self._no_matrix, self.bandwidth)
+        self.kernel.end_residual(x, v, a, R)
         return R

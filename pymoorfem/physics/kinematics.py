@@ -9,21 +9,15 @@ maps the reference tangent T* = J to the deformed tangent t* = F_r·J = x' (with
     Green strain     e = (Λ² − 1)/2, E_tang = e·T ⊗ T               (Eqs. 11–12)
     engineering      ε = Λ − 1
     stretch rate     dΛ/dt = (j̇ · t) / |J|
+
+The kernels compute Λ and t at the quadrature points in C (``pymoorfem/kernels/cable.c``,
+``stretch_and_tangent``); the strains of a stretch are here.
 """
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
-__all__ = ["stretch_and_tangent", "green_strain", "engineering_strain"]
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def stretch_and_tangent(j, J_norm):
-    """Stretch, |j| and unit tangent of the deformed tangent ``j`` (a 3-tuple): (Λ, |j|, t)."""
-    jn = np.sqrt(j[0] * j[0] + j[1] * j[1] + j[2] * j[2])
-    inv = 1.0 / jn
-    return jn / J_norm, jn, (j[0] * inv, j[1] * inv, j[2] * inv)
+__all__ = ["green_strain", "engineering_strain"]
 
 
 def green_strain(stretch):

@@ -14,6 +14,14 @@ Laws
 ``Tabulated``  MoorDyn's nonlinear EA curve: tension against engineering strain ε = Λ − 1, linear
     interpolation between the points, zero in compression, and held constant past the last point
     (MoorDyn clamps the table; it does not extrapolate).
+
+The laws themselves are C (``pymoorfem/kernels/materials.c``), the one implementation the cable kernels
+and :meth:`AxialMaterial.force` / :meth:`AxialMaterial.energy` share.
+
+Tension-only laws switch their stiffness from EA to 0 at zero strain; Newton can cycle for ever across such
+a kink. Below a strain of :data:`SLACK_SMOOTHING` the switch is made C¹ by a quadratic blend,
+N = EA (ε + ε_s)²/(4 ε_s) for |ε| < ε_s, which is exact for ε ≥ ε_s and moves the force of a slack point by
+at most EA·ε_s/4 (190 N for a 750 MN chain, against MN of line tension).
 """
 from __future__ import annotations
 
@@ -21,18 +29,22 @@ import enum
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
 
 from ..errors import ParameterError
+from ..kernels import ffi, lib
 
-__all__ = ["MaterialLaw", "AxialMaterial", "SaintVenantKirchhoff", "MoorDynLinear", "Tabulated",
-           "axial_force", "strain_energy_density"]
+__all__ = ["MaterialLaw", "AxialMaterial", "SaintVenantKirchhoff", "MoorDynLinear", "Tabulated", "SLACK_SMOOTHING"]
+
+#: the strain ε_s [-] over which a tension-only law is rounded off at zero strain (materials.c)
+SLACK_SMOOTHING = float(lib.SLACK_SMOOTHING)
 
 
 class MaterialLaw(enum.IntEnum):
-    SVK = 0
-    MOORDYN_LINEAR = 1
-    TABULATED = 2
+    """The law codes of materials.h."""
+
+    SVK = lib.LAW_SVK
+    MOORDYN_LINEAR = lib.LAW_MOORDYN_LINEAR
+    TABULATED = lib.LAW_TABULATED
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,21 +75,31 @@ class AxialMaterial:
             raise ParameterError("EA", self.ea, "a positive axial stiffness [N]")
         if not np.isfinite(self.ba) or self.ba < 0:
             raise ParameterError("BA", self.ba, "a non-negative internal damping coefficient [N·s]")
+        if self.law == MaterialLaw.TABULATED and not (self.curve_strain.size >= 2
+                                                      and self.curve_tension.size == self.curve_strain.size):
+            raise ParameterError("curve", (self.curve_strain.size, self.curve_tension.size),
+                                 "a tabulated law of at least two (strain, tension) points")
+
+    def _curve(self):
+        x = np.ascontiguousarray(self.curve_strain, dtype=np.float64)
+        y = np.ascontiguousarray(self.curve_tension, dtype=np.float64)
+        return ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", y), min(x.size, y.size)
 
     def force(self, stretch):
         """Axial force N(Λ) [N] and dN/dΛ [N] for an array of stretches."""
-        s = np.atleast_1d(np.asarray(stretch, dtype=float))
+        s = np.ascontiguousarray(np.atleast_1d(np.asarray(stretch, dtype=np.float64)).ravel())
         out = np.empty((2, s.size))
-        for k in range(s.size):
-            out[0, k], out[1, k] = axial_force(int(self.law), self.ea, self.curve_strain,
-                                               self.curve_tension, s[k])
+        lib.axial_force_at(int(self.law), self.ea, *self._curve(), ffi.from_buffer("double[]", s), s.size,
+                           ffi.from_buffer("double[]", out[0]), ffi.from_buffer("double[]", out[1]))
         return out[0], out[1]
 
     def energy(self, stretch):
         """Strain energy per unit reference length W(Λ) [J/m]."""
-        s = np.atleast_1d(np.asarray(stretch, dtype=float))
-        return np.array([strain_energy_density(int(self.law), self.ea, self.curve_strain,
-                                               self.curve_tension, v) for v in s])
+        s = np.ascontiguousarray(np.atleast_1d(np.asarray(stretch, dtype=np.float64)).ravel())
+        out = np.empty(s.size)
+        lib.strain_energy_at(int(self.law), self.ea, *self._curve(), ffi.from_buffer("double[]", s), s.size,
+                             ffi.from_buffer("double[]", out))
+        return out
 
 
 def SaintVenantKirchhoff(ea: float, ba: float = 0.0) -> AxialMaterial:
@@ -106,73 +128,3 @@ def Tabulated(strain, tension, ba: float = 0.0) -> AxialMaterial:
     if y[-1] <= 0:
         raise ParameterError("curve tension", y, "a table with a positive last tension")
     return AxialMaterial(MaterialLaw.TABULATED, float(y[-1] / x[-1]), float(ba), x, y)
-
-
-# Tension-only laws switch their stiffness from EA to 0 at zero strain; Newton can cycle for ever
-# across such a kink. Below a strain of SLACK_SMOOTHING the switch is made C¹ by a quadratic blend,
-# N = EA (ε + ε_s)²/(4 ε_s) for |ε| < ε_s, which is exact for ε ≥ ε_s and moves the force of a
-# slack point by at most EA·ε_s/4 (190 N for a 750 MN chain, against MN of line tension).
-SLACK_SMOOTHING = 1.0e-6
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _slack_blend(eps, slope):
-    """The C¹ blend of a tension-only force of initial slope ``slope`` [N] near ε = 0: (N, dN/dε)."""
-    es = SLACK_SMOOTHING
-    if eps <= -es:
-        return 0.0, 0.0
-    d = eps + es
-    return slope * d * d / (4.0 * es), slope * d / (2.0 * es)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def axial_force(law, ea, cx, cy, stretch):
-    """Axial force N(Λ) [N] and its derivative dN/dΛ [N] for the law code ``law``."""
-    if law == 0:  # Saint Venant–Kirchhoff: N = EA e Λ, e = (Λ² − 1)/2
-        e = 0.5 * (stretch * stretch - 1.0)
-        return ea * e * stretch, ea * (stretch * stretch + e)
-    eps = stretch - 1.0
-    if eps < SLACK_SMOOTHING:
-        slope = ea if law == 1 else (cy[1] - cy[0]) / (cx[1] - cx[0])
-        return _slack_blend(eps, slope)
-    if law == 1:  # MoorDyn linear, no compression
-        return ea * eps, ea
-    n = cx.size
-    if eps >= cx[n - 1]:
-        return cy[n - 1], 0.0
-    k = 0
-    while cx[k + 1] < eps:
-        k += 1
-    slope = (cy[k + 1] - cy[k]) / (cx[k + 1] - cx[k])
-    return cy[k] + slope * (eps - cx[k]), slope
-
-
-@njit(cache=True, error_model="numpy")
-def strain_energy_density(law, ea, cx, cy, stretch):
-    """Strain energy per unit reference length W(Λ) [J/m], with dW/dΛ = N(Λ)."""
-    if law == 0:
-        e = 0.5 * (stretch * stretch - 1.0)
-        return 0.5 * ea * e * e
-    eps = stretch - 1.0
-    es = SLACK_SMOOTHING
-    if eps <= -es:
-        return 0.0
-    if eps < es:
-        slope = ea if law == 1 else (cy[1] - cy[0]) / (cx[1] - cx[0])
-        d = eps + es
-        return slope * d * d * d / (12.0 * es)
-    correction = (ea if law == 1 else (cy[1] - cy[0]) / (cx[1] - cx[0])) * es * es / 6.0
-    if law == 1:
-        return 0.5 * ea * eps * eps + correction
-    n = cx.size
-    w = 0.0
-    for k in range(n - 1):
-        if eps <= cx[k]:
-            break
-        hi = min(eps, cx[k + 1])
-        slope = (cy[k + 1] - cy[k]) / (cx[k + 1] - cx[k])
-        d = hi - cx[k]
-        w += cy[k] * d + 0.5 * slope * d * d
-    if eps > cx[n - 1]:
-        w += cy[n - 1] * (eps - cx[n - 1])
-    return w + correction

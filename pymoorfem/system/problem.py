@@ -1,5 +1,6 @@
 """The implicit problem of a mooring system: its residual, its tangent, the condensation of the border of
-object unknowns, and THE generalised-α Newton step, compiled whole.
+object unknowns, and THE generalised-α Newton step, compiled whole (in C: ``pymoorfem/kernels/step.c``,
+one call per step).
 
 Unknowns (:class:`pymoorfem.system.dofmap.DofMap`): the stacked nodal positions of the lines (one banded
 block per line), then a border of object unknowns (3 per free point). Line ends are *held*: either
@@ -8,7 +9,7 @@ data) or slaved to an object (they move with a free point). The Newton matrix of
 ends held is factorised once (banded LU); each object's unknowns are then coupled to it through the
 Schur complement of the slaved ends, a small dense matrix (:mod:`pymoorfem.system.border`).
 
-A step (:func:`newton_alpha_step`) is the generalised-α method of Chung & Hulbert (1993):
+A step (``newton_alpha_step`` of step.c) is the generalised-α method of Chung & Hulbert (1993):
 
 * predictor: the Newmark update from a guessed end-of-step acceleration, a_{n+1} = 2a_n − a_{n−1}
   (linear extrapolation from the step before, of the same Δt) or a_n when there is no such step;
@@ -24,26 +25,29 @@ A step (:func:`newton_alpha_step`) is the generalised-α method of Chung & Hulbe
   factors contracting linearly by θ ≤ 0.1, the corrections still to come sum to θ/(1 − θ)·|R|
   (Hairer & Wanner IV.8), within the tolerance.
 
-The same kernels give the static Newton its residual, tangent and solve (:class:`Problem`).
+The same kernels give the static Newton its residual, tangent and solve (:class:`Problem`). The C structs
+the kernels read point into the arrays of the :class:`CableStack`, of the :class:`Border` and of the
+problem's :class:`~pymoorfem.system.border.Workspace`; they are built once per problem, and a step passes
+only the pointers of its states, held values and loads.
 """
 from __future__ import annotations
 
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from ..errors import ConvergenceError, NaNError
+from ..kernels import ffi, fill, lib
 from ..physics.cable import CableStack
-from ..physics.cable_kernel import NodalState, assemble_cables
-from ..solvers.compiled import CompiledCall, as_vector
 from ..solvers.generalised_alpha import GeneralisedAlpha, State
-from .border import Border, Workspace, factorize_newton, object_terms, substitute_newton
+from .border import Border, Workspace, border_struct, workspace_struct
 
 __all__ = ["Problem", "StaticView", "Border", "HeldValues", "NodalLoads", "Lines"]
 
-#: status codes of :func:`newton_alpha_step`
-OK, NOT_CONVERGED, NON_FINITE, SINGULAR = 0, 1, 2, 3
+#: status codes of a step (step.h)
+OK, NOT_CONVERGED, NON_FINITE, SINGULAR = lib.STEP_OK, lib.STEP_NOT_CONVERGED, lib.STEP_NON_FINITE, lib.STEP_SINGULAR
+_F64 = np.dtype(np.float64)
+_I64 = np.dtype(np.int64)
 
 
 class Lines(NamedTuple):
@@ -52,7 +56,6 @@ class Lines(NamedTuple):
     mesh: object
     sections: object
     water: object
-    end_mesh: object
     bandwidth: int
 
 
@@ -74,182 +77,53 @@ class NodalLoads(NamedTuple):
     force: np.ndarray   # (m,) [N]
 
 
-# ---------------------------------------------------------------------------------- residual, tangent
-@njit(cache=True, inline="always", error_model="numpy")
-def _residual(lines, border, loads, coefficients, work):
-    """Residual (and, with non-zero coefficients, the tangent) at the state in work.qa/va/aa."""
-    nl = work.matrix.shape[1]
-    state = NodalState(work.qa[:nl].reshape(-1, 3), work.va[:nl].reshape(-1, 3), work.aa[:nl].reshape(-1, 3))
-    assemble_cables(state, lines.mesh, lines.sections, lines.water, coefficients, work.R, work.matrix,
-                    lines.bandwidth)
-    if border.object_dof.size > 0:
-        want = coefficients[0] != 0.0 or coefficients[1] != 0.0 or coefficients[2] != 0.0
-        object_terms(work.qa, work.va, work.aa, work.R, border, lines.water, coefficients[1], coefficients[2],
-                      want, work.object_jac)
-    for k in range(loads.index.size):
-        work.R[loads.index[k]] -= loads.force[k]
+def _doubles(values, n: int, name: str):
+    """A cffi pointer to ``values`` as n contiguous float64 (no copy when they already are), and the
+    array it points into."""
+    a = values
+    if not (type(a) is np.ndarray and a.dtype == _F64 and a.flags.c_contiguous):
+        a = np.ascontiguousarray(values, dtype=np.float64)
+    if a.size != n:
+        raise ValueError(f"{name}: expected {n} values, got {a.size}")
+    return ffi.from_buffer("double[]", a), a
 
 
-@njit(cache=True, inline="always", error_model="numpy")
-def _force_scale(R, prescribed_index, loads, floor):
-    """The largest support reaction or applied load, or the load on one element [N]."""
-    scale = floor
-    for k in range(prescribed_index.size):
-        scale = max(scale, abs(R[prescribed_index[k]]))
-    for k in range(loads.force.size):
-        scale = max(scale, abs(loads.force[k]))
-    return scale if scale > 0.0 else 1.0
+class _IndexedValues:
+    """The C struct ``HeldValues`` or ``NodalLoads`` of a step: the index array is checked against the
+    problem's unknowns once per new array (it rarely changes), the values at every step."""
 
+    def __init__(self, ctype: str, n: int):
+        self.struct = ffi.new(ctype + " *")
+        self.n = n
+        self._index = None
+        self._keep = None
 
-# ---------------------------------------------------------------------------------- the step
-@njit(cache=True, inline="always", error_model="numpy")
-def _predict(start, a_guess, dt, scheme, held, end):
-    """The Newmark update from the guessed end-of-step acceleration; held unknowns take their values."""
-    q0, v0, a0 = start
-    q1, v1, a1 = end
-    g, b = scheme.gamma, scheme.beta
-    for i in range(q0.size):
-        a1[i] = a_guess[i]
-        v1[i] = v0[i] + dt * ((1.0 - g) * a0[i] + g * a_guess[i])
-        q1[i] = q0[i] + dt * v0[i] + dt * dt * ((0.5 - b) * a0[i] + b * a_guess[i])
-    for k in range(held.index.size):
-        i = held.index[k]
-        q1[i] = held.q[k]
-        v1[i] = held.v[k]
-        a1[i] = held.a[k]
+    def set_index(self, index):
+        if index is self._index:
+            return
+        idx = np.ascontiguousarray(index, dtype=np.int64).ravel()
+        if idx.size and (idx.min() < 0 or idx.max() >= self.n):
+            raise ValueError(f"an index outside the problem's {self.n} unknowns")
+        self._index_buffer = ffi.from_buffer("int64_t[]", idx)
+        self.struct.index = self._index_buffer
+        self.struct.n = idx.size
+        self._index = index
 
+    def held(self, held: HeldValues):
+        self.set_index(held.index)
+        m = self.struct.n
+        (q, _), (v, _), (a, _) = (_doubles(x, m, name) for x, name in ((held.q, "held q"), (held.v, "held v"),
+                                                                      (held.a, "held a")))
+        self.struct.q, self.struct.v, self.struct.a = q, v, a
+        self._keep = (q, v, a)
+        return self.struct
 
-@njit(cache=True, inline="always", error_model="numpy")
-def _alpha_levels(start, end, scheme, work):
-    """q_{n+1−αf}, v_{n+1−αf}, a_{n+1−αm} into the workspace."""
-    q0, v0, a0 = start
-    q1, v1, a1 = end
-    af, am = scheme.alpha_f, scheme.alpha_m
-    for i in range(q0.size):
-        if af == 0.0:
-            work.qa[i] = q1[i]
-            work.va[i] = v1[i]
-        else:
-            work.qa[i] = (1.0 - af) * q1[i] + af * q0[i]
-            work.va[i] = (1.0 - af) * v1[i] + af * v0[i]
-        work.aa[i] = (1.0 - am) * a1[i] + am * a0[i]
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _correct(end, dq, alpha, dt, scheme):
-    """q += α dq with the Newmark-consistent v and a; returns max |α dq|."""
-    q1, v1, a1 = end
-    cv = scheme.gamma / (scheme.beta * dt)
-    ca = 1.0 / (scheme.beta * dt * dt)
-    size = 0.0
-    for i in range(q1.size):
-        d = alpha * dq[i]
-        q1[i] += d
-        v1[i] += cv * d
-        a1[i] += ca * d
-        size = max(size, abs(d))
-    return size
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _free_norm(R, free_index):
-    """max |R| over the free unknowns, or −1 when one is not finite."""
-    r = 0.0
-    for k in range(free_index.size):
-        x = abs(R[free_index[k]])
-        if not np.isfinite(x):
-            return -1.0
-        r = max(r, x)
-    return r
-
-
-@njit(cache=True, error_model="numpy")
-def newton_alpha_step(scheme, dt, lines, border, held, loads, free_index, start, a_guess, end, work, kept):
-    """Advance ``start`` = (q0, v0, a0) by dt into ``end`` = (q1, v1, a1) (see the module docstring).
-
-    ``kept`` = (held, pivoted): ``work.factors`` holds the factors of an earlier step of the same dt and
-    scheme. On success the residual at the lines' end nodes of the new state goes to ``work.R_end`` (the
-    end reactions). Returns (status, iterations, history length, factors held, pivoted)."""
-    kl = lines.bandwidth
-    _predict(start, a_guess, dt, scheme, held, end)
-    coefficients = ((1.0 - scheme.alpha_f), (1.0 - scheme.alpha_f) * scheme.gamma / (scheme.beta * dt),
-                    (1.0 - scheme.alpha_m) / (scheme.beta * dt * dt))
-    none = (0.0, 0.0, 0.0)
-    have_F = kept[0] and scheme.reuse
-    pivoted = kept[1]
-    fresh = False          # factorised in this step (Newton proper) rather than kept from an earlier one
-    previous = np.inf      # size of the last correction
-    r_accepted = np.inf    # residual before the last correction
-    backtracks = 0
-    alpha = 0.0
-    converged = False
-    it = 0
-    scale = 1.0
-    for it in range(scheme.max_iterations + 1):
-        _alpha_levels(start, end, scheme, work)
-        work.counts[1] += 1
-        _residual(lines, border, loads, none if (have_F and scheme.reuse) else coefficients, work)
-        rnorm = _free_norm(work.R, free_index)
-        if rnorm < 0.0:
-            return NON_FINITE, it, it, False, False
-        work.history[it] = rnorm
-        scale = _force_scale(work.R, held.index, loads, scheme.force_floor)
-        tol = scheme.rtol * scale + scheme.atol
-        if rnorm <= tol:
-            converged = True
-            break
-        if it == scheme.max_iterations:
-            break
-        if rnorm >= r_accepted and backtracks < scheme.max_backtracks and alpha > 0.0:
-            # the last correction did not reduce the residual (a kink of the tension-only law or of the
-            # seabed lies in between): take back half of it and look again
-            alpha *= 0.5
-            _correct(end, work.dq, -alpha, dt, scheme)
-            backtracks += 1
-            continue
-        if have_F and rnorm > 0.1 * r_accepted:
-            # the kept factors no longer contract fast: refresh them here
-            _residual(lines, border, loads, coefficients, work)
-            have_F = False
-        theta = rnorm / r_accepted if r_accepted < np.inf else np.inf
-        r_accepted = rnorm
-        if not have_F:
-            status, pivoted = factorize_newton(work, border, kl)
-            if status != 0:
-                return SINGULAR, it, it + 1, False, False
-            have_F = True
-            fresh = True
-        for i in range(work.R.size):
-            work.R[i] = -work.R[i]
-        substitute_newton(work, pivoted, border, kl, work.R, work.dq)
-        alpha = 1.0
-        size = _correct(end, work.dq, 1.0, dt, scheme)
-        if fresh and size <= scheme.step_tolerance and size <= 0.1 * previous:
-            it += 1
-            converged = True
-            break
-        if not fresh and backtracks == 0 and theta <= 0.1 and theta / (1.0 - theta) * rnorm <= tol:
-            it += 1
-            converged = True
-            break
-        if not scheme.reuse:
-            have_F = False
-        previous = size
-    if not converged:
-        return NOT_CONVERGED, scheme.max_iterations, scheme.max_iterations + 1, False, False
-    q1, v1, a1 = end
-    nl = work.matrix.shape[1]
-    state = NodalState(q1[:nl].reshape(-1, 3), v1[:nl].reshape(-1, 3), a1[:nl].reshape(-1, 3))
-    assemble_cables(state, lines.end_mesh, lines.sections, lines.water, none, work.R_end, work.matrix, kl)
-    return OK, it, min(it + 1, scheme.max_iterations + 1), have_F and scheme.reuse, pivoted
-
-
-@njit(cache=True, error_model="numpy")
-def _end_residual(q, v, a, lines, work):
-    nl = work.matrix.shape[1]
-    state = NodalState(q[:nl].reshape(-1, 3), v[:nl].reshape(-1, 3), a[:nl].reshape(-1, 3))
-    assemble_cables(state, lines.end_mesh, lines.sections, lines.water, (0.0, 0.0, 0.0), work.R_end,
-                    work.matrix, lines.bandwidth)
+    def loads(self, loads: NodalLoads):
+        self.set_index(loads.index)
+        force, _ = _doubles(loads.force, self.struct.n, "loads")
+        self.struct.force = force
+        self._keep = force
+        return self.struct
 
 
 # ---------------------------------------------------------------------------------- the Python face
@@ -274,14 +148,14 @@ class Problem:
     def __init__(self, stack: CableStack, prescribed, border: Border | None = None, loaded=(),
                  element_load: float = 1.0, step_tolerance: float = 0.0):
         self.stack = stack
-        self.lines = Lines(stack.mesh, stack.sections, stack.water, stack.end_mesh, stack.bandwidth)
+        self.lines = Lines(stack.mesh, stack.sections, stack.water, stack.bandwidth)
         self.border = border if border is not None else Border(
             np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 3)),
             np.zeros(0))
         nl = stack.n_dof
         n_obj = self.border.object_dof.size
         self.n = nl + 3 * n_obj
-        self.prescribed = np.asarray(prescribed, dtype=np.int64)
+        self.prescribed = np.ascontiguousarray(prescribed, dtype=np.int64)
         self.loaded = np.asarray(loaded, dtype=np.int64)
         held = np.zeros(nl, dtype=bool)
         held[self.prescribed] = True
@@ -289,7 +163,7 @@ class Problem:
             held[s:s + 3] = True
         self.free = np.ones(self.n, dtype=bool)
         self.free[:nl] = ~held
-        self.free_index = np.flatnonzero(self.free)
+        self.free_index = np.flatnonzero(self.free).astype(np.int64)
         self.constrained_index = np.flatnonzero(~self.free)
         self.element_load = float(element_load)
         self.step_tolerance = float(step_tolerance)
@@ -304,8 +178,58 @@ class Problem:
         self._last = None     # ((dt, αm, αf), a_n, a_{n+1}) of the last step
         #: the state whose end reactions ``work.R_end`` holds
         self.end_state = None
-        self._newton_alpha_step = CompiledCall(newton_alpha_step)
-        self._end_residual = CompiledCall(_end_residual)
+        self._bind()
+
+    def _bind(self):
+        """The C structs of the problem, built once: they point into the stack's, the border's and the
+        workspace's arrays, which ``self._keep`` holds."""
+        self._keep = [self.stack.kernel]
+        self._c_problem = ffi.new("ImplicitProblem *")
+        self._c_problem.lines = self.stack.kernel.lines
+        self._c_border = border_struct(self.border, self.stack.n_dof, self.n, self._keep)
+        self._c_problem.border = self._c_border
+        fill(self._c_problem, self._keep, n_free=self.free_index.size, free_index=self.free_index)
+        self._bind_workspace()
+        self._c_states = ffi.new("StepStates *")
+        self._c_result = ffi.new("StepResult *")
+        self._c_scheme = ffi.new("Scheme *")
+        self._scheme_key = None
+        self._held_values = _IndexedValues("HeldValues", self.n)
+        self._loads = _IndexedValues("NodalLoads", self.n)
+        self._no_loads_values = _IndexedValues("NodalLoads", self.n)
+        self._no_loads_values.loads(self._no_loads)
+        self._recent = {}     # id → (array, pointer): the state vectors of the last steps
+
+    def _bind_workspace(self):
+        self._work_keep = []
+        self._c_work = workspace_struct(self.work, self._work_keep)
+        self._c_problem.work = self._c_work
+
+    def _pointer(self, values, name: str = "state"):
+        """A pointer to the n float64 of a state vector; the vectors of the last steps are known already."""
+        hit = self._recent.get(id(values))
+        if hit is not None and hit[0] is values:
+            return hit[1]
+        pointer, _ = _doubles(values, self.n, name)
+        self._remember(values, pointer)
+        return pointer
+
+    def _remember(self, array, pointer):
+        if len(self._recent) > 24:  # keep the newest half (dicts keep their insertion order)
+            for key in list(self._recent)[:12]:
+                del self._recent[key]
+        self._recent[id(array)] = (array, pointer)
+
+    def _scheme(self, integrator: GeneralisedAlpha):
+        scheme = integrator.scheme(self.step_tolerance, self.element_load)
+        if scheme != self._scheme_key:
+            for name, value in zip(scheme._fields, scheme):
+                setattr(self._c_scheme, name, value)
+            self._scheme_key = scheme
+        return self._c_scheme
+
+    def _loads_struct(self, loads: NodalLoads | None):
+        return self._no_loads_values.struct if loads is None else self._loads.loads(loads)
 
     @property
     def counts(self) -> np.ndarray:
@@ -327,27 +251,30 @@ class Problem:
         Raises ConvergenceError, NaNError or numpy.linalg.LinAlgError (singular Jacobian)."""
         if self.work.history.size < integrator.max_iterations + 1:
             self.work = self.work._replace(history=np.zeros(integrator.max_iterations + 1))
-            self._newton_alpha_step = CompiledCall(newton_alpha_step)
+            self._bind_workspace()
         dt = float(dt)
         key = (dt, integrator.alpha_m, integrator.alpha_f)
         kept = integrator.reuse_jacobian and self._kept is not None and self._kept[0] == key
-        q0, v0, a0 = as_vector(state.q), as_vector(state.v), as_vector(state.a)
+        states, n = self._c_states, self.n
+        states.q, states.v, states.a = self._pointer(state.q), self._pointer(state.v), self._pointer(state.a)
         last = self._last
-        if last is not None and last[0] == key and state.a is last[2]:
-            a_guess = 2.0 * a0 - last[1]   # linear in time from the step before, of the same dt
-        else:
-            a_guess = a0
-        n = self.n
-        q1, v1, a1 = np.empty(n), np.empty(n), np.empty(n)
-        loads = self._no_loads if loads is None else loads
-        status, iterations, nh, factors_held, pivoted = self._newton_alpha_step(
-            integrator.scheme(self.step_tolerance, self.element_load), dt, self.lines, self.border, held, loads,
-            self.free_index, (q0, v0, a0), a_guess, (q1, v1, a1), self.work, (kept, kept and self._kept[1]))
-        self._kept = (key, bool(pivoted)) if factors_held else None
-        integrator.last_iterations = int(iterations)
+        linear = last is not None and last[0] == key and state.a is last[2]   # a_{n+1} guessed as 2a_n − a_{n−1}
+        states.a_before = self._pointer(last[1]) if linear else ffi.NULL
+        block = np.empty((3, n))
+        q1, v1, a1 = block
+        end = ffi.from_buffer("double[]", block)
+        states.q_end, states.v_end, states.a_end = end, end + n, end + 2 * n
+        status = lib.newton_alpha_step(self._c_problem, self._scheme(integrator), dt, self._held_values.held(held),
+                                       self._loads_struct(loads), states, kept, kept and self._kept[1],
+                                       self._c_result)
+        result = self._c_result
+        self._kept = (key, bool(result.pivoted)) if result.factors_held else None
+        integrator.last_iterations = int(result.iterations)
         t1 = state.t + dt
         if status == OK:
-            self._last = (key, a0, a1)
+            for array, pointer in ((q1, end), (v1, end + n), (a1, end + 2 * n)):
+                self._remember(array, pointer)
+            self._last = (key, state.a, a1)
             self.end_state = State(t1, q1, v1, a1)
             return self.end_state
         self._last = None
@@ -356,12 +283,13 @@ class Problem:
         if status == SINGULAR:
             raise np.linalg.LinAlgError("singular line Jacobian")
         raise ConvergenceError("generalised-α Newton did not converge",
-                               residual_history=list(self.work.history[:nh]), time=t1)
+                               residual_history=list(self.work.history[:result.history_length]), time=t1)
 
     def end_residual(self, state: State) -> np.ndarray:
         """The residual at the lines' end nodes of ``state`` [N] (other entries are partial sums)."""
         if self.end_state is not state:
-            self._end_residual(as_vector(state.q), as_vector(state.v), as_vector(state.a), self.lines, self.work)
+            lib.problem_end_residual(self._c_problem, self._pointer(state.q), self._pointer(state.v),
+                                     self._pointer(state.a))
             self.end_state = state
         return self.work.R_end
 
@@ -373,8 +301,8 @@ class Problem:
         w.qa[:] = q
         w.va[:] = v
         w.aa[:] = a
-        _residual(self.lines, self.border, self._no_loads if loads is None else loads,
-                  tuple(float(c) for c in coefficients), w)
+        cK, cC, cM = (float(c) for c in coefficients)
+        lib.problem_residual(self._c_problem, self._loads_struct(loads), cK, cC, cM)
         return w.R.copy()
 
     def tangent(self, q, v, a, coefficients=(1.0, 0.0, 0.0), loads: NodalLoads | None = None):
@@ -394,18 +322,20 @@ class Problem:
     def solve(self, rhs) -> np.ndarray:
         """J⁻¹ rhs with the tangent of the last :meth:`residual` (held unknowns get 0, slaved line ends
         move with their objects)."""
-        status, pivoted = factorize_newton(self.work, self.border, self.lines.bandwidth)
+        rhs_pointer, _ = _doubles(rhs, self.n, "rhs")
+        dq = np.zeros(self.n)
+        status = lib.problem_solve(self._c_problem, rhs_pointer, ffi.from_buffer("double[]", dq))
+        self._kept = None  # these factors are not a step's
         if status != 0:
             raise np.linalg.LinAlgError("singular tangent")
-        dq = np.zeros(self.n)
-        substitute_newton(self.work, pivoted, self.border, self.lines.bandwidth, np.ascontiguousarray(rhs, dtype=float), dq)
-        self._kept = None  # these factors are not a step's
         return dq
 
     def force_scale(self, R, loads=None) -> float:
         """The largest support reaction or applied load, or the load on one element [N]."""
-        return float(_force_scale(R, self.prescribed, self._no_loads if loads is None else loads,
-                                  self.element_load))
+        residual, _ = _doubles(R, self.n, "R")
+        prescribed = ffi.from_buffer("int64_t[]", self.prescribed)
+        return float(lib.force_scale(residual, prescribed, self.prescribed.size, self._loads_struct(loads),
+                                     self.element_load))
 
     def potential_energy(self, q, loads=None) -> float:
         """Σ cable potential (strain, body force, seabed) − Σ f₀·x of the objects − Σ applied loads·q [J]:

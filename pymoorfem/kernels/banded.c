@@ -1,0 +1,139 @@
+/* Banded LU (see banded.h). */
+#include <math.h>
+#include <string.h>
+
+#include "banded.h"
+
+int band_factor_nopivot(double *ab, int64_t n, int64_t kl, int64_t ku)
+{
+    int64_t kv = kl + ku, ld = 2 * kl + ku + 1;
+    for (int64_t j = 0; j < n; j++) {
+        double *col = ab + ld * j;
+        double piv = col[kv];
+        int64_t km = kl < n - 1 - j ? kl : n - 1 - j;
+        double colmax = 0.0;
+        for (int64_t i = 1; i <= km; i++)
+            if (fabs(col[kv + i]) > colmax)
+                colmax = fabs(col[kv + i]);
+        if (piv == 0.0 || fabs(piv) <= 1e-3 * colmax)
+            return -1;
+        double inv = 1.0 / piv;
+        for (int64_t i = 1; i <= km; i++)
+            col[kv + i] *= inv;
+        int64_t ju = j + ku < n - 1 ? j + ku : n - 1;
+        for (int64_t c = j + 1; c <= ju; c++) {
+            double *target = ab + ld * c + (kv + j - c);
+            double ajc = target[0];
+            if (ajc != 0.0)
+                for (int64_t i = 1; i <= km; i++)
+                    target[i] -= col[kv + i] * ajc;
+        }
+    }
+    return 0;
+}
+
+/* swap rows j and j + p of the columns j … ju */
+static void swap_rows(double *ab, int64_t ld, int64_t kv, int64_t j, int64_t p, int64_t ju)
+{
+    for (int64_t c = j; c <= ju; c++) {
+        double *col = ab + ld * c;
+        double tmp = col[kv + j + p - c];
+        col[kv + j + p - c] = col[kv + j - c];
+        col[kv + j - c] = tmp;
+    }
+}
+
+int band_factor_pivot(double *ab, int64_t n, int64_t kl, int64_t ku, int64_t *ipiv)
+{
+    int64_t kv = kl + ku, ld = 2 * kl + ku + 1;
+    int64_t ju = 0;
+    for (int64_t j = 0; j < n; j++) {
+        double *col = ab + ld * j;
+        int64_t km = kl < n - 1 - j ? kl : n - 1 - j;
+        int64_t p = 0;
+        double best = fabs(col[kv]);
+        for (int64_t i = 1; i <= km; i++)
+            if (fabs(col[kv + i]) > best) {
+                best = fabs(col[kv + i]);
+                p = i;
+            }
+        ipiv[j] = j + p;
+        if (best == 0.0)
+            return (int)(j + 1);
+        int64_t reach = j + ku + p < n - 1 ? j + ku + p : n - 1;
+        if (reach > ju)
+            ju = reach;
+        if (p != 0)
+            swap_rows(ab, ld, kv, j, p, ju);
+        double inv = 1.0 / col[kv];
+        for (int64_t i = 1; i <= km; i++)
+            col[kv + i] *= inv;
+        for (int64_t c = j + 1; c <= ju; c++) {
+            double *target = ab + ld * c + (kv + j - c);
+            double ajc = target[0];
+            if (ajc != 0.0)
+                for (int64_t i = 1; i <= km; i++)
+                    target[i] -= col[kv + i] * ajc;
+        }
+    }
+    return 0;
+}
+
+/* replace the rows and columns of the ``constrained`` unknowns by the identity */
+static void identity_rows(double *ab, int64_t n, int64_t kl, int64_t ku, const bool *constrained)
+{
+    int64_t kv = kl + ku, ld = 2 * kl + ku + 1;
+    for (int64_t j = 0; j < n; j++) {
+        if (!constrained[j])
+            continue;
+        for (int64_t i = (j - ku > 0 ? j - ku : 0); i < (j + kl + 1 < n ? j + kl + 1 : n); i++)
+            ab[(kv + i - j) + ld * j] = 0.0;
+        for (int64_t c = (j - kl > 0 ? j - kl : 0); c < (j + ku + 1 < n ? j + ku + 1 : n); c++)
+            ab[(kv + j - c) + ld * c] = 0.0;
+        ab[kv + ld * j] = 1.0;
+    }
+}
+
+int band_factor(const double *matrix, double *factors, int64_t n, int64_t kl, int64_t *ipiv,
+                const bool *constrained, bool *pivoted)
+{
+    size_t size = sizeof(double) * (size_t)((3 * kl + 1) * n);
+    memcpy(factors, matrix, size);
+    identity_rows(factors, n, kl, kl, constrained);
+    *pivoted = false;
+    if (band_factor_nopivot(factors, n, kl, kl) == 0)
+        return 0;
+    memcpy(factors, matrix, size);
+    identity_rows(factors, n, kl, kl, constrained);
+    *pivoted = true;
+    return band_factor_pivot(factors, n, kl, kl, ipiv) != 0 ? 1 : 0;
+}
+
+void band_substitute(const double *ab, int64_t n, int64_t kl, int64_t ku, const int64_t *ipiv, bool pivoted,
+                     double *b)
+{
+    int64_t kv = kl + ku, ld = 2 * kl + ku + 1;
+    for (int64_t j = 0; j < n - 1; j++) {
+        int64_t km = kl < n - 1 - j ? kl : n - 1 - j;
+        if (pivoted && ipiv[j] != j) {
+            double tmp = b[ipiv[j]];
+            b[ipiv[j]] = b[j];
+            b[j] = tmp;
+        }
+        double bj = b[j];
+        if (bj != 0.0) {
+            const double *col = ab + ld * j;
+            for (int64_t i = 1; i <= km; i++)
+                b[j + i] -= col[kv + i] * bj;
+        }
+    }
+    int64_t reach = pivoted ? kv : ku;
+    for (int64_t j = n - 1; j >= 0; j--) {
+        const double *col = ab + ld * j;
+        b[j] /= col[kv];
+        double bj = b[j];
+        if (bj != 0.0)
+            for (int64_t i = (j - reach > 0 ? j - reach : 0); i < j; i++)
+                b[i] -= col[kv + i - j] * bj;
+    }
+}

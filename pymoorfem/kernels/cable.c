@@ -1,0 +1,279 @@
+/* The weak form of cables (see cable.h). */
+#include <math.h>
+#include <string.h>
+
+#include "cable.h"
+#include "materials.h"
+
+/* the largest element order + 1 the element buffers hold (checked on the Python side) */
+#define MAX_NODES_PER_ELEMENT 16
+
+/* x, ẋ, ẍ and the tangents j = x', j̇ at a quadrature point */
+typedef struct {
+    Vec3 x, v, a, j, jd;
+} PointKinematics;
+
+/* the stretch Λ = |j|/|J| (Eq. 10), |j| and the unit tangent t = j/|j| (Eq. 7) */
+typedef struct {
+    double stretch, jn;
+    Vec3 t;
+} Stretch;
+
+/* N = N(Λ) + BA Λ̇ [N], f_ψ = N t dr and G_ψψ */
+typedef struct {
+    double N;
+    Vec3 f_psi;
+    Mat3 G_ss;
+} AxialTerm;
+
+/* the element buffers of one assembly: Re[3a + c] and Ke[(a (p+1) + b) 9 + 3c + d] */
+typedef struct {
+    double Re[3 * MAX_NODES_PER_ELEMENT];
+    double Ke[MAX_NODES_PER_ELEMENT * MAX_NODES_PER_ELEMENT * 9];
+} ElementBuffers;
+
+static AxialLaw law_of(const LineSections *sections, int64_t cable)
+{
+    const Section *sec = &sections->properties[cable];
+    int64_t c0 = sections->curve_start[cable], c1 = sections->curve_start[cable + 1];
+    AxialLaw law = {sec->law, sec->ea, sections->curve_strain + c0, sections->curve_tension + c0, c1 - c0};
+    return law;
+}
+
+/* the kinematics at quadrature point q of element e; the tangents are summed from differences to the
+ * element's first node (Σψ_a = 0), which keeps them free of the cancellation of large coordinates */
+static PointKinematics at_quadrature_point(const LineMesh *mesh, const NodalState *s, int64_t e, int64_t q)
+{
+    int64_t npe = mesh->nodes_per_element;
+    const int64_t *conn = mesh->connectivity + e * npe;
+    const double *phi = mesh->phi + q * npe;
+    const double *psi = mesh->dphi_dr + (e * mesh->n_quad + q) * npe;
+    const double *x0 = s->x + 3 * conn[0], *v0 = s->v + 3 * conn[0];
+    PointKinematics k = {ZERO3, ZERO3, ZERO3, ZERO3, ZERO3};
+    for (int64_t a = 0; a < npe; a++) {
+        const double *x = s->x + 3 * conn[a], *v = s->v + 3 * conn[a], *acc = s->a + 3 * conn[a];
+        for (int c = 0; c < 3; c++) {
+            k.x.c[c] += phi[a] * x[c];
+            k.v.c[c] += phi[a] * v[c];
+            k.a.c[c] += phi[a] * acc[c];
+            k.j.c[c] += psi[a] * (x[c] - x0[c]);
+            k.jd.c[c] += psi[a] * (v[c] - v0[c]);
+        }
+    }
+    return k;
+}
+
+static Stretch stretch_and_tangent(Vec3 j, double J)
+{
+    Stretch s;
+    s.jn = sqrt(j.c[0] * j.c[0] + j.c[1] * j.c[1] + j.c[2] * j.c[2]);
+    double inv = 1.0 / s.jn;
+    s.stretch = s.jn / J;
+    s.t = vec3(j.c[0] * inv, j.c[1] * inv, j.c[2] * inv);
+    return s;
+}
+
+/* the axial force of the material law and its internal damping, f_ψ = N t w (Eq. 48), and G_ψψ:
+ * ∂(N t)/∂j = (kN/|J|) t tᵀ + (N/|j|)(I − t tᵀ) + (BA/(|j||J|)) t ⊗ (I − t tᵀ) j̇ ;  ∂/∂j̇ = (BA/|J|) t tᵀ */
+static AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 jd, double J, Stretch s, double w,
+                            Coefficients c)
+{
+    AxialTerm r;
+    AxialForce f = axial_force(law, s.stretch);
+    double tjd = dot3(s.t, jd);
+    r.N = f.force + ba * tjd / J;
+    r.f_psi = scale3(w * r.N, s.t);
+    if (c.cK == 0.0 && c.cC == 0.0) {
+        r.G_ss = ZERO9;
+        return r;
+    }
+    Vec3 pjd = axpy3(-tjd, s.t, jd);
+    Mat3 tt = outer3(s.t, s.t);
+    Mat3 G = madd3(c.cK * f.stiffness / J - c.cK * r.N / s.jn + c.cC * ba / J, tt, identity3(c.cK * r.N / s.jn));
+    G = madd3(c.cK * ba / (s.jn * J), outer3(s.t, pjd), G);
+    r.G_ss = mscale3(w, G);
+    return r;
+}
+
+/* the external and inertial loads of Eqs. 19–26 at a quadrature point, summed into one PointLoad;
+ * G_φφ[zz] includes the seabed spring and damper */
+static PointLoad point_loads(const Section *sec, const Water *water, bool has_current, PointKinematics k,
+                             Stretch s, double J, double dm, Coefficients c)
+{
+    bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
+    PointLoad r = inertia(k.a, s.t, s.jn, sec->mass, sec->added_mass_normal, sec->added_mass_axial, dm, c);
+    r.f_phi = axpy3(-dm, vec3(sec->body_force_x, sec->body_force_y, sec->body_force_z), r.f_phi);  /* 19–20 */
+    SeabedNormal fn = seabed_normal(k.x.c[2], k.v.c[2], sec->seabed_z, sec->seabed_stiffness,
+                                    sec->seabed_damping, sec->seabed_smoothing);                    /* 21 */
+    r.f_phi.c[2] = r.f_phi.c[2] - dm * fn.force;
+    double gzz = dm * (c.cK * fn.d_penetration - c.cC * fn.d_velocity);
+    if (sec->friction_coefficient > 0.0 && fn.force != 0.0) {
+        PointLoad f = seabed_friction(k.v, fn, sec->friction_coefficient, sec->friction_damping, dm, c);
+        r.f_phi = axpy3(1.0, f.f_phi, r.f_phi);
+        if (want_matrix)
+            r.G_pp = madd3(1.0, f.G_pp, r.G_pp);
+    }
+    if (sec->drag_normal != 0.0 || sec->drag_axial != 0.0) {                                        /* 22–26 */
+        CurrentSample current = {ZERO3, ZERO3};
+        if (has_current)
+            current = current_at(water, k.x.c[2]);
+        PointLoad d = drag(k.v, current, s.t, s.stretch, s.jn, J, sec->drag_normal, sec->drag_axial,
+                           sec->drag_on_stretched != 0, dm, c);
+        r.f_phi = axpy3(1.0, d.f_phi, r.f_phi);
+        if (want_matrix) {
+            r.G_pp = madd3(1.0, d.G_pp, r.G_pp);
+            r.G_px = madd3(1.0, d.G_px, r.G_px);
+        }
+    }
+    r.G_pp.m[8] = r.G_pp.m[8] + gzz;
+    return r;
+}
+
+/* Ke[a, b] += ψ_aψ_b G_ψψ + φ_aφ_b G_φφ + φ_aψ_b G_φψ at one quadrature point */
+static void add_blocks(double *Ke, int64_t npe, const double *phi, const double *psi, const Mat3 *G_ss,
+                       const Mat3 *G_pp, const Mat3 *G_px)
+{
+    for (int64_t a = 0; a < npe; a++)
+        for (int64_t b = 0; b < npe; b++) {
+            double ss = psi[a] * psi[b], pp = phi[a] * phi[b], px = phi[a] * psi[b];
+            double *K = Ke + (a * npe + b) * 9;
+            for (int i = 0; i < 9; i++)
+                K[i] += ss * G_ss->m[i] + pp * G_pp->m[i] + px * G_px->m[i];
+        }
+}
+
+/* the residual Re and, with non-zero coefficients, the blocks Ke of element e of cable ``cable`` */
+static void element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, bool has_current,
+                    Coefficients c, ElementBuffers *buf)
+{
+    const LineMesh *mesh = &lines->mesh;
+    const Section *sec = &lines->sections.properties[cable];
+    AxialLaw law = law_of(&lines->sections, cable);
+    bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
+    int64_t npe = mesh->nodes_per_element;
+    memset(buf->Re, 0, sizeof(double) * 3 * npe);
+    if (want_matrix)
+        memset(buf->Ke, 0, sizeof(double) * 9 * npe * npe);
+    for (int64_t q = 0; q < mesh->n_quad; q++) {
+        double w = mesh->weight_r[e * mesh->n_quad + q];
+        double J = mesh->J_norm[e * mesh->n_quad + q];
+        double dm = w * J;
+        const double *phi = mesh->phi + q * npe;
+        const double *psi = mesh->dphi_dr + (e * mesh->n_quad + q) * npe;
+        PointKinematics k = at_quadrature_point(mesh, state, e, q);
+        Stretch s = stretch_and_tangent(k.j, J);
+        AxialTerm axial = axial_term(&law, sec->ba, k.jd, J, s, w, c);
+        PointLoad load = point_loads(sec, &lines->water, has_current, k, s, J, dm, c);
+        for (int64_t a = 0; a < npe; a++)
+            for (int d = 0; d < 3; d++)
+                buf->Re[3 * a + d] += phi[a] * load.f_phi.c[d] + psi[a] * axial.f_psi.c[d];
+        if (want_matrix)
+            add_blocks(buf->Ke, npe, phi, psi, &axial.G_ss, &load.G_pp, &load.G_px);
+    }
+}
+
+/* add element e's residual into R and its matrix (row 3a + c, column 3b + d) into the band ab */
+static void scatter(const Lines *lines, int64_t e, const ElementBuffers *buf, bool want_matrix, double *R,
+                    double *ab)
+{
+    int64_t npe = lines->mesh.nodes_per_element;
+    int64_t kl = lines->bandwidth, kv = 2 * kl, ld = 3 * kl + 1;
+    int64_t base = 3 * lines->mesh.connectivity[e * npe];
+    for (int64_t i = 0; i < 3 * npe; i++)
+        R[base + i] += buf->Re[i];
+    if (!want_matrix)
+        return;
+    for (int64_t b = 0; b < npe; b++)
+        for (int d = 0; d < 3; d++) {
+            int64_t jj = 3 * b + d, col = base + jj;
+            for (int64_t a = 0; a < npe; a++)
+                for (int c = 0; c < 3; c++)
+                    ab[(kv + 3 * a + c - jj) + ld * col] += buf->Ke[(a * npe + b) * 9 + 3 * c + d];
+        }
+}
+
+void assemble_cables(const Lines *lines, const NodalState *state, double cK, double cC, double cM, double *R,
+                     double *ab)
+{
+    Coefficients c = {cK, cC, cM};
+    bool want_matrix = cK != 0.0 || cC != 0.0 || cM != 0.0;
+    int64_t n_dof = 3 * lines->mesh.n_nodes;
+    memset(R, 0, sizeof(double) * n_dof);
+    if (want_matrix)
+        memset(ab, 0, sizeof(double) * (3 * lines->bandwidth + 1) * n_dof);
+    bool has_current = water_moves(&lines->water);
+    ElementBuffers buf;
+    const int64_t *first = lines->mesh.first_element;
+    for (int64_t k = 0; k < lines->mesh.n_cables; k++)
+        for (int64_t e = first[k]; e < first[k + 1]; e++) {
+            element(lines, k, state, e, has_current, c, &buf);
+            scatter(lines, e, &buf, want_matrix, R, ab);
+        }
+}
+
+void cable_end_residual(const Lines *lines, const NodalState *state, double *R)
+{
+    Coefficients none = {0.0, 0.0, 0.0};
+    memset(R, 0, sizeof(double) * 3 * lines->mesh.n_nodes);
+    bool has_current = water_moves(&lines->water);
+    ElementBuffers buf;
+    const int64_t *first = lines->mesh.first_element;
+    for (int64_t k = 0; k < lines->mesh.n_cables; k++) {
+        int64_t ends[2] = {first[k], first[k + 1] - 1};
+        for (int i = 0; i < (ends[1] > ends[0] ? 2 : 1); i++) {
+            element(lines, k, state, ends[i], has_current, none, &buf);
+            scatter(lines, ends[i], &buf, false, R, NULL);
+        }
+    }
+}
+
+void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out)
+{
+    const LineMesh *mesh = &lines->mesh;
+    const Section *sec = &lines->sections.properties[cable];
+    AxialLaw law = law_of(&lines->sections, cable);
+    Coefficients none = {0.0, 0.0, 0.0};
+    int64_t e0 = mesh->first_element[cable];
+    for (int64_t e = e0; e < mesh->first_element[cable + 1]; e++)
+        for (int64_t q = 0; q < mesh->n_quad; q++) {
+            double J = mesh->J_norm[e * mesh->n_quad + q];
+            PointKinematics k = at_quadrature_point(mesh, state, e, q);
+            Stretch s = stretch_and_tangent(k.j, J);
+            AxialTerm axial = axial_term(&law, sec->ba, k.jd, J, s, 1.0, none);
+            double *o = out + ((e - e0) * mesh->n_quad + q) * 7;
+            o[0] = s.stretch;
+            o[1] = axial.N;
+            o[2] = strain_energy_density(&law, s.stretch);
+            o[3] = 0.5 * sec->mass * dot3(k.v, k.v);
+            o[4] = k.x.c[0];
+            o[5] = k.x.c[1];
+            o[6] = k.x.c[2];
+        }
+}
+
+void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *state,
+                          int64_t elements_per_segment, double *out)
+{
+    const LineMesh *mesh = &lines->mesh;
+    const Section *sec = &lines->sections.properties[cable];
+    AxialLaw law = law_of(&lines->sections, cable);
+    Coefficients none = {0.0, 0.0, 0.0};
+    int64_t e0 = mesh->first_element[cable], n_el = mesh->first_element[cable + 1] - e0;
+    int64_t k = elements_per_segment;
+    for (int64_t seg = 0; seg < n_el / k; seg++) {
+        Vec3 f = ZERO3;
+        double wsum = 0.0;
+        for (int64_t e = e0 + seg * k; e < e0 + seg * k + k; e++)
+            for (int64_t q = 0; q < mesh->n_quad; q++) {
+                double J = mesh->J_norm[e * mesh->n_quad + q];
+                double w = mesh->weight_r[e * mesh->n_quad + q];
+                PointKinematics pk = at_quadrature_point(mesh, state, e, q);
+                Stretch s = stretch_and_tangent(pk.j, J);
+                AxialTerm axial = axial_term(&law, sec->ba, pk.jd, J, s, w, none);
+                f = axpy3(1.0, axial.f_psi, f);
+                wsum += w;
+            }
+        for (int c = 0; c < 3; c++)
+            out[3 * seg + c] = f.c[c] / wsum;
+    }
+}

@@ -1,0 +1,102 @@
+/* The weak form of cables (paper Eqs. 45 and 48): what one quadrature point contributes, and the assembly
+ * of one or several stacked cables into a residual and a banded Jacobian.
+ *
+ * At a quadrature point of reference measure dm = |J| dr the residual of node a is
+ *
+ *     R_a += φ_a f_φ + ψ_a f_ψ,     f_ψ = N t dr,     f_φ = (inertia − weight − seabed − drag) dm,
+ *
+ * and the Jacobian block (a, b), combined as c_K ∂/∂x + c_C ∂/∂v + c_M ∂/∂a, is
+ * ψ_aψ_b G_ψψ + φ_aφ_b G_φφ + φ_aψ_b G_φψ (loads.h defines the terms and their derivatives, materials.h
+ * the axial force N(Λ)). The internal term is (∇_r w·Qᵀ) : K |J| dr with Q = J/|J|² and
+ * K = (N/A)(j/|j|) ⊗ T, which reduces to ψ_a N t.
+ *
+ * Kinematics (§2.1–2.2, Eqs. 2–14): the deformed tangent j = x' = Σ ψ_a x_a, the stretch Λ = |j|/|J|
+ * (Eq. 10), the unit tangent t = j/|j| (Eq. 7), the stretch rate dΛ/dt = (j̇·t)/|J|.
+ *
+ * Symbols: φ_a, ψ_a = dφ_a/dr shape functions; |J| the reference tangent's length [-]; dr [m].
+ *
+ * The arrays are the numpy arrays of pymoorfem.physics.cable.CableStack, not copies: code that edits a
+ * mesh or a section in place (a line's unstretched length changed at run time) is seen by the next call. */
+#ifndef PYMOORFEM_CABLE_H
+#define PYMOORFEM_CABLE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "loads.h"
+
+/* >>> python */
+/* the stacked discretisation of cables: cable k owns elements first_element[k] … first_element[k+1] − 1 */
+typedef struct {
+    int64_t n_cables;
+    int64_t n_nodes;
+    int64_t nodes_per_element;     /* p + 1 */
+    int64_t n_quad;
+    const int64_t *first_element;  /* (n_cables + 1,) */
+    const int64_t *connectivity;   /* (n_elements, p + 1) global node numbers, consecutive in an element */
+    const double *phi;             /* (n_quad, p + 1) φ_a at the quadrature points [-] */
+    const double *dphi_dr;         /* (n_elements, n_quad, p + 1) ψ_a [1/m] */
+    const double *weight_r;        /* (n_elements, n_quad) quadrature weight × dr/dξ [m] */
+    const double *J_norm;          /* (n_elements, n_quad) |J| [-] */
+} LineMesh;
+
+/* one cable's section, environment and loads, per unit reference length unless stated (the numpy record
+ * dtype pymoorfem.physics.cable_kernel.SECTION is made from this layout) */
+typedef struct {
+    int64_t law;                  /* MaterialLaw */
+    double ea;                    /* axial stiffness EA [N] */
+    double ba;                    /* internal damping BA [N·s] */
+    double mass;                  /* structural mass m [kg/m] */
+    double added_mass_normal;     /* ρ_w A_d Ca [kg/m] */
+    double added_mass_axial;      /* ρ_w A_d CaAx [kg/m] */
+    double drag_normal;           /* ½ ρ_w Cd d [kg/m²] */
+    double drag_axial;            /* ½ ρ_w CdAx π d [kg/m²] */
+    int64_t drag_on_stretched;    /* 1: drag per unit stretched length (MoorDyn), 0: per reference length */
+    double seabed_z;              /* seabed plane z [m] (−inf: none) */
+    double seabed_stiffness;      /* kBot·d [N/m²] */
+    double seabed_damping;        /* cBot·d [N·s/m²] */
+    double seabed_smoothing;      /* penetration over which contact is phased in [m] */
+    double friction_coefficient;  /* seabed friction μ [-] */
+    double friction_damping;      /* μ·FricDamp per unit length [N·s/m²] */
+    double body_force_x;          /* constant body force (weight and buoyancy) [N/m] */
+    double body_force_y;
+    double body_force_z;
+} Section;
+
+/* per-cable sections and the tabulated-EA curves of all cables, concatenated */
+typedef struct {
+    const Section *properties;     /* (n_cables,) */
+    const double *curve_strain;    /* engineering strain [-] */
+    const double *curve_tension;   /* tension [N] */
+    const int64_t *curve_start;    /* (n_cables + 1,): cable k's curve is [curve_start[k], curve_start[k+1]) */
+} LineSections;
+
+/* stacked cables as one problem's lines; kl = ku = bandwidth of their band matrix */
+typedef struct {
+    LineMesh mesh;
+    LineSections sections;
+    Water water;
+    int64_t bandwidth;
+} Lines;
+
+/* nodal positions x [m], velocities v [m/s], accelerations a [m/s²], each (n_nodes, 3) */
+typedef struct {
+    const double *x, *v, *a;
+} NodalState;
+
+/* R (3 n_nodes,) [N] and, when (cK, cC, cM) are not all zero, the band ab (3 kl + 1, 3 n_nodes),
+ * column-major, of cK ∂R/∂x + cC ∂R/∂v + cM ∂R/∂a */
+void assemble_cables(const Lines *lines, const NodalState *state, double cK, double cC, double cM, double *R,
+                     double *ab);
+/* R at every cable's end nodes from its end elements only (other entries are partial sums) [N] */
+void cable_end_residual(const Lines *lines, const NodalState *state, double *R);
+/* per quadrature point of cable k: out[e, q] = (Λ, N, W, kinetic energy density, x, y, z)
+ * [-, N, J/m, J/m, m, m, m] */
+void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out);
+/* out[s] = the mean of N t over the quadrature points (weights in r) of elements s·k … s·k + k − 1 of
+ * cable ``cable`` [N]: a MoorDyn segment's tension vector, material law plus damping */
+void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *state,
+                          int64_t elements_per_segment, double *out);
+/* <<< python */
+
+#endif

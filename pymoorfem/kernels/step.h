@@ -1,0 +1,100 @@
+/* The implicit problem of a mooring system and THE generalised-α Newton step (Chung & Hulbert 1993).
+ *
+ * Unknowns: the stacked nodal positions of the lines (one banded block per line), then the border of
+ * object unknowns (3 per free point, border.h). Line ends are held: prescribed (their values at the end
+ * of a step are given, HeldValues) or slaved to an object.
+ *
+ * A step (newton_alpha_step):
+ *   - predictor: the Newmark update from a guessed end-of-step acceleration, a_{n+1} = 2a_n − a_{n−1}
+ *     (linear extrapolation from the step before, of the same Δt) or a_n when there is no such step;
+ *   - the balance is enforced at q_{n+1−αf}, v_{n+1−αf}, a_{n+1−αm} by Newton on q_{n+1}, with the combined
+ *     Jacobian (1 − αf)K + (1 − αf)γ/(βΔt) C + (1 − αm)/(βΔt²) M;
+ *   - simplified Newton: the factors of the first iterate (or of an earlier step of the same Δt) are kept
+ *     while the residual contracts by 10 per correction, refreshed otherwise; a correction that does not
+ *     reduce the residual is halved (up to max_backtracks times), which carries Newton over the kinks of
+ *     tension-only laws and seabed contact;
+ *   - stopping rule: the residual of the free unknowns is within rtol·(force scale) + atol; or, right after
+ *     a correction from fresh factors that is below step_tolerance and ten times smaller than the one
+ *     before, Newton is quadratic and what is left is of the order of its square; or, with kept factors
+ *     contracting linearly by θ ≤ 0.1, the corrections still to come sum to θ/(1 − θ)·|R| (Hairer &
+ *     Wanner IV.8), within the tolerance. */
+#ifndef PYMOORFEM_STEP_H
+#define PYMOORFEM_STEP_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "border.h"
+#include "cable.h"
+
+/* >>> python */
+typedef enum { STEP_OK = 0, STEP_NOT_CONVERGED = 1, STEP_NON_FINITE = 2, STEP_SINGULAR = 3 } StepStatus;
+
+/* generalised-α coefficients and Newton's settings for one step */
+typedef struct {
+    double alpha_m, alpha_f, gamma, beta;
+    double rtol;              /* relative tolerance on the residual of the free unknowns [-] */
+    double atol;              /* absolute residual floor [N] */
+    int64_t max_iterations;
+    int64_t max_backtracks;
+    bool reuse;               /* simplified Newton with kept factors */
+    double step_tolerance;    /* correction size that ends a quadratically converging Newton [m] */
+    double force_floor;       /* smallest force scale of the residual test [N] */
+} Scheme;
+
+/* the prescribed line unknowns and their values at the end of a step */
+typedef struct {
+    int64_t n;
+    const int64_t *index;
+    const double *q, *v, *a;  /* [m], [m/s], [m/s²] */
+} HeldValues;
+
+/* forces applied to free unknowns (a line's force end), at t_{n+1−αf} for a step */
+typedef struct {
+    int64_t n;
+    const int64_t *index;
+    const double *force;      /* [N] */
+} NodalLoads;
+
+/* the lines and the objects of a system as one implicit problem */
+typedef struct {
+    const Lines *lines;
+    const Border *border;
+    Workspace *work;
+    int64_t n_free;
+    const int64_t *free_index;   /* the free unknowns, whose residual Newton drives to zero */
+} ImplicitProblem;
+
+/* the state at the start of a step and the arrays of its end state, each (n,) */
+typedef struct {
+    const double *q, *v, *a;
+    const double *a_before;      /* a_{n−1} of the step before (same Δt) for the predictor, or NULL */
+    double *q_end, *v_end, *a_end;
+} StepStates;
+
+typedef struct {
+    int64_t iterations;
+    int64_t history_length;      /* entries of work->history that were written */
+    bool factors_held;           /* work->factors hold this step's factors, reusable by the next */
+    bool pivoted;
+} StepResult;
+
+/* Advance states->(q, v, a) by dt into states->(q_end, v_end, a_end). ``kept``: work->factors hold the
+ * factors of an earlier step of the same dt and scheme (``kept_pivoted``: with row interchanges). On
+ * success the residual at the lines' end nodes of the new state goes to work->R_end. */
+StepStatus newton_alpha_step(const ImplicitProblem *problem, const Scheme *scheme, double dt,
+                             const HeldValues *held, const NodalLoads *loads, const StepStates *states,
+                             bool kept, bool kept_pivoted, StepResult *result);
+/* the residual at work->(qa, va, aa) into work->R and, with non-zero coefficients, the tangent
+ * cK K + cC C + cM M into work->matrix and work->object_jac */
+void problem_residual(const ImplicitProblem *problem, const NodalLoads *loads, double cK, double cC, double cM);
+/* the largest support reaction or applied load, or ``floor`` [N] */
+double force_scale(const double *R, const int64_t *prescribed, int64_t n_prescribed, const NodalLoads *loads,
+                   double floor);
+/* the residual at the lines' end nodes of (q, v, a) into work->R_end */
+void problem_end_residual(const ImplicitProblem *problem, const double *q, const double *v, const double *a);
+/* J⁻¹ rhs into dq with the tangent of the last problem_residual. Returns 0, or 1 if singular. */
+int problem_solve(const ImplicitProblem *problem, const double *rhs, double *dq);
+/* <<< python */
+
+#endif
