@@ -8,8 +8,12 @@ part between the ``>>> python`` and ``<<< python`` markers (plain declarations t
 compiles those declarations against the headers, so a prototype or a struct that drifts from its header
 does not build.
 
-Flags: ``-O2`` without ``-ffast-math`` (the results are IEEE: ``isfinite`` checks and round-off equal to
-the expressions as written), and ``-ffp-contract=off`` so that no target fuses a multiply and an add.
+Flags: ``-O3`` without ``-ffast-math``: the results are IEEE (``isfinite`` checks hold, and round-off is that
+of the expressions as written: ``-ffp-contract=off`` so that no target fuses a multiply and an add).
+``-fno-math-errno`` only spares ``sqrt`` its errno branch (no value changes); ``-fvisibility=hidden`` and
+``-fno-semantic-interposition`` let the compiler inline and call the kernels directly inside the shared
+object (only the module's init function is exported). ``-O3`` rather than ``-O2``: the element matrix of a
+quadrature point is three times faster to assemble (measured on the OC4 system).
 """
 import importlib.util
 import os
@@ -42,7 +46,8 @@ ffibuilder.set_source(
     + f'\nconst char *kernels_source_digest(void) {{ return "{sources.source_digest(HERE)}"; }}\n',
     include_dirs=[HERE],
     depends=[os.path.join(HERE, name) for name in HEADERS + SOURCES],
-    extra_compile_args=["-O2", "-ffp-contract=off", "-std=c99", "-Wall", "-Wno-unused-function"],
+    extra_compile_args=["-O3", "-ffp-contract=off", "-fno-math-errno", "-fvisibility=hidden",
+                        "-fno-semantic-interposition", "-std=c99", "-Wall", "-Wno-unused-function"],
 )
 
 if __name__ == "__main__":

@@ -42,7 +42,8 @@ static AxialLaw law_of(const LineSections *sections, int64_t cable)
 
 /* the kinematics at quadrature point q of element e; the tangents are summed from differences to the
  * element's first node (Σψ_a = 0), which keeps them free of the cancellation of large coordinates */
-static PointKinematics at_quadrature_point(const LineMesh *mesh, const NodalState *s, int64_t e, int64_t q)
+static ALWAYS_INLINE PointKinematics at_quadrature_point(const LineMesh *mesh, const NodalState *s, int64_t e,
+                                                         int64_t q)
 {
     int64_t npe = mesh->nodes_per_element;
     const int64_t *conn = mesh->connectivity + e * npe;
@@ -75,8 +76,8 @@ static Stretch stretch_and_tangent(Vec3 j, double J)
 
 /* the axial force of the material law and its internal damping, f_ψ = N t w (Eq. 48), and G_ψψ:
  * ∂(N t)/∂j = (kN/|J|) t tᵀ + (N/|j|)(I − t tᵀ) + (BA/(|j||J|)) t ⊗ (I − t tᵀ) j̇ ;  ∂/∂j̇ = (BA/|J|) t tᵀ */
-static AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 jd, double J, Stretch s, double w,
-                            Coefficients c)
+static ALWAYS_INLINE AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 jd, double J, Stretch s, double w,
+                                          Coefficients c)
 {
     AxialTerm r;
     AxialForce f = axial_force(law, s.stretch);
@@ -97,8 +98,8 @@ static AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 jd, double J, S
 
 /* the external and inertial loads of Eqs. 19–26 at a quadrature point, summed into one PointLoad;
  * G_φφ[zz] includes the seabed spring and damper */
-static PointLoad point_loads(const Section *sec, const Water *water, bool has_current, PointKinematics k,
-                             Stretch s, double J, double dm, Coefficients c)
+static ALWAYS_INLINE PointLoad point_loads(const Section *sec, const Water *water, bool has_current,
+                                           PointKinematics k, Stretch s, double J, double dm, Coefficients c)
 {
     bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
     PointLoad r = inertia(k.a, s.t, s.jn, sec->mass, sec->added_mass_normal, sec->added_mass_axial, dm, c);
@@ -130,8 +131,8 @@ static PointLoad point_loads(const Section *sec, const Water *water, bool has_cu
 }
 
 /* Ke[a, b] += ψ_aψ_b G_ψψ + φ_aφ_b G_φφ + φ_aψ_b G_φψ at one quadrature point */
-static void add_blocks(double *Ke, int64_t npe, const double *phi, const double *psi, const Mat3 *G_ss,
-                       const Mat3 *G_pp, const Mat3 *G_px)
+static ALWAYS_INLINE void add_blocks(double *Ke, int64_t npe, const double *phi, const double *psi,
+                                     const Mat3 *G_ss, const Mat3 *G_pp, const Mat3 *G_px)
 {
     for (int64_t a = 0; a < npe; a++)
         for (int64_t b = 0; b < npe; b++) {

@@ -4,7 +4,7 @@
 #include "loads.h"
 
 /* ρ₀A ü plus the added mass m_n (I − t⊗t) + m_t t⊗t acting on the acceleration ``aq`` [m/s²] */
-PointLoad inertia(Vec3 aq, Vec3 t, double jn, double m, double m_n, double m_t, double dm, Coefficients c)
+ALWAYS_INLINE PointLoad inertia(Vec3 aq, Vec3 t, double jn, double m, double m_n, double m_t, double dm, Coefficients c)
 {
     PointLoad r;
     double ta = dot3(t, aq);
@@ -26,7 +26,7 @@ PointLoad inertia(Vec3 aq, Vec3 t, double jn, double m, double m_n, double m_t, 
  * that Newton does not cycle between contact states: the damping is phased in by the C¹ step
  * s(δ) = 3u² − 2u³, u = min(δ/δ_s, 1), and the spring is the C¹ blend k (δ + δ_s/2)²/(2δ_s) for
  * |δ| < δ_s/2 (exactly k δ deeper than δ_s/2). */
-SeabedNormal seabed_normal(double z, double vz, double z_bed, double k, double c, double smoothing)
+ALWAYS_INLINE SeabedNormal seabed_normal(double z, double vz, double z_bed, double k, double c, double smoothing)
 {
     SeabedNormal r = {0.0, 0.0, 0.0};
     double pen = z_bed - z;
@@ -63,7 +63,7 @@ SeabedNormal seabed_normal(double z, double vz, double z_bed, double k, double c
  * f = −F v_h/|v_h| with F = min(a |v_h|, μ |f_z|), v_h = (u̇_x, u̇_y, 0), f_z the seabed normal force
  * [N/m]; ``a`` = μ·FricDamp / (MoorDyn's node length) [N·s/m²]. The kink where the damping meets the
  * saturation is rounded off (C¹) over ±FRICTION_BLEND of it. Returns f_φ and G_φφ. */
-PointLoad seabed_friction(Vec3 vq, SeabedNormal fz, double mu, double a, double dm, Coefficients c)
+ALWAYS_INLINE PointLoad seabed_friction(Vec3 vq, SeabedNormal fz, double mu, double a, double dm, Coefficients c)
 {
     PointLoad r = {ZERO3, ZERO9, ZERO9};
     double fmax = mu * fabs(fz.force);
@@ -113,7 +113,7 @@ bool water_moves(const Water *water)
 }
 
 /* the steady current U(z) and dU/dz, linear between table rows and constant outside */
-CurrentSample current_at(const Water *water, double z)
+ALWAYS_INLINE CurrentSample current_at(const Water *water, double z)
 {
     int64_t n = water->n;
     const double *zs = water->z, *u = water->velocity;
@@ -142,8 +142,8 @@ CurrentSample current_at(const Water *water, double z)
 /* Morison drag against the relative velocity v_r = U − u̇ (Eqs. 22–26), normal and tangential:
  * f = c_n |v_rn| v_rn + c_t |v_rt| v_rt per unit deformed length when ``stretched`` (MoorDyn's choice:
  * drag on the stretched segment), else per unit reference length (the paper's weak form). */
-PointLoad drag(Vec3 vq, CurrentSample current, Vec3 t, double stretch, double jn, double J, double c_n,
-               double c_t, bool stretched, double dm, Coefficients c)
+ALWAYS_INLINE PointLoad drag(Vec3 vq, CurrentSample current, Vec3 t, double stretch, double jn, double J,
+                             double c_n, double c_t, bool stretched, double dm, Coefficients c)
 {
     PointLoad r = {ZERO3, ZERO9, ZERO9};
     Vec3 vr = axpy3(-1.0, vq, current.U);

@@ -1,4 +1,5 @@
 /* Axial material laws (see materials.h). */
+#include "inline.h"
 #include "materials.h"
 
 const double SLACK_SMOOTHING = 1.0e-6;
@@ -44,7 +45,7 @@ static AxialForce tabulated_force(const AxialLaw *law, double eps)
     return r;
 }
 
-AxialForce axial_force(const AxialLaw *law, double stretch)
+ALWAYS_INLINE AxialForce axial_force(const AxialLaw *law, double stretch)
 {
     AxialForce r;
     if (law->law == LAW_SVK) {  /* N = EA e Λ, e = (Λ² − 1)/2 */

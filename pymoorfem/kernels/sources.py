@@ -5,7 +5,7 @@ import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 #: in dependency order
-HEADERS = ["vec3.h", "materials.h", "loads.h", "cable.h", "banded.h", "dense.h", "border.h", "step.h"]
+HEADERS = ["inline.h", "vec3.h", "materials.h", "loads.h", "cable.h", "banded.h", "dense.h", "border.h", "step.h"]
 SOURCES = ["materials.c", "loads.c", "cable.c", "banded.c", "dense.c", "border.c", "step.c"]
 
 

@@ -7,6 +7,8 @@
 #ifndef PYMOORFEM_VEC3_H
 #define PYMOORFEM_VEC3_H
 
+#include "inline.h"
+
 typedef struct { double c[3]; } Vec3;
 typedef struct { double m[9]; } Mat3;
 
