@@ -78,14 +78,14 @@ class NodalLoads(NamedTuple):
 
 
 def _doubles(values, n: int, name: str):
-    """A cffi pointer to ``values`` as n contiguous float64 (no copy when they already are), and the
-    array it points into."""
+    """A cffi pointer to ``values`` as n contiguous float64 (no copy when they already are); it keeps the
+    array it points into alive."""
     a = values
     if not (type(a) is np.ndarray and a.dtype == _F64 and a.flags.c_contiguous):
         a = np.ascontiguousarray(values, dtype=np.float64)
     if a.size != n:
         raise ValueError(f"{name}: expected {n} values, got {a.size}")
-    return ffi.from_buffer("double[]", a), a
+    return ffi.from_buffer("double[]", a)
 
 
 class _IndexedValues:
@@ -95,34 +95,31 @@ class _IndexedValues:
     def __init__(self, ctype: str, n: int):
         self.struct = ffi.new(ctype + " *")
         self.n = n
+        self.size = 0
         self._index = None
         self._keep = None
 
-    def set_index(self, index):
-        if index is self._index:
-            return
+    def _set_index(self, index):
         idx = np.ascontiguousarray(index, dtype=np.int64).ravel()
         if idx.size and (idx.min() < 0 or idx.max() >= self.n):
             raise ValueError(f"an index outside the problem's {self.n} unknowns")
         self._index_buffer = ffi.from_buffer("int64_t[]", idx)
         self.struct.index = self._index_buffer
-        self.struct.n = idx.size
+        self.struct.n = self.size = idx.size
         self._index = index
 
     def held(self, held: HeldValues):
-        self.set_index(held.index)
-        m = self.struct.n
-        (q, _), (v, _), (a, _) = (_doubles(x, m, name) for x, name in ((held.q, "held q"), (held.v, "held v"),
-                                                                      (held.a, "held a")))
-        self.struct.q, self.struct.v, self.struct.a = q, v, a
-        self._keep = (q, v, a)
-        return self.struct
+        if held.index is not self._index:
+            self._set_index(held.index)
+        m, s = self.size, self.struct
+        self._keep = (_doubles(held.q, m, "held q"), _doubles(held.v, m, "held v"), _doubles(held.a, m, "held a"))
+        s.q, s.v, s.a = self._keep
+        return s
 
     def loads(self, loads: NodalLoads):
-        self.set_index(loads.index)
-        force, _ = _doubles(loads.force, self.struct.n, "loads")
-        self.struct.force = force
-        self._keep = force
+        if loads.index is not self._index:
+            self._set_index(loads.index)
+        self._keep = self.struct.force = _doubles(loads.force, self.size, "loads")
         return self.struct
 
 
@@ -210,15 +207,18 @@ class Problem:
         hit = self._recent.get(id(values))
         if hit is not None and hit[0] is values:
             return hit[1]
-        pointer, _ = _doubles(values, self.n, name)
-        self._remember(values, pointer)
+        pointer = _doubles(values, self.n, name)
+        self._remember(((values, pointer),))
         return pointer
 
-    def _remember(self, array, pointer):
-        if len(self._recent) > 24:  # keep the newest half (dicts keep their insertion order)
-            for key in list(self._recent)[:12]:
-                del self._recent[key]
-        self._recent[id(array)] = (array, pointer)
+    def _remember(self, pointers):
+        """Remember the (array, pointer) pairs of state vectors."""
+        recent = self._recent
+        if len(recent) > 24:  # keep the newest half (dicts keep their insertion order)
+            for key in list(recent)[:12]:
+                del recent[key]
+        for array, pointer in pointers:
+            recent[id(array)] = (array, pointer)
 
     def _scheme(self, integrator: GeneralisedAlpha):
         scheme = integrator.scheme(self.step_tolerance, self.element_load)
@@ -263,7 +263,8 @@ class Problem:
         block = np.empty((3, n))
         q1, v1, a1 = block
         end = ffi.from_buffer("double[]", block)
-        states.q_end, states.v_end, states.a_end = end, end + n, end + 2 * n
+        pointers = ((q1, end), (v1, end + n), (a1, end + 2 * n))
+        states.q_end, states.v_end, states.a_end = pointers[0][1], pointers[1][1], pointers[2][1]
         status = lib.newton_alpha_step(self._c_problem, self._scheme(integrator), dt, self._held_values.held(held),
                                        self._loads_struct(loads), states, kept, kept and self._kept[1],
                                        self._c_result)
@@ -272,8 +273,7 @@ class Problem:
         integrator.last_iterations = int(result.iterations)
         t1 = state.t + dt
         if status == OK:
-            for array, pointer in ((q1, end), (v1, end + n), (a1, end + 2 * n)):
-                self._remember(array, pointer)
+            self._remember(pointers)
             self._last = (key, state.a, a1)
             self.end_state = State(t1, q1, v1, a1)
             return self.end_state
@@ -322,7 +322,7 @@ class Problem:
     def solve(self, rhs) -> np.ndarray:
         """J⁻¹ rhs with the tangent of the last :meth:`residual` (held unknowns get 0, slaved line ends
         move with their objects)."""
-        rhs_pointer, _ = _doubles(rhs, self.n, "rhs")
+        rhs_pointer = _doubles(rhs, self.n, "rhs")
         dq = np.zeros(self.n)
         status = lib.problem_solve(self._c_problem, rhs_pointer, ffi.from_buffer("double[]", dq))
         self._kept = None  # these factors are not a step's
@@ -332,7 +332,7 @@ class Problem:
 
     def force_scale(self, R, loads=None) -> float:
         """The largest support reaction or applied load, or the load on one element [N]."""
-        residual, _ = _doubles(R, self.n, "R")
+        residual = _doubles(R, self.n, "R")
         prescribed = ffi.from_buffer("int64_t[]", self.prescribed)
         return float(lib.force_scale(residual, prescribed, self.prescribed.size, self._loads_struct(loads),
                                      self.element_load))
