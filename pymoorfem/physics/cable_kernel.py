@@ -70,6 +70,41 @@ def _check(name, array, dtype, shape):
                          f"{getattr(array, 'dtype', type(array).__name__)} {getattr(array, 'shape', '')}")
 
 
+def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidth: int, n_nodes: int):
+    """Raise ValueError unless the arrays have the dtypes, shapes and index ranges the C kernels read
+    (they trust them: a wrong size would be read or written past its end)."""
+    n_cables = mesh.first_element.size - 1
+    n_el, npe = mesh.connectivity.shape
+    n_quad = mesh.phi.shape[0]
+    if npe > MAX_NODES_PER_ELEMENT or bandwidth < 3 * npe - 1:
+        raise ValueError(f"elements of at most {MAX_NODES_PER_ELEMENT} nodes and a bandwidth of at least "
+                         f"3 (p + 1) - 1, got {npe} nodes and {bandwidth}")
+    for name, array, dtype, shape in (
+            ("first_element", mesh.first_element, np.int64, (n_cables + 1,)),
+            ("connectivity", mesh.connectivity, np.int64, (n_el, npe)),
+            ("phi", mesh.phi, np.float64, (n_quad, npe)),
+            ("dphi_dr", mesh.dphi_dr, np.float64, (n_el, n_quad, npe)),
+            ("weight_r", mesh.weight_r, np.float64, (n_el, n_quad)),
+            ("J_norm", mesh.J_norm, np.float64, (n_el, n_quad)),
+            ("properties", sections.properties, SECTION, (n_cables,)),
+            ("curve_start", sections.curve_start, np.int64, (n_cables + 1,)),
+            ("curve_strain", sections.curve_strain, np.float64, sections.curve_strain.shape[:1]),
+            ("curve_tension", sections.curve_tension, np.float64, sections.curve_strain.shape[:1]),
+            ("current_z", water.current_z, np.float64, water.current_z.shape[:1]),
+            ("current_velocity", water.current_velocity, np.float64, (water.current_z.size, 3))):
+        _check(name, array, dtype, shape)
+    # an element's nodes are consecutive unknowns, and every cable has elements
+    conn, first = mesh.connectivity, mesh.first_element
+    if not (np.array_equal(conn, conn[:, :1] + np.arange(npe)) and n_el > 0 and conn.min() >= 0
+            and conn.max() < n_nodes and first[0] == 0 and first[-1] == n_el and np.all(np.diff(first) >= 1)):
+        raise ValueError("the mesh's connectivity and element ranges do not match its nodes")
+    points = np.diff(sections.curve_start)
+    tabulated = ~np.isin(sections.properties["law"], (lib.LAW_SVK, lib.LAW_MOORDYN_LINEAR))  # as materials.c reads them
+    if not (sections.curve_start[0] == 0 and np.all(points >= 0) and np.all(points[tabulated] >= 2)
+            and sections.curve_start[-1] <= sections.curve_strain.size and water.current_z.size >= 1):
+        raise ValueError("the sections' curves or the current profile do not match their ranges")
+
+
 class CableKernel:
     """The C struct ``Lines`` over the arrays of stacked cables, and the kernels that read it.
 
@@ -84,22 +119,9 @@ class CableKernel:
     """
 
     def __init__(self, mesh: LineMesh, sections: LineSections, water: Water, bandwidth: int, n_nodes: int):
+        _check_layout(mesh, sections, water, bandwidth, n_nodes)
         n_cables = mesh.first_element.size - 1
-        n_el, npe = mesh.connectivity.shape
-        n_quad = mesh.phi.shape[0]
-        if npe > MAX_NODES_PER_ELEMENT:
-            raise ValueError(f"elements of at most {MAX_NODES_PER_ELEMENT} nodes, got {npe}")
-        if int(mesh.connectivity.max(initial=0)) >= n_nodes or int(mesh.first_element[-1]) != n_el:
-            raise ValueError("the mesh's connectivity and element ranges do not match its nodes")
-        _check("first_element", mesh.first_element, np.int64, (n_cables + 1,))
-        _check("connectivity", mesh.connectivity, np.int64, (n_el, npe))
-        _check("phi", mesh.phi, np.float64, (n_quad, npe))
-        _check("dphi_dr", mesh.dphi_dr, np.float64, (n_el, n_quad, npe))
-        _check("weight_r", mesh.weight_r, np.float64, (n_el, n_quad))
-        _check("J_norm", mesh.J_norm, np.float64, (n_el, n_quad))
-        _check("properties", sections.properties, SECTION, (n_cables,))
-        _check("curve_start", sections.curve_start, np.int64, (n_cables + 1,))
-        _check("current_velocity", water.current_velocity, np.float64, (water.current_z.size, 3))
+        npe, n_quad = mesh.connectivity.shape[1], mesh.phi.shape[0]
         self.n_nodes = int(n_nodes)
         self.n_dof = 3 * self.n_nodes
         self.n_cables = n_cables

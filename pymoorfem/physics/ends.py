@@ -5,12 +5,12 @@ a force end leaves the end node free and applies a force H(t) to it (Neumann).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from enum import IntEnum
 from typing import Callable
 
 import numpy as np
-from numba import njit
 
 from ..errors import ParameterError
 
@@ -46,9 +46,12 @@ class Ramp(IntEnum):
     COSINE = 1
 
 
-@njit(cache=True)
-def harmonic_kinematics(t, omega, ramp_time, ramp, left=False):  # pragma: no cover
+def harmonic_kinematics(t, omega, ramp_time, ramp, left=False):
     """s(t) = r(t)·sin(ωt) and its first two time derivatives, for a unit amplitude.
+
+    Plain Python on floats (a call costs a microsecond, and nothing is compiled on the path of a coupled
+    run); :mod:`pymoorfem.rom.integrators` compiles this same function with numba for its compiled loops,
+    so it keeps to what numba compiles.
 
     The motion starts at t = 0: s = 0 before. The amplitude ramp r(t) of shape ``ramp`` (a
     :class:`Ramp`) rises from 0 to 1 over ``ramp_time`` = T_r [s] (T_r ≤ 0: no ramp, r = 1); after
@@ -61,7 +64,6 @@ def harmonic_kinematics(t, omega, ramp_time, ramp, left=False):  # pragma: no co
     omega : float [rad/s]
     ramp_time : float [s]
     ramp : Ramp or int
-        Its integer value from Python (numba types an enum member argument slowly, ~20 µs a call).
     left : bool
 
     Returns
@@ -71,14 +73,14 @@ def harmonic_kinematics(t, omega, ramp_time, ramp, left=False):  # pragma: no co
     """
     if t < 0.0 or (left and t <= 0.0):
         return 0.0, 0.0, 0.0
-    s = np.sin(omega * t)
-    c = np.cos(omega * t)
+    s = math.sin(omega * t)
+    c = math.cos(omega * t)
     if ramp_time > 0.0 and (t < ramp_time or (left and t <= ramp_time)):
         if ramp == Ramp.COSINE:
-            k = np.pi / ramp_time
-            r = 0.5 * (1.0 - np.cos(k * t))
-            dr = 0.5 * k * np.sin(k * t)
-            ddr = 0.5 * k * k * np.cos(k * t)
+            k = math.pi / ramp_time
+            r = 0.5 * (1.0 - math.cos(k * t))
+            dr = 0.5 * k * math.sin(k * t)
+            ddr = 0.5 * k * k * math.cos(k * t)
         else:
             r = t / ramp_time
             dr = 1.0 / ramp_time

@@ -33,6 +33,9 @@ __all__ = ["RomSystem", "lift_motion", "lift_history", "rhs", "integrate_rk4", "
 
 logger = logging.getLogger(__name__)
 
+#: the plain-Python :func:`harmonic_kinematics`, compiled for the ROM's compiled loops
+_harmonic_kinematics = njit(cache=True)(harmonic_kinematics)
+
 
 @njit(cache=True)
 def lift_motion(t, amplitude, omega, ramp_time, left=False):  # pragma: no cover
@@ -40,7 +43,7 @@ def lift_motion(t, amplitude, omega, ramp_time, left=False):  # pragma: no cover
     :func:`pymoorfem.physics.ends.harmonic_kinematics` with the paper's linear ramp
     (r = clip(t / ramp_time, 0, 1); ramp_time <= 0: no ramp; ``left``: the left-hand limits of ä
     at its jumps t = 0 and t = ramp_time)."""
-    s, ds, dds = harmonic_kinematics(t, omega, ramp_time, Ramp.LINEAR, left)
+    s, ds, dds = _harmonic_kinematics(t, omega, ramp_time, Ramp.LINEAR, left)
     return amplitude * s, amplitude * ds, amplitude * dds
 
 
