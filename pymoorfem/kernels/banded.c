@@ -4,6 +4,23 @@
 
 #include "banded.h"
 
+/* the elimination of column j: its km entries below the pivot divided by it (the multipliers of L), then
+ * the rank-one update of the columns j + 1 … ju */
+static void eliminate(double *ab, int64_t ld, int64_t kv, int64_t j, int64_t km, int64_t ju)
+{
+    double *col = ab + ld * j;
+    double inv = 1.0 / col[kv];
+    for (int64_t i = 1; i <= km; i++)
+        col[kv + i] *= inv;
+    for (int64_t c = j + 1; c <= ju; c++) {
+        double *target = ab + ld * c + (kv + j - c);
+        double ajc = target[0];
+        if (ajc != 0.0)
+            for (int64_t i = 1; i <= km; i++)
+                target[i] -= col[kv + i] * ajc;
+    }
+}
+
 int band_factor_nopivot(double *ab, int64_t n, int64_t kl, int64_t ku)
 {
     int64_t kv = kl + ku, ld = 2 * kl + ku + 1;
@@ -17,17 +34,7 @@ int band_factor_nopivot(double *ab, int64_t n, int64_t kl, int64_t ku)
                 colmax = fabs(col[kv + i]);
         if (piv == 0.0 || fabs(piv) <= 1e-3 * colmax)
             return -1;
-        double inv = 1.0 / piv;
-        for (int64_t i = 1; i <= km; i++)
-            col[kv + i] *= inv;
-        int64_t ju = j + ku < n - 1 ? j + ku : n - 1;
-        for (int64_t c = j + 1; c <= ju; c++) {
-            double *target = ab + ld * c + (kv + j - c);
-            double ajc = target[0];
-            if (ajc != 0.0)
-                for (int64_t i = 1; i <= km; i++)
-                    target[i] -= col[kv + i] * ajc;
-        }
+        eliminate(ab, ld, kv, j, km, j + ku < n - 1 ? j + ku : n - 1);
     }
     return 0;
 }
@@ -65,16 +72,7 @@ int band_factor_pivot(double *ab, int64_t n, int64_t kl, int64_t ku, int64_t *ip
             ju = reach;
         if (p != 0)
             swap_rows(ab, ld, kv, j, p, ju);
-        double inv = 1.0 / col[kv];
-        for (int64_t i = 1; i <= km; i++)
-            col[kv + i] *= inv;
-        for (int64_t c = j + 1; c <= ju; c++) {
-            double *target = ab + ld * c + (kv + j - c);
-            double ajc = target[0];
-            if (ajc != 0.0)
-                for (int64_t i = 1; i <= km; i++)
-                    target[i] -= col[kv + i] * ajc;
-        }
+        eliminate(ab, ld, kv, j, km, ju);
     }
     return 0;
 }
