@@ -194,16 +194,23 @@ GetCFL = _non_implemented("GetCFL")
 SetCFL = _non_implemented("SetCFL")
 
 
+def _object(instance, collection: str, index, what: str):
+    """Object ``index`` (1-based) of the instance's ``collection`` (bodies, points or lines)."""
+    inst = _instance(instance)
+    inst.check()
+    objects = getattr(inst, collection)
+    if not (1 <= int(index) <= len(objects)):
+        _fail(f"MoorDyn_{what}() failed", ERRCODE_INVALID_VALUE)
+    return objects[int(index) - 1]
+
+
 def GetNumberBodies(instance):
     return len(_instance(instance).check().bodies)
 
 
 def GetBody(instance, body):
-    inst = _instance(instance)
-    inst.check()
-    if not (1 <= int(body) <= len(inst.bodies)):
-        _fail("MoorDyn_GetBody() failed", ERRCODE_INVALID_VALUE)
-    return inst.bodies[int(body) - 1]
+    """The body of 1-based index ``body``."""
+    return _object(instance, "bodies", body, "GetBody")
 
 
 def GetNumberRods(instance):
@@ -220,11 +227,8 @@ def GetNumberPoints(instance):
 
 
 def GetPoint(instance, point):
-    inst = _instance(instance)
-    inst.check()
-    if not (1 <= int(point) <= len(inst.points)):
-        _fail("MoorDyn_GetPoint() failed", ERRCODE_INVALID_VALUE)
-    return inst.points[int(point) - 1]
+    """The point of 1-based index ``point``."""
+    return _object(instance, "points", point, "GetPoint")
 
 
 def GetNumberLines(instance):
@@ -232,11 +236,8 @@ def GetNumberLines(instance):
 
 
 def GetLine(instance, line):
-    inst = _instance(instance)
-    inst.check()
-    if not (1 <= int(line) <= len(inst.lines)):
-        _fail("MoorDyn_GetLine() failed", ERRCODE_INVALID_VALUE)
-    return inst.lines[int(line) - 1]
+    """The line of 1-based index ``line``."""
+    return _object(instance, "lines", line, "GetLine")
 
 
 def GetFASTtens(instance, n_lines):

@@ -220,70 +220,37 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boo
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 {
-    uint64_t id;
-    int st;
     PMF_BEGIN(c, "fmi2GetFMUstate");
-    if (!FMUstate)
-        return (fmi2Status)pmf_null(I, FN, "FMUstate");
-    id = (uint64_t)(uintptr_t)*FMUstate;
-    st = _pmf_get_state(I, &id);
-    if (st <= 1)
-        *FMUstate = (fmi2FMUstate)(uintptr_t)id;
-    return (fmi2Status)st;
+    return (fmi2Status)pmf_get_state(I, FN, (void **)FMUstate);
 }
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
 {
     PMF_BEGIN(c, "fmi2SetFMUstate");
-    if (!FMUstate)
-        return (fmi2Status)pmf_null(I, FN, "FMUstate");
-    return (fmi2Status)_pmf_set_state(I, (uint64_t)(uintptr_t)FMUstate);
+    return (fmi2Status)pmf_set_state(I, FN, FMUstate);
 }
 
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 {
-    int st;
     PMF_BEGIN(c, "fmi2FreeFMUstate");
-    if (!FMUstate || !*FMUstate)
-        return fmi2OK;
-    st = _pmf_free_state(I, (uint64_t)(uintptr_t)*FMUstate);
-    if (st <= 1)
-        *FMUstate = NULL;
-    return (fmi2Status)st;
+    return (fmi2Status)pmf_free_state(I, (void **)FMUstate);
 }
 
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size)
 {
     PMF_BEGIN(c, "fmi2SerializedFMUstateSize");
-    if (!FMUstate)
-        return (fmi2Status)pmf_null(I, FN, "FMUstate");
-    if (!size)
-        return (fmi2Status)pmf_null(I, FN, "size");
-    return (fmi2Status)_pmf_state_size(I, (uint64_t)(uintptr_t)FMUstate, size);
+    return (fmi2Status)pmf_state_size(I, FN, FMUstate, size);
 }
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size)
 {
     PMF_BEGIN(c, "fmi2SerializeFMUstate");
-    if (!FMUstate)
-        return (fmi2Status)pmf_null(I, FN, "FMUstate");
-    if (!serializedState)
-        return (fmi2Status)pmf_null(I, FN, "serializedState");
-    return (fmi2Status)_pmf_serialize_state(I, (uint64_t)(uintptr_t)FMUstate, serializedState, size);
+    return (fmi2Status)pmf_serialize_state(I, FN, FMUstate, (char *)serializedState, size);
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
                                    fmi2FMUstate *FMUstate)
 {
-    uint64_t id = 0;
-    int st;
     PMF_BEGIN(c, "fmi2DeSerializeFMUstate");
-    if (!serializedState)
-        return (fmi2Status)pmf_null(I, FN, "serializedState");
-    if (!FMUstate)
-        return (fmi2Status)pmf_null(I, FN, "FMUstate");
-    st = _pmf_deserialize_state(I, serializedState, size, &id);
-    if (st <= 1)
-        *FMUstate = (fmi2FMUstate)(uintptr_t)id;
-    return (fmi2Status)st;
+    return (fmi2Status)pmf_deserialize_state(I, FN, (const char *)serializedState, size, (void **)FMUstate);
 }

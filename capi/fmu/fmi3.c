@@ -258,71 +258,37 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommunicationPoi
 
 fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
 {
-    uint64_t id;
-    int st;
     PMF_BEGIN(instance, "fmi3GetFMUState");
-    if (!FMUState)
-        return (fmi3Status)pmf_null(I, FN, "FMUState");
-    id = (uint64_t)(uintptr_t)*FMUState;
-    st = _pmf_get_state(I, &id);
-    if (st <= 1)
-        *FMUState = (fmi3FMUState)(uintptr_t)id;
-    return (fmi3Status)st;
+    return (fmi3Status)pmf_get_state(I, FN, (void **)FMUState);
 }
 
 fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState FMUState)
 {
     PMF_BEGIN(instance, "fmi3SetFMUState");
-    if (!FMUState)
-        return (fmi3Status)pmf_null(I, FN, "FMUState");
-    return (fmi3Status)_pmf_set_state(I, (uint64_t)(uintptr_t)FMUState);
+    return (fmi3Status)pmf_set_state(I, FN, FMUState);
 }
 
 fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
 {
-    int st;
     PMF_BEGIN(instance, "fmi3FreeFMUState");
-    if (!FMUState || !*FMUState)
-        return fmi3OK;
-    st = _pmf_free_state(I, (uint64_t)(uintptr_t)*FMUState);
-    if (st <= 1)
-        *FMUState = NULL;
-    return (fmi3Status)st;
+    return (fmi3Status)pmf_free_state(I, (void **)FMUState);
 }
 
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState FMUState, size_t *size)
 {
     PMF_BEGIN(instance, "fmi3SerializedFMUStateSize");
-    if (!FMUState)
-        return (fmi3Status)pmf_null(I, FN, "FMUState");
-    if (!size)
-        return (fmi3Status)pmf_null(I, FN, "size");
-    return (fmi3Status)_pmf_state_size(I, (uint64_t)(uintptr_t)FMUState, size);
+    return (fmi3Status)pmf_state_size(I, FN, FMUState, size);
 }
 
-fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState FMUState, fmi3Byte serializedState[],
-                                 size_t size)
+fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState FMUState, fmi3Byte serializedState[], size_t size)
 {
     PMF_BEGIN(instance, "fmi3SerializeFMUState");
-    if (!FMUState)
-        return (fmi3Status)pmf_null(I, FN, "FMUState");
-    if (!serializedState)
-        return (fmi3Status)pmf_null(I, FN, "serializedState");
-    return (fmi3Status)_pmf_serialize_state(I, (uint64_t)(uintptr_t)FMUState, (char *)serializedState, size);
+    return (fmi3Status)pmf_serialize_state(I, FN, FMUState, (char *)serializedState, size);
 }
 
 fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte serializedState[], size_t size,
                                    fmi3FMUState *FMUState)
 {
-    uint64_t id = 0;
-    int st;
     PMF_BEGIN(instance, "fmi3DeserializeFMUState");
-    if (!serializedState)
-        return (fmi3Status)pmf_null(I, FN, "serializedState");
-    if (!FMUState)
-        return (fmi3Status)pmf_null(I, FN, "FMUState");
-    st = _pmf_deserialize_state(I, (const char *)serializedState, size, &id);
-    if (st <= 1)
-        *FMUState = (fmi3FMUState)(uintptr_t)id;
-    return (fmi3Status)st;
+    return (fmi3Status)pmf_deserialize_state(I, FN, (const char *)serializedState, size, (void **)FMUState);
 }

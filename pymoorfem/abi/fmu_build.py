@@ -54,7 +54,7 @@ from pymoorfem.io.moordyn_input import read
 __all__ = ["build_fmu", "model_description", "referenced_files", "model_identifier_for", "c_source",
            "FMU_SOURCE_DIR", "FMI_HEADERS_DIR", "PLATFORM_DIR"]
 
-#: ``capi/fmu``: callbacks.h, fmu_common.c, fmi2.c, fmi3.c, third_party/ (official FMI headers).
+#: ``capi/fmu``: callbacks.h, fmu_common.c, fmu_state.c, fmi2.c, fmi3.c, third_party/ (official FMI headers).
 FMU_SOURCE_DIR = CAPI_SOURCE_DIR / "fmu"
 #: The vendored FMI standard headers (Modelica Association, BSD-2-Clause).
 FMI_HEADERS_DIR = FMU_SOURCE_DIR / "third_party"
@@ -313,6 +313,7 @@ def c_source(fmi_version: int, model_identifier: str, default_python: str) -> st
         "",
         "/* cffi's extern \"Python\" callbacks are static: declare them before use */",
         *("static " + d for d in _callback_declarations()),
+        '#include "fmu_state.c"',
         "",
         f'#include "fmi{fmi_version}.c"',
         "",
