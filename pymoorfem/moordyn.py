@@ -123,30 +123,27 @@ def Log(instance, level, msg):
     return ERRCODE_SUCCESS
 
 
-def Init(instance, x, v):
-    """Place the coupled objects at x with velocities v and compute the static equilibrium; 0 or a code."""
+def _init(instance, x, v, solve_static: bool) -> int:
     inst = _instance(instance)
     s = inst.check()
     n = s.n_coupled_dof
     x = _vec(x, n, "1st")
     v = _vec(v, n, "2nd")
+
     def init():
-        s.init(x, v)
+        s.init(x, v, solve_static=solve_static)
         inst.outputs.start()
     return _code(init, inst, "during the initialization")
+
+
+def Init(instance, x, v):
+    """Place the coupled objects at x with velocities v and compute the static equilibrium; 0 or a code."""
+    return _init(instance, x, v, solve_static=True)
 
 
 def Init_NoIC(instance, x, v):
     """As Init, without the static solve (lines start on their catenaries), e.g. before Load."""
-    inst = _instance(instance)
-    s = inst.check()
-    n = s.n_coupled_dof
-    x = _vec(x, n, "1st")
-    v = _vec(v, n, "2nd")
-    def init():
-        s.init(x, v, solve_static=False)
-        inst.outputs.start()
-    return _code(init, inst, "during the initialization")
+    return _init(instance, x, v, solve_static=False)
 
 
 def Step(instance, x, v, t, dt):
