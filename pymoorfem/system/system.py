@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import io
 import logging
+import math
 import struct
 
 import numpy as np
@@ -178,9 +179,9 @@ class System:
         if self._direct_ends is not None:
             rows, dofs, fixed = self._direct_ends
             q, v, a = fixed.copy(), np.zeros(fixed.size), np.zeros(fixed.size)
-            q[rows] = self._x_start[dofs] + self._xd[dofs] * (t - self._t_start)
             v[rows] = self._xd[dofs]
             a[rows] = self._acc[dofs]
+            q[rows] = self._x_start[dofs] + v[rows] * (t - self._t_start)
             return HeldValues(index, q, v, a)
         self._update_objects(t)
         pts = self.points
@@ -272,7 +273,7 @@ class System:
         xd = np.asarray(xd, dtype=float).ravel()
         if x.size != n or xd.size != n:
             raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
-        if not np.isfinite(x).all() or not np.isfinite(xd).all():
+        if not math.isfinite(x.sum() + xd.sum()):   # a NaN or an infinity (or values beyond 1e308)
             raise NaNError("non-finite coupled state passed to Step", time=self.time)
         if not (dt > 0):
             return self.forces()
@@ -305,7 +306,7 @@ class System:
         """End reactions of every line at the current state, then point and body loads."""
         s = self.state
         ends = -self.problem.end_residual(s)[self.dofmap.end_rows]
-        if not np.isfinite(ends).all():
+        if not math.isfinite(ends.sum()):
             raise NaNError("non-finite line force", time=self.time)
         ends = ends.reshape(len(self.lines), 2, 3)
         self._reactions = ends
