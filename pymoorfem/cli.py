@@ -4,6 +4,8 @@
                                                                a standalone run with MoorDyn's output files
     pymoorfem compare INPUT [motion options] [--json] [--out DIR]
                                                                pymoorfem and the real MoorDyn side by side
+    pymoorfem campaign CASES.csv [--out DIR] [--workers N] [--scheduler tcp://HOST:PORT]
+                                                               a table of load cases: extreme and fatigue loads
     pymoorfem reproduce NAME [--out DIR] [--json] [--quick]   regenerate a table or figure of the paper
     pymoorfem bench catenary|scaling|oc4|capi|fmu [--json]     speed beside accuracy, against the real MoorDyn
     pymoorfem check INPUT                                      what a MoorDyn file holds, and what is supported
@@ -207,6 +209,45 @@ def cmd_compare(args):
         print(f"plot: {res['plot']}")
 
 
+def cmd_campaign(args):
+    from .studies.campaign import run_campaign
+    res = run_campaign(args.cases, args.out, workers=args.workers, scheduler=args.scheduler,
+                       sn_slope=args.sn_slope, n_eq=args.n_eq, progress=not args.no_progress)
+    print(f"{res.n_runs} runs, {res.n_failed} failed")
+    for what, path in (("summary", res.summary), ("governing cases", res.governing), ("runs", res.runs),
+                       ("plot", res.plot)):
+        if path is not None:
+            print(f"{what}: {path}")
+    if res.n_failed:
+        raise SystemExit(1)
+
+
+CAMPAIGN_EPILOG = """\
+the table (CSV, one run per row; an empty cell takes the default):
+  input        MoorDyn input file, relative to the table (required)
+  motion       motion file as 'run --motion' reads; angles: deg (default) or rad
+  harmonic     DOF:AMP:PERIOD specs as 'run --harmonic', separated by spaces; ramp: periods (default 5)
+  tmax, dt     simulated time and coupling step [s] (required)
+  name         the run's name (default row<N>)
+  remove_line  line IDs to remove (damaged case), with whatever then dangles
+  transient    statistics and fatigue from t >= transient [s] (default 0)
+  sn_slope     S-N slope m of the DEL (default --sn-slope); n_eq: equivalent cycles (default --n-eq)
+  any MoorDyn or pmf_ option (kBot, WtrDpth, Currents, pmf_order, pmf_material ...) overrides the file
+
+writes DIR/summary.csv (one row per run and line: max and min tension and their times, mean, standard
+deviation and damage-equivalent load DEL = (sum n_i S_i^m / N_eq)^(1/m) of the rainflow-counted ranges, at
+the fairlead = end B and the anchor = end A, |force of the line on its end point| as MoorDyn's
+FairTen/AnchTen), DIR/governing.csv and DIR/governing.png (the governing run per line), DIR/runs.csv, and
+DIR/cache/ (one file per finished run, keyed by a hash of the files' bytes and the settings: run the same
+command again to resume an interrupted campaign or to add rows). A failed run is recorded, not fatal; the
+exit status is 1 when any run failed. On a Dask cluster every worker must see the files at the same paths.
+
+throughput (measured on the 2-core development machine, OC4 semi-submersible, 3 lines x 20 quadratic
+elements, dt = 0.05 s, irregular surge and heave): see the 'Scale' paragraph of
+pymoorfem/studies/campaign.py.
+"""
+
+
 def cmd_build_fmu(args):
     from .abi.fmu_build import build_fmu
     path = build_fmu(args.input, args.output, fmi_version=args.fmi)
@@ -233,6 +274,7 @@ def make_parser() -> argparse.ArgumentParser:
 
     _add_study_commands(sub)
     _add_run_commands(sub)
+    _add_campaign_command(sub)
     _add_build_commands(sub)
     return p
 
@@ -303,6 +345,27 @@ def _add_run_commands(sub) -> None:
     c.add_argument("input", help="MoorDyn input file")
     c.set_defaults(func=cmd_check)
 
+
+
+def _add_campaign_command(sub) -> None:
+    """The campaign command: a table of load cases through the batch executor."""
+    cg = sub.add_parser("campaign", help="a table of load cases: extreme and fatigue loads per line",
+                        formatter_class=argparse.RawDescriptionHelpFormatter, epilog=CAMPAIGN_EPILOG,
+                        description="Run every row of a load-case table (sea states, headings, intact and "
+                                    "damaged, seeds) with prescribed motion, on a local process pool or a Dask "
+                                    "cluster, and tabulate per run and line the extreme and fatigue loads, and "
+                                    "per line the governing cases.")
+    cg.add_argument("cases", metavar="CASES.csv", help="the load-case table")
+    cg.add_argument("--out", metavar="DIR", help="output folder (default: <CASES>_campaign beside the table)")
+    cg.add_argument("--workers", type=int, metavar="N", help="processes of the local pool (default: all cores)")
+    cg.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask scheduler instead")
+    cg.add_argument("--sn-slope", type=float, default=3.0, metavar="M",
+                    help="S-N slope m of the DEL for rows without sn_slope (default 3)")
+    cg.add_argument("--n-eq", type=float, metavar="N",
+                    help="equivalent cycles of the DEL for rows without n_eq (default: 1 per second analysed, "
+                         "the 1-Hz DEL)")
+    cg.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    cg.set_defaults(func=cmd_campaign)
 
 
 def _add_build_commands(sub) -> None:

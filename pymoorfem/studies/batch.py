@@ -17,7 +17,16 @@ completes (atomically: written to a temporary file, then renamed), so an interru
 resumes with the runs still missing.  ``key`` (:func:`run_key`) is the SHA-256 of the function's
 qualified name (``module:qualname``) and the canonical JSON of the parameters (sorted keys).
 Results are stored through JSON, so a cached result and a freshly computed one are the same Python
-value; every result is passed through the same JSON round trip, cache or not.
+value; every result is passed through the same JSON round trip, cache or not.  A caller whose runs are
+determined by more than their parameters (the bytes of the files they name, a version) passes its own
+``key`` function, which must then hash everything a run depends on.
+
+Failures
+--------
+With ``on_error="raise"`` (the default) the first run that raises stops the batch with its exception.
+With ``on_error="record"`` a run that raises gives a :class:`RunFailure` in its place (the exception's
+type and message), is logged, is *not* cached (a resumed batch tries it again) and the other runs go
+on.
 """
 from __future__ import annotations
 
@@ -28,6 +37,7 @@ import logging
 import os
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
@@ -35,11 +45,23 @@ import numpy as np
 
 from ..errors import ParameterError
 
-__all__ = ["run_batch", "run_key"]
+__all__ = ["run_batch", "run_key", "RunFailure"]
 
 logger = logging.getLogger(__name__)
 
 _EXECUTORS = ("serial", "process", "dask")
+_ON_ERROR = ("raise", "record")
+
+
+@dataclass(frozen=True)
+class RunFailure:
+    """A run that raised (``on_error="record"``): the exception's type name and its message."""
+
+    error: str
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.error}: {self.message}"
 
 
 def _to_jsonable(obj: Any) -> Any:
@@ -117,7 +139,8 @@ def _read_cache(path: Path) -> tuple[bool, Any]:
 
 def run_batch(func: Callable, param_list: Iterable[dict], *, executor: str = "process",
               scheduler: str | None = None, cache_dir=None, progress: bool = True,
-              max_workers: int | None = None) -> list:
+              max_workers: int | None = None, key: Callable[[dict], str] | None = None,
+              on_error: str = "raise") -> list:
     """Run ``func(**params)`` for every ``params`` in ``param_list``; results in input order.
 
     Parameters
@@ -139,17 +162,25 @@ def run_batch(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
         Draw a text progress bar on stderr.
     max_workers : int, optional
         Processes of the local pool; default ``os.cpu_count()``.
+    key : callable, optional
+        ``key(params) -> str``: the cache file name of a run (hex digest); default :func:`run_key`.
+    on_error : {"raise", "record"}
+        Stop at the first failing run, or put a :class:`RunFailure` in its place and go on (see the
+        module docstring).
 
     Returns
     -------
     list
-        ``results[i]`` belongs to ``param_list[i]`` (as JSON round-tripped values).
+        ``results[i]`` belongs to ``param_list[i]`` (as JSON round-tripped values, or a
+        :class:`RunFailure`).
     """
     params = [dict(p) for p in param_list]
     if scheduler is not None:
         executor = "dask"
     if executor not in _EXECUTORS:
         raise ParameterError("executor", executor, " | ".join(repr(e) for e in _EXECUTORS))
+    if on_error not in _ON_ERROR:
+        raise ParameterError("on_error", on_error, " | ".join(repr(e) for e in _ON_ERROR))
     cache = None if cache_dir is None else Path(cache_dir)
     if cache is not None:
         cache.mkdir(parents=True, exist_ok=True)
@@ -159,7 +190,7 @@ def run_batch(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
     paths: list[Path | None] = [None] * len(params)
     for i, p in enumerate(params):
         if cache is not None:
-            paths[i] = cache / f"{run_key(func, p)}.json"
+            paths[i] = cache / f"{run_key(func, p) if key is None else key(p)}.json"
             found, value = _read_cache(paths[i])
             if found:
                 results[i] = value
@@ -170,23 +201,32 @@ def run_batch(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
     logger.info("batch %s: %d runs, %d cached, executor %s", _func_name(func), len(params),
                 len(params) - len(todo), executor)
 
-    def finish(i: int, value: Any) -> None:
-        results[i] = value
-        if paths[i] is not None:
-            _write_cache(paths[i], func, params[i], value)
+    def finish(i: int, outcome: Callable[[], Any]) -> None:
+        """Store run i's result (``outcome()`` returns it or raises the run's exception)."""
+        try:
+            value = outcome()
+        except Exception as exc:
+            if on_error == "raise":
+                raise
+            logger.warning("run %d of %s failed: %s: %s", i, _func_name(func), type(exc).__name__, exc)
+            results[i] = RunFailure(type(exc).__name__, str(exc))
+        else:
+            results[i] = value
+            if paths[i] is not None:
+                _write_cache(paths[i], func, params[i], value)
         bar.update()
 
     if not todo:
         return results
     if executor == "serial":
         for i in todo:
-            finish(i, _call(func, params[i]))
+            finish(i, lambda i=i: _call(func, params[i]))
     elif executor == "process":
         workers = max_workers or os.cpu_count() or 1
         with cf.ProcessPoolExecutor(max_workers=min(workers, len(todo))) as pool:
             futures = {pool.submit(_call, func, params[i]): i for i in todo}
             for fut in cf.as_completed(futures):
-                finish(futures[fut], fut.result())
+                finish(futures[fut], fut.result)
     else:
         _run_dask(func, params, todo, scheduler, finish)
     return results
@@ -204,6 +244,6 @@ def _run_dask(func, params, todo, scheduler, finish) -> None:
     try:
         futures = {client.submit(_call, func, params[i], pure=False): i for i in todo}
         for fut in as_completed(list(futures)):
-            finish(futures[fut], fut.result())
+            finish(futures[fut], fut.result)
     finally:
         client.close()
