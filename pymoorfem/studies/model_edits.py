@@ -162,10 +162,12 @@ def without_lines(model: Model, line_ids: Iterable[int]) -> LineRemoval:
     layout = CoupledLayout.from_model(model)
     if not ids:
         return LineRemoval(model, tuple(ln.id for ln in model.lines), (), (), np.arange(layout.n_dof))
-    kept = _supported_lines(model, [ln for ln in model.lines if ln.id not in ids])
+    others = [ln for ln in model.lines if ln.id not in ids]
+    kept = _supported_lines(model, others)
     if not kept:
+        why = f" (lines {', '.join(str(ln.id) for ln in others)} would float free)" if others else ""
         raise InputError(f"removing line(s) {', '.join(map(str, sorted(ids)))} of {Path(model.path).name} leaves "
-                         f"no line (every other line would float free)", field="remove_line")
+                         f"no line{why}", field="remove_line")
     kept_ids = {ln.id for ln in kept}
     used = {e.id for ln in model.lines for e in (ln.end_a, ln.end_b) if e.kind is AttachmentKind.POINT}
     still = {e.id for ln in kept for e in (ln.end_a, ln.end_b) if e.kind is AttachmentKind.POINT}
