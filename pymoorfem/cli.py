@@ -242,9 +242,11 @@ DIR/cache/ (one file per finished run, keyed by a hash of the files' bytes and t
 command again to resume an interrupted campaign or to add rows). A failed run is recorded, not fatal; the
 exit status is 1 when any run failed. On a Dask cluster every worker must see the files at the same paths.
 
-throughput (measured on the 2-core development machine, OC4 semi-submersible, 3 lines x 20 quadratic
-elements, dt = 0.05 s, irregular surge and heave): see the 'Scale' paragraph of
-pymoorfem/studies/campaign.py.
+throughput, measured on the 2-core development machine shared with other jobs: OC4 semi-submersible (3 lines x
+20 quadratic elements), a one-hour irregular sea state (Hs 2-6 m), dt = 0.05 s (72 000 steps): 31-42 s per run
+on one worker, i.e. about 100 runs per hour per worker (dt = 0.1 s: 19-21 s, about 180 runs per hour); 2
+workers here: 70 runs per hour. A 1000-case campaign: about 10 h / N on N free cores (5 h on 2, 40 min on 16,
+10 min on 64), plus a few seconds of start-up per worker.
 """
 
 

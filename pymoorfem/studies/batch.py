@@ -19,7 +19,8 @@ qualified name (``module:qualname``) and the canonical JSON of the parameters (s
 Results are stored through JSON, so a cached result and a freshly computed one are the same Python
 value; every result is passed through the same JSON round trip, cache or not.  A caller whose runs are
 determined by more than their parameters (the bytes of the files they name, a version) passes its own
-``key`` function, which must then hash everything a run depends on.
+``key`` function, which must then hash everything a run depends on. Runs with the same key are done
+once (cache or not).
 
 Failures
 --------
@@ -181,25 +182,13 @@ def run_batch(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
         raise ParameterError("executor", executor, " | ".join(repr(e) for e in _EXECUTORS))
     if on_error not in _ON_ERROR:
         raise ParameterError("on_error", on_error, " | ".join(repr(e) for e in _ON_ERROR))
-    cache = None if cache_dir is None else Path(cache_dir)
-    if cache is not None:
-        cache.mkdir(parents=True, exist_ok=True)
-
-    results: list = [None] * len(params)
-    todo: list[int] = []
-    paths: list[Path | None] = [None] * len(params)
-    for i, p in enumerate(params):
-        if cache is not None:
-            paths[i] = cache / f"{run_key(func, p) if key is None else key(p)}.json"
-            found, value = _read_cache(paths[i])
-            if found:
-                results[i] = value
-                continue
-        todo.append(i)
+    keys = [run_key(func, p) if key is None else key(p) for p in params]
+    results, same = _from_cache(keys, cache_dir)
+    paths = [None if cache_dir is None else Path(cache_dir) / f"{k}.json" for k in keys]
+    todo = [group[0] for group in same.values()]
     bar = _Progress(len(params), progress)
-    bar.update(len(params) - len(todo))
-    logger.info("batch %s: %d runs, %d cached, executor %s", _func_name(func), len(params),
-                len(params) - len(todo), executor)
+    bar.update(len(params) - sum(len(g) for g in same.values()))
+    logger.info("batch %s: %d runs, %d to do, executor %s", _func_name(func), len(params), len(todo), executor)
 
     def finish(i: int, outcome: Callable[[], Any]) -> None:
         """Store run i's result (``outcome()`` returns it or raises the run's exception)."""
@@ -209,12 +198,13 @@ def run_batch(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
             if on_error == "raise":
                 raise
             logger.warning("run %d of %s failed: %s: %s", i, _func_name(func), type(exc).__name__, exc)
-            results[i] = RunFailure(type(exc).__name__, str(exc))
+            value = RunFailure(type(exc).__name__, str(exc))
         else:
-            results[i] = value
             if paths[i] is not None:
                 _write_cache(paths[i], func, params[i], value)
-        bar.update()
+        for j in same[keys[i]]:
+            results[j] = value
+        bar.update(len(same[keys[i]]))
 
     if not todo:
         return results
@@ -230,6 +220,23 @@ def run_batch(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
     else:
         _run_dask(func, params, todo, scheduler, finish)
     return results
+
+
+def _from_cache(keys: list[str], cache_dir) -> tuple[list, dict[str, list[int]]]:
+    """The cached results (None where missing), and the runs still to do grouped by key (runs with the
+    same key are done once)."""
+    results: list = [None] * len(keys)
+    same: dict[str, list[int]] = {}
+    cache = None if cache_dir is None else Path(cache_dir)
+    if cache is not None:
+        cache.mkdir(parents=True, exist_ok=True)
+    for i, k in enumerate(keys):
+        found, value = (False, None) if cache is None else _read_cache(cache / f"{k}.json")
+        if found:
+            results[i] = value
+        else:
+            same.setdefault(k, []).append(i)
+    return results, same
 
 
 def _run_dask(func, params, todo, scheduler, finish) -> None:

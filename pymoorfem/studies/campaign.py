@@ -28,6 +28,19 @@ the same whichever executor ran them (the tests compare a local pool and a Dask 
 
 A run that raises (no convergence, a bad motion file) is recorded with its error, is not cached, and
 does not stop the others.
+
+Scale
+-----
+Measured on the 2-core development machine while other jobs shared it (load average 2.3–4.8): OC4
+(3 lines × 20 quadratic elements) in a one-hour irregular sea state (surge and heave, Hs 2–6 m, Tp 8–12 s)
+at dt = 0.05 s, 72 000 steps, takes 31–42 s on one worker (0.42–0.56 ms per step), measured on the whole
+hour; 600 s runs, times 6, give the same within 5 %, so the cost is linear in the steps. About 1 s of it
+is reading and hashing the 5 MB motion file; a fresh worker first spends about 2–3 s loading numba's cached
+kernels. That is about 100 runs per hour per worker (at dt = 0.1 s: 19–21 s a run, about 180 per hour).
+Two workers on this machine did 4 one-hour runs in 205 s (each 79–114 s, the cores being shared): 70 runs
+per hour. The runs are independent and send back a few kB each, so a 1000-case campaign of one-hour sea
+states takes about 1000 × 36 s / N ≈ 10 h / N on N free cores: 5 h on 2, 40 min on 16, 10 min on 64
+(planning in the parent adds about 10 ms per distinct 5 MB motion file for hashing).
 """
 from __future__ import annotations
 

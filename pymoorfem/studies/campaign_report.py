@@ -128,17 +128,17 @@ def _plot(path: Path, rows: list[dict], governing: list[dict]) -> Path | None:
             pts = [(r["line"], r[column] / 1e3) for r, d in zip(ok, damaged) if d is flag]
             if pts:
                 ax.scatter(*zip(*pts), marker=marker, s=18, color="0.55", label=text)
-        for g in governing:
-            if g["criterion"] == column:
-                ax.scatter([g["line"]], [g["value"] / 1e3], marker="*", s=140, color="tab:red", zorder=3)
-                ax.annotate(g["name"], (g["line"], g["value"] / 1e3), textcoords="offset points", xytext=(6, 4),
-                            fontsize=8, color="tab:red")
+        for n, g in enumerate(x for x in governing if x["criterion"] == column):
+            ax.scatter([g["line"]], [g["value"] / 1e3], marker="*", s=140, color="tab:red", zorder=3,
+                       label="governing" if n == 0 else None)
+            ax.annotate(g["name"], (g["line"], g["value"] / 1e3), textcoords="offset points", xytext=(6, 4),
+                        fontsize=8, color="tab:red")
         ax.set_xlabel("line")
         ax.set_ylabel(label)
         ax.set_xticks(sorted({r["line"] for r in ok}))
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8, loc="best")
-    fig.suptitle("governing cases per line (red stars)")
+    fig.suptitle("every run per line, the governing one named")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

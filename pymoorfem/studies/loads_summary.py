@@ -25,6 +25,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 import numpy as np
+import rainflow
 
 from ..errors import ParameterError
 
@@ -64,7 +65,6 @@ class TensionSummary:
 def rainflow_cycles(series) -> tuple[np.ndarray, np.ndarray]:
     """The rainflow-counted ranges S_i and counts n_i (1 or ½) of a history (ASTM E1049-85), in the order
     the ``rainflow`` package extracts them."""
-    import rainflow
     cycles = list(rainflow.extract_cycles(np.asarray(series, dtype=float)))
     ranges = np.array([c[0] for c in cycles], dtype=float)
     counts = np.array([c[2] for c in cycles], dtype=float)
