@@ -211,8 +211,13 @@ def cmd_compare(args):
 
 def cmd_campaign(args):
     from .studies.campaign import run_campaign
-    res = run_campaign(args.cases, args.out, workers=args.workers, scheduler=args.scheduler,
-                       sn_slope=args.sn_slope, n_eq=args.n_eq, progress=not args.no_progress)
+    try:
+        res = run_campaign(args.cases, args.out, workers=args.workers, scheduler=args.scheduler,
+                           sn_slope=args.sn_slope, n_eq=args.n_eq, progress=not args.no_progress)
+    except KeyboardInterrupt:
+        print("\npymoorfem: campaign interrupted; the runs that finished are cached: the same command resumes it",
+              file=sys.stderr)
+        raise SystemExit(130) from None
     print(f"{res.n_runs} runs, {res.n_failed} failed")
     for what, path in (("summary", res.summary), ("governing cases", res.governing), ("runs", res.runs),
                        ("plot", res.plot)):
@@ -359,7 +364,8 @@ def _add_campaign_command(sub) -> None:
                                     "per line the governing cases.")
     cg.add_argument("cases", metavar="CASES.csv", help="the load-case table")
     cg.add_argument("--out", metavar="DIR", help="output folder (default: <CASES>_campaign beside the table)")
-    cg.add_argument("--workers", type=int, metavar="N", help="processes of the local pool (default: all cores)")
+    cg.add_argument("--workers", type=int, metavar="N",
+                    help="processes of the local pool (default: all cores; not used with --scheduler)")
     cg.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask scheduler instead")
     cg.add_argument("--sn-slope", type=float, default=3.0, metavar="M",
                     help="S-N slope m of the DEL for rows without sn_slope (default 3)")

@@ -25,6 +25,9 @@ once (cache or not).
 Failures
 --------
 With ``on_error="raise"`` (the default) the first run that raises stops the batch with its exception.
+Then, as after an interruption (Ctrl-C), the local pool's processes are ended at once; the runs that
+finished are in the cache.
+
 With ``on_error="record"`` a run that raises gives a :class:`RunFailure` in its place (the exception's
 type and message), is logged, is *not* cached (a resumed batch tries it again) and the other runs go
 on.
@@ -35,6 +38,7 @@ import concurrent.futures as cf
 import hashlib
 import json
 import logging
+import multiprocessing
 import os
 import sys
 import time
@@ -213,10 +217,7 @@ def run_batch(func: Callable, param_list: Iterable[dict], *, executor: str = "pr
             finish(i, lambda i=i: _call(func, params[i]))
     elif executor == "process":
         workers = max_workers or os.cpu_count() or 1
-        with cf.ProcessPoolExecutor(max_workers=min(workers, len(todo))) as pool:
-            futures = {pool.submit(_call, func, params[i]): i for i in todo}
-            for fut in cf.as_completed(futures):
-                finish(futures[fut], fut.result)
+        _run_pool(func, params, todo, min(workers, len(todo)), finish)
     else:
         _run_dask(func, params, todo, scheduler, finish)
     return results
@@ -237,6 +238,24 @@ def _from_cache(keys: list[str], cache_dir) -> tuple[list, dict[str, list[int]]]
         else:
             same.setdefault(k, []).append(i)
     return results, same
+
+
+def _run_pool(func, params, todo, workers, finish) -> None:
+    """The runs ``todo`` on a local process pool. When the batch stops early (Ctrl-C, or a failure with
+    ``on_error="raise"``) the queued runs are cancelled and the pool's processes ended, so that the
+    command stops at once (the runs cut short are done again on resume)."""
+    before = set(multiprocessing.active_children())
+    with cf.ProcessPoolExecutor(max_workers=workers) as pool:
+        futures = {pool.submit(_call, func, params[i]): i for i in todo}
+        started = [p for p in multiprocessing.active_children() if p not in before]
+        try:
+            for fut in cf.as_completed(futures):
+                finish(futures[fut], fut.result)
+        except BaseException:
+            pool.shutdown(wait=False, cancel_futures=True)
+            for process in started:
+                process.terminate()
+            raise
 
 
 def _run_dask(func, params, todo, scheduler, finish) -> None:

@@ -201,8 +201,8 @@ def _case(row: _Row, columns) -> Case:
     transient = row.number("transient", 0.0)
     if transient >= tmax:
         raise row.error("transient", f"transient = {transient} s leaves nothing of tmax = {tmax} s")
-    return Case(row.path, row.line, row.text("name") or f"row{row.line}", row.file("input"), motion, angles, harmonic, ramp,
-                tmax, dt, transient, _remove_line(row), row.number("sn_slope", None, positive=True),
+    return Case(row.path, row.line, row.text("name") or f"row{row.line}", row.file("input"), motion, angles, harmonic,
+                ramp, tmax, dt, transient, _remove_line(row), row.number("sn_slope", None, positive=True),
                 row.number("n_eq", None, positive=True), _options(row, columns),
                 tuple((name, row.text(name)) for name, _ in columns))
 

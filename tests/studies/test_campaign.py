@@ -2,7 +2,12 @@
 through the local process pool (interrupted, then resumed) and through a Dask cluster of worker processes, with
 byte-identical tables; the loads checked against the single-run driver and numpy."""
 import csv
+import os
 import shutil
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -166,3 +171,29 @@ def test_campaign_command(tmp_path, capsys):
     with pytest.raises(SystemExit):
         main(["campaign", "--help"])
     assert "runs per hour" in capsys.readouterr().out
+
+
+def test_a_campaign_interrupted_with_ctrl_c_resumes(tmp_path):
+    """SIGINT to the command's process group (what Ctrl-C does) once the first run is cached: the command stops
+    without starting the queued runs, and the same campaign run again computes only what is missing."""
+    shutil.copy(OC4, tmp_path / "oc4.dat")
+    table = tmp_path / "cases.csv"
+    table.write_text("name,input,harmonic,tmax,dt\n" + "".join(
+        f"a{k},oc4.dat,point4_x:{1 + 0.5 * k}:10 point5_x:1:10,100,0.1\n" for k in range(6)))
+    cache = tmp_path / "out" / "cache"
+    proc = subprocess.Popen([sys.executable, "-m", "pymoorfem.cli", "campaign", str(table), "--out",
+                             str(tmp_path / "out"), "--workers", "2", "--no-progress"], start_new_session=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 300
+    while not (cache.is_dir() and any(p.suffix == ".json" for p in cache.iterdir())):
+        assert proc.poll() is None and time.monotonic() < deadline
+        time.sleep(0.02)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130 and b"interrupted" in err
+    done = {p.name: p.stat().st_mtime_ns for p in cache.iterdir() if p.suffix == ".json"}
+    assert 1 <= len(done) < 6
+    result = run_campaign(table, tmp_path / "out", workers=2, progress=False)
+    assert result.n_failed == 0 and len(_read(result.summary)) == 6 * 3
+    assert all((cache / name).stat().st_mtime_ns == mtime for name, mtime in done.items())
+    assert len(list(cache.glob("*.json"))) == 6
