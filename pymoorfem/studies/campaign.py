@@ -126,16 +126,35 @@ def _checked(case: Case, column: str, action):
         raise InputError(str(exc) if exc.path else exc.message, case.table, case.line, column) from None
 
 
+def _check_supported(case: Case, model: Model) -> None:
+    """What the model does not support, as the error of the option column that asked for it, or of the
+    input file."""
+    try:
+        check_supported(model)
+    except InputError as exc:
+        column = next((col for col, spec, _, _ in case.options if spec.name == exc.field), None)
+        if column is None:
+            raise InputError(str(exc), case.table, case.line, "input") from None
+        raise InputError(exc.message, case.table, case.line, column) from None
+
+
+def _option_text(value) -> str:
+    """One text per option value (``1e6`` and ``1000000`` give the same key), read back to the same value."""
+    if isinstance(value, float):
+        return repr(value)
+    return str(getattr(value, "value", value))
+
+
 def _plan(case: Case, model: Model, sn_slope: float, n_eq: float | None) -> PlannedRun:
     intact = model
     for column, spec, value, _ in case.options:
         intact = _checked(case, column, lambda m=intact, s=spec, v=value: with_options(m, [(s.name, v)]))
     removal = _checked(case, "remove_line", lambda: without_lines(intact, case.remove_line))
-    _checked(case, "input", lambda: check_supported(removal.model))
+    _check_supported(case, removal.model)
     _checked(case, "harmonic", lambda: PrescribedMotion(intact, case.harmonic))
     params = {
         "input": str(case.input),
-        "options": [[spec.name, text] for _, spec, _, text in case.options],
+        "options": [[spec.name, _option_text(value)] for _, spec, value, _ in case.options],
         "remove_line": list(case.remove_line),
         "motion_file": None if case.motion is None else str(case.motion),
         "motion": {"angles": case.angles, "harmonic": [h.spec for h in case.harmonic], "ramp": case.ramp},

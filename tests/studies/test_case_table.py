@@ -85,6 +85,14 @@ def test_rows_are_checked_against_their_input_file_before_running(folder, row, c
     assert (err.value.path, err.value.line, err.value.field) == (str(path.resolve()), 2, column)
 
 
+def test_an_option_the_model_does_not_support_is_the_error_of_its_column(folder):
+    path = folder / "cases.csv"
+    path.write_text("name,input,harmonic,tmax,dt,wavekin\na,oc4.dat,point4_x:2:10,30,0.1,1\n")
+    with pytest.raises(InputError, match="unsupported feature: wave kinematics") as err:
+        plan_runs(path)
+    assert (err.value.line, err.value.field) == (2, "wavekin") and "oc4.dat" not in str(err.value)
+
+
 def test_an_unreadable_input_file_is_an_error_of_its_row(folder):
     (folder / "bad.dat").write_text(OC4.read_text().replace("835.35", "835,35x"))
     path = _table(folder, "a,bad.dat,point4_x:2:10,30,0.1,,,")
@@ -95,9 +103,11 @@ def test_an_unreadable_input_file_is_an_error_of_its_row(folder):
 
 def test_the_cache_key_follows_the_contents_not_the_names(folder):
     from pymoorfem.studies.campaign import case_key
-    path = _table(folder, GOOD, "b,oc4.dat,point4_x:2:10 point5_x:1:12,30,0.1,,,", "c,oc4.dat,point4_x:2:10,30,0.1,,,")
-    a, b, c = plan_runs(path)
+    path = _table(folder, GOOD, "b,oc4.dat,point4_x:2:10 point5_x:1:12,30.0,0.1,,,", "c,oc4.dat,point4_x:2:10,30,0.1,,,",
+                  "d,oc4.dat,point4_x:2:10,30,0.1,,1e6,SVK", "e,oc4.dat,point4_x:2:10,30,0.1,,1000000.0,svk")
+    a, b, c, d, e = plan_runs(path)
     assert case_key(a.params) == case_key(b.params) != case_key(c.params)
+    assert case_key(d.params) == case_key(e.params) != case_key(c.params)
     shutil.copy(folder / "oc4.dat", folder / "copy.dat")
     moved = _table(folder, GOOD.replace("oc4.dat", "copy.dat"))
     assert case_key(plan_runs(moved)[0].params) == case_key(a.params)
