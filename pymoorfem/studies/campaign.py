@@ -15,6 +15,11 @@ line: the magnitude of the force of the line on its end point, |F_B| at end B (t
 ``FairTen``) and |F_A| at end A (the anchor, ``AnchTen``) [N]. Only the summary of each history
 (:mod:`pymoorfem.studies.loads_summary`) leaves the worker.
 
+With the motion prescribed, the lines do not feel each other: a damaged case changes the loads of the
+remaining lines only through its motion, so its row should name the damaged platform's motion (its drift
+and response without the line), as the tests' damaged sea states do. A motion file is checked when its
+run reads it (a bad row of it fails that run, naming the file and line); the table's check only hashes it.
+
 Cache and reproducibility
 -------------------------
 Every finished run is stored in ``OUT/cache/<key>.json`` as soon as it ends, ``key`` the SHA-256 of
