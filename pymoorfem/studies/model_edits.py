@@ -27,7 +27,6 @@ driving the intact system's coupled DOFs, which of them the damaged system still
 from __future__ import annotations
 
 import dataclasses
-import types
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable
@@ -37,8 +36,8 @@ import numpy as np
 from ..errors import InputError
 from ..io.curves import current_profile
 from ..io.model import AttachmentKind, Model, OutputObject, PointKind
-from ..io.options import OptionValue, lookup
-from ..system.build import with_option
+from ..io.options import lookup
+from ..system.build import replace_given_option, with_option
 from ..system.dofmap import CoupledKind, CoupledLayout
 
 __all__ = ["with_moordyn_option", "with_options", "LineRemoval", "without_lines", "referenced_files"]
@@ -57,13 +56,11 @@ def with_moordyn_option(model: Model, name: str, value, text: str | None = None)
     spec = lookup(name)
     if spec is None or spec.name.startswith("pmf_"):
         raise KeyError(f"{name!r} is not a MoorDyn option")
-    given = dict(model.options.given)
-    given[spec.name] = OptionValue(spec, value, str(value) if text is None else text, spec.name, 0)
-    options = dataclasses.replace(model.options, given=types.MappingProxyType(given))
-    profile = model.current_profile
+    model = replace_given_option(model, spec, value, text)
     if spec.name == "Currents":
-        profile = current_profile(options, Path(model.path).parent, model.path)
-    return dataclasses.replace(model, options=options, current_profile=profile)
+        model = dataclasses.replace(model, current_profile=current_profile(model.options, Path(model.path).parent,
+                                                                           model.path))
+    return model
 
 
 def with_options(model: Model, settings: Iterable[tuple[str, object]]) -> Model:

@@ -30,7 +30,8 @@ from ..physics.rigid import attached_point_kinematics
 from ..physics.section import LineSection
 from .support import unsupported_features
 
-__all__ = ["SystemBody", "SystemPoint", "SystemLine", "Objects", "build", "check_supported", "with_option"]
+__all__ = ["SystemBody", "SystemPoint", "SystemLine", "Objects", "build", "check_supported", "with_option",
+           "replace_given_option"]
 
 log = logging.getLogger(__name__)
 
@@ -140,8 +141,14 @@ def with_option(model: Model, name: str, value) -> Model:
     problem = spec.check(value) if getattr(spec, "check", None) is not None else None
     if problem:
         raise ParameterError(name, value, problem)
+    return replace_given_option(model, spec, value)
+
+
+def replace_given_option(model: Model, spec, value, text: str | None = None) -> Model:
+    """``model`` with option ``spec`` given as ``value`` (already converted and checked; ``text`` is how it is
+    written, default ``str(value)``), as if its file said so."""
     given = dict(model.options.given)
-    given[spec.name] = OptionValue(spec, value, str(value), spec.name, 0)
+    given[spec.name] = OptionValue(spec, value, str(value) if text is None else text, spec.name, 0)
     options = dataclasses.replace(model.options, given=types.MappingProxyType(given))
     return dataclasses.replace(model, options=options)
 
