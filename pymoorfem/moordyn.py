@@ -10,7 +10,9 @@ return tuples; ``Step`` returns the NCoupledDOF forces (the caller keeps its own
 ``.code``); ``Init`` returns 0 or an error code; a wrong number of coupled values raises ValueError.
 
 Extensions (used by the C ABI and the FMU, harmless for scripts): ``GetTime`` (the system's own clock),
-``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.system.System`).
+``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.system.System`), and the
+coupled stiffness, damping and mass ``GetCoupledStiffness``, ``GetCoupledDamping``, ``GetCoupledMass``
+(:mod:`pymoorfem.facade.linear`).
 
 The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``,
 ``…M``, ``…Force``) apply MoorDyn's lump definitions to the finite-element vertices that are its nodes
@@ -18,7 +20,7 @@ The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…Sea
 waves).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
 acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped masses.
 
-What the finite-strain model does not support (rods, waves, seafloor files, VTK output, line breaking,
+What the finite-strain model does not support (rods, waves, seafloor files, line breaking,
 bending stiffness …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
 """
 from __future__ import annotations
@@ -51,6 +53,8 @@ from .facade.objects import (  # Body.h, Point.h, Line.h
     SetLinePressBend, SetLinePressInt, GetLineNodePos, GetLineNodeVel, GetLineNodeTen, GetLineNodeForce,
     GetLineNodeWeight, GetLineNodeDrag, GetLineNodeSeabedForce, GetLineNodeBendStiff,
     GetLineNodeFroudeKrilov, GetLineNodeM, GetLineNodeCurv, GetLineFairTen, GetLineMaxTen, SaveLineVTK)
+from .facade.vtk import SaveVTK  # MoorDyn2.h's VTK output
+from .facade.linear import GetCoupledDamping, GetCoupledMass, GetCoupledStiffness  # pymoorfem extensions
 
 __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the module docstring)
     "BODY_TYPE_COUPLED", "BODY_TYPE_COUPLED_PINNED", "BODY_TYPE_FIXED", "BODY_TYPE_FREE", "BreakLine",
@@ -60,7 +64,7 @@ __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the 
     "ERRCODE_SUCCESS", "ERRCODE_UNHANDLED_ERROR", "ExternalWaveKinGetCoordinates", "ExternalWaveKinGetN",
     "ExternalWaveKinInit", "ExternalWaveKinSet", "Generator", "GetAverageDepth", "GetBody", "GetBodyAngVel",
     "GetBodyAngle", "GetBodyForce", "GetBodyID", "GetBodyM", "GetBodyPos", "GetBodyState", "GetBodyType",
-    "GetBodyVel", "GetCFL", "GetDepthAt", "GetDt", "GetFASTtens", "GetLine", "GetLineConstantEA",
+    "GetBodyVel", "GetCFL", "GetCoupledDamping", "GetCoupledMass", "GetCoupledStiffness", "GetDepthAt", "GetDt", "GetFASTtens", "GetLine", "GetLineConstantEA",
     "GetLineFairTen", "GetLineID", "GetLineMaxTen", "GetLineN", "GetLineNodeBendStiff", "GetLineNodeCurv",
     "GetLineNodeDrag", "GetLineNodeForce", "GetLineNodeFroudeKrilov", "GetLineNodeM", "GetLineNodePos",
     "GetLineNodeSeabedForce", "GetLineNodeTen", "GetLineNodeVel", "GetLineNodeWeight", "GetLineNumberNodes",
@@ -185,7 +189,6 @@ GetWaveKinCoordinates = _non_implemented("GetWaveKinCoordinates")
 ExternalWaveKinSet = _non_implemented("ExternalWaveKinSet")
 SetWaveKin = _non_implemented("SetWaveKin")
 BreakLine = _non_implemented("BreakLine")
-SaveVTK = _non_implemented("SaveVTK")
 GetWavesKin = _non_implemented("GetWavesKin")
 GetDepthAt = _non_implemented("GetDepthAt")
 GetAverageDepth = _non_implemented("GetAverageDepth")

@@ -95,14 +95,14 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     system, -6 for bad indices.  ``getWaveKinCoordinates``/``setWaveKin`` log and do nothing
     without a system.  ``AllOutput`` is a no-op (message once), ``SetDisableConsole`` is a no-op.
 11. Not supported by the model, hence ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL, unless the backend
-    provides the function: rods, waves, seafloor, external wave kinematics, VTK output,
+    provides the function: rods, waves, seafloor, external wave kinematics,
     BreakLine, CFL, pressure bending/internal pressure, ... (decided by the backend: a missing
     function or ``NotImplementedError``/``UnsupportedFeatureError``).  With the default backend
     ``pymoorfem.moordyn`` (checked by ``tests/abi/capi/test_ctypes_real.py``), -7 with an
     "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``,
-    ``BreakLine``, ``SaveVTK``, ``GetCFL``, ``SetCFL``, ``SetTimeScheme`` (generalised-alpha only),
+    ``BreakLine``, ``GetCFL``, ``SetCFL``, ``SetTimeScheme`` (generalised-alpha only),
     ``SetLineUnstretchedLength(Vel)``, ``SetLineConstantEA``, ``SetLinePressBend``,
-    ``SetLinePressInt``, ``Save{Line,Point,Body}VTK``, ``GetBodyM``; NULL: ``GetWaves``,
+    ``SetLinePressInt``, ``GetBodyM``; NULL: ``GetWaves``,
     ``GetSeafloor``, ``GetRod`` (no rods: count 0), hence -6 from every ``Waves.h``,
     ``Seafloor.h`` and ``Rod.h`` getter (NULL handle).  ``externalWaveKinInit()`` returns 0.
     Constant answers: ``IsLinePressBend`` false, ``GetLineNodeCurv`` 0, ``GetNumberRods`` 0.  A

@@ -7,6 +7,7 @@ import numpy as np
 
 from ..physics.materials import MaterialLaw
 from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _fail, _Line, _Point, _Body, _non_implemented)
+from .vtk import SaveBodyVTK, SaveLineVTK, SavePointVTK  # noqa: F401  (Body.h, Point.h, Line.h)
 
 # ---------------------------------------------------------------------- Body.h
 def _b(instance) -> _Body:
@@ -49,7 +50,6 @@ def GetBodyForce(instance):
 
 
 GetBodyM = _non_implemented("GetBodyM")
-SaveBodyVTK = _non_implemented("SaveBodyVTK")
 UseBodyVTK = _non_implemented("UseBodyVTK")
 GetRodID = GetRodType = GetRodForce = GetRodM = GetRodN = GetRodNumberNodes = _non_implemented("rods")
 GetRodNodePos = GetRodNodeVel = SaveRodVTK = _non_implemented("rods")
@@ -102,8 +102,6 @@ def GetPointAttached(instance, i):
     li, end = att[int(i)]
     return p.inst.lines[li], end
 
-
-SavePointVTK = _non_implemented("SavePointVTK")
 
 
 # ---------------------------------------------------------------------- Line.h
@@ -231,7 +229,5 @@ def GetLineMaxTen(instance):
     l = _l(instance)
     return float(np.max(np.linalg.norm(l.sys.line_node_tensions(l.index)[:-1], axis=1)))
 
-
-SaveLineVTK = _non_implemented("SaveLineVTK")
 
 

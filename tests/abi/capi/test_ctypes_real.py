@@ -18,10 +18,12 @@ INVALID, NON_IMPLEMENTED, NAN, UNHANDLED = -6, -7, -4, -255
 #: What the finite-strain model does not support: every one returns -7 (handle getters NULL).
 NON_IMPLEMENTED_CODES = (
     "ExternalWaveKinInit", "ExternalWaveKinGetN", "ExternalWaveKinGetCoordinates", "ExternalWaveKinSet",
-    "BreakLine", "SaveVTK", "GetCFL", "SetCFL", "SetTimeScheme",
+    "BreakLine", "GetCFL", "SetCFL", "SetTimeScheme",
     "SetLineUnstretchedLength", "SetLineUnstretchedLengthVel", "SetLineConstantEA", "SetLinePressBend",
-    "SetLinePressInt", "SaveLineVTK", "SavePointVTK",
+    "SetLinePressInt",
 )
+#: MoorDyn's VTK writers (pymoorfem.facade.vtk): 0, and the files are written in the host's folder
+VTK_WRITERS = ("SaveVTK", "SaveLineVTK", "SavePointVTK")
 NULL_HANDLES = ("GetWaves", "GetSeafloor", "GetRod")
 
 
@@ -118,7 +120,9 @@ def test_serialize_round_trip(real):
 def test_non_implemented_with_the_real_backend(real):
     r, err = real
     ni = r["non_implemented"]
-    assert set(ni) == set(NON_IMPLEMENTED_CODES) | set(NULL_HANDLES)
+    assert set(ni) == set(NON_IMPLEMENTED_CODES) | set(NULL_HANDLES) | set(VTK_WRITERS)
+    for name in VTK_WRITERS:
+        assert ni[name] == 0, name
     for name in NON_IMPLEMENTED_CODES:
         assert ni[name] == NON_IMPLEMENTED, name
         assert f"Error (-7) in MoorDyn_{name}" in err, name
