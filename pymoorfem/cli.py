@@ -7,6 +7,8 @@
     pymoorfem reproduce NAME [--out DIR] [--json] [--quick]   regenerate a table or figure of the paper
     pymoorfem bench catenary|scaling|oc4|capi|fmu [--json]     speed beside accuracy, against the real MoorDyn
     pymoorfem check INPUT                                      what a MoorDyn file holds, and what is supported
+    pymoorfem linearize INPUT [--json] [--at x1,x2,...] [--modes N]
+                                                               the exact coupled stiffness at equilibrium
     pymoorfem build-capi --out DIR                             build libmoordyn.so.2 and its headers
     pymoorfem build-fmu INPUT -o NAME.fmu [--fmi 2|3]          an FMI co-simulation FMU of a MoorDyn file
 
@@ -207,6 +209,28 @@ def cmd_compare(args):
         print(f"plot: {res['plot']}")
 
 
+def cmd_linearize(args):
+    from .studies.linearization import format_matrix, linearize_file
+    platform = None
+    if args.platform is not None:
+        platform = [float(v) for v in args.platform.split(",")]
+    res = linearize_file(args.input, at=args.at, platform=platform, dynamic=args.dynamic, modes=args.modes,
+                         state_space_file=args.state_space)
+    if args.json:
+        _print(res, True)
+        return
+    dofs = res["dofs"]
+    print(f"{args.input}: linearised at x = [{', '.join(f'{v:.6g}' for v in res['x'])}]")
+    print(format_matrix("K = -df/dx", dofs, res["K"], "N/m, N/rad, N m/m, N m/rad"))
+    if args.dynamic:
+        print(format_matrix("C = -df/dxdot", dofs, res["C"], "N s/m, N s/rad, ..."))
+        print(format_matrix("M = -df/dxddot", dofs, res["M"], "kg, kg m, kg m^2"))
+    if "modes_hz" in res:
+        print("natural frequencies, coupled DOFs held [Hz]: " + ", ".join(f"{f:.6g}" for f in res["modes_hz"]))
+    if "state_space" in res:
+        print(f"state-space model written to {res['state_space']['file']}")
+
+
 def cmd_build_fmu(args):
     from .abi.fmu_build import build_fmu
     path = build_fmu(args.input, args.output, fmi_version=args.fmi)
@@ -298,6 +322,26 @@ def _add_run_commands(sub) -> None:
     cp.add_argument("--json", action="store_true", help="print one JSON object")
     cp.add_argument("--progress", action="store_true", help="show progress bars")
     cp.set_defaults(func=cmd_compare)
+
+    ln = sub.add_parser("linearize", help="the exact coupled stiffness (and damping, mass, modes) at equilibrium",
+                        description="Solve the static equilibrium of a MoorDyn input file and print the exact "
+                                    "coupled stiffness K = -df/dx of the coupled forces with respect to the "
+                                    "coupled DOFs (MoorDyn's coupled order), every internal unknown condensed "
+                                    "from the consistent tangent.")
+    ln.add_argument("input", help="MoorDyn input file")
+    ln.add_argument("--json", action="store_true",
+                    help='print {"dofs": [...], "x": [...], "K": [[...]]} (and the extra keys asked for)')
+    ln.add_argument("--at", metavar="x1,x2,...", help="linearise about this coupled state [m, rad] "
+                                                      "(default: where the file places the coupled objects)")
+    ln.add_argument("--platform", nargs="?", const="0,0,0", metavar="X,Y,Z",
+                    help="take the coupled points as points of one rigid platform and give its 6x6 matrix "
+                         "about this reference point (default 0,0,0)")
+    ln.add_argument("--dynamic", action="store_true", help="also C = -df/dxdot and M = -df/dxddot")
+    ln.add_argument("--modes", type=int, default=0, metavar="N",
+                    help="also the N lowest natural frequencies with the coupled DOFs held")
+    ln.add_argument("--state-space", metavar="FILE.npz",
+                    help="write the state-space model (A, B, C, D) from the coupled motions to the forces")
+    ln.set_defaults(func=cmd_linearize)
 
     c = sub.add_parser("check", help="what a MoorDyn input file holds, and what of it is supported")
     c.add_argument("input", help="MoorDyn input file")

@@ -17,10 +17,15 @@ S_K δq_P, S_K = K_PP + K_PF Φ (the Schur complement), so
 
 where G_geo holds the rotation's geometric terms of the moment rows, ∂arm/∂θ_j × F_p (and the terms of
 the attached points' inertia and of the rates of a moving body, zero at rest). The damping and mass are
-condensed with the same static modes on both sides, S_C = [I Ψ] C [I; Φ], Ψ = −K_PF K_FF⁻¹ (Guyan
-1965): S_C is exactly the first-order term in s of the condensed dynamic stiffness S(K + sC + s²M)
-(:func:`dynamic_stiffness` gives that exactly at any frequency), S_M its second-order term when the
-lines are undamped. Units: K_c in N/m, N/rad, N·m/m, N·m/rad; C_c in N·s/m …; M_c in kg, kg·m, kg·m².
+condensed with the same static modes on both sides (Guyan 1965), Ψ = −K_PF K_FF⁻¹: the held ends
+move with their own rates (J_v = ∂q̇_P/∂ẋ: ω × arm for a body, MoorDyn's convention) and the free
+unknowns follow the rates of the held ends' positions statically (Φ J_q ẋ), so
+
+    C_c = Hᵀ [(C_PP + Ψ C_FP) J_v + (C_PF + Ψ C_FF) Φ J_q],
+
+which is exactly the first-order term in iω of the condensed dynamic stiffness Z(ω) (:func:`dynamic_stiffness`
+gives Z exactly at any frequency); M_c likewise with M (its second-order term when the lines are
+undamped). Units: K_c in N/m, N/rad, N·m/m, N·m/rad; C_c in N·s/m …; M_c in kg, kg·m, kg·m².
 
 Platform mode (``platform_reference``): the coupled points are taken as points of one rigid platform
 whose reference point is at ``platform_reference`` (MoorDyn-F's platform reference point, the origin in
@@ -193,13 +198,18 @@ class Condensation:
         return self.lu.solve(np.asarray(rhs, dtype=float), trans=trans)
 
     def schur(self) -> dict[str, np.ndarray]:
-        """S_K, S_C, S_M on the prescribed unknowns (|P| × |P|): [I Ψ] A [I; Φ] for A = K, C, M."""
+        """The condensed matrices on the prescribed unknowns (|P| × |P|): ``"K"`` = S_K = K_PP + K_PF Φ, and
+        for A = C, M the part ``"A_ends"`` = A_PP + Ψ A_FP that acts on the held ends' own rates and the
+        part ``"A_inside"`` = (A_PF + Ψ A_FF) Φ that acts on the rates of the held ends' positions, which
+        the free unknowns follow statically (at zero angles they are the same rates)."""
         K_FF, K_FP, K_PF, K_PP = self.blocks["K"]
         Phi = -self._solve(K_FP)
         Psi = -self._solve(K_PF.T, trans="T").T
-        out = {}
-        for name, (A_FF, A_FP, A_PF, A_PP) in self.blocks.items():
-            out[name] = A_PP + A_PF @ Phi + Psi @ A_FP + Psi @ (A_FF @ Phi)
+        out = {"K": K_PP + K_PF @ Phi}
+        for name in ("C", "M"):
+            A_FF, A_FP, A_PF, A_PP = self.blocks[name]
+            out[f"{name}_ends"] = A_PP + Psi @ A_FP
+            out[f"{name}_inside"] = (A_PF + (A_FF.T @ Psi.T).T) @ Phi
         return out
 
     def point_forces(self, mover: _Mover) -> np.ndarray:
@@ -235,9 +245,10 @@ class Condensation:
     def matrices(self) -> CoupledMatrices:
         S = self.schur()
         H, J = self.H_T, self.J
-        K = H @ (S["K"] @ J["q_x"] + S["C"] @ J["v_x"] + S["M"] @ J["a_x"]) + self.geometric()
-        C = H @ (S["C"] @ J["v_xd"] + S["M"] @ J["a_xd"]) + self.inertia("a_xd")
-        M = H @ (S["M"] @ J["a_xdd"]) + self.inertia("a_xdd")
+        K = H @ (S["K"] @ J["q_x"] + S["C_ends"] @ J["v_x"] + S["M_ends"] @ J["a_x"]) + self.geometric()
+        C = (H @ (S["C_ends"] @ J["v_xd"] + S["C_inside"] @ J["q_x"] + S["M_ends"] @ J["a_xd"])
+             + self.inertia("a_xd"))
+        M = H @ (S["M_ends"] @ J["a_xdd"] + S["M_inside"] @ J["q_x"]) + self.inertia("a_xdd")
         return CoupledMatrices(list(self.dofs), self.x.copy(), self.forces(), K, C, M)
 
     def dynamic_stiffness(self, omega: float) -> np.ndarray:
