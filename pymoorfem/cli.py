@@ -129,8 +129,10 @@ def _motion_args(p):
                         "metres or degrees, seconds); repeatable")
     g.add_argument("--ramp", type=float, default=5.0, metavar="CYCLES",
                    help="ramp the harmonic amplitudes in over this many periods (default 5)")
-    p.add_argument("--tmax", type=float, default=60.0, metavar="T", help="simulated time [s] (default 60)")
-    p.add_argument("--dt", type=float, default=0.01, metavar="DT", help="coupling time step [s] (default 0.01)")
+    p.add_argument("--tmax", type=float, default=None, metavar="T",
+                   help="simulated time [s] (default 60, or a driver file's TMax)")
+    p.add_argument("--dt", type=float, default=None, metavar="DT",
+                   help="coupling time step [s] (default 0.01, or a driver file's dtC)")
 
 
 def _motion_inputs(args):
@@ -140,10 +142,33 @@ def _motion_inputs(args):
     return [parse_harmonic(h, ramp_cycles=args.ramp) for h in args.harmonic], series
 
 
+def _run_views(args, base: str, n_steps: int):
+    """The observers a run was asked for (VTK frames, the plot's recorder)."""
+    from .studies.run_views import ShapeRecorder, VtkFrames
+    frames = VtkFrames(args.vtk, base, args.vtk_every) if args.vtk else None
+    shapes = ShapeRecorder(max(1, n_steps // 200)) if args.plot is not None else None
+    return frames, shapes
+
+
+def _finish_views(args, frames, shapes, default_plot, summary):
+    if frames is not None:
+        summary["vtk"] = {"frames": len(frames.frames), "collection": str(frames.close())}
+    if shapes is not None:
+        target = args.plot or default_plot
+        made = shapes.plot(target, title=str(args.input))
+        summary["plot"] = str(made) if made else None
+
+
 def cmd_run(args):
+    from .studies.driver import Progress
+    from .studies.driver_run import is_driver_file
+    if is_driver_file(args.input):
+        return _run_driver_file(args)
     from . import moordyn as md
-    from .studies.driver import PrescribedMotion, Progress, run_driver
+    from .studies.driver import PrescribedMotion, run_driver
     from .io.moordyn_input import read
+    args.tmax = 60.0 if args.tmax is None else args.tmax
+    args.dt = 0.01 if args.dt is None else args.dt
     path = args.input
     if args.outdir:
         import shutil
@@ -157,10 +182,12 @@ def cmd_run(args):
         path = str(dest / src.name)
     motion = PrescribedMotion(read(path), *_motion_inputs(args))
     n = int(round(args.tmax / args.dt))
-    res = run_driver(md, path, motion, args.tmax, args.dt,
-                     progress=Progress(n, "pymoorfem", force=args.progress))
     from .io.outputs import output_base
     folder, base = output_base(path)
+    frames, shapes = _run_views(args, base, n)
+    res = run_driver(md, path, motion, args.tmax, args.dt,
+                     progress=Progress(n, "pymoorfem", force=args.progress),
+                     observers=[v for v in (frames, shapes) if v is not None])
     summary = {"input": str(path), "steps": n, "dt": args.dt, "tmax": args.tmax,
                "static_s": res.init_s, "wall_s": res.wall_s, "ms_per_step": 1e3 * res.wall_s / max(n, 1),
                "outputs": str(folder / f"{base}.out"),
@@ -170,12 +197,32 @@ def cmd_run(args):
                           "anchor_N": {"static": float(res.anchor[0, i]), "min": float(res.anchor[:, i].min()),
                                        "max": float(res.anchor[:, i].max())}}
                          for i in range(res.fairlead.shape[1])]}
+    _finish_views(args, frames, shapes, folder / f"{base}_run.png", summary)
+    _print(summary, args.json)
+
+
+def _run_driver_file(args):
+    """``pymoorfem run DRIVER.dvr``: OpenFAST's MoorDyn driver input (pymoorfem.studies.driver_run)."""
+    from pathlib import Path
+    from .studies.driver import Progress
+    from .studies.driver_run import prepare_driver_run, run_driver_file
+    if args.motion or args.harmonic or args.outdir:
+        raise SystemExit("pymoorfem run DRIVER: the motion and the output folder come from the driver file "
+                         "(--motion, --harmonic and --outdir are for MoorDyn input files)")
+    plan = prepare_driver_run(args.input, args.tmax)
+    n = int(round(plan.t_max / plan.dt))
+    frames, shapes = _run_views(args, Path(plan.out_root).name, n)
+    summary = run_driver_file(args.input, t_max=args.tmax, progress=Progress(n, "pymoorfem", force=args.progress),
+                              observers=[v for v in (frames, shapes) if v is not None])
+    _finish_views(args, frames, shapes, Path(f"{plan.out_root}.MD.png"), summary)
     _print(summary, args.json)
 
 
 def cmd_compare(args):
     from .studies.compare import compare, plot
     harmonics, motion_file = _motion_inputs(args)
+    args.tmax = 60.0 if args.tmax is None else args.tmax
+    args.dt = 0.01 if args.dt is None else args.dt
     res = compare(args.input, harmonics, motion_file, args.tmax, args.dt, steady_from=args.steady_from,
                   progress=args.progress)
     series = res.pop("series")
@@ -301,13 +348,18 @@ def _add_run_commands(sub) -> None:
                                     "finite-strain model, driving the coupled objects with a harmonic motion or "
                                     "a motion file, and write MoorDyn's output files beside the input "
                                     "(<base>.out, <base>_Line<n>.out, <base>_Body<n>.out).")
-    rn.add_argument("input", help="MoorDyn input file")
+    rn.add_argument("input", help="MoorDyn input file, or a MoorDyn-F driver file (md_driver.inp, .dvr)")
     _motion_args(rn)
     rn.add_argument("--outdir", metavar="DIR",
                     help="copy the input (and the files beside it) into DIR and write the outputs there "
                          "(default: beside the input, as MoorDyn does)")
     rn.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     rn.add_argument("--progress", action="store_true", help="show the progress bar even when not on a terminal")
+    rn.add_argument("--vtk", metavar="DIR", help="write VTK frames (MoorDyn's SaveVTK layout, .vtm) and a "
+                                                  "ParaView .pvd time collection into DIR")
+    rn.add_argument("--vtk-every", type=int, default=1, metavar="N", help="a VTK frame every N steps (default 1)")
+    rn.add_argument("--plot", nargs="?", const="", metavar="FILE.png",
+                    help="draw the lines' shapes and tensions over time (default: beside the outputs)")
     rn.set_defaults(func=cmd_run)
 
     cp = sub.add_parser("compare", help="pymoorfem and the real MoorDyn on the same input and motion",

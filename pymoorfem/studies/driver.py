@@ -155,8 +155,12 @@ def end_forces(md, system, line_handles):
     return fair, anch
 
 
-def run_driver(md, path, motion: PrescribedMotion, t_end: float, dt: float, progress=None) -> DriverResult:
-    """Create/Init/Step/Close with module ``md`` on input ``path``, recording end forces every step."""
+def run_driver(md, path, motion: PrescribedMotion, t_end: float, dt: float, progress=None,
+               observers=()) -> DriverResult:
+    """Create/Init/Step/Close with module ``md`` on input ``path``, recording end forces every step.
+
+    ``observers``: callables ``(system, step, t)`` with pymoorfem's System (``md.GetSystem``), called after
+    Init (step 0) and after every step (VTK frames, plots)."""
     n_steps = int(round(t_end / dt))
     t0 = _time.perf_counter()
     system = md.Create(str(path))
@@ -176,6 +180,9 @@ def run_driver(md, path, motion: PrescribedMotion, t_end: float, dt: float, prog
     fair[0], anch[0] = end_forces(md, system, lines)
     static = [(float(np.linalg.norm(md.GetLineNodeTen(l, md.GetLineN(l)))),
                float(np.linalg.norm(md.GetLineNodeTen(l, 0)))) for l in lines]
+    watched = md.GetSystem(system) if observers else None
+    for observe in observers:
+        observe(watched, 0, 0.0)
     t = 0.0
     wall0 = _time.perf_counter()
     for k in range(n_steps):
@@ -184,6 +191,8 @@ def run_driver(md, path, motion: PrescribedMotion, t_end: float, dt: float, prog
         t += dt
         forces[k + 1] = f
         fair[k + 1], anch[k + 1] = end_forces(md, system, lines)
+        for observe in observers:
+            observe(watched, k + 1, t)
         if progress is not None:
             progress(k + 1)
     wall = _time.perf_counter() - wall0
