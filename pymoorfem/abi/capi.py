@@ -108,7 +108,11 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     Constant answers: ``IsLinePressBend`` false, ``GetLineNodeCurv`` 0, ``GetNumberRods`` 0.  A
     file using an unsupported feature (rods, line failure, ...) makes Create return NULL with
     "Error (-7) during the Mooring System creation: ... unsupported feature: rods ...".
-12. Errors are reported on stderr (or through the backend's ``Log``) as
+12. Extensions (``pymoorfem_ext.h``, prefix ``PMF_``, never a ``MoorDyn_`` name):
+    ``PMF_GetCoupledStiffness/Damping/Mass(system, double* out)`` write NCoupledDOF² values row by
+    row (the backend's ``GetCoupledStiffness`` …, nested sequences); NULL system or out gives -6; a
+    backend without them gives -7.
+13. Errors are reported on stderr (or through the backend's ``Log``) as
     "Error (code) in MoorDyn_X: message"; unexpected exceptions add their traceback.
 """
 from __future__ import annotations
@@ -431,6 +435,26 @@ class Binding:
         o = self.registry.object(l, Kind.LINE)
         self.need(p)
         return status(self.fn("SetLinePressInt")(o.obj, self.ffi.unpack(p, self.registry.segments(o) + 1)))
+
+    def coupled_matrix(self, system, out, name: str):
+        """``PMF_GetCoupled*``: NCoupledDOF² values of the backend's matrix, row by row."""
+        e = self.registry.system(system)
+        self.need(out)
+        with e.lock:
+            if e.closed:
+                raise invalid("the system was closed")
+            values = self.fn(name)(e.s)
+        self.put(out, e.ndof * e.ndof, values, "matrix entries")
+        return SUCCESS
+
+    def coupled_stiffness(self, system, K):
+        return self.coupled_matrix(system, K, "GetCoupledStiffness")
+
+    def coupled_damping(self, system, C):
+        return self.coupled_matrix(system, C, "GetCoupledDamping")
+
+    def coupled_mass(self, system, M):
+        return self.coupled_matrix(system, M, "GetCoupledMass")
 
     def point_attached(self, point, i, l, e):
         reg = self.registry

@@ -1,7 +1,8 @@
 """The table of MoorDyn's C entry points: C name → handle kind, backend function, argument shape.
 
 :data:`ENTRY_POINTS` has one row per exported C function forwarded to Python (every ``DECLDIR``
-prototype of ``capi/include`` except ``WaveNumber``, which is plain C).  :mod:`pymoorfem.abi.capi`
+prototype of ``capi/include`` except ``WaveNumber``, which is plain C; the ``PMF_`` rows are pymoorfem's
+extensions of ``pymoorfem_ext.h``).  :mod:`pymoorfem.abi.capi`
 generates the implementation of each row from its shape; a ``CUSTOM`` row names the
 :class:`pymoorfem.abi.capi.Binding` method (dotted path from the binding) written by hand.
 
@@ -232,6 +233,10 @@ ENTRY_POINTS: dict[str, EntryPoint] = {
     "MoorDyn_GetDepthAt": _custom(SEAFLOOR, "GetDepthAt", "depth_at"),
     "MoorDyn_GetAverageDepth": _scalar(SEAFLOOR, "GetAverageDepth", float),
     "MoorDyn_GetMinDepth": _scalar(SEAFLOOR, "GetMinDepth", float),
+    # ---------------------------------------------------------------- pymoorfem_ext.h: our extensions
+    "PMF_GetCoupledStiffness": _custom(SYSTEM, "GetCoupledStiffness", "coupled_stiffness"),
+    "PMF_GetCoupledDamping": _custom(SYSTEM, "GetCoupledDamping", "coupled_damping"),
+    "PMF_GetCoupledMass": _custom(SYSTEM, "GetCoupledMass", "coupled_mass"),
     # ---------------------------------------------------------------- MoorDyn.h: legacy v1 (capi_legacy)
     "MoorDynInit": _custom(None, "Init", "legacy.init"),
     "MoorDynStep": _custom(None, "Step", "legacy.step"),

@@ -24,7 +24,9 @@ SetLineUnstretchedLengthVel SetLogFile SetLogLevel SetTimeScheme SetVerbosity St
 """.split()
 LEGACY_FUNCTIONS = """AllOutput GetFASTtens GetFairTen GetNodePos GetPointForce GetPointPos MoorDynClose MoorDynInit
 MoorDynStep SetDisableConsole externalWaveKinInit getWaveKinCoordinates setWaveKin""".split()
-EXPECTED = {"MoorDyn_" + n for n in MOORDYN_FUNCTIONS} | set(LEGACY_FUNCTIONS) | {"WaveNumber"}
+#: pymoorfem's own extensions (pymoorfem_ext.h), under our prefix
+EXTENSIONS = {"PMF_GetCoupledStiffness", "PMF_GetCoupledDamping", "PMF_GetCoupledMass"}
+EXPECTED = {"MoorDyn_" + n for n in MOORDYN_FUNCTIONS} | set(LEGACY_FUNCTIONS) | {"WaveNumber"} | EXTENSIONS
 
 
 def dynamic_symbols(path):
@@ -41,7 +43,7 @@ def test_every_moordyn_function_is_exported(capi):
 
 
 def test_nothing_else_is_exported(capi):
-    """Only MoorDyn's functions (and cffi's module init) leave the library."""
+    """Only MoorDyn's functions, our PMF_ extensions (and cffi's module init) leave the library."""
     extra = dynamic_symbols(capi["lib"]) - EXPECTED
     assert extra <= {"PyInit__moordyn_embed"}
 
