@@ -27,10 +27,15 @@
  *  a. $EMB_PYTHON_ENV if set and non-empty (it must exist: a wrong explicit
  *     setting is an error, never silently replaced by another Python);
  *  b. EMB_DEFAULT_PYTHON, the abspath (not realpath, which would lose the
- *     venv) of sys.executable at build time, if it still exists;
+ *     venv) of sys.executable at build time, if it still exists (FMUs bake
+ *     "" unless asked: they must run where they are taken, not where built);
  *  c. the first directory above this library's own file that holds a
  *     pyvenv.cfg, using its bin/python;
- *  d. none: Python falls back on its compiled-in prefix.
+ *  d. the active virtual environment's $VIRTUAL_ENV/bin/python;
+ *  e. the first python3, then python, on $PATH;
+ *  f. none: Python falls back on its compiled-in prefix.
+ * Whether pymoorfem can be imported there is the start-up code's to check
+ * (and to say clearly when it cannot).
  *
  * A constructor also re-opens libpython with RTLD_GLOBAL (RTLD_NOLOAD), so that
  * C extension modules (_cffi_backend, numpy) resolve the Python C API even when
@@ -96,6 +101,27 @@ static int emb_find_venv_python(char* out, size_t size)
     return 0;
 }
 
+/* The first executable NAME in a directory of $PATH. */
+static int emb_find_on_path(const char* name, char* out, size_t size)
+{
+    const char* path = getenv("PATH");
+    char probe[PATH_MAX];
+    while (path && *path) {
+        size_t len = strcspn(path, ":");
+        if (len > 0 && len + strlen(name) + 2 < sizeof probe) {
+            snprintf(probe, sizeof probe, "%.*s/%s", (int)len, path, name);
+            if (emb_is_executable(probe)) {
+                snprintf(out, size, "%s", probe);
+                return 1;
+            }
+        }
+        path += len;
+        if (*path == ':')
+            path++;
+    }
+    return 0;
+}
+
 /* Returns 1 with emb_python set, 0 if no interpreter was found (use the
  * default prefix), -1 on a bad explicit setting (emb_errbuf filled). */
 static int emb_find_python(void)
@@ -115,6 +141,18 @@ static int emb_find_python(void)
         return 1;
     }
     if (emb_find_venv_python(emb_python, sizeof emb_python))
+        return 1;
+    env = getenv("VIRTUAL_ENV");
+    if (env && *env) {
+        char probe[PATH_MAX];
+        snprintf(probe, sizeof probe, "%s/bin/python", env);
+        if (emb_is_executable(probe)) {
+            snprintf(emb_python, sizeof emb_python, "%s", probe);
+            return 1;
+        }
+    }
+    if (emb_find_on_path("python3", emb_python, sizeof emb_python)
+        || emb_find_on_path("python", emb_python, sizeof emb_python))
         return 1;
     return 0;
 }
@@ -160,7 +198,10 @@ static void emb_do_init(void)
     }
     if (cffi_start_python() != 0) {
         snprintf(emb_errbuf, sizeof emb_errbuf,
-                 "the embedded module's start-up code failed (traceback above)");
+                 "the embedded module's start-up code failed (traceback above) in the Python %s%s: "
+                 "pymoorfem and cffi must be installed there (pip install pymoorfem), or set %s to an "
+                 "interpreter that has them",
+                 emb_python[0] ? "at " : "", emb_python[0] ? emb_python : "of this process", EMB_PYTHON_ENV);
         goto fail;
     }
     emb_status = 0;

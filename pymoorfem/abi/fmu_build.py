@@ -22,12 +22,15 @@ How the binary is put together (the recipe of ``embedding.md`` and :mod:`pymoorf
   generated stub that logs "… is not supported" and returns Error: hosts such as fmpy look up all
   of them (34 FMI 2 CS functions, 75 FMI 3 functions; here all 44 / 75 typedefs are exported).
 * The start-up code imports :mod:`pymoorfem.abi.fmu` (after putting ``$PYMOORFEM_FMU_PATH`` in front of
-  ``sys.path``; the source tree the FMU was built from is the fallback) and calls
-  :func:`pymoorfem.abi.fmu.bind` with the FMI version, model identifier, token and input file name.
+  ``sys.path``) and calls :func:`pymoorfem.abi.fmu.bind` with the FMI version, model identifier, token
+  and input file name. Nothing of the building machine is used: when pymoorfem cannot be imported the
+  FMU fails to instantiate with a message naming the interpreter it found and what to do.
 * Compiled with ``$CC`` (default ``cc``), linked with libpython, ``-Wl,-rpath,<LIBDIR>`` and
-  ``-Wl,-z,nodelete``; the interpreter baked in is ``os.path.abspath(sys.executable)`` (a venv's
-  ``bin/python`` keeps the venv; ``$PYMOORFEM_PYTHON`` overrides it at run time).  The FMU therefore
-  needs that Python environment with pymoorfem installed on the machine that runs it
+  ``-Wl,-z,nodelete``. **Portability**: the FMU runs on any machine of the same platform with the
+  same Python minor version (a shared libpython) and pymoorfem installed. In a Python host (fmpy) it
+  uses the host's interpreter; in another host it looks for one where it runs (``capi/embed_common.c``):
+  ``$PYMOORFEM_PYTHON``, the interpreter baked in with ``python=`` (none by default), a virtual
+  environment above the unpacked binary, the active ``$VIRTUAL_ENV``, ``python3`` on ``PATH``
   (``needsExecutionTool="true"``).
 """
 from __future__ import annotations
@@ -324,7 +327,6 @@ def c_source(fmi_version: int, model_identifier: str, default_python: str) -> st
 
 def _init_code(module: str, fmi_version: int, model_identifier: str, tok: str, input_name: str) -> str:
     callbacks = [_callback_name(d) for d in _callback_declarations()]
-    source_root = str(Path(__file__).resolve().parents[2])
     return f"""\
 import os, sys
 from {module} import ffi, lib
@@ -333,9 +335,12 @@ for _p in reversed([p for p in os.environ.get("PYMOORFEM_FMU_PATH", "").split(os
         sys.path.insert(0, _p)
 try:
     import pymoorfem.abi.fmu as _fmu
-except ImportError:
-    sys.path.append({source_root!r})
-    import pymoorfem.abi.fmu as _fmu
+except ImportError as _exc:
+    raise ImportError(
+        "pymoorfem FMU {model_identifier}: cannot import pymoorfem in the Python environment of "
+        + sys.executable + " (prefix " + sys.prefix + "): " + str(_exc) + ". Install pymoorfem there "
+        "(pip install pymoorfem), activate the virtual environment that has it, or set PYMOORFEM_PYTHON "
+        "to its interpreter (or PYMOORFEM_FMU_PATH to the folder holding the package)") from None
 _fmu.bind(ffi, lib, fmi_version={fmi_version}, model_identifier={model_identifier!r}, token={tok!r},
           input_name={input_name!r}, callbacks={callbacks!r})
 """
@@ -374,7 +379,9 @@ def build_fmu(input_path: str | os.PathLike, output_fmu: str | os.PathLike, fmi_
     step_size : float, optional
         ``DefaultExperiment/@stepSize``; default ``max(dtM, 0.01)`` s.
     python : str, optional
-        Interpreter baked in (default ``os.path.abspath(sys.executable)``).
+        An interpreter to bake in, tried after ``$PYMOORFEM_PYTHON`` (default: none, so that the FMU
+        finds its interpreter where it runs: a virtual environment above the unpacked binary, the
+        active one, ``python3`` on ``PATH``; see ``capi/embed_common.c``).
     cc : str, optional
         C compiler (default ``$CC`` or ``cc``).
     keep_c : path, optional
@@ -401,7 +408,7 @@ def build_fmu(input_path: str | os.PathLike, output_fmu: str | os.PathLike, fmi_
     xml = model_description(model, ident, fmi_version, step_size)
     extra = referenced_files(model)
     base = Path(model.path).parent
-    default_python = python if python is not None else os.path.abspath(sys.executable)
+    default_python = python if python is not None else ""
     out = Path(output_fmu).absolute()
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="pymoorfem-fmu-build-") as tmp:
