@@ -257,12 +257,15 @@ def cmd_compare(args):
 
 
 def cmd_linearize(args):
-    from .studies.linearization import format_matrix, linearize_file
+    from .studies.driver import Stages
+    from .studies.linearization import STAGES, format_matrix, linearize_file
     platform = None
     if args.platform is not None:
         platform = [float(v) for v in args.platform.split(",")]
+    stages = Stages(STAGES, "pymoorfem linearize", force=args.progress)
+    stages.begin()
     res = linearize_file(args.input, at=args.at, platform=platform, dynamic=args.dynamic, modes=args.modes,
-                         state_space_file=args.state_space)
+                         state_space_file=args.state_space, progress=stages)
     if args.json:
         _print(res, True)
         return
@@ -280,7 +283,12 @@ def cmd_linearize(args):
 
 def cmd_build_fmu(args):
     from .abi.fmu_build import build_fmu
+    from .studies.driver import Stages
+    stages = Stages(("compiling the binary (cffi, cc)", "done"), "pymoorfem build-fmu")
+    stages.begin()
     path = build_fmu(args.input, args.output, fmi_version=args.fmi)
+    stages.advance()
+    stages.advance()
     print(f"built {path} (FMI {args.fmi}.0 co-simulation)")
 
 
@@ -393,6 +401,7 @@ def _add_run_commands(sub) -> None:
                     help="also the N lowest natural frequencies with the coupled DOFs held")
     ln.add_argument("--state-space", metavar="FILE.npz",
                     help="write the state-space model (A, B, C, D) from the coupled motions to the forces")
+    ln.add_argument("--progress", action="store_true", help="show the stages even when not on a terminal")
     ln.set_defaults(func=cmd_linearize)
 
     c = sub.add_parser("check", help="what a MoorDyn input file holds, and what of it is supported")

@@ -28,7 +28,7 @@ from ..io.motion import HarmonicSpec
 from ..physics.ends import HarmonicMotion, Ramp
 from ..physics.rigid import rotation
 
-__all__ = ["coupled_layout", "harmonic_motion", "PrescribedMotion", "run_driver", "Progress"]
+__all__ = ["coupled_layout", "harmonic_motion", "PrescribedMotion", "run_driver", "Progress", "Stages"]
 
 
 def coupled_layout(model: Model) -> tuple[list[str], np.ndarray]:
@@ -125,6 +125,29 @@ class Progress:
         if done >= self.total:
             sys.stderr.write("\n")
         sys.stderr.flush()
+
+
+class Stages(Progress):
+    """Progress over the named stages of a command (static solve, condensation, modes …)."""
+
+    def __init__(self, names, label: str = "", force: bool = False):
+        super().__init__(len(names), label, force)
+        self.names = list(names)
+        self.done = 0
+
+    def advance(self):
+        """The next stage is done."""
+        self.done += 1
+        if self.enabled and self.done < len(self.names):
+            sys.stderr.write(f"\r{self.label}: {self.names[self.done]}".ljust(70))
+            sys.stderr.flush()
+        self(self.done)
+
+    def begin(self):
+        """Show the first stage."""
+        if self.enabled:
+            sys.stderr.write(f"{self.label}: {self.names[0]}".ljust(70))
+            sys.stderr.flush()
 
 
 @dataclass

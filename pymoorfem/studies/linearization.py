@@ -17,7 +17,10 @@ from ..system.linear_dynamics import LinearModel
 from ..system.linearize import Condensation
 from ..system.system import System
 
-__all__ = ["linearize_file", "format_matrix", "parse_state"]
+__all__ = ["linearize_file", "format_matrix", "parse_state", "STAGES"]
+
+#: the stages :func:`linearize_file` reports
+STAGES = ("building the system", "static equilibrium", "condensing the tangent", "modes and state space")
 
 log = logging.getLogger(__name__)
 
@@ -34,7 +37,7 @@ def parse_state(text: str, n: int, names) -> np.ndarray:
 
 
 def linearize_file(path, at: str | None = None, platform=None, dynamic: bool = False, modes: int = 0,
-                   state_space_file=None) -> dict:
+                   state_space_file=None, progress=None) -> dict:
     """Create the system of ``path``, solve its statics at the file's coupled state (or at ``at``) and
     linearise there.
 
@@ -52,15 +55,21 @@ def linearize_file(path, at: str | None = None, platform=None, dynamic: bool = F
         Also the ``modes`` lowest natural frequencies of the system with its coupled DOFs held [Hz].
     state_space_file : str, optional
         Write the state-space model (A, B, C, D and the names) to this ``.npz`` file.
+    progress : :class:`pymoorfem.studies.driver.Stages`, optional
+        Told when each stage is done (build, statics, condensation, modes and state space).
     """
+    advance = progress.advance if progress is not None else (lambda: None)
     system = System.from_file(path)
+    advance()
     x = system.file_coupled_state()
     if at:
         x = parse_state(at, system.n_coupled_dof, system.coupled.names)
     log.info("%s: static equilibrium at %s", path, x)
     system.init(x)
+    advance()
     condensation = Condensation(system, platform)
     cm = condensation.matrices()
+    advance()
     result = {"dofs": cm.dofs, "x": cm.x.tolist(), "K": cm.K.tolist()}
     if dynamic:
         result.update(C=cm.C.tolist(), M=cm.M.tolist(), f=cm.f.tolist())
@@ -74,6 +83,7 @@ def linearize_file(path, at: str | None = None, platform=None, dynamic: bool = F
                      outputs=np.array(ss.outputs))
             result["state_space"] = {"file": str(state_space_file), "states": int(ss.A.shape[0]),
                                      "inputs": len(ss.inputs), "outputs": len(ss.outputs)}
+    advance()
     return result
 
 
