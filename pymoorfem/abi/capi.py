@@ -124,6 +124,7 @@ import struct
 import sys
 
 from pymoorfem.abi.capi_entries import ENTRY_POINTS, Shape, generate, status
+from pymoorfem.abi.capi_extensions import Extensions
 from pymoorfem.abi.capi_legacy import Legacy
 from pymoorfem.abi.embedding import Backend, EdgeError, attach, describe, guarded
 from pymoorfem.abi.handles import Kind, Registry, SystemRecord, invalid
@@ -166,6 +167,7 @@ class Binding:
         self.fn = self.backend.fn
         self.registry = Registry(ffi, self.backend)
         self.legacy = Legacy(self)
+        self.extensions = Extensions(self)
         self.gettime = None           # the backend's GetTime (looked up when a system is created)
 
     # ------------------------------------------------------------------ callbacks
@@ -435,26 +437,6 @@ class Binding:
         o = self.registry.object(l, Kind.LINE)
         self.need(p)
         return status(self.fn("SetLinePressInt")(o.obj, self.ffi.unpack(p, self.registry.segments(o) + 1)))
-
-    def coupled_matrix(self, system, out, name: str):
-        """``PMF_GetCoupled*``: NCoupledDOF² values of the backend's matrix, row by row."""
-        e = self.registry.system(system)
-        self.need(out)
-        with e.lock:
-            if e.closed:
-                raise invalid("the system was closed")
-            values = self.fn(name)(e.s)
-        self.put(out, e.ndof * e.ndof, values, "matrix entries")
-        return SUCCESS
-
-    def coupled_stiffness(self, system, K):
-        return self.coupled_matrix(system, K, "GetCoupledStiffness")
-
-    def coupled_damping(self, system, C):
-        return self.coupled_matrix(system, C, "GetCoupledDamping")
-
-    def coupled_mass(self, system, M):
-        return self.coupled_matrix(system, M, "GetCoupledMass")
 
     def point_attached(self, point, i, l, e):
         reg = self.registry

@@ -234,9 +234,9 @@ ENTRY_POINTS: dict[str, EntryPoint] = {
     "MoorDyn_GetAverageDepth": _scalar(SEAFLOOR, "GetAverageDepth", float),
     "MoorDyn_GetMinDepth": _scalar(SEAFLOOR, "GetMinDepth", float),
     # ---------------------------------------------------------------- pymoorfem_ext.h: our extensions
-    "PMF_GetCoupledStiffness": _custom(SYSTEM, "GetCoupledStiffness", "coupled_stiffness"),
-    "PMF_GetCoupledDamping": _custom(SYSTEM, "GetCoupledDamping", "coupled_damping"),
-    "PMF_GetCoupledMass": _custom(SYSTEM, "GetCoupledMass", "coupled_mass"),
+    "PMF_GetCoupledStiffness": _custom(SYSTEM, "GetCoupledStiffness", "extensions.coupled_stiffness"),
+    "PMF_GetCoupledDamping": _custom(SYSTEM, "GetCoupledDamping", "extensions.coupled_damping"),
+    "PMF_GetCoupledMass": _custom(SYSTEM, "GetCoupledMass", "extensions.coupled_mass"),
     # ---------------------------------------------------------------- MoorDyn.h: legacy v1 (capi_legacy)
     "MoorDynInit": _custom(None, "Init", "legacy.init"),
     "MoorDynStep": _custom(None, "Step", "legacy.step"),

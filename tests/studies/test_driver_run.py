@@ -124,3 +124,14 @@ def test_md_case5_driver_against_moordyns_own_output(tmp_path, capsys):
     late = reference[:, 0] >= 50.0
     ours_late = np.interp(reference[late, 0], ours[:, 0], ours[:, 1])
     assert np.mean(ours_late) == pytest.approx(np.mean(reference[late, 1]), rel=0.03)
+
+
+def test_run_plot_draws_the_lines(tmp_path, capsys):
+    pytest.importorskip("matplotlib")
+    folder = copy_case("md_5MW_OC4Semi", tmp_path)
+    target = tmp_path / "shapes.png"
+    assert main(["run", str(folder / "moordyn.dat"), "--harmonic", "point4_x:2:5", "--tmax", "1", "--dt", "0.05",
+                 "--plot", str(target), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["plot"] == str(target)
+    assert target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and target.stat().st_size > 20_000
