@@ -9,6 +9,8 @@
     pymoorfem reproduce NAME [--out DIR] [--json] [--quick]   regenerate a table or figure of the paper
     pymoorfem bench catenary|scaling|oc4|capi|fmu [--json]     speed beside accuracy, against the real MoorDyn
     pymoorfem check INPUT                                      what a MoorDyn file holds, and what is supported
+    pymoorfem linearize INPUT [--json] [--at x1,x2,...] [--modes N]
+                                                               the exact coupled stiffness at equilibrium
     pymoorfem build-capi --out DIR                             build libmoordyn.so.2 and its headers
     pymoorfem build-fmu INPUT -o NAME.fmu [--fmi 2|3]          an FMI co-simulation FMU of a MoorDyn file
 
@@ -129,8 +131,10 @@ def _motion_args(p):
                         "metres or degrees, seconds); repeatable")
     g.add_argument("--ramp", type=float, default=5.0, metavar="CYCLES",
                    help="ramp the harmonic amplitudes in over this many periods (default 5)")
-    p.add_argument("--tmax", type=float, default=60.0, metavar="T", help="simulated time [s] (default 60)")
-    p.add_argument("--dt", type=float, default=0.01, metavar="DT", help="coupling time step [s] (default 0.01)")
+    p.add_argument("--tmax", type=float, default=None, metavar="T",
+                   help="simulated time [s] (default 60, or a driver file's TMax)")
+    p.add_argument("--dt", type=float, default=None, metavar="DT",
+                   help="coupling time step [s] (default 0.01, or a driver file's dtC)")
 
 
 def _motion_inputs(args):
@@ -140,10 +144,33 @@ def _motion_inputs(args):
     return [parse_harmonic(h, ramp_cycles=args.ramp) for h in args.harmonic], series
 
 
+def _run_views(args, base: str, n_steps: int):
+    """The observers a run was asked for (VTK frames, the plot's recorder)."""
+    from .studies.run_views import ShapeRecorder, VtkFrames
+    frames = VtkFrames(args.vtk, base, args.vtk_every) if args.vtk else None
+    shapes = ShapeRecorder(max(1, n_steps // 200)) if args.plot is not None else None
+    return frames, shapes
+
+
+def _finish_views(args, frames, shapes, default_plot, summary):
+    if frames is not None:
+        summary["vtk"] = {"frames": len(frames.frames), "collection": str(frames.close())}
+    if shapes is not None:
+        target = args.plot or default_plot
+        made = shapes.plot(target, title=str(args.input))
+        summary["plot"] = str(made) if made else None
+
+
 def cmd_run(args):
+    from .studies.driver import Progress
+    from .studies.driver_run import is_driver_file
+    if is_driver_file(args.input):
+        return _run_driver_file(args)
     from . import moordyn as md
-    from .studies.driver import PrescribedMotion, Progress, run_driver
+    from .studies.driver import PrescribedMotion, run_driver
     from .io.moordyn_input import read
+    args.tmax = 60.0 if args.tmax is None else args.tmax
+    args.dt = 0.01 if args.dt is None else args.dt
     path = args.input
     if args.outdir:
         import shutil
@@ -157,10 +184,12 @@ def cmd_run(args):
         path = str(dest / src.name)
     motion = PrescribedMotion(read(path), *_motion_inputs(args))
     n = int(round(args.tmax / args.dt))
-    res = run_driver(md, path, motion, args.tmax, args.dt,
-                     progress=Progress(n, "pymoorfem", force=args.progress))
     from .io.outputs import output_base
     folder, base = output_base(path)
+    frames, shapes = _run_views(args, base, n)
+    res = run_driver(md, path, motion, args.tmax, args.dt,
+                     progress=Progress(n, "pymoorfem", force=args.progress),
+                     observers=[v for v in (frames, shapes) if v is not None])
     summary = {"input": str(path), "steps": n, "dt": args.dt, "tmax": args.tmax,
                "static_s": res.init_s, "wall_s": res.wall_s, "ms_per_step": 1e3 * res.wall_s / max(n, 1),
                "outputs": str(folder / f"{base}.out"),
@@ -170,12 +199,32 @@ def cmd_run(args):
                           "anchor_N": {"static": float(res.anchor[0, i]), "min": float(res.anchor[:, i].min()),
                                        "max": float(res.anchor[:, i].max())}}
                          for i in range(res.fairlead.shape[1])]}
+    _finish_views(args, frames, shapes, folder / f"{base}_run.png", summary)
+    _print(summary, args.json)
+
+
+def _run_driver_file(args):
+    """``pymoorfem run DRIVER.dvr``: OpenFAST's MoorDyn driver input (pymoorfem.studies.driver_run)."""
+    from pathlib import Path
+    from .studies.driver import Progress
+    from .studies.driver_run import prepare_driver_run, run_driver_file
+    if args.motion or args.harmonic or args.outdir:
+        raise SystemExit("pymoorfem run DRIVER: the motion and the output folder come from the driver file "
+                         "(--motion, --harmonic and --outdir are for MoorDyn input files)")
+    plan = prepare_driver_run(args.input, args.tmax)
+    n = int(round(plan.t_max / plan.dt))
+    frames, shapes = _run_views(args, Path(plan.out_root).name, n)
+    summary = run_driver_file(args.input, t_max=args.tmax, progress=Progress(n, "pymoorfem", force=args.progress),
+                              observers=[v for v in (frames, shapes) if v is not None])
+    _finish_views(args, frames, shapes, Path(f"{plan.out_root}.MD.png"), summary)
     _print(summary, args.json)
 
 
 def cmd_compare(args):
     from .studies.compare import compare, plot
     harmonics, motion_file = _motion_inputs(args)
+    args.tmax = 60.0 if args.tmax is None else args.tmax
+    args.dt = 0.01 if args.dt is None else args.dt
     res = compare(args.input, harmonics, motion_file, args.tmax, args.dt, steady_from=args.steady_from,
                   progress=args.progress)
     series = res.pop("series")
@@ -255,9 +304,39 @@ workers here: 70 runs per hour. A 1000-case campaign: about 10 h / N on N free c
 """
 
 
+def cmd_linearize(args):
+    from .studies.driver import Stages
+    from .studies.linearization import STAGES, format_matrix, linearize_file
+    platform = None
+    if args.platform is not None:
+        platform = [float(v) for v in args.platform.split(",")]
+    stages = Stages(STAGES, "pymoorfem linearize", force=args.progress)
+    stages.begin()
+    res = linearize_file(args.input, at=args.at, platform=platform, dynamic=args.dynamic, modes=args.modes,
+                         state_space_file=args.state_space, progress=stages)
+    if args.json:
+        _print(res, True)
+        return
+    dofs = res["dofs"]
+    print(f"{args.input}: linearised at x = [{', '.join(f'{v:.6g}' for v in res['x'])}]")
+    print(format_matrix("K = -df/dx", dofs, res["K"], "N/m, N/rad, N m/m, N m/rad"))
+    if args.dynamic:
+        print(format_matrix("C = -df/dxdot", dofs, res["C"], "N s/m, N s/rad, ..."))
+        print(format_matrix("M = -df/dxddot", dofs, res["M"], "kg, kg m, kg m^2"))
+    if "modes_hz" in res:
+        print("natural frequencies, coupled DOFs held [Hz]: " + ", ".join(f"{f:.6g}" for f in res["modes_hz"]))
+    if "state_space" in res:
+        print(f"state-space model written to {res['state_space']['file']}")
+
+
 def cmd_build_fmu(args):
     from .abi.fmu_build import build_fmu
+    from .studies.driver import Stages
+    stages = Stages(("compiling the binary (cffi, cc)", "done"), "pymoorfem build-fmu")
+    stages.begin()
     path = build_fmu(args.input, args.output, fmi_version=args.fmi)
+    stages.advance()
+    stages.advance()
     print(f"built {path} (FMI {args.fmi}.0 co-simulation)")
 
 
@@ -326,13 +405,18 @@ def _add_run_commands(sub) -> None:
                                     "finite-strain model, driving the coupled objects with a harmonic motion or "
                                     "a motion file, and write MoorDyn's output files beside the input "
                                     "(<base>.out, <base>_Line<n>.out, <base>_Body<n>.out).")
-    rn.add_argument("input", help="MoorDyn input file")
+    rn.add_argument("input", help="MoorDyn input file, or a MoorDyn-F driver file (md_driver.inp, .dvr)")
     _motion_args(rn)
     rn.add_argument("--outdir", metavar="DIR",
                     help="copy the input (and the files beside it) into DIR and write the outputs there "
                          "(default: beside the input, as MoorDyn does)")
     rn.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     rn.add_argument("--progress", action="store_true", help="show the progress bar even when not on a terminal")
+    rn.add_argument("--vtk", metavar="DIR", help="write VTK frames (MoorDyn's SaveVTK layout, .vtm) and a "
+                                                  "ParaView .pvd time collection into DIR")
+    rn.add_argument("--vtk-every", type=int, default=1, metavar="N", help="a VTK frame every N steps (default 1)")
+    rn.add_argument("--plot", nargs="?", const="", metavar="FILE.png",
+                    help="draw the lines' shapes and tensions over time (default: beside the outputs)")
     rn.set_defaults(func=cmd_run)
 
     cp = sub.add_parser("compare", help="pymoorfem and the real MoorDyn on the same input and motion",
@@ -347,6 +431,27 @@ def _add_run_commands(sub) -> None:
     cp.add_argument("--json", action="store_true", help="print one JSON object")
     cp.add_argument("--progress", action="store_true", help="show progress bars")
     cp.set_defaults(func=cmd_compare)
+
+    ln = sub.add_parser("linearize", help="the exact coupled stiffness (and damping, mass, modes) at equilibrium",
+                        description="Solve the static equilibrium of a MoorDyn input file and print the exact "
+                                    "coupled stiffness K = -df/dx of the coupled forces with respect to the "
+                                    "coupled DOFs (MoorDyn's coupled order), every internal unknown condensed "
+                                    "from the consistent tangent.")
+    ln.add_argument("input", help="MoorDyn input file")
+    ln.add_argument("--json", action="store_true",
+                    help='print {"dofs": [...], "x": [...], "K": [[...]]} (and the extra keys asked for)')
+    ln.add_argument("--at", metavar="x1,x2,...", help="linearise about this coupled state [m, rad] "
+                                                      "(default: where the file places the coupled objects)")
+    ln.add_argument("--platform", nargs="?", const="0,0,0", metavar="X,Y,Z",
+                    help="take the coupled points as points of one rigid platform and give its 6x6 matrix "
+                         "about this reference point (default 0,0,0)")
+    ln.add_argument("--dynamic", action="store_true", help="also C = -df/dxdot and M = -df/dxddot")
+    ln.add_argument("--modes", type=int, default=0, metavar="N",
+                    help="also the N lowest natural frequencies with the coupled DOFs held")
+    ln.add_argument("--state-space", metavar="FILE.npz",
+                    help="write the state-space model (A, B, C, D) from the coupled motions to the forces")
+    ln.add_argument("--progress", action="store_true", help="show the stages even when not on a terminal")
+    ln.set_defaults(func=cmd_linearize)
 
     c = sub.add_parser("check", help="what a MoorDyn input file holds, and what of it is supported")
     c.add_argument("input", help="MoorDyn input file")

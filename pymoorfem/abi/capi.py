@@ -95,20 +95,24 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     system, -6 for bad indices.  ``getWaveKinCoordinates``/``setWaveKin`` log and do nothing
     without a system.  ``AllOutput`` is a no-op (message once), ``SetDisableConsole`` is a no-op.
 11. Not supported by the model, hence ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL, unless the backend
-    provides the function: rods, waves, seafloor, external wave kinematics, VTK output,
+    provides the function: rods, waves, seafloor, external wave kinematics,
     BreakLine, CFL, pressure bending/internal pressure, ... (decided by the backend: a missing
     function or ``NotImplementedError``/``UnsupportedFeatureError``).  With the default backend
     ``pymoorfem.moordyn`` (checked by ``tests/abi/capi/test_ctypes_real.py``), -7 with an
     "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``,
-    ``BreakLine``, ``SaveVTK``, ``GetCFL``, ``SetCFL``, ``SetTimeScheme`` (generalised-alpha only),
+    ``BreakLine``, ``GetCFL``, ``SetCFL``, ``SetTimeScheme`` (generalised-alpha only),
     ``SetLineUnstretchedLength(Vel)``, ``SetLineConstantEA``, ``SetLinePressBend``,
-    ``SetLinePressInt``, ``Save{Line,Point,Body}VTK``, ``GetBodyM``; NULL: ``GetWaves``,
+    ``SetLinePressInt``, ``GetBodyM``; NULL: ``GetWaves``,
     ``GetSeafloor``, ``GetRod`` (no rods: count 0), hence -6 from every ``Waves.h``,
     ``Seafloor.h`` and ``Rod.h`` getter (NULL handle).  ``externalWaveKinInit()`` returns 0.
     Constant answers: ``IsLinePressBend`` false, ``GetLineNodeCurv`` 0, ``GetNumberRods`` 0.  A
     file using an unsupported feature (rods, line failure, ...) makes Create return NULL with
     "Error (-7) during the Mooring System creation: ... unsupported feature: rods ...".
-12. Errors are reported on stderr (or through the backend's ``Log``) as
+12. Extensions (``pymoorfem_ext.h``, prefix ``PMF_``, never a ``MoorDyn_`` name):
+    ``PMF_GetCoupledStiffness/Damping/Mass(system, double* out)`` write NCoupledDOF² values row by
+    row (the backend's ``GetCoupledStiffness`` …, nested sequences); NULL system or out gives -6; a
+    backend without them gives -7.
+13. Errors are reported on stderr (or through the backend's ``Log``) as
     "Error (code) in MoorDyn_X: message"; unexpected exceptions add their traceback.
 """
 from __future__ import annotations
@@ -120,6 +124,7 @@ import struct
 import sys
 
 from pymoorfem.abi.capi_entries import ENTRY_POINTS, Shape, generate, status
+from pymoorfem.abi.capi_extensions import Extensions
 from pymoorfem.abi.capi_legacy import Legacy
 from pymoorfem.abi.embedding import Backend, EdgeError, attach, describe, guarded
 from pymoorfem.abi.handles import Kind, Registry, SystemRecord, invalid
@@ -162,6 +167,7 @@ class Binding:
         self.fn = self.backend.fn
         self.registry = Registry(ffi, self.backend)
         self.legacy = Legacy(self)
+        self.extensions = Extensions(self)
         self.gettime = None           # the backend's GetTime (looked up when a system is created)
 
     # ------------------------------------------------------------------ callbacks
