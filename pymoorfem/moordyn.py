@@ -10,7 +10,9 @@ return tuples; ``Step`` returns the NCoupledDOF forces (the caller keeps its own
 ``.code``); ``Init`` returns 0 or an error code; a wrong number of coupled values raises ValueError.
 
 Extensions (used by the C ABI and the FMU, harmless for scripts): ``GetTime`` (the system's own clock),
-``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.system.System`).
+``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.system.System`), and the
+coupled stiffness, damping and mass ``GetCoupledStiffness``, ``GetCoupledDamping``, ``GetCoupledMass``
+(:mod:`pymoorfem.facade.linear`).
 
 The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``,
 ``…M``, ``…Force``) apply MoorDyn's lump definitions to the finite-element vertices that are its nodes
@@ -18,7 +20,7 @@ The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…Sea
 waves).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
 acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped masses.
 
-What the finite-strain model does not support (rods, waves, seafloor files, VTK output, line breaking,
+What the finite-strain model does not support (rods, waves, seafloor files, line breaking,
 bending stiffness …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
 """
 from __future__ import annotations
@@ -51,6 +53,8 @@ from .facade.objects import (  # Body.h, Point.h, Line.h
     SetLinePressBend, SetLinePressInt, GetLineNodePos, GetLineNodeVel, GetLineNodeTen, GetLineNodeForce,
     GetLineNodeWeight, GetLineNodeDrag, GetLineNodeSeabedForce, GetLineNodeBendStiff,
     GetLineNodeFroudeKrilov, GetLineNodeM, GetLineNodeCurv, GetLineFairTen, GetLineMaxTen, SaveLineVTK)
+from .facade.vtk import SaveVTK  # MoorDyn2.h's VTK output
+from .facade.linear import GetCoupledDamping, GetCoupledMass, GetCoupledStiffness  # pymoorfem extensions
 
 __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the module docstring)
     "BODY_TYPE_COUPLED", "BODY_TYPE_COUPLED_PINNED", "BODY_TYPE_FIXED", "BODY_TYPE_FREE", "BreakLine",
@@ -60,7 +64,7 @@ __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the 
     "ERRCODE_SUCCESS", "ERRCODE_UNHANDLED_ERROR", "ExternalWaveKinGetCoordinates", "ExternalWaveKinGetN",
     "ExternalWaveKinInit", "ExternalWaveKinSet", "Generator", "GetAverageDepth", "GetBody", "GetBodyAngVel",
     "GetBodyAngle", "GetBodyForce", "GetBodyID", "GetBodyM", "GetBodyPos", "GetBodyState", "GetBodyType",
-    "GetBodyVel", "GetCFL", "GetDepthAt", "GetDt", "GetFASTtens", "GetLine", "GetLineConstantEA",
+    "GetBodyVel", "GetCFL", "GetCoupledDamping", "GetCoupledMass", "GetCoupledStiffness", "GetDepthAt", "GetDt", "GetFASTtens", "GetLine", "GetLineConstantEA",
     "GetLineFairTen", "GetLineID", "GetLineMaxTen", "GetLineN", "GetLineNodeBendStiff", "GetLineNodeCurv",
     "GetLineNodeDrag", "GetLineNodeForce", "GetLineNodeFroudeKrilov", "GetLineNodeM", "GetLineNodePos",
     "GetLineNodeSeabedForce", "GetLineNodeTen", "GetLineNodeVel", "GetLineNodeWeight", "GetLineNumberNodes",
@@ -123,30 +127,27 @@ def Log(instance, level, msg):
     return ERRCODE_SUCCESS
 
 
-def Init(instance, x, v):
-    """Place the coupled objects at x with velocities v and compute the static equilibrium; 0 or a code."""
+def _init(instance, x, v, solve_static: bool) -> int:
     inst = _instance(instance)
     s = inst.check()
     n = s.n_coupled_dof
     x = _vec(x, n, "1st")
     v = _vec(v, n, "2nd")
+
     def init():
-        s.init(x, v)
+        s.init(x, v, solve_static=solve_static)
         inst.outputs.start()
     return _code(init, inst, "during the initialization")
+
+
+def Init(instance, x, v):
+    """Place the coupled objects at x with velocities v and compute the static equilibrium; 0 or a code."""
+    return _init(instance, x, v, solve_static=True)
 
 
 def Init_NoIC(instance, x, v):
     """As Init, without the static solve (lines start on their catenaries), e.g. before Load."""
-    inst = _instance(instance)
-    s = inst.check()
-    n = s.n_coupled_dof
-    x = _vec(x, n, "1st")
-    v = _vec(v, n, "2nd")
-    def init():
-        s.init(x, v, solve_static=False)
-        inst.outputs.start()
-    return _code(init, inst, "during the initialization")
+    return _init(instance, x, v, solve_static=False)
 
 
 def Step(instance, x, v, t, dt):
@@ -185,7 +186,6 @@ GetWaveKinCoordinates = _non_implemented("GetWaveKinCoordinates")
 ExternalWaveKinSet = _non_implemented("ExternalWaveKinSet")
 SetWaveKin = _non_implemented("SetWaveKin")
 BreakLine = _non_implemented("BreakLine")
-SaveVTK = _non_implemented("SaveVTK")
 GetWavesKin = _non_implemented("GetWavesKin")
 GetDepthAt = _non_implemented("GetDepthAt")
 GetAverageDepth = _non_implemented("GetAverageDepth")
@@ -194,16 +194,23 @@ GetCFL = _non_implemented("GetCFL")
 SetCFL = _non_implemented("SetCFL")
 
 
+def _object(instance, collection: str, index, what: str):
+    """Object ``index`` (1-based) of the instance's ``collection`` (bodies, points or lines)."""
+    inst = _instance(instance)
+    inst.check()
+    objects = getattr(inst, collection)
+    if not (1 <= int(index) <= len(objects)):
+        _fail(f"MoorDyn_{what}() failed", ERRCODE_INVALID_VALUE)
+    return objects[int(index) - 1]
+
+
 def GetNumberBodies(instance):
     return len(_instance(instance).check().bodies)
 
 
 def GetBody(instance, body):
-    inst = _instance(instance)
-    inst.check()
-    if not (1 <= int(body) <= len(inst.bodies)):
-        _fail("MoorDyn_GetBody() failed", ERRCODE_INVALID_VALUE)
-    return inst.bodies[int(body) - 1]
+    """The body of 1-based index ``body``."""
+    return _object(instance, "bodies", body, "GetBody")
 
 
 def GetNumberRods(instance):
@@ -220,11 +227,8 @@ def GetNumberPoints(instance):
 
 
 def GetPoint(instance, point):
-    inst = _instance(instance)
-    inst.check()
-    if not (1 <= int(point) <= len(inst.points)):
-        _fail("MoorDyn_GetPoint() failed", ERRCODE_INVALID_VALUE)
-    return inst.points[int(point) - 1]
+    """The point of 1-based index ``point``."""
+    return _object(instance, "points", point, "GetPoint")
 
 
 def GetNumberLines(instance):
@@ -232,11 +236,8 @@ def GetNumberLines(instance):
 
 
 def GetLine(instance, line):
-    inst = _instance(instance)
-    inst.check()
-    if not (1 <= int(line) <= len(inst.lines)):
-        _fail("MoorDyn_GetLine() failed", ERRCODE_INVALID_VALUE)
-    return inst.lines[int(line) - 1]
+    """The line of 1-based index ``line``."""
+    return _object(instance, "lines", line, "GetLine")
 
 
 def GetFASTtens(instance, n_lines):
