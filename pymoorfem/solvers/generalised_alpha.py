@@ -14,9 +14,9 @@ The scheme is second-order accurate and unconditionally stable; ρ∞ = 0 (the p
 annihilates the highest frequencies in one step, ρ∞ = 1 is the trapezoidal rule. Newton solves for
 u_{n+1} with the consistent Jacobian (1 − αf)·K + (1 − αf)γ/(βΔt)·C + (1 − αm)/(βΔt²)·M.
 
-The step itself (predictor, Newton, stopping rule) is compiled once, with the kernels of the problem it
-solves: :func:`pymoorfem.system.problem.newton_alpha_step`. This module holds what it is given and what
-is independent of any problem: :class:`GeneralisedAlpha` (coefficients and settings) and :func:`advance`
+The step itself (predictor, Newton, stopping rule) is compiled, with the kernels of the problem it solves:
+``newton_alpha_step`` in C (``pymoorfem/kernels/step.c``, called by :meth:`pymoorfem.system.problem.Problem.step`).
+This module holds what it is given and what is independent of any problem: :class:`GeneralisedAlpha` (coefficients and settings) and :func:`advance`
 (a step that fails is retried as two half steps).
 """
 from __future__ import annotations
