@@ -16,8 +16,8 @@ u_{n+1} with the consistent Jacobian (1 − αf)·K + (1 − αf)γ/(βΔt)·C +
 
 The step itself (predictor, Newton, stopping rule) is compiled, with the kernels of the problem it solves:
 ``newton_alpha_step`` in C (``pymoorfem/kernels/step.c``, called by :meth:`pymoorfem.system.problem.Problem.step`).
-This module holds what it is given and what is independent of any problem: :class:`GeneralisedAlpha` (coefficients and settings) and :func:`advance`
-(a step that fails is retried as two half steps).
+This module holds what it is given and what is independent of any problem: :class:`GeneralisedAlpha`
+(coefficients and settings) and :func:`advance` (a step that fails is retried as two half steps).
 """
 from __future__ import annotations
 
