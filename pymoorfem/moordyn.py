@@ -45,15 +45,15 @@ from .facade.core import (  # the moordyn module's constants and error type
     _guard, _code, _non_implemented)
 from .facade.objects import (  # Body.h, Point.h, Line.h
     GetBodyID, GetBodyType, GetBodyState, GetBodyPos, GetBodyAngle, GetBodyVel, GetBodyAngVel, GetBodyForce,
-    GetBodyM, SaveBodyVTK, UseBodyVTK, GetRodID, GetRodType, GetRodForce, GetRodM, GetRodN,
+    GetBodyM, UseBodyVTK, GetRodID, GetRodType, GetRodForce, GetRodM, GetRodN,
     GetRodNumberNodes, GetRodNodePos, GetRodNodeVel, SaveRodVTK, GetPointID, GetPointType, GetPointPos,
-    GetPointVel, GetPointForce, GetPointM, GetPointNAttached, GetPointAttached, SavePointVTK, GetLineID,
+    GetPointVel, GetPointForce, GetPointM, GetPointNAttached, GetPointAttached, GetLineID,
     GetLineN, GetLineNumberNodes, GetLineUnstretchedLength, SetLineUnstretchedLength,
     SetLineUnstretchedLengthVel, IsLineConstantEA, GetLineConstantEA, SetLineConstantEA, IsLinePressBend,
     SetLinePressBend, SetLinePressInt, GetLineNodePos, GetLineNodeVel, GetLineNodeTen, GetLineNodeForce,
     GetLineNodeWeight, GetLineNodeDrag, GetLineNodeSeabedForce, GetLineNodeBendStiff,
-    GetLineNodeFroudeKrilov, GetLineNodeM, GetLineNodeCurv, GetLineFairTen, GetLineMaxTen, SaveLineVTK)
-from .facade.vtk import SaveVTK  # MoorDyn2.h's VTK output
+    GetLineNodeFroudeKrilov, GetLineNodeM, GetLineNodeCurv, GetLineFairTen, GetLineMaxTen)
+from .facade.vtk import SaveBodyVTK, SaveLineVTK, SavePointVTK, SaveVTK  # MoorDyn's VTK output
 from .facade.linear import GetCoupledDamping, GetCoupledMass, GetCoupledStiffness  # pymoorfem extensions
 
 __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the module docstring)

@@ -7,7 +7,6 @@ import numpy as np
 
 from ..physics.materials import MaterialLaw
 from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _fail, _Line, _Point, _Body, _non_implemented)
-from .vtk import SaveBodyVTK, SaveLineVTK, SavePointVTK  # noqa: F401  (Body.h, Point.h, Line.h)
 
 # ---------------------------------------------------------------------- Body.h
 def _b(instance) -> _Body:
