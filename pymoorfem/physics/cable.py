@@ -17,15 +17,18 @@ Symbols: φ_a, ψ_a = dφ_a/dr shape functions; j = x' deformed tangent; Λ = |j
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import ParameterError
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
 from .cable_kernel import (SECTION, LineMesh, LineSections, NodalState, Water, assemble_cables, cable_fields,
                            segment_axial_forces)
 from .environment import Environment
+from .materials import SaintVenantKirchhoff
 from .section import LineSection
 
 __all__ = ["Cable", "CableStack"]
@@ -90,6 +93,11 @@ class Cable:
         object.__setattr__(self, "properties", record)
         object.__setattr__(self, "bandwidth", 3 * (self.basis.mesh.order + 1) - 1)
         object.__setattr__(self, "_stack", None)
+        b = self.basis
+        # the reference geometry as built: a change of the reference length rescales these (no drift)
+        object.__setattr__(self, "_built", _BuiltGeometry(b.reference_length, b.mesh.vertices.copy(),
+                                                          b.weight_r.copy(), b.dphi_dr.copy(), b.X_nodes.copy(),
+                                                          self.friction_length))
 
     # ------------------------------------------------------------------ sizes
     @property
@@ -116,6 +124,41 @@ class Cable:
     def new_matrix(self) -> np.ndarray:
         """Zeroed band storage for the Jacobian."""
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
+
+    def with_material(self, material) -> "Cable":
+        """This cable with another axial law (the same basis, environment and loads)."""
+        return dataclasses.replace(self, section=dataclasses.replace(self.section, material=material))
+
+    # ------------------------------------------------------------------ run-time changes (CableStack's)
+    def _rescale_reference(self, length: float) -> None:
+        """Stretch the reference parameter r uniformly so that the reference length is ``length`` [m], in
+        place: r, the quadrature weights dr and the reference curve X scale by f = length/L_built, the
+        shape derivatives d/dr by 1/f (|J| = |dX/dr| is unchanged), exactly as a basis built for the new
+        length; the friction damping per unit length follows its length scale."""
+        built = self._built
+        f = float(length) / built.length
+        b = self.basis
+        b.mesh.vertices[:] = built.vertices[0] + f * (built.vertices - built.vertices[0])
+        b.weight_r[...] = f * built.weight_r
+        b.dphi_dr[...] = built.dphi_dr / f
+        b.X_nodes[...] = built.X_nodes[0] + f * (built.X_nodes - built.X_nodes[0])
+        r = self.properties
+        if r["friction_coefficient"] > 0:
+            friction = None if built.friction_length is None else f * built.friction_length
+            object.__setattr__(self, "friction_length", friction)
+            if friction is None:
+                friction = float(np.sum(b.weight_r * b.J_norm)) / b.mesh.n_elements
+            r["friction_damping"] = r["friction_coefficient"] * self.environment.seabed_friction_damping / friction
+        if self._stack is not None:
+            self._stack._load_cable(0)
+
+    def _set_axial_stiffness(self, ea: float) -> None:
+        """EA [N] of the axial law, in place (its other data unchanged)."""
+        material = dataclasses.replace(self.section.material, ea=float(ea))
+        object.__setattr__(self, "section", dataclasses.replace(self.section, material=material))
+        self.properties["ea"] = float(ea)
+        if self._stack is not None:
+            self._stack._load_cable(0)
 
     # ------------------------------------------------------------------ weak form
     def assemble(self, x, v, a, cK=1.0, cC=0.0, cM=0.0, R=None, ab=None, want_matrix=True):
@@ -206,6 +249,18 @@ class Cable:
         return float(np.sum(f["stretch"] * f["weight"]))
 
 
+@dataclass(frozen=True)
+class _BuiltGeometry:
+    """A cable's reference geometry as its basis was built (see :meth:`Cable._rescale_reference`)."""
+
+    length: float               # [m]
+    vertices: np.ndarray        # element boundaries in r [m]
+    weight_r: np.ndarray        # [m]
+    dphi_dr: np.ndarray         # [1/m]
+    X_nodes: np.ndarray         # [m]
+    friction_length: float | None
+
+
 class CableStack:
     """Several cables whose nodal unknowns are stacked one after the other (a mooring system's lines),
     assembled by one call of the compiled kernel into one residual and one block-banded matrix.
@@ -258,6 +313,61 @@ class CableStack:
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
+
+    # ------------------------------------------------------------------ run-time line properties
+    def set_reference_length(self, k: int, length: float) -> None:
+        """Give cable k the reference (unstretched) length ``length`` [m], in place in the kernels' data.
+
+        The reference parameter is stretched uniformly (every element's reference length, mass and weight
+        scale with the length, as MoorDyn's segments l = L/N do); the nodes stay where they are, so the
+        stretch, and with it the tension, changes at once. Factors kept by a solver must be forgotten.
+        """
+        length = float(length)
+        if not (np.isfinite(length) and length > 0):
+            raise ParameterError("unstretched length", length, "a positive, finite length [m]")
+        self.cables[k]._rescale_reference(length)
+        self._load_cable(k)
+
+    def set_axial_stiffness(self, k: int, ea: float) -> None:
+        """Give cable k the axial stiffness EA [N], in place (a tabulated law keeps its curve: EA then
+        only sets scales, as MoorDyn's constant EA does for a nonlinear line)."""
+        ea = float(ea)
+        if not (np.isfinite(ea) and ea > 0):
+            raise ParameterError("EA", ea, "a positive, finite axial stiffness [N]")
+        self.cables[k]._set_axial_stiffness(ea)
+        self._load_cable(k)
+
+    def compression_resisting(self, lengths=None) -> "CableStack":
+        """The same cables with the Saint Venant–Kirchhoff law of their EA and BA, which resists
+        compression, on copies of their bases (so that they can be changed independently): the problem of
+        a static warm start (:func:`pymoorfem.solvers.static.solve_static`). ``lengths`` maps cable
+        indices to other reference lengths [m] for those cables."""
+        cables = []
+        for c in self.cables:
+            b = c.basis
+            basis = dataclasses.replace(b, mesh=dataclasses.replace(b.mesh, vertices=b.mesh.vertices.copy()),
+                                        dphi_dr=b.dphi_dr.copy(), weight_r=b.weight_r.copy(),
+                                        X_nodes=b.X_nodes.copy(), J_norm=b.J_norm.copy())
+            m = c.section.material
+            cables.append(dataclasses.replace(c.with_material(SaintVenantKirchhoff(m.ea, m.ba)), basis=basis))
+        stack = CableStack(cables)
+        for k, length in (lengths or {}).items():
+            stack.set_reference_length(k, length)
+        return stack
+
+    def _load_cable(self, k: int) -> None:
+        """Copy cable k's basis and section record into the stacked arrays, in place."""
+        c = self.cables[k]
+        e0, e1 = int(self.mesh.first_element[k]), int(self.mesh.first_element[k + 1])
+        self.mesh.dphi_dr[e0:e1] = c.basis.dphi_dr
+        self.mesh.weight_r[e0:e1] = c.basis.weight_r
+        self.mesh.J_norm[e0:e1] = c.basis.J_norm
+        r0, r1 = int(self.end_mesh.first_element[k]), int(self.end_mesh.first_element[k + 1])
+        ends = [0] if r1 - r0 == 1 else [0, c.basis.mesh.n_elements - 1]
+        self.end_mesh.dphi_dr[r0:r1] = c.basis.dphi_dr[ends]
+        self.end_mesh.weight_r[r0:r1] = c.basis.weight_r[ends]
+        self.end_mesh.J_norm[r0:r1] = c.basis.J_norm[ends]
+        self.sections.properties[k] = c.properties
 
     def assemble(self, x, v, a, cK=1.0, cC=0.0, cM=0.0, R=None, ab=None, want_matrix=True):
         """As :meth:`Cable.assemble` for the stacked nodal arrays (n_nodes, 3)."""

@@ -91,9 +91,9 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
         tol = options.rtol * problem.force_scale(R) + options.atol
         if rnorm <= tol:
             return _polish(problem, q, R, J if shift == 0.0 else problem.linearize(q, 0.0)[1], it, history)
-        if rnorm <= 100.0 * tol and len(history) > 6 and min(history[-6:-1]) <= 1.5 * rnorm:
-            # stagnating within a factor 100 of the tolerance: the round-off floor of the residual of a
-            # fine mesh with large coordinates (K·ε·|x|) has been reached
+        if rnorm <= 1000.0 * tol and len(history) > 6 and min(history[-6:-1]) <= 1.5 * rnorm:
+            # stagnating within a factor 1000 of the tolerance: the round-off floor of the residual of a
+            # fine mesh or a stiff line with large coordinates (K·ε·|x|) has been reached
             log.debug("static Newton stopped at its round-off floor, |R| = %.3e (tolerance %.3e)", rnorm, tol)
             return NewtonResult(q, R, it, history)
         try:
@@ -101,7 +101,10 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
             singular = not np.all(np.isfinite(dq))
         except np.linalg.LinAlgError:
             singular = True
-        if not singular:
+        # with the energy as merit, a step that climbs it at first (R·dq > 0: the tangent is indefinite,
+        # e.g. a line in compression) is not tried: the shift is raised until the step descends
+        uphill = energy and not singular and float(R[free] @ dq[free]) > 0.0
+        if not (singular or uphill):
             q_trial = q + dq
             R_trial, J_trial = problem.linearize(q_trial, 0.0)
             if np.all(np.isfinite(R_trial)):
@@ -111,6 +114,24 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
                     accept = trial <= current + 1e-12 * abs(current)
                 else:
                     accept = trial < current or r_trial <= 0.5 * rnorm
+                if not accept and energy:
+                    # the watchdog: a step along the tangent of a rotation (a line swinging about an end)
+                    # stretches the stiff axial direction and is rejected however good its direction;
+                    # one Newton step from the trial point takes the stretch back out. Accept both when
+                    # they descend together.
+                    second = _watchdog(problem, q_trial, R_trial, merit)
+                    if second is not None and second[2] <= current + 1e-12 * abs(current):
+                        q_trial, R_trial, trial = second
+                        J_trial, accept = None, True
+                alpha = 1.0
+                while not accept and energy and alpha > 0.2:
+                    alpha *= 0.5
+                    q_trial = q + alpha * dq
+                    R_trial, J_trial = problem.linearize(q_trial, 0.0)
+                    if not np.all(np.isfinite(R_trial)):
+                        break
+                    trial = merit(q_trial, R_trial)
+                    accept = trial <= current + 1e-12 * abs(current)
                 if accept:
                     q, R, current = q_trial, R_trial, trial
                     shift = 0.0 if shift <= options.shift0 * 1e-6 else shift / 3.0
@@ -121,6 +142,22 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
         R, J = problem.linearize(q, shift)
     raise ConvergenceError(f"static Newton did not converge in {options.max_iterations} iterations",
                            residual_history=history)
+
+
+def _watchdog(problem, q, R, merit):
+    """One plain Newton step from q with the tangent of the last linearisation (at q): (q₂, R₂, merit₂),
+    or None when it is singular or not finite. Leaves the problem linearised at q₂."""
+    try:
+        dq = problem.solve(None, -R)
+    except np.linalg.LinAlgError:
+        return None
+    if not np.all(np.isfinite(dq)):
+        return None
+    q2 = q + dq
+    R2, _ = problem.linearize(q2, 0.0)
+    if not np.all(np.isfinite(R2)):
+        return None
+    return q2, R2, merit(q2, R2)
 
 
 def _polish(problem, q, R, J, iterations, history, max_extra=2):

@@ -1,15 +1,19 @@
 """Static equilibrium: one strategy for a single line and for a whole mooring system.
 
-1. **Warm start** (optional): when the start is crude and the material is tension-only, the energy
-   descent can settle in a folded local minimum; a problem that resists compression (the Saint
-   Venant–Kirchhoff law, within ~0.1 % of the tension-only equilibrium of a hanging line) is solved
-   first and its equilibrium taken as the start.
+1. **Warm start**: a tension-only line started in compression (straight between ends closer than its
+   length, a neutrally buoyant or weightless line whose catenary is degenerate) has no stiffness at all:
+   the energy descent unfolds it one element per iteration, or settles in a folded local minimum. Problems
+   with the same unknowns that resist compression (the Saint Venant–Kirchhoff law, within ~0.1 % of the
+   tension-only equilibrium of a hanging line; first, for a start in compression, with the lines as long
+   as their chords, so that the start is stress-free) are solved in turn, each from the last one's
+   equilibrium, and the last equilibrium taken as the start (``warm_start_first``); otherwise they are
+   the second attempt, after Newton from the start fails. A stage that fails is skipped.
 2. **Damped Newton** (:func:`pymoorfem.solvers.newton.damped_newton`) from the start.
 3. **Dynamic relaxation** when Newton fails (slack or buoyant lines, whose tangent has no transverse
    stiffness): implicit time steps from rest with everything held that is held, until the unknowns stop
-   moving or ``t_max`` passes; then Newton again from where the system settled. A state the relaxation
-   reached whose residual is within 1e-3 of the force scale is accepted (with a warning) when Newton
-   still fails from it: a slack line resting on the seabed.
+   moving, ``t_max`` passes or a step fails; then Newton again from where the system settled. A state
+   the relaxation reached whose residual is within 1e-3 of the force scale is accepted (with a warning)
+   when Newton still fails from it: a slack line resting on the seabed.
 4. **Fold check** (optional): a converged line that turns back on itself is reported, not returned.
 
 The solver sees algebra only: a static problem (the protocol of :mod:`pymoorfem.solvers.newton`), and
@@ -23,7 +27,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, NaNError
 from .generalised_alpha import State
 from .newton import NewtonOptions, damped_newton
 
@@ -44,31 +48,48 @@ class StaticResult:
 
 
 def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: float) -> np.ndarray:
-    """Implicit dynamics from rest at q0 with steps of ``dt`` [s] up to ``t_max`` [s], until the largest
-    speed of the free unknowns stays below 1e-6 m/s for two steps; returns the positions reached."""
+    """Implicit dynamics from rest at q0 with steps of ``dt`` [s] up to ``t_max`` [s], with kinetic
+    damping (Barnes 1977): whenever Σ|v|² over the free unknowns falls, a peak of kinetic energy has just
+    been passed (a swinging pendulum at the bottom of its arc), and the motion restarts from rest there.
+    Stops when the largest speed stays below 1e-6 m/s for two steps, or when a step fails; returns the
+    positions reached."""
     state = State(0.0, np.array(q0, dtype=float), np.zeros_like(q0), np.zeros_like(q0))
-    previous = np.inf
+    previous_speed = np.inf
+    previous_energy = 0.0
     t = 0.0
     while t < t_max:
-        state = step(state, dt)
+        try:
+            state = step(state, dt)
+        except (ConvergenceError, NaNError, np.linalg.LinAlgError) as exc:
+            log.info("dynamic relaxation stopped at t = %.3g s: %s", t, exc)
+            break
         state.t = 0.0  # held objects stay where they are
         t += dt
-        speed = float(np.max(np.abs(state.v[free]))) if np.any(free) else 0.0
-        if speed < 1e-6 and previous < 1e-6:
+        v = state.v[free]
+        speed = float(np.max(np.abs(v))) if v.size else 0.0
+        if speed < 1e-6 and previous_speed < 1e-6:
             break
-        previous = speed
+        previous_speed = speed
+        energy = float(v @ v)
+        if energy < previous_energy:
+            state = State(0.0, state.q, np.zeros_like(state.q), np.zeros_like(state.q))
+            energy = 0.0
+        previous_energy = energy
     return state.q
 
 
-def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=None,
-                 relax_step=None, relax_time: float = 120.0, relax_dt: float = 0.25, is_folded=None,
-                 what: str = "static equilibrium") -> StaticResult:
+def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=(),
+                 warm_start_first: bool = True, relax_step=None, relax_time: float = 120.0,
+                 relax_dt: float = 0.25, is_folded=None, what: str = "static equilibrium") -> StaticResult:
     """The equilibrium of ``problem`` (the protocol of :func:`damped_newton`) from ``q0``.
 
     Parameters
     ----------
-    warm_start : problem or None
-        A problem with the same unknowns that resists compression, solved first (step 1).
+    warm_start : sequence of problems
+        Problems with the same unknowns that resist compression, solved in turn (step 1).
+    warm_start_first : bool
+        Solve ``warm_start`` before the first Newton (a start in compression), or only when Newton from
+        ``q0`` fails.
     relax_step : callable (State, dt) -> State, or None
         One implicit step with everything held (step 3); None: no relaxation.
     relax_time, relax_dt : float
@@ -78,24 +99,50 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
     what : str
         Names the problem in messages (a file path).
     """
-    iterations = 0
     start = np.array(q0, dtype=float)
-    if warm_start is not None:
-        first = damped_newton(warm_start, start, options)
-        start, iterations = first.q, first.iterations
+    iterations = 0
+    warm_start = tuple(warm_start)
+    if warm_start and warm_start_first:
+        start, iterations = _warm_start(warm_start, start, options, what)
     try:
         result = damped_newton(problem, start, options)
         out = StaticResult(result.q, iterations + result.iterations)
     except ConvergenceError as exc:
-        if relax_step is None:
-            raise
-        log.info("%s: static Newton failed (%s); relaxing dynamically", what, exc)
-        out = _after_relaxation(problem, relax(relax_step, start, problem.free, relax_time, relax_dt), options,
-                                what)
+        out = None
+        if warm_start and not warm_start_first:
+            log.info("%s: static Newton failed (%s); trying again from a compression-resisting warm start",
+                     what, exc)
+            warm, iterations = _warm_start(warm_start, start, options, what)
+            try:
+                result = damped_newton(problem, warm, options)
+                out = StaticResult(result.q, iterations + result.iterations)
+            except ConvergenceError:
+                start = warm
+        if out is None:
+            if relax_step is None:
+                raise
+            log.info("%s: static Newton failed (%s); relaxing dynamically", what, exc)
+            out = _after_relaxation(problem, relax(relax_step, start, problem.free, relax_time, relax_dt),
+                                    options, what)
     if is_folded is not None and is_folded(out.q):
         raise ConvergenceError("static Newton converged to a folded configuration (the line turns back on "
                                "itself); start from initial='catenary' or 'straight'", residual_history=[])
     return out
+
+
+def _warm_start(stages, q0, options, what) -> tuple[np.ndarray, int]:
+    """The equilibrium of the last compression-resisting stage, each solved from the one before (a stage
+    that does not converge is skipped), and the iterations they took."""
+    q = np.array(q0, dtype=float)
+    iterations = 0
+    for k, stage in enumerate(stages):
+        try:
+            result = damped_newton(stage, q, options)
+        except ConvergenceError as exc:
+            log.info("%s: compression-resisting warm start %d did not converge (%s); skipped", what, k + 1, exc)
+            continue
+        q, iterations = result.q, iterations + result.iterations
+    return q, iterations
 
 
 def _after_relaxation(problem, q, options, what) -> StaticResult:

@@ -205,7 +205,7 @@ class LineSolver:
             svk = replace(self.cable, section=replace(self.cable.section,
                                                       material=SaintVenantKirchhoff(material.ea, material.ba)))
             warm = LineProblem(svk, *self.problem.ends).static_view(t)
-        relax_integrator = GeneralisedAlpha(0.0, rtol=1e-6, max_iterations=self.integrator.max_iterations)
+        relax_integrator = GeneralisedAlpha(0.0, rtol=1e-4, max_iterations=2 * self.integrator.max_iterations)
         held = self.problem.held_at(t)
         loads = self.problem.loads_at(t)
 
@@ -213,7 +213,8 @@ class LineSolver:
             return advance(lambda st, hh: self.problem.problem.step(relax_integrator, st, hh, held, loads),
                            state, h, relax_integrator)
 
-        result = solve_static(self.problem.static_view(t), q0, opts, warm_start=warm, relax_step=relax_step,
+        result = solve_static(self.problem.static_view(t), q0, opts, warm_start=() if warm is None else (warm,),
+                              relax_step=relax_step,
                               is_folded=self._is_folded, what="line")
         self.static_iterations = result.iterations
         n = self.cable.n_dof

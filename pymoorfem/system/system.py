@@ -41,7 +41,6 @@ from ..errors import NaNError, ParameterError
 from ..io.model import Model, PointKind
 from ..physics import lumped
 from ..physics.cable import CableStack
-from ..physics.catenary import catenary_positions
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from ..solvers.newton import NewtonOptions
@@ -49,6 +48,7 @@ from ..solvers.static import solve_static
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem, StaticView
+from .start import line_start
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -214,10 +214,11 @@ class System:
         self._xd_prev = xd.copy()
         self._update_objects(0.0)
         zero = np.zeros(self.n_unknowns)
-        state = State(0.0, self.initial_guess(), zero.copy(), zero.copy())
+        q0, compressed = self._start()
+        state = State(0.0, q0, zero.copy(), zero.copy())
         self._hold(state, 0.0)
         if solve_static and float(self.model.options["TmaxIC"]) > 0.0:
-            state.q = self._equilibrium(state.q)
+            state.q = self._equilibrium(state.q, compressed)
             self._hold(state, 0.0)
         self.state = state
         self.time = 0.0
@@ -225,43 +226,68 @@ class System:
         self.problem.forget()
         self._refresh_forces()
 
-    def _equilibrium(self, q0) -> np.ndarray:
-        """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`)."""
+    def _equilibrium(self, q0, compressed=()) -> np.ndarray:
+        """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`). The warm
+        start resists compression; when ``q0`` holds lines in compression (``compressed``: their indices)
+        it goes first, with those lines as long as their chords at first."""
         opts = self.model.options
         held = self._held_at(0.0)
-        relax_integrator = GeneralisedAlpha(0.0, rtol=1e-6, max_iterations=self.integrator.max_iterations)
+        relax_integrator = GeneralisedAlpha(0.0, rtol=1e-4, max_iterations=2 * self.integrator.max_iterations)
 
         def relax_step(state, h):
             return advance(lambda st, hh: self.problem.step(relax_integrator, st, hh, held), state, h,
                            relax_integrator)
 
-        result = solve_static(StaticView(self.problem), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
-                              relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
+        p = self.problem
+
+        def resisting(lengths=None):
+            return StaticView(Problem(p.stack.compression_resisting(lengths), p.prescribed, p.border,
+                                      element_load=p.element_load, step_tolerance=p.step_tolerance))
+
+        stages = [resisting()]
+        if compressed:
+            stages.insert(0, resisting(self._taut_lengths(q0, compressed)))
+        result = solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
+                              warm_start=stages, warm_start_first=bool(compressed), relax_step=relax_step,
+                              relax_time=float(opts["TmaxIC"]) or 120.0,
                               relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
         self.static_iterations = result.iterations
         return result.q
 
+    def _taut_lengths(self, q0, compressed) -> dict:
+        """Reference lengths that make the lines ``compressed`` in ``q0`` taut along their chords, with the
+        tension of the largest load in play (a line's weight, a free point's weight and buoyancy): a
+        line with tension has transverse stiffness, so that Newton swings a free point hanging from it
+        (a stress-free one has none)."""
+        load = max([abs(float(sl.cable.body_force_per_length[2])) * sl.unstretched_length for sl in self.lines]
+                   + [float(np.linalg.norm(f)) for f in self.problem.border.load] + [1.0])
+        lengths = {}
+        for i in compressed:
+            chord = float(np.linalg.norm(np.subtract(*self.dofmap.line_nodes(q0, i)[[-1, 0]])))
+            strain = min(load / self.lines[i].cable.section.material.ea, 1e-3)
+            lengths[i] = max(chord, 1e-6 * self.lines[i].unstretched_length) / (1.0 + strain)
+        return lengths
+
     def initial_guess(self) -> np.ndarray:
-        """Lines on the analytic elastic catenary between their end points (straight when that fails)."""
+        """Lines on the analytic elastic catenary between their end points, straight where there is none
+        (:func:`pymoorfem.system.start.line_start`); free points where the file puts them."""
+        return self._start()[0]
+
+    def _start(self) -> tuple[np.ndarray, list]:
+        """The initial guess and the lines it holds in compression."""
         q = np.zeros(self.n_unknowns)
         for pi in self.dofmap.free_points:
             q[self.dofmap.point_slice(pi)] = self.points[pi].position
+        compressed = []
         for i, sl in enumerate(self.lines):
-            pa, pb = self.points[sl.point_a].position, self.points[sl.point_b].position
-            s = np.linspace(0.0, sl.unstretched_length, sl.n_nodes)
-            w = -sl.cable.body_force_per_length[2]
-            pos = None
-            if w > 0 and np.hypot(*(pb - pa)[:2]) > 1e-6 * sl.unstretched_length:
-                try:
-                    pos, _ = catenary_positions(pa, pb, sl.unstretched_length, w, sl.cable.section.material.ea, s,
-                                                self.environment.seabed_z)
-                except Exception as exc:
-                    log.info("line %d: catenary guess failed (%s), starting straight", sl.id, exc)
-            if pos is None:
-                frac = s / s[-1]
-                pos = pa[None, :] + frac[:, None] * (pb - pa)[None, :]
-            q[self.dofmap.line_slice(i)] = pos.ravel()
-        return q
+            start = line_start(self.points[sl.point_a].position, self.points[sl.point_b].position,
+                               sl.unstretched_length, np.linspace(0.0, sl.unstretched_length, sl.n_nodes),
+                               -sl.cable.body_force_per_length[2], sl.cable.section.material.ea,
+                               self.environment.seabed_z, name=f"line {sl.id}")
+            q[self.dofmap.line_slice(i)] = start.positions.ravel()
+            if start.compressed:
+                compressed.append(i)
+        return q, compressed
 
     def step(self, x, xd, dt: float) -> np.ndarray:
         """MoorDyn_Step: advance by dt with the coupled state moving from x with velocity xd; returns f."""
