@@ -17,13 +17,13 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..physics.cable import Cable
-from ..physics.catenary import catenary_positions
 from ..physics.ends import ForceEnd, PrescribedEnd
 from ..physics.materials import MaterialLaw, SaintVenantKirchhoff
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from ..solvers.newton import NewtonOptions
 from ..solvers.static import solve_static
 from .problem import HeldValues, NodalLoads, Problem, StaticView
+from .start import line_start
 
 __all__ = ["LineProblem", "LineSolver", "LineResults"]
 
@@ -148,52 +148,45 @@ class LineSolver:
         """Nodal positions to start the static Newton from.
 
         ``kind`` is ``"catenary"`` (the analytic elastic catenary with seabed between the two end
-        positions; needs two prescribed ends and a sinking line), ``"straight"`` (nodes on the chord
-        between the ends, by unstretched arc length) or ``"reference"`` (the reference curve).
+        positions; needs two prescribed ends and a sinking line, else straight), ``"straight"`` (nodes on
+        the chord between the ends, by unstretched arc length) or ``"reference"`` (the reference curve);
+        see :func:`pymoorfem.system.start.line_start`.
         """
+        return self._guess(kind, t)[0]
+
+    def _guess(self, kind: str, t: float) -> tuple[np.ndarray, bool]:
+        """The initial guess of ``kind`` and whether it is the analytic catenary."""
+        if kind not in ("catenary", "straight", "reference"):
+            raise ParameterError("initial_guess", kind, "'catenary', 'straight' or 'reference'")
         basis = self.cable.basis
         X = basis.X_nodes
-        ends = self.problem.ends
         q = X.ravel().copy()
         zero = np.zeros_like(q)
         self.problem.prescribe(t, q, zero.copy(), zero.copy())
-        x = q.reshape(-1, 3)
-        if kind == "reference":
-            return q
+        if kind == "reference" or not all(isinstance(e, PrescribedEnd) for e in self.problem.ends):
+            return q, False
         ds = np.linalg.norm(np.diff(X, axis=0), axis=1)
         s = np.concatenate(([0.0], np.cumsum(ds)))
         s *= basis.reference_length / s[-1]
-        pa, pb = x[0].copy(), x[-1].copy()
-        both = all(isinstance(e, PrescribedEnd) for e in ends)
-        if kind == "catenary":
-            w = -self.cable.body_force_per_length[2]
-            horiz = np.hypot(*(pb - pa)[:2])
-            if both and w > 0 and horiz > 1e-9 * basis.reference_length:
-                try:
-                    pos, _ = catenary_positions(pa, pb, basis.reference_length, w, self.cable.section.material.ea,
-                                                s, self.cable.environment.seabed_z)
-                    return pos.ravel()
-                except Exception as exc:  # fall back to a straight start
-                    log.info("catenary initial guess failed (%s); starting straight", exc)
-            kind = "straight"
-        if kind == "straight":
-            if not both:
-                return q
-            frac = s / s[-1]
-            return (pa[None, :] + frac[:, None] * (pb - pa)[None, :]).ravel()
-        raise ParameterError("initial_guess", kind, "'catenary', 'straight' or 'reference'")
+        x = q.reshape(-1, 3)
+        weight = -self.cable.body_force_per_length[2] if kind == "catenary" else 0.0
+        start = line_start(x[0], x[-1], basis.reference_length, s, weight, self.cable.section.material.ea,
+                           self.cable.environment.seabed_z)
+        return start.positions.ravel(), start.catenary
 
     def solve_static(self, initial="catenary", t: float = 0.0, options: NewtonOptions | None = None) -> State:
         """Static equilibrium at time ``t`` (:func:`pymoorfem.solvers.static.solve_static`); sets and
         returns :attr:`state`.
 
         ``initial`` is a kind for :meth:`initial_guess` or an array of nodal positions (n_nodes, 3). From a
-        start other than the catenary, a tension-only line is first solved with the Saint Venant–Kirchhoff
-        law (which resists compression), so that the descent cannot settle in a folded local minimum.
+        start other than the catenary (also when the catenary does not exist: a neutrally buoyant or
+        vertical line), a tension-only line is first solved with the Saint Venant–Kirchhoff law (which
+        resists compression), so that the descent cannot settle in a folded local minimum.
         """
         opts = NewtonOptions() if options is None else options
+        catenary = False
         if isinstance(initial, str):
-            q0 = self.initial_guess(initial, t)
+            q0, catenary = self._guess(initial, t)
         else:
             q0 = np.asarray(initial, dtype=float).ravel().copy()
             if q0.size != self.cable.n_dof:
@@ -201,7 +194,7 @@ class LineSolver:
         self.problem.prescribe(t, q0, np.zeros_like(q0), np.zeros_like(q0))
         material = self.cable.section.material
         warm = None
-        if material.law != MaterialLaw.SVK and not (isinstance(initial, str) and initial == "catenary"):
+        if material.law != MaterialLaw.SVK and not catenary:
             svk = replace(self.cable, section=replace(self.cable.section,
                                                       material=SaintVenantKirchhoff(material.ea, material.ba)))
             warm = LineProblem(svk, *self.problem.ends).static_view(t)
