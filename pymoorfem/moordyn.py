@@ -190,8 +190,6 @@ GetWavesKin = _non_implemented("GetWavesKin")
 GetDepthAt = _non_implemented("GetDepthAt")
 GetAverageDepth = _non_implemented("GetAverageDepth")
 GetMinDepth = _non_implemented("GetMinDepth")
-GetCFL = _non_implemented("GetCFL")
-SetCFL = _non_implemented("SetCFL")
 
 
 def GetNumberBodies(instance):
@@ -250,27 +248,50 @@ def GetFASTtens(instance, n_lines):
 
 
 def GetDt(instance):
-    """The internal time step (pmf_dt; 0 means one implicit step per coupling step)."""
+    """The internal time step [s]: a coupling step is integrated in implicit steps of at most dt (0: one
+    step per coupling step). From the file's pmf_dt, dtM or CFL (:mod:`pymoorfem.system.time_step`)."""
     return float(_instance(instance).check().internal_dt)
 
 
 def SetDt(instance, dt):
+    """Set the internal time step [s] (0: one implicit step per coupling step); the CFL follows."""
     s = _instance(instance).check()
-    if not (float(dt) >= 0):
-        _fail("invalid time step", ERRCODE_INVALID_VALUE)
-    s.internal_dt = float(dt)
+    _guard(lambda: s.set_internal_dt(float(dt)), "MoorDyn_SetDt() failed")
+    return ERRCODE_SUCCESS
+
+
+def GetCFL(instance):
+    """MoorDyn's CFL number of the internal step: max over the lines of dt/(2π (L/N)/√(EA/m))."""
+    return float(_instance(instance).check().cfl)
+
+
+def SetCFL(instance, cfl):
+    """Set the internal time step from a CFL number (the smallest step over the lines, as MoorDyn)."""
+    s = _instance(instance).check()
+    _guard(lambda: s.set_cfl(float(cfl)), "MoorDyn_SetCFL() failed")
     return ERRCODE_SUCCESS
 
 
 def GetTimeScheme(instance):
+    """What integrates the system, and the MoorDyn scheme the file or the host named."""
     s = _instance(instance).check()
-    return f"generalised-alpha (rho_inf = {s.rho_inf:g}) with Newton"
+    asked = s.time_scheme
+    return (f"implicit generalised-alpha (rho_inf = {s.rho_inf:g}) with Newton, in place of {asked.name} "
+            f"({asked.description})")
 
 
 def SetTimeScheme(instance, name):
-    _instance(instance).check()
-    _fail(f"time scheme '{name}': pymoorfem integrates with implicit generalised-alpha only",
-          ERRCODE_NON_IMPLEMENTED)
+    """Accept any scheme name MoorDyn accepts (``ERRCODE_INVALID_VALUE`` otherwise, as MoorDyn); the
+    system keeps integrating with its implicit generalised-alpha scheme, which is logged once."""
+    inst = _instance(instance)
+    s = inst.check()
+    scheme = _guard(lambda: s.set_time_scheme(str(name)), "MoorDyn_SetTimeScheme() failed")
+    if not inst.scheme_noted:
+        inst.scheme_noted = True
+        inst.log(LEVEL_MSG, f"time scheme {scheme.name} ({scheme.description}) accepted: pymoorfem integrates "
+                            f"with its implicit generalised-alpha scheme (rho_inf = {s.rho_inf:g}), internal "
+                            f"step {s.internal_dt:g} s (0: one per coupling step)")
+    return ERRCODE_SUCCESS
 
 
 def Serialize(instance):

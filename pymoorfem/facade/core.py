@@ -70,6 +70,8 @@ class _Instance:
         self.verbosity = LEVEL_MSG
         self.log_level = LEVEL_NONE
         self.log_file = None
+        #: whether the host was told that a time scheme it set is integrated with generalised-alpha
+        self.scheme_noted = False
         self.lines = [_Line(self, i) for i in range(len(system.lines))]
         self.points = [_Point(self, i) for i in range(len(system.points))]
         self.bodies = [_Body(self, i) for i in range(len(system.bodies))]

@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..physics.materials import MaterialLaw
-from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _fail, _Line, _Point, _Body, _non_implemented)
+from .core import (ERRCODE_INVALID_VALUE, ERRCODE_SUCCESS, _POINT_TYPES, _BODY_TYPES, _fail, _guard, _Line, _Point,
+                   _Body, _non_implemented)
 
 # ---------------------------------------------------------------------- Body.h
 def _b(instance) -> _Body:
@@ -136,8 +137,21 @@ def GetLineUnstretchedLength(instance):
     return float(_l(instance).line.unstretched_length)
 
 
-SetLineUnstretchedLength = _non_implemented("SetLineUnstretchedLength")
-SetLineUnstretchedLengthVel = _non_implemented("SetLineUnstretchedLengthVel")
+def SetLineUnstretchedLength(instance, length):
+    """Give the line a new unstretched length [m], shared by its segments; its nodes stay where they are
+    (:mod:`pymoorfem.system.line_properties`)."""
+    l = _l(instance)
+    _guard(lambda: l.sys.set_line_unstretched_length(l.index, float(length)),
+           "MoorDyn_SetLineUnstretchedLength() failed")
+    return ERRCODE_SUCCESS
+
+
+def SetLineUnstretchedLengthVel(instance, v):
+    """Reel the line at ``v`` [m/s] (negative: in): its length changes continuously over the next steps."""
+    l = _l(instance)
+    _guard(lambda: l.sys.set_line_unstretched_length_rate(l.index, float(v)),
+           "MoorDyn_SetLineUnstretchedLengthVel() failed")
+    return ERRCODE_SUCCESS
 
 
 def IsLineConstantEA(instance):
@@ -148,7 +162,11 @@ def GetLineConstantEA(instance):
     return float(_l(instance).line.cable.section.material.ea)
 
 
-SetLineConstantEA = _non_implemented("SetLineConstantEA")
+def SetLineConstantEA(instance, ea):
+    """Give the line a new constant EA [N] (a tabulated EA keeps its curve, as in MoorDyn)."""
+    l = _l(instance)
+    _guard(lambda: l.sys.set_line_axial_stiffness(l.index, float(ea)), "MoorDyn_SetLineConstantEA() failed")
+    return ERRCODE_SUCCESS
 
 
 def IsLinePressBend(instance):

@@ -31,7 +31,6 @@ from __future__ import annotations
 
 import enum
 import logging
-import re
 import types
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
@@ -39,6 +38,7 @@ from typing import Any, Callable, Mapping
 from pymoorfem.errors import InputError
 from pymoorfem.io.lexer import ascii_lower
 from pymoorfem.io.numbers import NumberSyntaxError, is_float, looks_numeric, read_float, read_int
+from pymoorfem.io.time_schemes import TIME_SCHEMES, parse_time_scheme
 
 __all__ = [
     "OptionType", "Dialect", "Support", "Material", "OptionSpec", "OptionValue", "UnknownOption", "OptionNote",
@@ -86,9 +86,6 @@ class Material(enum.Enum):
     """Saint Venant–Kirchhoff law of the paper (second Piola–Kirchhoff stress ∝ Green strain)."""
 
 
-_TIME_SCHEME_RE = re.compile(r"(EULER|LEULER|HEUN|RK2|RK4|AB[234]|LAB[234]|(BEULER|MIDPOINT|ACA|WILSON)[0-9]+)",
-                             re.IGNORECASE | re.ASCII)
-TIME_SCHEMES = "Euler, LEuler, Heun, RK2, RK4, AB2..4, LAB2..4, BEuler<N>, Midpoint<N>, ACA<N>, Wilson<N>"
 
 
 @dataclass(frozen=True)
@@ -173,8 +170,8 @@ def _spec(name, kind, default, unit, doc, aliases=(), dialect=Dialect.MOORDYN, c
 _I, _F, _S = OptionType.INT, OptionType.FLOAT, OptionType.STRING
 _MF, _PM = Dialect.MOORDYN_F, Dialect.PYMOORFEM
 _NO, _CHK = Support.NOT_HONOURED, Support.CHECKED
-_IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme, one step per coupling step "
-             "(or pmf_dt)")
+_IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme, whatever tScheme names (any "
+             "name MoorDyn accepts is accepted, and GetTimeScheme reports it)")
 _IC = "MoorDyn's dynamic-relaxation setting; pymoorfem solves the static equilibrium with Newton instead"
 _NO_WAVES = "waves are not modelled (WaveKin must be 0)"
 _REFUSED = "any other value is refused when the system is built (unsupported feature)"
@@ -182,11 +179,11 @@ _REFUSED = "any other value is refused when the system is built (unsupported fea
 OPTIONS: tuple[OptionSpec, ...] = (
     # --- MoorDyn-C v2.7 (reference §4.5); the MoorDyn-F spellings of the same quantity are aliases ---
     _spec("dtM", _F, None, "s", "maximum internal time step; when set, CFL is ignored", ("dt",),
-          check=_at_least(0, True), support=_NO, note=f"{_IMPLICIT}; dtM does not set its step"),
+          check=_at_least(0, True), note="the internal step of the implicit scheme (pmf_dt, when set, overrides it)"),
     _spec("CFL", _F, 0.5, "-", "target Courant number, used only when dtM is unset", (), check=_at_least(0, True),
-          support=_NO, note=f"{_IMPLICIT}; CFL does not set its step"),
-    _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})", support=_NO,
-          note=f"{_IMPLICIT}, whatever tScheme names"),
+          note="sets the internal step when dtM is unset, with MoorDyn's CFL of a line, dt/(2π (L/N)/√(EA/m)); "
+               "with neither dtM nor CFL set, one implicit step per coupling step (MoorDyn would take CFL 0.5)"),
+    _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})", support=_NO, note=_IMPLICIT),
     _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_at_least(0)),
     _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_at_least(0), f_aliases=("rhoW",)),
     _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", check=_at_least(0),
@@ -255,7 +252,8 @@ OPTIONS: tuple[OptionSpec, ...] = (
           "axial law: moordyn (EA*(stretch-1), tension only) or svk (Saint Venant-Kirchhoff)", (), _PM),
     _spec("pmf_newton_tol", _F, 1e-8, "-", "relative Newton tolerance", (), _PM, _at_least(0, True)),
     _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
-    _spec("pmf_dt", _F, 0.0, "s", "internal time step (0: one step per coupling step)", (), _PM, _at_least(0)),
+    _spec("pmf_dt", _F, 0.0, "s", "internal time step, overriding dtM and CFL (0: one step per coupling step)", (),
+          _PM, _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
 )
 
@@ -321,9 +319,12 @@ def parse_option_value(spec: OptionSpec, text: str, path=None, line: int | None 
         problem = spec.check(value)
         if problem is not None:
             raise bad(problem)
-    if spec.name == "tScheme" and not _TIME_SCHEME_RE.fullmatch(value):
-        _log.warning("%s:%s: unknown time scheme %r (MoorDyn falls back to RK2; expected one of %s)",
-                     path, line, value, TIME_SCHEMES)
+    if spec.name == "tScheme":
+        try:
+            parse_time_scheme(value)
+        except ValueError:
+            _log.warning("%s:%s: unknown time scheme %r (MoorDyn falls back to RK2; expected one of %s)",
+                         path, line, value, TIME_SCHEMES)
     return value
 
 

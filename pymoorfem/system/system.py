@@ -15,9 +15,10 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
 * Coupled DOFs: every Coupled body (6: x, y, z, roll, pitch, yaw), then every coupled point (3), each
   group in file order (:class:`~pymoorfem.system.dofmap.CoupledLayout`).
 * ``init(x, xd)``: coupled objects are placed at x; the static equilibrium is solved
-  (:func:`pymoorfem.solvers.static.solve_static`: Newton from the analytic catenary of each line, an
-  implicit dynamic relaxation when Newton fails, e.g. for slack lines); ``TmaxIC 0`` means no IC, as in
-  MoorDyn: the lines start from their initial shapes (catenaries, or straight); time is reset to 0.
+  (:mod:`pymoorfem.system.statics`: Newton from the analytic catenary of each line, compression-resisting
+  warm starts for lines that start slack and straight, an implicit dynamic relaxation when Newton fails);
+  ``TmaxIC 0`` means no IC, as in MoorDyn: the lines start from their initial shapes (catenaries, or
+  straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it; the
   acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
   min(pmf_dt, remaining) (one step per call by default: the scheme is implicit). dt ≤ 0 returns the
@@ -31,24 +32,22 @@ Newton from cycling between contact states (physics notes).
 """
 from __future__ import annotations
 
-import io
 import logging
-import struct
 
 import numpy as np
 
 from ..errors import NaNError, ParameterError
 from ..io.model import Model, PointKind
+from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics import lumped
 from ..physics.cable import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
-from ..solvers.newton import NewtonOptions
-from ..solvers.static import solve_static
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
-from .problem import Border, HeldValues, Problem, StaticView
-from .start import line_start
+from .problem import Border, HeldValues, Problem
+from . import snapshot, statics, time_step
+from .line_properties import LineProperties
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -76,7 +75,6 @@ class System:
         self.order = opts.pmf_order
         self.elements_per_segment = opts.pmf_elements_per_segment
         self.rho_inf = opts.pmf_rho_inf
-        self.internal_dt = opts.pmf_dt
         objects = build(model)
         self.environment = objects.environment
         self.bodies: list[SystemBody] = objects.bodies
@@ -92,6 +90,12 @@ class System:
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
                              [p.kind is PointKind.FREE for p in self.points])
         self.problem = self._problem()
+        #: run-time lengths, reeling rates and EA of the lines (MoorDyn's winch)
+        self.line_properties = LineProperties(self.lines, self.problem.stack)
+        #: the internal step [s] (0: one implicit step per coupling step; :mod:`pymoorfem.system.time_step`)
+        self.internal_dt = time_step.file_dt(opts, self.lines)
+        #: the time scheme the file or the host asked for (pymoorfem integrates with generalised-α)
+        self.time_scheme = _file_time_scheme(opts)
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
@@ -128,11 +132,17 @@ class System:
                         np.array([p.constant_load(env) for p in free], dtype=float).reshape(-1, 3),
                         np.array([0.5 * env.water_density * p.cda for p in free], dtype=float))
         stack = CableStack([sl.cable for sl in self.lines])
+        element_load, step_tolerance = self._problem_scales()
+        return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+
+    def _problem_scales(self) -> tuple[float, float]:
+        """The force floor (the load on one element) [N] and the Newton step tolerance (1e-6 of an
+        element) [m] of the lines as they are."""
         step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
                               for sl in self.lines] + [1e-6])
         element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
                             / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
-        return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+        return element_load, step_tolerance
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
@@ -214,11 +224,13 @@ class System:
         self._xd_prev = xd.copy()
         self._update_objects(0.0)
         zero = np.zeros(self.n_unknowns)
-        q0, compressed = self._start()
+        q0, compressed = statics.starting_positions(self)
         state = State(0.0, q0, zero.copy(), zero.copy())
         self._hold(state, 0.0)
         if solve_static and float(self.model.options["TmaxIC"]) > 0.0:
-            state.q = self._equilibrium(state.q, compressed)
+            result = statics.equilibrium(self, state.q, compressed)
+            self.static_iterations = result.iterations
+            state.q = result.q
             self._hold(state, 0.0)
         self.state = state
         self.time = 0.0
@@ -226,68 +238,10 @@ class System:
         self.problem.forget()
         self._refresh_forces()
 
-    def _equilibrium(self, q0, compressed=()) -> np.ndarray:
-        """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`). The warm
-        start resists compression; when ``q0`` holds lines in compression (``compressed``: their indices)
-        it goes first, with those lines as long as their chords at first."""
-        opts = self.model.options
-        held = self._held_at(0.0)
-        relax_integrator = GeneralisedAlpha(0.0, rtol=1e-4, max_iterations=2 * self.integrator.max_iterations)
-
-        def relax_step(state, h):
-            return advance(lambda st, hh: self.problem.step(relax_integrator, st, hh, held), state, h,
-                           relax_integrator)
-
-        p = self.problem
-
-        def resisting(lengths=None):
-            return StaticView(Problem(p.stack.compression_resisting(lengths), p.prescribed, p.border,
-                                      element_load=p.element_load, step_tolerance=p.step_tolerance))
-
-        stages = [resisting()]
-        if compressed:
-            stages.insert(0, resisting(self._taut_lengths(q0, compressed)))
-        result = solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
-                              warm_start=stages, warm_start_first=bool(compressed), relax_step=relax_step,
-                              relax_time=float(opts["TmaxIC"]) or 120.0,
-                              relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
-        self.static_iterations = result.iterations
-        return result.q
-
-    def _taut_lengths(self, q0, compressed) -> dict:
-        """Reference lengths that make the lines ``compressed`` in ``q0`` taut along their chords, with the
-        tension of the largest load in play (a line's weight, a free point's weight and buoyancy): a
-        line with tension has transverse stiffness, so that Newton swings a free point hanging from it
-        (a stress-free one has none)."""
-        load = max([abs(float(sl.cable.body_force_per_length[2])) * sl.unstretched_length for sl in self.lines]
-                   + [float(np.linalg.norm(f)) for f in self.problem.border.load] + [1.0])
-        lengths = {}
-        for i in compressed:
-            chord = float(np.linalg.norm(np.subtract(*self.dofmap.line_nodes(q0, i)[[-1, 0]])))
-            strain = min(load / self.lines[i].cable.section.material.ea, 1e-3)
-            lengths[i] = max(chord, 1e-6 * self.lines[i].unstretched_length) / (1.0 + strain)
-        return lengths
-
     def initial_guess(self) -> np.ndarray:
-        """Lines on the analytic elastic catenary between their end points, straight where there is none
-        (:func:`pymoorfem.system.start.line_start`); free points where the file puts them."""
-        return self._start()[0]
-
-    def _start(self) -> tuple[np.ndarray, list]:
-        """The initial guess and the lines it holds in compression."""
-        q = np.zeros(self.n_unknowns)
-        for pi in self.dofmap.free_points:
-            q[self.dofmap.point_slice(pi)] = self.points[pi].position
-        compressed = []
-        for i, sl in enumerate(self.lines):
-            start = line_start(self.points[sl.point_a].position, self.points[sl.point_b].position,
-                               sl.unstretched_length, np.linspace(0.0, sl.unstretched_length, sl.n_nodes),
-                               -sl.cable.body_force_per_length[2], sl.cable.section.material.ea,
-                               self.environment.seabed_z, name=f"line {sl.id}")
-            q[self.dofmap.line_slice(i)] = start.positions.ravel()
-            if start.compressed:
-                compressed.append(i)
-        return q, compressed
+        """Lines on the analytic elastic catenary between their end points, straight where there is none;
+        free points where the file puts them (:func:`pymoorfem.system.statics.starting_positions`)."""
+        return statics.starting_positions(self)[0]
 
     def step(self, x, xd, dt: float) -> np.ndarray:
         """MoorDyn_Step: advance by dt with the coupled state moving from x with velocity xd; returns f."""
@@ -315,6 +269,9 @@ class System:
             h = min(h_max, remaining)
             if remaining - h < 1e-9 * dt:
                 h = remaining
+            if self.line_properties.reeling:
+                self.line_properties.reel(h)   # the lengths at the end of this internal step
+                self._lines_changed(refresh=False)
             self.state = advance(one, self.state, h, integrator)
             iterations += integrator.last_iterations
             remaining -= h
@@ -325,6 +282,52 @@ class System:
         self._update_objects(self.time)
         self._refresh_forces()
         return self.forces()
+
+    # ------------------------------------------------------------------ run-time settings
+    def set_line_unstretched_length(self, i: int, length: float) -> None:
+        """MoorDyn_SetLineUnstretchedLength for line index i [m] (:mod:`pymoorfem.system.line_properties`)."""
+        self.line_properties.set_length(i, length)
+        self._lines_changed()
+
+    def set_line_unstretched_length_rate(self, i: int, rate: float) -> None:
+        """MoorDyn_SetLineUnstretchedLengthVel: reel line index i at ``rate`` [m/s] from the next step on."""
+        self.line_properties.set_rate(i, rate)
+
+    def set_line_axial_stiffness(self, i: int, ea: float) -> None:
+        """MoorDyn_SetLineConstantEA for line index i [N]."""
+        self.line_properties.set_axial_stiffness(i, ea)
+        self._lines_changed()
+
+    def _lines_changed(self, refresh: bool = True) -> None:
+        """After a change of the lines' data: forget kept factors, rescale the Newton tests, and (unless a
+        step is about to be solved) refresh the forces of the current state."""
+        self.problem.forget()
+        self.problem.element_load, self.problem.step_tolerance = self._problem_scales()
+        if refresh:
+            self._refresh_forces()
+
+    @property
+    def cfl(self) -> float:
+        """MoorDyn's CFL number of the internal step (:mod:`pymoorfem.system.time_step`; 0 when there is
+        one implicit step per coupling step)."""
+        return time_step.cfl_of(self.lines, self.internal_dt)
+
+    def set_internal_dt(self, dt: float) -> None:
+        """MoorDyn_SetDt: the internal step [s] (0: one implicit step per coupling step)."""
+        dt = float(dt)
+        if not (np.isfinite(dt) and dt >= 0):
+            raise ParameterError("dt", dt, "a non-negative, finite time step [s]")
+        self.internal_dt = dt
+
+    def set_cfl(self, cfl: float) -> None:
+        """MoorDyn_SetCFL: the internal step of CFL number ``cfl`` (the smallest over the lines)."""
+        self.internal_dt = time_step.dt_for_cfl(self.lines, cfl)
+
+    def set_time_scheme(self, name: str) -> SchemeName:
+        """MoorDyn_SetTimeScheme: any name MoorDyn accepts (ParameterError otherwise) is recorded; the
+        integration stays generalised-α."""
+        self.time_scheme = parse_time_scheme(name)
+        return self.time_scheme
 
     # ------------------------------------------------------------------ results
     def _refresh_forces(self):
@@ -467,36 +470,17 @@ class System:
 
     # ------------------------------------------------------------------ state
     def serialize(self) -> bytes:
-        """The whole dynamic state as bytes (restores bit-identically with :meth:`deserialize`)."""
-        s = self.state
-        # a continuation from here must not depend on factors kept from earlier steps, so that it
-        # repeats bit for bit after deserialize
-        self.problem.forget()
-        arrays = [np.array([self.time, self._t_start]), s.q, s.v, s.a, self._x_start, self._xd, self._acc,
-                  self._xd_prev]
-        buf = io.BytesIO()
-        buf.write(b"PMFSTATE")
-        buf.write(struct.pack("<QQ", self.n_unknowns, self.n_coupled_dof))
-        for arr in arrays:
-            buf.write(np.ascontiguousarray(arr, dtype="<f8").tobytes())
-        return buf.getvalue()
+        """The whole dynamic state as bytes (:func:`pymoorfem.system.snapshot.serialize`)."""
+        return snapshot.serialize(self)
 
     def deserialize(self, data: bytes):
-        data = bytes(data)
-        if data[:8] != b"PMFSTATE":
-            raise ParameterError("state", data[:8], "bytes written by pymoorfem's Serialize")
-        n, m = struct.unpack("<QQ", data[8:24])
-        if n != self.n_unknowns or m != self.n_coupled_dof:
-            raise ParameterError("state", (n, m), f"a state of this system ({self.n_unknowns}, {self.n_coupled_dof})")
-        sizes = [2, n, n, n, m, m, m, m]
-        flat = np.frombuffer(data[24:], dtype="<f8")
-        if flat.size != sum(sizes):
-            raise ParameterError("state", flat.size, f"{sum(sizes)} values")
-        parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
-        self.time, self._t_start = float(parts[0][0]), float(parts[0][1])
-        self.state = State(self.time, parts[1], parts[2], parts[3])
-        self._x_start, self._xd, self._acc, self._xd_prev = parts[4], parts[5], parts[6], parts[7]
-        self.initialized = True
-        self.problem.forget()
-        self._update_objects(self.time)
-        self._refresh_forces()
+        """Restore a state :meth:`serialize` wrote, bit for bit (:func:`pymoorfem.system.snapshot.deserialize`)."""
+        snapshot.deserialize(self, data)
+
+
+def _file_time_scheme(options) -> SchemeName:
+    """The file's tScheme when MoorDyn accepts it, else MoorDyn's RK2 (the reader has warned)."""
+    try:
+        return parse_time_scheme(options["tScheme"])
+    except ParameterError:
+        return parse_time_scheme(DEFAULT_TIME_SCHEME)

@@ -1,0 +1,86 @@
+"""The static equilibrium of a mooring system: where its unknowns start and how
+:func:`pymoorfem.solvers.static.solve_static` is posed for it.
+
+Start: every line on its analytic elastic catenary between its end points, straight where there is none
+(:func:`pymoorfem.system.start.line_start`); free points where the file puts them.
+
+Strategy: Newton on the system's static problem with the coupled objects held. Its warm starts are the
+same system with the Saint Venant–Kirchhoff law (which resists compression); when the start holds lines
+in compression (straight over a chord shorter than the line: a slack neutrally buoyant line, a line
+hanging vertically) they go first, the first one with those lines shortened to their chords and taut with
+the largest load in play, so that a free point hanging from them has the transverse stiffness Newton
+needs to swing it (a stress-free line has none). The fallback is the dynamic relaxation of the system
+itself, with implicit steps of dtIC/4 (at least 0.05 s) for at most TmaxIC (120 s when 0).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..solvers.generalised_alpha import GeneralisedAlpha, advance
+from ..solvers.newton import NewtonOptions
+from ..solvers.static import StaticResult, solve_static
+from .problem import Problem, StaticView
+from .start import line_start
+
+__all__ = ["starting_positions", "equilibrium"]
+
+#: the tightest tension of the taut warm start, as a strain (a line is never stretched more to start)
+MAX_START_STRAIN = 1e-3
+
+
+def starting_positions(system) -> tuple[np.ndarray, list]:
+    """The unknowns' starting values and the indices of the lines they hold in compression."""
+    q = np.zeros(system.n_unknowns)
+    d = system.dofmap
+    for pi in d.free_points:
+        q[d.point_slice(pi)] = system.points[pi].position
+    compressed = []
+    for i, sl in enumerate(system.lines):
+        start = line_start(system.points[sl.point_a].position, system.points[sl.point_b].position,
+                           sl.unstretched_length, np.linspace(0.0, sl.unstretched_length, sl.n_nodes),
+                           -sl.cable.body_force_per_length[2], sl.cable.section.material.ea,
+                           system.environment.seabed_z, name=f"line {sl.id}")
+        q[d.line_slice(i)] = start.positions.ravel()
+        if start.compressed:
+            compressed.append(i)
+    return q, compressed
+
+
+def equilibrium(system, q0, compressed=()) -> StaticResult:
+    """The static equilibrium of ``system`` from ``q0`` (held unknowns already in place), the coupled
+    objects held where they are at t = 0; ``compressed``: the lines ``q0`` holds in compression."""
+    opts = system.model.options
+    p = system.problem
+    held = system._held_at(0.0)
+    relax_integrator = GeneralisedAlpha(0.0, rtol=1e-4, max_iterations=2 * system.integrator.max_iterations)
+
+    def relax_step(state, h):
+        return advance(lambda st, hh: p.step(relax_integrator, st, hh, held), state, h, relax_integrator)
+
+    def resisting(lengths=None):
+        return StaticView(Problem(p.stack.compression_resisting(lengths), p.prescribed, p.border,
+                                  element_load=p.element_load, step_tolerance=p.step_tolerance))
+
+    stages = [resisting()]
+    if compressed:
+        stages.insert(0, resisting(taut_lengths(system, q0, compressed)))
+    return solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200), warm_start=stages,
+                        warm_start_first=bool(compressed), relax_step=relax_step,
+                        relax_time=float(opts["TmaxIC"]) or 120.0, relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05),
+                        what=str(system.model.path))
+
+
+def taut_lengths(system, q0, compressed) -> dict:
+    """Reference lengths [m] that make the lines ``compressed`` in ``q0`` taut along their chords, with
+    the tension of the largest load in play (a line's weight, a free point's weight and buoyancy), at
+    most a strain of :data:`MAX_START_STRAIN`."""
+    load = max([abs(float(sl.cable.body_force_per_length[2])) * sl.unstretched_length for sl in system.lines]
+               + [float(np.linalg.norm(f)) for f in system.problem.border.load] + [1.0])
+    lengths = {}
+    for i in compressed:
+        sl = system.lines[i]
+        x = system.dofmap.line_nodes(q0, i)
+        chord = float(np.linalg.norm(x[-1] - x[0]))
+        strain = min(load / sl.cable.section.material.ea, MAX_START_STRAIN)
+        lengths[i] = max(chord, 1e-6 * sl.unstretched_length) / (1.0 + strain)
+    return lengths
