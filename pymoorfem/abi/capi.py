@@ -78,7 +78,11 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
 6.  ``MoorDyn_GetFASTtens``: ``*numLines`` > number of lines (or < 0) gives -6; 0 does nothing.
 7.  ``MoorDyn_GetTimeScheme``: writes the whole name plus NUL when ``name`` is not NULL (the
     buffer must be large enough, as in MoorDyn) and the length including the NUL into
-    ``*name_len`` when that is not NULL.
+    ``*name_len`` when that is not NULL.  ``MoorDyn_SetTimeScheme`` accepts every name MoorDyn 2.7
+    accepts and gives -6 for the others, as MoorDyn; the integration stays generalised-alpha.
+    ``GetDt``/``SetDt`` are the internal step, ``GetCFL``/``SetCFL`` MoorDyn's CFL number of it
+    (:mod:`pymoorfem.system.time_step`); ``SetLineUnstretchedLength(Vel)``/``SetLineConstantEA``
+    change the line during the simulation (:mod:`pymoorfem.system.line_properties`).
 8.  ``MoorDyn_Serialize``: ``*size`` in bytes; call once with ``data`` NULL for the size, then
     with a buffer.  The blob is ``u64 payload length`` + the backend's bytes, zero-padded to a
     multiple of 8, so that ``MoorDyn_Deserialize`` (which gets no size) knows how much to read.
@@ -96,13 +100,12 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     without a system.  ``AllOutput`` is a no-op (message once), ``SetDisableConsole`` is a no-op.
 11. Not supported by the model, hence ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL, unless the backend
     provides the function: rods, waves, seafloor, external wave kinematics, VTK output,
-    BreakLine, CFL, pressure bending/internal pressure, ... (decided by the backend: a missing
+    BreakLine, pressure bending/internal pressure, ... (decided by the backend: a missing
     function or ``NotImplementedError``/``UnsupportedFeatureError``).  With the default backend
     ``pymoorfem.moordyn`` (checked by ``tests/abi/capi/test_ctypes_real.py``), -7 with an
     "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``,
-    ``BreakLine``, ``SaveVTK``, ``GetCFL``, ``SetCFL``, ``SetTimeScheme`` (generalised-alpha only),
-    ``SetLineUnstretchedLength(Vel)``, ``SetLineConstantEA``, ``SetLinePressBend``,
-    ``SetLinePressInt``, ``Save{Line,Point,Body}VTK``, ``GetBodyM``; NULL: ``GetWaves``,
+    ``BreakLine``, ``SaveVTK``, ``SetLinePressBend``, ``SetLinePressInt``,
+    ``Save{Line,Point,Body}VTK``, ``GetBodyM``; NULL: ``GetWaves``,
     ``GetSeafloor``, ``GetRod`` (no rods: count 0), hence -6 from every ``Waves.h``,
     ``Seafloor.h`` and ``Rod.h`` getter (NULL handle).  ``externalWaveKinInit()`` returns 0.
     Constant answers: ``IsLinePressBend`` false, ``GetLineNodeCurv`` 0, ``GetNumberRods`` 0.  A

@@ -20,7 +20,8 @@ range, and the paper's P_d over the same cycles.
 first 2 cycles). Accuracy: each mesh's fairlead-force range against the finest mesh's.
 
 ``oc4``: the OC4 semi's three lines, the static solve (Create + Init) and a coupled run at a host's
-step, pymoorfem and MoorDyn (its file settings, dtM = 1e-3 s) taking turns step by step with each Step
+step, pymoorfem (one implicit step per coupling step) and MoorDyn (its file settings, dtM = 1e-3 s)
+taking turns step by step with each Step
 timed on its own (the ratio then holds on a busy machine; both pay for the other evicting their caches,
 as a host's own work between calls would). Accuracy: the largest difference of the coupled forces and
 each fairlead's force range against MoorDyn's.
@@ -228,10 +229,11 @@ def _interleaved_run(modules, path, motion, t_end: float, dt: float, progress=No
 
 
 def _oc4_input(tmp: str) -> str:
-    """The OC4 input copied into ``tmp`` with MoorDyn's output files switched off."""
+    """The OC4 input copied into ``tmp`` with MoorDyn's output files switched off, and pymoorfem taking one
+    implicit step per coupling step (``0 pmf_dt``; MoorDyn keeps the file's dtM and ignores the option)."""
     path = shutil.copy(_repo_case(OC4), tmp)
     text = Path(path).read_text().replace("------------------------ OUTPUTS",
-                                          "1 disableOutput\n------------------------ OUTPUTS")
+                                          "1 disableOutput\n0 pmf_dt\n------------------------ OUTPUTS")
     Path(path).write_text(text)
     return path
 
@@ -253,7 +255,8 @@ def _oc4_accuracy(forces) -> dict:
 def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period: float = 10.0,
         progress=None) -> dict:
     """The OC4 three-line system: static solve, then ``t_end`` s of harmonic platform surge coupled at
-    ``dt`` (a typical OpenFAST step), pymoorfem against MoorDyn with the file's settings (dtM = 1e-3 s).
+    ``dt`` (a typical OpenFAST step), pymoorfem in one implicit step per coupling step against MoorDyn with
+    the file's settings (dtM = 1e-3 s).
 
     The first Create + Init and :data:`OC4_WARMUP_STEPS` coupling steps are an untimed first run; the
     static solve reported is the best of three after it. The two take turns step by step and only their

@@ -249,6 +249,9 @@ def _md_host(exe: Path, inp: Path, nsteps: int, dt: float, workdir: Path) -> dic
     workdir.mkdir(parents=True, exist_ok=True)
     local = workdir / inp.name
     shutil.copy(inp, local)
+    # pymoorfem in one implicit step per coupling step (MoorDyn keeps the file's dtM, ignoring the option)
+    local.write_text(local.read_text().replace("------------------------ OUTPUTS",
+                                               "0 pmf_dt\n------------------------ OUTPUTS", 1))
     every = max(k for k in range(1, 9) if nsteps % k == 0)
     t_sim = nsteps * dt
     amp, period, ramp = SURGE

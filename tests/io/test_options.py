@@ -93,7 +93,8 @@ def test_rhow_is_the_water_density_the_system_uses(write):
 
 
 # ----------------------------------------------------------------------------- not honoured / checked
-NOT_HONOURED = {"dtM": "0.01", "CFL": "0.3", "tScheme": "RK4", "dtIC": "2", "CdScaleIC": "3", "threshIC": "0.01",
+# dtM and CFL are honoured: they set the internal step (tests/system/test_time_step.py)
+NOT_HONOURED = {"tScheme": "RK4", "dtIC": "2", "CdScaleIC": "3", "threshIC": "0.01",
                 "ICgenDynamic": "1", "fileIC": "state.ic", "dtWave": "0.5", "WaveKin_rampT": "5",
                 "UnifyCurrentGrid": "0", "writeLog": "1", "inertialF": "1", "inertialF_rampT": "10",
                 "OutSwitch": "0"}

@@ -14,13 +14,14 @@ from pymoorfem.io.moordyn_input import read
 from pymoorfem.io.motion import parse_harmonic
 from pymoorfem.studies.driver import PrescribedMotion
 from pymoorfem.system import System
+from pymoorfem.system.build import with_option
 
 OC4 = "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
 RM3 = "wecsim_RM3_v2/lines.txt"
 
 
 def _run(path, harmonics, n_steps, dt, exact):
-    model = read(path)
+    model = with_option(read(path), "pmf_dt", 0.0)    # one step per coupling step of dt, whatever dtM says
     motion = PrescribedMotion(model, [parse_harmonic(h, ramp_cycles=1) for h in harmonics])
     s = System.from_model(model)
     if exact:

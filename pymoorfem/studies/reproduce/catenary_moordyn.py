@@ -54,7 +54,9 @@ def run_case(f_p, a_p, dtm, cycles=CYCLES, snapshots=False, workdir=None) -> dic
     tmp = tempfile.TemporaryDirectory() if workdir is None else None
     base = Path(tmp.name if tmp else workdir)
     path = base / "catenary.dat"
-    path.write_text(paper_catenary_moordyn_input(100, ba=-1.0, dtm=dtm, extra_options="1 disableOutput\n"))
+    # MoorDyn steps at dtM, pymoorfem once per coupling step dt (the paper's comparison)
+    path.write_text(paper_catenary_moordyn_input(100, ba=-1.0, dtm=dtm,
+                                                 extra_options="1 disableOutput\n0 pmf_dt\n"))
     motion = _Motion(f_p, a_p)
     with stdout_to_stderr():
         ref = run_driver(md, path, motion, t_end, dt)

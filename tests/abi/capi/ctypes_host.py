@@ -436,12 +436,6 @@ def scenario_real(L, path):
         "ExternalWaveKinSet": L.MoorDyn_ExternalWaveKinSet(s, p3, p3, 0.0),
         "BreakLine": L.MoorDyn_BreakLine(s, point2, line),
         "SaveVTK": L.MoorDyn_SaveVTK(s, b"x.vtm"),
-        "GetCFL": L.MoorDyn_GetCFL(s, C.byref(d)),
-        "SetCFL": L.MoorDyn_SetCFL(s, 0.5),
-        "SetTimeScheme": L.MoorDyn_SetTimeScheme(s, b"rk4"),
-        "SetLineUnstretchedLength": L.MoorDyn_SetLineUnstretchedLength(line, 800.0),
-        "SetLineUnstretchedLengthVel": L.MoorDyn_SetLineUnstretchedLengthVel(line, 0.1),
-        "SetLineConstantEA": L.MoorDyn_SetLineConstantEA(line, 1e9),
         "SetLinePressBend": L.MoorDyn_SetLinePressBend(line, 1),
         "SetLinePressInt": L.MoorDyn_SetLinePressInt(line, darr(101)),
         "SaveLineVTK": L.MoorDyn_SaveLineVTK(line, b"x.vtp"),
@@ -459,6 +453,22 @@ def scenario_real(L, path):
     r["press_bend"] = (L.MoorDyn_IsLinePressBend(line, C.byref(i)), i.value)
     r["curv"] = (L.MoorDyn_GetLineNodeCurv(line, 1, C.byref(d)), d.value)
     r["v1_wavekin"] = L.externalWaveKinInit()
+    # --- time step, CFL and time scheme; run-time line length, reeling and EA
+    rt = {"SetTimeScheme_aca10": L.MoorDyn_SetTimeScheme(s, b"aca10"),
+          "SetTimeScheme_rk3": L.MoorDyn_SetTimeScheme(s, b"rk3"),
+          "SetCFL": L.MoorDyn_SetCFL(s, 0.5), "GetDt": (L.MoorDyn_GetDt(s, C.byref(d)), d.value),
+          "SetCFL_bad": L.MoorDyn_SetCFL(s, -1.0)}
+    rt["SetDt"] = L.MoorDyn_SetDt(s, 0.025)
+    rt["GetCFL"] = (L.MoorDyn_GetCFL(s, C.byref(d)), d.value)
+    rt["SetLineConstantEA"] = L.MoorDyn_SetLineConstantEA(line, 1e9)
+    rt["GetLineConstantEA"] = (L.MoorDyn_GetLineConstantEA(line, C.byref(d)), d.value)
+    rt["SetLineUnstretchedLength"] = L.MoorDyn_SetLineUnstretchedLength(line, 830.0)
+    rt["SetLineUnstretchedLength_bad"] = L.MoorDyn_SetLineUnstretchedLength(line, -1.0)
+    rt["SetLineUnstretchedLengthVel"] = L.MoorDyn_SetLineUnstretchedLengthVel(line, 0.5)
+    surge(L, s, x, 4, 0.075, 0.0)
+    rt["GetLineUnstretchedLength"] = (L.MoorDyn_GetLineUnstretchedLength(line, C.byref(d)), d.value)
+    rt["SetLineUnstretchedLengthVel_stop"] = L.MoorDyn_SetLineUnstretchedLengthVel(line, 0.0)
+    r["runtime"] = rt
     # ... and the system still works after all of them
     r["alive_after"] = (surge(L, s, x, 4, 0.075, 0.5)[0], fairten(L, s))
     # --- two instances at once: independent

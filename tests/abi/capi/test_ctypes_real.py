@@ -18,9 +18,7 @@ INVALID, NON_IMPLEMENTED, NAN, UNHANDLED = -6, -7, -4, -255
 #: What the finite-strain model does not support: every one returns -7 (handle getters NULL).
 NON_IMPLEMENTED_CODES = (
     "ExternalWaveKinInit", "ExternalWaveKinGetN", "ExternalWaveKinGetCoordinates", "ExternalWaveKinSet",
-    "BreakLine", "SaveVTK", "GetCFL", "SetCFL", "SetTimeScheme",
-    "SetLineUnstretchedLength", "SetLineUnstretchedLengthVel", "SetLineConstantEA", "SetLinePressBend",
-    "SetLinePressInt", "SaveLineVTK", "SavePointVTK",
+    "BreakLine", "SaveVTK", "SetLinePressBend", "SetLinePressInt", "SaveLineVTK", "SavePointVTK",
 )
 NULL_HANDLES = ("GetWaves", "GetSeafloor", "GetRod")
 
@@ -163,3 +161,21 @@ def test_two_python_threads_on_the_real_backend(capi, tmp_path):
         assert p["t"] == pytest.approx(30 * 0.075)
         assert p["f"] == s["f"] and p["fairten"] == s["fairten"]     # bit for bit
     assert par[0]["f"] != par[1]["f"]
+
+
+def test_time_step_scheme_and_winch_with_the_real_backend(real):
+    """SetCFL/GetDt in MoorDyn's terms (the catenary chain: 100 segments of 8.3535 m, EA 753.6 MN,
+    113.35 kg/m), any MoorDyn scheme name accepted, a name MoorDyn refuses gives -6; the line's length,
+    reeling rate and EA set at run time."""
+    r, err = real
+    rt = r["runtime"]
+    period = 2 * 3.141592653589793 * (835.35 / 100) / (753.6e6 / 113.35) ** 0.5
+    assert rt["SetTimeScheme_aca10"] == 0 and rt["SetTimeScheme_rk3"] == INVALID
+    assert rt["SetCFL"] == 0 and rt["GetDt"][0] == 0 and rt["GetDt"][1] == pytest.approx(0.5 * period, rel=1e-12)
+    assert rt["SetCFL_bad"] == INVALID and rt["SetDt"] == 0
+    assert rt["GetCFL"][0] == 0 and rt["GetCFL"][1] == pytest.approx(0.025 / period, rel=1e-12)
+    assert rt["SetLineConstantEA"] == 0 and rt["GetLineConstantEA"] == [0, 1e9]
+    assert rt["SetLineUnstretchedLength"] == 0 and rt["SetLineUnstretchedLength_bad"] == INVALID
+    assert rt["SetLineUnstretchedLengthVel"] == 0 and rt["SetLineUnstretchedLengthVel_stop"] == 0
+    assert rt["GetLineUnstretchedLength"][1] == pytest.approx(830.0 + 0.5 * 4 * 0.075, rel=1e-12)
+    assert "Error (-6) in MoorDyn_SetTimeScheme" in err
