@@ -414,8 +414,8 @@ def _rod_types(sections: dict[SectionKind, Section], path) -> dict[str, RodType]
 def _lines(sections, path, format_version: str, line_types: dict[str, LineType], n_points: int,
            n_rods: int) -> tuple[Line, ...]:
     lines_section = sections.get(SectionKind.LINES)
-    if lines_section is None:
-        raise InputError("no LINES (LINE LIST, LINE PROPERTIES) section", path, None, SectionKind.LINES.value)
+    if lines_section is None:  # MoorDyn reads a system of bodies, rods and points only
+        return ()
     line_rows = lines_section.data_rows(path)
     if line_rows and SectionKind.LINE_TYPES not in sections:
         raise InputError("LINES are given but there is no LINE TYPES (LINE DICTIONARY) section", path,

@@ -311,6 +311,25 @@ class CableStack:
                                  np.ascontiguousarray(wr[idx]), np.ascontiguousarray(Jn[idx]))
         self._no_matrix = np.zeros((1, 1), order="F")
 
+    @classmethod
+    def empty(cls, order: int, current) -> "CableStack":
+        """A stack of no cable (a system of bodies and points only), for elements of ``order`` and the
+        water's current profile ``current``: every array has no element."""
+        stack = cls.__new__(cls)
+        p, nq = int(order), int(order) + 1
+        stack.cables = []
+        stack.bandwidth = 3 * (p + 1) - 1
+        stack.node_offsets = np.zeros(1, dtype=np.int64)
+        stack.n_nodes, stack.n_dof = 0, 0
+        none = LineMesh(np.zeros(1, np.int64), np.zeros((0, p + 1), np.int64), np.zeros((nq, p + 1)),
+                        np.zeros((0, nq, p + 1)), np.zeros((0, nq)), np.zeros((0, nq)))
+        stack.mesh = stack.end_mesh = none
+        stack.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64))
+        stack.water = Water(np.ascontiguousarray(current.z, dtype=float),
+                            np.ascontiguousarray(current.velocity, dtype=float))
+        stack._no_matrix = np.zeros((1, 1), order="F")
+        return stack
+
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
 
@@ -342,6 +361,8 @@ class CableStack:
         compression, on copies of their bases (so that they can be changed independently): the problem of
         a static warm start (:func:`pymoorfem.solvers.static.solve_static`). ``lengths`` maps cable
         indices to other reference lengths [m] for those cables."""
+        if not self.cables:
+            return self
         cables = []
         for c in self.cables:
             b = c.basis

@@ -131,7 +131,8 @@ class System:
                         np.array([p.inertia(env) for p in free], dtype=float),
                         np.array([p.constant_load(env) for p in free], dtype=float).reshape(-1, 3),
                         np.array([0.5 * env.water_density * p.cda for p in free], dtype=float))
-        stack = CableStack([sl.cable for sl in self.lines])
+        stack = (CableStack([sl.cable for sl in self.lines]) if self.lines
+                 else CableStack.empty(self.order, self.environment.current))
         element_load, step_tolerance = self._problem_scales()
         return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
 

@@ -27,11 +27,12 @@ def test_directory_instead_of_file(tmp_path):
         read(tmp_path)
 
 
-def test_no_lines_section(write):
+def test_no_lines_section_is_a_system_without_lines(write):
+    """MoorDyn reads a file of bodies, rods and points only (its rotation and rod tests have no line)."""
     start = MINIMAL.index("---------------------- LINES")
     end = MINIMAL.index("---------------------- OPTIONS")
-    path, err = _fails(write, MINIMAL[:start] + MINIMAL[end:].replace("FairTen1\nAnchTen1\n", ""))
-    assert err.path == str(path) and err.field == "LINES" and "no LINES" in err.message
+    model = read(write(MINIMAL[:start] + MINIMAL[end:].replace("FairTen1\nAnchTen1\n", "")))
+    assert model.lines == () and len(model.points) == 2
 
 
 def test_lines_without_line_types(write):
