@@ -30,7 +30,8 @@ def run(module, path):
     assert module.GetNumberLines(s) == 0 and module.NCoupledDOF(s) == 6
     r = [0.0, 0.0, -5.0, 0.0, 0.0, 0.0]
     module.Init(s, r, [0.0] * 6)
-    out = []
+    out = [(list(module.Step(s, r, [0.0] * 6, 0.0, 0.0)), [module.GetPointPos(module.GetPoint(s, i))
+                                                         for i in (1, 2, 3)])]
     for rates in ([0.1, 0, 0, 0.05, 0, 0], [0, 0, 0.2, 0, 0.08, 0], [0, 0, 0, 0, 0, 0.1]):
         f = module.Step(s, r, rates, 0.0, 1.0)
         r = [a + b for a, b in zip(r, rates)]
@@ -50,5 +51,9 @@ def test_body_without_lines_as_the_real_moordyn(tmp_path):
         # the moments of the accelerating points agree to 0.1 % (how each code takes the points' rotational
         # accelerations into a coupled body's moment is the business of the bodies' tests, not this one's)
         np.testing.assert_allclose(f[3:], f_ref[3:], rtol=0, atol=1e-3 * np.max(np.abs(f_ref[3:])))
-    f, _ = ours[0]
-    assert f[2] == pytest.approx(-(350 - 1025 * 0.1) * 9.80665, rel=1e-12)   # weights less buoyancy
+    f, _ = ours[0]    # at rest: the weights less the buoyancy, and their moment about the body's origin
+    g = 9.80665
+    weights = np.array([-100 * g, -(200 - 1025 * 0.1) * g, -50 * g])
+    arms = np.array([[2, 0, 0], [0, 3, 0], [0, 0, 1]], dtype=float)
+    np.testing.assert_allclose(f[:3], [0, 0, weights.sum()], rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(f[3:], sum(np.cross(a, [0, 0, w]) for a, w in zip(arms, weights)), atol=1e-9)
