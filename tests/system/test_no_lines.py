@@ -45,7 +45,8 @@ def test_body_without_lines_as_the_real_moordyn(tmp_path):
     path = tmp_path / "body.txt"
     path.write_text(DECK)
     ours, theirs = run(pm, path), run(md, path)
-    for (f, points), (f_ref, points_ref) in zip(ours, theirs):
+    # (MoorDyn reports no load before its first step: the first entries are compared to closed forms only)
+    for (f, points), (f_ref, points_ref) in zip(ours[1:], theirs[1:]):
         np.testing.assert_allclose(points, points_ref, rtol=0, atol=1e-9)
         np.testing.assert_allclose(f[:3], f_ref[:3], rtol=1e-9, atol=1e-6)
         # the moments of the accelerating points agree to 0.1 % (how each code takes the points' rotational
