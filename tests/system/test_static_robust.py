@@ -136,3 +136,40 @@ def test_line_solver_neutral_line_with_a_hanging_load(end_b):
     line = LineSolver(Cable(basis, sec, Environment()), FixedEnd(np.zeros(3)), ForceEnd(np.array([0, 0, -W])))
     line.solve_static()
     np.testing.assert_allclose(line.positions()[-1], [0, 0, -L * (1 + W / ea)], rtol=0, atol=1e-6)
+
+
+def test_pendulum_init_reaches_the_equilibrium_moordyn_stops_short_of(tmp_path):
+    """The difference the README states: a 1e5 kg mass on a 100.5 m neutrally buoyant line, 10 m to the
+    side. pymoorfem's Init hangs it straight down with no net force; the real MoorDyn's stationary solver
+    leaves it near where it started, pulled sideways by ~10 % of its weight; with TmaxIC 0 pymoorfem starts
+    from the file's shape too."""
+    md = pytest.importorskip("moordyn")
+    import pymoorfem.moordyn as pm
+    opts = (("WtrDnsty", 1000.0), ("CFL", 0.1), ("TmaxIC", 10000.0), ("threshIC", 1e-4), ("dtIC", 1.0))
+    W = 1e5 * G0
+    results = {}
+    for tmax in (10000.0, 0.0):
+        folder = tmp_path / f"tmax{tmax:g}"
+        folder.mkdir()
+        moor = G.Mooring(folder=folder)
+        mat = G.LineMaterial("main", 0.1, neutral(0.1, 1000.0), 1e9, -0.01, 0, 0.0, 0.0, 0.0, 0.0)
+        moor.AddLineMaterial(mat)
+        anchor, mass = G.Point("Fixed", [0, 0, 0], 0, 0, 0, 0), G.Point("Free", [10, 0, -100], 1e5, 0, 0, 0)
+        moor.AddPoint(anchor)
+        moor.AddPoint(mass)
+        moor.AddLine(G.Line(mat, G.LinePoint(anchor), G.LinePoint(mass), 100.5, 20))
+        for name, value in opts[:2] + (("TmaxIC", tmax),) + opts[3:] + (("WtrDpth", 500.0),):
+            moor.AddOption(G.Option(name, value))
+        path = moor.write(folder / "pendulum.txt")
+        for label, mod in (("pymoorfem", pm), ("moordyn", md)):
+            s = mod.Create(str(path))
+            mod.Init(s, [], [])
+            p = mod.GetPoint(s, 2)
+            results[label, tmax] = (np.array(mod.GetPointPos(p)), np.array(mod.GetPointForce(p)))
+            mod.Close(s)
+    x, f = results["pymoorfem", 10000.0]
+    np.testing.assert_allclose(x, [0, 0, -100.5 * (1 + W / 1e9)], atol=1e-6)
+    assert np.linalg.norm(f) < 1e-6 * W
+    x_md, f_md = results["moordyn", 10000.0]
+    assert x_md[0] > 9.0 and abs(f_md[0]) > 0.05 * W        # MoorDyn's Init: far from the vertical, not at rest
+    np.testing.assert_allclose(results["pymoorfem", 0.0][0], [10, 0, -100], atol=1e-9)   # no IC: the file's shape
