@@ -90,6 +90,7 @@ def load(path):
         "MoorDyn_SetLineUnstretchedLength": (C.c_int, [vp, dbl]),
         "MoorDyn_SetLineUnstretchedLengthVel": (C.c_int, [vp, dbl]),
         "MoorDyn_SetLineConstantEA": (C.c_int, [vp, dbl]),
+        "MoorDyn_GetLineConstantEA": (C.c_int, [vp, P(dbl)]),
         "MoorDyn_SetLinePressBend": (C.c_int, [vp, C.c_int]),
         "MoorDyn_SetLinePressInt": (C.c_int, [vp, P(dbl)]),
         "MoorDyn_IsLinePressBend": (C.c_int, [vp, P(C.c_int)]),
