@@ -15,6 +15,11 @@ A problem provides (all arrays over its n unknowns):
 convergent Newton) whenever steps are accepted, raised when a step fails to decrease the merit or J is
 singular. A tension-free start, whose tangent has no transverse stiffness, needs exactly this (physics
 notes: plain Newton and load stepping both fail there).
+
+With the energy as merit, a step that would climb it (R·dq > 0, an indefinite tangent) is not tried;
+a rejected step gets a watchdog (one more Newton step from the trial point, accepted when the two
+together descend: a line swinging about an end, whose tangent step stretches it) and then halvings
+along its direction, before the shift is raised.
 """
 from __future__ import annotations
 
@@ -119,10 +124,10 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
                     # stretches the stiff axial direction and is rejected however good its direction;
                     # one Newton step from the trial point takes the stretch back out. Accept both when
                     # they descend together.
-                    second = _watchdog(problem, q_trial, R_trial, merit)
-                    if second is not None and second[2] <= current + 1e-12 * abs(current):
-                        q_trial, R_trial, trial = second
-                        J_trial, accept = None, True
+                    second = _watchdog(problem, q_trial, R_trial, J_trial, merit)
+                    if second is not None and second[3] <= current + 1e-12 * abs(current):
+                        q_trial, R_trial, J_trial, trial = second
+                        accept = True
                 alpha = 1.0
                 while not accept and energy and alpha > 0.2:
                     alpha *= 0.5
@@ -144,20 +149,20 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
                            residual_history=history)
 
 
-def _watchdog(problem, q, R, merit):
-    """One plain Newton step from q with the tangent of the last linearisation (at q): (q₂, R₂, merit₂),
+def _watchdog(problem, q, R, J, merit):
+    """One plain Newton step from q (residual R, tangent J, the last linearisation): (q₂, R₂, J₂, merit₂),
     or None when it is singular or not finite. Leaves the problem linearised at q₂."""
     try:
-        dq = problem.solve(None, -R)
+        dq = problem.solve(J, -R)
     except np.linalg.LinAlgError:
         return None
     if not np.all(np.isfinite(dq)):
         return None
     q2 = q + dq
-    R2, _ = problem.linearize(q2, 0.0)
+    R2, J2 = problem.linearize(q2, 0.0)
     if not np.all(np.isfinite(R2)):
         return None
-    return q2, R2, merit(q2, R2)
+    return q2, R2, J2, merit(q2, R2)
 
 
 def _polish(problem, q, R, J, iterations, history, max_extra=2):

@@ -21,8 +21,10 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
   straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it; the
   acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
-  min(pmf_dt, remaining) (one step per call by default: the scheme is implicit). dt ≤ 0 returns the
-  current forces without integrating.
+  min(h, remaining), h the internal step (:mod:`pymoorfem.system.time_step`: the file's pmf_dt, dtM or
+  CFL; without them one step per call: the scheme is implicit); reeled lines get the length of the end
+  of each internal step (:mod:`pymoorfem.system.line_properties`). dt ≤ 0 returns the current forces
+  without integrating.
 * f is the load the mooring applies on the host's objects in the global frame: for a coupled point the
   reactions of its line ends plus its own weight, buoyancy and constant force; for a body the force and
   the moment about its reference point of its attached points' loads.
