@@ -273,11 +273,10 @@ def SetCFL(instance, cfl):
 
 
 def GetTimeScheme(instance):
-    """What integrates the system, and the MoorDyn scheme the file or the host named."""
+    """What integrates the system, for the MoorDyn scheme the file or the host named, e.g.
+    ``generalised-alpha rho_inf=0 for aca10`` (about as long as MoorDyn's own names, for hosts' buffers)."""
     s = _instance(instance).check()
-    asked = s.time_scheme
-    return (f"implicit generalised-alpha (rho_inf = {s.rho_inf:g}) with Newton, in place of {asked.name} "
-            f"({asked.description})")
+    return f"generalised-alpha rho_inf={s.rho_inf:g} for {s.time_scheme.name}"
 
 
 def SetTimeScheme(instance, name):
