@@ -78,15 +78,16 @@ def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: flo
     return state.q
 
 
-def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=(),
+def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=None,
                  warm_start_first: bool = True, relax_step=None, relax_time: float = 120.0,
                  relax_dt: float = 0.25, is_folded=None, what: str = "static equilibrium") -> StaticResult:
     """The equilibrium of ``problem`` (the protocol of :func:`damped_newton`) from ``q0``.
 
     Parameters
     ----------
-    warm_start : sequence of problems
-        Problems with the same unknowns that resist compression, solved in turn (step 1).
+    warm_start : callable () -> sequence of problems, or None
+        Makes the problems with the same unknowns that resist compression, solved in turn (step 1);
+        called only when they are needed.
     warm_start_first : bool
         Solve ``warm_start`` before the first Newton (a start in compression), or only when Newton from
         ``q0`` fails.
@@ -101,18 +102,17 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
     """
     start = np.array(q0, dtype=float)
     iterations = 0
-    warm_start = tuple(warm_start)
-    if warm_start and warm_start_first:
-        start, iterations = _warm_start(warm_start, start, options, what)
+    if warm_start is not None and warm_start_first:
+        start, iterations = _warm_start(warm_start(), start, options, what)
     try:
         result = damped_newton(problem, start, options)
         out = StaticResult(result.q, iterations + result.iterations)
     except ConvergenceError as exc:
         out = None
-        if warm_start and not warm_start_first:
+        if warm_start is not None and not warm_start_first:
             log.info("%s: static Newton failed (%s); trying again from a compression-resisting warm start",
                      what, exc)
-            warm, iterations = _warm_start(warm_start, start, options, what)
+            warm, iterations = _warm_start(warm_start(), start, options, what)
             try:
                 result = damped_newton(problem, warm, options)
                 out = StaticResult(result.q, iterations + result.iterations)

@@ -206,8 +206,8 @@ class LineSolver:
             return advance(lambda st, hh: self.problem.problem.step(relax_integrator, st, hh, held, loads),
                            state, h, relax_integrator)
 
-        result = solve_static(self.problem.static_view(t), q0, opts, warm_start=() if warm is None else (warm,),
-                              relax_step=relax_step,
+        result = solve_static(self.problem.static_view(t), q0, opts,
+                              warm_start=None if warm is None else lambda: (warm,), relax_step=relax_step,
                               is_folded=self._is_folded, what="line")
         self.static_iterations = result.iterations
         n = self.cable.n_dof

@@ -61,9 +61,10 @@ def equilibrium(system, q0, compressed=()) -> StaticResult:
         return StaticView(Problem(p.stack.compression_resisting(lengths), p.prescribed, p.border,
                                   element_load=p.element_load, step_tolerance=p.step_tolerance))
 
-    stages = [resisting()]
-    if compressed:
-        stages.insert(0, resisting(taut_lengths(system, q0, compressed)))
+    def stages():
+        first = [resisting(taut_lengths(system, q0, compressed))] if compressed else []
+        return first + [resisting()]
+
     return solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200), warm_start=stages,
                         warm_start_first=bool(compressed), relax_step=relax_step,
                         relax_time=float(opts["TmaxIC"]) or 120.0, relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05),
