@@ -18,13 +18,16 @@ import argparse
 import importlib
 import json
 import logging
+import math
 import sys
 import textwrap
+import traceback
 
 import numpy as np
 
 from . import __version__
-from .errors import PymoorfemError
+from .errors import InputError, OutputFileError, PymoorfemError
+from .limits import MAX_RUN_STEPS
 
 REPRODUCTIONS = {
     "static-rope": ("pymoorfem.studies.reproduce.static_rope", "§4.2 static parabolic rope (Fig. 8)"),
@@ -110,6 +113,7 @@ def cmd_bench(args):
 
 
 def cmd_check(args):
+    """What the file holds; "supported: yes" only when Create accepts it (the system is built, not run)."""
     from .system.support import describe
     from .io.moordyn_input import read
     model = read(args.input)
@@ -127,8 +131,31 @@ def _motion_args(p):
                         "metres or degrees, seconds); repeatable")
     g.add_argument("--ramp", type=float, default=5.0, metavar="CYCLES",
                    help="ramp the harmonic amplitudes in over this many periods (default 5)")
-    p.add_argument("--tmax", type=float, default=60.0, metavar="T", help="simulated time [s] (default 60)")
-    p.add_argument("--dt", type=float, default=0.01, metavar="DT", help="coupling time step [s] (default 0.01)")
+    p.add_argument("--tmax", type=_positive_seconds, default=60.0, metavar="T", help="simulated time [s] (default 60)")
+    p.add_argument("--dt", type=_positive_seconds, default=0.01, metavar="DT",
+                   help="coupling time step [s] (default 0.01)")
+
+
+def _positive_seconds(text: str) -> float:
+    """An argparse type: a finite number of seconds > 0 (so that --dt 0, -1, nan, inf are usage errors)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"{text!r} must be a finite time > 0 [s]")
+    return value
+
+
+def _steps(args) -> int:
+    """The number of coupling steps of --tmax and --dt (UsageError beyond MAX_RUN_STEPS)."""
+    n = int(round(args.tmax / args.dt))
+    if n < 1:
+        raise UsageError(f"--tmax {args.tmax:g} is shorter than one step of --dt {args.dt:g}")
+    if n > MAX_RUN_STEPS:
+        raise UsageError(f"--tmax {args.tmax:g} / --dt {args.dt:g} is {n} steps, above the limit of {MAX_RUN_STEPS} "
+                         f"of a run (the run keeps every step's tensions)")
+    return n
 
 
 def _motion_inputs(args):
@@ -140,21 +167,21 @@ def _motion_inputs(args):
 
 def cmd_run(args):
     from . import moordyn as md
+    from .io.files import copy_case
     from .studies.driver import PrescribedMotion, Progress, run_driver
     from .io.moordyn_input import read
+    n = _steps(args)
     path = args.input
+    model = read(path)
     if args.outdir:
-        import shutil
         from pathlib import Path
-        src = Path(args.input).resolve()
         dest = Path(args.outdir)
-        dest.mkdir(parents=True, exist_ok=True)
-        for f in src.parent.iterdir():  # the input and the files beside it that it may refer to
-            if f.is_file() and f.suffix.lower() not in (".out", ".log") and f.stat().st_size < 20_000_000:
-                shutil.copy(f, dest / f.name)
-        path = str(dest / src.name)
-    motion = PrescribedMotion(read(path), *_motion_inputs(args))
-    n = int(round(args.tmax / args.dt))
+        if dest.exists() and dest.resolve() == Path(model.path).parent.resolve():
+            raise UsageError(f"--outdir {args.outdir} is the input file's own folder; leave --outdir out to write "
+                             f"the outputs beside the input")
+        path = str(copy_case(model, dest))  # the input and exactly the files it refers to
+        model = read(path)
+    motion = PrescribedMotion(model, *_motion_inputs(args))
     res = run_driver(md, path, motion, args.tmax, args.dt,
                      progress=Progress(n, "pymoorfem", force=args.progress))
     from .io.outputs import output_base
@@ -173,6 +200,7 @@ def cmd_run(args):
 
 def cmd_compare(args):
     from .studies.compare import compare, plot
+    _steps(args)
     harmonics, motion_file = _motion_inputs(args)
     res = compare(args.input, harmonics, motion_file, args.tmax, args.dt, steady_from=args.steady_from,
                   progress=args.progress)
@@ -322,20 +350,41 @@ def _add_build_commands(sub) -> None:
     k.set_defaults(func=cmd_build_capi)
 
 
+class UsageError(Exception):
+    """Arguments that cannot work together (reported as argparse reports its own errors: exit code 2)."""
+
+
 def main(argv=None) -> int:
+    """Run a command: 0 on success; 2 for bad arguments or input files (argparse's code, with
+    ``pymoorfem: error: …``); 1 for a failure while running (a solver that fails, MoorDyn's own errors in
+    ``compare``, a compiler in ``build-*``).  Never a traceback, unless -vv asks for it."""
     parser = make_parser()
     args = parser.parse_args(argv)
     level = logging.WARNING - 10 * min(args.verbose, 2)
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
     try:
         args.func(args)
-    except PymoorfemError as exc:
-        print(f"pymoorfem: error: {exc}", file=sys.stderr)
-        return 2
-    except FileNotFoundError as exc:
-        print(f"pymoorfem: error: {exc}", file=sys.stderr)
-        return 2
+    except (UsageError, InputError, OutputFileError, OSError) as exc:
+        return _report(exc, 2, args.verbose)
+    except KeyboardInterrupt:
+        return _report(KeyboardInterrupt("interrupted"), 130, 0)
+    except Exception as exc:  # a failure of the run itself: a clean message, exit code 1
+        return _report(exc, 1, args.verbose)
     return 0
+
+
+def _report(exc: BaseException, code: int, verbose: int) -> int:
+    """Print ``pymoorfem: error: …`` (the traceback too with -vv) and return the exit code."""
+    if verbose >= 2:
+        traceback.print_exception(type(exc), exc, exc.__traceback__, file=sys.stderr)
+    if isinstance(exc, OSError) and exc.strerror:
+        text = exc.strerror + (f": {exc.filename}" if exc.filename else "")
+    elif isinstance(exc, (PymoorfemError, UsageError)) or type(exc) is RuntimeError:
+        text = str(exc)
+    else:
+        text = f"{type(exc).__name__}: {exc}"
+    print(f"pymoorfem: error: {text}", file=sys.stderr)
+    return code
 
 
 if __name__ == "__main__":

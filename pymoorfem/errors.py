@@ -14,6 +14,7 @@ __all__ = [
     "InputError",
     "InputFileError",
     "UnsupportedFeatureError",
+    "OutputFileError",
     "ConvergenceError",
     "NaNError",
     "to_code",
@@ -87,6 +88,17 @@ class UnsupportedFeatureError(InputError):
         self.feature = feature
         msg = f"unsupported feature: {feature}" + (f" ({detail})" if detail else "")
         super().__init__(msg, path=path, line=line, field=field)
+
+
+class OutputFileError(PymoorfemError):
+    """An output file (a ``.out`` file, a state file, an FMU) that cannot or may not be written: its folder
+    is missing or read-only, it is a symbolic link, or another live system writes it."""
+
+    code = MoorDynCode.INVALID_OUTPUT_FILE
+
+    def __init__(self, message: str, path=None):
+        self.path = None if path is None else str(path)
+        super().__init__(message if path is None or str(path) in message else f"{path}: {message}")
 
 
 class ConvergenceError(PymoorfemError):

@@ -23,12 +23,14 @@ bending stiffness …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENT
 """
 from __future__ import annotations
 
+import math
 import os
+import types
 
 import numpy as np
 
-from .errors import PymoorfemError
 from .io import generator as Generator  # moordyn.Generator: MoorDyn's input-file generator
+from .io.files import read_limited
 from .system.build import with_option
 from .system.recording import OutputFiles
 from .system.system import System
@@ -40,7 +42,7 @@ from .facade.core import (  # the moordyn module's constants and error type
     POINT_TYPE_COUPLED, BODY_TYPE_FREE, POINT_TYPE_FREE, BODY_TYPE_FIXED, POINT_TYPE_FIXED, ROD_TYPE_COUPLED,
     ROD_TYPE_CPLDPIN, ROD_TYPE_FREE, ROD_TYPE_PINNED, ROD_TYPE_FIXED, ENDPOINT_A, ENDPOINT_BOTTOM,
     ENDPOINT_B, ENDPOINT_TOP, BODY_TYPE_COUPLED_PINNED, MoorDynError, _fail, _Instance, _instance, _vec,
-    _guard, _code, _non_implemented)
+    _guard, _code, _non_implemented, _integer, _real, _describe, _edge, ArgumentTypeError)
 from .facade.objects import (  # Body.h, Point.h, Line.h
     GetBodyID, GetBodyType, GetBodyState, GetBodyPos, GetBodyAngle, GetBodyVel, GetBodyAngVel, GetBodyForce,
     GetBodyM, SaveBodyVTK, UseBodyVTK, GetRodID, GetRodType, GetRodForce, GetRodM, GetRodN,
@@ -72,7 +74,7 @@ __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the 
     "GetWavesKin", "Init", "Init_NoIC", "IsLineConstantEA", "IsLinePressBend", "LEVEL_DBG", "LEVEL_ERR",
     "LEVEL_MSG", "LEVEL_NONE", "LEVEL_WRN", "Load", "LoadState", "Log", "MoorDynError", "NCoupledDOF",
     "POINT_TYPE_COUPLED", "POINT_TYPE_FIXED", "POINT_TYPE_FREE", "ROD_TYPE_COUPLED", "ROD_TYPE_CPLDPIN",
-    "ROD_TYPE_FIXED", "ROD_TYPE_FREE", "ROD_TYPE_PINNED", "Save", "SaveBodyVTK", "SaveLineVTK",
+    "ROD_TYPE_FIXED", "ROD_TYPE_FREE", "ROD_TYPE_PINNED", "RecordOutputs", "Save", "SaveBodyVTK", "SaveLineVTK",
     "SavePointVTK", "SaveRodVTK", "SaveState", "SaveVTK", "Serialize", "SetCFL", "SetDt",
     "SetLineConstantEA", "SetLinePressBend", "SetLinePressInt", "SetLineUnstretchedLength",
     "SetLineUnstretchedLengthVel", "SetLogFile", "SetLogLevel", "SetOption", "SetTimeScheme", "SetVerbosity",
@@ -82,16 +84,14 @@ __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the 
 
 # ---------------------------------------------------------------------- MoorDyn2.h
 def Create(filepath=""):
-    """Read a MoorDyn input file and build the system; raises RuntimeError on any error."""
-    path = filepath or os.path.join("Mooring", "lines.txt")
-    try:
+    """Read a MoorDyn input file and build the system; raises RuntimeError (:class:`MoorDynError`, with
+    MoorDyn's code) on any error: what :func:`pymoorfem.system.support.creation_error` reports."""
+    path = os.fspath(filepath) if filepath else os.path.join("Mooring", "lines.txt")
+
+    def create():
         system = System.from_file(path)
-        outputs = OutputFiles(system)
-    except PymoorfemError as exc:
-        raise MoorDynError("MoorDyn_Create() failed: " + str(exc), int(exc.code)) from exc
-    except OSError as exc:
-        raise MoorDynError(f"MoorDyn_Create() failed: {exc}", ERRCODE_INVALID_INPUT_FILE) from exc
-    return _Instance(system, path, outputs)
+        return _Instance(system, path, OutputFiles(system))
+    return _guard(create, "MoorDyn_Create() failed")
 
 
 def NCoupledDOF(instance):
@@ -99,7 +99,8 @@ def NCoupledDOF(instance):
 
 
 def SetVerbosity(instance, verbosity):
-    _instance(instance).verbosity = int(verbosity)
+    inst = _instance(instance)
+    inst.verbosity = _integer(verbosity, "verbosity")
     return ERRCODE_SUCCESS
 
 
@@ -107,19 +108,20 @@ def SetLogFile(instance, filepath):
     inst = _instance(instance)
     try:
         open(filepath, "a").close()
-    except OSError:
+    except (OSError, ValueError, TypeError):
         return ERRCODE_INVALID_OUTPUT_FILE
     inst.log_file = filepath
     return ERRCODE_SUCCESS
 
 
 def SetLogLevel(instance, verbosity):
-    _instance(instance).log_level = int(verbosity)
+    inst = _instance(instance)
+    inst.log_level = _integer(verbosity, "level")
     return ERRCODE_SUCCESS
 
 
 def Log(instance, level, msg):
-    _instance(instance).log(int(level), str(msg))
+    _instance(instance).log(_integer(level, "level"), str(msg))
     return ERRCODE_SUCCESS
 
 
@@ -150,15 +152,20 @@ def Init_NoIC(instance, x, v):
 
 
 def Step(instance, x, v, t, dt):
-    """One coupling step from t to t + dt; returns the NCoupledDOF forces on the coupled objects."""
+    """One coupling step from t to t + dt; returns the NCoupledDOF forces on the coupled objects.
+
+    ``t`` is the host's clock (ignored, as MoorDyn does); ``dt`` must be finite (a non-finite one is
+    ``ERRCODE_INVALID_VALUE``), ``dt <= 0`` integrates nothing and returns the current forces."""
     inst = _instance(instance)
     s = inst.check()
     n = s.n_coupled_dof
     x = _vec(x, n, "1st")
     v = _vec(v, n, "2nd")
-    f = _guard(lambda: s.step(x, v, float(dt)), "MoorDyn reported an error integrating")
+    _real(t, "t")
+    dt = _real(dt, "dt")
+    f = _guard(lambda: s.step(x, v, dt), "MoorDyn reported an error integrating")
     if dt > 0:
-        _guard(lambda: inst.outputs.write(s.time, float(dt)), "MoorDyn reported an error writing outputs")
+        _guard(lambda: inst.outputs.write(s.time, dt), "MoorDyn reported an error writing outputs")
     return tuple(f.tolist())
 
 
@@ -168,11 +175,11 @@ def GetTime(instance):
 
 
 def Close(instance):
+    """Close the output files and free the system (every later call on the handle is an error)."""
     inst = _instance(instance)
     if inst.closed:
         return ERRCODE_INVALID_VALUE
-    inst.closed = True
-    inst.outputs.close()
+    inst.close()
     return ERRCODE_SUCCESS
 
 
@@ -199,11 +206,14 @@ def GetNumberBodies(instance):
 
 
 def GetBody(instance, body):
+    """The body of 1-based index ``body`` (TypeError for a non-integer; MoorDynError when out of range)."""
     inst = _instance(instance)
     inst.check()
-    if not (1 <= int(body) <= len(inst.bodies)):
-        _fail("MoorDyn_GetBody() failed", ERRCODE_INVALID_VALUE)
-    return inst.bodies[int(body) - 1]
+    i = _integer(body, "body")
+    if not (1 <= i <= len(inst.bodies)):
+        _fail(f"MoorDyn_GetBody() failed: there is no body {i} (1 … {len(inst.bodies)})",
+              ERRCODE_INVALID_VALUE)
+    return inst.bodies[i - 1]
 
 
 def GetNumberRods(instance):
@@ -220,11 +230,14 @@ def GetNumberPoints(instance):
 
 
 def GetPoint(instance, point):
+    """The point of 1-based index ``point`` (TypeError for a non-integer; MoorDynError when out of range)."""
     inst = _instance(instance)
     inst.check()
-    if not (1 <= int(point) <= len(inst.points)):
-        _fail("MoorDyn_GetPoint() failed", ERRCODE_INVALID_VALUE)
-    return inst.points[int(point) - 1]
+    i = _integer(point, "point")
+    if not (1 <= i <= len(inst.points)):
+        _fail(f"MoorDyn_GetPoint() failed: there is no point {i} (1 … {len(inst.points)})",
+              ERRCODE_INVALID_VALUE)
+    return inst.points[i - 1]
 
 
 def GetNumberLines(instance):
@@ -232,20 +245,24 @@ def GetNumberLines(instance):
 
 
 def GetLine(instance, line):
+    """The line of 1-based index ``line`` (TypeError for a non-integer; MoorDynError when out of range)."""
     inst = _instance(instance)
     inst.check()
-    if not (1 <= int(line) <= len(inst.lines)):
-        _fail("MoorDyn_GetLine() failed", ERRCODE_INVALID_VALUE)
-    return inst.lines[int(line) - 1]
+    i = _integer(line, "line")
+    if not (1 <= i <= len(inst.lines)):
+        _fail(f"MoorDyn_GetLine() failed: there is no line {i} (1 … {len(inst.lines)})",
+              ERRCODE_INVALID_VALUE)
+    return inst.lines[i - 1]
 
 
 def GetFASTtens(instance, n_lines):
     """Fairlead and anchor horizontal/vertical tensions per line, as float32 values (MoorDyn's definitions:
     :meth:`pymoorfem.system.System.fast_tensions`)."""
     s = _instance(instance).check()
-    n = int(n_lines)
+    n = _integer(n_lines, "n_lines")
     if n > len(s.lines) or n < 0:
-        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+        _fail(f"MoorDyn reported an error: {n} lines asked for, the system has {len(s.lines)}",
+              ERRCODE_INVALID_VALUE)
     return tuple(tuple(float(np.float32(v)) for v in values) for values in s.fast_tensions(n))
 
 
@@ -255,10 +272,12 @@ def GetDt(instance):
 
 
 def SetDt(instance, dt):
+    """The internal time step pmf_dt [s]: finite and >= 0 (0: one step per coupling step)."""
     s = _instance(instance).check()
-    if not (float(dt) >= 0):
-        _fail("invalid time step", ERRCODE_INVALID_VALUE)
-    s.internal_dt = float(dt)
+    dt = _real(dt, "dt")
+    if not (math.isfinite(dt) and dt >= 0):
+        _fail(f"invalid time step {dt!r}: expected a finite value >= 0 [s]", ERRCODE_INVALID_VALUE)
+    s.internal_dt = dt
     return ERRCODE_SUCCESS
 
 
@@ -274,26 +293,43 @@ def SetTimeScheme(instance, name):
 
 
 def Serialize(instance):
-    return _instance(instance).check().serialize()
+    s = _instance(instance).check()
+    return _guard(s.serialize, "MoorDyn_Serialize() failed")
 
 
 def Deserialize(instance, data):
+    """Restore a state written by Serialize; atomic: when it fails the system keeps its state."""
     s = _instance(instance).check()
-    _guard(lambda: s.deserialize(data), "MoorDyn_Deserialize() failed")
+    if not isinstance(data, (bytes, bytearray, memoryview)):
+        raise ArgumentTypeError(f"a bytes-like state is required, not '{type(data).__name__}'")
+    before, initialized = s.serialize(), s.initialized
+    try:
+        _guard(lambda: s.deserialize(bytes(data)), "MoorDyn_Deserialize() failed")
+    except MoorDynError:
+        s.deserialize(before)
+        s.initialized = initialized
+        raise
 
 
 def SaveState(instance, filepath):
+    """Write the state (Serialize) to ``filepath``; ERRCODE_INVALID_OUTPUT_FILE when it cannot be written."""
     data = Serialize(instance)
-    with open(filepath, "wb") as f:
-        f.write(data)
+    try:
+        with open(os.fspath(filepath), "wb") as f:
+            f.write(data)
+    except (OSError, ValueError) as exc:
+        raise MoorDynError(f"MoorDyn_Save(): the file {filepath!r} cannot be written: {_describe(exc)}",
+                           ERRCODE_INVALID_OUTPUT_FILE) from exc
 
 
 def LoadState(instance, filepath):
+    """Restore the state saved in ``filepath`` (atomic, as Deserialize)."""
+    s = _instance(instance).check()
     try:
-        with open(filepath, "rb") as f:
-            data = f.read()
-    except OSError as exc:
-        raise MoorDynError(f"cannot read {filepath}: {exc}", ERRCODE_INVALID_INPUT_FILE) from exc
+        data = read_limited(os.fspath(filepath), limit=64 + 8 * (3 * s.n_unknowns + 4 * s.n_coupled_dof + 2))
+    except (OSError, ValueError) as exc:
+        raise MoorDynError(f"MoorDyn_Load(): cannot read {filepath!r}: {_describe(exc)}",
+                           ERRCODE_INVALID_INPUT_FILE) from exc
     Deserialize(instance, data)
 
 
@@ -317,9 +353,28 @@ def SetOption(instance, name, value):
 
 
 def _rebuild_with_option(inst, name, value):
-    inst.system = System.from_model(with_option(inst.system.model, name, value))
+    """Rebuild the system with the option; on failure the instance keeps its system and files."""
+    system = System.from_model(with_option(inst.system.model, name, value))
+    recorder = inst.outputs.recorder
     inst.outputs.close()
-    inst.outputs = OutputFiles(inst.system)
+    try:
+        outputs = OutputFiles(system)
+    except BaseException:
+        inst.outputs = OutputFiles(inst.system)
+        raise
+    if recorder is not None:
+        outputs.record(recorder.max_rows)
+    inst.system, inst.outputs = system, outputs
+
+
+def RecordOutputs(instance, max_rows=10_000):
+    """Keep the newest ``max_rows`` rows of the main output file in memory as well, for
+    :func:`GetOutputs` (extension; without it nothing is kept: the rows stream to the file)."""
+    inst = _instance(instance)
+    inst.check()
+    n = _integer(max_rows, "max_rows")
+    _guard(lambda: inst.outputs.record(n), "RecordOutputs")
+    return ERRCODE_SUCCESS
 
 
 def CoupledDOFNames(instance):
@@ -328,10 +383,28 @@ def CoupledDOFNames(instance):
 
 
 def GetOutputs(instance):
-    """The main-file channels recorded so far as arrays: ``{"Time": …, name: …}`` (extension)."""
-    return _instance(instance).outputs.recorder.as_arrays()
+    """The main-file rows kept since :func:`RecordOutputs` as arrays: ``{"Time": …, name: …}`` (extension)."""
+    inst = _instance(instance)
+    inst.check()
+    if inst.outputs.recorder is None:
+        _fail("GetOutputs: nothing is recorded; call RecordOutputs(system, max_rows) before Init", ERRCODE_INVALID_VALUE)
+    return inst.outputs.recorder.as_arrays()
 
 
 def GetSystem(instance):
     """The underlying :class:`pymoorfem.system.system.System` (extension)."""
     return _instance(instance).check()
+
+
+# ---------------------------------------------------------------------- every function is an edge
+def _total(namespace: dict) -> None:
+    """Wrap every public function in :func:`pymoorfem.facade.core._edge`: whatever it raises reaches the
+    caller as MoorDynError (RuntimeError with MoorDyn's code), or as the TypeError/ValueError of a bad
+    argument, as the ``moordyn`` package raises them."""
+    for name in __all__:
+        value = namespace[name]
+        if isinstance(value, types.FunctionType):
+            namespace[name] = _edge(value)
+
+
+_total(globals())

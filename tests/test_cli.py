@@ -84,3 +84,92 @@ def test_bench_oc4_short_run_agrees_with_moordyn():
     # fairlead loads of MN; the two models within 2 % of the largest over the ramp-up
     assert res["max_force_difference"] < 0.02
     assert 1.0 <= res["residuals_per_step"] <= 6.0
+
+
+# ------------------------------------------------------------------------------ reliability (issue 17)
+CATENARY = CASES / "paper_catenary/catenary.dat"
+
+
+@pytest.mark.parametrize("option,value", [("--dt", "0"), ("--dt", "-1"), ("--dt", "nan"), ("--dt", "inf"),
+                                          ("--tmax", "-1"), ("--tmax", "nan"), ("--tmax", "0")])
+def test_run_refuses_times_that_integrate_nothing(option, value, capsys):
+    """argparse's error (exit code 2) naming the option, before anything is read or run."""
+    with pytest.raises(SystemExit) as info:
+        main(["run", str(CATENARY), option, value])
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    assert f"argument {option}" in err and "finite time > 0" in err and "Traceback" not in err
+
+
+def test_run_refuses_a_step_count_beyond_the_limit(capsys):
+    assert main(["run", str(CATENARY), "--tmax", "1e9", "--dt", "1e-3"]) == 2
+    assert "above the limit" in capsys.readouterr().err
+
+
+def test_run_outdir_equal_to_the_input_folder_is_a_usage_error(tmp_path, capsys):
+    case = tmp_path / "case"
+    case.mkdir()
+    (case / "catenary.dat").write_text(CATENARY.read_text())
+    assert main(["run", str(case / "catenary.dat"), "--outdir", str(case), "--tmax", "0.1", "--dt", "0.1"]) == 2
+    err = capsys.readouterr().err
+    assert "own folder" in err and "Traceback" not in err
+    assert sorted(p.name for p in case.iterdir()) == ["catenary.dat"]
+
+
+def test_run_outdir_copies_exactly_the_files_the_input_reads(tmp_path, capsys):
+    """The input and its curve file in a subfolder are copied (the run works from the copy); hidden files and
+    other files beside the input are not."""
+    case = tmp_path / "case"
+    (case / "curves").mkdir(parents=True)
+    (case / "curves" / "chain_ea.txt").write_text("EA curve\nstrain tension\n(-) (N)\n0 0\n0.01 7.536e6\n"
+                                                  "0.02 1.5072e7\n")
+    text = CATENARY.read_text().replace("7.536000e+08", "curves/chain_ea.txt")
+    (case / "catenary.dat").write_text(text)
+    (case / ".secret").write_text("not for copying")
+    (case / "notes.txt").write_text("nor this")
+    out = tmp_path / "out"
+    assert main(["run", str(case / "catenary.dat"), "--outdir", str(out), "--tmax", "0.2", "--dt", "0.1",
+                 "--json"]) == 0
+    copied = sorted(str(p.relative_to(out)) for p in out.rglob("*") if p.is_file() and p.suffix != ".out")
+    assert copied == ["catenary.dat", "curves/chain_ea.txt"]
+    summary = json.loads(capsys.readouterr().out)
+    # a tabulated EA of 7.536e8 N: the Table 3 chain again, its static fairlead tension 1.1039 MN
+    assert summary["lines"][0]["fairlead_N"]["static"] == pytest.approx(1.1039e6, rel=2e-3)
+
+
+def test_build_fmu_into_an_existing_folder_is_a_clean_error(tmp_path, capsys):
+    target = tmp_path / "fmus"
+    target.mkdir()
+    assert main(["build-fmu", str(CATENARY), "-o", str(target)]) == 2
+    err = capsys.readouterr().err
+    assert "is a folder" in err and "Traceback" not in err
+    assert list(target.iterdir()) == [] and list(tmp_path.glob("*.tmp")) == []
+
+
+def test_compare_when_moordyn_init_fails_is_a_clean_error(tmp_path, capsys):
+    """MoorDyn's Init fails (-1) on a missing fileIC, which pymoorfem ignores (it solves its own statics)."""
+    pytest.importorskip("moordyn")
+    bad = tmp_path / "catenary.dat"
+    bad.write_text(CATENARY.read_text().replace("1 disableOutTime", "1 disableOutTime\nmissing_ic.txt fileIC"))
+    assert main(["compare", str(bad), "--tmax", "0.2", "--dt", "0.1"]) == 1
+    err = capsys.readouterr().err
+    assert "moordyn.Init failed with code -1" in err and "Traceback" not in err
+
+
+def test_check_builds_the_system(tmp_path, capsys):
+    """'supported: yes' means Create accepts the file: a file that parses but does not build says no, with
+    the error Create gives; a file without lines (MoorDyn accepts one) says yes."""
+    import pymoorfem.moordyn as md
+    bad = tmp_path / "huge.dat"
+    bad.write_text(CATENARY.read_text().replace("835.35 100", "835.35 20000"))
+    assert main(["check", str(bad)]) == 0
+    text = capsys.readouterr().out
+    assert "supported: no, Create refuses it" in text and "NumSegs = 20000" in text and "huge.dat:15" in text
+    with pytest.raises(md.MoorDynError, match="NumSegs = 20000"):
+        md.Create(str(bad))
+    empty = tmp_path / "nolines.dat"
+    empty.write_text("\n".join(ln for ln in CATENARY.read_text().splitlines()
+                               if not ln.startswith("1 chain") and "Ten1" not in ln))
+    assert main(["check", str(empty)]) == 0
+    assert "supported: yes" in capsys.readouterr().out
+    md.Close(md.Create(str(empty)))

@@ -36,6 +36,7 @@ import argparse
 import datetime
 import os
 import re
+import shutil
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
@@ -48,6 +49,8 @@ from pymoorfem import __version__
 from pymoorfem.abi.capi_build import CAPI_SOURCE_DIR, c_string, compile_embedded
 from pymoorfem.abi.fmu import LOG_CATEGORIES
 from pymoorfem.abi.fmu_variables import Causality, token, variables
+from pymoorfem.errors import OutputFileError
+from pymoorfem.io.files import referenced_files
 from pymoorfem.io.model import Model
 from pymoorfem.io.moordyn_input import read
 
@@ -74,45 +77,6 @@ def model_identifier_for(input_path: str | os.PathLike) -> str:
     if not ident or ident[0].isdigit():
         ident = "mooring_" + ident
     return ident
-
-
-def referenced_files(model: Model) -> list[Path]:
-    """Every file the input file refers to, relative to its directory, in a stable order.
-
-    Curve files (EA, BA, EI) and Syrope files of the line types, ``current_profile.txt`` (when the
-    Currents mode reads it), and the files named by the ``fileIC`` and ``SeafloorFile`` options when
-    they exist.  Raises ``ValueError`` for a file outside the input file's directory (it could not
-    be found again from ``resources/`` without rewriting the input file).
-    """
-    base = Path(model.path).parent.resolve()
-    found: list[Path] = []
-
-    def add(path, what):
-        if not path:
-            return
-        p = Path(path)
-        full = (p if p.is_absolute() else base / p).resolve()
-        try:
-            rel = full.relative_to(base)
-        except ValueError:
-            raise ValueError(f"{what} {path!r} lies outside the input file's directory {base}; "
-                             "move it next to the input file to build an FMU") from None
-        if rel not in found:
-            found.append(rel)
-
-    for lt in model.line_types:
-        for part in (lt.ea, lt.ba, lt.ei):
-            if part.curve is not None:
-                add(part.curve.path, f"curve file of line type {lt.name}")
-        if lt.ea.syrope_file:
-            add(lt.ea.syrope_file, f"Syrope file of line type {lt.name}")
-    if model.current_profile is not None:
-        add(model.current_profile.path, "current profile")
-    for opt in ("fileIC", "SeafloorFile"):
-        value = model.options[opt]
-        if value and (base / value).is_file():
-            add(value, f"option {opt}")
-    return found
 
 
 def _fmt(value) -> str:
@@ -402,19 +366,43 @@ def build_fmu(input_path: str | os.PathLike, output_fmu: str | os.PathLike, fmi_
     extra = referenced_files(model)
     base = Path(model.path).parent
     default_python = python if python is not None else os.path.abspath(sys.executable)
-    out = Path(output_fmu).absolute()
-    out.parent.mkdir(parents=True, exist_ok=True)
+    out = _output_path(output_fmu)
     with tempfile.TemporaryDirectory(prefix="pymoorfem-fmu-build-") as tmp:
         so = _compile_binary(Path(tmp) / f"{ident}.so", fmi_version, ident, tok, input_path.name,
                              default_python, cc, verbose, Path(keep_c) if keep_c else None)
-        staged = out.with_name(out.name + ".tmp")
+        staged = Path(tmp) / out.name
         with zipfile.ZipFile(staged, "w", zipfile.ZIP_DEFLATED) as z:
             z.writestr("modelDescription.xml", xml)
             z.write(so, f"binaries/{PLATFORM_DIR[fmi_version]}/{ident}.so")
             z.write(input_path, f"resources/{input_path.name}")
             for rel in extra:
                 z.write(base / rel, "resources/" + rel.as_posix())
-        os.replace(staged, out)
+        try:
+            os.replace(staged, out)
+        except OSError:  # another file system: copy beside the target, then rename
+            beside = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+            try:
+                shutil.copyfile(staged, beside)
+                os.replace(beside, out)
+            except OSError as exc:
+                beside.unlink(missing_ok=True)
+                raise OutputFileError(f"cannot write the FMU {out}: {exc.strerror or exc}", out) from None
+    return out
+
+
+def _output_path(output_fmu) -> Path:
+    """The FMU's absolute path, its folder created; :class:`OutputFileError` when it names a folder or its
+    folder cannot be made (checked before anything is compiled)."""
+    out = Path(output_fmu).absolute()
+    if out.is_dir():
+        raise OutputFileError(f"-o {output_fmu}: this is a folder; name the .fmu file to write, e.g. "
+                              f"{out / 'model.fmu'}", out)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputFileError(f"cannot create the folder of the FMU {out}: {exc.strerror or exc}", out) from None
+    if not os.access(out.parent, os.W_OK):
+        raise OutputFileError(f"cannot write the FMU {out}: its folder is not writable", out)
     return out
 
 

@@ -2,6 +2,7 @@
 pymoorfem's exceptions into MoorDyn's codes (:func:`pymoorfem.errors.to_code`)."""
 from __future__ import annotations
 
+import functools
 import logging
 import sys
 
@@ -79,14 +80,25 @@ class _Instance:
             _fail("the MoorDyn system was closed", ERRCODE_INVALID_VALUE)
         return self.system
 
+    def close(self):
+        """Close the files and drop everything the instance holds (the system, its record)."""
+        self.closed = True
+        if self.outputs is not None:
+            self.outputs.close()
+        self.system = self.outputs = None
+        self.lines, self.points, self.bodies = [], [], []
+
     def log(self, level, msg):
         """MoorDyn's console and log-file semantics: a message at ``level`` goes to stderr when it is at or
         above the verbosity, and to the log file when at or above the log level."""
         if level >= self.verbosity and self.verbosity != LEVEL_NONE:
             sys.stderr.write(msg.rstrip("\n") + "\n")
         if self.log_file is not None and level >= self.log_level and self.log_level != LEVEL_NONE:
-            with open(self.log_file, "a") as f:
-                f.write(msg + "\n")
+            try:
+                with open(self.log_file, "a") as f:
+                    f.write(msg + "\n")
+            except OSError as exc:  # the log file went away: the message still reaches stderr
+                sys.stderr.write(f"cannot write the log file {self.log_file} ({exc.strerror}): {msg}\n")
 
 
 class _Line:
@@ -126,6 +138,14 @@ def _instance(instance) -> _Instance:
     return instance
 
 
+class ArgumentTypeError(TypeError):
+    """An argument of the wrong type, raised before anything runs (as the ``moordyn`` package: TypeError)."""
+
+
+class ArgumentValueError(ValueError):
+    """An argument of the wrong size or shape, raised before anything runs (as ``moordyn``: ValueError)."""
+
+
 def _vec(values, n, which):
     if type(values) is np.ndarray and values.dtype == np.float64 and values.ndim == 1 and values.size == n:
         return values.copy()
@@ -133,32 +153,68 @@ def _vec(values, n, which):
         try:
             arr = np.array(values, dtype=float)
         except (TypeError, ValueError):
-            raise ValueError(f"{which} argument must be a sequence of {n} numbers") from None
+            raise ArgumentValueError(f"{which} argument must be a sequence of {n} numbers") from None
         if arr.ndim == 1 and arr.size == n:
             return arr
     try:
         arr = np.asarray(list(values), dtype=float).ravel()
     except (TypeError, ValueError):
-        raise ValueError(f"{which} argument must be a sequence of {n} numbers") from None
+        raise ArgumentValueError(f"{which} argument must be a sequence of {n} numbers") from None
     if arr.size != n:
-        raise ValueError(f"{which} argument must have {n} components")
+        raise ArgumentValueError(f"{which} argument must have {n} components")
     return arr
 
 
+def _integer(value, what: str) -> int:
+    """An integer argument, as the ``moordyn`` package takes it: an ``int`` (or a numpy integer); anything
+    else, 1.5 or "1" included, is a TypeError, as there."""
+    if isinstance(value, (int, np.integer)) and not isinstance(value, bool):
+        return int(value)
+    raise ArgumentTypeError(f"{what}: '{type(value).__name__}' object cannot be interpreted as an integer")
+
+
+def _real(value, what: str) -> float:
+    """A real argument (any number, as the ``moordyn`` package takes it), TypeError otherwise."""
+    if isinstance(value, (bool, str, bytes)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise ArgumentTypeError(f"{what} must be a real number, not '{type(value).__name__}'")
+    return float(value)
+
+
+def _describe(exc: BaseException) -> str:
+    """The message of an exception at the edge: ours as they are, others with their type (never a
+    traceback, never an object's address)."""
+    if isinstance(exc, (PymoorfemError, MoorDynError)):
+        return str(exc)
+    if isinstance(exc, OSError) and exc.strerror:
+        return exc.strerror + (f": {exc.filename}" if exc.filename else "")
+    return f"{type(exc).__name__}: {exc}"
+
+
 def _guard(func, what: str):
-    """Run ``func``; errors become :class:`MoorDynError` with MoorDyn's code (ValueError and TypeError for
-    bad arguments pass through, as the ``moordyn`` package raises them)."""
+    """Run ``func``; any error becomes :class:`MoorDynError` with MoorDyn's code
+    (:func:`pymoorfem.errors.to_code`).  Bad arguments are checked before (ValueError and TypeError, as
+    the ``moordyn`` package raises them); whatever comes from inside is a MoorDynError."""
     try:
         return func()
     except MoorDynError:
         raise
-    except (ValueError, TypeError) as exc:
-        if not isinstance(exc, PymoorfemError):
+    except Exception as exc:  # never a silent success, never a raw exception
+        raise MoorDynError(f"{what}: {_describe(exc)}", int(to_code(exc))) from exc
+
+
+def _edge(func):
+    """``func`` as the ``moordyn`` module exposes it: argument errors (:class:`ArgumentTypeError`,
+    :class:`ArgumentValueError`) and :class:`MoorDynError` pass; any other exception becomes a
+    MoorDynError naming the function (so no raw exception ever reaches a script or the C ABI)."""
+    @functools.wraps(func)
+    def edge(*args, **kwargs):
+        try:
+            return func(*args, **kwargs)
+        except (MoorDynError, ArgumentTypeError, ArgumentValueError):
             raise
-        raise MoorDynError(f"{what}: {exc}", int(to_code(exc))) from exc
-    except Exception as exc:  # never a silent success
-        detail = str(exc) if isinstance(exc, PymoorfemError) else f"{type(exc).__name__}: {exc}"
-        raise MoorDynError(f"{what}: {detail}", int(to_code(exc))) from exc
+        except Exception as exc:
+            raise MoorDynError(f"MoorDyn_{func.__name__}() failed: {_describe(exc)}", int(to_code(exc))) from exc
+    return edge
 
 
 def _code(func, inst: _Instance, what: str) -> int:
@@ -168,7 +224,7 @@ def _code(func, inst: _Instance, what: str) -> int:
         return ERRCODE_SUCCESS
     except Exception as exc:  # an unexpected failure is still an error, never a success
         code = int(to_code(exc))
-        detail = str(exc) if isinstance(exc, (PymoorfemError, MoorDynError)) else f"{type(exc).__name__}: {exc}"
+        detail = _describe(exc)
     inst.log(LEVEL_ERR, f"Error ({code}) {what}: {detail}")
     return code
 

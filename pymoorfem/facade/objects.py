@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..physics.materials import MaterialLaw
-from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _fail, _Line, _Point, _Body, _non_implemented)
+from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _fail, _integer, _Line, _Point, _Body,
+                   _non_implemented)
 
 # ---------------------------------------------------------------------- Body.h
 def _b(instance) -> _Body:
@@ -97,9 +98,11 @@ def GetPointNAttached(instance):
 def GetPointAttached(instance, i):
     p = _p(instance)
     att = p.point.attached
-    if not (0 <= int(i) < len(att)):
-        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
-    li, end = att[int(i)]
+    i = _integer(i, "attachment")
+    if not (0 <= i < len(att)):
+        _fail(f"MoorDyn reported an error: point {p.point.id} has {len(att)} attachments, not {i + 1}",
+              ERRCODE_INVALID_VALUE)
+    li, end = att[i]
     return p.inst.lines[li], end
 
 
@@ -114,9 +117,10 @@ def _l(instance) -> _Line:
 
 
 def _node(line: _Line, i) -> int:
-    i = int(i)
-    if not (0 <= i <= line.line.n_segments):
-        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    i = _integer(i, "node")
+    n = line.line.n_segments
+    if not (0 <= i <= n):
+        _fail(f"MoorDyn reported an error: there is no node {i} (0 … {n})", ERRCODE_INVALID_VALUE)
     return i
 
 

@@ -17,6 +17,7 @@ import logging
 from pathlib import Path
 
 from pymoorfem.errors import InputError, InputFileError
+from pymoorfem.io.files import read_limited, resolve_inside
 from pymoorfem.io.lexer import Fields, ascii_strip, ascii_upper, split_lines, tokens
 from pymoorfem.io.model import (
     AxialDamping, AxialStiffness, BendingStiffness, CurrentProfile, Curve, DampingKind, StiffnessKind,
@@ -33,13 +34,8 @@ _MAX_CURVE_POINTS = 30  # MoorDyn's nCoef
 CURRENT_PROFILE = "current_profile.txt"
 
 
-def _resolve(base_dir: Path, name: str) -> Path:
-    p = Path(name)
-    return p if p.is_absolute() else base_dir / p
-
-
 def _read_text(full: Path) -> str:
-    return full.read_bytes().decode("utf-8", errors="replace")
+    return read_limited(full).decode("utf-8", errors="replace")
 
 
 def _row_numbers(toks: tuple[str, ...], count: int, full: Path, number: int, what: str) -> list[float]:
@@ -52,7 +48,7 @@ def _row_numbers(toks: tuple[str, ...], count: int, full: Path, number: int, wha
 def read_curve(base_dir: Path, name: str, f: Fields, i: int) -> Curve:
     """Read an ``x y`` table: leading header lines (MoorDyn skips 3; corpus files have 2 or 3) are the
     lines before the first row starting with two numbers."""
-    full = _resolve(base_dir, name)
+    full = resolve_inside(base_dir, name, f"{f.section}: curve file", f.path, f.row.line, f.column(i))
     try:
         data = _read_text(full)
     except OSError as exc:
@@ -91,7 +87,8 @@ def axial_stiffness(f: Fields, i: int, base_dir: Path) -> AxialStiffness:
     text = f.str(i)
     if ascii_upper(text).startswith("SYROPE:"):
         parts = text[len("SYROPE:"):].split("|")
-        cfg = _resolve(base_dir, parts[0])
+        cfg = resolve_inside(base_dir, parts[0], f"{f.section}: Syrope configuration file", f.path, f.row.line,
+                             f.column(i))
         if not cfg.is_file():
             raise InputFileError(f"{f.section}: Syrope configuration file {parts[0]!r} not found ({cfg})",
                                  f.path, f.row.line, f.column(i))
@@ -136,7 +133,8 @@ def current_profile(options: Options, base_dir: Path, path) -> CurrentProfile | 
     """``current_profile.txt`` beside the input file when Currents is 1 or 3, else None."""
     if options["Currents"] not in (1, 3):
         return None
-    full = base_dir / CURRENT_PROFILE
+    full = resolve_inside(base_dir, CURRENT_PROFILE, f"Currents = {options['Currents']}: the current profile", path,
+                          options.line_of("Currents"), "Currents")
     try:
         data = _read_text(full)
     except OSError as exc:

@@ -14,6 +14,7 @@ from typing import Mapping
 
 from pymoorfem.errors import InputError, InputFileError
 
+from .files import read_limited
 from .motion import angle_factor, parse_float
 
 __all__ = ["DriverInput", "read_driver_file"]
@@ -195,11 +196,11 @@ def _driver_number(scan: _DriverScan, key: str, kind=float):
     if key not in scan.fields:
         return None
     text, lineno = scan.fields[key]
-    try:
-        return kind(float(text)) if kind is int else kind(text)
-    except ValueError:
-        scan.unread.append(f"line {lineno}: {key} {text!r} is not a number")
+    value = parse_float(text)
+    if value is None or (kind is int and value != int(value)):
+        scan.unread.append(f"line {lineno}: {key} {text!r} is not {'an integer' if kind is int else 'a number'}")
         return None
+    return kind(value)
 
 
 def _driver_path(scan: _DriverScan, key: str, folder: Path) -> str | None:
@@ -248,7 +249,7 @@ def read_driver_file(path, *, angle_unit: str | None = None) -> DriverInput:
     """
     path = Path(path).resolve()
     try:
-        lines = path.read_text(encoding="utf-8", errors="replace").splitlines()
+        lines = read_limited(path).decode("utf-8", errors="replace").splitlines()
     except OSError as exc:
         raise InputFileError(f"cannot read driver file: {exc.strerror or exc}", path=path) from None
     if angle_unit is not None:

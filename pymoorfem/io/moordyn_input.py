@@ -48,6 +48,7 @@ from pathlib import Path
 
 from pymoorfem.errors import InputError, InputFileError
 from pymoorfem.io.curves import axial_damping, axial_stiffness, bending_stiffness, current_profile
+from pymoorfem.io.files import read_limited
 from pymoorfem.io.lexer import (
     SECTION_KEYWORDS, Fields, Row, Section, SectionKind, ascii_strip, ascii_upper, split_sections, tokens,
 )
@@ -371,7 +372,7 @@ def read(path: str | os.PathLike) -> Model:
     """
     p = Path(path)
     try:
-        data = p.read_bytes()
+        data = read_limited(p)
     except OSError as exc:
         raise InputFileError(f"cannot read MoorDyn input file: {exc.strerror or exc}", p) from None
     return read_text(data.decode("utf-8", errors="replace"), p)

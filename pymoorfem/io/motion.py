@@ -27,6 +27,8 @@ from pathlib import Path
 import numpy as np
 
 from pymoorfem.errors import InputError, InputFileError
+from pymoorfem.io.files import read_limited
+from pymoorfem.io.numbers import NumberSyntaxError, read_float
 
 __all__ = [
     "PLATFORM_DOFS",
@@ -130,19 +132,37 @@ def _default_names(k: int) -> tuple[str, ...]:
 
 
 _SPLIT = re.compile(r"[\s,;]+")
+_FORTRAN_D = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[dD][+-]?[0-9]+")
 
 
 def _tokens(text: str) -> list[str]:
     return [tok.strip('"\'') for tok in _SPLIT.split(text.strip()) if tok.strip('"\'')]
 
 
+def _number(tok: str) -> float:
+    """The finite number a token holds, as :func:`pymoorfem.io.numbers.read_float` reads it (ASCII digits
+    only: ``٧٩٦.٧`` or ``１٠٠`` are refused), a Fortran ``D`` exponent accepted (MoorDyn-F's driver reads
+    these files with Fortran, which reads ``1.0D3`` as 1000); NumberSyntaxError otherwise."""
+    if _FORTRAN_D.fullmatch(tok):
+        tok = tok.replace("D", "E").replace("d", "e")
+    return read_float(tok)
+
+
 def parse_float(tok: str) -> float | None:
-    """The number a token holds (Fortran ``D`` exponents accepted), or None."""
+    """The number a token holds (:func:`_number`), or None."""
     try:
-        x = float(tok.replace("D", "E").replace("d", "e"))
-    except ValueError:
+        return _number(tok)
+    except NumberSyntaxError:
         return None
-    return x
+
+
+def _not_a_number(tok: str) -> str:
+    """Why ``tok`` is not a number of a motion or driver file."""
+    try:
+        _number(tok)
+    except NumberSyntaxError as exc:
+        return exc.reason
+    return "not a number"
 
 
 def read_motion_file(path, *, angle_unit: str = "deg", angle_columns=None) -> MotionSeries:
@@ -165,7 +185,7 @@ def read_motion_file(path, *, angle_unit: str = "deg", angle_columns=None) -> Mo
     """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8", errors="replace")
+        text = read_limited(path).decode("utf-8", errors="replace")
     except OSError as exc:
         raise InputFileError(f"cannot read motion file: {exc.strerror or exc}", path=path) from None
     factor = angle_factor(angle_unit, str(path))
@@ -186,9 +206,10 @@ def read_motion_file(path, *, angle_unit: str = "deg", angle_columns=None) -> Mo
             header_names.append(toks)
             continue
         for j, (tok, x) in enumerate(zip(toks, nums)):
-            if x is None or not math.isfinite(x):
+            if x is None:
                 name = "time" if j == 0 else f"column {j + 1}"
-                raise InputError(f"not a finite number: {tok!r}", path=path, line=lineno, field=name)
+                raise InputError(f"not a finite number: {tok!r} ({_not_a_number(tok)})", path=path, line=lineno,
+                                 field=name)
         if rows and len(nums) != len(rows[0]):
             raise InputError(f"{len(nums)} fields, but the first data row (line {row_lines[0]}) "
                              f"has {len(rows[0])}", path=path, line=lineno)

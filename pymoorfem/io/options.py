@@ -39,6 +39,7 @@ from typing import Any, Callable, Mapping
 from pymoorfem.errors import InputError
 from pymoorfem.io.lexer import ascii_lower
 from pymoorfem.io.numbers import NumberSyntaxError, is_float, looks_numeric, read_float, read_int
+from pymoorfem.limits import MAX_ELEMENT_ORDER, STATIC_WALL_TIME
 
 __all__ = [
     "OptionType", "Dialect", "Support", "Material", "OptionSpec", "OptionValue", "UnknownOption", "OptionNote",
@@ -246,7 +247,7 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("Echo", _S, "", "-", "MoorDyn-F echo flag (MoorDyn-F ignores it too)", (), _MF, support=_NO,
           agrees=lambda v: True, note="the input is not echoed; MoorDyn-F ignores Echo too"),
     # --- pymoorfem's own options ---
-    _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, _at_least(1)),
+    _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, _between(1, MAX_ELEMENT_ORDER)),
     _spec("pmf_elements_per_segment", _I, 1, "-", "finite elements (of order p) per MoorDyn segment", (), _PM,
           _at_least(1)),
     _spec("pmf_rho_inf", _F, 0.0, "-", "generalised-alpha spectral radius at infinite frequency", (), _PM,
@@ -257,6 +258,8 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
     _spec("pmf_dt", _F, 0.0, "s", "internal time step (0: one step per coupling step)", (), _PM, _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
+    _spec("pmf_static_wall_time", _F, STATIC_WALL_TIME, "s", "wall-time limit of the static solve of Init", (),
+          _PM, _at_least(0, True)),
 )
 
 _LOOKUP: Mapping[str, OptionSpec] = types.MappingProxyType(
@@ -467,6 +470,10 @@ class Options:
     @property
     def pmf_seabed_smoothing(self) -> float:
         return self["pmf_seabed_smoothing"]
+
+    @property
+    def pmf_static_wall_time(self) -> float:
+        return self["pmf_static_wall_time"]
 
 
 def spec_by_name(name: str) -> OptionSpec:

@@ -46,6 +46,7 @@ Python users who want arrays instead of files can use :class:`OutputRecorder`.
 """
 from __future__ import annotations
 
+import errno
 import math
 import os
 from pathlib import Path
@@ -53,7 +54,13 @@ from typing import IO, Mapping, Sequence
 
 import numpy as np
 
-from pymoorfem.errors import InputError
+try:  # POSIX advisory locks; elsewhere outputs are still never opened twice by one process
+    import fcntl
+except ImportError:  # pragma: no cover - not POSIX
+    fcntl = None
+
+from pymoorfem.errors import InputError, OutputFileError
+from pymoorfem.limits import MAX_RECORDED_ROWS
 from pymoorfem.io.model import OutputChannel, OutputQuantity
 
 __all__ = [
@@ -154,6 +161,38 @@ def _data_row(t: float, values) -> str:
     return fmt % ((float(t),) + values)
 
 
+def _open_exclusive(path: Path) -> IO[str]:
+    """``path`` opened for writing (truncated), never through a symbolic link, and locked against every
+    other writer (another system of this process or another process: ``flock``).
+
+    Raises
+    ------
+    OutputFileError
+        The folder is missing or read-only, ``path`` is a symbolic link or a folder, or another writer
+        holds it.
+    """
+    flags = os.O_WRONLY | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0)
+    try:
+        fd = os.open(path, flags, 0o666)
+    except OSError as exc:
+        why = ("it is a symbolic link, which outputs never follow" if exc.errno == errno.ELOOP
+               else exc.strerror or str(exc))
+        raise OutputFileError(f"cannot write output file: {why}", path) from None
+    try:
+        if fcntl is not None:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                raise OutputFileError("cannot write output file: another system or process is writing it "
+                                      "(close that system first, or set disableOutput 1)", path) from None
+        os.ftruncate(fd, 0)
+        # newline="" so that "\n" is written as is on every platform, as MoorDyn's std::endl.
+        return os.fdopen(fd, "w", encoding="ascii", newline="")
+    except BaseException:
+        os.close(fd)
+        raise
+
+
 class _FileWriter:
     """Common open/close/context-manager plumbing."""
 
@@ -161,8 +200,8 @@ class _FileWriter:
 
     def __init__(self, path):
         self.path = Path(path)
-        # newline="" so that "\n" is written as is on every platform, as MoorDyn's std::endl.
-        self._fh = open(self.path, "w", encoding="ascii", newline="")
+        self._fh = None
+        self._fh = _open_exclusive(self.path)
 
     @property
     def closed(self) -> bool:
@@ -466,49 +505,74 @@ def output_paths(input_path, line_ids: Sequence[int] = (), body_ids: Sequence[in
 
 
 class OutputRecorder:
-    """In-memory twin of :class:`MainOutputWriter` for Python users: same rows, as numpy arrays.
+    """In-memory twin of :class:`MainOutputWriter` for Python users: same rows, as numpy arrays, at most
+    ``max_rows`` of them (a ring: once full, each new row replaces the oldest; :attr:`dropped` counts the
+    rows so lost), so that its memory is bounded whatever the number of steps.
 
     Parameters
     ----------
     channels : sequence of OutputChannel
     dt_out : float
         ``dtOut`` [s] (default 0: keep every call), with the same throttle as the file.
+    max_rows : int
+        The most rows kept, 1 … :data:`pymoorfem.limits.MAX_RECORDED_ROWS` (default 10 000).
     """
 
-    def __init__(self, channels: Sequence[OutputChannel], dt_out: float = 0.0):
+    def __init__(self, channels: Sequence[OutputChannel], dt_out: float = 0.0, max_rows: int = 10_000):
         self.channels = tuple(channels)
         self.names = tuple(c.name_as_typed for c in self.channels)
         self.units = tuple(units_of(c.quantity) for c in self.channels)
         self._throttle = _Throttle(dt_out)
-        self._t: list[float] = []
-        self._rows: list[np.ndarray] = []
+        if not (isinstance(max_rows, int) and 1 <= max_rows <= MAX_RECORDED_ROWS):
+            raise ValueError(f"max_rows must be an integer in 1 … {MAX_RECORDED_ROWS}, got {max_rows!r}")
+        self.max_rows = max_rows
+        self._data = np.empty((min(max_rows, 256), 1 + len(self.channels)))   # time, values
+        self._appended = 0
 
     def __len__(self) -> int:
-        return len(self._t)
+        return min(self._appended, self.max_rows)
+
+    @property
+    def dropped(self) -> int:
+        """Rows recorded and then replaced by newer ones (the ring was full)."""
+        return self._appended - len(self)
 
     def append(self, t: float, values: Sequence[float], dt: float | None = None) -> bool:
         """Record a row if the throttle lets it through (see :meth:`MainOutputWriter.write`)."""
-        values = np.array(values, dtype=float).reshape(-1)
+        values = np.asarray(values, dtype=float).reshape(-1)
         if values.size != len(self.channels):
             raise ValueError(f"{values.size} values given for {len(self.channels)} channels "
                              f"{list(self.names)}")
         if not self._throttle.due(t, dt):
             return False
-        self._t.append(float(t))
-        self._rows.append(values)
+        k = self._appended
+        if k >= self._data.shape[0] and self._data.shape[0] < self.max_rows:
+            grown = np.empty((min(2 * self._data.shape[0], self.max_rows), self._data.shape[1]))
+            grown[:k] = self._data
+            self._data = grown
+        row = self._data[k % self.max_rows]
+        row[0] = float(t)
+        row[1:] = values
+        self._appended += 1
         return True
+
+    def _rows(self) -> np.ndarray:
+        """The kept rows, oldest first (a copy)."""
+        n = len(self)
+        if self._appended <= self.max_rows:
+            return self._data[:n].copy()
+        start = self._appended % self.max_rows
+        return np.concatenate([self._data[start:n], self._data[:start]])
 
     @property
     def time(self) -> np.ndarray:
         """Recorded times [s], shape (n,)."""
-        return np.array(self._t, dtype=float)
+        return self._rows()[:, 0]
 
     @property
     def values(self) -> np.ndarray:
         """Recorded values, shape (n, n_channels)."""
-        if not self._rows:
-            return np.zeros((0, len(self.channels)))
-        return np.vstack(self._rows)
+        return self._rows()[:, 1:]
 
     def as_arrays(self) -> dict[str, np.ndarray]:
         """``{"Time": t, <name as typed>: column, ...}``; a repeated name gets ``#2``, ``#3``… ."""

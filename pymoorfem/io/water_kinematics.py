@@ -38,6 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from pymoorfem.errors import InputError, InputFileError, UnsupportedFeatureError
+from pymoorfem.io.files import read_limited
 from pymoorfem.io.options import parse_float
 
 __all__ = [
@@ -207,7 +208,7 @@ class WaterKinematicsFiles:
 def read_lines(path) -> list[str]:
     """The lines of a text file (LF or CRLF), or InputFileError naming it."""
     try:
-        data = Path(path).read_bytes()
+        data = read_limited(path)
     except OSError as exc:
         raise InputFileError(f"cannot read file: {exc.strerror or exc}", path) from None
     return data.decode("utf-8", errors="replace").splitlines()

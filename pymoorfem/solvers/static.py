@@ -24,6 +24,7 @@ from typing import Callable
 import numpy as np
 
 from ..errors import ConvergenceError
+from ..limits import Deadline
 from .generalised_alpha import State
 from .newton import NewtonOptions, damped_newton
 
@@ -43,13 +44,16 @@ class StaticResult:
     settled_only: bool = False
 
 
-def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: float) -> np.ndarray:
+def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: float,
+          deadline: Deadline | None = None) -> np.ndarray:
     """Implicit dynamics from rest at q0 with steps of ``dt`` [s] up to ``t_max`` [s], until the largest
-    speed of the free unknowns stays below 1e-6 m/s for two steps; returns the positions reached."""
+    speed of the free unknowns stays below 1e-6 m/s for two steps; returns the positions reached.
+    ConvergenceError when the ``deadline`` passes first."""
     state = State(0.0, np.array(q0, dtype=float), np.zeros_like(q0), np.zeros_like(q0))
     previous = np.inf
     t = 0.0
     while t < t_max:
+        _check_deadline(deadline, f"the dynamic relaxation (at t = {t:g} s of {t_max:g} s)")
         state = step(state, dt)
         state.t = 0.0  # held objects stay where they are
         t += dt
@@ -60,9 +64,15 @@ def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: flo
     return state.q
 
 
+def _check_deadline(deadline: Deadline | None, where: str) -> None:
+    if deadline is not None and deadline.expired():
+        raise ConvergenceError(f"the static solve took longer than its wall-time limit of {deadline.seconds:g} s "
+                               f"(option pmf_static_wall_time), in {where}")
+
+
 def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=None,
                  relax_step=None, relax_time: float = 120.0, relax_dt: float = 0.25, is_folded=None,
-                 what: str = "static equilibrium") -> StaticResult:
+                 what: str = "static equilibrium", wall_time: float | None = None) -> StaticResult:
     """The equilibrium of ``problem`` (the protocol of :func:`damped_newton`) from ``q0``.
 
     Parameters
@@ -77,7 +87,11 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
         The fold check (step 4).
     what : str
         Names the problem in messages (a file path).
+    wall_time : float or None
+        A limit on the wall time of the whole solve [s] (checked between Newton solves and at every
+        relaxation step); ConvergenceError when it passes.
     """
+    deadline = None if wall_time is None else Deadline(wall_time)
     iterations = 0
     start = np.array(q0, dtype=float)
     if warm_start is not None:
@@ -90,8 +104,9 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
         if relax_step is None:
             raise
         log.info("%s: static Newton failed (%s); relaxing dynamically", what, exc)
-        out = _after_relaxation(problem, relax(relax_step, start, problem.free, relax_time, relax_dt), options,
-                                what)
+        _check_deadline(deadline, f"{what}, after Newton failed")
+        settled = relax(relax_step, start, problem.free, relax_time, relax_dt, deadline)
+        out = _after_relaxation(problem, settled, options, what)
     if is_folded is not None and is_folded(out.q):
         raise ConvergenceError("static Newton converged to a folded configuration (the line turns back on "
                                "itself); start from initial='catenary' or 'straight'", residual_history=[])

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import contextlib
 import os
-import shutil
 import sys
 import tempfile
 from pathlib import Path
@@ -21,6 +20,7 @@ import numpy as np
 
 from .. import moordyn as pm
 from .driver import Progress, PrescribedMotion, run_driver
+from ..io.files import copy_case
 from ..io.moordyn_input import read
 
 __all__ = ["difference_measure", "compare"]
@@ -31,15 +31,6 @@ def difference_measure(ours, reference) -> float:
     a = np.asarray(ours, dtype=float)
     b = np.asarray(reference, dtype=float)
     return float(np.sum((a - b) ** 2) / np.sum(b * b))
-
-
-def _copy_case(path: Path, dest: Path) -> Path:
-    """Copy the input file's folder (curve files and profiles live beside it)."""
-    src = path.parent
-    for f in src.iterdir():
-        if f.is_file() and f.stat().st_size < 20_000_000:
-            shutil.copy(f, dest / f.name)
-    return dest / path.name
 
 
 @contextlib.contextmanager
@@ -74,7 +65,7 @@ def compare(input_path, harmonics=(), series=None, t_end: float = 60.0, dt: floa
         for name, module in (("moordyn", md), ("pymoorfem", pm)):
             d = base / name
             d.mkdir(parents=True, exist_ok=True)
-            case = _copy_case(path, d)
+            case = copy_case(model, d)
             bar = Progress(int(round(t_end / dt)), name, force=False) if progress else None
             with stdout_to_stderr():
                 runs[name] = run_driver(module, case, motion, t_end, dt, progress=bar)

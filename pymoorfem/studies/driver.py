@@ -163,7 +163,8 @@ def run_driver(md, path, motion: PrescribedMotion, t_end: float, dt: float, prog
     x, xd = motion(0.0)
     code = md.Init(system, list(x), list(xd))
     if code != 0:
-        raise RuntimeError(f"Init failed with code {code}")
+        md.Close(system)
+        raise RuntimeError(f"{getattr(md, '__name__', 'moordyn')}.Init failed with code {code} on {path}")
     init_s = _time.perf_counter() - t0
     lines = [md.GetLine(system, i) for i in range(1, md.GetNumberLines(system) + 1)]
     time = np.arange(n_steps + 1) * dt

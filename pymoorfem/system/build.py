@@ -21,7 +21,8 @@ from ..errors import InputError, ParameterError, UnsupportedFeatureError
 from ..fem.basis import LineBasis
 from ..fem.mesh import Mesh1D
 from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind
-from ..io.options import Material, OptionValue, spec_by_name
+from ..io.options import Material, OptionType, OptionValue, spec_by_name
+from ..limits import MAX_EA, MAX_FE_NODES, MAX_SEGMENTS
 from ..physics.cable import Cable
 from ..physics.environment import CurrentProfile, Environment
 from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated
@@ -123,6 +124,7 @@ def check_supported(model: Model) -> None:
 def build(model: Model) -> Objects:
     """The environment, bodies, points and lines of ``model`` (supported features only)."""
     check_supported(model)
+    _check_size(model)
     environment = _environment(model)
     bodies = _bodies(model)
     points = _points(model, bodies)
@@ -131,12 +133,15 @@ def build(model: Model) -> Objects:
 
 
 def with_option(model: Model, name: str, value) -> Model:
-    """``model`` with the pymoorfem option ``name`` set to ``value`` (as if the file said so)."""
-    spec = spec_by_name(name)
-    if not spec.name.startswith("pmf_"):
+    """``model`` with the pymoorfem option ``name`` set to ``value`` (as if the file said so); ParameterError
+    for an unknown option, one that is not pymoorfem's, or a value of the wrong type or range."""
+    try:
+        spec = spec_by_name(name)
+    except KeyError:
+        spec = None
+    if spec is None or not spec.name.startswith("pmf_"):
         raise ParameterError(name, value, "a pymoorfem option (pmf_…): the others are fixed once the file is read")
-    if spec.name == "pmf_material" and not isinstance(value, Material):
-        value = Material(str(value).lower())
+    value = _option_value(spec, value)
     problem = spec.check(value) if getattr(spec, "check", None) is not None else None
     if problem:
         raise ParameterError(name, value, problem)
@@ -144,6 +149,45 @@ def with_option(model: Model, name: str, value) -> Model:
     given[spec.name] = OptionValue(spec, value, str(value), spec.name, 0)
     options = dataclasses.replace(model.options, given=types.MappingProxyType(given))
     return dataclasses.replace(model, options=options)
+
+
+def _option_value(spec, value):
+    """``value`` converted to the type of option ``spec`` (ParameterError when it is not of that type)."""
+    if spec.kind is OptionType.MATERIAL:
+        if isinstance(value, Material):
+            return value
+        try:
+            return Material(str(value).lower())
+        except ValueError:
+            raise ParameterError(spec.name, value, "one of " + ", ".join(m.value for m in Material)) from None
+    if spec.kind is OptionType.INT:
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)) or \
+                not float(value).is_integer():
+            raise ParameterError(spec.name, value, "an integer")
+        return int(value)
+    if spec.kind is OptionType.FLOAT:
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)) or \
+                not np.isfinite(value):
+            raise ParameterError(spec.name, value, "a finite number")
+        return float(value)
+    return str(value)
+
+
+def _check_size(model: Model) -> None:
+    """The limits on work (:mod:`pymoorfem.limits`): NumSegs of each line and the finite-element nodes of
+    the whole system, checked before anything is allocated."""
+    p = model.options.pmf_order
+    k = model.options.pmf_elements_per_segment
+    nodes = 0
+    for ln in model.lines:
+        if ln.n_segments > MAX_SEGMENTS:
+            raise InputError(f"NumSegs = {ln.n_segments} is above the limit of {MAX_SEGMENTS} segments per line "
+                             f"(pymoorfem.limits.MAX_SEGMENTS)", model.path, ln.line, "NumSegs")
+        nodes += ln.n_segments * k * p + 1
+        if nodes > MAX_FE_NODES:
+            raise InputError(f"the lines up to line {ln.id} need {nodes} finite-element nodes (NumSegs × "
+                             f"pmf_elements_per_segment {k} × pmf_order {p} + 1 per line), above the limit of "
+                             f"{MAX_FE_NODES} (pymoorfem.limits.MAX_FE_NODES)", model.path, ln.line, "NumSegs")
 
 
 # ---------------------------------------------------------------------------------- the pieces
@@ -160,13 +204,20 @@ def _environment(model: Model) -> Environment:
     current = CurrentProfile.still()
     if model.current_profile is not None and int(opts["Currents"]) in (1, 3):
         cp = model.current_profile
-        current = CurrentProfile(np.asarray(cp.z), np.column_stack([cp.ux, cp.uy, cp.uz]))
-    return Environment(gravity=float(opts["g"]), water_density=float(opts["rho"]),
-                       depth=depth if depth > 0 else np.inf,
-                       seabed_stiffness=float(opts["kBot"]), seabed_damping=float(opts["cBot"]),
-                       seabed_smoothing=opts.pmf_seabed_smoothing, current=current,
-                       seabed_friction=float(opts["FrictionCoefficient"]),
-                       seabed_friction_damping=float(opts["FricDamp"]))
+        try:
+            current = CurrentProfile(np.asarray(cp.z), np.column_stack([cp.ux, cp.uy, cp.uz]))
+        except (ParameterError, ValueError) as exc:
+            raise InputError(f"current profile: {exc}", cp.path, None, "z ux uy uz") from exc
+    try:
+        return Environment(gravity=float(opts["g"]), water_density=float(opts["rho"]),
+                           depth=depth if depth > 0 else np.inf,
+                           seabed_stiffness=float(opts["kBot"]), seabed_damping=float(opts["cBot"]),
+                           seabed_smoothing=opts.pmf_seabed_smoothing, current=current,
+                           seabed_friction=float(opts["FrictionCoefficient"]),
+                           seabed_friction_damping=float(opts["FricDamp"]))
+    except (ParameterError, ValueError) as exc:
+        raise InputError(f"the environment of the OPTIONS: {exc}", model.path, model.section_lines.get("OPTIONS"),
+                         "OPTIONS") from exc
 
 
 def _bodies(model: Model) -> list[SystemBody]:
@@ -200,6 +251,10 @@ def _points(model: Model, bodies: list[SystemBody]) -> list[SystemPoint]:
 
 def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
     ea = lt.ea
+    if ea.kind in (StiffnessKind.CONSTANT, StiffnessKind.CURVE) and not ea.value <= MAX_EA:
+        raise InputError(f"line type {lt.name}: EA = {ea.value:g} N is above the physical bound of {MAX_EA:g} N "
+                         f"(pymoorfem.limits.MAX_EA; a solid steel bar of 10 m diameter has 1.6e13 N)",
+                         model.path, lt.line, "EA")
     if lt.ba.kind is DampingKind.CRITICAL_FRACTION:
         # MoorDyn: BA = ζ·(L/N)·√(EA·m), per segment of the MoorDyn discretisation
         ba = lt.ba.zeta * (length / n_segments) * np.sqrt(ea.value * lt.mass_per_length)
@@ -214,7 +269,11 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
                     else MoorDynLinear(ea.value, ba))
     else:
         raise UnsupportedFeatureError(f"{ea.kind.value} EA", model.path, lt.line, "EA")
-    return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca, caax=lt.caax)
+    try:
+        return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca,
+                           caax=lt.caax)
+    except (ParameterError, ValueError, ArithmeticError) as exc:
+        raise InputError(f"line type {lt.name}: {exc}", model.path, lt.line) from exc
 
 
 def _line_ends(model: Model, ln, n_points: int) -> list[int]:
@@ -241,10 +300,14 @@ def _lines(model: Model, environment: Environment, points: list[SystemPoint]) ->
         if ln.n_segments < 1:
             raise InputError(f"NumSegs {ln.n_segments} must be >= 1", model.path, ln.line, "NumSegs")
         direction = B - A if np.linalg.norm(B - A) > 0 else np.array([1.0, 0.0, 0.0])
-        basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
-        # MoorDyn's friction damping acts per node, i.e. per segment length L/N
-        cable = Cable(basis, _section(model, ln.line_type, ln.n_segments, L), environment,
-                      friction_length=L / ln.n_segments)
+        section = _section(model, ln.line_type, ln.n_segments, L)
+        try:
+            basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
+            # MoorDyn's friction damping acts per node, i.e. per segment length L/N
+            cable = Cable(basis, section, environment, friction_length=L / ln.n_segments)
+        except (ParameterError, ValueError, ArithmeticError) as exc:
+            raise InputError(f"line {ln.id} (line type {ln.line_type.name}, line {ln.line_type.line}): {exc}",
+                             model.path, ln.line) from exc
         points[a].attached.append((len(lines), 0))
         points[b].attached.append((len(lines), 1))
         lines.append(SystemLine(ln.id, cable, ln.n_segments, a, b, k * p, L))

@@ -19,11 +19,14 @@ chord; the nodal drag (D) and seabed (b) forces are MoorDyn's lumps at the node 
 """
 from __future__ import annotations
 
+import gc
 import logging
+import weakref
+from pathlib import Path
 
 import numpy as np
 
-from ..errors import UnsupportedFeatureError
+from ..errors import OutputFileError, UnsupportedFeatureError
 from ..io.model import OutputObject, RodEnd
 from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter, OutputRecorder,
                          line_file_wanted, output_paths)
@@ -184,8 +187,12 @@ class OutputFiles:
 
     MoorDyn creates the line and body files at Create and the main file at Init; a row follows Init
     (t = 0) and every Step, throttled by ``dtOut``. With ``enabled=False`` (or ``disableOutput 1``)
-    nothing is evaluated or written. The same main-file rows are kept as arrays in :attr:`recorder`
-    (``as_arrays()``).
+    nothing is evaluated or written.  Rows stream to the files and are not kept; :meth:`record` keeps the
+    newest main-file rows in memory as well (:attr:`recorder`, bounded).
+
+    Every file of a live OutputFiles is claimed when it is constructed: a second system of the same input
+    in this process raises :class:`~pymoorfem.errors.OutputFileError` (MoorDyn's
+    ``MOORDYN_INVALID_OUTPUT_FILE``) instead of writing into the same files; :meth:`close` releases them.
     """
 
     def __init__(self, system, enabled: bool = True):
@@ -195,25 +202,39 @@ class OutputFiles:
         self.evaluator = ChannelEvaluator(system)
         self.dt_out = float(model.options["dtOut"])
         self.write_units = bool(int(model.options["WriteUnits"]))
-        self.recorder = OutputRecorder(self.evaluator.channels, dt_out=self.dt_out)
+        self.recorder: OutputRecorder | None = None
         self.main = None
         self.line_writers = {}
         self.body_writers = {}
+        self._claim = None
         if not self.enabled:
             return
         paths = output_paths(model.path, [ln.id for ln in model.lines], [b.id for b in model.bodies])
         self._main_path = paths["main"]
-        for ln in model.lines:
-            if line_file_wanted(ln.output_flags):
+        wanted = [ln for ln in model.lines if line_file_wanted(ln.output_flags)]
+        self._claim = _claim([paths["main"], *(paths["line"][ln.id] for ln in wanted),
+                              *(paths["body"][b.id] for b in model.bodies)], model.path)
+        weakref.finalize(self, self._claim)
+        try:
+            for ln in wanted:
                 self.line_writers[ln.id - 1] = LineOutputWriter(paths["line"][ln.id], ln.id, ln.output_flags,
                                                                 ln.n_segments, write_units=self.write_units,
                                                                 dt_out=self.dt_out)
-        for k, b in enumerate(model.bodies):
-            self.body_writers[k] = BodyOutputWriter(paths["body"][b.id], b.id, dt_out=self.dt_out)
+            for k, b in enumerate(model.bodies):
+                self.body_writers[k] = BodyOutputWriter(paths["body"][b.id], b.id, dt_out=self.dt_out)
+        except BaseException:
+            self.close()
+            raise
+
+    def record(self, max_rows: int) -> None:
+        """Keep the newest ``max_rows`` main-file rows in memory too (:attr:`recorder`), from now on."""
+        self.recorder = OutputRecorder(self.evaluator.channels, dt_out=self.dt_out, max_rows=max_rows)
 
     def start(self):
         """After Init: create the main file and write the t = 0 rows."""
         if self.enabled:
+            if self.main is not None:
+                self.main.close()
             self.main = MainOutputWriter(self._main_path, self.evaluator.channels, self.write_units, self.dt_out)
         self.write(0.0, 0.0)
 
@@ -221,7 +242,8 @@ class OutputFiles:
         if not self.enabled:  # disableOutput: MoorDyn evaluates nothing either
             return
         values = self.evaluator.values()
-        self.recorder.append(t, values, dt=dt)
+        if self.recorder is not None:
+            self.recorder.append(t, values, dt=dt)
         if self.main is not None:
             self.main.write(t, values, dt=dt)
         for i, w in self.line_writers.items():
@@ -231,6 +253,40 @@ class OutputFiles:
             w.write(t, b.pose[:3], b.pose[3:], dt=dt)
 
     def close(self):
+        """Close the files and release them; drop the record (everything this object holds)."""
         for w in [self.main, *self.line_writers.values(), *self.body_writers.values()]:
             if w is not None:
                 w.close()
+        self.main = None
+        self.line_writers, self.body_writers = {}, {}
+        self.recorder = None
+        if self._claim is not None:
+            self._claim()
+            self._claim = None
+
+
+#: output files claimed by live OutputFiles of this process: resolved path -> the input that claimed it
+_CLAIMED: dict[str, str] = {}
+
+
+def _claim(paths, owner: str):
+    """Claim ``paths`` for the input ``owner``; returns the function releasing them (also called when the
+    claimer is garbage-collected).  Raises OutputFileError when one is claimed by a live system."""
+    keys = [str(Path(p).parent.resolve() / Path(p).name) for p in paths]
+    taken = [k for k in keys if k in _CLAIMED]
+    if taken:
+        gc.collect()   # a system dropped without Close still holds its files until it is collected
+        taken = [k for k in keys if k in _CLAIMED]
+    if taken:
+        raise OutputFileError(f"cannot write output file: another live system (of {_CLAIMED[taken[0]]}) writes it; "
+                              f"Close that system first, or set disableOutput 1", taken[0])
+    for k in keys:
+        _CLAIMED[k] = str(owner)
+    released = []
+
+    def release():
+        if not released:
+            released.append(True)
+            for k in keys:
+                _CLAIMED.pop(k, None)
+    return release

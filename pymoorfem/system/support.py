@@ -17,12 +17,12 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass
 
-from ..errors import UnsupportedFeatureError
+from ..errors import PymoorfemError, UnsupportedFeatureError
 from ..io.model import (
     AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind,
 )
 
-__all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "describe"]
+__all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "creation_error", "describe"]
 
 _SUPPORTED_CURRENTS = (0, 1, 3)
 
@@ -90,6 +90,12 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
         for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
             if end.kind is AttachmentKind.ROD_END:
                 add("line attached to a rod end", line.line, field, f"line {line.id} end {end.text}")
+    attached = {end.id for line in model.lines for end in (line.end_a, line.end_b)
+                if end.kind is AttachmentKind.POINT}
+    for point in model.points:
+        if point.kind is PointKind.FREE and point.id not in attached:
+            add("free point with no line attached", point.line, "Attachment",
+                f"point {point.id} is Free but no line holds it (it would fall or float away)")
     for failure in model.failures:
         add("line failure", failure.line, "FAILURE", f"failure {failure.id} at {failure.attachment.text}")
     for extra in model.extra_sections:
@@ -143,8 +149,24 @@ def feature_warnings(model: Model) -> list[FeatureWarning]:
     return out
 
 
+def creation_error(model: Model) -> PymoorfemError | None:
+    """What ``Create`` would raise for ``model`` (None when it accepts it): the system is built exactly as
+    Create builds it (objects, unknowns, initial shapes, output channels), without stepping and without
+    creating any output file.  An unexpected exception is returned too, never raised."""
+    from .recording import ChannelEvaluator   # imported here: the builder imports this module
+    from .system import System
+    try:
+        ChannelEvaluator(System.from_model(model))
+    except PymoorfemError as exc:
+        return exc
+    except Exception as exc:  # Create reports it as MoorDyn's unhandled error: so does check
+        return PymoorfemError(f"{type(exc).__name__}: {exc}")
+    return None
+
+
 def describe(model: Model) -> str:
-    """Human summary of a model for ``pymoorfem check FILE``."""
+    """Human summary of a model for ``pymoorfem check FILE``: what it holds, and whether ``Create`` accepts
+    it ("supported: yes" only when the system builds, :func:`creation_error`)."""
     points = Counter(p.kind.value for p in model.points)
     bodies = Counter(b.kind.value for b in model.bodies)
     outputs = Counter(o.object_kind.value for o in model.outputs)
@@ -170,9 +192,15 @@ def describe(model: Model) -> str:
         lines.append(f"  current profile: {len(model.current_profile.z)} rows from {model.current_profile.path}")
     unsupported = unsupported_features(model)
     warnings = feature_warnings(model)
-    lines.append("  supported: " + ("yes" if not unsupported else f"no, {len(unsupported)} unsupported feature(s)"))
+    refused = None if unsupported else creation_error(model)
+    if unsupported:
+        lines.append(f"  supported: no, {len(unsupported)} unsupported feature(s)")
+    else:
+        lines.append("  supported: " + ("yes" if refused is None else "no, Create refuses it"))
     for err in unsupported:
         lines.append(f"    unsupported: {err}")
+    if refused is not None:
+        lines.append(f"    error ({int(refused.code)}): {refused}")
     for w in warnings:
         lines.append(f"    note: {w}")
     return "\n".join(lines)

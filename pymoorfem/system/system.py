@@ -49,6 +49,7 @@ from ..solvers.static import solve_static
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem, StaticView
+from .sanity import LineFreeProblem, check_results, check_step, non_finite_lines
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -91,7 +92,7 @@ class System:
         self._body_points = [p for p in self.points if p.kind is PointKind.BODY]
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
                              [p.kind is PointKind.FREE for p in self.points])
-        self.problem = self._problem()
+        self.problem = self._problem() if self.lines else LineFreeProblem()
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
@@ -216,7 +217,7 @@ class System:
         zero = np.zeros(self.n_unknowns)
         state = State(0.0, self.initial_guess(), zero.copy(), zero.copy())
         self._hold(state, 0.0)
-        if solve_static and float(self.model.options["TmaxIC"]) > 0.0:
+        if solve_static and self.lines and float(self.model.options["TmaxIC"]) > 0.0:
             state.q = self._equilibrium(state.q)
             self._hold(state, 0.0)
         self.state = state
@@ -224,6 +225,7 @@ class System:
         self.initialized = True
         self.problem.forget()
         self._refresh_forces()
+        check_results(self)
 
     def _equilibrium(self, q0) -> np.ndarray:
         """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`)."""
@@ -237,7 +239,8 @@ class System:
 
         result = solve_static(StaticView(self.problem), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
                               relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
-                              relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
+                              relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path),
+                              wall_time=opts.pmf_static_wall_time)
         self.static_iterations = result.iterations
         return result.q
 
@@ -274,6 +277,7 @@ class System:
             raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
         if not np.isfinite(x).all() or not np.isfinite(xd).all():
             raise NaNError("non-finite coupled state passed to Step", time=self.time)
+        check_step(dt, self.internal_dt)
         if not (dt > 0):
             return self.forces()
         self._set_coupled(self.time, x, xd, (xd - self._xd_prev) / dt)
@@ -298,6 +302,7 @@ class System:
         self._xd_prev = xd.copy()
         self._update_objects(self.time)
         self._refresh_forces()
+        check_results(self)
         return self.forces()
 
     # ------------------------------------------------------------------ results
@@ -306,7 +311,7 @@ class System:
         s = self.state
         ends = -self.problem.end_residual(s)[self.dofmap.end_rows]
         if not np.isfinite(ends).all():
-            raise NaNError("non-finite line force", time=self.time)
+            raise non_finite_lines(self, ends)
         ends = ends.reshape(len(self.lines), 2, 3)
         self._reactions = ends
         net = self._point_loads + self._incidence @ ends.reshape(-1, 3)
@@ -457,7 +462,7 @@ class System:
 
     def deserialize(self, data: bytes):
         data = bytes(data)
-        if data[:8] != b"PMFSTATE":
+        if len(data) < 24 or data[:8] != b"PMFSTATE":
             raise ParameterError("state", data[:8], "bytes written by pymoorfem's Serialize")
         n, m = struct.unpack("<QQ", data[8:24])
         if n != self.n_unknowns or m != self.n_coupled_dof:
@@ -466,6 +471,8 @@ class System:
         flat = np.frombuffer(data[24:], dtype="<f8")
         if flat.size != sum(sizes):
             raise ParameterError("state", flat.size, f"{sum(sizes)} values")
+        if not np.isfinite(flat).all():
+            raise NaNError("the state holds NaN or infinite values")
         parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
         self.time, self._t_start = float(parts[0][0]), float(parts[0][1])
         self.state = State(self.time, parts[1], parts[2], parts[3])

@@ -11,6 +11,7 @@ import pytest
 from fmu_helpers import OC4
 from pymoorfem.abi.fmu_variables import variables
 from pymoorfem.abi.fmu_build import build_fmu, model_identifier_for, referenced_files
+from pymoorfem.errors import InputFileError
 from pymoorfem.io.moordyn_input import read
 
 FMI2_CS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
@@ -32,7 +33,8 @@ def test_oc4_variables():
     assert by_causality["output"] == [f"point{i}_f{c}" for i in (4, 5, 6) for c in "xyz"] + \
         [f"line{i}_fairlead_tension" for i in (1, 2, 3)] + [f"line{i}_anchor_tension" for i in (1, 2, 3)]
     assert by_causality["parameter"] == ["pmf_order", "pmf_elements_per_segment", "pmf_rho_inf", "pmf_material",
-                                         "pmf_newton_tol", "pmf_newton_maxit", "pmf_dt", "pmf_seabed_smoothing"]
+                                         "pmf_newton_tol", "pmf_newton_maxit", "pmf_dt", "pmf_seabed_smoothing",
+                                         "pmf_static_wall_time"]
     start = {v.name: v.start for v in vs}
     assert (start["point4_x"], start["point4_y"], start["point4_z"]) == (20.434, 35.393, -14.0)
     assert start["pmf_order"] == 2 and start["pmf_material"] == "moordyn" and start["pmf_newton_tol"] == 1e-8
@@ -93,12 +95,16 @@ def test_fmi3_exports_everything_fmpy_looks_up(extracted):
     assert wanted <= exports, sorted(wanted - exports)
 
 
-def test_referenced_files_outside_dir_are_refused(tmp_path):
+def test_referenced_files_outside_dir_are_refused(tmp_path, monkeypatch):
     from fmu_helpers import FAKE_INPUT, POLY_CURVE
 
     (tmp_path / "a").mkdir()
     (tmp_path / "poly_ea.txt").write_text(POLY_CURVE)
     p = tmp_path / "a" / "sys.dat"
     p.write_text(FAKE_INPUT.replace("curves/poly_ea.txt", "../poly_ea.txt"))
-    with pytest.raises(ValueError, match="outside the input file's directory"):
-        referenced_files(read(p))
+    with pytest.raises(InputFileError, match="outside the input file's folder"):
+        read(p)  # an input reads only inside its folder tree ...
+    monkeypatch.setenv("PYMOORFEM_INPUT_ROOT", str(tmp_path))
+    model = read(p)  # ... unless PYMOORFEM_INPUT_ROOT allows more, but an FMU cannot carry it
+    with pytest.raises(InputFileError, match="outside the input file's folder"):
+        referenced_files(model)
