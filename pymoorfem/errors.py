@@ -50,7 +50,16 @@ class ParameterError(PymoorfemError, ValueError):
         self.name = name
         self.value = value
         self.expected = expected
-        super().__init__(f"invalid {name} = {value!r}: expected {expected}")
+        super().__init__(f"invalid {name} = {_shown(value)}: expected {expected}")
+
+
+def _shown(value) -> str:
+    """``repr(value)`` for data; for a function or an object whose repr is its address, its type only
+    (a message never prints a memory address)."""
+    text = repr(value)
+    if callable(value) or " at 0x" in text:
+        return f"<{type(value).__name__}>"
+    return text if len(text) <= 200 else text[:200] + "…"
 
 
 class InputError(PymoorfemError):
@@ -133,8 +142,9 @@ def to_code(exc: BaseException) -> MoorDynCode:
 
     A :class:`PymoorfemError` carries its own code; so does any exception with an integer ``code``
     attribute that is a MoorDyn code (the ``moordyn`` module's ``MoorDynError``); ``NotImplementedError``
-    is ``NON_IMPLEMENTED``, ``MemoryError`` is ``MEM_ERROR``, ``FloatingPointError`` is ``NAN_ERROR``;
-    anything else is ``UNHANDLED_ERROR``, never a success.
+    is ``NON_IMPLEMENTED``, ``MemoryError`` is ``MEM_ERROR``, ``FloatingPointError`` and ``OverflowError``
+    (a number that became infinite) are ``NAN_ERROR``; anything else is ``UNHANDLED_ERROR``, never a
+    success.
     """
     if isinstance(exc, PymoorfemError):
         return MoorDynCode(exc.code)
@@ -145,6 +155,6 @@ def to_code(exc: BaseException) -> MoorDynCode:
         return MoorDynCode.NON_IMPLEMENTED
     if isinstance(exc, MemoryError):
         return MoorDynCode.MEM_ERROR
-    if isinstance(exc, FloatingPointError):
+    if isinstance(exc, (FloatingPointError, OverflowError)):
         return MoorDynCode.NAN_ERROR
     return MoorDynCode.UNHANDLED_ERROR

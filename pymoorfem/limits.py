@@ -28,7 +28,8 @@ Work
 :data:`MAX_INTERNAL_STEPS`
     Internal time steps in one coupling step, ⌈dt / pmf_dt⌉: 10 000.
 :data:`STATIC_WALL_TIME`
-    Wall time of one static solve (Init): 300 s by default; the option ``pmf_static_wall_time`` changes it.
+    Wall time of one static solve (Init): 120 s by default (a static solve takes well under a second for the
+    r-test systems); the option ``pmf_static_wall_time`` changes it.
 :data:`MAX_RECORDED_ROWS`
     Rows an in-memory output record keeps at most (the record is a ring: the newest rows stay): 10⁶.
 :data:`MAX_RUN_STEPS`
@@ -36,6 +37,14 @@ Work
 
 Physical bounds
 ---------------
+:data:`MAX_EXTENT`
+    Coordinates of points and bodies, and unstretched lengths of lines: at most 1e7 m in magnitude (10 000
+    km, a quarter of the Earth's circumference).
+:data:`MAX_MASS`, :data:`MAX_VOLUME`, :data:`MAX_POINT_FORCE`
+    Mass (1e10 kg; the heaviest floating structures weigh ~6e8 kg) and volume (1e7 m³) of a point or a
+    body, and the constant force on a point (1e11 N, the weight of ten such masses).
+:data:`MAX_GRAVITY`, :data:`MAX_DENSITY`
+    The options ``g`` (100 m/s²; Jupiter's is 24.8) and ``rho`` (1e5 kg/m³; mercury's is 1.35e4).
 :data:`MAX_EA`
     The axial stiffness of a line type, EA (or the secant stiffness of an EA table): 1e14 N.  The
     stiffest section anyone moors with, a solid steel bar of 10 m diameter, has EA ≈ 1.6e13 N.
@@ -52,8 +61,8 @@ from __future__ import annotations
 import time
 
 __all__ = ["MAX_INPUT_FILE_BYTES", "INPUT_ROOT_ENV", "MAX_SEGMENTS", "MAX_FE_NODES", "MAX_ELEMENT_ORDER",
-           "MAX_INTERNAL_STEPS", "STATIC_WALL_TIME", "MAX_RECORDED_ROWS", "MAX_RUN_STEPS", "MAX_EA", "MAX_TENSION_OVER_EA",
-           "Deadline"]
+           "MAX_INTERNAL_STEPS", "STATIC_WALL_TIME", "MAX_RECORDED_ROWS", "MAX_RUN_STEPS",
+           "MAX_EXTENT", "MAX_MASS", "MAX_VOLUME", "MAX_POINT_FORCE", "MAX_GRAVITY", "MAX_DENSITY", "MAX_EA", "MAX_TENSION_OVER_EA", "Deadline"]
 
 MAX_INPUT_FILE_BYTES = 64 * 1024 * 1024
 INPUT_ROOT_ENV = "PYMOORFEM_INPUT_ROOT"
@@ -61,9 +70,15 @@ MAX_SEGMENTS = 10_000
 MAX_FE_NODES = 200_000
 MAX_ELEMENT_ORDER = 8
 MAX_INTERNAL_STEPS = 10_000
-STATIC_WALL_TIME = 300.0
+STATIC_WALL_TIME = 120.0
 MAX_RECORDED_ROWS = 1_000_000
 MAX_RUN_STEPS = 1_000_000
+MAX_EXTENT = 1e7
+MAX_MASS = 1e10
+MAX_VOLUME = 1e7
+MAX_POINT_FORCE = 1e11
+MAX_GRAVITY = 100.0
+MAX_DENSITY = 1e5
 MAX_EA = 1e14
 MAX_TENSION_OVER_EA = 10.0
 

@@ -106,7 +106,7 @@ def _mutate(rng: random.Random, text: str) -> tuple[str, str]:
         elif op == "scale":
             new = repr(float(old) * rng.choice((1e3, 1e-3, -1.0, 1e6)))
         else:
-            new = str(rng.choice((10**7, 10**9, 2**31, 5000)))
+            new = str(rng.choice((10**7, 10**9, 2**31, 20000, 300)))
         return "\n".join(_replace_token(lines, (i, j), new)), f"{op} {old!r}->{new!r} at line {i + 1}"
     if op in ("word", "outside"):
         spots = _word_spots(lines)

@@ -25,8 +25,8 @@ Backend contract (what the C layer calls, and how it reads the results)
 * Errors: raise.  The code is :func:`pymoorfem.errors.to_code`'s: a
   :class:`~pymoorfem.errors.PymoorfemError` or anything with an integer MoorDyn ``.code``
   (``pymoorfem.moordyn.MoorDynError``) maps to it, ``NotImplementedError`` to
-  ``MOORDYN_NON_IMPLEMENTED``, ``MemoryError`` to ``MOORDYN_MEM_ERROR``, ``FloatingPointError`` to
-  ``MOORDYN_NAN_ERROR``, anything else to ``MOORDYN_UNHANDLED_ERROR``.  Functions returning a
+  ``MOORDYN_NON_IMPLEMENTED``, ``MemoryError`` to ``MOORDYN_MEM_ERROR``, ``FloatingPointError`` and
+  ``OverflowError`` to ``MOORDYN_NAN_ERROR``, anything else to ``MOORDYN_UNHANDLED_ERROR``.  Functions returning a
   status may instead return a MoorDyn code (``int``, 0 = success) or ``None`` (success).
 * A function the backend does not define makes the C call return ``MOORDYN_NON_IMPLEMENTED``
   (handle getters return ``NULL``), with a message.

@@ -39,7 +39,7 @@ from typing import Any, Callable, Mapping
 from pymoorfem.errors import InputError
 from pymoorfem.io.lexer import ascii_lower
 from pymoorfem.io.numbers import NumberSyntaxError, is_float, looks_numeric, read_float, read_int
-from pymoorfem.limits import MAX_ELEMENT_ORDER, STATIC_WALL_TIME
+from pymoorfem.limits import MAX_DENSITY, MAX_ELEMENT_ORDER, MAX_GRAVITY, STATIC_WALL_TIME
 
 __all__ = [
     "OptionType", "Dialect", "Support", "Material", "OptionSpec", "OptionValue", "UnknownOption", "OptionNote",
@@ -188,8 +188,9 @@ OPTIONS: tuple[OptionSpec, ...] = (
           support=_NO, note=f"{_IMPLICIT}; CFL does not set its step"),
     _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})", support=_NO,
           note=f"{_IMPLICIT}, whatever tScheme names"),
-    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_at_least(0)),
-    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_at_least(0), f_aliases=("rhoW",)),
+    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_between(0, MAX_GRAVITY)),
+    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_between(0, MAX_DENSITY),
+          f_aliases=("rhoW",)),
     _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", check=_at_least(0),
           f_aliases=("WaterDepth", "depth")),
     _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),

@@ -70,6 +70,27 @@ def _check_deadline(deadline: Deadline | None, where: str) -> None:
                                f"(option pmf_static_wall_time), in {where}")
 
 
+class _Timed:
+    """A static problem whose every linearisation first checks a deadline (ConvergenceError once past)."""
+
+    def __init__(self, problem, deadline: Deadline, what: str):
+        self._problem, self._deadline, self._what = problem, deadline, what
+        self.free = problem.free
+
+    def linearize(self, q, shift):
+        _check_deadline(self._deadline, f"{self._what}, in a Newton iteration")
+        return self._problem.linearize(q, shift)
+
+    def solve(self, J, rhs):
+        return self._problem.solve(J, rhs)
+
+    def force_scale(self, R):
+        return self._problem.force_scale(R)
+
+    def merit(self, q):
+        return self._problem.merit(q)
+
+
 def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=None,
                  relax_step=None, relax_time: float = 120.0, relax_dt: float = 0.25, is_folded=None,
                  what: str = "static equilibrium", wall_time: float | None = None) -> StaticResult:
@@ -92,6 +113,9 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
         relaxation step); ConvergenceError when it passes.
     """
     deadline = None if wall_time is None else Deadline(wall_time)
+    if deadline is not None:
+        problem = _Timed(problem, deadline, what)
+        warm_start = None if warm_start is None else _Timed(warm_start, deadline, what)
     iterations = 0
     start = np.array(q0, dtype=float)
     if warm_start is not None:

@@ -22,7 +22,7 @@ from ..fem.basis import LineBasis
 from ..fem.mesh import Mesh1D
 from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind
 from ..io.options import Material, OptionType, OptionValue, spec_by_name
-from ..limits import MAX_EA, MAX_FE_NODES, MAX_SEGMENTS
+from ..limits import MAX_EA, MAX_EXTENT, MAX_FE_NODES, MAX_MASS, MAX_POINT_FORCE, MAX_SEGMENTS, MAX_VOLUME
 from ..physics.cable import Cable
 from ..physics.environment import CurrentProfile, Environment
 from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated
@@ -124,7 +124,7 @@ def check_supported(model: Model) -> None:
 def build(model: Model) -> Objects:
     """The environment, bodies, points and lines of ``model`` (supported features only)."""
     check_supported(model)
-    _check_size(model)
+    _check_limits(model)
     environment = _environment(model)
     bodies = _bodies(model)
     points = _points(model, bodies)
@@ -173,13 +173,26 @@ def _option_value(spec, value):
     return str(value)
 
 
-def _check_size(model: Model) -> None:
-    """The limits on work (:mod:`pymoorfem.limits`): NumSegs of each line and the finite-element nodes of
-    the whole system, checked before anything is allocated."""
+def _check_limits(model: Model) -> None:
+    """The limits of :mod:`pymoorfem.limits`, checked before anything is allocated: the extent of the points,
+    bodies and lines, NumSegs of each line and the finite-element nodes of the whole system."""
+    for kind, objects in (("point", model.points), ("body", model.bodies)):
+        for o in objects:
+            force = max(abs(c) for c in getattr(o, "force", (0.0,)))
+            for value, bound, field, unit, name in (
+                    (max(abs(c) for c in o.position), MAX_EXTENT, "X Y Z", "m", "MAX_EXTENT"),
+                    (o.mass, MAX_MASS, "Mass", "kg", "MAX_MASS"), (o.volume, MAX_VOLUME, "Volume", "m^3", "MAX_VOLUME"),
+                    (force, MAX_POINT_FORCE, "FX FY FZ", "N", "MAX_POINT_FORCE")):
+                if not value <= bound:
+                    raise InputError(f"{kind} {o.id}: {field} = {value:g} {unit} is beyond the physical bound "
+                                     f"{bound:g} {unit} (pymoorfem.limits.{name})", model.path, o.line, field)
     p = model.options.pmf_order
     k = model.options.pmf_elements_per_segment
     nodes = 0
     for ln in model.lines:
+        if not ln.unstretched_length <= MAX_EXTENT:
+            raise InputError(f"UnstrLen = {ln.unstretched_length:g} m is longer than {MAX_EXTENT:g} m "
+                             f"(pymoorfem.limits.MAX_EXTENT)", model.path, ln.line, "UnstrLen")
         if ln.n_segments > MAX_SEGMENTS:
             raise InputError(f"NumSegs = {ln.n_segments} is above the limit of {MAX_SEGMENTS} segments per line "
                              f"(pymoorfem.limits.MAX_SEGMENTS)", model.path, ln.line, "NumSegs")

@@ -56,11 +56,13 @@ def check_results(system) -> None:
     for i, sl in enumerate(system.lines):
         force = float(np.max(np.linalg.norm(reactions[i], axis=1)))
         limit = MAX_TENSION_OVER_EA * float(sl.cable.section.material.ea)
+        if not np.isfinite(force):
+            raise NaNError(f"the force of {_where(system, i)} on its end points is not finite", time=system.time)
         if not force <= limit:
             raise NaNError(f"the force of {_where(system, i)} on its end points, {force:.4g} N, is above "
                            f"{MAX_TENSION_OVER_EA:g} EA = {limit:.4g} N, more than any rope, wire or chain can "
-                           f"carry (pymoorfem.limits.MAX_TENSION_OVER_EA): the motion asked for is not physical "
-                           f"(a jump of the coupled objects?) or the step too large", time=system.time)
+                           f"carry (pymoorfem.limits.MAX_TENSION_OVER_EA): the input or the motion of the coupled "
+                           f"objects (a jump?) is not physical", time=system.time)
     f = system.forces()
     if not np.isfinite(f).all():
         raise NaNError("non-finite load on the coupled objects", time=system.time)

@@ -92,7 +92,7 @@ CASES = {
     "negative failure tension": (_failure(ten="-5"), "1 2 1", "FailTen", ">= 0"),
     "infinite option": (_row("100.0  WtrDpth", "inf  WtrDpth"), "inf  WtrDpth", "WtrDpth", "not finite"),
     "nan option": (_row("100.0  WtrDpth", "100.0  WtrDpth\nnan kBot"), "nan kBot", "kBot", "not finite"),
-    "negative gravity": (_row("100.0  WtrDpth", "100.0  WtrDpth\n-9.81 g"), "-9.81 g", "g", ">= 0"),
+    "negative gravity": (_row("100.0  WtrDpth", "100.0  WtrDpth\n-9.81 g"), "-9.81 g", "g", "in [0, 100"),
 }
 
 
