@@ -10,7 +10,15 @@ return tuples; ``Step`` returns the NCoupledDOF forces (the caller keeps its own
 ``.code``); ``Init`` returns 0 or an error code; a wrong number of coupled values raises ValueError.
 
 Extensions (used by the C ABI and the FMU, harmless for scripts): ``GetTime`` (the system's own clock),
-``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.system.System`).
+``CoupledDOFNames``, ``GetSystem`` (the underlying :class:`pymoorfem.system.system.System`),
+``RecordOutputs``/``GetOutputs`` (the newest main-file rows in memory, bounded, only when asked: otherwise
+the rows stream to the ``.out`` files and nothing grows with the steps).
+
+Every function is total: whatever goes wrong inside it reaches the caller as :class:`MoorDynError` with
+MoorDyn's code and a message (never a raw exception), a bad argument as the TypeError or ValueError the
+``moordyn`` package raises (an index that is not an ``int``, a vector of the wrong size).  Non-finite or
+impossible results are errors (:mod:`pymoorfem.system.sanity`, bounds in :mod:`pymoorfem.limits`); a
+failed ``Load``/``Deserialize`` leaves the state unchanged; ``Close`` frees the system.
 
 The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``,
 ``…M``, ``…Force``) apply MoorDyn's lump definitions to the finite-element vertices that are its nodes
@@ -90,7 +98,10 @@ def Create(filepath=""):
 
     def create():
         system = System.from_file(path)
-        return _Instance(system, path, OutputFiles(system))
+        inst = _Instance(system, path, OutputFiles(system))
+        if inst.outputs.notice:   # another live system writes this input's files: say where these go
+            inst.log(LEVEL_WRN, f"Warning: {inst.outputs.notice}")
+        return inst
     return _guard(create, "MoorDyn_Create() failed")
 
 

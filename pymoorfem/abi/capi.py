@@ -109,7 +109,18 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     file using an unsupported feature (rods, line failure, ...) makes Create return NULL with
     "Error (-7) during the Mooring System creation: ... unsupported feature: rods ...".
 12. Errors are reported on stderr (or through the backend's ``Log``) as
-    "Error (code) in MoorDyn_X: message"; unexpected exceptions add their traceback.
+    "Error (code) in MoorDyn_X: message"; unexpected exceptions add their traceback.  The default
+    backend raises none: every function of :mod:`pymoorfem.moordyn` turns whatever goes wrong inside it
+    into a ``MoorDynError`` with MoorDyn's code and a message (``pymoorfem.facade.core._edge``).
+13. Reliability (the default backend; issue 17, the bounds in :mod:`pymoorfem.limits`): a non-finite
+    ``*dt`` gives -6 and leaves ``*t``; more internal steps than the limit (``MoorDyn_SetDt``/``pmf_dt``)
+    gives -6; a result that is not finite or not physical (a line's force on its end points above 10 EA)
+    gives ``MOORDYN_NAN_ERROR`` (-4), where MoorDyn reports NaN; ``MoorDyn_Save`` to an unwritable path
+    gives -2, as MoorDyn; a failed ``MoorDyn_Load`` leaves the state as it was; two live systems never
+    write the same file (a second system of the same input writes ``<base>.2.out`` … and says so), and
+    output files are never opened through a symbolic link; an input reads only regular files of at most
+    64 MiB inside its own folder tree (NULL, -1 otherwise); a system without lines works, as MoorDyn's.
+    Memory does not grow with the steps: output rows stream to their files.
 """
 from __future__ import annotations
 

@@ -486,15 +486,17 @@ def output_base(input_path) -> tuple[Path, str]:
 
 
 def output_paths(input_path, line_ids: Sequence[int] = (), body_ids: Sequence[int] = (),
-                 rod_ids: Sequence[int] = ()) -> dict:
+                 rod_ids: Sequence[int] = (), suffix: str = "") -> dict:
     """MoorDyn-C's output file names for an input file.
 
     Returns ``{"main": <dir>/<base>.out, "line": {n: <dir>/<base>_Line<n>.out},
     "body": {n: ..._Body<n>.out}, "rod": {n: ..._Rod<n>.out}, "log": <dir>/<base>.log}`` for the
     given ids. Which lines get a file is the caller's call (:func:`line_file_wanted`); MoorDyn writes
-    a body file for every body.
+    a body file for every body.  ``suffix`` is appended to the base (``lines.2.out``: a second system of
+    the same input, see :class:`pymoorfem.system.recording.OutputFiles`).
     """
     d, base = output_base(input_path)
+    base += suffix
     return {
         "main": d / f"{base}.out",
         "line": {int(n): d / f"{base}_Line{int(n)}.out" for n in line_ids},

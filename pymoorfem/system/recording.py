@@ -190,9 +190,12 @@ class OutputFiles:
     nothing is evaluated or written.  Rows stream to the files and are not kept; :meth:`record` keeps the
     newest main-file rows in memory as well (:attr:`recorder`, bounded).
 
-    Every file of a live OutputFiles is claimed when it is constructed: a second system of the same input
-    in this process raises :class:`~pymoorfem.errors.OutputFileError` (MoorDyn's
-    ``MOORDYN_INVALID_OUTPUT_FILE``) instead of writing into the same files; :meth:`close` releases them.
+    Two live systems never write the same file.  Every file of a live OutputFiles is claimed when it is
+    constructed (and released by :meth:`close`, or when the system is collected); a second system of the
+    same input in this process writes ``<base>.2.out``, ``<base>.2_Line1.out`` … instead (``.3`` for a
+    third …, up to :data:`MAX_COPIES`), and says so in :attr:`notice` (logged as a warning; the ``moordyn``
+    module prints it).  A file another *process* writes (an advisory lock) is an
+    :class:`~pymoorfem.errors.OutputFileError` (MoorDyn's ``MOORDYN_INVALID_OUTPUT_FILE``).
     """
 
     def __init__(self, system, enabled: bool = True):
@@ -207,14 +210,18 @@ class OutputFiles:
         self.line_writers = {}
         self.body_writers = {}
         self._claim = None
+        self.notice = ""
         if not self.enabled:
             return
-        paths = output_paths(model.path, [ln.id for ln in model.lines], [b.id for b in model.bodies])
-        self._main_path = paths["main"]
         wanted = [ln for ln in model.lines if line_file_wanted(ln.output_flags)]
-        self._claim = _claim([paths["main"], *(paths["line"][ln.id] for ln in wanted),
-                              *(paths["body"][b.id] for b in model.bodies)], model.path)
+        paths, self._claim = _claim_outputs(model, wanted)
         weakref.finalize(self, self._claim)
+        self._main_path = paths["main"]
+        if paths["main"].name != output_paths(model.path)["main"].name:
+            self.notice = (f"{output_paths(model.path)['main']} and the other output files of {model.path} are "
+                           f"written by another live system: this one writes {paths['main'].name} and its "
+                           f"companions instead")
+            log.warning("%s", self.notice)
         try:
             for ln in wanted:
                 self.line_writers[ln.id - 1] = LineOutputWriter(paths["line"][ln.id], ln.id, ln.output_flags,
@@ -267,19 +274,35 @@ class OutputFiles:
 
 #: output files claimed by live OutputFiles of this process: resolved path -> the input that claimed it
 _CLAIMED: dict[str, str] = {}
+#: the most systems of one input that write files at once (``<base>.out`` … ``<base>.99.out``)
+MAX_COPIES = 99
+
+
+def _claim_outputs(model, wanted_lines):
+    """The output paths of ``model`` (its main file, the line files of ``wanted_lines``, every body file)
+    with the first suffix ("", ".2", ".3" …) none of whose files a live system claims, claimed; and the
+    function releasing them.  OutputFileError when all are taken."""
+    for k in range(1, MAX_COPIES + 1):
+        paths = output_paths(model.path, [ln.id for ln in model.lines], [b.id for b in model.bodies],
+                             suffix="" if k == 1 else f".{k}")
+        files = [paths["main"], *(paths["line"][ln.id] for ln in wanted_lines),
+                 *(paths["body"][b.id] for b in model.bodies)]
+        release = _claim(files, model.path)
+        if release is None and k == 1:
+            gc.collect()   # a system dropped without Close still holds its files until it is collected
+            release = _claim(files, model.path)
+        if release is not None:
+            return paths, release
+    raise OutputFileError(f"{MAX_COPIES} live systems of this input write output files already; Close some, or "
+                          f"set disableOutput 1", output_paths(model.path)["main"])
 
 
 def _claim(paths, owner: str):
-    """Claim ``paths`` for the input ``owner``; returns the function releasing them (also called when the
-    claimer is garbage-collected).  Raises OutputFileError when one is claimed by a live system."""
+    """Claim ``paths`` for the input ``owner``: the function releasing them, or None when one of them is
+    claimed by a live system."""
     keys = [str(Path(p).parent.resolve() / Path(p).name) for p in paths]
-    taken = [k for k in keys if k in _CLAIMED]
-    if taken:
-        gc.collect()   # a system dropped without Close still holds its files until it is collected
-        taken = [k for k in keys if k in _CLAIMED]
-    if taken:
-        raise OutputFileError(f"cannot write output file: another live system (of {_CLAIMED[taken[0]]}) writes it; "
-                              f"Close that system first, or set disableOutput 1", taken[0])
+    if any(k in _CLAIMED for k in keys):
+        return None
     for k in keys:
         _CLAIMED[k] = str(owner)
     released = []

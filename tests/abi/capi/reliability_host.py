@@ -1,5 +1,5 @@
 """Misuse of libmoordyn.so.2 on the real backend through ctypes, run as its own process by
-test_reliability.py (issue 17).
+test_capi_reliability.py (issue 17).
 
 Usage: python reliability_host.py LIBRARY CATENARY NOLINES
 Prints one JSON object: scenario -> what the calls returned.  CATENARY is the paper's catenary (coupled
@@ -48,7 +48,8 @@ def main():
         return rc, list(f), tt.value
 
     s = L.MoorDyn_Create(catenary)
-    out["second_create"] = bool(L.MoorDyn_Create(catenary))   # the same output files: refused
+    second = L.MoorDyn_Create(catenary)   # writes catenary.2.out: two systems, two sets of files
+    out["second_create"] = [bool(second), L.MoorDyn_Close(second) if second else None]
     out["init"] = L.MoorDyn_Init(s, arr(X0), arr(V0))
     out["getline_uintmax"] = bool(L.MoorDyn_GetLine(s, 2**32 - 1))
     out["getline_0"] = bool(L.MoorDyn_GetLine(s, 0))

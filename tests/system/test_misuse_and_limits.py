@@ -258,15 +258,31 @@ def test_outputs_stream_and_a_record_only_when_asked(tmp_path):
     assert len(rows) == 2 + 11   # header, units, t = 0 and ten steps: every row is in the file
 
 
-def test_two_systems_never_write_the_same_files(tmp_path):
-    a = _catenary(tmp_path)
-    with pytest.raises(md.MoorDynError, match="another live system") as info:
-        _catenary(tmp_path)
-    assert info.value.code == md.ERRCODE_INVALID_OUTPUT_FILE
+def test_two_systems_never_write_the_same_files(tmp_path, capsys):
+    """A second live system of the same input writes <base>.2.out (and says so); a closed or dropped
+    system's files are free again."""
+    a = _initialised(tmp_path)
+    b = _catenary(tmp_path)
+    assert "catenary.2.out" in capsys.readouterr().err
+    assert md.Init(b, [797.7, 0.0, -14.0], V0) == 0
+    for k in range(3):
+        md.Step(a, X0, V0, 0.1 * k, 0.1)
+        md.Step(b, [797.7, 0.0, -14.0], V0, 0.1 * k, 0.1)
+    fair_a = np.linalg.norm(md.GetSystem(a).line_end_forces(0)[1])
+    fair_b = np.linalg.norm(md.GetSystem(b).line_end_forces(0)[1])
     md.Close(a)
-    b = _catenary(tmp_path)   # free again once closed
-    del b                     # ... or once dropped
+    md.Close(b)
+    from pymoorfem.io.outputs import read_out_file
+    _, _, rows_a = read_out_file(tmp_path / "catenary.out")
+    _, _, rows_b = read_out_file(tmp_path / "catenary.2.out")
+    assert rows_a.shape == rows_b.shape == (4, 3)
+    assert rows_a[-1, 1] == pytest.approx(fair_a, rel=1e-6) and rows_b[-1, 1] == pytest.approx(fair_b, rel=1e-6)
+    assert fair_b > 1.01 * fair_a   # the second fairlead sits 1 m further out: two systems, two files
+    c = _catenary(tmp_path)
+    assert md.GetSystem(c) is not None and "catenary.2.out" not in capsys.readouterr().err
+    del c   # dropped without Close: its files are released when it is collected
     md.Close(_catenary(tmp_path))
+    assert "catenary.2.out" not in capsys.readouterr().err
 
 
 # ------------------------------------------------------------------ nothing raw escapes

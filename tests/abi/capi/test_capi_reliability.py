@@ -71,7 +71,7 @@ def test_an_impossible_motion_is_a_nan_error(misuse):
 
 def test_files_and_instances(misuse):
     r, _ = misuse
-    assert r["second_create"] is False and r["close"] == 0 and r["create_after_close"] is True
+    assert r["second_create"] == [True, 0] and r["close"] == 0 and r["create_after_close"] is True
     assert r["create_dev_zero"] is False and r["create_dev_zero_s"] < 1.0
 
 
