@@ -398,7 +398,8 @@ def GetOutputs(instance):
     inst = _instance(instance)
     inst.check()
     if inst.outputs.recorder is None:
-        _fail("GetOutputs: nothing is recorded; call RecordOutputs(system, max_rows) before Init", ERRCODE_INVALID_VALUE)
+        _fail("GetOutputs: nothing is recorded; call RecordOutputs(system, max_rows) before Init",
+              ERRCODE_INVALID_VALUE)
     return inst.outputs.recorder.as_arrays()
 
 

@@ -27,10 +27,9 @@ def misuse(capi, tmp_path_factory):
     d = tmp_path_factory.mktemp("reliability")
     shutil.copy(CATENARY, d / CATENARY.name)
     (d / "nolines").mkdir()
-    text = CATENARY.read_text().splitlines()
-    (d / "nolines" / "nolines.dat").write_text("\n".join(ln for ln in text if not ln.startswith("1 chain")
-                                                         and "Ten1" not in ln).replace("2 Coupled 796.7 0.0 -14.0 0 0",
-                                                                                       "2 Coupled 796.7 0.0 -14.0 10 0"))
+    kept = [ln for ln in CATENARY.read_text().splitlines() if not ln.startswith("1 chain") and "Ten1" not in ln]
+    text = "\n".join(kept).replace("2 Coupled 796.7 0.0 -14.0 0 0", "2 Coupled 796.7 0.0 -14.0 10 0")
+    (d / "nolines" / "nolines.dat").write_text(text)   # a 10 kg coupled point, no lines
     proc = run([PYTHON, HERE / "reliability_host.py", capi["lib"], d / CATENARY.name, d / "nolines" / "nolines.dat"],
                clean_env(), cwd=d, timeout=REAL_TIMEOUT)
     return json.loads(proc.stdout.splitlines()[-1]), proc.stderr
