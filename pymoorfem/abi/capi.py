@@ -25,8 +25,8 @@ Backend contract (what the C layer calls, and how it reads the results)
 * Errors: raise.  The code is :func:`pymoorfem.errors.to_code`'s: a
   :class:`~pymoorfem.errors.PymoorfemError` or anything with an integer MoorDyn ``.code``
   (``pymoorfem.moordyn.MoorDynError``) maps to it, ``NotImplementedError`` to
-  ``MOORDYN_NON_IMPLEMENTED``, ``MemoryError`` to ``MOORDYN_MEM_ERROR``, ``FloatingPointError`` to
-  ``MOORDYN_NAN_ERROR``, anything else to ``MOORDYN_UNHANDLED_ERROR``.  Functions returning a
+  ``MOORDYN_NON_IMPLEMENTED``, ``MemoryError`` to ``MOORDYN_MEM_ERROR``, ``FloatingPointError`` and
+  ``OverflowError`` to ``MOORDYN_NAN_ERROR``, anything else to ``MOORDYN_UNHANDLED_ERROR``.  Functions returning a
   status may instead return a MoorDyn code (``int``, 0 = success) or ``None`` (success).
 * A function the backend does not define makes the C call return ``MOORDYN_NON_IMPLEMENTED``
   (handle getters return ``NULL``), with a message.
@@ -115,7 +115,18 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     row (the backend's ``GetCoupledStiffness`` …, nested sequences); NULL system or out gives -6; a
     backend without them gives -7.
 13. Errors are reported on stderr (or through the backend's ``Log``) as
-    "Error (code) in MoorDyn_X: message"; unexpected exceptions add their traceback.
+    "Error (code) in MoorDyn_X: message"; unexpected exceptions add their traceback.  The default
+    backend raises none: every function of :mod:`pymoorfem.moordyn` turns whatever goes wrong inside it
+    into a ``MoorDynError`` with MoorDyn's code and a message (``pymoorfem.facade.core._edge``).
+14. Reliability (the default backend; issue 17, the bounds in :mod:`pymoorfem.limits`): a non-finite
+    ``*dt`` gives -6 and leaves ``*t``; more internal steps than the limit (``MoorDyn_SetDt``/``pmf_dt``)
+    gives -6; a result that is not finite or not physical (a line's force on its end points above 10 EA)
+    gives ``MOORDYN_NAN_ERROR`` (-4), where MoorDyn reports NaN; ``MoorDyn_Save`` to an unwritable path
+    gives -2, as MoorDyn; a failed ``MoorDyn_Load`` leaves the state as it was; two live systems never
+    write the same file (a second system of the same input writes ``<base>.2.out`` … and says so), and
+    output files are never opened through a symbolic link; an input reads only regular files of at most
+    64 MiB inside its own folder tree (NULL, -1 otherwise); a system without lines works, as MoorDyn's.
+    Memory does not grow with the steps: output rows stream to their files.
 """
 from __future__ import annotations
 

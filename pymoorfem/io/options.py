@@ -39,6 +39,7 @@ from pymoorfem.errors import InputError
 from pymoorfem.io.lexer import ascii_lower
 from pymoorfem.io.numbers import NumberSyntaxError, is_float, looks_numeric, read_float, read_int
 from pymoorfem.io.time_schemes import TIME_SCHEMES, parse_time_scheme
+from pymoorfem.limits import MAX_DENSITY, MAX_ELEMENT_ORDER, MAX_GRAVITY, STATIC_WALL_TIME
 
 __all__ = [
     "OptionType", "Dialect", "Support", "Material", "OptionSpec", "OptionValue", "UnknownOption", "OptionNote",
@@ -186,9 +187,11 @@ OPTIONS: tuple[OptionSpec, ...] = (
           support=_NO,
           note="MoorDyn's stability target for its explicit step; pymoorfem reports the CFL of its own internal "
                "step (MoorDyn_GetCFL) and a host's MoorDyn_SetCFL sets that step"),
-    _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})", support=_NO, note=_IMPLICIT),
-    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_at_least(0)),
-    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_at_least(0), f_aliases=("rhoW",)),
+    _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})", support=_NO,
+          note=f"{_IMPLICIT}, whatever tScheme names"),
+    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_between(0, MAX_GRAVITY)),
+    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_between(0, MAX_DENSITY),
+          f_aliases=("rhoW",)),
     _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", check=_at_least(0),
           f_aliases=("WaterDepth", "depth")),
     _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),
@@ -246,7 +249,7 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("Echo", _S, "", "-", "MoorDyn-F echo flag (MoorDyn-F ignores it too)", (), _MF, support=_NO,
           agrees=lambda v: True, note="the input is not echoed; MoorDyn-F ignores Echo too"),
     # --- pymoorfem's own options ---
-    _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, _at_least(1)),
+    _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, _between(1, MAX_ELEMENT_ORDER)),
     _spec("pmf_elements_per_segment", _I, 1, "-", "finite elements (of order p) per MoorDyn segment", (), _PM,
           _at_least(1)),
     _spec("pmf_rho_inf", _F, 0.0, "-", "generalised-alpha spectral radius at infinite frequency", (), _PM,
@@ -258,6 +261,8 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("pmf_dt", _F, 0.0, "s", "internal time step, overriding dtM and CFL (0: one step per coupling step)", (),
           _PM, _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
+    _spec("pmf_static_wall_time", _F, STATIC_WALL_TIME, "s", "wall-time limit of the static solve of Init", (),
+          _PM, _at_least(0, True)),
 )
 
 _LOOKUP: Mapping[str, OptionSpec] = types.MappingProxyType(
@@ -471,6 +476,10 @@ class Options:
     @property
     def pmf_seabed_smoothing(self) -> float:
         return self["pmf_seabed_smoothing"]
+
+    @property
+    def pmf_static_wall_time(self) -> float:
+        return self["pmf_static_wall_time"]
 
 
 def spec_by_name(name: str) -> OptionSpec:

@@ -14,6 +14,9 @@
    moving, ``t_max`` passes or a step fails; then Newton again from where the system settled. A state
    the relaxation reached whose residual is within 1e-3 of the force scale is accepted (with a warning)
    when Newton still fails from it: a slack line resting on the seabed.
+
+A wall-time limit (``wall_time``, the option ``pmf_static_wall_time``) is checked at every Newton
+linearisation and relaxation step; past it the solve stops with :class:`StaticTimeLimit`.
 4. **Fold check** (optional): a converged line that turns back on itself is reported, not returned.
 
 The solver sees algebra only: a static problem (the protocol of :mod:`pymoorfem.solvers.newton`), and
@@ -28,10 +31,11 @@ from typing import Callable
 import numpy as np
 
 from ..errors import ConvergenceError, NaNError
+from ..limits import Deadline
 from .generalised_alpha import State
 from .newton import NewtonOptions, damped_newton
 
-__all__ = ["StaticResult", "solve_static", "relax"]
+__all__ = ["StaticResult", "StaticTimeLimit", "solve_static", "relax"]
 
 log = logging.getLogger(__name__)
 
@@ -47,19 +51,54 @@ class StaticResult:
     settled_only: bool = False
 
 
-def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: float) -> np.ndarray:
+class StaticTimeLimit(ConvergenceError):
+    """The static solve took longer than its wall-time limit."""
+
+
+def _check_deadline(deadline: Deadline | None, where: str) -> None:
+    if deadline is not None and deadline.expired():
+        raise StaticTimeLimit(f"the static solve took longer than its wall-time limit of {deadline.seconds:g} s "
+                              f"(option pmf_static_wall_time), in {where}")
+
+
+class _Timed:
+    """A static problem whose every linearisation first checks a deadline (StaticTimeLimit once past)."""
+
+    def __init__(self, problem, deadline: Deadline, what: str):
+        self._problem, self._deadline, self._what = problem, deadline, what
+        self.free = problem.free
+
+    def linearize(self, q, shift):
+        _check_deadline(self._deadline, f"{self._what}, in a Newton iteration")
+        return self._problem.linearize(q, shift)
+
+    def solve(self, J, rhs):
+        return self._problem.solve(J, rhs)
+
+    def force_scale(self, R):
+        return self._problem.force_scale(R)
+
+    def merit(self, q):
+        return self._problem.merit(q)
+
+
+def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: float,
+          deadline: Deadline | None = None) -> np.ndarray:
     """Implicit dynamics from rest at q0 with steps of ``dt`` [s] up to ``t_max`` [s], with kinetic
     damping (Barnes 1977): whenever Σ|v|² over the free unknowns falls, a peak of kinetic energy has just
     been passed (a swinging pendulum at the bottom of its arc), and the motion restarts from rest there.
     Stops when the largest speed stays below 1e-6 m/s for two steps, or when a step fails; returns the
-    positions reached."""
+    positions reached. StaticTimeLimit when the ``deadline`` passes first."""
     state = State(0.0, np.array(q0, dtype=float), np.zeros_like(q0), np.zeros_like(q0))
     previous_speed = np.inf
     previous_energy = 0.0
     t = 0.0
     while t < t_max:
+        _check_deadline(deadline, f"the dynamic relaxation (at t = {t:g} s of {t_max:g} s)")
         try:
             state = step(state, dt)
+        except StaticTimeLimit:
+            raise
         except (ConvergenceError, NaNError, np.linalg.LinAlgError) as exc:
             log.info("dynamic relaxation stopped at t = %.3g s: %s", t, exc)
             break
@@ -80,7 +119,8 @@ def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: flo
 
 def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=None,
                  warm_start_first: bool = True, relax_step=None, relax_time: float = 120.0,
-                 relax_dt: float = 0.25, is_folded=None, what: str = "static equilibrium") -> StaticResult:
+                 relax_dt: float = 0.25, is_folded=None, what: str = "static equilibrium",
+                 wall_time: float | None = None) -> StaticResult:
     """The equilibrium of ``problem`` (the protocol of :func:`damped_newton`) from ``q0``.
 
     Parameters
@@ -99,7 +139,15 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
         The fold check (step 4).
     what : str
         Names the problem in messages (a file path).
+    wall_time : float or None
+        A limit on the wall time of the whole solve [s]; StaticTimeLimit when it passes.
     """
+    deadline = None if wall_time is None else Deadline(wall_time)
+    if deadline is not None:
+        problem = _Timed(problem, deadline, what)
+        if warm_start is not None:
+            stages = warm_start
+            warm_start = lambda: [_Timed(p, deadline, what) for p in stages()]  # noqa: E731
     start = np.array(q0, dtype=float)
     iterations = 0
     if warm_start is not None and warm_start_first:
@@ -107,6 +155,8 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
     try:
         result = damped_newton(problem, start, options)
         out = StaticResult(result.q, iterations + result.iterations)
+    except StaticTimeLimit:
+        raise
     except ConvergenceError as exc:
         out = None
         if warm_start is not None and not warm_start_first:
@@ -116,14 +166,17 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
             try:
                 result = damped_newton(problem, warm, options)
                 out = StaticResult(result.q, iterations + result.iterations)
+            except StaticTimeLimit:
+                raise
             except ConvergenceError:
                 start = warm
         if out is None:
             if relax_step is None:
                 raise
             log.info("%s: static Newton failed (%s); relaxing dynamically", what, exc)
-            out = _after_relaxation(problem, relax(relax_step, start, problem.free, relax_time, relax_dt),
-                                    options, what)
+            _check_deadline(deadline, f"{what}, after Newton failed")
+            settled = relax(relax_step, start, problem.free, relax_time, relax_dt, deadline)
+            out = _after_relaxation(problem, settled, options, what)
     if is_folded is not None and is_folded(out.q):
         raise ConvergenceError("static Newton converged to a folded configuration (the line turns back on "
                                "itself); start from initial='catenary' or 'straight'", residual_history=[])
@@ -138,6 +191,8 @@ def _warm_start(stages, q0, options, what) -> tuple[np.ndarray, int]:
     for k, stage in enumerate(stages):
         try:
             result = damped_newton(stage, q, options)
+        except StaticTimeLimit:
+            raise
         except ConvergenceError as exc:
             log.info("%s: compression-resisting warm start %d did not converge (%s); skipped", what, k + 1, exc)
             continue
@@ -149,6 +204,8 @@ def _after_relaxation(problem, q, options, what) -> StaticResult:
     try:
         result = damped_newton(problem, q, options)
         return StaticResult(result.q, result.iterations, relaxed=True)
+    except StaticTimeLimit:
+        raise
     except ConvergenceError as exc:
         R, _ = problem.linearize(q, 0.0)
         residual = float(np.max(np.abs(R[problem.free]))) if np.any(problem.free) else 0.0

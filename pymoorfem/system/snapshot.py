@@ -14,7 +14,7 @@ import struct
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import NaNError, ParameterError
 from ..solvers.generalised_alpha import State
 
 __all__ = ["serialize", "deserialize"]
@@ -39,7 +39,7 @@ def serialize(system) -> bytes:
 def deserialize(system, data: bytes) -> None:
     """Give ``system`` the state :func:`serialize` wrote (of a system of the same file)."""
     data = bytes(data)
-    if data[:8] != MAGIC:
+    if len(data) < 24 or data[:8] != MAGIC:
         raise ParameterError("state", data[:8], "bytes written by pymoorfem's Serialize")
     n, m = struct.unpack("<QQ", data[8:24])
     if n != system.n_unknowns or m != system.n_coupled_dof:
@@ -48,6 +48,8 @@ def deserialize(system, data: bytes) -> None:
     flat = np.frombuffer(data[24:], dtype="<f8")
     if flat.size != sum(sizes):
         raise ParameterError("state", flat.size, f"{sum(sizes)} values")
+    if not np.isfinite(flat).all():
+        raise NaNError("the state holds NaN or infinite values")
     parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
     system.time, system._t_start = float(parts[0][0]), float(parts[0][1])
     system.state = State(system.time, parts[1], parts[2], parts[3])

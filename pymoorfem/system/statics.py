@@ -68,7 +68,7 @@ def equilibrium(system, q0, compressed=()) -> StaticResult:
     return solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200), warm_start=stages,
                         warm_start_first=bool(compressed), relax_step=relax_step,
                         relax_time=float(opts["TmaxIC"]) or 120.0, relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05),
-                        what=str(system.model.path))
+                        what=str(system.model.path), wall_time=opts.pmf_static_wall_time)
 
 
 def taut_lengths(system, q0, compressed) -> dict:

@@ -51,6 +51,7 @@ from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem
 from . import snapshot, statics, time_step
 from .line_properties import LineProperties
+from .sanity import check_results, check_step, non_finite_lines
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -231,7 +232,7 @@ class System:
         q0, compressed = statics.starting_positions(self)
         state = State(0.0, q0, zero.copy(), zero.copy())
         self._hold(state, 0.0)
-        if solve_static and float(self.model.options["TmaxIC"]) > 0.0:
+        if solve_static and self.lines and float(self.model.options["TmaxIC"]) > 0.0:
             result = statics.equilibrium(self, state.q, compressed)
             self.static_iterations = result.iterations
             state.q = result.q
@@ -241,6 +242,7 @@ class System:
         self.initialized = True
         self.problem.forget()
         self._refresh_forces()
+        check_results(self)
 
     def initial_guess(self) -> np.ndarray:
         """Lines on the analytic elastic catenary between their end points, straight where there is none;
@@ -258,6 +260,7 @@ class System:
             raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
         if not math.isfinite(x.sum() + xd.sum()):   # a NaN or an infinity (or values beyond 1e308)
             raise NaNError("non-finite coupled state passed to Step", time=self.time)
+        check_step(dt, self.internal_dt)
         if not (dt > 0):
             return self.forces()
         self._set_coupled(self.time, x, xd, (xd - self._xd_prev) / dt)
@@ -285,6 +288,7 @@ class System:
         self._xd_prev = xd.copy()
         self._update_objects(self.time)
         self._refresh_forces()
+        check_results(self)
         return self.forces()
 
     # ------------------------------------------------------------------ run-time settings
@@ -339,7 +343,7 @@ class System:
         s = self.state
         ends = -self.problem.end_residual(s)[self.dofmap.end_rows]
         if not math.isfinite(ends.sum()):
-            raise NaNError("non-finite line force", time=self.time)
+            raise non_finite_lines(self, ends)
         ends = ends.reshape(len(self.lines), 2, 3)
         self._reactions = ends
         net = self._point_loads + self._incidence @ ends.reshape(-1, 3)
