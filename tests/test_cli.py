@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from pymoorfem.cli import main
-from pymoorfem.io.outputs import read_out_file
+from pymoorfem.io.out_reader import read_out_file
 
 CASES = Path(__file__).resolve().parents[1] / "r-test-cases"
 

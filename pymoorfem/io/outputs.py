@@ -59,8 +59,7 @@ try:  # POSIX advisory locks; elsewhere outputs are still never opened twice by 
 except ImportError:  # pragma: no cover - not POSIX
     fcntl = None
 
-from pymoorfem.errors import InputError, OutputFileError
-from pymoorfem.limits import MAX_RECORDED_ROWS
+from pymoorfem.errors import OutputFileError
 from pymoorfem.io.model import OutputChannel, OutputQuantity
 
 __all__ = [
@@ -78,8 +77,6 @@ __all__ = [
     "MainOutputWriter",
     "LineOutputWriter",
     "BodyOutputWriter",
-    "OutputRecorder",
-    "read_out_file",
 ]
 
 TIME_WIDTH = 10
@@ -504,146 +501,3 @@ def output_paths(input_path, line_ids: Sequence[int] = (), body_ids: Sequence[in
         "rod": {int(n): d / f"{base}_Rod{int(n)}.out" for n in rod_ids},
         "log": d / f"{base}.log",
     }
-
-
-class OutputRecorder:
-    """In-memory twin of :class:`MainOutputWriter` for Python users: same rows, as numpy arrays, at most
-    ``max_rows`` of them (a ring: once full, each new row replaces the oldest; :attr:`dropped` counts the
-    rows so lost), so that its memory is bounded whatever the number of steps.
-
-    Parameters
-    ----------
-    channels : sequence of OutputChannel
-    dt_out : float
-        ``dtOut`` [s] (default 0: keep every call), with the same throttle as the file.
-    max_rows : int
-        The most rows kept, 1 … :data:`pymoorfem.limits.MAX_RECORDED_ROWS` (default 10 000).
-    """
-
-    def __init__(self, channels: Sequence[OutputChannel], dt_out: float = 0.0, max_rows: int = 10_000):
-        self.channels = tuple(channels)
-        self.names = tuple(c.name_as_typed for c in self.channels)
-        self.units = tuple(units_of(c.quantity) for c in self.channels)
-        self._throttle = _Throttle(dt_out)
-        if not (isinstance(max_rows, int) and 1 <= max_rows <= MAX_RECORDED_ROWS):
-            raise ValueError(f"max_rows must be an integer in 1 … {MAX_RECORDED_ROWS}, got {max_rows!r}")
-        self.max_rows = max_rows
-        self._data = np.empty((min(max_rows, 256), 1 + len(self.channels)))   # time, values
-        self._appended = 0
-
-    def __len__(self) -> int:
-        return min(self._appended, self.max_rows)
-
-    @property
-    def dropped(self) -> int:
-        """Rows recorded and then replaced by newer ones (the ring was full)."""
-        return self._appended - len(self)
-
-    def append(self, t: float, values: Sequence[float], dt: float | None = None) -> bool:
-        """Record a row if the throttle lets it through (see :meth:`MainOutputWriter.write`)."""
-        values = np.asarray(values, dtype=float).reshape(-1)
-        if values.size != len(self.channels):
-            raise ValueError(f"{values.size} values given for {len(self.channels)} channels "
-                             f"{list(self.names)}")
-        if not self._throttle.due(t, dt):
-            return False
-        k = self._appended
-        if k >= self._data.shape[0] and self._data.shape[0] < self.max_rows:
-            grown = np.empty((min(2 * self._data.shape[0], self.max_rows), self._data.shape[1]))
-            grown[:k] = self._data
-            self._data = grown
-        row = self._data[k % self.max_rows]
-        row[0] = float(t)
-        row[1:] = values
-        self._appended += 1
-        return True
-
-    def _rows(self) -> np.ndarray:
-        """The kept rows, oldest first (a copy)."""
-        n = len(self)
-        if self._appended <= self.max_rows:
-            return self._data[:n].copy()
-        start = self._appended % self.max_rows
-        return np.concatenate([self._data[start:n], self._data[:start]])
-
-    @property
-    def time(self) -> np.ndarray:
-        """Recorded times [s], shape (n,)."""
-        return self._rows()[:, 0]
-
-    @property
-    def values(self) -> np.ndarray:
-        """Recorded values, shape (n, n_channels)."""
-        return self._rows()[:, 1:]
-
-    def as_arrays(self) -> dict[str, np.ndarray]:
-        """``{"Time": t, <name as typed>: column, ...}``; a repeated name gets ``#2``, ``#3``… ."""
-        out = {"Time": self.time}
-        vals = self.values
-        for k, name in enumerate(self.names):
-            key, i = name, 1
-            while key in out:
-                i += 1
-                key = f"{name}#{i}"
-            out[key] = vals[:, k].copy()
-        return out
-
-
-def _is_number(tok: str) -> bool:
-    try:
-        float(tok)
-    except ValueError:
-        return False
-    return True
-
-
-def _split_fixed(line: str) -> list[str]:
-    cells = [line[:TIME_WIDTH].strip()]
-    rest = line[TIME_WIDTH:]
-    cells += [rest[i:i + COLUMN_WIDTH].strip() for i in range(0, len(rest), COLUMN_WIDTH)]
-    return cells
-
-
-def read_out_file(path) -> tuple[tuple[str, ...], tuple[str, ...] | None, np.ndarray]:
-    """Read a MoorDyn ``.out`` file (main, line, rod or body).
-
-    Returns ``(names, units, data)``: column names including ``Time``; units (None when the file has
-    no units row, i.e. WriteUnits = 0); data of shape (n_rows, n_columns). Headerless body files get
-    :data:`BODY_COLUMNS` / :data:`BODY_UNITS`. Cells are split on whitespace; a header whose names
-    touch (a name of 20+ characters) is split on MoorDyn's fixed 10/20-column grid instead.
-    """
-    path = Path(path)
-    lines = path.read_text(encoding="ascii", errors="replace").splitlines()
-    while lines and not lines[-1].strip():
-        lines.pop()
-    if not lines:
-        raise InputError("empty output file", path=path)
-    first = lines[0].split()
-    if first and _is_number(first[0]):  # body file: no header
-        names, units, body = BODY_COLUMNS, BODY_UNITS, lines
-    else:
-        names = tuple(first)
-        body = lines[1:]
-        units = None
-        if body and body[0].split()[:1] == ["(s)"]:
-            units = tuple(body[0].split())
-            body = body[1:]
-    rows = []
-    for k, line in enumerate(body):
-        toks = line.split()
-        try:
-            rows.append([float(x) for x in toks])
-        except ValueError:
-            raise InputError(f"non-numeric value in row {line.strip()[:60]!r}", path=path,
-                             line=len(lines) - len(body) + k + 1) from None
-    ncol = len(rows[0]) if rows else len(names)
-    if len(names) != ncol and lines[0].startswith("      Time"):
-        names = tuple(_split_fixed(lines[0]))
-        if units is not None:
-            units = tuple(_split_fixed(lines[1]))
-    for k, r in enumerate(rows):
-        if len(r) != len(names):
-            raise InputError(f"{len(r)} values for {len(names)} columns", path=path,
-                             line=len(lines) - len(body) + k + 1)
-    data = np.array(rows, dtype=float).reshape(len(rows), len(names))
-    return names, units, data

@@ -28,7 +28,8 @@ import numpy as np
 
 from ..errors import OutputFileError, UnsupportedFeatureError
 from ..io.model import OutputObject, RodEnd
-from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter, OutputRecorder,
+from ..io.output_record import OutputRecorder
+from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter,
                          line_file_wanted, output_paths)
 
 __all__ = ["ChannelEvaluator", "OutputFiles"]

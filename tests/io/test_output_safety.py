@@ -10,7 +10,8 @@ import pytest
 
 from pymoorfem.errors import OutputFileError
 from pymoorfem.io.moordyn_input import read
-from pymoorfem.io.outputs import LineOutputWriter, MainOutputWriter, OutputRecorder
+from pymoorfem.io.output_record import OutputRecorder
+from pymoorfem.io.outputs import LineOutputWriter, MainOutputWriter
 
 CATENARY = Path(__file__).resolve().parents[2] / "r-test-cases" / "paper_catenary" / "catenary.dat"
 

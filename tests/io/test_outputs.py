@@ -23,14 +23,14 @@ from pymoorfem.io.outputs import (
     BodyOutputWriter,
     LineOutputWriter,
     MainOutputWriter,
-    OutputRecorder,
     line_columns,
     line_file_wanted,
     output_due,
     output_paths,
-    read_out_file,
     units_of,
 )
+from pymoorfem.io.out_reader import read_out_file
+from pymoorfem.io.output_record import OutputRecorder
 
 SYSTEM = """\
 --------------------- MoorDyn Input File ---------------------------

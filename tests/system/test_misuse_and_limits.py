@@ -272,7 +272,7 @@ def test_two_systems_never_write_the_same_files(tmp_path, capsys):
     fair_b = np.linalg.norm(md.GetSystem(b).line_end_forces(0)[1])
     md.Close(a)
     md.Close(b)
-    from pymoorfem.io.outputs import read_out_file
+    from pymoorfem.io.out_reader import read_out_file
     _, _, rows_a = read_out_file(tmp_path / "catenary.out")
     _, _, rows_b = read_out_file(tmp_path / "catenary.2.out")
     assert rows_a.shape == rows_b.shape == (4, 3)

@@ -81,7 +81,7 @@ def test_line_file_drag_and_seabed_columns_as_moordyn(tmp_path):
     """LineOutputs ``pDb``: the same columns as MoorDyn's line file, the seabed lumps carrying the
     same grounded weight and the drag lumps the same total in motion."""
     from pathlib import Path
-    from pymoorfem.io.outputs import read_out_file
+    from pymoorfem.io.out_reader import read_out_file
     src = Path(__file__).resolve().parents[2] / "r-test-cases" / "paper_catenary" / "catenary.dat"
     text = src.read_text()
     head, rest = text.split("---------------------- LINES", 1)
