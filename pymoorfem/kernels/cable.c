@@ -74,15 +74,42 @@ static Stretch stretch_and_tangent(Vec3 j, double J)
     return s;
 }
 
-/* the axial force of the material law and its internal damping, f_ψ = N t w (Eq. 48), and G_ψψ:
- * ∂(N t)/∂j = (kN/|J|) t tᵀ + (N/|j|)(I − t tᵀ) + (BA/(|j||J|)) t ⊗ (I − t tᵀ) j̇ ;  ∂/∂j̇ = (BA/|J|) t tᵀ */
-static ALWAYS_INLINE AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 jd, double J, Stretch s, double w,
+/* N [N], dN/dΛ [N] and dN/dΛ̇ [N·s] at a quadrature point */
+typedef struct {
+    double force, stiffness, damping;
+} AxialResponse;
+
+/* the material law plus its internal damping N(Λ) + BA Λ̇, or the viscoelastic rate law of point ``point``
+ * (viscoelastic.h) over the lines' relaxation step ``h`` [s] */
+static ALWAYS_INLINE AxialResponse axial_response(const Lines *lines, int64_t cable, const AxialLaw *law,
+                                                  double ba, int64_t point, double stretch, double rate,
+                                                  double h)
+{
+    AxialResponse r;
+    if (law->law == LAW_VISCOELASTIC) {
+        const ViscoelasticLaw *ve = &lines->viscoelastic.laws[cable];
+        ViscoelasticForce f = viscoelastic_force(ve, law->ea, ba, stretch - 1.0, rate,
+                                                 lines->viscoelastic.slow_strain[point], h);
+        r.force = f.force;
+        r.stiffness = f.stiffness;
+        r.damping = f.damping;
+        return r;
+    }
+    AxialForce f = axial_force(law, stretch);
+    r.force = f.force + ba * rate;
+    r.stiffness = f.stiffness;
+    r.damping = ba;
+    return r;
+}
+
+/* f_ψ = N t w (Eq. 48) and G_ψψ of an axial response, with c = dN/dΛ̇:
+ * ∂(N t)/∂j = (k/|J|) t tᵀ + (N/|j|)(I − t tᵀ) + (c/(|j||J|)) t ⊗ (I − t tᵀ) j̇ ;  ∂/∂j̇ = (c/|J|) t tᵀ */
+static ALWAYS_INLINE AxialTerm axial_term(AxialResponse f, Vec3 jd, double J, Stretch s, double w,
                                           Coefficients c)
 {
     AxialTerm r;
-    AxialForce f = axial_force(law, s.stretch);
     double tjd = dot3(s.t, jd);
-    r.N = f.force + ba * tjd / J;
+    r.N = f.force;
     r.f_psi = scale3(w * r.N, s.t);
     if (c.cK == 0.0 && c.cC == 0.0) {
         r.G_ss = ZERO9;
@@ -90,10 +117,21 @@ static ALWAYS_INLINE AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 j
     }
     Vec3 pjd = axpy3(-tjd, s.t, jd);
     Mat3 tt = outer3(s.t, s.t);
-    Mat3 G = madd3(c.cK * f.stiffness / J - c.cK * r.N / s.jn + c.cC * ba / J, tt, identity3(c.cK * r.N / s.jn));
-    G = madd3(c.cK * ba / (s.jn * J), outer3(s.t, pjd), G);
+    Mat3 G = madd3(c.cK * f.stiffness / J - c.cK * r.N / s.jn + c.cC * f.damping / J, tt,
+                   identity3(c.cK * r.N / s.jn));
+    G = madd3(c.cK * f.damping / (s.jn * J), outer3(s.t, pjd), G);
     r.G_ss = mscale3(w, G);
     return r;
+}
+
+/* the axial term of quadrature point q of element e */
+static ALWAYS_INLINE AxialTerm axial_at(const Lines *lines, int64_t cable, const AxialLaw *law, double ba,
+                                        int64_t e, int64_t q, PointKinematics k, Stretch s, double J, double w,
+                                        double h, Coefficients c)
+{
+    AxialResponse f = axial_response(lines, cable, law, ba, e * lines->mesh.n_quad + q, s.stretch,
+                                     dot3(s.t, k.jd) / J, h);
+    return axial_term(f, k.jd, J, s, w, c);
 }
 
 /* the external and inertial loads of Eqs. 19–26 at a quadrature point, summed into one PointLoad;
@@ -163,7 +201,8 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         const double *psi = mesh->dphi_dr + (e * mesh->n_quad + q) * npe;
         PointKinematics k = at_quadrature_point(mesh, state, e, q);
         Stretch s = stretch_and_tangent(k.j, J);
-        AxialTerm axial = axial_term(&law, sec->ba, k.jd, J, s, w, c);
+        AxialTerm axial = axial_at(lines, cable, &law, sec->ba, e, q, k, s, J, w,
+                                   lines->viscoelastic.relaxation_step, c);
         PointLoad load = point_loads(sec, &lines->water, has_current, k, s, J, dm, c);
         for (int64_t a = 0; a < npe; a++)
             for (int d = 0; d < 3; d++)
@@ -240,7 +279,7 @@ void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, do
             double J = mesh->J_norm[e * mesh->n_quad + q];
             PointKinematics k = at_quadrature_point(mesh, state, e, q);
             Stretch s = stretch_and_tangent(k.j, J);
-            AxialTerm axial = axial_term(&law, sec->ba, k.jd, J, s, 1.0, none);
+            AxialTerm axial = axial_at(lines, cable, &law, sec->ba, e, q, k, s, J, 1.0, 0.0, none);
             double *o = out + ((e - e0) * mesh->n_quad + q) * 7;
             o[0] = s.stretch;
             o[1] = axial.N;
@@ -270,11 +309,39 @@ void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *s
                 double w = mesh->weight_r[e * mesh->n_quad + q];
                 PointKinematics pk = at_quadrature_point(mesh, state, e, q);
                 Stretch s = stretch_and_tangent(pk.j, J);
-                AxialTerm axial = axial_term(&law, sec->ba, pk.jd, J, s, w, none);
+                AxialTerm axial = axial_at(lines, cable, &law, sec->ba, e, q, pk, s, J, w, 0.0, none);
                 f = axpy3(1.0, axial.f_psi, f);
                 wsum += w;
             }
         for (int c = 0; c < 3; c++)
             out[3 * seg + c] = f.c[c] / wsum;
+    }
+}
+
+void viscoelastic_commit(const Lines *lines, const NodalState *state, double h, double extrapolation,
+                         double *slow_out)
+{
+    const LineMesh *mesh = &lines->mesh;
+    const Viscoelastic *ve = &lines->viscoelastic;
+    for (int64_t k = 0; k < mesh->n_cables; k++) {
+        const Section *sec = &lines->sections.properties[k];
+        for (int64_t e = mesh->first_element[k]; e < mesh->first_element[k + 1]; e++)
+            for (int64_t q = 0; q < mesh->n_quad; q++) {
+                int64_t point = e * mesh->n_quad + q;
+                if (sec->law != LAW_VISCOELASTIC) {
+                    slow_out[point] = 0.0;
+                    continue;
+                }
+                double J = mesh->J_norm[point];
+                PointKinematics pk = at_quadrature_point(mesh, state, e, q);
+                Stretch s = stretch_and_tangent(pk.j, J);
+                if (isinf(h)) {
+                    slow_out[point] = viscoelastic_rest_strain(&ve->laws[k], sec->ea, s.stretch - 1.0);
+                    continue;
+                }
+                ViscoelasticForce f = viscoelastic_force(&ve->laws[k], sec->ea, sec->ba, s.stretch - 1.0,
+                                                         dot3(s.t, pk.jd) / J, ve->slow_strain[point], h);
+                slow_out[point] = ve->slow_strain[point] + extrapolation * (f.slow - ve->slow_strain[point]);
+            }
     }
 }

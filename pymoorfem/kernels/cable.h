@@ -24,6 +24,7 @@
 #include <stdint.h>
 
 #include "loads.h"
+#include "viscoelastic.h"
 
 /* >>> python */
 /* the stacked discretisation of cables: cable k owns elements first_element[k] … first_element[k+1] − 1 */
@@ -77,6 +78,7 @@ typedef struct {
     LineSections sections;
     Water water;
     int64_t bandwidth;
+    Viscoelastic viscoelastic;    /* the viscoelastic cables' laws and state (laws[k].mode 0 elsewhere) */
 } Lines;
 
 /* nodal positions x [m], velocities v [m/s], accelerations a [m/s²], each (n_nodes, 3) */
@@ -97,6 +99,12 @@ void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, do
  * cable ``cable`` [N]: a MoorDyn segment's tension vector, material law plus damping */
 void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *state,
                           int64_t elements_per_segment, double *out);
+/* slow_out[e, q] = the static-branch strain ε₁ of every quadrature point after a step: from the
+ * committed ε₁ⁿ by (V3) of viscoelastic.h over h at the state ``state`` (the step's α-level), moved on by
+ * ``extrapolation`` (1/(1 − αf)) to the end of the step; at rest under ``state`` when h = ∞; 0 where the
+ * cable is not viscoelastic */
+void viscoelastic_commit(const Lines *lines, const NodalState *state, double h, double extrapolation,
+                         double *slow_out);
 /* <<< python */
 
 #endif

@@ -1,13 +1,21 @@
 /* Axial material laws (see materials.h). */
+#include <stdbool.h>
+
 #include "inline.h"
 #include "materials.h"
 
 const double SLACK_SMOOTHING = 1.0e-6;
 
+/* the laws linear in tension: MoorDyn's, and the static law of its viscoelastic rope */
+static bool linear_in_tension(const AxialLaw *law)
+{
+    return law->law == LAW_MOORDYN_LINEAR || law->law == LAW_VISCOELASTIC;
+}
+
 /* the initial slope of a tension-only law [N]: EA, or the first segment of the table */
 static double slack_slope(const AxialLaw *law)
 {
-    if (law->law == LAW_MOORDYN_LINEAR)
+    if (linear_in_tension(law))
         return law->ea;
     return (law->tension[1] - law->tension[0]) / (law->strain[1] - law->strain[0]);
 }
@@ -57,7 +65,7 @@ ALWAYS_INLINE AxialForce axial_force(const AxialLaw *law, double stretch)
     double eps = stretch - 1.0;
     if (eps < SLACK_SMOOTHING)
         return slack_blend(eps, slack_slope(law));
-    if (law->law == LAW_MOORDYN_LINEAR) {  /* no compression */
+    if (linear_in_tension(law)) {  /* no compression */
         r.force = law->ea * eps;
         r.stiffness = law->ea;
         return r;
@@ -100,7 +108,7 @@ double strain_energy_density(const AxialLaw *law, double stretch)
         return slope * d * d * d / (12.0 * es);
     }
     double correction = slope * es * es / 6.0;  /* the blend's energy minus the kinked law's */
-    if (law->law == LAW_MOORDYN_LINEAR)
+    if (linear_in_tension(law))
         return 0.5 * law->ea * eps * eps + correction;
     return tabulated_energy(law, eps) + correction;
 }

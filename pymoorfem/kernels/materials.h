@@ -6,6 +6,8 @@
  *   LAW_MOORDYN_LINEAR  MoorDyn's law: N = EA (Λ − 1) in tension, zero in compression.
  *   LAW_TABULATED       MoorDyn's EA curve: tension against engineering strain ε = Λ − 1, linear between
  *                       the points, zero in compression, constant past the last point.
+ *   LAW_VISCOELASTIC    MoorDyn's viscoelastic rope (viscoelastic.h); N(Λ) here is its static law, the
+ *                       linear one of the static EA_s, and the cable kernels evaluate the rate law.
  *
  * Tension-only laws switch their stiffness from EA to 0 at ε = 0, a kink Newton can cycle on for ever:
  * below |ε| < SLACK_SMOOTHING the switch is the C¹ blend N = EA (ε + ε_s)²/(4 ε_s), exact for ε ≥ ε_s,
@@ -16,7 +18,7 @@
 #include <stdint.h>
 
 /* >>> python */
-typedef enum { LAW_SVK = 0, LAW_MOORDYN_LINEAR = 1, LAW_TABULATED = 2 } MaterialLaw;
+typedef enum { LAW_SVK = 0, LAW_MOORDYN_LINEAR = 1, LAW_TABULATED = 2, LAW_VISCOELASTIC = 3 } MaterialLaw;
 
 /* the strain ε_s [-] over which a tension-only law is rounded off at zero strain */
 extern const double SLACK_SMOOTHING;
