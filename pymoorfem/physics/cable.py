@@ -26,10 +26,11 @@ import numpy as np
 from ..errors import ParameterError
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
-from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, Water
+from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, ViscoelasticState, Water
 from .environment import Environment
 from .materials import SaintVenantKirchhoff
 from .section import LineSection
+from .viscoelastic import VISCOELASTIC_LAW
 
 __all__ = ["Cable", "CableStack"]
 
@@ -299,7 +300,15 @@ class CableStack:
         current = first.environment.current
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
-        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes)
+        laws = np.zeros(len(cables), dtype=VISCOELASTIC_LAW)
+        for k, m in enumerate(curves):
+            if m.viscoelastic is not None:
+                laws[k] = m.viscoelastic.record()
+        self.viscoelastic = ViscoelasticState(laws, np.zeros(wr.shape))
+        #: whether a cable has a state of its own (a viscoelastic rope)
+        self.has_state = bool(np.any(laws["mode"] != 0))
+        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes,
+                                  self.viscoelastic)
 
     @classmethod
     def empty(cls, order: int, current) -> "CableStack":
@@ -318,8 +327,23 @@ class CableStack:
         stack.water = Water(np.ascontiguousarray(current.z, dtype=float),
                             np.ascontiguousarray(current.velocity, dtype=float))
         stack._no_matrix = np.zeros((1, 1), order="F")
+        stack.viscoelastic = None
+        stack.has_state = False
         stack.kernel = CableKernel(stack.mesh, stack.sections, stack.water, stack.bandwidth, 0)
         return stack
+
+    def set_slow_strain(self, slow) -> None:
+        """Give the viscoelastic cables the static-branch strain ``slow`` (n_elements × n_quad values [-]),
+        here and in each cable's own stack (which :meth:`Cable.fields` and the segment forces read)."""
+        if not self.has_state:
+            return
+        own = self.viscoelastic.slow_strain
+        np.copyto(own, np.reshape(slow, own.shape))
+        first = self.mesh.first_element
+        for k, c in enumerate(self.cables):
+            alone = c.stack
+            if alone is not self and alone.has_state:
+                np.copyto(alone.viscoelastic.slow_strain, own[first[k]:first[k + 1]])
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)

@@ -7,7 +7,9 @@ Eqs. 19–26 and ``materials.c`` for the axial force N(Λ)); they read the numpy
                   derivatives, quadrature weights, |J| (:class:`pymoorfem.fem.basis.LineBasis`);
 ``LineSections``  one record of :data:`SECTION` per line (material, mass, hydrodynamic and seabed
                   coefficients) and the tabulated-EA curves;
-``Water``         what the water does at a point: today a steady current profile U(z).
+``Water``         what the water does at a point: today a steady current profile U(z);
+``ViscoelasticState``  the viscoelastic cables' laws (one :data:`~pymoorfem.physics.viscoelastic.VISCOELASTIC_LAW`
+                  record per cable) and the static-branch strain ε₁ of every quadrature point.
 
 :class:`CableKernel` builds the C struct ``Lines`` that points into those arrays ONCE: code that edits
 them in place (a line's unstretched length changed at run time) is seen by the next call, while
@@ -22,8 +24,10 @@ from typing import NamedTuple
 import numpy as np
 
 from ..kernels import ffi, fill, lib
+from .viscoelastic import VISCOELASTIC_LAW
 
-__all__ = ["SECTION", "LineMesh", "LineSections", "Water", "CableKernel", "MAX_NODES_PER_ELEMENT"]
+__all__ = ["SECTION", "LineMesh", "LineSections", "Water", "ViscoelasticState", "CableKernel",
+           "MAX_NODES_PER_ELEMENT"]
 
 #: the element buffers of cable.c hold elements of up to this many nodes (order 15)
 MAX_NODES_PER_ELEMENT = 16
@@ -63,6 +67,13 @@ class Water(NamedTuple):
     current_velocity: np.ndarray  # (n, 3) [m/s]
 
 
+class ViscoelasticState(NamedTuple):
+    """The viscoelastic laws of stacked cables and their state (kernels/viscoelastic.h)."""
+
+    laws: np.ndarray          # (n_cables,) records of VISCOELASTIC_LAW (mode 0: not viscoelastic)
+    slow_strain: np.ndarray   # (n_elements, n_quad) the committed static-branch strain ε₁ [-]
+
+
 def _check(name, array, dtype, shape):
     if not (isinstance(array, np.ndarray) and array.dtype == dtype and array.shape == shape
             and array.flags.c_contiguous):
@@ -100,7 +111,7 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
             and first[0] == 0 and first[-1] == n_el and np.all(np.diff(first) >= 1)):
         raise ValueError("the mesh's connectivity and element ranges do not match its nodes")
     points = np.diff(sections.curve_start)
-    tabulated = ~np.isin(sections.properties["law"], (lib.LAW_SVK, lib.LAW_MOORDYN_LINEAR))  # as materials.c reads them
+    tabulated = ~np.isin(sections.properties["law"], (lib.LAW_SVK, lib.LAW_MOORDYN_LINEAR, lib.LAW_VISCOELASTIC))  # as materials.c reads them
     if not (sections.curve_start[0] == 0 and np.all(points >= 0) and np.all(points[tabulated] >= 2)
             and sections.curve_start[-1] <= sections.curve_strain.size and water.current_z.size >= 1):
         raise ValueError("the sections' curves or the current profile do not match their ranges")
@@ -119,8 +130,14 @@ class CableKernel:
     n_nodes : int
     """
 
-    def __init__(self, mesh: LineMesh, sections: LineSections, water: Water, bandwidth: int, n_nodes: int):
+    def __init__(self, mesh: LineMesh, sections: LineSections, water: Water, bandwidth: int, n_nodes: int,
+                 viscoelastic: ViscoelasticState | None = None):
         _check_layout(mesh, sections, water, bandwidth, n_nodes)
+        if viscoelastic is None:
+            viscoelastic = ViscoelasticState(np.zeros(mesh.first_element.size - 1, dtype=VISCOELASTIC_LAW),
+                                             np.zeros(mesh.weight_r.shape))
+        _check("viscoelastic laws", viscoelastic.laws, VISCOELASTIC_LAW, (mesh.first_element.size - 1,))
+        _check("slow_strain", viscoelastic.slow_strain, np.float64, mesh.weight_r.shape)
         n_cables = mesh.first_element.size - 1
         npe, n_quad = mesh.connectivity.shape[1], mesh.phi.shape[0]
         self.n_nodes = int(n_nodes)
@@ -139,6 +156,12 @@ class CableKernel:
         self.lines.sections.properties = properties
         fill(self.lines.water, self._keep, n=water.current_z.size, z=water.current_z, velocity=water.current_velocity)
         self.lines.bandwidth = self.bandwidth
+        laws = ffi.from_buffer("ViscoelasticLaw[]", viscoelastic.laws)
+        self._keep += [viscoelastic, laws]
+        self.lines.viscoelastic.laws = laws
+        fill(self.lines.viscoelastic, self._keep, slow_strain=viscoelastic.slow_strain)
+        self.lines.viscoelastic.relaxation_step = float("inf")
+        self.viscoelastic = viscoelastic
         self._state = ffi.new("NodalState *")
 
     def _nodal(self, x, v, a):
@@ -190,3 +213,20 @@ class CableKernel:
             raise ValueError(f"elements_per_segment: expected a positive integer, got {k}")
         lib.segment_axial_forces(self.lines, int(cable), self._nodal(x, v, v), k,
                                  self._out("out", out, 3 * (n_el // k)))
+
+    # ------------------------------------------------------------------ the viscoelastic state
+    @property
+    def relaxation_step(self) -> float:
+        """h [s] over which the viscoelastic state relaxes in the residual: ∞ = statics, 0 = the committed
+        state, (1 − αf)Δt within a generalised-α step."""
+        return float(self.lines.viscoelastic.relaxation_step)
+
+    @relaxation_step.setter
+    def relaxation_step(self, h: float) -> None:
+        self.lines.viscoelastic.relaxation_step = float(h)
+
+    def commit_viscoelastic(self, x, v, h: float, extrapolation: float, out):
+        """out (n_elements, n_quad) = the static-branch strain after a step: (V3) over h from the committed
+        state at the nodal state (x, v), moved on by ``extrapolation``; at rest under x when h = ∞."""
+        lib.viscoelastic_commit(self.lines, self._nodal(x, v, v), float(h), float(extrapolation),
+                                self._out("out", out, self.viscoelastic.slow_strain.size))

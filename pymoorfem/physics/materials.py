@@ -11,6 +11,9 @@ Laws
     force is K = F·S, of magnitude N = EA·e·Λ; it carries compression.
 ``MoorDynLinear``  MoorDyn's law: N = EA·(Λ − 1) in tension and zero in compression (the switch
     is rounded off over a strain of ±1e-6, see ``SLACK_SMOOTHING``).
+``Viscoelastic``  MoorDyn's viscoelastic synthetic rope (:mod:`pymoorfem.physics.viscoelastic`): a law
+    with a state; N(Λ) here is its static law (MoorDynLinear of the static EA_s), the cable kernels
+    evaluate its rate law.
 ``Tabulated``  MoorDyn's nonlinear EA curve: tension against engineering strain ε = Λ − 1, linear
     interpolation between the points, zero in compression, and held constant past the last point
     (MoorDyn clamps the table; it does not extrapolate).
@@ -32,8 +35,10 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..kernels import ffi, lib
+from .viscoelastic import ViscoelasticLaw
 
-__all__ = ["MaterialLaw", "AxialMaterial", "SaintVenantKirchhoff", "MoorDynLinear", "Tabulated", "SLACK_SMOOTHING"]
+__all__ = ["MaterialLaw", "AxialMaterial", "SaintVenantKirchhoff", "MoorDynLinear", "Tabulated", "Viscoelastic",
+           "SLACK_SMOOTHING"]
 
 #: the strain ε_s [-] over which a tension-only law is rounded off at zero strain (materials.c)
 SLACK_SMOOTHING = float(lib.SLACK_SMOOTHING)
@@ -45,6 +50,7 @@ class MaterialLaw(enum.IntEnum):
     SVK = lib.LAW_SVK
     MOORDYN_LINEAR = lib.LAW_MOORDYN_LINEAR
     TABULATED = lib.LAW_TABULATED
+    VISCOELASTIC = lib.LAW_VISCOELASTIC
 
 
 @dataclass(frozen=True, eq=False)
@@ -62,6 +68,8 @@ class AxialMaterial:
     curve_strain, curve_tension : ndarray
         The table of ``Tabulated`` (engineering strain [-], tension [N]); a (0, 0) point is prepended
         when the table starts above zero strain. Empty for the other laws.
+    viscoelastic : ViscoelasticLaw or None
+        The dynamic branch of ``Viscoelastic`` (``ea`` and ``ba`` are then the static EA_s and BA).
     """
 
     law: MaterialLaw
@@ -69,6 +77,7 @@ class AxialMaterial:
     ba: float = 0.0
     curve_strain: np.ndarray = field(default_factory=lambda: np.zeros(1))
     curve_tension: np.ndarray = field(default_factory=lambda: np.zeros(1))
+    viscoelastic: ViscoelasticLaw | None = None
 
     def __post_init__(self):
         if not np.isfinite(self.ea) or self.ea <= 0:
@@ -79,6 +88,11 @@ class AxialMaterial:
                                                       and self.curve_tension.size == self.curve_strain.size):
             raise ParameterError("curve", (self.curve_strain.size, self.curve_tension.size),
                                  "a tabulated law of at least two (strain, tension) points")
+        if (self.law == MaterialLaw.VISCOELASTIC) != (self.viscoelastic is not None):
+            raise ParameterError("viscoelastic", self.viscoelastic, "a dynamic branch with, and only with, the "
+                                 "viscoelastic law")
+        if self.viscoelastic is not None:
+            self.viscoelastic.check(self.ea, self.ba)
 
     def _curve(self):
         x = np.ascontiguousarray(self.curve_strain, dtype=np.float64)
@@ -128,3 +142,8 @@ def Tabulated(strain, tension, ba: float = 0.0) -> AxialMaterial:
     if y[-1] <= 0:
         raise ParameterError("curve tension", y, "a table with a positive last tension")
     return AxialMaterial(MaterialLaw.TABULATED, float(y[-1] / x[-1]), float(ba), x, y)
+
+
+def Viscoelastic(ea_static: float, ba_static: float, law: ViscoelasticLaw) -> AxialMaterial:
+    """MoorDyn's viscoelastic rope of static EA_s [N] and BA [N·s] with the dynamic branch ``law``."""
+    return AxialMaterial(MaterialLaw.VISCOELASTIC, float(ea_static), float(ba_static), viscoelastic=law)

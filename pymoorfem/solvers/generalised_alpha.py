@@ -49,15 +49,18 @@ class Scheme(NamedTuple):
 
 @dataclass
 class State:
-    """Time t [s] and the unknowns q, their rates v and accelerations a."""
+    """Time t [s] and the unknowns q, their rates v and accelerations a; ``internal`` holds the internal
+    variables of the problem's materials (None when it has none), advanced by the problem's step."""
 
     t: float
     q: np.ndarray
     v: np.ndarray
     a: np.ndarray
+    internal: np.ndarray | None = None
 
     def copy(self) -> "State":
-        return State(self.t, self.q.copy(), self.v.copy(), self.a.copy())
+        internal = None if self.internal is None else self.internal.copy()
+        return State(self.t, self.q.copy(), self.v.copy(), self.a.copy(), internal)
 
 
 class GeneralisedAlpha:

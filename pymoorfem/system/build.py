@@ -25,7 +25,8 @@ from ..io.options import Material, OptionType, OptionValue, spec_by_name
 from ..limits import MAX_EA, MAX_EXTENT, MAX_FE_NODES, MAX_MASS, MAX_POINT_FORCE, MAX_SEGMENTS, MAX_VOLUME
 from ..physics.cable import Cable
 from ..physics.environment import CurrentProfile, Environment
-from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated
+from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated, Viscoelastic
+from ..physics.viscoelastic import ViscoelasticLaw, ViscoelasticMode
 from ..physics.reference_curves import straight
 from ..physics.rigid import attached_point_kinematics
 from ..physics.section import LineSection
@@ -275,18 +276,24 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
         raise InputError(f"line type {lt.name}: EA = {ea.value:g} N is above the physical bound of {MAX_EA:g} N "
                          f"(pymoorfem.limits.MAX_EA; a solid steel bar of 10 m diameter has 1.6e13 N)",
                          model.path, lt.line, "EA")
-    if lt.ba.kind is DampingKind.CRITICAL_FRACTION:
-        # MoorDyn: BA = ζ·(L/N)·√(EA·m), per segment of the MoorDyn discretisation
-        ba = lt.ba.zeta * (length / n_segments) * np.sqrt(ea.value * lt.mass_per_length)
-    elif lt.ba.kind is DampingKind.CONSTANT:
-        ba = lt.ba.value
+    ba_parts = (lt.ba.value,) + lt.ba.dynamic if lt.ba.kind is DampingKind.VISCOELASTIC else (lt.ba.value,)
+    if lt.ba.kind is DampingKind.CRITICAL_FRACTION or (lt.ba.kind is DampingKind.VISCOELASTIC and ba_parts[0] < 0):
+        # MoorDyn: BA = ζ·(L/N)·√(EA·m), per segment of the MoorDyn discretisation (EA: the static one)
+        ba = abs(ba_parts[0]) * (length / n_segments) * np.sqrt(ea.value * lt.mass_per_length)
+    elif lt.ba.kind in (DampingKind.CONSTANT, DampingKind.VISCOELASTIC):
+        ba = ba_parts[0]
     else:
         raise UnsupportedFeatureError(f"{lt.ba.kind.value} BA", model.path, lt.line, "BA/-zeta")
+    if lt.ba.kind is DampingKind.VISCOELASTIC and ea.kind is not StiffnessKind.VISCOELASTIC:
+        raise InputError(f"line type {lt.name}: a BA of bar-separated values ({lt.ba.text}) needs a "
+                         f"viscoelastic EA (EA_s|EA_D or EA_s|EA_Dc|EA_D_Lm)", model.path, lt.line, "BA")
     if ea.kind is StiffnessKind.CURVE:
         material = Tabulated(ea.curve.x, ea.curve.y, ba)
     elif ea.kind is StiffnessKind.CONSTANT:
         material = (SaintVenantKirchhoff(ea.value, ba) if model.options.pmf_material is Material.SVK
                     else MoorDynLinear(ea.value, ba))
+    elif ea.kind is StiffnessKind.VISCOELASTIC:
+        material = _viscoelastic(model, lt, ba, ba_parts[1] if len(ba_parts) > 1 else 0.0)
     else:
         raise UnsupportedFeatureError(f"{ea.kind.value} EA", model.path, lt.line, "EA")
     try:
@@ -294,6 +301,19 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
                            caax=lt.caax)
     except (ParameterError, ValueError, ArithmeticError) as exc:
         raise InputError(f"line type {lt.name}: {exc}", model.path, lt.line) from exc
+
+
+def _viscoelastic(model: Model, lt, ba: float, ba_dynamic: float):
+    """MoorDyn's viscoelastic rope of a line type: EA = EA_s|EA_D (ElasticMod 2) or EA_s|EA_Dc|EA_D_Lm
+    (ElasticMod 3), BA = BA_s|BA_D (a single BA: BA_D = 0)."""
+    dyn = lt.ea.dynamic
+    mode = ViscoelasticMode.CONSTANT if len(dyn) == 1 else ViscoelasticMode.LOAD_DEPENDENT
+    law = ViscoelasticLaw(mode, float(dyn[0]), float(dyn[1]) if len(dyn) > 1 else 0.0, float(ba_dynamic))
+    try:
+        return Viscoelastic(lt.ea.value, ba, law)
+    except ParameterError as exc:
+        raise InputError(f"line type {lt.name}: viscoelastic EA = {lt.ea.text}, BA = {lt.ba.text}: {exc}",
+                         model.path, lt.line, "EA") from exc
 
 
 def _line_ends(model: Model, ln, n_points: int) -> list[int]:

@@ -265,9 +265,13 @@ class Problem:
         end = ffi.from_buffer("double[]", block)
         pointers = ((q1, end), (v1, end + n), (a1, end + 2 * n))
         states.q_end, states.v_end, states.a_end = pointers[0][1], pointers[1][1], pointers[2][1]
+        if self.stack.has_state:
+            self.use_internal(state)
+            self.stack.kernel.relaxation_step = (1.0 - integrator.alpha_f) * dt
         status = lib.newton_alpha_step(self._c_problem, self._scheme(integrator), dt, self._held_values.held(held),
                                        self._loads_struct(loads), states, kept, kept and self._kept[1],
                                        self._c_result)
+        internal = self._commit_internal(integrator, dt, state, q1, v1, a1, status == OK)
         result = self._c_result
         self._kept = (key, bool(result.pivoted)) if result.factors_held else None
         integrator.last_iterations = int(result.iterations)
@@ -275,7 +279,7 @@ class Problem:
         if status == OK:
             self._remember(pointers)
             self._last = (key, state.a, a1)
-            self.end_state = State(t1, q1, v1, a1)
+            self.end_state = State(t1, q1, v1, a1, internal)
             return self.end_state
         self._last = None
         if status == NON_FINITE:
@@ -285,9 +289,50 @@ class Problem:
         raise ConvergenceError("generalised-α Newton did not converge",
                                residual_history=list(self.work.history[:result.history_length]), time=t1)
 
+    # ------------------------------------------------------------------ internal variables
+    def use_internal(self, state: State) -> None:
+        """Give the kernels the internal variables of ``state`` (the viscoelastic ropes' state), when it
+        carries them."""
+        if self.stack.has_state and state.internal is not None:
+            self.stack.set_slow_strain(state.internal)
+
+    def _commit_internal(self, integrator, dt, state, q1, v1, a1, converged):
+        """The internal variables at the end of a step (None without any): the viscoelastic state
+        relaxed over (1 − αf)Δt at the α-level and moved on to t + Δt, then the end reactions again with
+        it (they were evaluated within the step)."""
+        if not self.stack.has_state:
+            return None
+        kernel = self.stack.kernel
+        h = kernel.relaxation_step
+        kernel.relaxation_step = 0.0
+        if not converged:
+            return None
+        af = integrator.alpha_f
+        xa = ((1.0 - af) * q1 + af * state.q)[:self.stack.n_dof]
+        va = ((1.0 - af) * v1 + af * state.v)[:self.stack.n_dof]
+        slow = np.empty_like(self.stack.viscoelastic.slow_strain)
+        kernel.commit_viscoelastic(xa, va, h, 1.0 / (1.0 - af), slow)
+        self.stack.set_slow_strain(slow)
+        lib.problem_end_residual(self._c_problem, self._pointer(q1), self._pointer(v1), self._pointer(a1))
+        return slow.ravel()
+
+    def static_internal(self, q) -> np.ndarray | None:
+        """The internal variables at rest under the positions q (after a static solve), given to the
+        kernels; None without any."""
+        if not self.stack.has_state:
+            return None
+        kernel = self.stack.kernel
+        slow = np.empty_like(self.stack.viscoelastic.slow_strain)
+        x = np.ascontiguousarray(q[:self.stack.n_dof])
+        kernel.commit_viscoelastic(x, np.zeros_like(x), float("inf"), 1.0, slow)
+        self.stack.set_slow_strain(slow)
+        kernel.relaxation_step = 0.0
+        return slow.ravel()
+
     def end_residual(self, state: State) -> np.ndarray:
         """The residual at the lines' end nodes of ``state`` [N] (other entries are partial sums)."""
         if self.end_state is not state:
+            self.use_internal(state)
             lib.problem_end_residual(self._c_problem, self._pointer(state.q), self._pointer(state.v),
                                      self._pointer(state.a))
             self.end_state = state
@@ -315,7 +360,10 @@ class Problem:
         return R, self.work.matrix.copy(order="F"), self.work.object_jac.copy()
 
     def static_residual(self, q, shift: float = 0.0, loads: NodalLoads | None = None) -> np.ndarray:
-        """R(q) of the static problem (no velocity, no acceleration) and the tangent K + shift·M."""
+        """R(q) of the static problem (no velocity, no acceleration) and the tangent K + shift·M; materials
+        with a state take their static law."""
+        if self.stack.has_state:
+            self.stack.kernel.relaxation_step = float("inf")
         zero = np.zeros(self.n)
         return self.residual(q, zero, zero, (1.0, 0.0, float(shift)), loads)
 

@@ -63,11 +63,7 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
     for lt in _used_line_types(model):
         if lt.ea.kind is StiffnessKind.SYROPE:
             add("Syrope rope model", lt.line, "EA", f"line type {lt.name}: {lt.ea.text}")
-        elif lt.ea.kind is StiffnessKind.VISCOELASTIC:
-            add("viscoelastic EA", lt.line, "EA", f"line type {lt.name}: {lt.ea.text}")
-        if lt.ba.kind is DampingKind.VISCOELASTIC:
-            add("viscoelastic BA", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
-        elif lt.ba.kind is DampingKind.CURVE:
+        if lt.ba.kind is DampingKind.CURVE:
             add("nonlinear BA curve", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
         if not lt.ei.is_zero:
             add("bending stiffness", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")

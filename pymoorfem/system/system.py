@@ -237,6 +237,7 @@ class System:
             self.static_iterations = result.iterations
             state.q = result.q
             self._hold(state, 0.0)
+        state.internal = self.problem.static_internal(state.q)   # viscoelastic ropes at rest
         self.state = state
         self.time = 0.0
         self.initialized = True
