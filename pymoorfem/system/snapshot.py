@@ -4,7 +4,8 @@
 Layout (little-endian): ``PMFSTATE``, the numbers of unknowns n and of coupled DOFs m (two uint64), then
 float64 arrays: (t, t₀ of the coupling step), q, v, a (n each), the coupled x₀, ẋ, ẍ and the previous ẋ
 (m each), and (L, L̇, EA) of every line (its run-time length, reeling rate and axial stiffness,
-:mod:`pymoorfem.system.line_properties`). A state restores bit for bit: kept Newton factors are
+:mod:`pymoorfem.system.line_properties`), then, when a line is a viscoelastic rope, the internal
+variables of the state (the static-branch strain of every quadrature point). A state restores bit for bit: kept Newton factors are
 forgotten on both sides, so that a continuation does not depend on them.
 """
 from __future__ import annotations
@@ -28,6 +29,8 @@ def serialize(system) -> bytes:
     system.problem.forget()
     arrays = [np.array([system.time, system._t_start]), s.q, s.v, s.a, system._x_start, system._xd, system._acc,
               system._xd_prev, system.line_properties.values()]
+    if _n_internal(system):
+        arrays.append(s.internal)
     buf = io.BytesIO()
     buf.write(MAGIC)
     buf.write(struct.pack("<QQ", system.n_unknowns, system.n_coupled_dof))
@@ -44,7 +47,7 @@ def deserialize(system, data: bytes) -> None:
     n, m = struct.unpack("<QQ", data[8:24])
     if n != system.n_unknowns or m != system.n_coupled_dof:
         raise ParameterError("state", (n, m), f"a state of this system ({system.n_unknowns}, {system.n_coupled_dof})")
-    sizes = [2, n, n, n, m, m, m, m, 3 * len(system.lines)]
+    sizes = [2, n, n, n, m, m, m, m, 3 * len(system.lines)] + ([_n_internal(system)] if _n_internal(system) else [])
     flat = np.frombuffer(data[24:], dtype="<f8")
     if flat.size != sum(sizes):
         raise ParameterError("state", flat.size, f"{sum(sizes)} values")
@@ -52,10 +55,17 @@ def deserialize(system, data: bytes) -> None:
         raise NaNError("the state holds NaN or infinite values")
     parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
     system.time, system._t_start = float(parts[0][0]), float(parts[0][1])
-    system.state = State(system.time, parts[1], parts[2], parts[3])
+    system.state = State(system.time, parts[1], parts[2], parts[3], parts[9] if len(parts) > 9 else None)
+    system.problem.use_internal(system.state)
     system._x_start, system._xd, system._acc, system._xd_prev = parts[4], parts[5], parts[6], parts[7]
     system.line_properties.restore(parts[8])
     system.initialized = True
     system._lines_changed(refresh=False)
     system._update_objects(system.time)
     system._refresh_forces()
+
+
+def _n_internal(system) -> int:
+    """The number of internal variables of the system's state (0 without a viscoelastic rope)."""
+    stack = system.problem.stack
+    return stack.viscoelastic.slow_strain.size if stack.has_state else 0

@@ -39,15 +39,14 @@ EXPECTED = {
                                             ("rods", 20, "RODS")],
     "mdc_beam/BeamCantilevered.txt": [("bending stiffness", 6, "EI"), ("rods", 14, "RODS"),
                                       ("line attached to a rod end", 22, "AttachA")],
-    "mdc_polyester/visco.txt": [("viscoelastic EA", 5, "EA"), ("viscoelastic BA", 5, "BA")],
+    "mdc_polyester/visco.txt": [],
     "mdc_polyester/simple.txt": [],
-    "mdc_syrope/exp_wc/line.txt": [("Syrope rope model", 5, "EA"), ("viscoelastic BA", 5, "BA"),
-                                   ("Syrope rope model", 15, "SYROPE IC")],
+    "mdc_syrope/exp_wc/line.txt": [("Syrope rope model", 5, "EA"), ("Syrope rope model", 15, "SYROPE IC")],
     "mdc_seafloor/seafloor.txt": [("3-D seafloor bathymetry", 23, "SeafloorFile")],
     "mdc_wavekin_2/wavekin_2.txt": [("wave kinematics", 28, "WaveKin")],
     "mdc_viv/viv.txt": [("bending stiffness", 6, "EI"), ("VIV", 6, "Cl")],
     "mdc_lowe_and_langley_2006/line.txt": [("bending stiffness", 6, "EI"), ("wave kinematics", 30, "WaveKin")],
-    "moorpy_cases/MoordynSemiTautUpd.dat": [("viscoelastic EA", 7, "EA"), ("viscoelastic BA", 7, "BA")],
+    "moorpy_cases/MoordynSemiTautUpd.dat": [],
 }
 
 

@@ -18,6 +18,8 @@ MAIN_INPUTS = [
     # with seabed friction
     "mdc_polyester/simple.txt", "mdc_quasi_static_chain/WD0050_Chain.txt",
     "mdc_quasi_static_chain/WD0200_Chain.txt", "mdc_quasi_static_chain/WD0600_Chain.txt",
+    # viscoelastic ropes
+    "mdc_polyester/visco.txt", "moorpy_cases/MoordynSemiTautUpd.dat",
 ]
 
 
