@@ -79,7 +79,7 @@ typedef struct {
     double force, stiffness, damping;
 } AxialResponse;
 
-/* the material law plus its internal damping N(Λ) + BA Λ̇, or the viscoelastic rate law of point ``point``
+/* the material law plus its internal damping N(Λ) + BA Λ̇ (or + N_d(Λ̇) of a BA curve), or the viscoelastic rate law of point ``point``
  * (viscoelastic.h) over the lines' relaxation step ``h`` [s] */
 static ALWAYS_INLINE AxialResponse axial_response(const Lines *lines, int64_t cable, const AxialLaw *law,
                                                   double ba, int64_t point, double stretch, double rate,
@@ -87,9 +87,9 @@ static ALWAYS_INLINE AxialResponse axial_response(const Lines *lines, int64_t ca
 {
     AxialResponse r;
     if (law->law == LAW_VISCOELASTIC) {
-        const ViscoelasticLaw *ve = &lines->viscoelastic.laws[cable];
+        const ViscoelasticLaw *ve = &lines->rate_laws.laws[cable];
         ViscoelasticForce f = viscoelastic_force(ve, law->ea, ba, stretch - 1.0, rate,
-                                                 lines->viscoelastic.slow_strain[point], h);
+                                                 lines->rate_laws.slow_strain[point], h);
         r.force = f.force;
         r.stiffness = f.stiffness;
         r.damping = f.damping;
@@ -99,6 +99,14 @@ static ALWAYS_INLINE AxialResponse axial_response(const Lines *lines, int64_t ca
     r.force = f.force + ba * rate;
     r.stiffness = f.stiffness;
     r.damping = ba;
+    const int64_t *d0 = lines->rate_laws.damping_start;
+    if (d0[cable + 1] - d0[cable] >= 2) {  /* a BA curve instead of BA */
+        double value, slope;
+        damping_curve(lines->rate_laws.damping_rate + d0[cable], lines->rate_laws.damping_force + d0[cable],
+                      d0[cable + 1] - d0[cable], rate, &value, &slope);
+        r.force = f.force + value;
+        r.damping = slope;
+    }
     return r;
 }
 
@@ -202,7 +210,7 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         PointKinematics k = at_quadrature_point(mesh, state, e, q);
         Stretch s = stretch_and_tangent(k.j, J);
         AxialTerm axial = axial_at(lines, cable, &law, sec->ba, e, q, k, s, J, w,
-                                   lines->viscoelastic.relaxation_step, c);
+                                   lines->rate_laws.relaxation_step, c);
         PointLoad load = point_loads(sec, &lines->water, has_current, k, s, J, dm, c);
         for (int64_t a = 0; a < npe; a++)
             for (int d = 0; d < 3; d++)
@@ -322,7 +330,7 @@ void viscoelastic_commit(const Lines *lines, const NodalState *state, double h, 
                          double *slow_out)
 {
     const LineMesh *mesh = &lines->mesh;
-    const Viscoelastic *ve = &lines->viscoelastic;
+    const RateLaws *ve = &lines->rate_laws;
     for (int64_t k = 0; k < mesh->n_cables; k++) {
         const Section *sec = &lines->sections.properties[k];
         for (int64_t e = mesh->first_element[k]; e < mesh->first_element[k + 1]; e++)

@@ -78,7 +78,7 @@ typedef struct {
     LineSections sections;
     Water water;
     int64_t bandwidth;
-    Viscoelastic viscoelastic;    /* the viscoelastic cables' laws and state (laws[k].mode 0 elsewhere) */
+    RateLaws rate_laws;           /* the rate-dependent parts of the axial laws (viscoelastic.h) */
 } Lines;
 
 /* nodal positions x [m], velocities v [m/s], accelerations a [m/s²], each (n_nodes, 3) */

@@ -82,3 +82,44 @@ void viscoelastic_response_at(const ViscoelasticLaw *law, double ea_static, doub
         out[4 * k + 3] = f.slow;
     }
 }
+
+/* the curve at x: linear between the points (at a point, the slope of the segment that starts there),
+ * constant beyond its ends */
+static void clamped_interpolation(const double *xs, const double *ys, int64_t n, double x, double *y, double *dy)
+{
+    if (x < xs[0]) {
+        *y = ys[0];
+        *dy = 0.0;
+        return;
+    }
+    if (x >= xs[n - 1]) {
+        *y = ys[n - 1];
+        *dy = 0.0;
+        return;
+    }
+    int64_t k = 0;
+    while (xs[k + 1] < x)
+        k++;
+    *dy = (ys[k + 1] - ys[k]) / (xs[k + 1] - xs[k]);
+    *y = ys[k] + *dy * (x - xs[k]);
+}
+
+void damping_curve(const double *rate, const double *force, int64_t n, double strain_rate, double *value,
+                   double *slope)
+{
+    if (rate[0] < 0.0) {  /* the table covers compression */
+        clamped_interpolation(rate, force, n, strain_rate, value, slope);
+        return;
+    }
+    double y, dy;
+    clamped_interpolation(rate, force, n, fabs(strain_rate), &y, &dy);
+    *value = strain_rate < 0.0 ? -y : y;
+    *slope = dy;
+}
+
+void damping_curve_at(const double *rate, const double *force, int64_t n, const double *at, int64_t n_at,
+                      double *out)
+{
+    for (int64_t k = 0; k < n_at; k++)
+        damping_curve(rate, force, n, at[k], out + 2 * k, out + 2 * k + 1);
+}

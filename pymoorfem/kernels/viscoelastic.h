@@ -34,17 +34,26 @@ typedef struct {
     double ba_dynamic;     /* BA_D [N·s] */
 } ViscoelasticLaw;
 
-/* the viscoelastic data of stacked cables */
+/* the rate-dependent parts of the axial laws of stacked cables: the viscoelastic ropes, and MoorDyn's
+ * nonlinear internal damping (a BA curve: the damping force N_d [N] against the strain rate ε̇ [1/s],
+ * linear between the points and constant beyond them; mirrored, N_d(−ε̇) = −N_d(ε̇), when its rates are
+ * not negative), which replaces BA ε̇ */
 typedef struct {
-    const ViscoelasticLaw *laws;  /* (n_cables,) */
-    const double *slow_strain;    /* (n_elements, n_quad) the committed ε₁ⁿ [-] */
-    double relaxation_step;       /* h [s] of (V3): 0 = the committed state, INFINITY = statics */
-} Viscoelastic;
+    const ViscoelasticLaw *laws;   /* (n_cables,) */
+    const double *slow_strain;     /* (n_elements, n_quad) the committed ε₁ⁿ [-] */
+    double relaxation_step;        /* h [s] of (V3): 0 = the committed state, INFINITY = statics */
+    const double *damping_rate;    /* the BA curves of all cables, concatenated: ε̇ [1/s] */
+    const double *damping_force;   /* N_d [N] */
+    const int64_t *damping_start;  /* (n_cables + 1,): cable k's curve is [damping_start[k], damping_start[k+1]) */
+} RateLaws;
 
 /* N, dN/dε, dN/dε̇ and the new ε₁ at n points (for tests and for Python) */
 void viscoelastic_response_at(const ViscoelasticLaw *law, double ea_static, double ba_static,
                               const double *strain, const double *strain_rate, const double *slow_strain,
                               int64_t n, double h, double *out);
+/* N_d(ε̇) [N] and dN_d/dε̇ [N·s] of a BA curve of n points (n ≥ 2) at n_at rates, into out[2k], out[2k + 1] */
+void damping_curve_at(const double *rate, const double *force, int64_t n, const double *at, int64_t n_at,
+                      double *out);
 /* <<< python */
 
 /* the axial force of a point and its derivatives */
@@ -57,6 +66,9 @@ typedef struct {
 
 ViscoelasticForce viscoelastic_force(const ViscoelasticLaw *law, double ea_static, double ba_static,
                                      double strain, double strain_rate, double slow_committed, double h);
+/* N_d(ε̇) [N] and dN_d/dε̇ [N·s] of a BA curve of n ≥ 2 points */
+void damping_curve(const double *rate, const double *force, int64_t n, double strain_rate, double *value,
+                   double *slope);
 /* the static-branch strain at rest under the strain ε (h = ∞ of V3 with ε̇ = 0) */
 double viscoelastic_rest_strain(const ViscoelasticLaw *law, double ea_static, double strain);
 

@@ -26,7 +26,7 @@ import numpy as np
 from ..errors import ParameterError
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
-from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, ViscoelasticState, Water
+from .cable_kernel import SECTION, CableKernel, DampingCurves, LineMesh, LineSections, ViscoelasticState, Water
 from .environment import Environment
 from .materials import SaintVenantKirchhoff
 from .section import LineSection
@@ -307,8 +307,12 @@ class CableStack:
         self.viscoelastic = ViscoelasticState(laws, np.zeros(wr.shape))
         #: whether a cable has a state of its own (a viscoelastic rope)
         self.has_state = bool(np.any(laws["mode"] != 0))
+        self.damping = DampingCurves(
+            np.ascontiguousarray(np.concatenate([m.damping_rate for m in curves]), dtype=float),
+            np.ascontiguousarray(np.concatenate([m.damping_force for m in curves]), dtype=float),
+            np.cumsum([0] + [m.damping_rate.size for m in curves]).astype(np.int64))
         self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes,
-                                  self.viscoelastic)
+                                  self.viscoelastic, self.damping)
 
     @classmethod
     def empty(cls, order: int, current) -> "CableStack":

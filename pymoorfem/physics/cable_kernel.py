@@ -26,7 +26,7 @@ import numpy as np
 from ..kernels import ffi, fill, lib
 from .viscoelastic import VISCOELASTIC_LAW
 
-__all__ = ["SECTION", "LineMesh", "LineSections", "Water", "ViscoelasticState", "CableKernel",
+__all__ = ["SECTION", "LineMesh", "LineSections", "Water", "ViscoelasticState", "DampingCurves", "CableKernel",
            "MAX_NODES_PER_ELEMENT"]
 
 #: the element buffers of cable.c hold elements of up to this many nodes (order 15)
@@ -65,6 +65,14 @@ class Water(NamedTuple):
 
     current_z: np.ndarray         # (n,) strictly increasing z [m]
     current_velocity: np.ndarray  # (n, 3) [m/s]
+
+
+class DampingCurves(NamedTuple):
+    """MoorDyn's BA curves of stacked cables, concatenated (kernels/viscoelastic.h)."""
+
+    rate: np.ndarray    # strain rate ε̇ [1/s]
+    force: np.ndarray   # damping force N_d [N]
+    start: np.ndarray   # (n_cables + 1,) int64: cable k's curve is [start[k]:start[k+1]] (empty: BA ε̇)
 
 
 class ViscoelasticState(NamedTuple):
@@ -131,13 +139,23 @@ class CableKernel:
     """
 
     def __init__(self, mesh: LineMesh, sections: LineSections, water: Water, bandwidth: int, n_nodes: int,
-                 viscoelastic: ViscoelasticState | None = None):
+                 viscoelastic: ViscoelasticState | None = None, damping: DampingCurves | None = None):
         _check_layout(mesh, sections, water, bandwidth, n_nodes)
         if viscoelastic is None:
             viscoelastic = ViscoelasticState(np.zeros(mesh.first_element.size - 1, dtype=VISCOELASTIC_LAW),
                                              np.zeros(mesh.weight_r.shape))
         _check("viscoelastic laws", viscoelastic.laws, VISCOELASTIC_LAW, (mesh.first_element.size - 1,))
         _check("slow_strain", viscoelastic.slow_strain, np.float64, mesh.weight_r.shape)
+        n_cables = mesh.first_element.size - 1
+        if damping is None:
+            damping = DampingCurves(np.zeros(0), np.zeros(0), np.zeros(n_cables + 1, dtype=np.int64))
+        _check("damping start", damping.start, np.int64, (n_cables + 1,))
+        _check("damping rate", damping.rate, np.float64, damping.rate.shape[:1])
+        _check("damping force", damping.force, np.float64, damping.rate.shape[:1])
+        points = np.diff(damping.start)
+        if not (damping.start[0] == 0 and np.all((points == 0) | (points >= 2))
+                and damping.start[-1] <= damping.rate.size):
+            raise ValueError("the BA curves do not match their ranges")
         n_cables = mesh.first_element.size - 1
         npe, n_quad = mesh.connectivity.shape[1], mesh.phi.shape[0]
         self.n_nodes = int(n_nodes)
@@ -158,9 +176,10 @@ class CableKernel:
         self.lines.bandwidth = self.bandwidth
         laws = ffi.from_buffer("ViscoelasticLaw[]", viscoelastic.laws)
         self._keep += [viscoelastic, laws]
-        self.lines.viscoelastic.laws = laws
-        fill(self.lines.viscoelastic, self._keep, slow_strain=viscoelastic.slow_strain)
-        self.lines.viscoelastic.relaxation_step = float("inf")
+        self.lines.rate_laws.laws = laws
+        fill(self.lines.rate_laws, self._keep, slow_strain=viscoelastic.slow_strain, damping_rate=damping.rate,
+             damping_force=damping.force, damping_start=damping.start)
+        self.lines.rate_laws.relaxation_step = float("inf")
         self.viscoelastic = viscoelastic
         self._state = ffi.new("NodalState *")
 
@@ -219,11 +238,11 @@ class CableKernel:
     def relaxation_step(self) -> float:
         """h [s] over which the viscoelastic state relaxes in the residual: ∞ = statics, 0 = the committed
         state, (1 − αf)Δt within a generalised-α step."""
-        return float(self.lines.viscoelastic.relaxation_step)
+        return float(self.lines.rate_laws.relaxation_step)
 
     @relaxation_step.setter
     def relaxation_step(self, h: float) -> None:
-        self.lines.viscoelastic.relaxation_step = float(h)
+        self.lines.rate_laws.relaxation_step = float(h)
 
     def commit_viscoelastic(self, x, v, h: float, extrapolation: float, out):
         """out (n_elements, n_quad) = the static-branch strain after a step: (V3) over h from the committed

@@ -28,6 +28,7 @@ at most EA·ε_s/4 (190 N for a 750 MN chain, against MN of line tension).
 """
 from __future__ import annotations
 
+import dataclasses
 import enum
 from dataclasses import dataclass, field
 
@@ -38,6 +39,7 @@ from ..kernels import ffi, lib
 from .viscoelastic import ViscoelasticLaw
 
 __all__ = ["MaterialLaw", "AxialMaterial", "SaintVenantKirchhoff", "MoorDynLinear", "Tabulated", "Viscoelastic",
+           "WithDampingCurve",
            "SLACK_SMOOTHING"]
 
 #: the strain ε_s [-] over which a tension-only law is rounded off at zero strain (materials.c)
@@ -70,6 +72,10 @@ class AxialMaterial:
         when the table starts above zero strain. Empty for the other laws.
     viscoelastic : ViscoelasticLaw or None
         The dynamic branch of ``Viscoelastic`` (``ea`` and ``ba`` are then the static EA_s and BA).
+    damping_rate, damping_force : ndarray
+        MoorDyn's BA curve (strain rate [1/s], damping force [N]), which replaces BA·Λ̇ (``ba`` is then
+        0): linear between the points, constant beyond them, mirrored when the rates are not negative.
+        Empty without one.
     """
 
     law: MaterialLaw
@@ -78,6 +84,8 @@ class AxialMaterial:
     curve_strain: np.ndarray = field(default_factory=lambda: np.zeros(1))
     curve_tension: np.ndarray = field(default_factory=lambda: np.zeros(1))
     viscoelastic: ViscoelasticLaw | None = None
+    damping_rate: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    damping_force: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def __post_init__(self):
         if not np.isfinite(self.ea) or self.ea <= 0:
@@ -93,6 +101,22 @@ class AxialMaterial:
                                  "viscoelastic law")
         if self.viscoelastic is not None:
             self.viscoelastic.check(self.ea, self.ba)
+        if self.damping_rate.size:
+            _check_damping_curve(self.damping_rate, self.damping_force)
+            if self.viscoelastic is not None or self.ba != 0:
+                raise ParameterError("BA curve", self.ba, "a BA curve alone (no BA, no viscoelastic law)")
+
+    def damping(self, strain_rate):
+        """The damping force [N] and its derivative [N·s] at an array of strain rates Λ̇ [1/s]."""
+        s = np.ascontiguousarray(np.atleast_1d(np.asarray(strain_rate, dtype=np.float64)).ravel())
+        if not self.damping_rate.size:
+            return self.ba * s, np.full(s.size, self.ba)
+        out = np.empty((s.size, 2))
+        x = np.ascontiguousarray(self.damping_rate, dtype=np.float64)
+        y = np.ascontiguousarray(self.damping_force, dtype=np.float64)
+        lib.damping_curve_at(ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", y), x.size,
+                             ffi.from_buffer("double[]", s), s.size, ffi.from_buffer("double[]", out))
+        return out[:, 0], out[:, 1]
 
     def _curve(self):
         x = np.ascontiguousarray(self.curve_strain, dtype=np.float64)
@@ -142,6 +166,26 @@ def Tabulated(strain, tension, ba: float = 0.0) -> AxialMaterial:
     if y[-1] <= 0:
         raise ParameterError("curve tension", y, "a table with a positive last tension")
     return AxialMaterial(MaterialLaw.TABULATED, float(y[-1] / x[-1]), float(ba), x, y)
+
+
+def _check_damping_curve(rate, force) -> None:
+    if not (rate.size >= 2 and force.size == rate.size and np.all(np.isfinite(rate)) and np.all(np.isfinite(force))):
+        raise ParameterError("BA curve", (rate.size, force.size), "at least two finite (strain rate, force) points")
+    if np.any(np.diff(rate) <= 0):
+        raise ParameterError("BA curve strain rate", rate, "strictly increasing strain rates")
+    if rate[0] >= 0 and not (rate[0] == 0 and force[0] == 0):
+        raise ParameterError("BA curve", (rate[0], force[0]), "a mirrored curve (no negative rates) through (0, 0)")
+
+
+def WithDampingCurve(material: AxialMaterial, rate, force) -> AxialMaterial:
+    """``material`` with MoorDyn's BA curve (strain rate [1/s], damping force [N]) instead of its BA. A
+    mirrored curve (rates ≥ 0) starting above zero rate gets a (0, 0) point: MoorDyn holds the first force
+    down to zero rate, a jump of twice it at rest that no implicit step can cross."""
+    x = np.asarray(rate, dtype=float).ravel()
+    y = np.asarray(force, dtype=float).ravel()
+    if x.size and x.size == y.size and x[0] > 0:
+        x, y = np.concatenate(([0.0], x)), np.concatenate(([0.0], y))
+    return dataclasses.replace(material, ba=0.0, damping_rate=x, damping_force=y)
 
 
 def Viscoelastic(ea_static: float, ba_static: float, law: ViscoelasticLaw) -> AxialMaterial:

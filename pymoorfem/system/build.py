@@ -25,7 +25,7 @@ from ..io.options import Material, OptionType, OptionValue, spec_by_name
 from ..limits import MAX_EA, MAX_EXTENT, MAX_FE_NODES, MAX_MASS, MAX_POINT_FORCE, MAX_SEGMENTS, MAX_VOLUME
 from ..physics.cable import Cable
 from ..physics.environment import CurrentProfile, Environment
-from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated, Viscoelastic
+from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated, Viscoelastic, WithDampingCurve
 from ..physics.viscoelastic import ViscoelasticLaw, ViscoelasticMode
 from ..physics.reference_curves import straight
 from ..physics.rigid import attached_point_kinematics
@@ -282,6 +282,8 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
         ba = abs(ba_parts[0]) * (length / n_segments) * np.sqrt(ea.value * lt.mass_per_length)
     elif lt.ba.kind in (DampingKind.CONSTANT, DampingKind.VISCOELASTIC):
         ba = ba_parts[0]
+    elif lt.ba.kind is DampingKind.CURVE:
+        ba = 0.0   # the curve replaces BA (below)
     else:
         raise UnsupportedFeatureError(f"{lt.ba.kind.value} BA", model.path, lt.line, "BA/-zeta")
     if lt.ba.kind is DampingKind.VISCOELASTIC and ea.kind is not StiffnessKind.VISCOELASTIC:
@@ -296,6 +298,15 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
         material = _viscoelastic(model, lt, ba, ba_parts[1] if len(ba_parts) > 1 else 0.0)
     else:
         raise UnsupportedFeatureError(f"{ea.kind.value} EA", model.path, lt.line, "EA")
+    if lt.ba.kind is DampingKind.CURVE:
+        if ea.kind is StiffnessKind.VISCOELASTIC:
+            raise InputError(f"line type {lt.name}: a BA curve ({lt.ba.text}) with a viscoelastic EA; MoorDyn's "
+                             f"viscoelastic model takes numbers BA_s|BA_D", model.path, lt.line, "BA")
+        try:
+            material = WithDampingCurve(material, lt.ba.curve.x, lt.ba.curve.y)
+        except ParameterError as exc:
+            raise InputError(f"line type {lt.name}: BA curve {lt.ba.text}: {exc}", model.path, lt.line,
+                             "BA") from exc
     try:
         return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca,
                            caax=lt.caax)

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 from ..errors import PymoorfemError, UnsupportedFeatureError
 from ..io.model import (
-    AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind,
+    AttachmentKind, BodyKind, Model, PointKind, StiffnessKind,
 )
 
 __all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "creation_error", "describe"]
@@ -63,8 +63,6 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
     for lt in _used_line_types(model):
         if lt.ea.kind is StiffnessKind.SYROPE:
             add("Syrope rope model", lt.line, "EA", f"line type {lt.name}: {lt.ea.text}")
-        if lt.ba.kind is DampingKind.CURVE:
-            add("nonlinear BA curve", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
         if not lt.ei.is_zero:
             add("bending stiffness", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
         if lt.cl != 0.0:

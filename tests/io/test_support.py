@@ -72,10 +72,10 @@ def test_tank_scaled_rods_and_seastate():
     assert ("wave kinematics", 88, "WaterKin") in [(e.feature, e.line, e.field) for e in errs]
 
 
-def test_ea_curve_is_supported_but_ba_curve_is_not(write):
+def test_ea_and_ba_curves_are_supported(write):
     write("h\nh\nh\n0 0\n0.1 1e6\n", "ea.txt")
     model = read(write(MINIMAL.replace("1.0e9  -1.0", "ea.txt  ea.txt")))
-    assert [(e.feature, e.field) for e in unsupported_features(model)] == [("nonlinear BA curve", "BA")]
+    assert unsupported_features(model) == []
 
 
 def test_unused_line_types_are_not_reported(write):

@@ -193,3 +193,71 @@ def test_bar_state_restores_bit_for_bit(tmp_path):
     again = [md.Step(system, [x, 0.0, 0.0], [0.0, 0.0, 0.0], t + k * 0.01, 0.01) for k in range(5)]
     assert np.array_equal(np.array(first), np.array(again))
     md.Close(system)
+
+
+# ---------------------------------------------------------------------------------- MoorDyn's BA curve
+BA_RATE, BA_FORCE = [0.0, 0.01, 0.05, 0.2], [0.0, 2.0e5, 5.0e5, 8.0e5]
+
+
+def test_damping_curve_is_mirrored_and_clamped():
+    from pymoorfem.physics.materials import MoorDynLinear, WithDampingCurve
+    m = WithDampingCurve(MoorDynLinear(2.0e7, 5.0), BA_RATE, BA_FORCE)
+    assert m.ba == 0.0
+    rates = np.array([-0.3, -0.03, 0.0, 0.005, 0.03, 0.1, 0.5])
+    force, slope = m.damping(rates)
+    expected = np.sign(rates) * np.interp(np.abs(rates), BA_RATE, BA_FORCE)
+    np.testing.assert_allclose(force, expected, rtol=1e-14)
+    np.testing.assert_allclose(slope, [0.0, 7.5e6, 2.0e7, 2.0e7, 7.5e6, 2.0e6, 0.0], rtol=1e-12)
+    # a table with negative rates is read as it is (clamped beyond its ends)
+    t = WithDampingCurve(MoorDynLinear(2.0e7), [-0.1, 0.0, 0.1], [-1.0e5, 0.0, 3.0e5])
+    np.testing.assert_allclose(t.damping([-1.0, -0.05, 0.05, 1.0])[0], [-1.0e5, -0.5e5, 1.5e5, 3.0e5])
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_cable_tangent_with_damping_curve(order):
+    from pymoorfem.physics.materials import MoorDynLinear, WithDampingCurve
+    rate = np.array(BA_RATE) * 20.0   # the random velocities of random_state give rates of order 1/s
+    cable = make_cable(WithDampingCurve(MoorDynLinear(2.0e6), rate, np.array(BA_FORCE) * 0.1), order)
+    _check_tangent(cable, *random_state(cable, seed=20 + order))
+
+
+def test_damping_curve_bar_against_moordyn(tmp_path):
+    """A single segment (EA = 2e7 N, BA = the curve) stretched at rates 0.02–0.16 1/s: the tension is
+    EA ε + N_d(ε̇), as MoorDyn's. MoorDyn 2.7.2 reads the file's first data row as a header (its table here
+    starts at 0.01 1/s, below which it holds 2e5 N) and returns |N_d| while the rope shortens (a sign slip
+    of its mirrored table); the rates here stay where both readings agree."""
+    moordyn = pytest.importorskip("moordyn")
+    import contextlib
+    import os
+    from pymoorfem import moordyn as pmd
+    (tmp_path / "ba.txt").write_text("Rate Force\n(1/s) (N)\n" + "\n".join(
+        f"{x} {y}" for x, y in zip(BA_RATE, BA_FORCE)))   # MoorDyn 2.7.2 refuses a final newline
+    path = str(_deck(tmp_path, "2.0e7", "ba.txt"))
+
+    def run(module):
+        system = module.Create(path)
+        module.Init(system, [2.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+        x, t, out = 2.0, 0.0, []
+        for k in range(100):
+            v = 0.02 + 0.14 * k / 99
+            f = module.Step(system, [x, 0.0, 0.0], [v, 0.0, 0.0], t, 0.01)
+            x, t = x + 0.01 * v, t + 0.01
+            out.append((x, v, -f[0]))
+        module.Close(system)
+        return np.array(out)
+
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            ref = run(moordyn)
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+    ours = run(pmd)
+    law = 2.0e7 * (ours[:, 0] - 1.0) + np.interp(ours[:, 1], BA_RATE, BA_FORCE)
+    np.testing.assert_allclose(ours[:, 2], law, rtol=1e-4)
+    rel = np.abs(ours[:, 2] / ref[:, 2] - 1.0)
+    # 2e-6 (the lines' inertia, MoorDyn's explicit steps), and one step of 5e-5 where the rate crosses the
+    # table's corner at 0.05 1/s (the segment's inner node settles on the new slope)
+    assert np.sum(rel > 3e-6) <= 2 and rel.max() < 1e-4
