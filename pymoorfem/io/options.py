@@ -226,7 +226,7 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("FrictionCoefficient", _F, 0.0, "-", "seabed friction coefficient", (), check=_at_least(0)),
     _spec("FricDamp", _F, 200.0, "-", "seabed friction damping", (), check=_at_least(0), f_aliases=("CV",)),
     _spec("StatDynFricScale", _F, 1.0, "-", "static/dynamic friction ratio", (), check=_at_least(0),
-          f_aliases=("MC",), support=_CHK, note=f"only 1 is modelled when there is friction; {_REFUSED}"),
+          f_aliases=("MC",), support=_CHK, note=f"any positive ratio is modelled when there is friction; 0 is refused"),
     _spec("dtOut", _F, 0.0, "s", "output period (0: every coupling step)", (), check=_at_least(0)),
     _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file", support=_CHK,
           note=f"a flat seabed only; {_REFUSED}"),

@@ -155,7 +155,8 @@ static ALWAYS_INLINE PointLoad point_loads(const Section *sec, const Water *wate
     r.f_phi.c[2] = r.f_phi.c[2] - dm * fn.force;
     double gzz = dm * (c.cK * fn.d_penetration - c.cC * fn.d_velocity);
     if (sec->friction_coefficient > 0.0 && fn.force != 0.0) {
-        PointLoad f = seabed_friction(k.v, fn, sec->friction_coefficient, sec->friction_damping, dm, c);
+        PointLoad f = seabed_friction(k.v, fn, sec->friction_coefficient, sec->friction_damping,
+                                          sec->friction_static_scale, dm, c);
         r.f_phi = axpy3(1.0, f.f_phi, r.f_phi);
         if (want_matrix)
             r.G_pp = madd3(1.0, f.G_pp, r.G_pp);

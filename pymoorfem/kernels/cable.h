@@ -59,6 +59,7 @@ typedef struct {
     double seabed_smoothing;      /* penetration over which contact is phased in [m] */
     double friction_coefficient;  /* seabed friction μ [-] */
     double friction_damping;      /* μ·FricDamp per unit length [N·s/m²] */
+    double friction_static_scale; /* StatDynFricScale: static over kinetic friction [-] (1: MoorDyn's default) */
     double body_force_x;          /* constant body force (weight and buoyancy) [N/m] */
     double body_force_y;
     double body_force_z;

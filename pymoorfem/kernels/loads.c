@@ -60,10 +60,30 @@ ALWAYS_INLINE SeabedNormal seabed_normal(double z, double vz, double z_bed, doub
 }
 
 /* MoorDyn's seabed friction (saturated damping) per unit reference length, horizontal:
- * f = −F v_h/|v_h| with F = min(a |v_h|, μ |f_z|), v_h = (u̇_x, u̇_y, 0), f_z the seabed normal force
- * [N/m]; ``a`` = μ·FricDamp / (MoorDyn's node length) [N·s/m²]. The kink where the damping meets the
- * saturation is rounded off (C¹) over ±FRICTION_BLEND of it. Returns f_φ and G_φφ. */
-ALWAYS_INLINE PointLoad seabed_friction(Vec3 vq, SeabedNormal fz, double mu, double a, double dm, Coefficients c)
+ * f = −F v_h/|v_h| with F = a |v_h| while a |v_h| ≤ s μ |f_z|, else F = μ |f_z| (MoorDyn's
+ * StatDynFricScale s: the static limit s μ |f_z| held by the damping, the kinetic one beyond; s = 1 is
+ * F = min(a |v_h|, μ |f_z|)), v_h = (u̇_x, u̇_y, 0), f_z the seabed normal force [N/m]; ``a`` =
+ * μ·FricDamp / (MoorDyn's node length) [N·s/m²]. The switch is rounded off (C¹) over ±FRICTION_BLEND
+ * (of μ |f_z|) about s (over ±s/2 when s is below 2 FRICTION_BLEND). Returns f_φ and G_φφ. */
+static void friction_profile(double ratio, double scale, double *h, double *dh)
+{
+    double w = scale < 2.0 * FRICTION_BLEND ? 0.5 * scale : FRICTION_BLEND;
+    if (ratio >= scale + w) {
+        *h = 1.0;
+        *dh = 0.0;
+    } else if (scale == 1.0) {  /* the quadratic blend of min(r, 1) */
+        double e = ratio - (1.0 - w);
+        *h = ratio - e * e / (4.0 * w);
+        *dh = 1.0 - e / (2.0 * w);
+    } else {  /* the cubic Hermite from (s − w, s − w, slope 1) to (s + w, 1, slope 0) */
+        double L = 2.0 * w, u = (ratio - (scale - w)) / L, y0 = scale - w;
+        *h = (2 * u * u * u - 3 * u * u + 1) * y0 + (u * u * u - 2 * u * u + u) * L + (-2 * u * u * u + 3 * u * u);
+        *dh = ((6 * u * u - 6 * u) * y0 + (3 * u * u - 4 * u + 1) * L + (-6 * u * u + 6 * u)) / L;
+    }
+}
+
+ALWAYS_INLINE PointLoad seabed_friction(Vec3 vq, SeabedNormal fz, double mu, double a, double scale, double dm,
+                                        Coefficients c)
 {
     PointLoad r = {ZERO3, ZERO9, ZERO9};
     double fmax = mu * fabs(fz.force);
@@ -72,18 +92,14 @@ ALWAYS_INLINE PointLoad seabed_friction(Vec3 vq, SeabedNormal fz, double mu, dou
     double sgn = fz.force > 0.0 ? 1.0 : -1.0;
     double sh = sqrt(vq.c[0] * vq.c[0] + vq.c[1] * vq.c[1]);
     double ratio = a * sh / fmax;
-    double lo = 1.0 - FRICTION_BLEND;
+    double lo = scale - (scale < 2.0 * FRICTION_BLEND ? 0.5 * scale : FRICTION_BLEND);
     if (ratio <= lo) {  /* linear damping: f = −a v_h, smooth through v_h = 0 */
         r.f_phi = vec3(dm * a * vq.c[0], dm * a * vq.c[1], 0.0);
         r.G_pp.m[0] = r.G_pp.m[4] = c.cC * dm * a;
         return r;
     }
-    double h = 1.0, dh = 0.0;
-    if (ratio < 1.0 + FRICTION_BLEND) {
-        double e = ratio - lo;
-        h = ratio - e * e / (4.0 * FRICTION_BLEND);
-        dh = 1.0 - e / (2.0 * FRICTION_BLEND);
-    }
+    double h, dh;
+    friction_profile(ratio, scale, &h, &dh);
     double F = fmax * h;
     double dF_ds = a * dh;              /* ∂F/∂|v_h| */
     double dF_dfmax = h - ratio * dh;   /* ∂F/∂F_max */

@@ -54,7 +54,7 @@ typedef struct {
 
 PointLoad inertia(Vec3 aq, Vec3 t, double jn, double m, double m_n, double m_t, double dm, Coefficients c);
 SeabedNormal seabed_normal(double z, double vz, double z_bed, double k, double c, double smoothing);
-PointLoad seabed_friction(Vec3 vq, SeabedNormal fz, double mu, double a, double dm, Coefficients c);
+PointLoad seabed_friction(Vec3 vq, SeabedNormal fz, double mu, double a, double scale, double dm, Coefficients c);
 bool water_moves(const Water *water);
 CurrentSample current_at(const Water *water, double z);
 PointLoad drag(Vec3 vq, CurrentSample current, Vec3 t, double stretch, double jn, double J, double c_n,

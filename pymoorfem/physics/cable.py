@@ -54,6 +54,9 @@ class Cable:
     friction_length : float or None
         The length [m] over which MoorDyn's seabed-friction damping μ·FricDamp (a force per node
         and m/s) is spread: MoorDyn's segment length L/N; by default the element length.
+    friction_static_scale : float
+        MoorDyn's StatDynFricScale [-]: the damping holds up to this multiple of the kinetic friction
+        μ|f_z|, beyond which the friction is the kinetic one (1: F = min(a|v|, μ|f_z|)).
     """
 
     basis: LineBasis
@@ -62,6 +65,7 @@ class Cable:
     body_force: np.ndarray | None = None
     drag_on_stretched_length: bool = True
     friction_length: float | None = None
+    friction_static_scale: float = 1.0
 
     def __post_init__(self):
         sec, env = self.section, self.environment
@@ -91,6 +95,10 @@ class Cable:
                 length = float(np.sum(self.basis.weight_r * self.basis.J_norm)) / self.basis.mesh.n_elements
             record["friction_coefficient"] = env.seabed_friction
             record["friction_damping"] = env.seabed_friction * env.seabed_friction_damping / length
+        if not (np.isfinite(self.friction_static_scale) and self.friction_static_scale > 0):
+            raise ParameterError("StatDynFricScale", self.friction_static_scale, "a positive ratio of static to "
+                                 "kinetic friction")
+        record["friction_static_scale"] = self.friction_static_scale
         object.__setattr__(self, "properties", record)
         object.__setattr__(self, "bandwidth", 3 * (self.basis.mesh.order + 1) - 1)
         object.__setattr__(self, "_stack", None)

@@ -355,7 +355,8 @@ def _lines(model: Model, environment: Environment, points: list[SystemPoint]) ->
         try:
             basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
             # MoorDyn's friction damping acts per node, i.e. per segment length L/N
-            cable = Cable(basis, section, environment, friction_length=L / ln.n_segments)
+            cable = Cable(basis, section, environment, friction_length=L / ln.n_segments,
+                          friction_static_scale=float(model.options["StatDynFricScale"]))
         except (ParameterError, ValueError, ArithmeticError) as exc:
             raise InputError(f"line {ln.id} (line type {ln.line_type.name}, line {ln.line_type.line}): {exc}",
                              model.path, ln.line) from exc

@@ -7,7 +7,7 @@ equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
 Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
 Fixed, Coupled, Free and Body points (on Coupled bodies); Coupled bodies; seabed contact with
-MoorDyn-C's friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
+MoorDyn-C's friction (FrictionCoefficient, FricDamp, StatDynFricScale); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
 on lines, points and bodies.
 
 Line-type properties are checked only for line types used by at least one line.
@@ -105,9 +105,9 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
             f"Currents = {opts['Currents']}; only 0 and the steady profile 1/3 are supported")
     if opts.is_set("SeafloorFile") and opts["SeafloorFile"]:
         add("3-D seafloor bathymetry", opts.line_of("SeafloorFile"), "SeafloorFile", opts["SeafloorFile"])
-    if opts["FrictionCoefficient"] > 0 and opts["StatDynFricScale"] != 1:
-        add("static/dynamic seabed friction (StatDynFricScale != 1)", opts.line_of("StatDynFricScale"),
-            "StatDynFricScale", f"StatDynFricScale = {opts['StatDynFricScale']:g}; only 1 is supported")
+    if opts["FrictionCoefficient"] > 0 and opts["StatDynFricScale"] <= 0:
+        add("static/dynamic seabed friction (StatDynFricScale = 0)", opts.line_of("StatDynFricScale"),
+            "StatDynFricScale", "StatDynFricScale = 0 gives no friction below the kinetic level; use a positive ratio")
     for name in ("MU_KT", "MU_KA"):
         if opts[name] > 0:
             add("MoorDyn-F seabed friction (MU_KT/MU_KA)", opts.line_of(name), name, f"{name} = {opts[name]:g}")

@@ -100,7 +100,7 @@ NOT_HONOURED = {"dtM": "0.001", "CFL": "0.3", "tScheme": "RK4", "dtIC": "2", "Cd
                 "OutSwitch": "0"}
 AGREEING = {"writeLog": "0", "ICgenDynamic": "0", "OutSwitch": "1", "WaveKin_rampT": "0", "Echo": "True"}
 CHECKED = {"WaveKin": "2", "Currents": "2", "WaterKin": "wk.dat", "SeafloorFile": "bathy.txt", "MU_KT": "0.5",
-           "MU_KA": "0.5", "StatDynFricScale": "0.5"}
+           "MU_KA": "0.5", "StatDynFricScale": "0"}
 
 
 def test_the_tables_above_cover_every_option():

@@ -17,7 +17,8 @@ MATERIALS = {
 }
 
 
-def make_cable(material, order, stretched=True, current=True, friction=0.0, friction_damping=200.0):
+def make_cable(material, order, stretched=True, current=True, friction=0.0, friction_damping=200.0,
+               friction_static_scale=1.0):
     mesh = Mesh1D.uniform(30.0, 5, order)
     curve = lambda r: np.stack([r, 0.2 * r, -20.0 + 0.3 * np.sin(r / 10.0)], axis=1)
     basis = LineBasis.build(mesh, curve)
@@ -28,7 +29,7 @@ def make_cable(material, order, stretched=True, current=True, friction=0.0, fric
            if current else CurrentProfile.still())
     env = Environment(depth=20.3, seabed_stiffness=3e6, seabed_damping=3e5, seabed_smoothing=0.05, current=cur,
                       seabed_friction=friction, seabed_friction_damping=friction_damping)
-    return Cable(basis, section, env, drag_on_stretched_length=stretched)
+    return Cable(basis, section, env, drag_on_stretched_length=stretched, friction_static_scale=friction_static_scale)
 
 
 def random_state(cable, seed):
@@ -73,11 +74,13 @@ def test_jacobian_matches_finite_difference(law, order, stretched):
 
 
 @pytest.mark.parametrize("order", [1, 2, 3])
-@pytest.mark.parametrize("friction_damping", [200.0, 2.0e5])
-def test_seabed_friction_tangent(order, friction_damping):
+@pytest.mark.parametrize("friction_damping, scale", [(200.0, 1.0), (2.0e5, 1.0), (2.0e5, 1.5), (2.0e5, 0.8),
+                                                     (2.0e5, 0.01)])
+def test_seabed_friction_tangent(order, friction_damping, scale):
     """MoorDyn's saturated-damping friction: with FricDamp 200 every contact point is in the linear
     (damping) regime, with 2e5 most are saturated at μ|f_z| and some sit in the blend."""
-    cable = make_cable(MATERIALS["moordyn"], order, friction=0.5, friction_damping=friction_damping)
+    cable = make_cable(MATERIALS["moordyn"], order, friction=0.5, friction_damping=friction_damping,
+                       friction_static_scale=scale)
     element = np.sum(cable.basis.weight_r * cable.basis.J_norm) / 5   # default: the element's length
     assert cable.properties["friction_coefficient"] == 0.5
     assert cable.properties["friction_damping"] == pytest.approx(0.5 * friction_damping / element)

@@ -35,6 +35,7 @@ ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
 50.0 WtrDpth
 0.5 FrictionCoefficient
 {fric_damp} FricDamp
+{scale} StatDynFricScale
 0 TmaxIC
 ---------------------- OUTPUTS --------------------------------------
 END
@@ -63,7 +64,7 @@ def _dragged_force(module, path):
 @pytest.mark.parametrize("fric_damp", [200.0, 2.0e5])
 def test_dragged_chain(fric_damp, tmp_path):
     path = tmp_path / "dragged.dat"
-    path.write_text(TEMPLATE.format(fric_damp=fric_damp))
+    path.write_text(TEMPLATE.format(fric_damp=fric_damp, scale=1.0))
     with stdout_to_stderr():
         ours = _dragged_force(pm, path)
         ref = _dragged_force(md, path)
@@ -76,4 +77,23 @@ def test_dragged_chain(fric_damp, tmp_path):
     else:
         assert -ours == pytest.approx(saturated, rel=0.02)
     # MoorDyn: the N - 1 interior nodes only
+    assert -ref == pytest.approx(-ours * (N - 1) / N, rel=0.02)
+
+
+@pytest.mark.parametrize("scale", [1.5, 0.8])
+def test_static_over_kinetic_friction(scale, tmp_path):
+    """StatDynFricScale s: the damping a|v| holds up to s·μ|f_z|, the kinetic μ|f_z| beyond. With
+    FricDamp = 10800 a node's damping force is 1.2 times its kinetic friction: s = 1.5 keeps the damping
+    (above the kinetic level, where s = 1 would saturate), s = 0.8 has slipped to the kinetic level."""
+    fric_damp = 10800.0
+    path = tmp_path / "dragged.dat"
+    path.write_text(TEMPLATE.format(fric_damp=fric_damp, scale=scale))
+    with stdout_to_stderr():
+        ours = _dragged_force(pm, path)
+        ref = _dragged_force(md, path)
+    w = (100.0 - 1025.0 * np.pi / 4 * 0.1 ** 2) * 9.80665
+    linear, saturated = MU * fric_damp * V * N, MU * w * L
+    assert 1.15 < linear / saturated < 1.25
+    expected = linear if scale > 1.2 else saturated
+    assert -ours == pytest.approx(expected, rel=0.02)
     assert -ref == pytest.approx(-ours * (N - 1) / N, rel=0.02)
