@@ -41,6 +41,7 @@ import numpy as np
 from .io import generator as Generator  # moordyn.Generator: MoorDyn's input-file generator
 from .io.files import read_limited
 from .system.build import with_option
+from .system.failure import break_line
 from .system.recording import OutputFiles
 from .system.system import System
 
@@ -51,7 +52,7 @@ from .facade.core import (  # the moordyn module's constants and error type
     POINT_TYPE_COUPLED, BODY_TYPE_FREE, POINT_TYPE_FREE, BODY_TYPE_FIXED, POINT_TYPE_FIXED, ROD_TYPE_COUPLED,
     ROD_TYPE_CPLDPIN, ROD_TYPE_FREE, ROD_TYPE_PINNED, ROD_TYPE_FIXED, ENDPOINT_A, ENDPOINT_BOTTOM,
     ENDPOINT_B, ENDPOINT_TOP, BODY_TYPE_COUPLED_PINNED, MoorDynError, _fail, _Instance, _instance, _vec,
-    _guard, _code, _non_implemented, _integer, _real, _describe, _edge, ArgumentTypeError)
+    _guard, _code, _non_implemented, _integer, _real, _describe, _edge, ArgumentTypeError, _Line, _Point)
 from .facade.objects import (  # Body.h, Point.h, Line.h
     GetBodyID, GetBodyType, GetBodyState, GetBodyPos, GetBodyAngle, GetBodyVel, GetBodyAngVel, GetBodyForce,
     GetBodyM, UseBodyVTK, GetRodID, GetRodType, GetRodForce, GetRodM, GetRodN,
@@ -202,7 +203,6 @@ ExternalWaveKinGetCoordinates = _non_implemented("ExternalWaveKinGetCoordinates"
 GetWaveKinCoordinates = _non_implemented("GetWaveKinCoordinates")
 ExternalWaveKinSet = _non_implemented("ExternalWaveKinSet")
 SetWaveKin = _non_implemented("SetWaveKin")
-BreakLine = _non_implemented("BreakLine")
 GetWavesKin = _non_implemented("GetWavesKin")
 GetDepthAt = _non_implemented("GetDepthAt")
 GetAverageDepth = _non_implemented("GetAverageDepth")
@@ -363,6 +363,23 @@ Load = LoadState
 
 
 # ---------------------------------------------------------------------- pymoorfem extensions
+def BreakLine(instance, point, line):
+    """MoorDyn_BreakLine: the end of ``line`` attached to ``point`` comes loose on a new massless Free point
+    (appended to the points) where it is (:mod:`pymoorfem.system.failure`); the outputs continue."""
+    inst = _instance(instance)
+    s = inst.check()
+    if not (isinstance(point, _Point) and point.inst is inst and isinstance(line, _Line) and line.inst is inst):
+        _fail("BreakLine: a point and a line of this system", ERRCODE_INVALID_VALUE)
+    if not s.initialized:
+        _fail("BreakLine: the system is not initialised (call Init first)", ERRCODE_INVALID_VALUE)
+    new = _guard(lambda: break_line(s, point.index, line.index), "BreakLine")
+    inst.system = new
+    inst.points.append(_Point(inst, len(new.points) - 1))
+    if inst.outputs is not None:
+        inst.outputs.follow(new)
+    return ERRCODE_SUCCESS
+
+
 def SetOption(instance, name, value):
     """Change a pymoorfem solver option before Init (extension, used by the FMU's parameters).
 

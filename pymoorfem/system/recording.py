@@ -234,6 +234,12 @@ class OutputFiles:
             self.close()
             raise
 
+    def follow(self, system) -> None:
+        """Write the channels of ``system`` from now on into the same files (a system rebuilt at run time,
+        e.g. after a line broke: same model outputs, same objects)."""
+        self.system = system
+        self.evaluator = ChannelEvaluator(system)
+
     def record(self, max_rows: int) -> None:
         """Keep the newest ``max_rows`` main-file rows in memory too (:attr:`recorder`), from now on."""
         self.recorder = OutputRecorder(self.evaluator.channels, dt_out=self.dt_out, max_rows=max_rows)

@@ -1,0 +1,84 @@
+"""MoorDyn_BreakLine (pymoorfem.system.failure): the end of a line comes loose on a new free point, side by
+side with MoorDyn on MoorDyn's own line_break scenario (its tests' Mooring/lines.txt: three chains to three
+coupled fairleads, the first fairlead moved at 10 m/s, line 1 broken at point 4 after 0.5 s)."""
+import contextlib
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import pymoorfem.moordyn as pmd
+
+moordyn = pytest.importorskip("moordyn")
+DECK = Path("/work/shared/moordyn-suite/snapshot/tests/Mooring/lines.txt")
+
+
+@contextlib.contextmanager
+def _quiet():
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+def _scenario(module, path):
+    s = module.Create(str(path))
+    x = [c for i in range(3) for c in module.GetPointPos(module.GetPoint(s, i + 4))]
+    dx = [0.0] * 9
+    module.Init(s, x, dx)
+    dx[0] = 10.0
+    t, dt = 0.0, 0.5
+    module.Step(s, x, dx, t, dt)
+    t, x[0] = t + dt, x[0] + dx[0] * dt
+    before = module.GetNumberPoints(s)
+    line = module.GetLine(s, 1)
+    loose = np.array(module.GetLineNodePos(line, module.GetLineN(line)))
+    module.BreakLine(s, module.GetPoint(s, 4), module.GetLine(s, 1))
+    after = module.GetNumberPoints(s)
+    out = []
+    for _ in range(3):
+        f = module.Step(s, x, dx, t, dt)
+        t, x[0] = t + dt, x[0] + dx[0] * dt
+        line = module.GetLine(s, 1)
+        out.append((np.array(f), np.array(module.GetLineNodePos(line, module.GetLineN(line))),
+                    np.array(module.GetPointPos(module.GetPoint(s, after)))))
+    module.Close(s)
+    return before, after, out, loose
+
+
+@pytest.mark.skipif(not DECK.exists(), reason="MoorDyn's test decks are not here")
+def test_broken_line_end_falls_as_in_moordyn(tmp_path):
+    shutil.copy(DECK, tmp_path / "lines.txt")
+    shutil.copy(DECK.with_name("lines.txt.ic"), tmp_path / "lines.txt.ic")
+    with _quiet():
+        ref = _scenario(moordyn, tmp_path / "lines.txt")
+    ours = _scenario(pmd, tmp_path / "lines.txt")
+    assert ours[:2] == ref[:2] == (6, 7)   # a new point, appended
+    assert np.linalg.norm(ours[3] - ref[3]) < 0.05   # where the line broke
+    for (f, end, new_point), (f_ref, end_ref, _) in zip(ours[2], ref[2]):
+        assert np.all(f[:3] == 0.0) and np.all(f_ref[:3] == 0.0)   # the first fairlead holds nothing
+        np.testing.assert_allclose(f[3:], f_ref[3:], rtol=0.02)    # the other two fairleads as before
+        np.testing.assert_allclose(new_point, end, atol=1e-9)      # the new point is the line's end
+        # the loose end swings and falls by metres; the lumped and the finite-element masses of the end
+        # (and MoorDyn's explicit against the implicit step) part it from MoorDyn's by a fifth of that
+        travel = np.linalg.norm(end_ref - ref[3])
+        assert travel > 1.0 and np.linalg.norm(end - end_ref) < 0.2 * travel, (end, end_ref, travel)
+
+
+def test_break_line_refuses_a_line_not_at_the_point(tmp_path):
+    shutil.copy(DECK, tmp_path / "lines.txt")
+    s = pmd.Create(str(tmp_path / "lines.txt"))
+    x = [c for i in range(3) for c in pmd.GetPointPos(pmd.GetPoint(s, i + 4))]
+    with pytest.raises(pmd.MoorDynError, match="not initialised"):
+        pmd.BreakLine(s, pmd.GetPoint(s, 4), pmd.GetLine(s, 1))
+    pmd.Init(s, x, [0.0] * 9)
+    with pytest.raises(pmd.MoorDynError, match="attached"):
+        pmd.BreakLine(s, pmd.GetPoint(s, 5), pmd.GetLine(s, 1))
+    assert pmd.GetNumberPoints(s) == 6
+    pmd.Close(s)
