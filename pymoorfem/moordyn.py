@@ -41,7 +41,7 @@ import numpy as np
 from .io import generator as Generator  # moordyn.Generator: MoorDyn's input-file generator
 from .io.files import read_limited
 from .system.build import with_option
-from .system.failure import break_line
+from .system.failure import apply_failures, break_line
 from .system.recording import OutputFiles
 from .system.system import System
 
@@ -176,6 +176,11 @@ def Step(instance, x, v, t, dt):
     _real(t, "t")
     dt = _real(dt, "dt")
     f = _guard(lambda: s.step(x, v, dt), "MoorDyn reported an error integrating")
+    if s.model.failures:   # the FAILURE rows due at the end of the step
+        new = _guard(lambda: apply_failures(s), "MoorDyn reported an error breaking a line")
+        if new is not s:
+            _replace_system(inst, new)
+            s, f = new, new.forces()
     if dt > 0:
         _guard(lambda: inst.outputs.write(s.time, dt), "MoorDyn reported an error writing outputs")
     return tuple(f.tolist())
@@ -372,12 +377,16 @@ def BreakLine(instance, point, line):
         _fail("BreakLine: a point and a line of this system", ERRCODE_INVALID_VALUE)
     if not s.initialized:
         _fail("BreakLine: the system is not initialised (call Init first)", ERRCODE_INVALID_VALUE)
-    new = _guard(lambda: break_line(s, point.index, line.index), "BreakLine")
+    _replace_system(inst, _guard(lambda: break_line(s, point.index, line.index), "BreakLine"))
+    return ERRCODE_SUCCESS
+
+
+def _replace_system(inst, new) -> None:
+    """Go on with ``new``, the instance's system rebuilt after a line broke (its points appended)."""
     inst.system = new
-    inst.points.append(_Point(inst, len(new.points) - 1))
+    inst.points.extend(_Point(inst, k) for k in range(len(inst.points), len(new.points)))
     if inst.outputs is not None:
         inst.outputs.follow(new)
-    return ERRCODE_SUCCESS
 
 
 def SetOption(instance, name, value):

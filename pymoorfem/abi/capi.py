@@ -100,11 +100,12 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     without a system.  ``AllOutput`` is a no-op (message once), ``SetDisableConsole`` is a no-op.
 11. Not supported by the model, hence ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL, unless the backend
     provides the function: rods, waves, seafloor, external wave kinematics,
-    BreakLine, pressure bending/internal pressure, ... (decided by the backend: a missing
+    pressure bending/internal pressure, ... (decided by the backend: a missing
     function or ``NotImplementedError``/``UnsupportedFeatureError``).  With the default backend
     ``pymoorfem.moordyn`` (checked by ``tests/abi/capi/test_ctypes_real.py``), -7 with an
     "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``,
-    ``BreakLine``, ``SetLinePressBend``, ``SetLinePressInt``, ``GetBodyM``; NULL: ``GetWaves``,
+    ``SetLinePressBend``, ``SetLinePressInt``, ``GetBodyM``; ``BreakLine`` is modelled
+    (:mod:`pymoorfem.system.failure`; MoorDyn's ``line_break`` test passes); NULL: ``GetWaves``,
     ``GetSeafloor``, ``GetRod`` (no rods: count 0), hence -6 from every ``Waves.h``,
     ``Seafloor.h`` and ``Rod.h`` getter (NULL handle).  ``externalWaveKinInit()`` returns 0.
     Constant answers: ``IsLinePressBend`` false, ``GetLineNodeCurv`` 0, ``GetNumberRods`` 0.  A

@@ -1,9 +1,15 @@
-"""Line failure at run time: MoorDyn_BreakLine.
+"""Line failure at run time: MoorDyn_BreakLine and the FAILURE section.
 
-Breaking line L at point P detaches the end of L that P holds and gives it a new Free point of its own,
-with no mass, volume or drag, where the end is: from then on that end carries no force, and P no longer
-feels L. As in MoorDyn, the new point is appended to the points (its id is the number of points), so the
-handles of the other objects keep their meaning.
+Breaking lines L… at point P detaches the ends of L… that P holds and gives them one new Free point, with
+no mass, volume or drag, where P is: from then on P no longer feels them, and a single broken line's end
+carries no force (several lines stay joined to each other, as MoorDyn-F does). As in MoorDyn, the new
+point is appended to the points (its id is the number of points), so the handles of the other objects
+keep their meaning.
+
+A FAILURE row (point, lines, FailTime [s], FailTen [N]) breaks its lines at the end of the first coupling
+step at which t ≥ FailTime (when FailTime > 0) or the force of one of its lines on the point reaches
+FailTen (when FailTen > 0), whichever comes first (:func:`due_failures`); MoorDyn-F checks at every
+internal step dtM, pymoorfem once per coupling step.
 
 The system is rebuilt from its model with the new attachment (:func:`break_line` returns the new
 :class:`~pymoorfem.system.system.System`), and the dynamic state carries over: the time, the coupled
@@ -21,30 +27,38 @@ from ..errors import ParameterError
 from ..io.model import Attachment, AttachmentKind, PointKind
 from ..solvers.generalised_alpha import State
 
-__all__ = ["break_line"]
+__all__ = ["break_line", "break_lines", "due_failures", "apply_failures"]
 
 log = logging.getLogger(__name__)
 
 
-def _broken_model(model, point_index: int, line_index: int, end_position):
-    """The model with line ``line_index``'s end at point ``point_index`` on a new massless Free point."""
+def _held_ends(model, point_index: int, line_index: int) -> list[str]:
     point, line = model.points[point_index], model.lines[line_index]
     held = [end for end in ("end_a", "end_b")
             if getattr(line, end).kind is AttachmentKind.POINT and getattr(line, end).id == point.id]
     if not held:
         raise ParameterError("BreakLine", (point.id, line.id), f"a line attached to point {point.id}; line "
                              f"{line.id} is attached to {line.end_a} and {line.end_b}")
-    end = held[0]
+    return held
+
+
+def _broken_model(model, point_index: int, line_indices, position):
+    """The model with the ends of lines ``line_indices`` at point ``point_index`` on a new massless Free
+    point at ``position``; also the end ("end_a" or "end_b") of each line that moved."""
+    point = model.points[point_index]
     new_id = len(model.points) + 1
     new_point = dataclasses.replace(point, id=new_id, kind=PointKind.FREE, body_id=None, turbine_id=None,
-                                    position=tuple(float(c) for c in end_position), mass=0.0, volume=0.0,
+                                    position=tuple(float(c) for c in position), mass=0.0, volume=0.0,
                                     force=(0.0, 0.0, 0.0), cda=0.0, ca=0.0, attachment_text="Free")
-    new_line = dataclasses.replace(line, **{end: Attachment(AttachmentKind.POINT, new_id, None, f"{new_id}")})
-    lines = tuple(new_line if i == line_index else ln for i, ln in enumerate(model.lines))
-    return dataclasses.replace(model, points=tuple(model.points) + (new_point,), lines=lines), end
+    lines, ends = list(model.lines), {}
+    for i in line_indices:
+        ends[i] = _held_ends(model, point_index, i)[0]
+        lines[i] = dataclasses.replace(lines[i], **{ends[i]: Attachment(AttachmentKind.POINT, new_id, None,
+                                                                        f"{new_id}")})
+    return dataclasses.replace(model, points=tuple(model.points) + (new_point,), lines=tuple(lines)), ends
 
 
-def _carry_state(old, new, line_index: int, end: str) -> State:
+def _carry_state(old, new, ends) -> State:
     """The state of ``old`` in the unknowns of ``new``."""
     s = old.state
     arrays = [np.zeros(new.n_unknowns) for _ in range(3)]
@@ -56,6 +70,7 @@ def _carry_state(old, new, line_index: int, end: str) -> State:
         src, dst = old.dofmap.point_slice(int(pi)), new.dofmap.point_slice(int(pi))
         for a, b in zip(arrays, (s.q, s.v, s.a)):
             a[dst] = b[src]
+    line_index, end = next(iter(ends.items()))
     block = new.dofmap.line_slice(line_index)
     node = slice(block.start, block.start + 3) if end == "end_a" else slice(block.stop - 3, block.stop)
     dst = new.dofmap.point_slice(len(new.points) - 1)
@@ -66,19 +81,24 @@ def _carry_state(old, new, line_index: int, end: str) -> State:
 
 
 def break_line(system, point_index: int, line_index: int):
-    """The system after line ``line_index`` (0-based) breaks at point ``point_index`` (0-based), carrying
-    the state of ``system``. Raises ParameterError when the line is not attached to that point."""
+    """MoorDyn_BreakLine: the system after line ``line_index`` (0-based) breaks at point ``point_index``
+    (0-based), carrying the state of ``system``. ParameterError when the line is not attached there."""
+    return break_lines(system, point_index, (line_index,))
+
+
+def break_lines(system, point_index: int, line_indices):
+    """The system after lines ``line_indices`` break at point ``point_index`` (0-based indices), their
+    ends joined on one new free point, the state of ``system`` carried over."""
     from .system import System   # the system module imports this one's callers
     if not system.initialized:
         raise ParameterError("BreakLine", "not initialised", "Init to be called before a line breaks")
-    sl = system.dofmap.line_slice(line_index)
-    point_id = system.model.points[point_index].id
-    end_id = system.model.lines[line_index].end_a
-    at_a = end_id.kind is AttachmentKind.POINT and end_id.id == point_id
-    position = system.state.q[sl.start:sl.start + 3] if at_a else system.state.q[sl.stop - 3:sl.stop]
-    model, end = _broken_model(system.model, point_index, line_index, position)
+    line_indices = tuple(dict.fromkeys(int(i) for i in line_indices))
+    first = line_indices[0]
+    sl = system.dofmap.line_slice(first)
+    end = _held_ends(system.model, point_index, first)[0]
+    position = system.state.q[sl.start:sl.start + 3] if end == "end_a" else system.state.q[sl.stop - 3:sl.stop]
+    model, ends = _broken_model(system.model, point_index, line_indices, position)
     new = System.from_model(model)
-    new.rho_inf = system.rho_inf
     new.integrator = system.integrator
     new.internal_dt = system.internal_dt
     new.time_scheme = system.time_scheme
@@ -87,13 +107,45 @@ def break_line(system, point_index: int, line_index: int):
         system._x_start, system._xd, system._acc, system._xd_prev))
     new.line_properties.restore(system.line_properties.values())
     new._lines_changed(refresh=False)
-    new.state = _carry_state(system, new, line_index, end)
+    new.state = _carry_state(system, new, ends)
     new.initialized = True
+    new.failed = set(getattr(system, "failed", ()))
     new._update_objects(new.time)
     new._hold(new.state, new.time)
     new.problem.use_internal(new.state)
     new.problem.forget()
     new._refresh_forces()
-    log.info("line %d broke at point %d; its end is the new free point %d", model.lines[line_index].id, point_id,
+    log.info("at t = %g s, line(s) %s broke at point %d; their end is the new free point %d", new.time,
+             ", ".join(str(model.lines[i].id) for i in line_indices), model.points[point_index].id,
              len(model.points))
     return new
+
+
+def due_failures(system) -> list:
+    """The FAILURE rows of ``system``'s model that have not happened and are due now (see the module)."""
+    done = getattr(system, "failed", set())
+    ids = {p.id: k for k, p in enumerate(system.model.points)}
+    due = []
+    for f in system.model.failures:
+        if f.id in done:
+            continue
+        timed = f.fail_time > 0 and system.time >= f.fail_time - 1e-9
+        point = ids[f.attachment.id]
+        loaded = False
+        if f.fail_tension > 0:
+            for lid in f.line_ids:
+                i = lid - 1
+                for side, end in enumerate((system.model.lines[i].end_a, system.model.lines[i].end_b)):
+                    if end.kind is AttachmentKind.POINT and end.id == f.attachment.id:
+                        loaded |= float(np.linalg.norm(system.line_end_forces(i)[side])) >= f.fail_tension
+        if timed or loaded:
+            due.append((f, point))
+    return due
+
+
+def apply_failures(system):
+    """``system`` with every due FAILURE row carried out (the same object when none is due)."""
+    for failure, point in due_failures(system):
+        system = break_lines(system, point, [lid - 1 for lid in failure.line_ids])
+        system.failed = set(getattr(system, "failed", ())) | {failure.id}
+    return system

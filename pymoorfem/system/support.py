@@ -91,7 +91,9 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
             add("free point with no line attached", point.line, "Attachment",
                 f"point {point.id} is Free but no line holds it (it would fall or float away)")
     for failure in model.failures:
-        add("line failure", failure.line, "FAILURE", f"failure {failure.id} at {failure.attachment.text}")
+        if failure.attachment.kind is not AttachmentKind.POINT:
+            add("line failure at a rod end", failure.line, "FAILURE", f"failure {failure.id} at "
+                f"{failure.attachment.text}")
     for extra in model.extra_sections:
         add(f"{extra.name} section (MoorDyn-F)", extra.line, extra.name, f"{len(extra.rows)} rows")
 

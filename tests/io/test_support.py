@@ -24,8 +24,8 @@ EXPECTED = {
         ("line attached to a rod end", 26, "AttachB"),
         ("line attached to a rod end", 27, "AttachB"),
         ("line attached to a rod end", 28, "AttachA"),
-        ("line failure", 32, "FAILURE"), ("line failure", 33, "FAILURE"),
-        ("line failure", 34, "FAILURE"), ("line failure", 35, "FAILURE"),
+        ("line failure at a rod end", 32, "FAILURE"), ("line failure at a rod end", 34, "FAILURE"),
+        ("line failure at a rod end", 35, "FAILURE"),
     ],
     "md_VIV/moordyn.dat": [
         ("bending stiffness", 8, "EI"), ("VIV", 8, "Cl"),
@@ -109,7 +109,7 @@ def test_describe_lists_counts_and_unsupported_features():
     text = describe(model)
     assert "lines: 4" in text and "points: 4 (1 coupled, 2 fixed, 1 free)" in text
     assert "rod types: 1, rods: 1" in text and "failures: 4" in text
-    assert "supported: no, 8 unsupported feature(s)" in text
+    assert "supported: no, 7 unsupported feature(s)" in text
     assert f"{model.path}:14" in text and f"{model.path}:35" in text
     assert "dtM = 0.001  (line 39)" in text
 

@@ -435,7 +435,6 @@ def scenario_real(L, path):
         "ExternalWaveKinGetN": L.MoorDyn_ExternalWaveKinGetN(s, C.byref(u)),
         "ExternalWaveKinGetCoordinates": L.MoorDyn_ExternalWaveKinGetCoordinates(s, p3),
         "ExternalWaveKinSet": L.MoorDyn_ExternalWaveKinSet(s, p3, p3, 0.0),
-        "BreakLine": L.MoorDyn_BreakLine(s, point2, line),
         "SaveVTK": L.MoorDyn_SaveVTK(s, b"x.vtm"),
         "SetLinePressBend": L.MoorDyn_SetLinePressBend(line, 1),
         "SetLinePressInt": L.MoorDyn_SetLinePressInt(line, darr(101)),
@@ -496,6 +495,16 @@ def scenario_real(L, path):
     t3 = dbl(1.0)
     r["step_nan"] = (L.MoorDyn_Step(s3, darr(n, [math.nan] + x[1:]), darr(n), f, C.byref(t3), C.byref(h)),
                      t3.value)
+    # --- a line breaks at its second point: the loose end on a new point, the point then holds nothing
+    u3, n_before, n_after = C.c_uint(0), None, None
+    L.MoorDyn_GetNumberPoints(s3, C.byref(u3))
+    n_before = u3.value
+    rc_break = L.MoorDyn_BreakLine(s3, L.MoorDyn_GetPoint(s3, 2), L.MoorDyn_GetLine(s3, 1))
+    L.MoorDyn_GetNumberPoints(s3, C.byref(u3))
+    n_after = u3.value
+    t3.value = 0.0
+    rc_step = L.MoorDyn_Step(s3, darr(n, x), darr(n), f, C.byref(t3), C.byref(h))
+    r["break_line"] = (rc_break, n_before, n_after, rc_step, list(f)[:3])
     r["close3"] = L.MoorDyn_Close(s3)
     # --- the legacy singleton on the real backend
     r["v1_init"] = L.MoorDynInit(darr(n, x), darr(n), path.encode())

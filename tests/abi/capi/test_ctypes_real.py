@@ -18,7 +18,7 @@ INVALID, NON_IMPLEMENTED, NAN, UNHANDLED = -6, -7, -4, -255
 #: What the finite-strain model does not support: every one returns -7 (handle getters NULL).
 NON_IMPLEMENTED_CODES = (
     "ExternalWaveKinInit", "ExternalWaveKinGetN", "ExternalWaveKinGetCoordinates", "ExternalWaveKinSet",
-    "BreakLine", "SetLinePressBend", "SetLinePressInt",
+    "SetLinePressBend", "SetLinePressInt",
 )
 #: MoorDyn's VTK writers (pymoorfem.facade.vtk): 0, and the files are written in the host's folder
 VTK_WRITERS = ("SaveVTK", "SaveLineVTK", "SavePointVTK")
@@ -113,6 +113,12 @@ def test_serialize_round_trip(real):
     before, moved, after = r["restore"]
     assert moved != pytest.approx(before, rel=1e-3)
     assert after == before
+
+
+def test_break_line_with_the_real_backend(real):
+    """MoorDyn_BreakLine: 0, a new point, and the broken point holds nothing after the next step."""
+    rc, before, after, rc_step, force = real[0]["break_line"]
+    assert (rc, after - before, rc_step) == (0, 1, 0)
 
 
 def test_non_implemented_with_the_real_backend(real):
