@@ -82,3 +82,63 @@ def test_break_line_refuses_a_line_not_at_the_point(tmp_path):
         pmd.BreakLine(s, pmd.GetPoint(s, 5), pmd.GetLine(s, 1))
     assert pmd.GetNumberPoints(s) == 6
     pmd.Close(s)
+
+
+def _with_failure(tmp_path, row):
+    text = DECK.read_text()
+    head, tail = text.split("---------------------- OPTIONS", 1)
+    failure = ("---------------------- FAILURE ----------------------\n"
+               "FailureID  Point  Line(s)  FailTime  FailTen\n()  ()  (,)  (s or 0)  (N or 0)\n" + row + "\n")
+    path = tmp_path / "failing.txt"
+    path.write_text(head + failure + "---------------------- OPTIONS" + tail)
+    shutil.copy(DECK.with_name("lines.txt.ic"), tmp_path / "failing.txt.ic")
+    return path
+
+
+def _surge(path, n=6, dt=0.25, breaks=()):
+    """Fairlead 4 surged at 2 m/s; the forces on it after each step (and BreakLine after the steps in
+    ``breaks``)."""
+    s = pmd.Create(str(path))
+    x = [c for i in range(3) for c in pmd.GetPointPos(pmd.GetPoint(s, i + 4))]
+    dx = [0.0] * 9
+    pmd.Init(s, x, dx)
+    dx[0], t, out = 2.0, 0.0, []
+    for k in range(n):
+        f = pmd.Step(s, x, dx, t, dt)
+        t, x[0] = t + dt, x[0] + dx[0] * dt
+        if k in breaks:
+            pmd.BreakLine(s, pmd.GetPoint(s, 4), pmd.GetLine(s, 1))
+            f = tuple(-np.asarray(pmd.GetPointForce(pmd.GetPoint(s, 4))))
+        out.append(np.array(f[:3]))
+    n_points = pmd.GetNumberPoints(s)
+    pmd.Close(s)
+    return np.array(out), n_points
+
+
+@pytest.mark.skipif(not DECK.exists(), reason="MoorDyn's test decks are not here")
+def test_failure_at_a_time_is_a_break_at_that_step(tmp_path):
+    """FAILURE (point 4, line 1, FailTime 1 s): the same as BreakLine after the step that reaches 1 s."""
+    timed, n_timed = _surge(_with_failure(tmp_path, "1  4  1  1.0  0"))
+    shutil.copy(DECK, tmp_path / "plain.txt")
+    shutil.copy(DECK.with_name("lines.txt.ic"), tmp_path / "plain.txt.ic")
+    manual, n_manual = _surge(tmp_path / "plain.txt", breaks=(3,))
+    assert n_timed == n_manual == 7
+    assert np.all(timed[3:] == 0.0) and np.all(np.abs(timed[:3, 0]) > 1e4)   # from the step ending at 1 s
+    np.testing.assert_allclose(timed, manual, rtol=1e-12, atol=1e-6)
+
+
+@pytest.mark.skipif(not DECK.exists(), reason="MoorDyn's test decks are not here")
+def test_failure_at_a_tension(tmp_path):
+    """FailTen between the static tension and the surge's peak: the line breaks at the end of the first
+    step at which its force on the point reaches FailTen, and never before."""
+    shutil.copy(DECK, tmp_path / "plain.txt")
+    shutil.copy(DECK.with_name("lines.txt.ic"), tmp_path / "plain.txt.ic")
+    intact, _ = _surge(tmp_path / "plain.txt")
+    tension = np.linalg.norm(intact, axis=1)
+    limit = 0.5 * (tension[0] + tension.max())
+    first = int(np.argmax(tension >= limit))
+    assert 0 < first < len(tension) - 1
+    failing, n_points = _surge(_with_failure(tmp_path, f"1  4  1  0  {limit:.6e}"))
+    assert n_points == 7
+    np.testing.assert_allclose(failing[:first], intact[:first], rtol=1e-12)
+    assert np.all(failing[first:] == 0.0)
