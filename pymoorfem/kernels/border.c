@@ -1,4 +1,4 @@
-/* The border of free objects: their terms, the Schur complement and the solve (see border.h). */
+/* The border of rigid objects: their terms, the Schur complement and the solve (see border.h). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -7,61 +7,196 @@
 #include "border.h"
 #include "dense.h"
 
-/* the drag −½ρCdA|u|u of object p against the current, u = U(z) − v, and its c_C-block */
-static void object_drag(const Border *border, const Water *water, bool has_current, Workspace *work, int64_t p,
-                        double cC, bool want)
+#define T_COLUMNS 12
+
+/* the poses of every object at the end-of-step level (q only) or the α level (q, v, a); parents first */
+static void poses_at(const Rigid *rg, const double *q, const double *v, const double *a, int level, Pose *poses)
 {
-    int64_t u = border->object_dof[p];
-    double cd = border->drag[p];
-    Vec3 U = ZERO3;
-    if (has_current)
-        U = current_at(water, work->qa[u + 2]).U;
-    double ur[3] = {U.c[0] - work->va[u], U.c[1] - work->va[u + 1], U.c[2] - work->va[u + 2]};
-    double un = sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
-    for (int c = 0; c < 3; c++)
-        work->R[u + c] -= cd * un * ur[c];
-    if (!want)
-        return;
-    double *jac = work->object_jac + 9 * p;
-    for (int c = 0; c < 3; c++)
-        for (int d = 0; d < 3; d++) {
-            double dd = c == d ? un : 0.0;
-            if (un > 0.0)
-                dd += ur[c] * ur[d] / un;
-            jac[3 * c + d] += cC * cd * dd;
-        }
+    for (int64_t p = 0; p < rg->n_objects; p++)
+        poses[p] = rigid_pose(rg, p, q, v, a, level, poses);
 }
 
-/* Move the residual of slaved line ends onto their objects, then add each object's inertia M a, constant
- * load −f₀ and drag; with ``want`` the objects' 3×3 Newton blocks c_M M I + c_C ∂(drag)/∂v go to
- * work->object_jac. */
-void object_terms(const Border *border, const Water *water, Workspace *work, double cC, double cM, bool want)
+static int64_t rotation_column(const Rigid *rg, int64_t p, int64_t nl)
 {
-    double *R = work->R;
-    for (int64_t k = 0; k < border->n_slaved; k++) {
-        int64_t s = border->slaved_dof[k], u = border->object_dof[border->slaved_object[k]];
+    return rg->dof[p] - nl + ((rg->flags[p] & RIGID_OWN_TRANSLATION) ? 3 : 0);
+}
+
+/* the columns of T for a point at world arm ``arm`` from object p's reference point: I on its own
+ * translation, −[arm]× J_l(θ) on its own rotation, and the parent's columns for a pinned child */
+static void append_columns(const Rigid *rg, int64_t p, Vec3 arm, const Pose *poses, int64_t nl, double *T,
+                           int64_t *cols, int64_t *n)
+{
+    int64_t flags = rg->flags[p];
+    if (flags & RIGID_OWN_TRANSLATION)
         for (int c = 0; c < 3; c++) {
-            R[u + c] += R[s + c];
+            for (int r = 0; r < 3; r++)
+                T[T_COLUMNS * r + *n] = r == c ? 1.0 : 0.0;
+            cols[(*n)++] = rg->dof[p] - nl + c;
+        }
+    if (flags & RIGID_OWN_ROTATION) {
+        Mat3 J = so3_left_jacobian(poses[p].theta);
+        int64_t u = rotation_column(rg, p, nl);
+        for (int c = 0; c < 3; c++) {
+            /* −[arm]× J e_c = J e_c × arm */
+            Vec3 Jc = vec3(J.m[c], J.m[3 + c], J.m[6 + c]);
+            Vec3 col = vec3(Jc.c[1] * arm.c[2] - Jc.c[2] * arm.c[1], Jc.c[2] * arm.c[0] - Jc.c[0] * arm.c[2],
+                            Jc.c[0] * arm.c[1] - Jc.c[1] * arm.c[0]);
+            for (int r = 0; r < 3; r++)
+                T[T_COLUMNS * r + *n] = col.c[r];
+            cols[(*n)++] = u + c;
+        }
+    }
+    int64_t parent = rg->parent[p];
+    if (!(flags & RIGID_OWN_TRANSLATION) && parent >= 0) {
+        const Pose *P = poses + p, *Q = poses + parent;
+        Vec3 world = vec3(P->r.c[0] + arm.c[0] - Q->r.c[0], P->r.c[1] + arm.c[1] - Q->r.c[1],
+                          P->r.c[2] + arm.c[2] - Q->r.c[2]);
+        append_columns(rg, parent, world, poses, nl, T, cols, n);
+    }
+}
+
+/* slaved end k: its rigid map at the end-of-step poses (position into x) and, when T is not NULL, its
+ * linearisation T (3 × T_COLUMNS) over the border columns cols (n of them) */
+static void slaved_map(const Border *border, int64_t k, const Pose *poses, int64_t nl, Vec3 *x, double *T,
+                       int64_t *cols, int64_t *n)
+{
+    const Rigid *rg = border->rigid;
+    int64_t p = border->slaved_object[k];
+    const double *s = border->slaved_offset + 3 * k;
+    Vec3 arm = matvec3(poses[p].R, vec3(s[0], s[1], s[2]));
+    *x = vec3(poses[p].r.c[0] + arm.c[0], poses[p].r.c[1] + arm.c[1], poses[p].r.c[2] + arm.c[2]);
+    if (T == NULL)
+        return;
+    *n = 0;
+    append_columns(rg, p, arm, poses, nl, T, cols, n);
+}
+
+void slave_ends(const Border *border, double *q, double *v, double *a, double cv, double ca)
+{
+    const Rigid *rg = border->rigid;
+    if (border->n_slaved == 0)
+        return;
+    Pose poses[rg->n_objects];
+    poses_at(rg, q, NULL, NULL, 0, poses);
+    for (int64_t k = 0; k < border->n_slaved; k++) {
+        Vec3 x;
+        slaved_map(border, k, poses, 0, &x, NULL, NULL, NULL);
+        int64_t s = border->slaved_dof[k];
+        for (int c = 0; c < 3; c++) {
+            double d = x.c[c] - q[s + c];
+            q[s + c] = x.c[c];
+            if (v != NULL)
+                v[s + c] += cv * d;
+            if (a != NULL)
+                a[s + c] += ca * d;
+        }
+    }
+}
+
+/* G += Σ Tᵀ R_b over the slaved ends of the objects with root ``root`` (every end when root < 0) */
+static void add_slaved_forces(const Border *border, const Pose *poses, const int64_t *roots, int64_t root,
+                              const double *Rb, int64_t nl, double *G, Workspace *store)
+{
+    double T[3 * T_COLUMNS];
+    int64_t cols[T_COLUMNS], n;
+    for (int64_t k = 0; k < border->n_slaved; k++) {
+        if (root >= 0 && roots[border->slaved_object[k]] != root)
+            continue;
+        Vec3 x;
+        slaved_map(border, k, poses, nl, &x, T, cols, &n);
+        for (int64_t j = 0; j < n; j++)
+            G[cols[j]] += T[j] * Rb[3 * k] + T[T_COLUMNS + j] * Rb[3 * k + 1] + T[2 * T_COLUMNS + j] * Rb[3 * k + 2];
+        if (store != NULL) {
+            memcpy(store->T + 3 * T_COLUMNS * k, T, sizeof T);
+            memcpy(store->T_cols + T_COLUMNS * k, cols, sizeof cols);
+            store->T_n[k] = n;
+        }
+    }
+}
+
+/* the objects' terms of the group with root ``root`` into G (zeroed on the group's rows first) */
+static void group_terms(const Border *border, const Water *water, const Workspace *w, const int64_t *roots,
+                        int64_t root, const double *Rb, double *G)
+{
+    const Rigid *rg = border->rigid;
+    int64_t nl = w->n_line_dof, np = rg->n_objects;
+    Pose end[np], alpha[np];
+    memset(G, 0, sizeof(double) * border->n_border);
+    for (int64_t p = 0; p < np; p++)
+        if (roots[p] == root) {
+            end[p] = rigid_pose(rg, p, w->qe, NULL, NULL, 0, end);
+            alpha[p] = rigid_pose(rg, p, w->qa, w->va, w->aa, 1, alpha);
+        }
+    add_slaved_forces(border, end, roots, root, Rb, nl, G, NULL);
+    for (int64_t p = 0; p < np; p++)
+        if (roots[p] == root)
+            rigid_object_terms(rg, water, p, alpha + p, alpha, nl, G, false);
+}
+
+/* the objects' own Newton block by central differences of their terms in c_K, c_C, c_M, group by group */
+static void own_jacobian(const Border *border, const Water *water, Workspace *w, const int64_t *roots,
+                         const double *Rb, double cK, double cC, double cM)
+{
+    const Rigid *rg = border->rigid;
+    int64_t nb = border->n_border, nl = w->n_line_dof;
+    double *plus = w->scratch + 3 * border->n_slaved, *minus = plus + nb;
+    memset(w->object_jac, 0, sizeof(double) * nb * nb);
+    for (int64_t p = 0; p < rg->n_objects; p++) {
+        int64_t size = ((rg->flags[p] & RIGID_OWN_TRANSLATION) ? 3 : 0) + ((rg->flags[p] & RIGID_OWN_ROTATION) ? 3 : 0);
+        for (int64_t c = 0; c < size; c++) {
+            int64_t col = rg->dof[p] - nl + c, u = rg->dof[p] + c;
+            bool rotation = (rg->flags[p] & RIGID_OWN_ROTATION) && (c >= 3 || !(rg->flags[p] & RIGID_OWN_TRANSLATION));
+            double eps = rotation ? 1e-7 : 1e-7 * fmax(1.0, fabs(w->qe[u]));
+            double saved[4] = {w->qe[u], w->qa[u], w->va[u], w->aa[u]};
+            for (int side = 0; side < 2; side++) {
+                double e = side == 0 ? eps : -eps;
+                w->qe[u] = saved[0] + e;
+                w->qa[u] = saved[1] + cK * e;
+                w->va[u] = saved[2] + cC * e;
+                w->aa[u] = saved[3] + cM * e;
+                group_terms(border, water, w, roots, roots[p], Rb, side == 0 ? plus : minus);
+            }
+            w->qe[u] = saved[0];
+            w->qa[u] = saved[1];
+            w->va[u] = saved[2];
+            w->aa[u] = saved[3];
+            for (int64_t r = 0; r < nb; r++)
+                w->object_jac[r * nb + col] = (plus[r] - minus[r]) / (2.0 * eps);
+        }
+    }
+}
+
+/* Move the residual of slaved line ends onto their objects (Tᵀ R_b), then add the objects' own terms
+ * (rigid.h); with ``want`` the objects' own Newton block goes to work->object_jac and the rigid maps'
+ * linearisations to work->T. */
+void object_terms(const Border *border, const Water *water, Workspace *work, double cK, double cC, double cM,
+                  bool want)
+{
+    const Rigid *rg = border->rigid;
+    int64_t nl = work->n_line_dof, np = rg->n_objects;
+    double *R = work->R, *Rb = work->scratch, *G = work->R + nl;
+    for (int64_t k = 0; k < border->n_slaved; k++) {
+        int64_t s = border->slaved_dof[k];
+        for (int c = 0; c < 3; c++) {
+            Rb[3 * k + c] = R[s + c];
             R[s + c] = 0.0;
         }
     }
-    bool has_current = water_moves(water);
-    for (int64_t p = 0; p < border->n_objects; p++) {
-        int64_t u = border->object_dof[p];
-        double M = border->mass[p];
-        for (int c = 0; c < 3; c++)
-            R[u + c] += M * work->aa[u + c] - border->load[3 * p + c];
-        if (want)
-            for (int c = 0; c < 9; c++)
-                work->object_jac[9 * p + c] = c % 4 == 0 ? cM * M : 0.0;
-        if (border->drag[p] > 0.0)
-            object_drag(border, water, has_current, work, p, cC, want);
-    }
+    int64_t roots[np];
+    for (int64_t p = 0; p < np; p++)
+        roots[p] = rg->parent[p] >= 0 && !(rg->flags[p] & RIGID_OWN_TRANSLATION) ? roots[rg->parent[p]] : p;
+    Pose end[np], alpha[np];
+    poses_at(rg, work->qe, NULL, NULL, 0, end);
+    poses_at(rg, work->qa, work->va, work->aa, 1, alpha);
+    add_slaved_forces(border, end, roots, -1, Rb, nl, G, work);
+    for (int64_t p = 0; p < np; p++)
+        rigid_object_terms(rg, water, p, alpha + p, alpha, nl, G, true);
+    if (want)
+        own_jacobian(border, water, work, roots, Rb, cK, cC, cM);
 }
 
-/* the line unknown and the border row of the j-th slaved line-end unknown */
+/* the line unknown of the j-th slaved line-end unknown */
 static int64_t slaved_unknown(const Border *border, int64_t j) { return border->slaved_dof[j / 3] + j % 3; }
-static int64_t border_row(const Border *border, int64_t j) { return 3 * border->slaved_object[j / 3] + j % 3; }
 
 /* Z[j] = −W⁻¹ K[:, b_j] for every slaved line-end unknown b_j (W the lines' matrix with their ends held) */
 static void condense_columns(const Border *border, int64_t kl, Workspace *work, bool pivoted)
@@ -78,31 +213,61 @@ static void condense_columns(const Border *border, int64_t kl, Workspace *work, 
     }
 }
 
-/* the border's Schur complement A = blockdiag(object_jac) + Σ K[b, b'] + K[b, :] Z[j'], LU-factorised.
- * Returns 0, or 1 if A is singular. */
-static int condense(const Border *border, int64_t kl, Workspace *work, bool pivoted)
+/* S = K[b_k, b_k'] + K[b_k, :] Z_k' (3 × 3) of two slaved ends */
+static void end_pair(const Border *border, int64_t kl, const Workspace *work, int64_t k, int64_t kk, double *S)
 {
     int64_t nl = work->n_line_dof, kv = 2 * kl, ld = 3 * kl + 1;
-    int64_t ns3 = 3 * border->n_slaved, nb = 3 * border->n_objects;
     const double *mat = work->matrix;
-    condense_columns(border, kl, work, pivoted);
-    memset(work->A, 0, sizeof(double) * nb * nb);
-    for (int64_t p = 0; p < border->n_objects; p++)
-        for (int c = 0; c < 3; c++)
-            for (int d = 0; d < 3; d++)
-                work->A[(3 * p + c) * nb + 3 * p + d] = work->object_jac[9 * p + 3 * c + d];
-    for (int64_t jr = 0; jr < ns3; jr++) {
-        int64_t br = slaved_unknown(border, jr), rr = border_row(border, jr);
-        for (int64_t jc = 0; jc < ns3; jc++) {
-            int64_t bc = slaved_unknown(border, jc), rc = border_row(border, jc);
+    for (int c = 0; c < 3; c++) {
+        int64_t br = border->slaved_dof[k] + c;
+        for (int d = 0; d < 3; d++) {
+            int64_t bc = border->slaved_dof[kk] + d;
             double val = llabs(br - bc) <= kl ? mat[(kv + br - bc) + ld * bc] : 0.0;
-            const double *z = work->Z + jc * nl;
+            const double *z = work->Z + (3 * kk + d) * nl;
             for (int64_t i = (br - kl > 0 ? br - kl : 0); i < (br + kl + 1 < nl ? br + kl + 1 : nl); i++)
                 if (!work->held[i])
                     val += mat[(kv + br - i) + ld * i] * z[i];
-            work->A[rr * nb + rc] += val;
+            S[3 * c + d] = val;
         }
     }
+}
+
+/* the border's Schur complement A = J_own + Σ T_kᵀ S_kk' T_k', LU-factorised; rotation unknowns get a
+ * relative 1e-10 on their diagonal (a rod's roll, a body without rotational inertia in statics: directions
+ * with neither stiffness nor inertia, whose residual is zero). Returns 0, or 1 if A is singular. */
+static int condense(const Border *border, int64_t kl, Workspace *work, bool pivoted)
+{
+    const Rigid *rg = border->rigid;
+    int64_t nb = border->n_border, ns = border->n_slaved, nl = work->n_line_dof;
+    condense_columns(border, kl, work, pivoted);
+    memcpy(work->A, work->object_jac, sizeof(double) * nb * nb);
+    for (int64_t k = 0; k < ns; k++) {
+        const double *Tk = work->T + 3 * T_COLUMNS * k;
+        const int64_t *ck = work->T_cols + T_COLUMNS * k;
+        for (int64_t kk = 0; kk < ns; kk++) {
+            const double *Tkk = work->T + 3 * T_COLUMNS * kk;
+            const int64_t *ckk = work->T_cols + T_COLUMNS * kk;
+            double S[9], ST[3 * T_COLUMNS];
+            end_pair(border, kl, work, k, kk, S);
+            for (int c = 0; c < 3; c++)
+                for (int64_t j = 0; j < work->T_n[kk]; j++)
+                    ST[T_COLUMNS * c + j] = S[3 * c] * Tkk[j] + S[3 * c + 1] * Tkk[T_COLUMNS + j]
+                                            + S[3 * c + 2] * Tkk[2 * T_COLUMNS + j];
+            for (int64_t i = 0; i < work->T_n[k]; i++)
+                for (int64_t j = 0; j < work->T_n[kk]; j++)
+                    work->A[ck[i] * nb + ckk[j]] += Tk[i] * ST[j] + Tk[T_COLUMNS + i] * ST[T_COLUMNS + j]
+                                                    + Tk[2 * T_COLUMNS + i] * ST[2 * T_COLUMNS + j];
+        }
+    }
+    double scale = 0.0;
+    for (int64_t i = 0; i < nb; i++)
+        scale = fmax(scale, fabs(work->A[i * nb + i]));
+    for (int64_t p = 0; p < rg->n_objects; p++)
+        if (rg->flags[p] & RIGID_OWN_ROTATION)
+            for (int c = 0; c < 3; c++) {
+                int64_t u = rotation_column(rg, p, nl) + c;
+                work->A[u * nb + u] += 1e-10 * scale;
+            }
     return dense_lu(work->A, nb, work->A_piv);
 }
 
@@ -111,18 +276,18 @@ int factorize_newton(const Border *border, int64_t kl, Workspace *work, bool *pi
 {
     int status = band_factor(work->matrix, work->factors, work->n_line_dof, kl, work->ipiv, work->held, pivoted);
     work->counts[0] += 1;
-    if (status == 0 && border->n_objects > 0)
+    if (status == 0 && border->n_border > 0)
         status = condense(border, kl, work, *pivoted);
     return status;
 }
 
 /* dq = J⁻¹ rhs: the lines' interiors by the banded factors, the objects by their Schur complement; line
- * ends slaved to an object move with it, prescribed ends stay put */
+ * ends slaved to an object move with it by T dB, prescribed ends stay put */
 void substitute_newton(const Border *border, int64_t kl, Workspace *work, bool pivoted, const double *rhs,
                        double *dq)
 {
     int64_t nl = work->n_line_dof, kv = 2 * kl, ld = 3 * kl + 1;
-    int64_t ns3 = 3 * border->n_slaved, nb = 3 * border->n_objects;
+    int64_t ns = border->n_slaved, nb = border->n_border;
     const double *mat = work->matrix;
     for (int64_t i = 0; i < nl; i++)
         dq[i] = work->held[i] ? 0.0 : rhs[i];
@@ -132,23 +297,34 @@ void substitute_newton(const Border *border, int64_t kl, Workspace *work, bool p
     double *b = work->b;
     for (int64_t r = 0; r < nb; r++)
         b[r] = rhs[nl + r];
-    for (int64_t jr = 0; jr < ns3; jr++) {
-        int64_t br = slaved_unknown(border, jr);
-        double acc = 0.0;
-        for (int64_t i = (br - kl > 0 ? br - kl : 0); i < (br + kl + 1 < nl ? br + kl + 1 : nl); i++)
-            if (!work->held[i])
-                acc += mat[(kv + br - i) + ld * i] * dq[i];
-        b[border_row(border, jr)] -= acc;
+    for (int64_t k = 0; k < ns; k++) {
+        const double *T = work->T + 3 * T_COLUMNS * k;
+        const int64_t *cols = work->T_cols + T_COLUMNS * k;
+        for (int c = 0; c < 3; c++) {
+            int64_t br = border->slaved_dof[k] + c;
+            double acc = 0.0;
+            for (int64_t i = (br - kl > 0 ? br - kl : 0); i < (br + kl + 1 < nl ? br + kl + 1 : nl); i++)
+                if (!work->held[i])
+                    acc += mat[(kv + br - i) + ld * i] * dq[i];
+            for (int64_t j = 0; j < work->T_n[k]; j++)
+                b[cols[j]] -= T[T_COLUMNS * c + j] * acc;
+        }
     }
     dense_solve(work->A, nb, work->A_piv, b);
-    for (int64_t j = 0; j < ns3; j++) {
-        double dB = b[border_row(border, j)];
-        const double *z = work->Z + j * nl;
-        for (int64_t i = 0; i < nl; i++)
-            dq[i] += z[i] * dB;
+    for (int64_t k = 0; k < ns; k++) {
+        const double *T = work->T + 3 * T_COLUMNS * k;
+        const int64_t *cols = work->T_cols + T_COLUMNS * k;
+        double dx[3] = {0.0, 0.0, 0.0};
+        for (int c = 0; c < 3; c++)
+            for (int64_t j = 0; j < work->T_n[k]; j++)
+                dx[c] += T[T_COLUMNS * c + j] * b[cols[j]];
+        for (int c = 0; c < 3; c++) {
+            const double *z = work->Z + (3 * k + c) * nl;
+            for (int64_t i = 0; i < nl; i++)
+                dq[i] += z[i] * dx[c];
+            dq[border->slaved_dof[k] + c] = dx[c];
+        }
     }
-    for (int64_t j = 0; j < ns3; j++)
-        dq[slaved_unknown(border, j)] = b[border_row(border, j)];
     for (int64_t r = 0; r < nb; r++)
         dq[nl + r] = b[r];
 }

@@ -1,15 +1,18 @@
-/* The free objects of a system (today: free points) as the border of its Newton matrix.
+/* The rigid objects of a system (free points, free and pinned bodies and rods, rigid.h) as the border of
+ * its Newton matrix: ONE border for objects of 3 or 6 unknowns.
  *
- * The unknowns are the lines' nodal positions (one banded block per line, ends held) followed by 3 per
- * free point. The residual of a line end slaved to a point is moved onto the point's rows, where the point
- * adds its own inertia, constant load and drag (object_terms). The Newton matrix is factorised once per
- * refresh: the banded LU of the lines with their ends held, then the border's Schur complement
- * A = blockdiag(object terms) + Σ K_bb' + K_bI Z over the slaved line-end unknowns b, with Z = −W⁻¹ K_Ib
- * (factorize_newton); a solve substitutes through both (substitute_newton).
+ * The unknowns are the lines' nodal positions (one banded block per line, ends held) followed by the
+ * objects' unknowns. The residual of a line end slaved to an object is moved onto the object's rows
+ * through its rigid map, Tᵀ R_b, where the object adds its own terms (object_terms). The Newton matrix is
+ * factorised once per refresh: the banded LU of the lines with their ends held, then the border's Schur
+ * complement A = J_own + Σ_{k,k'} T_kᵀ (K_{b_k b_k'} + K_{b_k I} Z_{k'}) T_{k'} over the slaved ends k,
+ * with Z = −W⁻¹ K_Ib (factorize_newton); a solve substitutes through both (substitute_newton), the slaved
+ * ends moving by T dB. After every update of the unknowns the slaved ends are put back on the exact
+ * rigid maps (slave_ends).
  *
  * Symbols: W the lines' matrix with held ends; K_bI, K_Ib its rows and columns of the slaved end
- * unknowns; M = m + ρVCa a point's mass and added mass [kg]; f₀ its constant load [N]; ½ρCdA its drag
- * factor [kg/m]. */
+ * unknowns; T the 3 × (object columns) linearisation of a slaved end's rigid map; J_own the objects'
+ * own Newton block. */
 #ifndef PYMOORFEM_BORDER_H
 #define PYMOORFEM_BORDER_H
 
@@ -17,47 +20,55 @@
 #include <stdint.h>
 
 #include "loads.h"
+#include "rigid.h"
 
 /* >>> python */
-/* the free objects whose unknowns follow the lines' in the state vector: slaved_dof[k] is the first line
- * unknown of the k-th line end that moves with object slaved_object[k]; object p owns the unknowns
- * object_dof[p] … + 2 */
+/* the border: the rigid objects (rigid.h) whose unknowns follow the lines' in the state vector, and the
+ * line ends slaved to them: slaved_dof[k] is the first line unknown of the k-th such end, carried by
+ * object slaved_object[k] at slaved_offset[k] (the object's frame) */
 typedef struct {
     int64_t n_slaved;
     const int64_t *slaved_dof;     /* (n_slaved,) */
     const int64_t *slaved_object;  /* (n_slaved,) */
-    int64_t n_objects;
-    const int64_t *object_dof;     /* (n_objects,) */
-    const double *mass;            /* (n_objects,) M [kg] */
-    const double *load;            /* (n_objects, 3) f₀ [N] */
-    const double *drag;            /* (n_objects,) ½ρ CdA [kg/m] */
+    const double *slaved_offset;   /* (n_slaved, 3) [m] */
+    int64_t n_border;              /* the objects' unknowns, nb */
+    const Rigid *rigid;
 } Border;
 
 /* the arrays a step writes into (numpy arrays allocated once per problem) */
 typedef struct {
-    int64_t n;              /* all unknowns: the lines', then 3 per object */
+    int64_t n;              /* all unknowns: the lines', then the border's */
     int64_t n_line_dof;
     double *matrix;         /* the lines' band Jacobian (3 kl + 1, n_line_dof), column-major */
     double *factors;        /* its LU factors, held rows and columns replaced by the identity */
     int64_t *ipiv;          /* (n_line_dof,) */
     const bool *held;       /* (n_line_dof,) prescribed or slaved line unknowns */
     double *qa, *va, *aa;   /* (n,) the α-level state */
+    double *qe;             /* (n,) the end-of-step positions (where slaved ends are mapped) */
     double *R, *dq;         /* (n,) residual [N], correction [m] */
     double *history;        /* (history_size,) residual norm per Newton iteration [N] */
     int64_t history_size;
     int64_t *counts;        /* [factorisations, residual evaluations] */
-    double *object_jac;     /* (n_objects, 3, 3) the objects' own Newton blocks */
+    double *object_jac;     /* (nb, nb) the objects' own Newton block */
     double *Z;              /* (3 n_slaved, n_line_dof) −W⁻¹ K[:, b] per slaved line-end unknown b */
-    double *A;              /* (3 n_objects, 3 n_objects) the condensed border matrix, then its LU */
-    int64_t *A_piv;         /* (3 n_objects,) */
-    double *b;              /* (3 n_objects,) the border's right-hand side */
+    double *A;              /* (nb, nb) the condensed border matrix, then its LU */
+    int64_t *A_piv;         /* (nb,) */
+    double *b;              /* (nb,) the border's right-hand side */
     double *R_end;          /* (n_line_dof,) the residual at the lines' end nodes of the last state [N] */
+    double *T;              /* (n_slaved, 3, 12) the rigid maps' linearisations */
+    int64_t *T_cols;        /* (n_slaved, 12) their border columns */
+    int64_t *T_n;           /* (n_slaved,) columns used */
+    double *scratch;        /* (3 n_slaved + 2 nb) */
 } Workspace;
 /* <<< python */
 
-void object_terms(const Border *border, const Water *water, Workspace *work, double cC, double cM, bool want);
+void object_terms(const Border *border, const Water *water, Workspace *work, double cK, double cC, double cM, bool want);
 int factorize_newton(const Border *border, int64_t kl, Workspace *work, bool *pivoted);
 void substitute_newton(const Border *border, int64_t kl, Workspace *work, bool pivoted, const double *rhs,
                        double *dq);
+/* move the slaved line ends of (q, v, a) onto their objects' rigid maps; v and a change with the
+ * Newmark increments c_v Δq and c_a Δq (v, a may be NULL) */
+void slave_ends(const Border *border, double *q, double *v, double *a, double cv, double ca);
+
 
 #endif

@@ -11,8 +11,8 @@ void problem_residual(const ImplicitProblem *problem, const NodalLoads *loads, d
     assemble_cables(problem->lines, &state, cK, cC, cM, w->R, w->matrix);
     for (int64_t i = w->n_line_dof; i < w->n; i++)
         w->R[i] = 0.0;
-    if (problem->border->n_objects > 0)
-        object_terms(problem->border, &problem->lines->water, w, cC, cM, cK != 0.0 || cC != 0.0 || cM != 0.0);
+    if (problem->border->n_border > 0)
+        object_terms(problem->border, &problem->lines->water, w, cK, cC, cM, cK != 0.0 || cC != 0.0 || cM != 0.0);
     for (int64_t k = 0; k < loads->n; k++)
         w->R[loads->index[k]] -= loads->force[k];
 }
@@ -46,8 +46,10 @@ int problem_solve(const ImplicitProblem *problem, const double *rhs, double *dq)
     return 0;
 }
 
-/* the Newmark update from the guessed end-of-step acceleration; held unknowns take their values */
-static void predict(const StepStates *s, int64_t n, double dt, const Scheme *scheme, const HeldValues *held)
+/* the Newmark update from the guessed end-of-step acceleration; held unknowns take their values, slaved
+ * line ends their objects' rigid maps */
+static void predict(const ImplicitProblem *problem, const StepStates *s, int64_t n, double dt, const Scheme *scheme,
+                    const HeldValues *held)
 {
     double g = scheme->gamma, b = scheme->beta;
     for (int64_t i = 0; i < n; i++) {
@@ -62,6 +64,7 @@ static void predict(const StepStates *s, int64_t n, double dt, const Scheme *sch
         s->v_end[i] = held->v[k];
         s->a_end[i] = held->a[k];
     }
+    slave_ends(problem->border, s->q_end, s->v_end, s->a_end, g / (b * dt), 1.0 / (b * dt * dt));
 }
 
 /* q_{n+1−αf}, v_{n+1−αf}, a_{n+1−αm} into the workspace */
@@ -78,11 +81,13 @@ static void alpha_levels(const StepStates *s, const Scheme *scheme, Workspace *w
         }
         w->aa[i] = (1.0 - am) * s->a_end[i] + am * s->a[i];
     }
+    memcpy(w->qe, s->q_end, sizeof(double) * w->n);
 }
 
-/* q += α dq with the Newmark-consistent v and a; returns max |α dq| [m] */
-static double correct(const StepStates *s, const double *dq, int64_t n, double alpha, double dt,
-                      const Scheme *scheme)
+/* q += α dq with the Newmark-consistent v and a, the slaved line ends back on their rigid maps; returns
+ * max |α dq| [m] */
+static double correct(const ImplicitProblem *problem, const StepStates *s, const double *dq, int64_t n,
+                      double alpha, double dt, const Scheme *scheme)
 {
     double cv = scheme->gamma / (scheme->beta * dt);
     double ca = 1.0 / (scheme->beta * dt * dt);
@@ -95,6 +100,7 @@ static double correct(const StepStates *s, const double *dq, int64_t n, double a
         if (fabs(d) > size)
             size = fabs(d);
     }
+    slave_ends(problem->border, s->q_end, s->v_end, s->a_end, cv, ca);
     return size;
 }
 
@@ -141,7 +147,7 @@ static StepStatus newton_correction(const ImplicitProblem *problem, const StepSt
         w->R[i] = -w->R[i];
     substitute_newton(problem->border, kl, w, nw->pivoted, w->R, w->dq);
     nw->alpha = 1.0;
-    *size = correct(s, w->dq, w->n, 1.0, dt, scheme);
+    *size = correct(problem, s, w->dq, w->n, 1.0, dt, scheme);
     return STEP_OK;
 }
 
@@ -175,7 +181,7 @@ static StepStatus newton_loop(const ImplicitProblem *problem, const Scheme *sche
             /* the last correction did not reduce the residual (a kink of the tension-only law or of the
              * seabed lies in between): take back half of it and look again */
             nw->alpha *= 0.5;
-            correct(s, w->dq, w->n, -nw->alpha, dt, scheme);
+            correct(problem, s, w->dq, w->n, -nw->alpha, dt, scheme);
             nw->backtracks += 1;
             continue;
         }
@@ -215,7 +221,7 @@ StepStatus newton_alpha_step(const ImplicitProblem *problem, const Scheme *schem
     Newton nw = {kept && scheme->reuse, kept_pivoted, false, INFINITY, INFINITY, 0.0, 0};
     result->factors_held = false;
     result->pivoted = false;
-    predict(states, w->n, dt, scheme, held);
+    predict(problem, states, w->n, dt, scheme, held);
     StepStatus status = newton_loop(problem, scheme, dt, held, loads, states, &nw, result);
     if (status == STEP_NOT_CONVERGED) {
         result->iterations = scheme->max_iterations;

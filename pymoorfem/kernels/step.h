@@ -1,7 +1,7 @@
 /* The implicit problem of a mooring system and THE generalised-α Newton step (Chung & Hulbert 1993).
  *
  * Unknowns: the stacked nodal positions of the lines (one banded block per line), then the border of
- * object unknowns (3 per free point, border.h). Line ends are held: prescribed (their values at the end
+ * object unknowns (3 or 6 per rigid object, border.h, rigid.h). Line ends are held: prescribed (their values at the end
  * of a step are given, HeldValues) or slaved to an object.
  *
  * A step (newton_alpha_step):

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["rotation", "attached_point_kinematics", "moment_about"]
+__all__ = ["rotation", "rotation_matrix", "euler_angles", "attached_point_kinematics", "moment_about"]
 
 
 def _cross(a, b) -> np.ndarray:
@@ -24,6 +24,23 @@ def rotation(angles) -> np.ndarray:
     Ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
     Rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
     return Rx @ Ry @ Rz
+
+
+def rotation_matrix(theta) -> np.ndarray:
+    """exp([θ]×): the rotation by the rotation vector θ [rad] (Rodrigues)."""
+    t = np.asarray(theta, dtype=float)
+    phi = float(np.linalg.norm(t))
+    K = np.array([[0.0, -t[2], t[1]], [t[2], 0.0, -t[0]], [-t[1], t[0], 0.0]])
+    if phi < 1e-8:
+        return np.eye(3) + K + 0.5 * K @ K
+    return np.eye(3) + np.sin(phi) / phi * K + (1.0 - np.cos(phi)) / phi ** 2 * K @ K
+
+
+def euler_angles(R) -> np.ndarray:
+    """(roll, pitch, yaw) [rad] of R = Rx(roll) Ry(pitch) Rz(yaw), the inverse of :func:`rotation`."""
+    R = np.asarray(R, dtype=float)
+    pitch = float(np.arcsin(np.clip(R[0, 2], -1.0, 1.0)))
+    return np.array([np.arctan2(-R[1, 2], R[2, 2]), pitch, np.arctan2(-R[0, 1], R[0, 0])])
 
 
 def attached_point_kinematics(pose, rates, accelerations, r_body):

@@ -49,15 +49,19 @@ class Scheme(NamedTuple):
 
 @dataclass
 class State:
-    """Time t [s] and the unknowns q, their rates v and accelerations a."""
+    """Time t [s] and the unknowns q, their rates v and accelerations a; ``frames`` the orientations of
+    the rotating objects (row-major 3×3 each) from which their rotation unknowns in q are increments
+    (None when there are none)."""
 
     t: float
     q: np.ndarray
     v: np.ndarray
     a: np.ndarray
+    frames: np.ndarray | None = None
 
     def copy(self) -> "State":
-        return State(self.t, self.q.copy(), self.v.copy(), self.a.copy())
+        return State(self.t, self.q.copy(), self.v.copy(), self.a.copy(),
+                     None if self.frames is None else self.frames.copy())
 
 
 class GeneralisedAlpha:

@@ -40,7 +40,8 @@ from ..errors import ConvergenceError, NaNError
 from ..kernels import ffi, fill, lib
 from ..physics.cable import CableStack
 from ..solvers.generalised_alpha import GeneralisedAlpha, State
-from .border import Border, Workspace, border_struct, workspace_struct
+from ..physics.rigid import rotation_matrix
+from .border import OWN_ROTATION, OWN_TRANSLATION, Border, Workspace, border_struct, workspace_struct
 
 __all__ = ["Problem", "StaticView", "Border", "HeldValues", "NodalLoads", "Lines"]
 
@@ -75,6 +76,23 @@ class NodalLoads(NamedTuple):
 
     index: np.ndarray   # (m,) int64
     force: np.ndarray   # (m,) [N]
+
+
+def _rotation_starts(border: Border):
+    """(object, first rotation unknown) of every object that owns a rotation."""
+    rigid = border.rigid
+    return [(p, int(u) + (3 if f & OWN_TRANSLATION else 0)) for p, (f, u) in enumerate(zip(rigid.flags, rigid.dof))
+            if f & OWN_ROTATION]
+
+
+def _rotation_unknowns(border: Border) -> np.ndarray:
+    return np.array([u + c for _, u in _rotation_starts(border) for c in range(3)], dtype=np.int64)
+
+
+def _orthonormal(R: np.ndarray) -> np.ndarray:
+    """The rotation nearest to R (removes the round-off that products of rotations accumulate)."""
+    u, _, vt = np.linalg.svd(R)
+    return u @ vt
 
 
 def _doubles(values, n: int, name: str):
@@ -146,15 +164,13 @@ class Problem:
                  element_load: float = 1.0, step_tolerance: float = 0.0):
         self.stack = stack
         self.lines = Lines(stack.mesh, stack.sections, stack.water, stack.bandwidth)
-        self.border = border if border is not None else Border(
-            np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 3)),
-            np.zeros(0))
+        self.border = border if border is not None else Border.empty()
         nl = stack.n_dof
-        n_obj = self.border.object_dof.size
-        self.n = nl + 3 * n_obj
+        self.n = nl + self.border.n_border
         self.prescribed = np.ascontiguousarray(prescribed, dtype=np.int64)
         self.loaded = np.asarray(loaded, dtype=np.int64)
-        held = np.zeros(nl, dtype=bool)
+        self.work = Workspace.allocate(stack.new_matrix(), stack.new_matrix(), self.n, nl, self.border)
+        held = self.work.held
         held[self.prescribed] = True
         for s in self.border.slaved_dof:
             held[s:s + 3] = True
@@ -164,12 +180,8 @@ class Problem:
         self.constrained_index = np.flatnonzero(~self.free)
         self.element_load = float(element_load)
         self.step_tolerance = float(step_tolerance)
-        ns3 = 3 * self.border.slaved_dof.size
-        self.work = Workspace(stack.new_matrix(), stack.new_matrix(), np.zeros(nl, np.int64), held,
-                              np.zeros(self.n), np.zeros(self.n), np.zeros(self.n), np.zeros(self.n),
-                              np.zeros(self.n), np.zeros(1), np.zeros(2, np.int64), np.zeros((n_obj, 3, 3)),
-                              np.zeros((ns3, nl)), np.zeros((3 * n_obj, 3 * n_obj)), np.zeros(3 * n_obj, np.int64),
-                              np.zeros(3 * n_obj), np.zeros(nl))
+        #: border unknowns that are rotation increments (folded into the frames after each step)
+        self.rotation_index = _rotation_unknowns(self.border)
         self._no_loads = NodalLoads(self.loaded, np.zeros(self.loaded.size))
         self._kept = None     # (dt, αm, αf, pivoted) of the factors held in work.factors
         self._last = None     # ((dt, αm, αf), a_n, a_{n+1}) of the last step
@@ -253,6 +265,7 @@ class Problem:
             self.work = self.work._replace(history=np.zeros(integrator.max_iterations + 1))
             self._bind_workspace()
         dt = float(dt)
+        self._set_frames(state)
         key = (dt, integrator.alpha_m, integrator.alpha_f)
         kept = integrator.reuse_jacobian and self._kept is not None and self._kept[0] == key
         states, n = self._c_states, self.n
@@ -275,7 +288,7 @@ class Problem:
         if status == OK:
             self._remember(pointers)
             self._last = (key, state.a, a1)
-            self.end_state = State(t1, q1, v1, a1)
+            self.end_state = State(t1, q1, v1, a1, self.fold_rotations(q1))
             return self.end_state
         self._last = None
         if status == NON_FINITE:
@@ -284,6 +297,32 @@ class Problem:
             raise np.linalg.LinAlgError("singular line Jacobian")
         raise ConvergenceError("generalised-α Newton did not converge",
                                residual_history=list(self.work.history[:result.history_length]), time=t1)
+
+    def _set_frames(self, state: State) -> None:
+        """The objects' orientations at the start of a step (or of a residual) into the kernels' frames."""
+        if self.rotation_index.size:
+            if state.frames is None:
+                raise ValueError("a state of a problem with rotating objects carries their frames")
+            self.border.rigid.frames[:] = state.frames
+
+    def fold_rotations(self, q) -> np.ndarray | None:
+        """The objects' orientations exp([θ]×) R_n of positions ``q`` (rotation increments θ from the frames
+        in use), and θ set to 0 in ``q``: the state at the start of the next step. None without rotations."""
+        rigid = self.border.rigid
+        if not self.rotation_index.size:
+            return None
+        frames = rigid.frames.copy()
+        for p, u in _rotation_starts(self.border):
+            R = rotation_matrix(q[u:u + 3]) @ frames[p].reshape(3, 3)
+            frames[p] = _orthonormal(R).ravel()
+        q[self.rotation_index] = 0.0
+        return frames
+
+    def project(self, q) -> np.ndarray:
+        """``q`` with its slaved line ends put on their objects' rigid maps (in place; returned)."""
+        if self.border.slaved_dof.size and not self.border.translation_only:
+            lib.slave_ends(self._c_border, ffi.from_buffer("double[]", q), ffi.NULL, ffi.NULL, 0.0, 0.0)
+        return q
 
     def end_residual(self, state: State) -> np.ndarray:
         """The residual at the lines' end nodes of ``state`` [N] (other entries are partial sums)."""
@@ -299,6 +338,7 @@ class Problem:
         c_K K + c_C C + c_M M for :meth:`solve`."""
         w = self.work
         w.qa[:] = q
+        w.qe[:] = q
         w.va[:] = v
         w.aa[:] = a
         cK, cC, cM = (float(c) for c in coefficients)
@@ -343,7 +383,7 @@ class Problem:
         e = 0.0
         for cable, o in zip(self.stack.cables, self.stack.node_offsets):
             e += cable.potential_energy(q[3 * o:3 * o + cable.n_dof].reshape(-1, 3))
-        for u, f in zip(self.border.object_dof, self.border.load):
+        for u, f in zip(self.border.object_dof, self.border.rigid.lump_load):
             e -= float(f @ q[u:u + 3])
         if loads is not None and loads.index.size:
             e -= float(loads.force @ q[loads.index])
@@ -360,10 +400,12 @@ class StaticView:
         self.loads = loads
         self.free = problem.free
         water = problem.lines.water
-        self.conservative = not np.any(water.current_velocity)
+        # points only: the potential is the cables' plus the points' constant loads; with bodies and rods
+        # (submergence) the merit is ½|R|²
+        self.conservative = not np.any(water.current_velocity) and problem.border.translation_only
 
     def linearize(self, q, shift):
-        return self.problem.static_residual(q, shift, self.loads), None
+        return self.problem.static_residual(self.problem.project(q), shift, self.loads), None
 
     def solve(self, J, rhs):
         return self.problem.solve(rhs)
@@ -372,4 +414,4 @@ class StaticView:
         return self.problem.force_scale(R, self.loads)
 
     def merit(self, q):
-        return self.problem.potential_energy(q, self.loads) if self.conservative else None
+        return self.problem.potential_energy(self.problem.project(q), self.loads) if self.conservative else None
