@@ -414,6 +414,8 @@ def _rod_types(sections: dict[SectionKind, Section], path) -> dict[str, RodType]
 def _lines(sections, path, format_version: str, line_types: dict[str, LineType], n_points: int,
            n_rods: int) -> tuple[Line, ...]:
     lines_section = sections.get(SectionKind.LINES)
+    if lines_section is None and n_rods > 0:
+        return ()   # MoorDyn runs systems of rods alone (its tests RodPinnedFloating, AddedMass)
     if lines_section is None:
         raise InputError("no LINES (LINE LIST, LINE PROPERTIES) section", path, None, SectionKind.LINES.value)
     line_rows = lines_section.data_rows(path)

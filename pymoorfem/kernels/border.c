@@ -188,7 +188,7 @@ void object_terms(const Border *border, const Water *water, Workspace *work, dou
     Pose end[np], alpha[np];
     poses_at(rg, work->qe, NULL, NULL, 0, end);
     poses_at(rg, work->qa, work->va, work->aa, 1, alpha);
-    add_slaved_forces(border, end, roots, -1, Rb, nl, G, work);
+    add_slaved_forces(border, end, roots, -1, Rb, nl, G, want ? work : NULL);
     for (int64_t p = 0; p < np; p++)
         rigid_object_terms(rg, water, p, alpha + p, alpha, nl, G, true);
     if (want)

@@ -214,10 +214,11 @@ class CableStack:
     points into these arrays: edit them in place, never replace them.
     """
 
-    def __init__(self, cables):
+    def __init__(self, cables, current=None):
         cables = list(cables)
         if not cables:
-            raise ValueError("a CableStack needs at least one cable")
+            self._empty(current)
+            return
         first = cables[0]
         for c in cables:
             if c.bandwidth != first.bandwidth or c.basis.n_quad != first.basis.n_quad:
@@ -242,6 +243,23 @@ class CableStack:
             np.ascontiguousarray(np.concatenate([m.curve_tension for m in curves]), dtype=float),
             np.cumsum([0] + [m.curve_strain.size for m in curves]).astype(np.int64))
         current = first.environment.current
+        self.water = Water(np.ascontiguousarray(current.z, dtype=float),
+                           np.ascontiguousarray(current.velocity, dtype=float))
+        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes)
+
+    def _empty(self, current) -> None:
+        """No cable at all (a system of rods or bodies only): no line unknowns; ``current`` (a
+        CurrentProfile) gives the water the objects see."""
+        if current is None:
+            raise ValueError("a CableStack without cables needs the current profile")
+        self.cables = []
+        self.bandwidth = 5   # 3 (p + 1) − 1 for the P1 layout of the empty arrays
+        self.node_offsets = np.zeros(1, dtype=np.int64)
+        self.n_nodes = 0
+        self.n_dof = 0
+        self.mesh = LineMesh(np.zeros(1, np.int64), np.zeros((0, 2), np.int64), np.zeros((2, 2)),
+                             np.zeros((0, 2, 2)), np.zeros((0, 2)), np.zeros((0, 2)))
+        self.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64))
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
         self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes)

@@ -95,6 +95,8 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
         _check(name, array, dtype, shape)
     # an element's nodes are consecutive unknowns, and every cable has elements
     conn, first = mesh.connectivity, mesh.first_element
+    if n_el == 0 and n_cables == 0 and n_nodes == 0:
+        return   # no cable at all (a system of rods or bodies only)
     if not (np.array_equal(conn, conn[:, :1] + np.arange(npe)) and n_el > 0 and conn.min() >= 0
             and conn.max() < n_nodes and first[0] == 0 and first[-1] == n_el and np.all(np.diff(first) >= 1)):
         raise ValueError("the mesh's connectivity and element ranges do not match its nodes")

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["rotation", "rotation_matrix", "euler_angles", "attached_point_kinematics", "moment_about"]
+__all__ = ["rotation", "rotation_matrix", "rotation_vector", "euler_angles", "attached_point_kinematics", "moment_about"]
 
 
 def _cross(a, b) -> np.ndarray:
@@ -34,6 +34,22 @@ def rotation_matrix(theta) -> np.ndarray:
     if phi < 1e-8:
         return np.eye(3) + K + 0.5 * K @ K
     return np.eye(3) + np.sin(phi) / phi * K + (1.0 - np.cos(phi)) / phi ** 2 * K @ K
+
+
+def rotation_vector(R) -> np.ndarray:
+    """θ with exp([θ]×) = R, |θ| ≤ π [rad] (the inverse of :func:`rotation_matrix`)."""
+    R = np.asarray(R, dtype=float)
+    c = np.clip(0.5 * (np.trace(R) - 1.0), -1.0, 1.0)
+    phi = float(np.arccos(c))
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    if phi < 1e-6:
+        return 0.5 * w
+    if np.pi - phi < 1e-6:
+        axis = np.sqrt(np.maximum(np.diag(R) + 1.0, 0.0) / 2.0)
+        k = int(np.argmax(axis))
+        axis = (R[:, k] + np.eye(3)[k]) / (2.0 * axis[k])
+        return phi * axis / np.linalg.norm(axis)
+    return phi / (2.0 * np.sin(phi)) * w
 
 
 def euler_angles(R) -> np.ndarray:

@@ -20,14 +20,15 @@ import numpy as np
 from ..errors import InputError, ParameterError, UnsupportedFeatureError
 from ..fem.basis import LineBasis
 from ..fem.mesh import Mesh1D
-from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind
+from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, RodEnd, RodKind, StiffnessKind
 from ..io.options import Material, OptionValue, spec_by_name
 from ..physics.cable import Cable
 from ..physics.environment import CurrentProfile, Environment
 from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated
 from ..physics.reference_curves import straight
-from ..physics.rigid import attached_point_kinematics
+from ..physics.rigid import attached_point_kinematics, rotation
 from ..physics.section import LineSection
+from .bodies import SystemRod
 from .support import unsupported_features
 
 __all__ = ["SystemBody", "SystemPoint", "SystemLine", "Objects", "build", "check_supported", "with_option",
@@ -38,7 +39,7 @@ log = logging.getLogger(__name__)
 
 @dataclass
 class SystemBody:
-    """A body: Coupled (pose from the host) or Fixed (pose from the file)."""
+    """A body: its pose, rates and accelerations (from the host, the file, or its unknowns) and the load on it."""
 
     id: int
     kind: BodyKind
@@ -61,7 +62,8 @@ class SystemPoint:
     cda: float                  # drag area CdA [m²]
     ca: float                   # added-mass coefficient [-]
     body: int | None = None     # index of the body it is fixed to (BODY points)
-    offset: np.ndarray | None = None   # its position in the body frame (BODY points) [m]
+    offset: np.ndarray | None = None   # its position in the body frame (BODY points; rod frame for rod ends) [m]
+    rod: int | None = None      # index of the rod whose end it is (a rod-end point, not one of the file's)
     velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
     acceleration: np.ndarray = field(default_factory=lambda: np.zeros(3))
     attached: list = field(default_factory=list)   # (line index, end 0|1)
@@ -106,6 +108,8 @@ class Objects:
     bodies: list
     points: list
     lines: list
+    rods: list = field(default_factory=list)
+    n_file_points: int = 0      # the file's points come first; rod-end points follow
 
 
 def check_supported(model: Model) -> None:
@@ -126,9 +130,11 @@ def build(model: Model) -> Objects:
     check_supported(model)
     environment = _environment(model)
     bodies = _bodies(model)
+    rods = _rods(model, bodies)
     points = _points(model, bodies)
-    lines = _lines(model, environment, points)
-    return Objects(environment, bodies, points, lines)
+    n_file_points = len(points)
+    lines = _lines(model, environment, points, rods)
+    return Objects(environment, bodies, points, lines, rods, n_file_points)
 
 
 def with_option(model: Model, name: str, value) -> Model:
@@ -179,8 +185,6 @@ def _environment(model: Model) -> Environment:
 def _bodies(model: Model) -> list[SystemBody]:
     bodies = []
     for b in model.bodies:
-        if b.kind not in (BodyKind.COUPLED, BodyKind.FIXED):
-            raise UnsupportedFeatureError(f"{b.kind.value} body", model.path, b.line)
         pose = np.array(list(b.position) + list(b.angles_rad), dtype=float)
         bodies.append(SystemBody(b.id, b.kind, pose, np.zeros(6), np.zeros(6)))
     return bodies
@@ -205,6 +209,46 @@ def _points(model: Model, bodies: list[SystemBody]) -> list[SystemPoint]:
     return points
 
 
+def _rods(model: Model, bodies: list[SystemBody]) -> list[SystemRod]:
+    rods = []
+    for r in model.rods:
+        body = None
+        if r.kind in (RodKind.BODY, RodKind.BODY_PINNED):
+            if r.body_id is None or not (1 <= r.body_id <= len(bodies)):
+                raise InputError(f"rod {r.id} is attached to body {r.body_id}, which does not exist", model.path,
+                                 r.line, "Attachment")
+            body = r.body_id - 1
+        if r.n_segments < 0:
+            raise InputError(f"NumSegs {r.n_segments} must be >= 0", model.path, r.line, "NumSegs")
+        rod = SystemRod(r.id, r.kind, r.rod_type, body, np.array(r.end_a, float), np.array(r.end_b, float),
+                        r.n_segments, r.output_flags, r.line)
+        if body is None:
+            rod.position = rod.end_a.copy()
+        else:
+            b = bodies[body]
+            rod.frame = rotation(b.pose[3:6])
+            rod.position = b.pose[:3] + rod.frame @ rod.end_a
+        rods.append(rod)
+    return rods
+
+
+def _rod_end_point(model: Model, ln, end, field_name: str, points: list, rods: list) -> int:
+    """The point standing for a rod end a line is attached to (made once per rod end)."""
+    if not (1 <= end.id <= len(rods)):
+        raise InputError(f"line {ln.id} refers to rod {end.id}, which does not exist", model.path, ln.line,
+                         field_name)
+    r = end.id - 1
+    offset = np.zeros(3) if end.rod_end is RodEnd.A else rods[r].offset
+    for i, p in enumerate(points):
+        if p.rod == r and np.array_equal(p.offset, offset):
+            return i
+    rod = rods[r]
+    position = rod.position + rod.frame @ offset
+    points.append(SystemPoint(-(len(points) + 1), PointKind.BODY, position, 0.0, 0.0, np.zeros(3), 0.0, 0.0,
+                              body=rod.body, offset=offset, rod=r))
+    return len(points) - 1
+
+
 def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
     ea = lt.ea
     if lt.ba.kind is DampingKind.CRITICAL_FRACTION:
@@ -224,23 +268,25 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
     return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca, caax=lt.caax)
 
 
-def _line_ends(model: Model, ln, n_points: int) -> list[int]:
+def _line_ends(model: Model, ln, points: list, rods: list) -> list[int]:
     ends = []
+    n_points = len(model.points)
     for end, name in ((ln.end_a, "AttachA"), (ln.end_b, "AttachB")):
-        if end.kind is not AttachmentKind.POINT:
-            raise UnsupportedFeatureError("line attached to a rod end", model.path, ln.line, name)
+        if end.kind is AttachmentKind.ROD_END:
+            ends.append(_rod_end_point(model, ln, end, name, points, rods))
+            continue
         if not (1 <= end.id <= n_points):
             raise InputError(f"line {ln.id} refers to point {end.id}, which does not exist", model.path, ln.line, name)
         ends.append(end.id - 1)
     return ends
 
 
-def _lines(model: Model, environment: Environment, points: list[SystemPoint]) -> list[SystemLine]:
+def _lines(model: Model, environment: Environment, points: list[SystemPoint], rods: list) -> list[SystemLine]:
     p = model.options.pmf_order
     k = model.options.pmf_elements_per_segment
     lines = []
     for ln in model.lines:
-        a, b = _line_ends(model, ln, len(points))
+        a, b = _line_ends(model, ln, points, rods)
         A, B = points[a].position, points[b].position
         L = ln.unstretched_length
         if not (L > 0):

@@ -11,7 +11,8 @@ Two orders are owned here and nowhere else:
   the FMU, the studies' drivers) reads the order from it.
 * **The unknowns of the implicit problem** (:class:`DofMap`): the lines' nodal positions, one banded
   block per line stacked one after the other, followed by a border of object DOFs (3 per free point;
-  6 per free body or rod), which the solver condenses onto the line blocks once per factorisation.
+  6 per free body or rod, 3 per pinned one), which the solver condenses onto the line blocks once per
+  factorisation.
 """
 from __future__ import annotations
 
@@ -145,10 +146,11 @@ def _rod_angles(end_a, end_b) -> tuple[float, float, float]:
 
 class DofMap:
     """The unknowns of a system: each line's nodal positions (node-major, 3 per node) stacked in line order,
-    then 3 per free point in point order (the border).
+    then the rigid objects' unknowns (the border: 3 per free point, 3 or 6 per body or rod, in object order).
 
-    Every line end is held: *prescribed* when its point is fixed, coupled or on a body (its values are
-    data at each step), *slaved* when its point is free (it moves with the point's unknowns).
+    Every line end is held: *prescribed* when its point is fixed, coupled or on a prescribed body or rod
+    (its values are data at each step), *slaved* when its point is carried by an object (it moves with
+    the object's unknowns through the object's rigid map).
 
     Parameters
     ----------
@@ -157,33 +159,47 @@ class DofMap:
     line_points : sequence of (int, int)
         The point (index) at end A and end B of each line.
     free_points : sequence of bool
-        Per point: whether it is free (has unknowns).
+        Per point: whether it is a free point (an object of 3 unknowns of its own).
+    carriers : sequence of (int, array) or None, optional
+        Per point: the object carrying it and its position in the object's frame, or None when it is
+        prescribed. Default: each free point carries itself (objects = the free points).
+    object_sizes : sequence of int, optional
+        Unknowns of each object (default 3 per free point).
     """
 
-    def __init__(self, line_sizes, line_points, free_points):
+    def __init__(self, line_sizes, line_points, free_points, carriers=None, object_sizes=None):
         sizes = np.asarray(line_sizes, dtype=np.int64)
         self.line_offsets = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
         self.line_sizes = sizes
         self.n_line_dof = int(sizes.sum())
         free = [i for i, f in enumerate(free_points) if f]
-        #: index of the free object of each point (−1 when the point is not free)
+        if carriers is None:
+            order = {pt: k for k, pt in enumerate(free)}
+            carriers = [(order[i], np.zeros(3)) if f else None for i, f in enumerate(free_points)]
+            object_sizes = [3] * len(free)
+        object_sizes = np.asarray(object_sizes, dtype=np.int64).reshape(-1)
+        self.carriers = list(carriers)
+        self.object_sizes = object_sizes
+        #: index of the object of each free point (−1 for the other points)
         self.object_of_point = np.full(len(free_points), -1, dtype=np.int64)
-        self.object_of_point[free] = np.arange(len(free))
+        for i in free:
+            self.object_of_point[i] = carriers[i][0]
         self.free_points = np.array(free, dtype=np.int64)
-        self.object_dof = self.n_line_dof + 3 * np.arange(len(free), dtype=np.int64)
-        self.n = self.n_line_dof + 3 * len(free)
+        self.object_dof = self.n_line_dof + np.concatenate([[0], np.cumsum(object_sizes)[:-1]]).astype(np.int64)
+        self.n = self.n_line_dof + int(object_sizes.sum())
         #: (first unknown, point) of every line end, in the order line 0 A, line 0 B, line 1 A, …
         self.end_slots = [(int(o + (0 if end == 0 else n - 3)), int(pts[end]))
                           for o, n, pts in zip(self.line_offsets, sizes, line_points) for end in (0, 1)]
         self.end_rows = np.array([d + c for d, _ in self.end_slots for c in range(3)], dtype=np.int64)
-        prescribed = [(d, pt) for d, pt in self.end_slots if self.object_of_point[pt] < 0]
-        slaved = [(d, pt) for d, pt in self.end_slots if self.object_of_point[pt] >= 0]
+        prescribed = [(d, pt) for d, pt in self.end_slots if carriers[pt] is None]
+        slaved = [(d, pt) for d, pt in self.end_slots if carriers[pt] is not None]
         #: the prescribed line unknowns (3 per end) and the point each end follows
         self.prescribed_index = np.array([d + c for d, _ in prescribed for c in range(3)], dtype=np.int64)
         self.prescribed_point = np.array([pt for _, pt in prescribed], dtype=np.int64)
-        #: the line ends slaved to a free point: first unknown and object index
+        #: the line ends slaved to an object: first unknown, object index, position in the object's frame
         self.slaved_dof = np.array([d for d, _ in slaved], dtype=np.int64)
-        self.slaved_object = np.array([self.object_of_point[pt] for _, pt in slaved], dtype=np.int64)
+        self.slaved_object = np.array([carriers[pt][0] for _, pt in slaved], dtype=np.int64)
+        self.slaved_offset = np.array([carriers[pt][1] for _, pt in slaved], dtype=float).reshape(-1, 3)
 
     def line_slice(self, i: int) -> slice:
         """The unknowns of line i."""
@@ -198,6 +214,11 @@ class DofMap:
         """The unknowns of a free point."""
         u = int(self.object_dof[self.object_of_point[point]])
         return slice(u, u + 3)
+
+    def object_slice(self, obj: int) -> slice:
+        """The unknowns of object ``obj``."""
+        u = int(self.object_dof[obj])
+        return slice(u, u + int(self.object_sizes[obj]))
 
     def prescribed_values(self, positions, velocities, accelerations):
         """Positions, velocities and accelerations of the prescribed line unknowns, from those of every

@@ -22,6 +22,8 @@ from typing import NamedTuple
 import numpy as np
 import scipy.sparse as sp
 
+from ..errors import UnsupportedFeatureError
+
 __all__ = ["SystemMatrices", "system_matrices", "band_to_sparse"]
 
 
@@ -68,6 +70,9 @@ def _merge_slaved(problem) -> np.ndarray:
     nl = problem.stack.n_dof
     target = np.arange(nl)
     b = problem.border
+    if not b.translation_only:
+        raise UnsupportedFeatureError("linearisation of a system with free bodies or rods", detail=(
+            "the rotating objects' slaved line ends are not a renaming of unknowns"))
     for s, obj in zip(b.slaved_dof, b.slaved_object):
         target[s:s + 3] = b.object_dof[obj] + np.arange(3)
     return target
@@ -78,11 +83,11 @@ def _one(problem, q, v, a, coefficients, target) -> tuple[np.ndarray, sp.csr_mat
     n = problem.n
     lines = band_to_sparse(band, problem.lines.bandwidth)
     rows, cols, vals = [target[lines.row]], [target[lines.col]], [lines.data]
-    for p, u in enumerate(problem.border.object_dof):
-        r, c = np.meshgrid(np.arange(3), np.arange(3), indexing="ij")
-        rows.append(u + r.ravel())
-        cols.append(u + c.ravel())
-        vals.append(blocks[p].ravel())
+    nl, nb = problem.stack.n_dof, problem.border.n_border
+    r, c = np.meshgrid(np.arange(nb), np.arange(nb), indexing="ij")
+    rows.append(nl + r.ravel())
+    cols.append(nl + c.ravel())
+    vals.append(blocks.ravel())
     matrix = sp.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
     return R, matrix.tocsr()
 

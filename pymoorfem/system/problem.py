@@ -318,6 +318,20 @@ class Problem:
         q[self.rotation_index] = 0.0
         return frames
 
+    def rod_loads(self, row: int, pose) -> np.ndarray:
+        """The loads on the kernels' rod ``row`` moving with ``pose`` = (end A [m], R (9), v [m/s], ω [rad/s],
+        a [m/s²], ω̇ [rad/s²]): force and moment about end A [N, N·m] (rigid.c)."""
+        pose = np.ascontiguousarray(pose, dtype=float)
+        out = np.zeros(6)
+        water = ffi.addressof(self._c_problem.lines[0], "water")
+        lib.rod_loads(self._c_border.rigid, water, int(row), ffi.from_buffer("double[]", pose),
+                      ffi.from_buffer("double[]", out))
+        return out
+
+    def rotation_starts(self) -> list:
+        """(object, first rotation unknown) of every object that owns a rotation."""
+        return _rotation_starts(self.border)
+
     def project(self, q) -> np.ndarray:
         """``q`` with its slaved line ends put on their objects' rigid maps (in place; returned)."""
         if self.border.slaved_dof.size and not self.border.translation_only:

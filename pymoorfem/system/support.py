@@ -6,7 +6,8 @@ are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem co
 equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
 Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
-Fixed, Coupled, Free and Body points (on Coupled bodies); Coupled bodies; seabed contact with
+Fixed, Coupled, Free and Body points; bodies and rods of every MoorDyn type (:mod:`pymoorfem.system.bodies`),
+lines on rod ends, EXTERNAL LOADS; seabed contact with
 MoorDyn-C's friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
 on lines, points and bodies.
 
@@ -19,7 +20,7 @@ from dataclasses import dataclass
 
 from ..errors import UnsupportedFeatureError
 from ..io.model import (
-    AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind,
+    BodyKind, DampingKind, Model, PointKind, RodKind, StiffnessKind,
 )
 
 __all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "describe"]
@@ -76,23 +77,19 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
     if "SYROPE IC" in model.section_lines:
         add("Syrope rope model", model.section_lines["SYROPE IC"], "SYROPE IC", "SYROPE IC section")
 
-    for body in model.bodies:
-        if body.kind is not BodyKind.COUPLED:
-            add(f"{body.kind.value.replace('_', ' ')} body", body.line, "Attachment",
-                f"body {body.id} is {body.attachment_text}; only Coupled bodies are supported")
+    kinds = {b.id: b.kind for b in model.bodies}
     for rod in model.rods:
-        add("rods", rod.line, "RODS", f"rod {rod.id} ({rod.attachment_text})")
+        if rod.kind is RodKind.BODY_PINNED and kinds.get(rod.body_id) is BodyKind.COUPLED_PINNED:
+            add("rod pinned to a CoupledPinned body", rod.line, "Attachment", f"rod {rod.id} ({rod.attachment_text})")
     for point in model.points:
         if point.kind is PointKind.TURBINE:
             add("Turbine<n> attachment (FAST.Farm)", point.line, "Attachment",
                 f"point {point.id} is {point.attachment_text}")
-    for line in model.lines:
-        for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
-            if end.kind is AttachmentKind.ROD_END:
-                add("line attached to a rod end", line.line, field, f"line {line.id} end {end.text}")
     for failure in model.failures:
         add("line failure", failure.line, "FAILURE", f"failure {failure.id} at {failure.attachment.text}")
     for extra in model.extra_sections:
+        if extra.name == "EXTERNAL LOADS":
+            continue
         add(f"{extra.name} section (MoorDyn-F)", extra.line, extra.name, f"{len(extra.rows)} rows")
 
     opts = model.options

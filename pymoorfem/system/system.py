@@ -39,17 +39,19 @@ import struct
 import numpy as np
 
 from ..errors import NaNError, ParameterError
-from ..io.model import Model, PointKind
+from ..io.model import BodyKind, Model, PointKind, RodKind
 from ..physics import lumped
 from ..physics.cable import CableStack
 from ..physics.catenary import catenary_positions
-from ..physics.rigid import attached_point_kinematics
+from ..physics.rigid import attached_point_kinematics, rotation_vector
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from ..solvers.newton import NewtonOptions
 from ..solvers.static import solve_static
+from .bodies import RigidLayout, SystemRod
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem, StaticView
+from .rigid_motion import RigidMotion
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -81,23 +83,33 @@ class System:
         objects = build(model)
         self.environment = objects.environment
         self.bodies: list[SystemBody] = objects.bodies
+        #: the file's points, then the rod-end points lines are attached to (not MoorDyn's points)
         self.points: list[SystemPoint] = objects.points
+        self.n_file_points = objects.n_file_points
+        self.rods: list[SystemRod] = objects.rods
         self.lines: list[SystemLine] = objects.lines
+        self.layout = RigidLayout(model, self.bodies, self.rods, self.points, self.environment)
         #: MoorDyn's coupled DOFs (order, names, file values)
         self.coupled = CoupledLayout.from_model(model)
         self.n_coupled_dof = self.coupled.n_dof
         self._coupled_bodies = [self.bodies[o.index] for o in self.coupled.of_kind(CoupledKind.BODY)]
         self._coupled_points = [self.points[o.index] for o in self.coupled.of_kind(CoupledKind.POINT)]
-        self._coupled_slices = [slice(o.offset, o.offset + o.used) for o in self.coupled.objects]
-        self._body_points = [p for p in self.points if p.kind is PointKind.BODY]
+        self._coupled_slices = {kind: [slice(o.offset, o.offset + o.used) for o in self.coupled.of_kind(kind)]
+                                for kind in CoupledKind}
+        self._coupled_index = {(o.kind.value, o.index): o for o in self.coupled.objects}
+        #: points on a prescribed body or rod (their kinematics follow it)
+        self._body_points = [p for i, p in enumerate(self.points)
+                             if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
-                             [p.kind is PointKind.FREE for p in self.points])
+                             [p.kind is PointKind.FREE for p in self.points], carriers=self.layout.carrier,
+                             object_sizes=self.layout.sizes)
         self.problem = self._problem()
+        self.motion = RigidMotion(self)
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
         self._point_loads = np.array([p.constant_load(self.environment) for p in self.points]).reshape(-1, 3)
-        self._direct_ends = None if self.bodies else self._ends_from_coupled()
+        self._direct_ends = None if (self.bodies or self.rods) else self._ends_from_coupled()
         # where each coupled point's and body's load goes in f
         self._f_points = np.array([self.points.index(p) for p in self._coupled_points], dtype=np.int64)
         self._f_rows = np.array([o.offset + c for o in self.coupled.of_kind(CoupledKind.POINT) for c in range(3)],
@@ -114,21 +126,18 @@ class System:
         # before Init the coupled objects sit where the file puts them and the lines on their initial
         # shapes, so that every getter answers
         self._set_coupled(0.0, self.coupled.start(), np.zeros(n), np.zeros(n))
-        self._update_objects(0.0)
+        self.update_objects(0.0)
         q = self.initial_guess()
-        self.state = State(0.0, q, np.zeros(self.n_unknowns), np.zeros(self.n_unknowns))
+        self.state = State(0.0, q, np.zeros(self.n_unknowns), np.zeros(self.n_unknowns), self._frames0())
         self._hold(self.state, 0.0)
         self._refresh_forces()
 
     def _problem(self) -> Problem:
         d = self.dofmap
-        env = self.environment
-        free = [self.points[i] for i in d.free_points]
-        border = Border(d.slaved_dof, d.slaved_object, d.object_dof,
-                        np.array([p.inertia(env) for p in free], dtype=float),
-                        np.array([p.constant_load(env) for p in free], dtype=float).reshape(-1, 3),
-                        np.array([0.5 * env.water_density * p.cda for p in free], dtype=float))
-        stack = CableStack([sl.cable for sl in self.lines])
+        rigid = self.layout.rigid_data(d.object_dof)
+        self.layout.check_external_loads_used()
+        border = Border(d.slaved_dof, d.slaved_object, rigid=rigid, slaved_offset=d.slaved_offset)
+        stack = CableStack([sl.cable for sl in self.lines], self.environment.current)
         step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
                               for sl in self.lines] + [1e-6])
         element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
@@ -146,18 +155,43 @@ class System:
         self._xd = np.array(xd, dtype=float)
         self._acc = np.array(acc, dtype=float)
 
-    def _update_objects(self, t):
-        """Poses of coupled bodies, positions of coupled and body points at time t (x + ẋ (t − t₀))."""
+    def coupled_values(self, t, kind: str, index: int):
+        """x, ẋ and the acceleration at time t of the coupled object ``kind`` ("body", "rod", "point")
+        number ``index`` (its ``used`` values; x moves linearly over the coupling step)."""
+        o = self._coupled_index[(kind, index)]
+        sl = slice(o.offset, o.offset + o.used)
+        return self._x_start[sl] + self._xd[sl] * (t - self._t_start), self._xd[sl].copy(), self._acc[sl].copy()
+
+    def update_objects(self, t):
+        """Poses of coupled bodies and rods, positions of coupled points, of points on prescribed bodies and
+        of prescribed rods at time t (x + ẋ (t − t₀))."""
         x = self._x_start + self._xd * (t - self._t_start)
         xd, acc = self._xd, self._acc
-        for b, sl in zip(self._coupled_bodies, self._coupled_slices):
-            b.pose, b.rates, b.accelerations = x[sl], xd[sl], acc[sl]
-        for p, sl in zip(self._coupled_points, self._coupled_slices[len(self._coupled_bodies):]):
+        for b, sl in zip(self._coupled_bodies, self._coupled_slices[CoupledKind.BODY]):
+            if b.kind is BodyKind.COUPLED:
+                b.pose, b.rates, b.accelerations = x[sl], xd[sl], acc[sl]
+            else:   # CoupledPinned: the host moves its reference point, its rotation is its own
+                b.pose[:3], b.rates[:3], b.accelerations[:3] = x[sl], xd[sl], acc[sl]
+        for p, sl in zip(self._coupled_points, self._coupled_slices[CoupledKind.POINT]):
             p.position, p.velocity, p.acceleration = x[sl], xd[sl], acc[sl]
+        self.motion.prescribed_rods(t)
         for p in self._body_points:
+            if p.rod is not None:
+                r = self.rods[p.rod]
+                arm = r.frame @ p.offset
+                w, dw = r.angular_velocity, r.acceleration[3:6]
+                p.position, p.velocity = r.position + arm, r.velocity + np.cross(w, arm)
+                p.acceleration = r.acceleration[:3] + np.cross(dw, arm) + np.cross(w, np.cross(w, arm))
+                continue
             b = self.bodies[p.body]
             p.position, p.velocity, p.acceleration = attached_point_kinematics(b.pose, b.rates, b.accelerations,
                                                                                p.offset)
+
+    _update_objects = update_objects
+
+    def _frames0(self):
+        """The rotating objects' orientations as the file gives them (None without any)."""
+        return self.motion.frames0.copy() if self.problem.rotation_index.size else None
 
     def _ends_from_coupled(self):
         """Without bodies every prescribed line end is on a fixed or a coupled point: its values are the
@@ -183,7 +217,7 @@ class System:
             a[rows] = self._acc[dofs]
             q[rows] = self._x_start[dofs] + v[rows] * (t - self._t_start)
             return HeldValues(index, q, v, a)
-        self._update_objects(t)
+        self.update_objects(t)
         pts = self.points
         pos = np.array([p.position for p in pts]).reshape(-1, 3)
         vel = np.array([p.velocity for p in pts]).reshape(-1, 3)
@@ -195,11 +229,7 @@ class System:
         slaved ends on their free points."""
         h = self._held_at(t)
         state.q[h.index], state.v[h.index], state.a[h.index] = h.q, h.v, h.a
-        d = self.dofmap
-        for dof, obj in zip(d.slaved_dof, d.slaved_object):
-            u = d.object_dof[obj]
-            for arr in (state.q, state.v, state.a):
-                arr[dof:dof + 3] = arr[u:u + 3]
+        self.motion.hold_slaved(state)
 
     # ------------------------------------------------------------------ MoorDyn life cycle
     def init(self, x=None, xd=None, solve_static: bool = True):
@@ -213,28 +243,64 @@ class System:
             raise NaNError("non-finite coupled state passed to Init")
         self._set_coupled(0.0, x, xd, np.zeros(n))
         self._xd_prev = xd.copy()
-        self._update_objects(0.0)
+        self.update_objects(0.0)
         zero = np.zeros(self.n_unknowns)
-        state = State(0.0, self.initial_guess(), zero.copy(), zero.copy())
+        state = State(0.0, self.initial_guess(), zero.copy(), zero.copy(), self._frames0())
         self._hold(state, 0.0)
         if solve_static and float(self.model.options["TmaxIC"]) > 0.0:
             state.q = self._equilibrium(state.q)
+            if state.frames is not None:
+                self.problem.border.rigid.frames[:] = state.frames
+                state.frames = self.problem.fold_rotations(state.q)
             self._hold(state, 0.0)
+        if self.motion.any:
+            state.a = self._initial_accelerations(state)
         self.state = state
         self.time = 0.0
         self.initialized = True
         self.problem.forget()
         self._refresh_forces()
 
+    def _initial_accelerations(self, state) -> np.ndarray:
+        """The accelerations that balance the state at rest of its rates (M a = −R(q, v, 0)) on the free
+        unknowns, the held ones as they are: a consistent start for the generalised-α scheme."""
+        self.motion.set_static_pins(state.t, moving=True)
+        self.problem._set_frames(state)
+        a = state.a.copy()
+        free = self.free
+        a[free] = 0.0
+        R = self.problem.residual(state.q, state.v, a, (0.0, 0.0, 1.0))
+        R[~free] = 0.0
+        try:
+            da = self.problem.solve(-R)
+        except np.linalg.LinAlgError:
+            return state.a
+        a[free] += da[free]
+        self.problem.forget()
+        return a
+
     def _equilibrium(self, q0) -> np.ndarray:
-        """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`)."""
+        """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`); rotations of
+        objects are returned as rotation vectors from their file orientations."""
         opts = self.model.options
         held = self._held_at(0.0)
         relax_integrator = GeneralisedAlpha(0.0, rtol=1e-6, max_iterations=self.integrator.max_iterations)
+        self.motion.set_static_pins(0.0)
+        frames0 = self._frames0()
+        if frames0 is not None:
+            self.problem.border.rigid.frames[:] = frames0
+
+        def relax_once(st, hh):
+            if frames0 is None:
+                return self.problem.step(relax_integrator, st, hh, held)
+            out = self.problem.step(relax_integrator, State(st.t, st.q, st.v, st.a, frames0), hh, held)
+            for p, u in self.problem.rotation_starts():
+                out.q[u:u + 3] = rotation_vector(out.frames[p].reshape(3, 3) @ frames0[p].reshape(3, 3).T)
+            self.problem.border.rigid.frames[:] = frames0
+            return State(out.t, out.q, out.v, out.a)
 
         def relax_step(state, h):
-            return advance(lambda st, hh: self.problem.step(relax_integrator, st, hh, held), state, h,
-                           relax_integrator)
+            return advance(relax_once, state, h, relax_integrator)
 
         result = solve_static(StaticView(self.problem), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
                               relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
@@ -245,8 +311,7 @@ class System:
     def initial_guess(self) -> np.ndarray:
         """Lines on the analytic elastic catenary between their end points (straight when that fails)."""
         q = np.zeros(self.n_unknowns)
-        for pi in self.dofmap.free_points:
-            q[self.dofmap.point_slice(pi)] = self.points[pi].position
+        self.motion.initial_unknowns(q)
         for i, sl in enumerate(self.lines):
             pa, pb = self.points[sl.point_a].position, self.points[sl.point_b].position
             s = np.linspace(0.0, sl.unstretched_length, sl.n_nodes)
@@ -284,6 +349,7 @@ class System:
         integrator = self.integrator
 
         def one(state, h):
+            self.motion.set_pins(state.t, h, integrator)
             return self.problem.step(integrator, state, h, self._held_at(state.t + h))
 
         while remaining > 1e-12 * dt:
@@ -297,7 +363,7 @@ class System:
         self.time = self._t_start + dt
         self.state.t = self.time
         self._xd_prev = xd.copy()
-        self._update_objects(self.time)
+        self.update_objects(self.time)
         self._refresh_forces()
         return self.forces()
 
@@ -324,14 +390,71 @@ class System:
             if sp.cda > 0:
                 w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
                 sp.net_force = sp.net_force + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
+        self.motion.update_nouns(s)
         for k, b in enumerate(self.bodies):
+            if self.layout.object_of_body[k] >= 0:
+                continue
             F = np.zeros(6)
             for sp in self._body_points:
                 if sp.body == k:
                     F[:3] += sp.net_force
                     F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
+            for r, rod in enumerate(self.rods):
+                if rod.kind is RodKind.BODY and rod.body == k:
+                    f = self._prescribed_rod_loads(r)
+                    F[:3] += f[:3]
+                    F[3:] += f[3:] + np.cross(rod.position - b.pose[:3], f[:3])
             b.force = F
+        for r, rod in enumerate(self.rods):
+            rod.end_forces = self._rod_end_forces(r)
+            if self.layout.object_of_rod[r] < 0 and not (rod.kind is RodKind.BODY
+                                                         and self.layout.object_of_body[rod.body] >= 0):
+                f = self._prescribed_rod_loads(r)
+                f[:3] += rod.end_forces.sum(axis=0)
+                f[3:] += np.cross(rod.frame @ rod.offset, rod.end_forces[1])
+                rod.force = f
+        if self.motion.any:
+            self._object_forces()
 
+    def _rod_end_forces(self, r: int) -> np.ndarray:
+        """The lines' forces on the ends A and B of rod r [N], (2, 3)."""
+        out = np.zeros((2, 3))
+        for i, p in enumerate(self.points):
+            if p.rod == r:
+                out[0 if not np.any(p.offset) else 1] += self._incidence[i] @ self._reactions.reshape(-1, 3)
+        return out
+
+    def _prescribed_rod_loads(self, r: int) -> np.ndarray:
+        """A prescribed rod's own loads (weight, buoyancy, drag, inertia) about its end A [N, N·m]."""
+        rod = self.rods[r]
+        pose = np.concatenate([rod.position, rod.frame.ravel(), rod.velocity, rod.angular_velocity,
+                               rod.acceleration])
+        return self.problem.rod_loads(self.layout.prescribed_rod_row[r], pose)
+
+    def _object_forces(self):
+        """Loads on the objects with unknowns: a free body's or free rod's force and moment about its
+        reference point without its own inertia (MoorDyn's F6net: −R(q, v, 0) on its rows); a pinned
+        object's pin force with its inertia (MoorDyn's Fnet − M a of a coupled pinned body or rod)."""
+        s, d = self.state, self.dofmap
+        self.motion.set_static_pins(self.time, moving=True)
+        self.problem._set_frames(s)
+        R = self.problem.residual(s.q, s.v, np.zeros_like(s.a), (0.0, 0.0, 0.0))
+        self.problem.residual(s.q, s.v, s.a, (0.0, 0.0, 0.0))
+        pinned = self.problem.border.rigid.object_force.copy()
+        ends = self._reactions.reshape(-1, 3)
+        for o, spec in enumerate(self.layout.objects):
+            if spec.kind == "point":
+                continue
+            target = self.bodies[spec.index] if spec.kind == "body" else self.rods[spec.index]
+            F = np.zeros(6)
+            if spec.flags & 1:   # own translation: free body or rod
+                F[:spec.size] = -R[d.object_slice(o)]
+            else:
+                F[:3] = pinned[o, :3]
+                for k, (_, pt) in enumerate(d.end_slots):
+                    if self.layout.carrier[pt] is not None and self.layout.carrier[pt][0] == o:
+                        F[:3] += ends[k]
+            target.force = F
     def static_residual(self, q=None) -> np.ndarray:
         """The residual of the static problem at positions ``q`` (default: the current state) [N]: zero on the
         free unknowns at equilibrium, the support reactions on the held ones (see :meth:`force_scale`)."""
