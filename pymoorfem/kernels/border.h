@@ -60,15 +60,16 @@ typedef struct {
     int64_t *T_n;           /* (n_slaved,) columns used */
     double *scratch;        /* (3 n_slaved + 2 nb) */
 } Workspace;
+
+/* move the slaved line ends of (q, v, a) onto their objects' rigid maps; v and a change with the
+ * Newmark increments c_v Δq and c_a Δq (v, a may be NULL) */
+void slave_ends(const Border *border, double *q, double *v, double *a, double cv, double ca);
 /* <<< python */
 
 void object_terms(const Border *border, const Water *water, Workspace *work, double cK, double cC, double cM, bool want);
 int factorize_newton(const Border *border, int64_t kl, Workspace *work, bool *pivoted);
 void substitute_newton(const Border *border, int64_t kl, Workspace *work, bool pivoted, const double *rhs,
                        double *dq);
-/* move the slaved line ends of (q, v, a) onto their objects' rigid maps; v and a change with the
- * Newmark increments c_v Δq and c_a Δq (v, a may be NULL) */
-void slave_ends(const Border *border, double *q, double *v, double *a, double cv, double ca);
 
 
 #endif

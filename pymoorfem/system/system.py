@@ -38,7 +38,7 @@ import struct
 
 import numpy as np
 
-from ..errors import NaNError, ParameterError
+from ..errors import ConvergenceError, NaNError, ParameterError
 from ..io.model import BodyKind, Model, PointKind, RodKind
 from ..physics import lumped
 from ..physics.cable import CableStack
@@ -302,9 +302,18 @@ class System:
         def relax_step(state, h):
             return advance(relax_once, state, h, relax_integrator)
 
-        result = solve_static(StaticView(self.problem), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
-                              relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
-                              relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
+        try:
+            result = solve_static(StaticView(self.problem), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
+                                  relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
+                                  relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
+        except ConvergenceError as exc:
+            if not self.motion.any:
+                raise
+            # MoorDyn gives up its IC after TmaxIC and runs from where it is: so do systems with free
+            # bodies or rods (one that sinks without bound has no equilibrium)
+            log.warning("%s; the dynamics start from the file's positions", exc)
+            self.static_iterations = -1
+            return q0
         self.static_iterations = result.iterations
         return result.q
 
