@@ -214,16 +214,18 @@ def GetBody(instance, body):
 
 
 def GetNumberRods(instance):
-    _instance(instance).check()
-    return 0
+    return len(_instance(instance).check().rods)
 
 
 def GetRod(instance, rod):
-    _fail("MoorDyn_GetRod() failed: rods are not supported", ERRCODE_INVALID_VALUE)
+    """The rod of 1-based index ``rod``."""
+    return _object(instance, "rods", rod, "GetRod")
 
 
 def GetNumberPoints(instance):
-    return len(_instance(instance).check().points)
+    inst = _instance(instance)
+    inst.check()
+    return len(inst.points)
 
 
 def GetPoint(instance, point):

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 
 from ..errors import MoorDynCode, PymoorfemError, to_code
-from ..io.model import BodyKind, PointKind
+from ..io.model import BodyKind, PointKind, RodKind
 
 log = logging.getLogger(__name__)
 
@@ -45,6 +45,9 @@ _POINT_TYPES = {PointKind.COUPLED: POINT_TYPE_COUPLED, PointKind.FREE: POINT_TYP
                 PointKind.FIXED: POINT_TYPE_FIXED, PointKind.BODY: POINT_TYPE_FIXED}
 #: MoorDyn-C reports a CoupledPinned body with type 2 (it has no named constant for it)
 BODY_TYPE_COUPLED_PINNED = 2
+#: MoorDyn-C's rod types (Rod.hpp): a rod on a body is reported as Fixed or Pinned to it
+_ROD_TYPES = {RodKind.COUPLED: -2, RodKind.COUPLED_PINNED: -1, RodKind.FREE: 0, RodKind.PINNED: 1,
+              RodKind.BODY_PINNED: 1, RodKind.FIXED: 2, RodKind.BODY: 2}
 _BODY_TYPES = {BodyKind.COUPLED: BODY_TYPE_COUPLED, BodyKind.FREE: BODY_TYPE_FREE, BodyKind.FIXED: BODY_TYPE_FIXED,
                BodyKind.COUPLED_PINNED: BODY_TYPE_COUPLED_PINNED}
 
@@ -71,8 +74,9 @@ class _Instance:
         self.log_level = LEVEL_NONE
         self.log_file = None
         self.lines = [_Line(self, i) for i in range(len(system.lines))]
-        self.points = [_Point(self, i) for i in range(len(system.points))]
+        self.points = [_Point(self, i) for i in range(system.n_file_points)]   # rod-end points are not MoorDyn's
         self.bodies = [_Body(self, i) for i in range(len(system.bodies))]
+        self.rods = [_Rod(self, i) for i in range(len(system.rods))]
 
     def check(self):
         if self.closed:
@@ -118,6 +122,15 @@ class _Body:
     @property
     def body(self):
         return self.inst.check().bodies[self.index]
+
+
+class _Rod:
+    def __init__(self, inst, index):
+        self.inst, self.index = inst, index
+
+    @property
+    def rod(self):
+        return self.inst.check().rods[self.index]
 
 
 def _instance(instance) -> _Instance:

@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..physics.materials import MaterialLaw
-from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _fail, _Line, _Point, _Body, _non_implemented)
+from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _ROD_TYPES, _fail, _Line, _Point, _Body, _Rod,
+                   _non_implemented)
 
 # ---------------------------------------------------------------------- Body.h
 def _b(instance) -> _Body:
@@ -48,10 +49,73 @@ def GetBodyForce(instance):
     return tuple(map(float, _b(instance).body.force))
 
 
-GetBodyM = _non_implemented("GetBodyM")
+def _matrix(m) -> tuple:
+    return tuple(tuple(float(v) for v in row) for row in m)
+
+
+def GetBodyM(instance):
+    """The body's mass matrix with added mass about its reference point, world axes [kg, kg·m, kg·m²] (6×6):
+    that of its own terms (core, points, rods on it), as the kernels' Newton block in c_M. The lines'
+    inertia is not lumped onto it (MoorDyn adds the line end nodes' mass)."""
+    b = _b(instance)
+    return _matrix(b.inst.system.object_mass_matrix("body", b.index))
+
+
 UseBodyVTK = _non_implemented("UseBodyVTK")
-GetRodID = GetRodType = GetRodForce = GetRodM = GetRodN = GetRodNumberNodes = _non_implemented("rods")
-GetRodNodePos = GetRodNodeVel = SaveRodVTK = _non_implemented("rods")
+
+
+# ---------------------------------------------------------------------- Rod.h
+def _r(instance) -> _Rod:
+    if not isinstance(instance, _Rod):
+        _fail("not a rod", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def GetRodID(instance):
+    return _r(instance).rod.id
+
+
+def GetRodType(instance):
+    return _ROD_TYPES[_r(instance).rod.kind]
+
+
+def GetRodForce(instance):
+    """Net force on the rod [N] and, unless it is pinned, the moment about end A [N·m]."""
+    return tuple(map(float, _r(instance).rod.force))
+
+
+def GetRodM(instance):
+    """The rod's mass matrix with added mass about end A, world axes (6×6); see :func:`GetBodyM`."""
+    r = _r(instance)
+    return _matrix(r.inst.system.object_mass_matrix("rod", r.index))
+
+
+def GetRodN(instance):
+    return int(_r(instance).rod.n_segments)
+
+
+def GetRodNumberNodes(instance):
+    return int(_r(instance).rod.n_segments) + 1
+
+
+def _rod_node(rod, i) -> int:
+    i = int(i)
+    if not (0 <= i <= rod.n_segments):
+        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    return i
+
+
+def GetRodNodePos(instance, i):
+    rod = _r(instance).rod
+    return tuple(map(float, rod.node_positions()[_rod_node(rod, i)]))
+
+
+def GetRodNodeVel(instance, i):
+    rod = _r(instance).rod
+    return tuple(map(float, rod.node_velocities()[_rod_node(rod, i)]))
+
+
+SaveRodVTK = _non_implemented("SaveRodVTK")
 
 
 # ---------------------------------------------------------------------- Point.h

@@ -425,6 +425,26 @@ class System:
         if self.motion.any:
             self._object_forces()
 
+    def object_mass_matrix(self, kind: str, index: int) -> np.ndarray:
+        """The mass matrix with added mass of body or rod ``index`` about its reference point in world axes
+        (6×6) [kg, kg·m, kg·m²]: the kernels' Newton block of its own terms in c_M at the current state (the
+        rotational block only for a pinned one). Raises ParameterError for one without unknowns."""
+        objects = self.layout.object_of_body if kind == "body" else self.layout.object_of_rod
+        o = objects[index]
+        if o < 0:
+            raise ParameterError(kind, index + 1, "a free or pinned body or rod (others have no mass matrix here)")
+        s, d = self.state, self.dofmap
+        self.motion.set_static_pins(self.time, moving=True)
+        self.problem._set_frames(s)
+        _, _, block = self.problem.tangent(s.q, s.v, s.a, (0.0, 0.0, 1.0))
+        self.problem.forget()
+        u = d.object_slice(o)
+        rows = np.arange(u.start, u.stop) - d.n_line_dof
+        M = np.zeros((6, 6))
+        first = 0 if self.layout.objects[o].flags & 1 else 3
+        M[first:, first:] = block[np.ix_(rows, rows)]
+        return M
+
     def _rod_end_forces(self, r: int) -> np.ndarray:
         """The lines' forces on the ends A and B of rod r [N], (2, 3)."""
         out = np.zeros((2, 3))
@@ -580,7 +600,7 @@ class System:
         # repeats bit for bit after deserialize
         self.problem.forget()
         arrays = [np.array([self.time, self._t_start]), s.q, s.v, s.a, self._x_start, self._xd, self._acc,
-                  self._xd_prev]
+                  self._xd_prev] + ([] if s.frames is None else [s.frames.ravel()])
         buf = io.BytesIO()
         buf.write(b"PMFSTATE")
         buf.write(struct.pack("<QQ", self.n_unknowns, self.n_coupled_dof))
@@ -595,13 +615,15 @@ class System:
         n, m = struct.unpack("<QQ", data[8:24])
         if n != self.n_unknowns or m != self.n_coupled_dof:
             raise ParameterError("state", (n, m), f"a state of this system ({self.n_unknowns}, {self.n_coupled_dof})")
-        sizes = [2, n, n, n, m, m, m, m]
+        n_frames = 0 if self.state.frames is None else self.state.frames.size
+        sizes = [2, n, n, n, m, m, m, m] + ([n_frames] if n_frames else [])
         flat = np.frombuffer(data[24:], dtype="<f8")
         if flat.size != sum(sizes):
             raise ParameterError("state", flat.size, f"{sum(sizes)} values")
         parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
         self.time, self._t_start = float(parts[0][0]), float(parts[0][1])
-        self.state = State(self.time, parts[1], parts[2], parts[3])
+        frames = parts[8].reshape(-1, 9) if n_frames else None
+        self.state = State(self.time, parts[1], parts[2], parts[3], frames)
         self._x_start, self._xd, self._acc, self._xd_prev = parts[4], parts[5], parts[6], parts[7]
         self.initialized = True
         self.problem.forget()
