@@ -221,4 +221,5 @@ def test_newton_matrix_inverts_the_difference_of_the_residual(tmp_path):
     dR[~p.free] = 0.0
     p.static_residual(p.project(q.copy()))
     dq = p.solve(dR)
+    dq[r] = kept.T @ (kept @ dq[r])      # the roll is undetermined (a round-off-sized pivot)
     assert np.allclose(dq[p.free], delta[p.free], rtol=0, atol=1e-5 * np.abs(delta).max())
