@@ -46,14 +46,14 @@ from .facade.core import (  # the moordyn module's constants and error type
 from .facade.objects import (  # Body.h, Point.h, Line.h
     GetBodyID, GetBodyType, GetBodyState, GetBodyPos, GetBodyAngle, GetBodyVel, GetBodyAngVel, GetBodyForce,
     GetBodyM, UseBodyVTK, GetRodID, GetRodType, GetRodForce, GetRodM, GetRodN,
-    GetRodNumberNodes, GetRodNodePos, GetRodNodeVel, SaveRodVTK, GetPointID, GetPointType, GetPointPos,
+    GetRodNumberNodes, GetRodNodePos, GetRodNodeVel, GetPointID, GetPointType, GetPointPos,
     GetPointVel, GetPointForce, GetPointM, GetPointNAttached, GetPointAttached, GetLineID,
     GetLineN, GetLineNumberNodes, GetLineUnstretchedLength, SetLineUnstretchedLength,
     SetLineUnstretchedLengthVel, IsLineConstantEA, GetLineConstantEA, SetLineConstantEA, IsLinePressBend,
     SetLinePressBend, SetLinePressInt, GetLineNodePos, GetLineNodeVel, GetLineNodeTen, GetLineNodeForce,
     GetLineNodeWeight, GetLineNodeDrag, GetLineNodeSeabedForce, GetLineNodeBendStiff,
     GetLineNodeFroudeKrilov, GetLineNodeM, GetLineNodeCurv, GetLineFairTen, GetLineMaxTen)
-from .facade.vtk import SaveBodyVTK, SaveLineVTK, SavePointVTK, SaveVTK  # MoorDyn's VTK output
+from .facade.vtk import SaveBodyVTK, SaveLineVTK, SavePointVTK, SaveRodVTK, SaveVTK  # MoorDyn's VTK output
 from .facade.linear import GetCoupledDamping, GetCoupledMass, GetCoupledStiffness  # pymoorfem extensions
 
 __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the module docstring)

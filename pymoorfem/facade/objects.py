@@ -115,8 +115,6 @@ def GetRodNodeVel(instance, i):
     return tuple(map(float, rod.node_velocities()[_rod_node(rod, i)]))
 
 
-SaveRodVTK = _non_implemented("SaveRodVTK")
-
 
 # ---------------------------------------------------------------------- Point.h
 def _p(instance) -> _Point:

@@ -1,5 +1,5 @@
 """MoorDyn's VTK output over pymoorfem's system: ``SaveVTK`` (a ``.vtm`` of every body, point and line) and
-the per-object ``SaveLineVTK``, ``SavePointVTK``, ``SaveBodyVTK`` (a ``.vtp`` each).
+the per-object ``SaveLineVTK``, ``SavePointVTK``, ``SaveBodyVTK``, ``SaveRodVTK`` (a ``.vtp`` each).
 
 The arrays are MoorDyn's (``Line::getVTK``, ``Point::getVTK``; :mod:`pymoorfem.io.vtk` writes them):
 
@@ -11,16 +11,20 @@ The arrays are MoorDyn's (``Line::getVTK``, ``Point::getVTK``; :mod:`pymoorfem.i
 * a point: one vertex with ``rd``, ``M`` and ``Fnet``;
 * a body: one vertex at its reference point with ``rd`` (the six rates) and ``Fnet`` (force and moment).
 
-The blocks of ``SaveVTK`` come in MoorDyn's order: bodies, points, lines.
+* a rod: its nodes 0…N joined by N segment cells, with ``rd`` per node.
+
+The blocks of ``SaveVTK`` come in MoorDyn's order: bodies, rods, points, lines.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from ..io.vtk import PolyData, write_vtm, write_vtp
-from .core import ERRCODE_INVALID_OUTPUT_FILE, ERRCODE_INVALID_VALUE, ERRCODE_SUCCESS, MoorDynError, _Body, _Line, _Point, _fail, _guard, _instance
+from .core import (ERRCODE_INVALID_OUTPUT_FILE, ERRCODE_INVALID_VALUE, ERRCODE_SUCCESS, MoorDynError, _Body, _Line, _Point,
+                   _Rod, _fail, _guard, _instance)
 
-__all__ = ["SaveVTK", "SaveLineVTK", "SavePointVTK", "SaveBodyVTK", "line_vtk", "point_vtk", "body_vtk",
+__all__ = ["SaveVTK", "SaveLineVTK", "SavePointVTK", "SaveBodyVTK", "SaveRodVTK", "line_vtk", "point_vtk", "body_vtk",
+           "rod_vtk",
            "system_vtk_blocks"]
 
 
@@ -56,10 +60,18 @@ def body_vtk(system, i: int) -> PolyData:
                     point_data={"rd": np.reshape(b.rates, (1, 6)), "Fnet": np.reshape(b.force, (1, 6))})
 
 
+def rod_vtk(system, i: int) -> PolyData:
+    """A rod: its nodes 0…N joined by N segments (one vertex for a zero-length rod), with ``rd`` per node."""
+    rod = system.rods[i]
+    r = rod.node_positions()
+    return PolyData(r, len(r) > 1, point_data={"rd": rod.node_velocities()}, active_vectors="rd")
+
+
 def system_vtk_blocks(system) -> list:
-    """(name, PolyData) of every body, point and line, in MoorDyn's block order."""
+    """(name, PolyData) of every body, rod, point and line, in MoorDyn's block order."""
     return ([(f"Body{b.id}", body_vtk(system, i)) for i, b in enumerate(system.bodies)]
-            + [(f"Point{p.id}", point_vtk(system, i)) for i, p in enumerate(system.points)]
+            + [(f"Rod{r.id}", rod_vtk(system, i)) for i, r in enumerate(system.rods)]
+            + [(f"Point{p.id}", point_vtk(system, i)) for i, p in enumerate(system.points[:system.n_file_points])]
             + [(f"Line{sl.id}", line_vtk(system, i)) for i, sl in enumerate(system.lines)])
 
 
@@ -92,6 +104,13 @@ def SavePointVTK(instance, filename):
         _fail("not a point", ERRCODE_INVALID_VALUE)
     return _write(lambda: write_vtp(filename, point_vtk(instance.inst.check(), instance.index)),
                   "MoorDyn_SavePointVTK() failed")
+
+
+def SaveRodVTK(instance, filename):
+    if not isinstance(instance, _Rod):
+        _fail("not a rod", ERRCODE_INVALID_VALUE)
+    return _write(lambda: write_vtp(filename, rod_vtk(instance.inst.check(), instance.index)),
+                  "MoorDyn_SaveRodVTK() failed")
 
 
 def SaveBodyVTK(instance, filename):
