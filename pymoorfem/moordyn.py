@@ -55,14 +55,14 @@ from .facade.core import (  # the moordyn module's constants and error type
 from .facade.objects import (  # Body.h, Point.h, Line.h
     GetBodyID, GetBodyType, GetBodyState, GetBodyPos, GetBodyAngle, GetBodyVel, GetBodyAngVel, GetBodyForce,
     GetBodyM, UseBodyVTK, GetRodID, GetRodType, GetRodForce, GetRodM, GetRodN,
-    GetRodNumberNodes, GetRodNodePos, GetRodNodeVel, SaveRodVTK, GetPointID, GetPointType, GetPointPos,
+    GetRodNumberNodes, GetRodNodePos, GetRodNodeVel, GetPointID, GetPointType, GetPointPos,
     GetPointVel, GetPointForce, GetPointM, GetPointNAttached, GetPointAttached, GetLineID,
     GetLineN, GetLineNumberNodes, GetLineUnstretchedLength, SetLineUnstretchedLength,
     SetLineUnstretchedLengthVel, IsLineConstantEA, GetLineConstantEA, SetLineConstantEA, IsLinePressBend,
     SetLinePressBend, SetLinePressInt, GetLineNodePos, GetLineNodeVel, GetLineNodeTen, GetLineNodeForce,
     GetLineNodeWeight, GetLineNodeDrag, GetLineNodeSeabedForce, GetLineNodeBendStiff,
     GetLineNodeFroudeKrilov, GetLineNodeM, GetLineNodeCurv, GetLineFairTen, GetLineMaxTen)
-from .facade.vtk import SaveBodyVTK, SaveLineVTK, SavePointVTK, SaveVTK  # MoorDyn's VTK output
+from .facade.vtk import SaveBodyVTK, SaveLineVTK, SavePointVTK, SaveRodVTK, SaveVTK  # MoorDyn's VTK output
 from .facade.linear import GetCoupledDamping, GetCoupledMass, GetCoupledStiffness  # pymoorfem extensions
 
 __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the module docstring)
@@ -232,16 +232,18 @@ def GetBody(instance, body):
 
 
 def GetNumberRods(instance):
-    _instance(instance).check()
-    return 0
+    return len(_instance(instance).check().rods)
 
 
 def GetRod(instance, rod):
-    _fail("MoorDyn_GetRod() failed: rods are not supported", ERRCODE_INVALID_VALUE)
+    """The rod of 1-based index ``rod``."""
+    return _object(instance, "rods", rod, "GetRod")
 
 
 def GetNumberPoints(instance):
-    return len(_instance(instance).check().points)
+    inst = _instance(instance)
+    inst.check()
+    return len(inst.points)
 
 
 def GetPoint(instance, point):

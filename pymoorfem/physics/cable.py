@@ -269,10 +269,11 @@ class CableStack:
     points into these arrays: edit them in place, never replace them.
     """
 
-    def __init__(self, cables):
+    def __init__(self, cables, current=None):
         cables = list(cables)
         if not cables:
-            raise ValueError("a CableStack needs at least one cable")
+            self._empty(current)
+            return
         first = cables[0]
         for c in cables:
             if c.bandwidth != first.bandwidth or c.basis.n_quad != first.basis.n_quad:
@@ -303,23 +304,27 @@ class CableStack:
 
     @classmethod
     def empty(cls, order: int, current) -> "CableStack":
-        """A stack of no cable (a system of bodies and points only), for elements of ``order`` and the
-        water's current profile ``current``: every array has no element."""
+        """A stack of no cable (a system of bodies, rods and points only), for elements of ``order`` and
+        the water's current profile ``current``: every array has no element."""
         stack = cls.__new__(cls)
-        p, nq = int(order), int(order) + 1
-        stack.cables = []
-        stack.bandwidth = 3 * (p + 1) - 1
-        stack.node_offsets = np.zeros(1, dtype=np.int64)
-        stack.n_nodes, stack.n_dof = 0, 0
-        none = LineMesh(np.zeros(1, np.int64), np.zeros((0, p + 1), np.int64), np.zeros((nq, p + 1)),
-                        np.zeros((0, nq, p + 1)), np.zeros((0, nq)), np.zeros((0, nq)))
-        stack.mesh = none
-        stack.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64))
-        stack.water = Water(np.ascontiguousarray(current.z, dtype=float),
-                            np.ascontiguousarray(current.velocity, dtype=float))
-        stack._no_matrix = np.zeros((1, 1), order="F")
-        stack.kernel = CableKernel(stack.mesh, stack.sections, stack.water, stack.bandwidth, 0)
+        stack._empty(current, order)
         return stack
+
+    def _empty(self, current, order: int = 1) -> None:
+        """Fill this stack as one of no cable (see :meth:`empty`)."""
+        if current is None:
+            raise ValueError("a CableStack without cables needs the current profile")
+        p, nq = int(order), int(order) + 1
+        self.cables = []
+        self.bandwidth = 3 * (p + 1) - 1
+        self.node_offsets = np.zeros(1, dtype=np.int64)
+        self.n_nodes, self.n_dof = 0, 0
+        self.mesh = LineMesh(np.zeros(1, np.int64), np.zeros((0, p + 1), np.int64), np.zeros((nq, p + 1)),
+                             np.zeros((0, nq, p + 1)), np.zeros((0, nq)), np.zeros((0, nq)))
+        self.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64))
+        self.water = Water(np.ascontiguousarray(current.z, dtype=float),
+                           np.ascontiguousarray(current.velocity, dtype=float))
+        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, 0)
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)

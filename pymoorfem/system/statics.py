@@ -14,15 +14,21 @@ itself, with implicit steps of dtIC/4 (at least 0.05 s) for at most TmaxIC (120 
 """
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 
-from ..solvers.generalised_alpha import GeneralisedAlpha, advance
+from ..errors import ConvergenceError
+from ..physics.rigid import rotation_vector
+from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from ..solvers.newton import NewtonOptions
-from ..solvers.static import StaticResult, solve_static
+from ..solvers.static import StaticResult, StaticTimeLimit, solve_static
 from .problem import Problem, StaticView
 from .start import line_start
 
 __all__ = ["starting_positions", "equilibrium"]
+
+log = logging.getLogger(__name__)
 
 #: the tightest tension of the taut warm start, as a strain (a line is never stretched more to start)
 MAX_START_STRAIN = 1e-3
@@ -34,6 +40,7 @@ def starting_positions(system) -> tuple[np.ndarray, list]:
     d = system.dofmap
     for pi in d.free_points:
         q[d.point_slice(pi)] = system.points[pi].position
+    system.motion.initial_unknowns(q)
     compressed = []
     for i, sl in enumerate(system.lines):
         start = line_start(system.points[sl.point_a].position, system.points[sl.point_b].position,
@@ -48,14 +55,32 @@ def starting_positions(system) -> tuple[np.ndarray, list]:
 
 def equilibrium(system, q0, compressed=()) -> StaticResult:
     """The static equilibrium of ``system`` from ``q0`` (held unknowns already in place), the coupled
-    objects held where they are at t = 0; ``compressed``: the lines ``q0`` holds in compression."""
+    objects held where they are at t = 0; ``compressed``: the lines ``q0`` holds in compression.
+
+    Rotating objects (bodies, rods) keep their file orientations as the reference of their rotation
+    unknowns (rotation vectors) throughout. A system with free bodies or rods that has no equilibrium
+    within the relaxation (one that sinks without bound) starts its dynamics from ``q0``, as MoorDyn runs
+    on from where its IC stage stops."""
     opts = system.model.options
     p = system.problem
     held = system._held_at(0.0)
     relax_integrator = GeneralisedAlpha(0.0, rtol=1e-4, max_iterations=2 * system.integrator.max_iterations)
+    system.motion.set_static_pins(0.0)
+    frames0 = system._frames0()
+    if frames0 is not None:
+        p.border.rigid.frames[:] = frames0
+
+    def relax_once(st, hh):
+        if frames0 is None:
+            return p.step(relax_integrator, st, hh, held)
+        out = p.step(relax_integrator, State(st.t, st.q, st.v, st.a, frames0), hh, held)
+        for o, u in p.rotation_starts():
+            out.q[u:u + 3] = rotation_vector(out.frames[o].reshape(3, 3) @ frames0[o].reshape(3, 3).T)
+        p.border.rigid.frames[:] = frames0
+        return State(out.t, out.q, out.v, out.a)
 
     def relax_step(state, h):
-        return advance(lambda st, hh: p.step(relax_integrator, st, hh, held), state, h, relax_integrator)
+        return advance(relax_once, state, h, relax_integrator)
 
     def resisting(lengths=None):
         return StaticView(Problem(p.stack.compression_resisting(lengths), p.prescribed, p.border,
@@ -65,10 +90,19 @@ def equilibrium(system, q0, compressed=()) -> StaticResult:
         first = [resisting(taut_lengths(system, q0, compressed))] if compressed else []
         return first + [resisting()]
 
-    return solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200), warm_start=stages,
-                        warm_start_first=bool(compressed), relax_step=relax_step,
-                        relax_time=float(opts["TmaxIC"]) or 120.0, relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05),
-                        what=str(system.model.path), wall_time=opts.pmf_static_wall_time)
+    try:
+        return solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200), warm_start=stages,
+                            warm_start_first=bool(compressed), relax_step=relax_step,
+                            relax_time=float(opts["TmaxIC"]) or 120.0,
+                            relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(system.model.path),
+                            wall_time=opts.pmf_static_wall_time)
+    except StaticTimeLimit:
+        raise
+    except ConvergenceError as exc:
+        if not system.motion.any:
+            raise
+        log.warning("%s; the dynamics start from the file's positions", exc)
+        return StaticResult(q0, -1)
 
 
 def taut_lengths(system, q0, compressed) -> dict:
@@ -76,7 +110,7 @@ def taut_lengths(system, q0, compressed) -> dict:
     the tension of the largest load in play (a line's weight, a free point's weight and buoyancy), at
     most a strain of :data:`MAX_START_STRAIN`."""
     load = max([abs(float(sl.cable.body_force_per_length[2])) * sl.unstretched_length for sl in system.lines]
-               + [float(np.linalg.norm(f)) for f in system.problem.border.load] + [1.0])
+               + [float(np.linalg.norm(f)) for f in system.problem.border.rigid.lump_load] + [1.0])
     lengths = {}
     for i in compressed:
         sl = system.lines[i]

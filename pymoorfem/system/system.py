@@ -40,15 +40,17 @@ import math
 import numpy as np
 
 from ..errors import NaNError, ParameterError
-from ..io.model import Model, PointKind
+from ..io.model import BodyKind, Model, PointKind, RodKind
 from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics import lumped
 from ..physics.cable import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
+from .bodies import RigidLayout, SystemRod
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem
+from .rigid_motion import RigidMotion
 from . import snapshot, statics, time_step
 from .line_properties import LineProperties
 from .sanity import check_results, check_step, non_finite_lines
@@ -82,18 +84,28 @@ class System:
         objects = build(model)
         self.environment = objects.environment
         self.bodies: list[SystemBody] = objects.bodies
+        #: the file's points, then the rod-end points lines are attached to (not MoorDyn's points)
         self.points: list[SystemPoint] = objects.points
+        self.n_file_points = objects.n_file_points
+        self.rods: list[SystemRod] = objects.rods
         self.lines: list[SystemLine] = objects.lines
+        self.layout = RigidLayout(model, self.bodies, self.rods, self.points, self.environment)
         #: MoorDyn's coupled DOFs (order, names, file values)
         self.coupled = CoupledLayout.from_model(model)
         self.n_coupled_dof = self.coupled.n_dof
         self._coupled_bodies = [self.bodies[o.index] for o in self.coupled.of_kind(CoupledKind.BODY)]
         self._coupled_points = [self.points[o.index] for o in self.coupled.of_kind(CoupledKind.POINT)]
-        self._coupled_slices = [slice(o.offset, o.offset + o.used) for o in self.coupled.objects]
-        self._body_points = [p for p in self.points if p.kind is PointKind.BODY]
+        self._coupled_slices = {kind: [slice(o.offset, o.offset + o.used) for o in self.coupled.of_kind(kind)]
+                                for kind in CoupledKind}
+        self._coupled_index = {(o.kind.value, o.index): o for o in self.coupled.objects}
+        #: points on a prescribed body or rod (their kinematics follow it)
+        self._body_points = [p for i, p in enumerate(self.points)
+                             if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
-                             [p.kind is PointKind.FREE for p in self.points])
+                             [p.kind is PointKind.FREE for p in self.points], carriers=self.layout.carrier,
+                             object_sizes=self.layout.sizes)
         self.problem = self._problem()
+        self.motion = RigidMotion(self)
         #: run-time lengths, reeling rates and EA of the lines (MoorDyn's winch)
         self.line_properties = LineProperties(self.lines, self.problem.stack)
         #: the internal step [s] (0: one implicit step per coupling step; :mod:`pymoorfem.system.time_step`)
@@ -104,7 +116,7 @@ class System:
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
         self._point_loads = np.array([p.constant_load(self.environment) for p in self.points]).reshape(-1, 3)
-        self._direct_ends = None if self.bodies else self._ends_from_coupled()
+        self._direct_ends = None if (self.bodies or self.rods) else self._ends_from_coupled()
         # where each coupled point's and body's load goes in f
         self._f_points = np.array([self.points.index(p) for p in self._coupled_points], dtype=np.int64)
         self._f_rows = np.array([o.offset + c for o in self.coupled.of_kind(CoupledKind.POINT) for c in range(3)],
@@ -121,20 +133,17 @@ class System:
         # before Init the coupled objects sit where the file puts them and the lines on their initial
         # shapes, so that every getter answers
         self._set_coupled(0.0, self.coupled.start(), np.zeros(n), np.zeros(n))
-        self._update_objects(0.0)
+        self.update_objects(0.0)
         q = self.initial_guess()
-        self.state = State(0.0, q, np.zeros(self.n_unknowns), np.zeros(self.n_unknowns))
+        self.state = State(0.0, q, np.zeros(self.n_unknowns), np.zeros(self.n_unknowns), self._frames0())
         self._hold(self.state, 0.0)
         self._refresh_forces()
 
     def _problem(self) -> Problem:
         d = self.dofmap
-        env = self.environment
-        free = [self.points[i] for i in d.free_points]
-        border = Border(d.slaved_dof, d.slaved_object, d.object_dof,
-                        np.array([p.inertia(env) for p in free], dtype=float),
-                        np.array([p.constant_load(env) for p in free], dtype=float).reshape(-1, 3),
-                        np.array([0.5 * env.water_density * p.cda for p in free], dtype=float))
+        rigid = self.layout.rigid_data(d.object_dof)
+        self.layout.check_external_loads_used()
+        border = Border(d.slaved_dof, d.slaved_object, rigid=rigid, slaved_offset=d.slaved_offset)
         stack = (CableStack([sl.cable for sl in self.lines]) if self.lines
                  else CableStack.empty(self.order, self.environment.current))
         element_load, step_tolerance = self._problem_scales()
@@ -160,18 +169,42 @@ class System:
         self._xd = np.array(xd, dtype=float)
         self._acc = np.array(acc, dtype=float)
 
-    def _update_objects(self, t):
-        """Poses of coupled bodies, positions of coupled and body points at time t (x + ẋ (t − t₀))."""
+    def coupled_values(self, t, kind: str, index: int):
+        """x, ẋ and the acceleration at time t of the coupled object ``kind`` ("body", "rod", "point")
+        number ``index`` (its ``used`` values; x moves linearly over the coupling step)."""
+        o = self._coupled_index[(kind, index)]
+        sl = slice(o.offset, o.offset + o.used)
+        return self._x_start[sl] + self._xd[sl] * (t - self._t_start), self._xd[sl].copy(), self._acc[sl].copy()
+
+    def update_objects(self, t):
+        """Poses of coupled bodies and rods, positions of coupled points, of points on prescribed bodies and
+        of prescribed rods at time t (x + ẋ (t − t₀))."""
         x = self._x_start + self._xd * (t - self._t_start)
         xd, acc = self._xd, self._acc
-        for b, sl in zip(self._coupled_bodies, self._coupled_slices):
-            b.pose, b.rates, b.accelerations = x[sl], xd[sl], acc[sl]
-        for p, sl in zip(self._coupled_points, self._coupled_slices[len(self._coupled_bodies):]):
+        for b, sl in zip(self._coupled_bodies, self._coupled_slices[CoupledKind.BODY]):
+            if b.kind is BodyKind.COUPLED:
+                b.pose, b.rates, b.accelerations = x[sl], xd[sl], acc[sl]
+            else:   # CoupledPinned: the host moves its reference point, its rotation is its own
+                b.pose[:3], b.rates[:3], b.accelerations[:3] = x[sl], xd[sl], acc[sl]
+        for p, sl in zip(self._coupled_points, self._coupled_slices[CoupledKind.POINT]):
             p.position, p.velocity, p.acceleration = x[sl], xd[sl], acc[sl]
+        self.motion.prescribed_rods(t)
         for p in self._body_points:
+            if p.rod is not None:
+                r = self.rods[p.rod]
+                arm = r.frame @ p.offset
+                w, dw = r.angular_velocity, r.acceleration[3:6]
+                p.position, p.velocity = r.position + arm, r.velocity + np.cross(w, arm)
+                p.acceleration = r.acceleration[:3] + np.cross(dw, arm) + np.cross(w, np.cross(w, arm))
+                continue
             b = self.bodies[p.body]
             p.position, p.velocity, p.acceleration = attached_point_kinematics(b.pose, b.rates, b.accelerations,
                                                                                p.offset)
+
+
+    def _frames0(self):
+        """The rotating objects' orientations as the file gives them (None without any)."""
+        return self.motion.frames0.copy() if self.problem.rotation_index.size else None
 
     def _ends_from_coupled(self):
         """Without bodies every prescribed line end is on a fixed or a coupled point: its values are the
@@ -197,7 +230,7 @@ class System:
             a[rows] = self._acc[dofs]
             q[rows] = self._x_start[dofs] + v[rows] * (t - self._t_start)
             return HeldValues(index, q, v, a)
-        self._update_objects(t)
+        self.update_objects(t)
         pts = self.points
         pos = np.array([p.position for p in pts]).reshape(-1, 3)
         vel = np.array([p.velocity for p in pts]).reshape(-1, 3)
@@ -209,11 +242,7 @@ class System:
         slaved ends on their free points."""
         h = self._held_at(t)
         state.q[h.index], state.v[h.index], state.a[h.index] = h.q, h.v, h.a
-        d = self.dofmap
-        for dof, obj in zip(d.slaved_dof, d.slaved_object):
-            u = d.object_dof[obj]
-            for arr in (state.q, state.v, state.a):
-                arr[dof:dof + 3] = arr[u:u + 3]
+        self.motion.hold_slaved(state)
 
     # ------------------------------------------------------------------ MoorDyn life cycle
     def init(self, x=None, xd=None, solve_static: bool = True):
@@ -227,16 +256,21 @@ class System:
             raise NaNError("non-finite coupled state passed to Init")
         self._set_coupled(0.0, x, xd, np.zeros(n))
         self._xd_prev = xd.copy()
-        self._update_objects(0.0)
+        self.update_objects(0.0)
         zero = np.zeros(self.n_unknowns)
         q0, compressed = statics.starting_positions(self)
-        state = State(0.0, q0, zero.copy(), zero.copy())
+        state = State(0.0, q0, zero.copy(), zero.copy(), self._frames0())
         self._hold(state, 0.0)
-        if solve_static and self.lines and float(self.model.options["TmaxIC"]) > 0.0:
+        if solve_static and (self.lines or self.motion.any) and float(self.model.options["TmaxIC"]) > 0.0:
             result = statics.equilibrium(self, state.q, compressed)
             self.static_iterations = result.iterations
             state.q = result.q
+            if state.frames is not None:
+                self.problem.border.rigid.frames[:] = state.frames
+                state.frames = self.problem.fold_rotations(state.q)
             self._hold(state, 0.0)
+        if self.motion.any:
+            state.a = self._initial_accelerations(state)
         self.state = state
         self.time = 0.0
         self.initialized = True
@@ -244,9 +278,27 @@ class System:
         self._refresh_forces()
         check_results(self)
 
+    def _initial_accelerations(self, state) -> np.ndarray:
+        """The accelerations that balance the state at rest of its rates (M a = −R(q, v, 0)) on the free
+        unknowns, the held ones as they are: a consistent start for the generalised-α scheme."""
+        self.motion.set_static_pins(state.t, moving=True)
+        self.problem._set_frames(state)
+        a = state.a.copy()
+        free = self.free
+        a[free] = 0.0
+        R = self.problem.residual(state.q, state.v, a, (0.0, 0.0, 1.0))
+        R[~free] = 0.0
+        try:
+            da = self.problem.solve(-R)
+        except np.linalg.LinAlgError:
+            return state.a
+        a[free] += da[free]
+        self.problem.forget()
+        return a
+
     def initial_guess(self) -> np.ndarray:
         """Lines on the analytic elastic catenary between their end points, straight where there is none;
-        free points where the file puts them (:func:`pymoorfem.system.statics.starting_positions`)."""
+        free points and objects where the file puts them (:func:`pymoorfem.system.statics.starting_positions`)."""
         return statics.starting_positions(self)[0]
 
     def step(self, x, xd, dt: float) -> np.ndarray:
@@ -270,6 +322,7 @@ class System:
         integrator = self.integrator
 
         def one(state, h):
+            self.motion.set_pins(state.t, h, integrator)
             return self.problem.step(integrator, state, h, self._held_at(state.t + h))
 
         while remaining > 1e-12 * dt:
@@ -286,7 +339,7 @@ class System:
         self.time = self._t_start + dt
         self.state.t = self.time
         self._xd_prev = xd.copy()
-        self._update_objects(self.time)
+        self.update_objects(self.time)
         self._refresh_forces()
         check_results(self)
         return self.forces()
@@ -360,14 +413,91 @@ class System:
             if sp.cda > 0:
                 w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
                 sp.net_force = sp.net_force + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
+        self.motion.update_nouns(s)
         for k, b in enumerate(self.bodies):
+            if self.layout.object_of_body[k] >= 0:
+                continue
             F = np.zeros(6)
             for sp in self._body_points:
                 if sp.body == k:
                     F[:3] += sp.net_force
                     F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
+            for r, rod in enumerate(self.rods):
+                if rod.kind is RodKind.BODY and rod.body == k:
+                    f = self._prescribed_rod_loads(r)
+                    F[:3] += f[:3]
+                    F[3:] += f[3:] + np.cross(rod.position - b.pose[:3], f[:3])
             b.force = F
+        for r, rod in enumerate(self.rods):
+            rod.end_forces = self._rod_end_forces(r)
+            if self.layout.object_of_rod[r] < 0 and not (rod.kind is RodKind.BODY
+                                                         and self.layout.object_of_body[rod.body] >= 0):
+                f = self._prescribed_rod_loads(r)
+                f[:3] += rod.end_forces.sum(axis=0)
+                f[3:] += np.cross(rod.frame @ rod.offset, rod.end_forces[1])
+                rod.force = f
+        if self.motion.any:
+            self._object_forces()
 
+    def object_mass_matrix(self, kind: str, index: int) -> np.ndarray:
+        """The mass matrix with added mass of body or rod ``index`` about its reference point in world axes
+        (6×6) [kg, kg·m, kg·m²]: the kernels' Newton block of its own terms in c_M at the current state (the
+        rotational block only for a pinned one). Raises ParameterError for one without unknowns."""
+        objects = self.layout.object_of_body if kind == "body" else self.layout.object_of_rod
+        o = objects[index]
+        if o < 0:
+            raise ParameterError(kind, index + 1, "a free or pinned body or rod (others have no mass matrix here)")
+        s, d = self.state, self.dofmap
+        self.motion.set_static_pins(self.time, moving=True)
+        self.problem._set_frames(s)
+        _, _, block = self.problem.tangent(s.q, s.v, s.a, (0.0, 0.0, 1.0))
+        self.problem.forget()
+        u = d.object_slice(o)
+        rows = np.arange(u.start, u.stop) - d.n_line_dof
+        M = np.zeros((6, 6))
+        first = 0 if self.layout.objects[o].flags & 1 else 3
+        M[first:, first:] = block[np.ix_(rows, rows)]
+        return M
+
+    def _rod_end_forces(self, r: int) -> np.ndarray:
+        """The lines' forces on the ends A and B of rod r [N], (2, 3)."""
+        out = np.zeros((2, 3))
+        for i, p in enumerate(self.points):
+            if p.rod == r:
+                out[0 if not np.any(p.offset) else 1] += self._incidence[i] @ self._reactions.reshape(-1, 3)
+        return out
+
+    def _prescribed_rod_loads(self, r: int) -> np.ndarray:
+        """A prescribed rod's own loads (weight, buoyancy, drag, inertia) about its end A [N, N·m]."""
+        rod = self.rods[r]
+        pose = np.concatenate([rod.position, rod.frame.ravel(), rod.velocity, rod.angular_velocity,
+                               rod.acceleration])
+        return self.problem.rod_loads(self.layout.prescribed_rod_row[r], pose)
+
+    def _object_forces(self):
+        """Loads on the objects with unknowns: a free body's or free rod's force and moment about its
+        reference point without its own inertia (MoorDyn's F6net: −R(q, v, 0) on its rows); a pinned
+        object's pin force with its inertia (MoorDyn's Fnet − M a of a coupled pinned body or rod)."""
+        s, d = self.state, self.dofmap
+        self.motion.set_static_pins(self.time, moving=True)
+        self.problem._set_frames(s)
+        R = self.problem.residual(s.q, s.v, np.zeros_like(s.a), (0.0, 0.0, 0.0))
+        self.problem.residual(s.q, s.v, s.a, (0.0, 0.0, 0.0))
+        pinned = self.problem.border.rigid.object_force.copy()
+        ends = self._reactions.reshape(-1, 3)
+        for o, spec in enumerate(self.layout.objects):
+            if spec.kind == "point":
+                continue
+            target = self.bodies[spec.index] if spec.kind == "body" else self.rods[spec.index]
+            F = np.zeros(6)
+            if spec.flags & 1:   # own translation: free body or rod
+                F[:spec.size] = -R[d.object_slice(o)]
+            else:
+                F[:3] = pinned[o, :3]
+                for k, (_, pt) in enumerate(d.end_slots):
+                    if self.layout.carrier[pt] is not None and self.layout.carrier[pt][0] == o:
+                        F[:3] += ends[k]
+            target.force = F
     def static_residual(self, q=None) -> np.ndarray:
         """The residual of the static problem at positions ``q`` (default: the current state) [N]: zero on the
         free unknowns at equilibrium, the support reactions on the held ones (see :meth:`force_scale`)."""

@@ -20,10 +20,6 @@ EXPECTED = {
     "wecsim_RM3_v1/lines.txt": [],
     "mdc_example_driver/body.txt": [],
     "md_lineFail/moordyn.dat": [
-        ("rods", 14, "RODS"),
-        ("line attached to a rod end", 26, "AttachB"),
-        ("line attached to a rod end", 27, "AttachB"),
-        ("line attached to a rod end", 28, "AttachA"),
         ("line failure", 32, "FAILURE"), ("line failure", 33, "FAILURE"),
         ("line failure", 34, "FAILURE"), ("line failure", 35, "FAILURE"),
     ],
@@ -33,12 +29,9 @@ EXPECTED = {
         ("MoorDyn-F seabed friction (MU_KT/MU_KA)", 24, "MU_KA"),
         ("wave kinematics", 31, "WaterKin"),
     ],
-    "md_BdyExtLdDmpg/moordyn.dat": [("free body", 9, "Attachment"),
-                                    ("EXTERNAL LOADS section (MoorDyn-F)", 19, "EXTERNAL LOADS")],
-    "mdc_BodiesAndRods/BodiesAndRods.dat": [("free body", 15, "Attachment"), ("rods", 19, "RODS"),
-                                            ("rods", 20, "RODS")],
-    "mdc_beam/BeamCantilevered.txt": [("bending stiffness", 6, "EI"), ("rods", 14, "RODS"),
-                                      ("line attached to a rod end", 22, "AttachA")],
+    "md_BdyExtLdDmpg/moordyn.dat": [],
+    "mdc_BodiesAndRods/BodiesAndRods.dat": [],
+    "mdc_beam/BeamCantilevered.txt": [("bending stiffness", 6, "EI")],
     "mdc_polyester/visco.txt": [("viscoelastic EA", 5, "EA"), ("viscoelastic BA", 5, "BA")],
     "mdc_polyester/simple.txt": [],
     "mdc_syrope/exp_wc/line.txt": [("Syrope rope model", 5, "EA"), ("viscoelastic BA", 5, "BA"),
@@ -69,7 +62,7 @@ def test_shared_mooring_turbines():
 
 def test_tank_scaled_rods_and_seastate():
     errs = unsupported_features(read(CASES / "MHK_RM1_Floating_Tank-scaled/FRM1Q_MoorDyn.dat"))
-    assert sum(e.feature == "rods" for e in errs) == 35
+    assert not any(e.feature == "rods" for e in errs)   # its 35 rods are supported (issue 12)
     assert ("wave kinematics", 88, "WaterKin") in [(e.feature, e.line, e.field) for e in errs]
 
 
@@ -110,8 +103,8 @@ def test_describe_lists_counts_and_unsupported_features():
     text = describe(model)
     assert "lines: 4" in text and "points: 4 (1 coupled, 2 fixed, 1 free)" in text
     assert "rod types: 1, rods: 1" in text and "failures: 4" in text
-    assert "supported: no, 8 unsupported feature(s)" in text
-    assert f"{model.path}:14" in text and f"{model.path}:35" in text
+    assert "supported: no, 4 unsupported feature(s)" in text
+    assert f"{model.path}:32" in text and f"{model.path}:35" in text
     assert "dtM = 0.001  (line 39)" in text
 
 

@@ -57,9 +57,9 @@ def test_missing_file(real):
 
 def test_unsupported_feature_gives_null_and_names_it(real):
     r, err = real
-    assert r["create_rods"] is None
+    assert r["create_failing"] is None
     assert "Error (-7) during the Mooring System creation" in err
-    assert "unsupported feature: rods" in err
+    assert "line failure" in err
 
 
 def test_system_counts_and_indices(real):
