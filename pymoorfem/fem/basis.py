@@ -7,6 +7,7 @@ r        reference parameter of the line [m]
 X(r)     reference (stress-free) curve [m], interpolated isoparametrically from its nodal values
 J        dX/dr, the reference Jacobian (tangent); |J| dr is the reference arc length element
 φ_a, ψ_a shape function a and its r-derivative dφ_a/dr at a quadrature point
+χ_a      d²φ_a/dr², for the curvature of lines with bending stiffness
 """
 from __future__ import annotations
 
@@ -42,6 +43,14 @@ class LineBasis:
         Reference curve at the nodes [m].
     J_norm : ndarray (n_elements, n_quad)
         |J| = |dX_h/dr| at the quadrature points [-].
+    d2phi_dr2 : ndarray (n_elements, n_quad, p+1)
+        χ_a = d²φ_a/dr² [1/m²] (r is linear in ξ on an element).
+    dphi_dr_ends, d2phi_dr2_ends : ndarray (n_elements, 2, p+1)
+        ψ_a and χ_a at the element ends ξ = −1, +1.
+    J_ends : ndarray (n_elements, 2)
+        |J| at the element ends [-].
+    element_length : ndarray (n_elements,)
+        Reference (stress-free) length of each element, ∫_e |J| dr [m].
     """
 
     mesh: Mesh1D
@@ -52,6 +61,11 @@ class LineBasis:
     connectivity: np.ndarray
     X_nodes: np.ndarray
     J_norm: np.ndarray
+    d2phi_dr2: np.ndarray
+    dphi_dr_ends: np.ndarray
+    d2phi_dr2_ends: np.ndarray
+    J_ends: np.ndarray
+    element_length: np.ndarray
 
     @classmethod
     def build(cls, mesh: Mesh1D, reference_curve, n_quad: int | None = None) -> "LineBasis":
@@ -76,7 +90,14 @@ class LineBasis:
         J_norm = np.linalg.norm(J, axis=2)
         if np.any(J_norm <= 0) or not np.all(np.isfinite(J_norm)):
             raise ParameterError("reference_curve", reference_curve, "a regular curve (|dX/dr| > 0 everywhere)")
-        return cls(mesh, nq, phi, dphi_dr, weight_r, conn, X_nodes, J_norm)
+        d2phi_dr2 = element.second_derivatives(xi)[None, :, :] / (dr_dxi ** 2)[:, None, None]
+        _, dphi_ends = element.values([-1.0, 1.0])
+        dphi_dr_ends = dphi_ends[None, :, :] / dr_dxi[:, None, None]
+        d2phi_dr2_ends = element.second_derivatives([-1.0, 1.0])[None, :, :] / (dr_dxi ** 2)[:, None, None]
+        J_ends = np.linalg.norm(np.einsum("eqa,eak->eqk", dphi_dr_ends, X_nodes[conn]), axis=2)
+        element_length = np.sum(J_norm * weight_r, axis=1)
+        return cls(mesh, nq, phi, dphi_dr, weight_r, conn, X_nodes, J_norm, d2phi_dr2, dphi_dr_ends,
+                   d2phi_dr2_ends, J_ends, element_length)
 
     @property
     def n_nodes(self) -> int:

@@ -52,3 +52,20 @@ class LagrangeElement:
                 rest = np.delete(factors, k, axis=0)
                 dphi[:, a] += np.prod(rest, axis=0) / denom
         return phi, dphi
+
+    def second_derivatives(self, xi) -> np.ndarray:
+        """d²φ_a/dξ² at the points ``xi``, shape (len(xi), p + 1) (zero for p = 1)."""
+        xi = np.atleast_1d(np.asarray(xi, dtype=float))
+        nodes = self.nodes
+        n = nodes.size
+        d2phi = np.zeros((xi.size, n))
+        for a in range(n):
+            others = [b for b in range(n) if b != a]
+            denom = np.prod([nodes[a] - nodes[b] for b in others])
+            factors = np.array([xi - nodes[b] for b in others])  # (n-1, nq)
+            for k in range(n - 1):
+                for m in range(n - 1):
+                    if m != k:
+                        rest = np.delete(factors, [k, m], axis=0)
+                        d2phi[:, a] += np.prod(rest, axis=0) / denom
+        return d2phi

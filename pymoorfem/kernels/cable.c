@@ -2,6 +2,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "bending.h"
 #include "cable.h"
 #include "materials.h"
 
@@ -171,6 +172,8 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         if (want_matrix)
             add_blocks(buf->Ke, npe, phi, psi, &axial.G_ss, &load.G_pp, &load.G_px);
     }
+    if (sec->ei != 0.0)
+        bending_element(lines, cable, state, e, c.cK, buf->Re, buf->Ke);
 }
 
 /* add element e's residual into R and its matrix (row 3a + c, column 3b + d) into the band ab */
@@ -205,11 +208,14 @@ void assemble_cables(const Lines *lines, const NodalState *state, double cK, dou
     bool has_current = water_moves(&lines->water);
     ElementBuffers buf;
     const int64_t *first = lines->mesh.first_element;
-    for (int64_t k = 0; k < lines->mesh.n_cables; k++)
+    for (int64_t k = 0; k < lines->mesh.n_cables; k++) {
         for (int64_t e = first[k]; e < first[k + 1]; e++) {
             element(lines, k, state, e, has_current, c, &buf);
             scatter(lines, e, &buf, want_matrix, R, ab);
         }
+        if (lines->sections.properties[k].ei != 0.0)
+            bending_vertices(lines, k, state, cK, false, R, want_matrix ? ab : NULL);
+    }
 }
 
 void cable_end_residual(const Lines *lines, const NodalState *state, double *R)
@@ -225,6 +231,8 @@ void cable_end_residual(const Lines *lines, const NodalState *state, double *R)
             element(lines, k, state, ends[i], has_current, none, &buf);
             scatter(lines, ends[i], &buf, false, R, NULL);
         }
+        if (lines->sections.properties[k].ei != 0.0)
+            bending_vertices(lines, k, state, 0.0, true, R, NULL);
     }
 }
 

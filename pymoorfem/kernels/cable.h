@@ -13,6 +13,8 @@
  * Kinematics (§2.1–2.2, Eqs. 2–14): the deformed tangent j = x' = Σ ψ_a x_a, the stretch Λ = |j|/|J|
  * (Eq. 10), the unit tangent t = j/|j| (Eq. 7), the stretch rate dΛ/dt = (j̇·t)/|J|.
  *
+ * A line with EI > 0 adds the bending terms of bending.h (element terms here, vertex terms after its elements).
+ *
  * Symbols: φ_a, ψ_a = dφ_a/dr shape functions; |J| the reference tangent's length [-]; dr [m].
  *
  * The arrays are the numpy arrays of pymoorfem.physics.cable.CableStack, not copies: code that edits a
@@ -38,6 +40,12 @@ typedef struct {
     const double *dphi_dr;         /* (n_elements, n_quad, p + 1) ψ_a [1/m] */
     const double *weight_r;        /* (n_elements, n_quad) quadrature weight × dr/dξ [m] */
     const double *J_norm;          /* (n_elements, n_quad) |J| [-] */
+    /* for the bending terms (bending.h) */
+    const double *d2phi_dr2;       /* (n_elements, n_quad, p + 1) χ_a = d²φ_a/dr² [1/m²] */
+    const double *dphi_dr_ends;    /* (n_elements, 2, p + 1) ψ_a at ξ = −1 and +1 [1/m] */
+    const double *d2phi_dr2_ends;  /* (n_elements, 2, p + 1) χ_a at ξ = −1 and +1 [1/m²] */
+    const double *J_ends;          /* (n_elements, 2) |J| at ξ = −1 and +1 [-] */
+    const double *element_length;  /* (n_elements,) reference length ∫_e |J| dr [m] */
 } LineMesh;
 
 /* one cable's section, environment and loads, per unit reference length unless stated (the numpy record
@@ -61,6 +69,16 @@ typedef struct {
     double body_force_x;          /* constant body force (weight and buoyancy) [N/m] */
     double body_force_y;
     double body_force_z;
+    double ei;                    /* bending stiffness EI [N·m²] (0: a cable, no bending term) */
+    double bending_penalty;       /* σ of the interior-penalty terms [-] (bending.h) */
+    int64_t clamped_a;            /* 1: end A is cantilevered (its tangent prescribed), 0: pinned */
+    int64_t clamped_b;
+    double tangent_a_x;           /* the prescribed unit tangent at end A, pointing from A to B [-] */
+    double tangent_a_y;
+    double tangent_a_z;
+    double tangent_b_x;           /* the prescribed unit tangent at end B, pointing from A to B [-] */
+    double tangent_b_y;
+    double tangent_b_z;
 } Section;
 
 /* per-cable sections and the tabulated-EA curves of all cables, concatenated */

@@ -5,8 +5,8 @@ import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 #: in dependency order
-HEADERS = ["inline.h", "vec3.h", "materials.h", "loads.h", "cable.h", "banded.h", "dense.h", "border.h", "step.h"]
-SOURCES = ["materials.c", "loads.c", "cable.c", "banded.c", "dense.c", "border.c", "step.c"]
+HEADERS = ["inline.h", "vec3.h", "materials.h", "loads.h", "cable.h", "bending.h", "banded.h", "dense.h", "border.h", "step.h"]
+SOURCES = ["materials.c", "loads.c", "cable.c", "bending.c", "banded.c", "dense.c", "border.c", "step.c"]
 
 
 def source_digest(folder: str = HERE) -> str | None:

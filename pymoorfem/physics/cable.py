@@ -14,6 +14,10 @@ reduces to ψ_a N t, which is the term coded (in C: ``pymoorfem/kernels/cable.c`
 returned combined as c_K ∂R/∂x + c_C ∂R/∂v + c_M ∂R/∂a in banded storage, which is what Newton needs for
 a static solve (c_K = 1) and for a generalised-α step.
 
+A section with bending stiffness EI > 0 adds the energy of a torsion-free Kirchhoff rod with interior-penalty
+jumps of the tangent at element boundaries (``pymoorfem/kernels/bending.h``); its ends are pinned, or
+cantilevered when a unit tangent is prescribed there (:meth:`CableStack.set_end_tangent`).
+
 Symbols: φ_a, ψ_a = dφ_a/dr shape functions; j = x' deformed tangent; Λ = |j|/|J| stretch; t = j/|j|.
 """
 from __future__ import annotations
@@ -22,13 +26,25 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import ParameterError
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
-from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, Water
+from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, Water, bandwidth_of
 from .environment import Environment
 from .section import LineSection
 
-__all__ = ["Cable", "CableStack"]
+__all__ = ["Cable", "CableStack", "default_bending_penalty"]
+
+
+def default_bending_penalty(order: int) -> float:
+    """σ of the interior-penalty bending terms for elements of order p: 1 for p = 1 (the discrete elastic rod's
+    hinge, where the consistency term vanishes), else PENALTY_PER_ORDER_SQUARED · p² (coercive; see
+    ``tests/physics/test_bending_penalty.py`` for the study of the threshold)."""
+    return 1.0 if order == 1 else PENALTY_PER_ORDER_SQUARED * order * order
+
+
+#: σ / p² of the default penalty for p ≥ 2 (about twice the coercivity threshold measured for p = 2 … 6)
+PENALTY_PER_ORDER_SQUARED = 2.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -50,6 +66,12 @@ class Cable:
     friction_length : float or None
         The length [m] over which MoorDyn's seabed-friction damping μ·FricDamp (a force per node
         and m/s) is spread: MoorDyn's segment length L/N; by default the element length.
+    bending_penalty : float or None
+        σ of the interior-penalty bending terms [-] (only read when ``section.ei > 0``); by default
+        :func:`default_bending_penalty` of the element order.
+    end_tangents : tuple of (array (3,) or None)
+        The prescribed unit tangents (pointing from A to B) of cantilevered ends A and B; None: a pinned
+        end. Only read when ``section.ei > 0``.
     """
 
     basis: LineBasis
@@ -58,6 +80,8 @@ class Cable:
     body_force: np.ndarray | None = None
     drag_on_stretched_length: bool = True
     friction_length: float | None = None
+    bending_penalty: float | None = None
+    end_tangents: tuple = (None, None)
 
     def __post_init__(self):
         sec, env = self.section, self.environment
@@ -87,9 +111,27 @@ class Cable:
                 length = float(np.sum(self.basis.weight_r * self.basis.J_norm)) / self.basis.mesh.n_elements
             record["friction_coefficient"] = env.seabed_friction
             record["friction_damping"] = env.seabed_friction * env.seabed_friction_damping / length
+        self._bending_record(record)
         object.__setattr__(self, "properties", record)
-        object.__setattr__(self, "bandwidth", 3 * (self.basis.mesh.order + 1) - 1)
+        object.__setattr__(self, "bandwidth", bandwidth_of(self.basis.mesh.order, sec.ei > 0))
         object.__setattr__(self, "_stack", None)
+
+    def _bending_record(self, record):
+        """EI, σ and the end conditions of the bending terms into the section record."""
+        order = self.basis.mesh.order
+        sigma = default_bending_penalty(order) if self.bending_penalty is None else float(self.bending_penalty)
+        if not (np.isfinite(sigma) and sigma > 0):
+            raise ParameterError("bending_penalty", self.bending_penalty, "a positive penalty factor σ [-]")
+        record["ei"] = self.section.ei
+        record["bending_penalty"] = sigma
+        for end, tangent in zip("ab", self.end_tangents):
+            record[f"clamped_{end}"] = 0 if tangent is None else 1
+            if tangent is not None:
+                _set_tangent(record, end, tangent)
+
+    @property
+    def has_bending(self) -> bool:
+        return self.section.ei > 0
 
     # ------------------------------------------------------------------ sizes
     @property
@@ -204,12 +246,22 @@ class Cable:
         return float(np.sum(f["stretch"] * f["weight"]))
 
 
+def _set_tangent(record, end: str, tangent) -> None:
+    t = np.asarray(tangent, dtype=float).reshape(3)
+    norm = float(np.linalg.norm(t))
+    if not (np.isfinite(norm) and norm > 0):
+        raise ParameterError(f"end_tangents[{'ab'.index(end)}]", tangent, "a non-zero direction")
+    t = t / norm
+    record[f"tangent_{end}_x"], record[f"tangent_{end}_y"], record[f"tangent_{end}_z"] = t
+
+
 class CableStack:
     """Several cables whose nodal unknowns are stacked one after the other (a mooring system's lines),
     assembled by one call of the compiled kernel into one residual and one block-banded matrix.
 
-    All cables must share the element order and the quadrature (the same bandwidth) and the
-    environment's water. :attr:`mesh`, :attr:`sections` and :attr:`water` are the kernel's data, read by
+    All cables must share the element order and the quadrature and the environment's water; the band is
+    the widest any of them needs (kl = ku = 3 (2p + 1) − 1 when one has bending stiffness, else
+    3 (p + 1) − 1). :attr:`mesh`, :attr:`sections` and :attr:`water` are the kernel's data, read by
     the C kernels through :attr:`kernel` (:class:`~pymoorfem.physics.cable_kernel.CableKernel`), which
     points into these arrays: edit them in place, never replace them.
     """
@@ -220,10 +272,10 @@ class CableStack:
             raise ValueError("a CableStack needs at least one cable")
         first = cables[0]
         for c in cables:
-            if c.bandwidth != first.bandwidth or c.basis.n_quad != first.basis.n_quad:
+            if c.basis.mesh.order != first.basis.mesh.order or c.basis.n_quad != first.basis.n_quad:
                 raise ValueError("the cables of a stack need the same element order and quadrature")
         self.cables = cables
-        self.bandwidth = first.bandwidth
+        self.bandwidth = max(c.bandwidth for c in cables)
         node_offsets = np.cumsum([0] + [c.n_nodes for c in cables])
         self.node_offsets = node_offsets
         self.n_nodes = int(node_offsets[-1])
@@ -234,7 +286,9 @@ class CableStack:
         wr = np.concatenate([c.basis.weight_r for c in cables])
         Jn = np.concatenate([c.basis.J_norm for c in cables])
         phi = np.ascontiguousarray(first.basis.phi)
-        self.mesh = LineMesh(elements, conn, phi, dphi, wr, Jn)
+        bending = [np.concatenate([getattr(c.basis, name) for c in cables])
+                   for name in ("d2phi_dr2", "dphi_dr_ends", "d2phi_dr2_ends", "J_ends", "element_length")]
+        self.mesh = LineMesh(elements, conn, phi, dphi, wr, Jn, *bending)
         curves = [c.section.material for c in cables]
         self.sections = LineSections(
             np.array([c.properties for c in cables], dtype=SECTION),
@@ -248,6 +302,15 @@ class CableStack:
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
+
+    def set_end_tangent(self, cable: int, end: int, tangent) -> None:
+        """Prescribe the unit tangent (from A to B) of end ``end`` (0: A, 1: B) of cable ``cable``, which makes
+        that end cantilevered (None: pinned). Read by the next assembly (the kernels point into the records)."""
+        record = self.sections.properties[int(cable)]
+        name = "ab"[int(end)]
+        record[f"clamped_{name}"] = 0 if tangent is None else 1
+        if tangent is not None:
+            _set_tangent(record, name, tangent)
 
     def assemble(self, x, v, a, cK=1.0, cC=0.0, cM=0.0, R=None, ab=None, want_matrix=True):
         """As :meth:`Cable.assemble` for the stacked nodal arrays (n_nodes, 3)."""

@@ -23,10 +23,18 @@ import numpy as np
 
 from ..kernels import ffi, fill, lib
 
-__all__ = ["SECTION", "LineMesh", "LineSections", "Water", "CableKernel", "MAX_NODES_PER_ELEMENT"]
+__all__ = ["SECTION", "LineMesh", "LineSections", "Water", "CableKernel", "MAX_NODES_PER_ELEMENT", "bandwidth_of"]
 
 #: the element buffers of cable.c hold elements of up to this many nodes (order 15)
 MAX_NODES_PER_ELEMENT = 16
+
+
+
+def bandwidth_of(order: int, bending: bool) -> int:
+    """kl = ku of the band matrix of lines of element order p: 3 (p + 1) − 1, the unknowns an element couples;
+    3 (2p + 1) − 1 with bending stiffness, whose vertex terms couple the 2p + 1 nodes of two elements."""
+    return 3 * (2 * order + 1) - 1 if bending else 3 * (order + 1) - 1
+
 
 _NUMPY_OF_C = {"int64_t": np.int64, "double": np.float64}
 #: the per-cable record of the C struct ``Section`` (cable.h), field for field
@@ -45,6 +53,11 @@ class LineMesh(NamedTuple):
     dphi_dr: np.ndarray         # (n_elements, n_quad, p + 1) ψ_a [1/m]
     weight_r: np.ndarray        # (n_elements, n_quad) quadrature weight × dr/dξ [m]
     J_norm: np.ndarray          # (n_elements, n_quad) |J| [-]
+    d2phi_dr2: np.ndarray       # (n_elements, n_quad, p + 1) χ_a [1/m²]  (the bending terms)
+    dphi_dr_ends: np.ndarray    # (n_elements, 2, p + 1) ψ_a at ξ = −1, +1 [1/m]
+    d2phi_dr2_ends: np.ndarray  # (n_elements, 2, p + 1) χ_a at ξ = −1, +1 [1/m²]
+    J_ends: np.ndarray          # (n_elements, 2) |J| at ξ = −1, +1 [-]
+    element_length: np.ndarray  # (n_elements,) reference length [m]
 
 
 class LineSections(NamedTuple):
@@ -76,9 +89,10 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
     n_cables = mesh.first_element.size - 1
     n_el, npe = mesh.connectivity.shape
     n_quad = mesh.phi.shape[0]
-    if npe > MAX_NODES_PER_ELEMENT or bandwidth < 3 * npe - 1:
+    needed = bandwidth_of(npe - 1, bool(np.any(sections.properties["ei"] != 0.0)))
+    if npe > MAX_NODES_PER_ELEMENT or bandwidth < needed:
         raise ValueError(f"elements of at most {MAX_NODES_PER_ELEMENT} nodes and a bandwidth of at least "
-                         f"3 (p + 1) - 1, got {npe} nodes and {bandwidth}")
+                         f"{needed} (3 (p + 1) - 1, or 3 (2p + 1) - 1 with bending), got {npe} nodes and {bandwidth}")
     for name, array, dtype, shape in (
             ("first_element", mesh.first_element, np.int64, (n_cables + 1,)),
             ("connectivity", mesh.connectivity, np.int64, (n_el, npe)),
@@ -86,6 +100,11 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
             ("dphi_dr", mesh.dphi_dr, np.float64, (n_el, n_quad, npe)),
             ("weight_r", mesh.weight_r, np.float64, (n_el, n_quad)),
             ("J_norm", mesh.J_norm, np.float64, (n_el, n_quad)),
+            ("d2phi_dr2", mesh.d2phi_dr2, np.float64, (n_el, n_quad, npe)),
+            ("dphi_dr_ends", mesh.dphi_dr_ends, np.float64, (n_el, 2, npe)),
+            ("d2phi_dr2_ends", mesh.d2phi_dr2_ends, np.float64, (n_el, 2, npe)),
+            ("J_ends", mesh.J_ends, np.float64, (n_el, 2)),
+            ("element_length", mesh.element_length, np.float64, (n_el,)),
             ("properties", sections.properties, SECTION, (n_cables,)),
             ("curve_start", sections.curve_start, np.int64, (n_cables + 1,)),
             ("curve_strain", sections.curve_strain, np.float64, sections.curve_strain.shape[:1]),
@@ -130,7 +149,9 @@ class CableKernel:
         self._keep = [mesh, sections, water]
         fill(self.lines.mesh, self._keep, n_cables=n_cables, n_nodes=self.n_nodes, nodes_per_element=npe,
              n_quad=n_quad, first_element=mesh.first_element, connectivity=mesh.connectivity, phi=mesh.phi,
-             dphi_dr=mesh.dphi_dr, weight_r=mesh.weight_r, J_norm=mesh.J_norm)
+             dphi_dr=mesh.dphi_dr, weight_r=mesh.weight_r, J_norm=mesh.J_norm, d2phi_dr2=mesh.d2phi_dr2,
+             dphi_dr_ends=mesh.dphi_dr_ends, d2phi_dr2_ends=mesh.d2phi_dr2_ends, J_ends=mesh.J_ends,
+             element_length=mesh.element_length)
         properties = ffi.from_buffer("Section[]", sections.properties)
         self._keep.append(properties)
         fill(self.lines.sections, self._keep, curve_strain=sections.curve_strain,
@@ -189,3 +210,12 @@ class CableKernel:
             raise ValueError(f"elements_per_segment: expected a positive integer, got {k}")
         lib.segment_axial_forces(self.lines, int(cable), self._nodal(x, v, v), k,
                                  self._out("out", out, 3 * (n_el // k)))
+
+    def bending_vertex_fields(self, cable: int, x, out):
+        """out[i] = (κ_x, κ_y, κ_z, Λ, t_x, t_y, t_z) at vertex i of cable ``cable`` (bending.h) [1/m, -, -]."""
+        n = (int(np.diff(self._keep[0].first_element)[cable]) + 1) * 7
+        lib.bending_vertex_fields(self.lines, int(cable), self._nodal(x, x, x), self._out("out", out, n))
+
+    def bending_energy(self, cable: int, x) -> float:
+        """The bending energy Π_b of cable ``cable`` [J] (bending.h)."""
+        return float(lib.bending_energy(self.lines, int(cable), self._nodal(x, x, x)))

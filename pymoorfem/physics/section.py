@@ -28,6 +28,7 @@ class LineSection:
     cd, cdax : float           normal / axial drag coefficients [-]
     ca, caax : float           normal / axial added-mass coefficients [-]
     area : float or None       structural area for stresses [m²]; defaults to π d²/4
+    ei : float                 bending stiffness EI [N·m²], ≥ 0 (0: a cable)
     """
 
     diameter: float
@@ -38,6 +39,7 @@ class LineSection:
     ca: float = 0.0
     caax: float = 0.0
     area: float | None = None
+    ei: float = 0.0
 
     def __post_init__(self):
         if not np.isfinite(self.diameter) or self.diameter <= 0:
@@ -48,6 +50,8 @@ class LineSection:
             v = getattr(self, name)
             if not np.isfinite(v) or v < 0:
                 raise ParameterError(name, v, "a finite, non-negative coefficient")
+        if not (np.isfinite(self.ei) and self.ei >= 0):
+            raise ParameterError("ei", self.ei, "a finite, non-negative bending stiffness EI [N·m²]")
         if self.area is not None and not (self.area > 0):
             raise ParameterError("area", self.area, "a positive area [m²]")
 

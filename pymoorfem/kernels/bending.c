@@ -1,0 +1,407 @@
+/* Bending stiffness of lines: the element and vertex terms of the C⁰ interior-penalty Kirchhoff rod (see
+ * bending.h). */
+#include <math.h>
+#include <string.h>
+
+#include "bending.h"
+
+/* the nodes of two neighbouring elements of the largest order cable.c holds (16 nodes each) */
+#define MAX_PATCH_NODES 31
+
+static inline Vec3 cross3(Vec3 a, Vec3 b)
+{
+    return vec3(a.c[1] * b.c[2] - a.c[2] * b.c[1], a.c[2] * b.c[0] - a.c[0] * b.c[2],
+                a.c[0] * b.c[1] - a.c[1] * b.c[0]);
+}
+
+/* A B */
+static inline Mat3 mmul3(Mat3 A, Mat3 B)
+{
+    Mat3 r;
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+            r.m[3 * i + k] = A.m[3 * i] * B.m[k] + A.m[3 * i + 1] * B.m[3 + k] + A.m[3 * i + 2] * B.m[6 + k];
+    return r;
+}
+
+/* Aᵀ */
+static inline Mat3 transpose3(Mat3 A)
+{
+    Mat3 r;
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+            r.m[3 * i + k] = A.m[3 * k + i];
+    return r;
+}
+
+/* u vᵀ + v uᵀ */
+static inline Mat3 sym_outer3(Vec3 u, Vec3 v) { return madd3(1.0, outer3(u, v), outer3(v, u)); }
+
+/* a = Σ ψ_a x_a and b = Σ χ_a x_a of element e, summed from differences to its first node (Σψ_a = Σχ_a = 0) */
+static void tangents(const LineMesh *mesh, const NodalState *s, int64_t e, const double *psi, const double *chi,
+                     Vec3 *a, Vec3 *b)
+{
+    int64_t npe = mesh->nodes_per_element;
+    const int64_t *conn = mesh->connectivity + e * npe;
+    const double *x0 = s->x + 3 * conn[0];
+    *a = ZERO3;
+    *b = ZERO3;
+    for (int64_t k = 1; k < npe; k++) {
+        const double *x = s->x + 3 * conn[k];
+        for (int c = 0; c < 3; c++) {
+            a->c[c] += psi[k] * (x[c] - x0[c]);
+            b->c[c] += chi[k] * (x[c] - x0[c]);
+        }
+    }
+}
+
+/* ------------------------------------------------------------------------------------ element term */
+/* g = |a × b|²/|a|⁴, its gradient (g_a, g_b) and its Hessian in 3×3 blocks ([aa] = ∂²g/∂a∂a …) */
+typedef struct {
+    double g;
+    Vec3 ga, gb;
+    Mat3 aa, ab, ba, bb;
+} CurvatureSquare;
+
+static ALWAYS_INLINE CurvatureSquare curvature_square(Vec3 a, Vec3 b, bool want_hessian)
+{
+    CurvatureSquare r;
+    double A = dot3(a, a), s = dot3(a, b), B = dot3(b, b);
+    Vec3 c = cross3(a, b);
+    double cc = dot3(c, c), A2 = A * A, A3 = A2 * A;
+    Vec3 ca = cross3(c, a);  /* A b − s a = A (I − t tᵀ) b */
+    r.g = cc / A2;
+    r.gb = scale3(2.0 / A2, ca);
+    r.ga = scale3(-2.0 / A3, axpy3(s, ca, scale3(cc, a)));
+    if (!want_hessian)
+        return r;
+    Mat3 aa = outer3(a, a);
+    r.bb = madd3(-2.0 / A2, aa, identity3(2.0 / A));
+    Mat3 ab = madd3(-4.0 / A2, outer3(a, b), mscale3(-2.0 / A2, outer3(b, a)));
+    ab = madd3(8.0 * s / A3, aa, madd3(1.0, identity3(-2.0 * s / A2), ab));
+    r.ab = ab;
+    r.ba = transpose3(ab);
+    Mat3 H = identity3((2.0 * s * s - 2.0 * cc) / A3);
+    H = madd3((8.0 * cc - 16.0 * s * s) / (A2 * A2), aa, H);
+    H = madd3(-2.0 / A2, outer3(b, b), H);
+    r.aa = madd3(8.0 * s / A3, sym_outer3(a, b), H);
+    return r;
+}
+
+void bending_element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, double cK,
+                     double *Re, double *Ke)
+{
+    const LineMesh *mesh = &lines->mesh;
+    double EI = lines->sections.properties[cable].ei;
+    int64_t npe = mesh->nodes_per_element, nq = mesh->n_quad;
+    for (int64_t q = 0; q < nq; q++) {
+        const double *psi = mesh->dphi_dr + (e * nq + q) * npe;
+        const double *chi = mesh->d2phi_dr2 + (e * nq + q) * npe;
+        Vec3 a, b;
+        tangents(mesh, state, e, psi, chi, &a, &b);
+        CurvatureSquare g = curvature_square(a, b, cK != 0.0);
+        /* ∫ EI/2 |κ|² |J| dr with |κ|² = g/|J|² */
+        double k = mesh->weight_r[e * nq + q] * EI / (2.0 * mesh->J_norm[e * nq + q]);
+        for (int64_t i = 0; i < npe; i++)
+            for (int c = 0; c < 3; c++)
+                Re[3 * i + c] += k * (psi[i] * g.ga.c[c] + chi[i] * g.gb.c[c]);
+        if (cK == 0.0)
+            continue;
+        for (int64_t i = 0; i < npe; i++)
+            for (int64_t j = 0; j < npe; j++) {
+                double pp = psi[i] * psi[j], pc = psi[i] * chi[j], cp = chi[i] * psi[j], cc = chi[i] * chi[j];
+                double *K = Ke + (i * npe + j) * 9;
+                for (int m = 0; m < 9; m++)
+                    K[m] += cK * k * (pp * g.aa.m[m] + pc * g.ab.m[m] + cp * g.ba.m[m] + cc * g.bb.m[m]);
+            }
+    }
+}
+
+static double element_bending_energy(const Lines *lines, int64_t cable, const NodalState *state, int64_t e)
+{
+    const LineMesh *mesh = &lines->mesh;
+    double EI = lines->sections.properties[cable].ei, energy = 0.0;
+    int64_t npe = mesh->nodes_per_element, nq = mesh->n_quad;
+    for (int64_t q = 0; q < nq; q++) {
+        Vec3 a, b;
+        tangents(mesh, state, e, mesh->dphi_dr + (e * nq + q) * npe, mesh->d2phi_dr2 + (e * nq + q) * npe, &a, &b);
+        energy += mesh->weight_r[e * nq + q] * EI / (2.0 * mesh->J_norm[e * nq + q]) * curvature_square(a, b, false).g;
+    }
+    return energy;
+}
+
+/* ------------------------------------------------------------------------------------ vertex terms */
+/* one side of a vertex: the end ξ = −1 (end 0) or +1 (end 1) of an element, or the prescribed tangent t₀ of a
+ * cantilevered end (inside = false) */
+typedef struct {
+    bool inside;
+    double weight;            /* its share of {κ} */
+    double sign;              /* ∂[t]/∂t of this side: +1 on R, −1 on L */
+    int64_t element;
+    const double *psi, *chi;  /* ψ_a, χ_a at the element end */
+    double n, J;              /* |a|, |J| */
+    Vec3 t, kappa;            /* unit tangent, curvature per unit reference length [1/m] */
+    Mat3 T, Ka, Kb;           /* ∂t/∂a, ∂κ/∂a, ∂κ/∂b */
+    Vec3 a, b;
+} Side;
+
+static Side element_side(const LineMesh *mesh, const NodalState *s, int64_t e, int end, double weight, double sign)
+{
+    Side r;
+    int64_t npe = mesh->nodes_per_element;
+    r.inside = true;
+    r.weight = weight;
+    r.sign = sign;
+    r.element = e;
+    r.psi = mesh->dphi_dr_ends + (2 * e + end) * npe;
+    r.chi = mesh->d2phi_dr2_ends + (2 * e + end) * npe;
+    r.J = mesh->J_ends[2 * e + end];
+    tangents(mesh, s, e, r.psi, r.chi, &r.a, &r.b);
+    Vec3 a = r.a, b = r.b;
+    double A = dot3(a, a), sab = dot3(a, b);
+    r.n = sqrt(A);
+    double n3 = A * r.n, n5 = n3 * A;
+    r.t = scale3(1.0 / r.n, a);
+    r.kappa = scale3(1.0 / (n3 * r.J), cross3(cross3(a, b), a));
+    Mat3 P = madd3(-1.0, outer3(r.t, r.t), identity3(1.0));
+    r.T = mscale3(1.0 / r.n, P);
+    r.Kb = mscale3(1.0 / (r.n * r.J), P);
+    Mat3 Ka = madd3(-1.0 / n3, sym_outer3(a, b), identity3(-sab / n3));
+    r.Ka = mscale3(1.0 / r.J, madd3(3.0 * sab / n5, outer3(a, a), Ka));
+    return r;
+}
+
+static Side outer_side(Vec3 t0, double sign)
+{
+    Side r;
+    memset(&r, 0, sizeof r);
+    r.inside = false;
+    r.sign = sign;
+    r.t = t0;
+    return r;
+}
+
+/* Σ_i w_i ∂²t_i/∂a∂a = [−(t wᵀ + w tᵀ) − (w·t) I + 3 (w·t) t tᵀ]/|a|² */
+static Mat3 tangent_curvature(const Side *s, Vec3 w)
+{
+    double wt = dot3(w, s->t), A = s->n * s->n;
+    Mat3 H = madd3(-1.0, sym_outer3(s->t, w), identity3(-wt));
+    return mscale3(1.0 / A, madd3(3.0 * wt, outer3(s->t, s->t), H));
+}
+
+/* the Hessian of w·κ(a, b) for a fixed w: [aa] and [ab] = [ba] ([bb] = 0) */
+static void kappa_curvature(const Side *s, Vec3 w, Mat3 *aa, Mat3 *ab)
+{
+    Vec3 a = s->a, b = s->b;
+    double n = s->n, A = n * n, n3 = A * n, n5 = n3 * A, n7 = n5 * A;
+    double aw = dot3(a, w), bw = dot3(b, w), sab = dot3(a, b);
+    Mat3 aa_ = outer3(a, a);
+    Mat3 m = madd3(-1.0 / n3, sym_outer3(a, w), identity3(-aw / n3));
+    *ab = mscale3(1.0 / s->J, madd3(3.0 * aw / n5, aa_, m));
+    Mat3 h = madd3(-1.0 / n3, sym_outer3(b, w), identity3(-bw / n3 + 3.0 * sab * aw / n5));
+    h = madd3(3.0 * bw / n5 - 15.0 * sab * aw / n7, aa_, h);
+    h = madd3(3.0 * aw / n5, sym_outer3(a, b), h);
+    h = madd3(3.0 * sab / n5, sym_outer3(a, w), h);
+    *aa = mscale3(1.0 / s->J, h);
+}
+
+/* the gradient (by the variables y = a_L, b_L, a_R, b_R) and the Hessian of one vertex term
+ * {κ}·[t] + c |[t]|² (per unit EI) */
+typedef struct {
+    double energy;
+    Vec3 grad[4];
+    Mat3 hess[4][4];
+} VertexTerm;
+
+static void vertex_term(const Side *side, double c, bool want_hessian, VertexTerm *out)
+{
+    Vec3 v = axpy3(-1.0, side[0].t, side[1].t);
+    Vec3 m = ZERO3;
+    for (int s = 0; s < 2; s++)
+        if (side[s].inside)
+            m = axpy3(side[s].weight, side[s].kappa, m);
+    Vec3 mv = axpy3(2.0 * c, v, m);  /* ∂E/∂[t] */
+    out->energy = dot3(m, v) + c * dot3(v, v);
+    for (int s = 0; s < 2; s++) {
+        const Side *S = &side[s];
+        out->grad[2 * s] = out->grad[2 * s + 1] = ZERO3;
+        if (!S->inside)
+            continue;
+        out->grad[2 * s] = axpy3(S->weight, matvec3(transpose3(S->Ka), v), scale3(S->sign, matvec3(S->T, mv)));
+        out->grad[2 * s + 1] = scale3(S->weight, matvec3(transpose3(S->Kb), v));
+    }
+    if (!want_hessian)
+        return;
+    for (int y = 0; y < 4; y++)
+        for (int z = 0; z < 4; z++)
+            out->hess[y][z] = ZERO9;
+    for (int s = 0; s < 2; s++) {
+        const Side *S = &side[s];
+        if (!S->inside)
+            continue;
+        for (int u = 0; u < 2; u++) {
+            const Side *U = &side[u];
+            if (!U->inside)
+                continue;
+            Mat3 dv_u = mscale3(U->sign, U->T);  /* ∂[t]/∂a_u */
+            Mat3 dv_s = mscale3(S->sign, S->T);
+            /* (∂m/∂y_s)ᵀ ∂[t]/∂a_u + (∂[t]/∂a_s)ᵀ ∂m/∂y_u + 2c (∂[t]/∂a_s)ᵀ ∂[t]/∂a_u */
+            Mat3 h = madd3(S->weight, mmul3(transpose3(S->Ka), dv_u), mmul3(transpose3(dv_s), mscale3(U->weight, U->Ka)));
+            out->hess[2 * s][2 * u] = madd3(2.0 * c, mmul3(transpose3(dv_s), dv_u), madd3(1.0, h, out->hess[2 * s][2 * u]));
+            out->hess[2 * s + 1][2 * u] = madd3(S->weight, mmul3(transpose3(S->Kb), dv_u), out->hess[2 * s + 1][2 * u]);
+            out->hess[2 * s][2 * u + 1] = madd3(U->weight, mmul3(transpose3(dv_s), U->Kb), out->hess[2 * s][2 * u + 1]);
+        }
+        Mat3 faa, fab;
+        kappa_curvature(S, v, &faa, &fab);
+        out->hess[2 * s][2 * s] = madd3(S->weight, faa, madd3(S->sign, tangent_curvature(S, mv), out->hess[2 * s][2 * s]));
+        out->hess[2 * s][2 * s + 1] = madd3(S->weight, fab, out->hess[2 * s][2 * s + 1]);
+        out->hess[2 * s + 1][2 * s] = madd3(S->weight, transpose3(fab), out->hess[2 * s + 1][2 * s]);
+    }
+}
+
+/* the sides of vertex i (0 … n_el) of cable k and the h̄ of its penalty; false when it has no term (a pinned end) */
+static bool vertex_sides(const Lines *lines, int64_t k, const NodalState *state, int64_t i, Side side[2],
+                         double *h_bar)
+{
+    const LineMesh *mesh = &lines->mesh;
+    const Section *sec = &lines->sections.properties[k];
+    int64_t e0 = mesh->first_element[k], n_el = mesh->first_element[k + 1] - e0;
+    if (i == 0) {
+        if (sec->clamped_a == 0)
+            return false;
+        side[0] = outer_side(vec3(sec->tangent_a_x, sec->tangent_a_y, sec->tangent_a_z), -1.0);
+        side[1] = element_side(mesh, state, e0, 0, 1.0, 1.0);
+        *h_bar = 0.5 * mesh->element_length[e0];
+    } else if (i == n_el) {
+        if (sec->clamped_b == 0)
+            return false;
+        side[0] = element_side(mesh, state, e0 + n_el - 1, 1, 1.0, -1.0);
+        side[1] = outer_side(vec3(sec->tangent_b_x, sec->tangent_b_y, sec->tangent_b_z), 1.0);
+        *h_bar = 0.5 * mesh->element_length[e0 + n_el - 1];
+    } else {
+        side[0] = element_side(mesh, state, e0 + i - 1, 1, 0.5, -1.0);
+        side[1] = element_side(mesh, state, e0 + i, 0, 0.5, 1.0);
+        *h_bar = 0.5 * (mesh->element_length[e0 + i - 1] + mesh->element_length[e0 + i]);
+    }
+    return true;
+}
+
+/* R += EI ∂E/∂x and ab += cK EI ∂²E/∂x² of one vertex term, through the shape-function coefficients of its
+ * variables at the 2p + 1 (or p + 1 at an end) nodes it reaches */
+static void scatter_vertex(const Lines *lines, const Side side[2], const VertexTerm *term, double EI, double cK,
+                           double *R, double *ab)
+{
+    const LineMesh *mesh = &lines->mesh;
+    int64_t npe = mesh->nodes_per_element;
+    double coef[4][MAX_PATCH_NODES];
+    memset(coef, 0, sizeof coef);
+    int64_t offset = side[0].inside ? npe - 1 : 0;
+    int64_t first = side[0].inside ? side[0].element : side[1].element;
+    int64_t n_patch = (side[0].inside && side[1].inside) ? 2 * npe - 1 : npe;
+    for (int s = 0; s < 2; s++) {
+        if (!side[s].inside)
+            continue;
+        int64_t o = s == 0 ? 0 : offset;
+        for (int64_t i = 0; i < npe; i++) {
+            coef[2 * s][o + i] = side[s].psi[i];
+            coef[2 * s + 1][o + i] = side[s].chi[i];
+        }
+    }
+    int64_t base = mesh->connectivity[first * npe];
+    for (int64_t i = 0; i < n_patch; i++)
+        for (int y = 0; y < 4; y++)
+            if (coef[y][i] != 0.0)
+                for (int c = 0; c < 3; c++)
+                    R[3 * (base + i) + c] += EI * coef[y][i] * term->grad[y].c[c];
+    if (cK == 0.0 || ab == NULL)
+        return;
+    int64_t kl = lines->bandwidth, kv = 2 * kl, ld = 3 * kl + 1;
+    for (int64_t j = 0; j < n_patch; j++)
+        for (int64_t i = 0; i < n_patch; i++) {
+            Mat3 K = ZERO9;
+            for (int y = 0; y < 4; y++) {
+                if (coef[y][i] == 0.0)
+                    continue;
+                for (int z = 0; z < 4; z++)
+                    if (coef[z][j] != 0.0)
+                        K = madd3(coef[y][i] * coef[z][j], term->hess[y][z], K);
+            }
+            for (int d = 0; d < 3; d++) {
+                int64_t col = 3 * (base + j) + d;
+                for (int c = 0; c < 3; c++)
+                    ab[(kv + 3 * (i - j) + c - d) + ld * col] += cK * EI * K.m[3 * c + d];
+            }
+        }
+}
+
+void bending_vertices(const Lines *lines, int64_t cable, const NodalState *state, double cK, bool ends_only,
+                      double *R, double *ab)
+{
+    const Section *sec = &lines->sections.properties[cable];
+    int64_t n_el = lines->mesh.first_element[cable + 1] - lines->mesh.first_element[cable];
+    VertexTerm term;
+    for (int64_t i = 0; i <= n_el; i++) {
+        if (ends_only && i > 1 && i < n_el - 1)
+            continue;
+        Side side[2];
+        double h_bar;
+        if (!vertex_sides(lines, cable, state, i, side, &h_bar))
+            continue;
+        vertex_term(side, sec->bending_penalty / (2.0 * h_bar), cK != 0.0 && ab != NULL, &term);
+        scatter_vertex(lines, side, &term, sec->ei, cK, R, ab);
+    }
+}
+
+double bending_energy(const Lines *lines, int64_t cable, const NodalState *state)
+{
+    const Section *sec = &lines->sections.properties[cable];
+    int64_t e0 = lines->mesh.first_element[cable], n_el = lines->mesh.first_element[cable + 1] - e0;
+    double energy = 0.0;
+    for (int64_t e = e0; e < e0 + n_el; e++)
+        energy += element_bending_energy(lines, cable, state, e);
+    VertexTerm term;
+    for (int64_t i = 0; i <= n_el; i++) {
+        Side side[2];
+        double h_bar;
+        if (!vertex_sides(lines, cable, state, i, side, &h_bar))
+            continue;
+        vertex_term(side, sec->bending_penalty / (2.0 * h_bar), false, &term);
+        energy += sec->ei * term.energy;
+    }
+    return energy;
+}
+
+void bending_vertex_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out)
+{
+    const LineMesh *mesh = &lines->mesh;
+    int64_t e0 = mesh->first_element[cable], n_el = mesh->first_element[cable + 1] - e0;
+    for (int64_t i = 0; i <= n_el; i++) {
+        Side side[2];
+        double h_bar;
+        Vec3 jump = ZERO3;
+        if (vertex_sides(lines, cable, state, i, side, &h_bar)) {
+            jump = scale3(1.0 / h_bar, axpy3(-1.0, side[0].t, side[1].t));
+        } else if (i == 0) {  /* a pinned end: the end element's curvature, no jump */
+            side[1] = element_side(mesh, state, e0, 0, 1.0, 1.0);
+            side[0] = outer_side(side[1].t, -1.0);
+        } else {
+            side[0] = element_side(mesh, state, e0 + n_el - 1, 1, 1.0, -1.0);
+            side[1] = outer_side(side[0].t, 1.0);
+        }
+        Vec3 kappa = jump, t = axpy3(1.0, side[0].t, side[1].t);
+        double stretch = 0.0, n_inside = 0.0;
+        for (int s = 0; s < 2; s++)
+            if (side[s].inside) {
+                kappa = axpy3(side[s].weight, side[s].kappa, kappa);
+                stretch += side[s].n / side[s].J;
+                n_inside += 1.0;
+            }
+        t = scale3(1.0 / sqrt(dot3(t, t)), t);
+        double *o = out + 7 * i;
+        for (int c = 0; c < 3; c++) {
+            o[c] = kappa.c[c];
+            o[4 + c] = t.c[c];
+        }
+        o[3] = stretch / n_inside;
+    }
+}

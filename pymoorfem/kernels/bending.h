@@ -1,0 +1,54 @@
+/* Bending stiffness of lines: a torsion-free Kirchhoff rod on the C⁰ Lagrange elements of the cables, with a
+ * symmetric interior penalty (C⁰-IP) on the jumps of the tangent at element boundaries.
+ *
+ * With a = x' and b = x'' (r-derivatives), t = a/|a| and the curvature per unit reference arc length
+ * S (dS = |J| dr)
+ *
+ *     κ = dt/dS = (I − t tᵀ) b / (|a| |J|) = ((a × b) × a) / (|a|³ |J|),    |κ|² = |a × b|² / (|a|⁴ |J|²),
+ *
+ * the bending energy of a line is
+ *
+ *     Π_b = Σ_e ∫_e EI/2 |κ|² dS  +  Σ_vertices EI ( {κ}·[t] + σ/(2 h̄) |[t]|² ),
+ *
+ * where at a vertex between elements L and R (in the direction A → B) [t] = t_R − t_L is the jump of the
+ * tangent, {κ} = (κ_L + κ_R)/2 the mean of the two sides' end curvatures and h̄ = (h_L + h_R)/2 the mean
+ * reference length of the two elements. The middle term makes the broken energy consistent (its variation
+ * cancels the moment EI κ·δ[t] that integrating the element terms by parts leaves at each vertex: the sign
+ * follows from [t] = t_R − t_L), the last one makes it coercive for σ large enough (about p²; for p = 1,
+ * κ = 0 inside the elements and σ = 1 is the hinge energy EI |[t]|²/(2h̄) ≈ EI θ²/(2h̄) of a discrete
+ * elastic rod). A pinned end (MoorDyn's default) has no term: the natural condition is a zero moment. A
+ * cantilevered end (a prescribed unit tangent t₀, MoorDyn's line end on a rod) takes the same term with
+ * the outer side replaced by t₀, the curvature of its one element, and h̄ = h_e/2.
+ *
+ * The residual is ∂Π_b/∂x and the tangent its exact Hessian (symmetric), added with the coefficient c_K.
+ * A vertex term couples the 2p + 1 nodes of two elements, which is why a line with EI > 0 needs the band
+ * kl = ku = 3(2p + 1) − 1 (pymoorfem.physics.cable.bandwidth_of).
+ *
+ * Symbols: ψ_a = dφ_a/dr [1/m], χ_a = d²φ_a/dr² [1/m²]; |J| reference tangent length [-]; EI [N·m²]. */
+#ifndef PYMOORFEM_BENDING_H
+#define PYMOORFEM_BENDING_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "cable.h"
+
+/* >>> python */
+/* per vertex i = 0 … n_elements of cable ``cable``: out[7 i …] = (κ_x, κ_y, κ_z, Λ, t_x, t_y, t_z): the
+ * nodal curvature per unit reference length {κ} + [t]/h̄ [1/m] (pinned ends: the end element's κ), the
+ * mean stretch of the two sides [-] and the unit tangent (t_L + t_R)/|t_L + t_R| [-] */
+void bending_vertex_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out);
+/* Π_b of cable ``cable`` [J] */
+double bending_energy(const Lines *lines, int64_t cable, const NodalState *state);
+/* <<< python */
+
+/* the element term of element e of cable ``cable``: Re[3a + c] += ∂/∂x_ac, and with cK ≠ 0
+ * Ke[(a (p+1) + b) 9 + 3c + d] += cK ∂²/∂x_ac∂x_bd of ∫_e EI/2 |κ|² dS */
+void bending_element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, double cK,
+                     double *Re, double *Ke);
+/* the vertex terms of cable ``cable`` added into R and, with cK ≠ 0, cK × their Hessian into the band ab
+ * (kl = ku = lines->bandwidth); ``ends_only``: only the vertices whose terms reach the end nodes */
+void bending_vertices(const Lines *lines, int64_t cable, const NodalState *state, double cK, bool ends_only,
+                      double *R, double *ab);
+
+#endif
