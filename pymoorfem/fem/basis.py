@@ -51,6 +51,9 @@ class LineBasis:
         |J| at the element ends [-].
     element_length : ndarray (n_elements,)
         Reference (stress-free) length of each element, ∫_e |J| dr [m].
+    dphi_dr_reduced, weight_r_reduced, J_norm_reduced : ndarray
+        ψ_a (n_elements, p, p+1), weights (n_elements, p) and |J| (n_elements, p) at the p Gauss points of
+        the reduced rule: the axial term of lines with bending stiffness (no membrane locking).
     """
 
     mesh: Mesh1D
@@ -66,6 +69,9 @@ class LineBasis:
     d2phi_dr2_ends: np.ndarray
     J_ends: np.ndarray
     element_length: np.ndarray
+    dphi_dr_reduced: np.ndarray
+    weight_r_reduced: np.ndarray
+    J_norm_reduced: np.ndarray
 
     @classmethod
     def build(cls, mesh: Mesh1D, reference_curve, n_quad: int | None = None) -> "LineBasis":
@@ -96,8 +102,13 @@ class LineBasis:
         d2phi_dr2_ends = element.second_derivatives([-1.0, 1.0])[None, :, :] / (dr_dxi ** 2)[:, None, None]
         J_ends = np.linalg.norm(np.einsum("eqa,eak->eqk", dphi_dr_ends, X_nodes[conn]), axis=2)
         element_length = np.sum(J_norm * weight_r, axis=1)
+        xi_r, w_r = gauss_legendre(mesh.order)
+        _, dphi_r = element.values(xi_r)
+        dphi_dr_reduced = dphi_r[None, :, :] / dr_dxi[:, None, None]
+        J_norm_reduced = np.linalg.norm(np.einsum("eqa,eak->eqk", dphi_dr_reduced, X_nodes[conn]), axis=2)
         return cls(mesh, nq, phi, dphi_dr, weight_r, conn, X_nodes, J_norm, d2phi_dr2, dphi_dr_ends,
-                   d2phi_dr2_ends, J_ends, element_length)
+                   d2phi_dr2_ends, J_ends, element_length, dphi_dr_reduced, w_r[None, :] * dr_dxi[:, None],
+                   J_norm_reduced)
 
     @property
     def n_nodes(self) -> int:

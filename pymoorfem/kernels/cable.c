@@ -144,6 +144,43 @@ static ALWAYS_INLINE void add_blocks(double *Ke, int64_t npe, const double *phi,
         }
 }
 
+/* the axial term of element e at the p Gauss points of the reduced rule (lines with bending stiffness, see
+ * cable.h): Re[a] += ψ_a f_ψ, Ke[a, b] += ψ_aψ_b G_ψψ */
+static void reduced_axial_term(const Lines *lines, int64_t cable, const NodalState *state, int64_t e,
+                               const AxialLaw *law, Coefficients c, ElementBuffers *buf)
+{
+    const LineMesh *mesh = &lines->mesh;
+    double ba = lines->sections.properties[cable].ba;
+    bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
+    int64_t npe = mesh->nodes_per_element, nq = mesh->n_quad_reduced;
+    const int64_t *conn = mesh->connectivity + e * npe;
+    const double *x0 = state->x + 3 * conn[0], *v0 = state->v + 3 * conn[0];
+    for (int64_t q = 0; q < nq; q++) {
+        const double *psi = mesh->dphi_dr_reduced + (e * nq + q) * npe;
+        double w = mesh->weight_r_reduced[e * nq + q], J = mesh->J_norm_reduced[e * nq + q];
+        Vec3 j = ZERO3, jd = ZERO3;
+        for (int64_t a = 1; a < npe; a++) {
+            const double *x = state->x + 3 * conn[a], *v = state->v + 3 * conn[a];
+            for (int d = 0; d < 3; d++) {
+                j.c[d] += psi[a] * (x[d] - x0[d]);
+                jd.c[d] += psi[a] * (v[d] - v0[d]);
+            }
+        }
+        AxialTerm axial = axial_term(law, ba, jd, J, stretch_and_tangent(j, J), w, c);
+        for (int64_t a = 0; a < npe; a++)
+            for (int d = 0; d < 3; d++)
+                buf->Re[3 * a + d] += psi[a] * axial.f_psi.c[d];
+        if (!want_matrix)
+            continue;
+        for (int64_t a = 0; a < npe; a++)
+            for (int64_t b = 0; b < npe; b++) {
+                double *K = buf->Ke + (a * npe + b) * 9;
+                for (int i = 0; i < 9; i++)
+                    K[i] += psi[a] * psi[b] * axial.G_ss.m[i];
+            }
+    }
+}
+
 /* the residual Re and, with non-zero coefficients, the blocks Ke of element e of cable ``cable`` */
 static void element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, bool has_current,
                     Coefficients c, ElementBuffers *buf)
@@ -152,6 +189,8 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
     const Section *sec = &lines->sections.properties[cable];
     AxialLaw law = law_of(&lines->sections, cable);
     bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
+    bool bending = sec->ei != 0.0;  /* the axial term at the reduced rule (cable.h) */
+    const AxialTerm no_axial = {0.0, ZERO3, ZERO9};
     int64_t npe = mesh->nodes_per_element;
     memset(buf->Re, 0, sizeof(double) * 3 * npe);
     if (want_matrix)
@@ -164,7 +203,7 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         const double *psi = mesh->dphi_dr + (e * mesh->n_quad + q) * npe;
         PointKinematics k = at_quadrature_point(mesh, state, e, q);
         Stretch s = stretch_and_tangent(k.j, J);
-        AxialTerm axial = axial_term(&law, sec->ba, k.jd, J, s, w, c);
+        AxialTerm axial = bending ? no_axial : axial_term(&law, sec->ba, k.jd, J, s, w, c);
         PointLoad load = point_loads(sec, &lines->water, has_current, k, s, J, dm, c);
         for (int64_t a = 0; a < npe; a++)
             for (int d = 0; d < 3; d++)
@@ -172,8 +211,10 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         if (want_matrix)
             add_blocks(buf->Ke, npe, phi, psi, &axial.G_ss, &load.G_pp, &load.G_px);
     }
-    if (sec->ei != 0.0)
+    if (bending) {
+        reduced_axial_term(lines, cable, state, e, &law, c, buf);
         bending_element(lines, cable, state, e, c.cK, buf->Re, buf->Ke);
+    }
 }
 
 /* add element e's residual into R and its matrix (row 3a + c, column 3b + d) into the band ab */

@@ -13,7 +13,10 @@
  * Kinematics (§2.1–2.2, Eqs. 2–14): the deformed tangent j = x' = Σ ψ_a x_a, the stretch Λ = |j|/|J|
  * (Eq. 10), the unit tangent t = j/|j| (Eq. 7), the stretch rate dΛ/dt = (j̇·t)/|J|.
  *
- * A line with EI > 0 adds the bending terms of bending.h (element terms here, vertex terms after its elements).
+ * A line with EI > 0 adds the bending terms of bending.h (element terms here, vertex terms after its elements),
+ * and takes its axial term at p Gauss points instead of p + 1: with the full rule, curved quadratic elements
+ * lock (the inextensibility they enforce at three points stiffens their bending: membrane locking); in 1-D
+ * the p-point rule still gives the axial term its full rank.
  *
  * Symbols: φ_a, ψ_a = dφ_a/dr shape functions; |J| the reference tangent's length [-]; dr [m].
  *
@@ -46,6 +49,11 @@ typedef struct {
     const double *d2phi_dr2_ends;  /* (n_elements, 2, p + 1) χ_a at ξ = −1 and +1 [1/m²] */
     const double *J_ends;          /* (n_elements, 2) |J| at ξ = −1 and +1 [-] */
     const double *element_length;  /* (n_elements,) reference length ∫_e |J| dr [m] */
+    /* the axial term of lines with bending at p Gauss points (no membrane locking; cable.c) */
+    int64_t n_quad_reduced;          /* p */
+    const double *dphi_dr_reduced;   /* (n_elements, p, p + 1) ψ_a [1/m] */
+    const double *weight_r_reduced;  /* (n_elements, p) [m] */
+    const double *J_norm_reduced;    /* (n_elements, p) |J| [-] */
 } LineMesh;
 
 /* one cable's section, environment and loads, per unit reference length unless stated (the numpy record

@@ -38,13 +38,10 @@ __all__ = ["Cable", "CableStack", "default_bending_penalty"]
 
 def default_bending_penalty(order: int) -> float:
     """σ of the interior-penalty bending terms for elements of order p: 1 for p = 1 (the discrete elastic rod's
-    hinge, where the consistency term vanishes), else PENALTY_PER_ORDER_SQUARED · p² (coercive; see
-    ``tests/physics/test_bending_penalty.py`` for the study of the threshold)."""
-    return 1.0 if order == 1 else PENALTY_PER_ORDER_SQUARED * order * order
-
-
-#: σ / p² of the default penalty for p ≥ 2 (about twice the coercivity threshold measured for p = 2 … 6)
-PENALTY_PER_ORDER_SQUARED = 2.0
+    hinge, where the consistency term vanishes), else p² (coercive: the threshold below which a straight
+    beam's bending tangent has a negative eigenvalue is close to p(p − 1)/2, measured for p = 2 … 6 in
+    ``tests/physics/test_bending.py``)."""
+    return 1.0 if order == 1 else float(order * order)
 
 
 @dataclass(frozen=True, eq=False)
@@ -287,7 +284,8 @@ class CableStack:
         Jn = np.concatenate([c.basis.J_norm for c in cables])
         phi = np.ascontiguousarray(first.basis.phi)
         bending = [np.concatenate([getattr(c.basis, name) for c in cables])
-                   for name in ("d2phi_dr2", "dphi_dr_ends", "d2phi_dr2_ends", "J_ends", "element_length")]
+                   for name in ("d2phi_dr2", "dphi_dr_ends", "d2phi_dr2_ends", "J_ends", "element_length",
+                                "dphi_dr_reduced", "weight_r_reduced", "J_norm_reduced")]
         self.mesh = LineMesh(elements, conn, phi, dphi, wr, Jn, *bending)
         curves = [c.section.material for c in cables]
         self.sections = LineSections(

@@ -58,6 +58,9 @@ class LineMesh(NamedTuple):
     d2phi_dr2_ends: np.ndarray  # (n_elements, 2, p + 1) χ_a at ξ = −1, +1 [1/m²]
     J_ends: np.ndarray          # (n_elements, 2) |J| at ξ = −1, +1 [-]
     element_length: np.ndarray  # (n_elements,) reference length [m]
+    dphi_dr_reduced: np.ndarray   # (n_elements, p, p + 1) ψ_a at the reduced rule [1/m]  (axial term with bending)
+    weight_r_reduced: np.ndarray  # (n_elements, p) [m]
+    J_norm_reduced: np.ndarray    # (n_elements, p) |J| [-]
 
 
 class LineSections(NamedTuple):
@@ -105,6 +108,9 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
             ("d2phi_dr2_ends", mesh.d2phi_dr2_ends, np.float64, (n_el, 2, npe)),
             ("J_ends", mesh.J_ends, np.float64, (n_el, 2)),
             ("element_length", mesh.element_length, np.float64, (n_el,)),
+            ("dphi_dr_reduced", mesh.dphi_dr_reduced, np.float64, (n_el, npe - 1, npe)),
+            ("weight_r_reduced", mesh.weight_r_reduced, np.float64, (n_el, npe - 1)),
+            ("J_norm_reduced", mesh.J_norm_reduced, np.float64, (n_el, npe - 1)),
             ("properties", sections.properties, SECTION, (n_cables,)),
             ("curve_start", sections.curve_start, np.int64, (n_cables + 1,)),
             ("curve_strain", sections.curve_strain, np.float64, sections.curve_strain.shape[:1]),
@@ -151,7 +157,8 @@ class CableKernel:
              n_quad=n_quad, first_element=mesh.first_element, connectivity=mesh.connectivity, phi=mesh.phi,
              dphi_dr=mesh.dphi_dr, weight_r=mesh.weight_r, J_norm=mesh.J_norm, d2phi_dr2=mesh.d2phi_dr2,
              dphi_dr_ends=mesh.dphi_dr_ends, d2phi_dr2_ends=mesh.d2phi_dr2_ends, J_ends=mesh.J_ends,
-             element_length=mesh.element_length)
+             element_length=mesh.element_length, n_quad_reduced=npe - 1, dphi_dr_reduced=mesh.dphi_dr_reduced,
+             weight_r_reduced=mesh.weight_r_reduced, J_norm_reduced=mesh.J_norm_reduced)
         properties = ffi.from_buffer("Section[]", sections.properties)
         self._keep.append(properties)
         fill(self.lines.sections, self._keep, curve_strain=sections.curve_strain,
