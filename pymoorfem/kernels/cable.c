@@ -327,3 +327,29 @@ void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *s
             out[3 * seg + c] = f.c[c] / wsum;
     }
 }
+
+double cable_strain_energy(const Lines *lines, int64_t cable, const NodalState *state)
+{
+    const LineMesh *mesh = &lines->mesh;
+    AxialLaw law = law_of(&lines->sections, cable);
+    bool reduced = lines->sections.properties[cable].ei != 0.0;
+    int64_t npe = mesh->nodes_per_element, nq = reduced ? mesh->n_quad_reduced : mesh->n_quad;
+    const double *dphi = reduced ? mesh->dphi_dr_reduced : mesh->dphi_dr;
+    const double *weight = reduced ? mesh->weight_r_reduced : mesh->weight_r;
+    const double *J_norm = reduced ? mesh->J_norm_reduced : mesh->J_norm;
+    double energy = 0.0;
+    for (int64_t e = mesh->first_element[cable]; e < mesh->first_element[cable + 1]; e++) {
+        const int64_t *conn = mesh->connectivity + e * npe;
+        const double *x0 = state->x + 3 * conn[0];
+        for (int64_t q = 0; q < nq; q++) {
+            const double *psi = dphi + (e * nq + q) * npe;
+            Vec3 j = ZERO3;
+            for (int64_t a = 1; a < npe; a++)
+                for (int d = 0; d < 3; d++)
+                    j.c[d] += psi[a] * (state->x[3 * conn[a] + d] - x0[d]);
+            double J = J_norm[e * nq + q];
+            energy += weight[e * nq + q] * J * strain_energy_density(&law, stretch_and_tangent(j, J).stretch);
+        }
+    }
+    return energy;
+}

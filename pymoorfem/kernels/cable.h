@@ -123,6 +123,8 @@ void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, do
  * cable ``cable`` [N]: a MoorDyn segment's tension vector, material law plus damping */
 void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *state,
                           int64_t elements_per_segment, double *out);
+/* ∫ W(Λ) |J| dr of cable ``cable`` with the rule of its axial term (the reduced one with bending) [J] */
+double cable_strain_energy(const Lines *lines, int64_t cable, const NodalState *state);
 /* <<< python */
 
 #endif

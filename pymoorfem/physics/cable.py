@@ -207,7 +207,9 @@ class Cable:
         return out
 
     def strain_energy(self, x) -> float:
-        """∫ W(Λ) |J| dr [J]."""
+        """∫ W(Λ) |J| dr [J], with the quadrature of the axial term (the reduced rule with bending)."""
+        if self.has_bending:
+            return self.stack.kernel.strain_energy(0, np.ascontiguousarray(x, dtype=float))
         f = self.fields(x)
         return float(np.sum(f["strain_energy_density"] * f["weight"]))
 
@@ -216,13 +218,20 @@ class Cable:
         f = self.fields(x, v)
         return float(np.sum(f["kinetic_energy_density"] * f["weight"]))
 
+    def bending_energy(self, x) -> float:
+        """Π_b, the bending energy with its interior-penalty terms (``kernels/bending.h``) [J]; 0 for a cable."""
+        return self.stack.kernel.bending_energy(0, np.ascontiguousarray(x, dtype=float)) if self.has_bending else 0.0
+
     def potential_energy(self, x) -> float:
-        """Strain energy + potential of the constant body force + seabed spring energy [J]."""
+        """Strain energy + bending energy + potential of the constant body force + seabed spring energy [J]."""
         f = self.fields(x)
         w = f["weight"]
         pos = f["position"]
         r = self.properties
-        e = np.sum(f["strain_energy_density"] * w)
+        if self.has_bending:
+            e = self.strain_energy(x) + self.bending_energy(x)
+        else:
+            e = np.sum(f["strain_energy_density"] * w)
         e -= np.sum((pos @ self.body_force_per_length) * w)
         if np.isfinite(r["seabed_z"]):
             pen = r["seabed_z"] - pos[..., 2]

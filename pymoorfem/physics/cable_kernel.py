@@ -223,6 +223,10 @@ class CableKernel:
         n = (int(np.diff(self._keep[0].first_element)[cable]) + 1) * 7
         lib.bending_vertex_fields(self.lines, int(cable), self._nodal(x, x, x), self._out("out", out, n))
 
+    def strain_energy(self, cable: int, x) -> float:
+        """∫ W(Λ) |J| dr of cable ``cable`` with the quadrature of its axial term [J] (cable.h)."""
+        return float(lib.cable_strain_energy(self.lines, int(cable), self._nodal(x, x, x)))
+
     def bending_energy(self, cable: int, x) -> float:
         """The bending energy Π_b of cable ``cable`` [J] (bending.h)."""
         return float(lib.bending_energy(self.lines, int(cable), self._nodal(x, x, x)))
