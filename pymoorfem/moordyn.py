@@ -16,12 +16,13 @@ coupled stiffness, damping and mass ``GetCoupledStiffness``, ``GetCoupledDamping
 
 The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``,
 ``…M``, ``…Force``) apply MoorDyn's lump definitions to the finite-element vertices that are its nodes
-(:mod:`pymoorfem.physics.lumped`); ``…BendStiff`` and ``…FroudeKrilov`` are zero (no bending stiffness, no
-waves).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
+(:mod:`pymoorfem.physics.lumped`, ``…BendStiff`` included: MoorDyn's lumped bending forces at those nodes);
+``…FroudeKrilov`` is zero (no waves). ``GetLineNodeCurv`` is the finite-element curvature at the node
+(:mod:`pymoorfem.physics.bending`).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
 acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped masses.
 
 What the finite-strain model does not support (rods, waves, seafloor files, line breaking,
-bending stiffness …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
+EI curves …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
 """
 from __future__ import annotations
 

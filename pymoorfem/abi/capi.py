@@ -105,7 +105,7 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     ``SetLinePressInt``, ``GetBodyM``; NULL: ``GetWaves``,
     ``GetSeafloor``, ``GetRod`` (no rods: count 0), hence -6 from every ``Waves.h``,
     ``Seafloor.h`` and ``Rod.h`` getter (NULL handle).  ``externalWaveKinInit()`` returns 0.
-    Constant answers: ``IsLinePressBend`` false, ``GetLineNodeCurv`` 0, ``GetNumberRods`` 0.  A
+    Constant answers: ``IsLinePressBend`` false, ``GetNumberRods`` 0.  A
     file using an unsupported feature (rods, line failure, ...) makes Create return NULL with
     "Error (-7) during the Mooring System creation: ... unsupported feature: rods ...".
 12. Extensions (``pymoorfem_ext.h``, prefix ``PMF_``, never a ``MoorDyn_`` name):

@@ -192,10 +192,9 @@ GetLineNodeSeabedForce = _node_vector("line_node_seabed_forces")
 GetLineNodeSeabedForce.__doc__ = "Seabed force of MoorDyn's node lump at the node's state [N] (pymoorfem.physics.lumped)."
 
 
-def GetLineNodeBendStiff(instance, i):
-    """Bending-stiffness force [N]: zero (lines carry no bending stiffness in this model)."""
-    _node(_l(instance), i)
-    return (0.0, 0.0, 0.0)
+GetLineNodeBendStiff = _node_vector("line_node_bending_forces")
+GetLineNodeBendStiff.__doc__ = ("Bending-stiffness force of MoorDyn's node lump at the node's position [N] "
+                                "(pymoorfem.physics.lumped; zero for EI = 0).")
 
 
 def GetLineNodeFroudeKrilov(instance, i):
@@ -212,9 +211,13 @@ def GetLineNodeM(instance, i):
 
 
 def GetLineNodeCurv(instance, i):
+    """Curvature of the line at node i, |dt/ds| per unit stretched length [1/m] (pymoorfem.physics.bending;
+    zero along a line without bending stiffness, as MoorDyn reports it)."""
     l = _l(instance)
-    _node(l, i)
-    return 0.0
+    k = _node(l, i)
+    if l.sys.lines[l.index].cable.section.ei == 0.0:
+        return 0.0
+    return float(l.sys.line_vertex_bending(l.index).curvature[k])
 
 
 def GetLineFairTen(instance):

@@ -105,6 +105,8 @@ static ALWAYS_INLINE PointLoad point_loads(const Section *sec, const Water *wate
     bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
     PointLoad r = inertia(k.a, s.t, s.jn, sec->mass, sec->added_mass_normal, sec->added_mass_axial, dm, c);
     r.f_phi = axpy3(-dm, vec3(sec->body_force_x, sec->body_force_y, sec->body_force_z), r.f_phi);  /* 19–20 */
+    if (sec->dry_buoyancy_z != 0.0 && k.x.c[2] > 0.0)  /* out of the water: no buoyancy */
+        r.f_phi.c[2] = r.f_phi.c[2] + dm * sec->dry_buoyancy_z;
     SeabedNormal fn = seabed_normal(k.x.c[2], k.v.c[2], sec->seabed_z, sec->seabed_stiffness,
                                     sec->seabed_damping, sec->seabed_smoothing);                    /* 21 */
     r.f_phi.c[2] = r.f_phi.c[2] - dm * fn.force;

@@ -87,6 +87,8 @@ typedef struct {
     double tangent_b_x;           /* the prescribed unit tangent at end B, pointing from A to B [-] */
     double tangent_b_y;
     double tangent_b_z;
+    double dry_buoyancy_z;        /* the buoyancy ρ_w A_d g taken out of the body force above the still-water
+                                   * level z = 0 [N/m] (0: the line is always wet, as cables are today) */
 } Section;
 
 /* per-cable sections and the tabulated-EA curves of all cables, concatenated */

@@ -66,6 +66,9 @@ class Cable:
     bending_penalty : float or None
         σ of the interior-penalty bending terms [-] (only read when ``section.ei > 0``); by default
         :func:`default_bending_penalty` of the element order.
+    dry_above_surface : bool
+        No buoyancy where the line is above the still-water level z = 0 (MoorDyn's rule for its nodes); by
+        default the line is wet everywhere.
     end_tangents : tuple of (array (3,) or None)
         The prescribed unit tangents (pointing from A to B) of cantilevered ends A and B; None: a pinned
         end. Only read when ``section.ei > 0``.
@@ -79,6 +82,7 @@ class Cable:
     friction_length: float | None = None
     bending_penalty: float | None = None
     end_tangents: tuple = (None, None)
+    dry_above_surface: bool = False
 
     def __post_init__(self):
         sec, env = self.section, self.environment
@@ -102,6 +106,8 @@ class Cable:
         else:
             fb = np.asarray(self.body_force, dtype=float).reshape(3)
         record["body_force_x"], record["body_force_y"], record["body_force_z"] = fb
+        if self.dry_above_surface:
+            record["dry_buoyancy_z"] = env.water_density * sec.displaced_area * env.gravity
         if env.seabed_friction > 0:
             length = self.friction_length
             if length is None:

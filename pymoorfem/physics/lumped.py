@@ -15,7 +15,11 @@ finite-element vertices that are MoorDyn's nodes:
 * drag D_i = ½ρ_w Cd d λ_i |v_n| v_n + ½ρ_w CdAx π d λ_i |v_t| v_t, v = U(z) − ṙ split along q_i;
 * mass M_i = m l_i I + ρ_w A l_i [Ca (I − q qᵀ) + CaAx q qᵀ];
 * net force: at the ends the line's force on its end point (its support reaction, what MoorDyn's end
-  node transmits), inside M_i a_i (a static line: zero).
+  node transmits), inside M_i a_i (a static line: zero);
+* bending (``GetLineNodeBendStiff``): at an inside node of curvature k_i = 4 sin(θ_i/2)/(λ_{i−1} + λ_i) (θ_i
+  the angle between the chords q_{i−1}, q_i of stretched lengths λ), with p = q_{i−1} × q̂_i (q̂_i the
+  direction from node i−1 to node i+1), the pair of forces EI k_i/λ_{i−1} q_{i−1} × p on node i−1 and EI k_i/λ_i q_i × p on node i+1,
+  balanced on node i (MoorDyn's lumped bending; pinned ends carry no term of their own).
 
 Symbols: m mass per unit unstretched length [kg/m], A = π d²/4 [m²], d diameter [m], g [m/s²],
 ρ_w water density [kg/m³], k_b [Pa/m], c_b [Pa·s/m] MoorDyn's kBot, cBot.
@@ -25,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["node_lengths", "node_tangents", "node_weights", "node_seabed_forces", "node_drag",
-           "node_masses", "end_node_mass"]
+           "node_masses", "end_node_mass", "node_bending_forces"]
 
 
 def node_lengths(length: float, n_segments: int) -> np.ndarray:
@@ -109,3 +113,26 @@ def end_node_mass(section, environment, length: float, n_segments: int) -> float
     M_node·g): (m + ρ_w A Ca)·L/(2N) [kg]."""
     return (section.mass_per_length + environment.water_density * section.displaced_area * section.ca) \
         * node_lengths(length, n_segments)[0]
+
+
+def node_bending_forces(pos: np.ndarray, ei: float) -> np.ndarray:
+    """MoorDyn's lumped bending forces of nodes 0…N with pinned ends [N], (N+1, 3) (zero when EI = 0)."""
+    out = np.zeros_like(pos)
+    if ei == 0.0 or pos.shape[0] < 3:
+        return out
+    chords = np.diff(pos, axis=0)
+    lam = np.linalg.norm(chords, axis=1)
+    q = chords / lam[:, None]
+    across = pos[2:] - pos[:-2]
+    tangent = np.zeros_like(pos)
+    tangent[1:-1] = across / np.linalg.norm(across, axis=1)[:, None]
+    for i in range(1, pos.shape[0] - 1):
+        cos = min(float(q[i - 1] @ q[i]), 1.0)
+        k = 4.0 / (lam[i - 1] + lam[i]) * np.sqrt(0.5 * (1.0 - cos))
+        p = np.cross(q[i - 1], tangent[i])
+        before = ei * k / lam[i - 1] * np.cross(q[i - 1], p)
+        after = ei * k / lam[i] * np.cross(q[i], p)
+        out[i - 1] += before
+        out[i + 1] += after
+        out[i] -= before + after
+    return out

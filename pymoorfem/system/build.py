@@ -221,7 +221,13 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
                     else MoorDynLinear(ea.value, ba))
     else:
         raise UnsupportedFeatureError(f"{ea.kind.value} EA", model.path, lt.line, "EA")
-    return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca, caax=lt.caax)
+    if lt.ei.curve is not None:
+        raise UnsupportedFeatureError("nonlinear bending stiffness (EI curve)", model.path, lt.line, "EI")
+    if not (np.isfinite(lt.ei.value) and lt.ei.value >= 0):
+        raise InputError(f"line type {lt.name}: EI = {lt.ei.text} must be a non-negative bending stiffness [N·m^2]",
+                         model.path, lt.line, "EI")
+    return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca, caax=lt.caax,
+                       ei=lt.ei.value)
 
 
 def _line_ends(model: Model, ln, n_points: int) -> list[int]:
@@ -250,8 +256,11 @@ def _lines(model: Model, environment: Environment, points: list[SystemPoint]) ->
         direction = B - A if np.linalg.norm(B - A) > 0 else np.array([1.0, 0.0, 0.0])
         basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
         # MoorDyn's friction damping acts per node, i.e. per segment length L/N
-        cable = Cable(basis, _section(model, ln.line_type, ln.n_segments, L), environment,
-                      friction_length=L / ln.n_segments)
+        section = _section(model, ln.line_type, ln.n_segments, L)
+        # lines with bending stiffness (beams, risers) lose their buoyancy above the still-water level, as
+        # MoorDyn's nodes do; cables keep today's wet-everywhere weight until the free surface is modelled
+        cable = Cable(basis, section, environment, friction_length=L / ln.n_segments,
+                      dry_above_surface=section.ei > 0)
         points[a].attached.append((len(lines), 0))
         points[b].attached.append((len(lines), 1))
         lines.append(SystemLine(ln.id, cable, ln.n_segments, a, b, k * p, L))

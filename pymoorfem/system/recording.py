@@ -146,7 +146,8 @@ def line_file_data(system, i: int, flags: str = "pvUKVtcsdDb") -> dict:
     if "p" in flags:
         out["positions"] = pos
     if "K" in flags:
-        out["curvature"] = np.zeros(sl.n_segments + 1)
+        out["curvature"] = (system.line_vertex_bending(i).curvature if sl.cable.section.ei > 0
+                            else np.zeros(sl.n_segments + 1))
     if "U" in flags:
         out["fluid_velocity"] = system.environment.current.at(pos[:, 2])
     if "V" in flags:

@@ -5,7 +5,8 @@ raises the first of them (or all, with :func:`describe`). :func:`feature_warning
 are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem computes its own
 equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
-Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
+Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA; constant
+EI (bending stiffness, pinned line ends);
 Fixed, Coupled, Free and Body points (on Coupled bodies); Coupled bodies; seabed contact with
 MoorDyn-C's friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
 on lines, points and bodies.
@@ -69,8 +70,8 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
             add("viscoelastic BA", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
         elif lt.ba.kind is DampingKind.CURVE:
             add("nonlinear BA curve", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
-        if not lt.ei.is_zero:
-            add("bending stiffness", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
+        if lt.ei.curve is not None:
+            add("nonlinear bending stiffness (EI curve)", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
         if lt.cl != 0.0:
             add("VIV", lt.line, "Cl", f"line type {lt.name}: Cl = {lt.cl:g}")
     if "SYROPE IC" in model.section_lines:

@@ -41,6 +41,7 @@ import numpy as np
 from ..errors import NaNError, ParameterError
 from ..io.model import Model, PointKind
 from ..physics import lumped
+from ..physics.bending import VertexBending, vertex_bending
 from ..physics.cable import CableStack
 from ..physics.catenary import catenary_positions
 from ..physics.rigid import attached_point_kinematics
@@ -405,6 +406,16 @@ class System:
         """GetLineNodeM: mass plus added mass of MoorDyn's node lumps [kg], (N+1, 3, 3)."""
         sl = self.lines[i]
         return lumped.node_masses(sl.cable.section, self.environment, sl.unstretched_length, self.line_positions(i))
+
+    def line_node_bending_forces(self, i: int) -> np.ndarray:
+        """GetLineNodeBendStiff: MoorDyn's lumped bending forces at its nodes [N], (N+1, 3)."""
+        return lumped.node_bending_forces(self.line_positions(i), self.lines[i].cable.section.ei)
+
+    def line_vertex_bending(self, i: int) -> VertexBending:
+        """Curvature [1/m] and bending moment [N·m] of line index i at MoorDyn's nodes 0…N
+        (:func:`pymoorfem.physics.bending.vertex_bending`)."""
+        bending = vertex_bending(self.problem.stack, i, self.dofmap.line_nodes(self.state.q, i))
+        return VertexBending(*(f[::self.elements_per_segment].copy() for f in bending))
 
     def line_node_forces(self, i: int) -> np.ndarray:
         """GetLineNodeForce [N], (N+1, 3): at the ends the line's force on its end points, inside the node

@@ -28,7 +28,7 @@ EXPECTED = {
         ("line failure", 34, "FAILURE"), ("line failure", 35, "FAILURE"),
     ],
     "md_VIV/moordyn.dat": [
-        ("bending stiffness", 8, "EI"), ("VIV", 8, "Cl"),
+        ("VIV", 8, "Cl"),
         ("MoorDyn-F seabed friction (MU_KT/MU_KA)", 23, "MU_KT"),
         ("MoorDyn-F seabed friction (MU_KT/MU_KA)", 24, "MU_KA"),
         ("wave kinematics", 31, "WaterKin"),
@@ -37,7 +37,7 @@ EXPECTED = {
                                     ("EXTERNAL LOADS section (MoorDyn-F)", 19, "EXTERNAL LOADS")],
     "mdc_BodiesAndRods/BodiesAndRods.dat": [("free body", 15, "Attachment"), ("rods", 19, "RODS"),
                                             ("rods", 20, "RODS")],
-    "mdc_beam/BeamCantilevered.txt": [("bending stiffness", 6, "EI"), ("rods", 14, "RODS"),
+    "mdc_beam/BeamCantilevered.txt": [("rods", 14, "RODS"),
                                       ("line attached to a rod end", 22, "AttachA")],
     "mdc_polyester/visco.txt": [("viscoelastic EA", 5, "EA"), ("viscoelastic BA", 5, "BA")],
     "mdc_polyester/simple.txt": [],
@@ -45,8 +45,8 @@ EXPECTED = {
                                    ("Syrope rope model", 15, "SYROPE IC")],
     "mdc_seafloor/seafloor.txt": [("3-D seafloor bathymetry", 23, "SeafloorFile")],
     "mdc_wavekin_2/wavekin_2.txt": [("wave kinematics", 28, "WaveKin")],
-    "mdc_viv/viv.txt": [("bending stiffness", 6, "EI"), ("VIV", 6, "Cl")],
-    "mdc_lowe_and_langley_2006/line.txt": [("bending stiffness", 6, "EI"), ("wave kinematics", 30, "WaveKin")],
+    "mdc_viv/viv.txt": [("VIV", 6, "Cl")],
+    "mdc_lowe_and_langley_2006/line.txt": [("wave kinematics", 30, "WaveKin")],
     "moorpy_cases/MoordynSemiTautUpd.dat": [("viscoelastic EA", 7, "EA"), ("viscoelastic BA", 7, "BA")],
 }
 
@@ -71,6 +71,15 @@ def test_tank_scaled_rods_and_seastate():
     errs = unsupported_features(read(CASES / "MHK_RM1_Floating_Tank-scaled/FRM1Q_MoorDyn.dat"))
     assert sum(e.feature == "rods" for e in errs) == 35
     assert ("wave kinematics", 88, "WaterKin") in [(e.feature, e.line, e.field) for e in errs]
+
+
+def test_constant_ei_is_supported_but_an_ei_curve_is_not(write):
+    write("h\nh\nh\n0 0\n0.1 1e3\n", "ei.txt")
+    model = read(CASES / "mdc_beam/BeamSimplySupported.txt")
+    assert unsupported_features(model) == []
+    text = (CASES / "mdc_beam/BeamSimplySupported.txt").read_text().replace("1e7        0.0", "ei.txt     0.0", 1)
+    got = unsupported_features(read(write(text)))
+    assert [(e.feature, e.field) for e in got] == [("nonlinear bending stiffness (EI curve)", "EI")]
 
 
 def test_ea_curve_is_supported_but_ba_curve_is_not(write):
