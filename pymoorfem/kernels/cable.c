@@ -97,6 +97,23 @@ static ALWAYS_INLINE AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 j
     return r;
 }
 
+/* the dry fraction of a section of height ``band`` centred at z on the still-water level z = 0, the C¹ cubic
+ * 3u² − 2u³ of u = (z + band/2)/band clamped to [0, 1], and its derivative by z [1/m] */
+typedef struct {
+    double fraction, d_z;
+} DryFraction;
+
+static ALWAYS_INLINE DryFraction dry_fraction(double z, double band)
+{
+    DryFraction r = {1.0, 0.0};
+    double u = (z + 0.5 * band) / band;
+    if (u < 1.0) {
+        r.fraction = u * u * (3.0 - 2.0 * u);
+        r.d_z = 6.0 * u * (1.0 - u) / band;
+    }
+    return r;
+}
+
 /* the external and inertial loads of Eqs. 19–26 at a quadrature point, summed into one PointLoad;
  * G_φφ[zz] includes the seabed spring and damper */
 static ALWAYS_INLINE PointLoad point_loads(const Section *sec, const Water *water, bool has_current,
@@ -105,8 +122,11 @@ static ALWAYS_INLINE PointLoad point_loads(const Section *sec, const Water *wate
     bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
     PointLoad r = inertia(k.a, s.t, s.jn, sec->mass, sec->added_mass_normal, sec->added_mass_axial, dm, c);
     r.f_phi = axpy3(-dm, vec3(sec->body_force_x, sec->body_force_y, sec->body_force_z), r.f_phi);  /* 19–20 */
-    if (sec->dry_buoyancy_z != 0.0 && k.x.c[2] > 0.0)  /* out of the water: no buoyancy */
-        r.f_phi.c[2] = r.f_phi.c[2] + dm * sec->dry_buoyancy_z;
+    if (sec->dry_buoyancy_z != 0.0 && k.x.c[2] > -0.5 * sec->dry_band) {  /* leaving the water */
+        DryFraction dry = dry_fraction(k.x.c[2], sec->dry_band);
+        r.f_phi.c[2] = r.f_phi.c[2] + dm * sec->dry_buoyancy_z * dry.fraction;
+        r.G_pp.m[8] = r.G_pp.m[8] + c.cK * dm * sec->dry_buoyancy_z * dry.d_z;
+    }
     SeabedNormal fn = seabed_normal(k.x.c[2], k.v.c[2], sec->seabed_z, sec->seabed_stiffness,
                                     sec->seabed_damping, sec->seabed_smoothing);                    /* 21 */
     r.f_phi.c[2] = r.f_phi.c[2] - dm * fn.force;

@@ -89,6 +89,8 @@ typedef struct {
     double tangent_b_z;
     double dry_buoyancy_z;        /* the buoyancy ρ_w A_d g taken out of the body force above the still-water
                                    * level z = 0 [N/m] (0: the line is always wet, as cables are today) */
+    double dry_band;              /* the height over which the section leaves the water, its diameter d [m]:
+                                   * the dry fraction rises as a C¹ cubic from z = −d/2 to z = d/2 */
 } Section;
 
 /* per-cable sections and the tabulated-EA curves of all cables, concatenated */

@@ -67,8 +67,8 @@ class Cable:
         σ of the interior-penalty bending terms [-] (only read when ``section.ei > 0``); by default
         :func:`default_bending_penalty` of the element order.
     dry_above_surface : bool
-        No buoyancy where the line is above the still-water level z = 0 (MoorDyn's rule for its nodes); by
-        default the line is wet everywhere.
+        No buoyancy where the line is above the still-water level z = 0 (MoorDyn's rule for its nodes), the
+        dry fraction rising smoothly over one diameter about z = 0; by default the line is wet everywhere.
     end_tangents : tuple of (array (3,) or None)
         The prescribed unit tangents (pointing from A to B) of cantilevered ends A and B; None: a pinned
         end. Only read when ``section.ei > 0``.
@@ -108,6 +108,7 @@ class Cable:
         record["body_force_x"], record["body_force_y"], record["body_force_z"] = fb
         if self.dry_above_surface:
             record["dry_buoyancy_z"] = env.water_density * sec.displaced_area * env.gravity
+            record["dry_band"] = sec.diameter
         if env.seabed_friction > 0:
             length = self.friction_length
             if length is None:
