@@ -101,11 +101,10 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     ``pymoorfem.moordyn`` (checked by ``tests/abi/capi/test_ctypes_real.py``), -7 with an
     "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``,
     ``BreakLine``, ``GetCFL``, ``SetCFL``, ``SetTimeScheme`` (generalised-alpha only),
-    ``SetLineUnstretchedLength(Vel)``, ``SetLineConstantEA``, ``SetLinePressBend``,
-    ``SetLinePressInt``, ``GetBodyM``; NULL: ``GetWaves``,
+    ``SetLineUnstretchedLength(Vel)``, ``SetLineConstantEA``, ``GetBodyM``; NULL: ``GetWaves``,
     ``GetSeafloor``, ``GetRod`` (no rods: count 0), hence -6 from every ``Waves.h``,
     ``Seafloor.h`` and ``Rod.h`` getter (NULL handle).  ``externalWaveKinInit()`` returns 0.
-    Constant answers: ``IsLinePressBend`` false, ``GetNumberRods`` 0.  A
+    Constant answers: ``GetNumberRods`` 0.  A
     file using an unsupported feature (rods, line failure, ...) makes Create return NULL with
     "Error (-7) during the Mooring System creation: ... unsupported feature: rods ...".
 12. Extensions (``pymoorfem_ext.h``, prefix ``PMF_``, never a ``MoorDyn_`` name):

@@ -149,12 +149,24 @@ SetLineConstantEA = _non_implemented("SetLineConstantEA")
 
 
 def IsLinePressBend(instance):
-    _l(instance)
-    return False
+    """Whether the bending load of the fluid the line conveys acts (pymoorfem/kernels/bending.h)."""
+    return bool(_l(instance).line.pressure_bending)
 
 
-SetLinePressBend = _non_implemented("SetLinePressBend")
-SetLinePressInt = _non_implemented("SetLinePressInt")
+def SetLinePressBend(instance, flag):
+    """Switch the bending load −P A dt/dS of the fluid the line conveys (A = π d²/4) on or off."""
+    l = _l(instance)
+    l.sys.set_line_pressure(l.index, bending=bool(flag))
+
+
+def SetLinePressInt(instance, pressures):
+    """The pressure of the fluid the line conveys at its nodes 0…N [Pa]."""
+    l = _l(instance)
+    p = np.asarray(pressures, dtype=float).ravel()
+    if p.size != l.line.n_segments + 1 or not np.all(np.isfinite(p)):
+        _fail(f"SetLinePressInt: expected {l.line.n_segments + 1} finite pressures, got {p.size}",
+              ERRCODE_INVALID_VALUE)
+    l.sys.set_line_pressure(l.index, pressure=p)
 
 
 def GetLineNodePos(instance, i):

@@ -130,6 +130,51 @@ static double element_bending_energy(const Lines *lines, int64_t cable, const No
     return energy;
 }
 
+/* ∂/∂a and ∂/∂b of u = dt/dr = ((a × b) × a)/|a|³ */
+static void tangent_rate_jacobian(Vec3 a, Vec3 b, Mat3 *Ua, Mat3 *Ub)
+{
+    double A = dot3(a, a), n = sqrt(A), n3 = A * n, sab = dot3(a, b);
+    *Ub = mscale3(1.0 / n3, madd3(-1.0, outer3(a, a), identity3(A)));
+    *Ua = madd3(3.0 * sab / (n3 * A), outer3(a, a), madd3(-1.0 / n3, sym_outer3(a, b), identity3(-sab / n3)));
+}
+
+/* P A of element e of cable k: the mean of its vertices' [N] */
+static double element_pressure_force(const Lines *lines, int64_t k, int64_t e)
+{
+    const double *f = lines->sections.vertex_pressure_force + k;  /* vertex of element e's start: e + k */
+    return 0.5 * (f[e] + f[e + 1]);
+}
+
+void pressure_element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, double cK,
+                      double *Re, double *Ke)
+{
+    const LineMesh *mesh = &lines->mesh;
+    double PA = element_pressure_force(lines, cable, e);
+    int64_t npe = mesh->nodes_per_element, nq = mesh->n_quad;
+    for (int64_t q = 0; q < nq; q++) {
+        const double *phi = mesh->phi + q * npe;
+        const double *psi = mesh->dphi_dr + (e * nq + q) * npe;
+        const double *chi = mesh->d2phi_dr2 + (e * nq + q) * npe;
+        Vec3 a, b;
+        tangents(mesh, state, e, psi, chi, &a, &b);
+        double n = sqrt(dot3(a, a)), k = mesh->weight_r[e * nq + q] * PA;
+        Vec3 u = scale3(1.0 / (n * n * n), cross3(cross3(a, b), a));
+        for (int64_t i = 0; i < npe; i++)
+            for (int c = 0; c < 3; c++)
+                Re[3 * i + c] += k * phi[i] * u.c[c];
+        if (cK == 0.0)
+            continue;
+        Mat3 Ua, Ub;
+        tangent_rate_jacobian(a, b, &Ua, &Ub);
+        for (int64_t i = 0; i < npe; i++)
+            for (int64_t j = 0; j < npe; j++) {
+                double *K = Ke + (i * npe + j) * 9;
+                for (int m = 0; m < 9; m++)
+                    K[m] += cK * k * phi[i] * (psi[j] * Ua.m[m] + chi[j] * Ub.m[m]);
+            }
+    }
+}
+
 /* ------------------------------------------------------------------------------------ vertex terms */
 /* one side of a vertex: the end ξ = −1 (end 0) or +1 (end 1) of an element, or the prescribed tangent t₀ of a
  * cantilevered end (inside = false) */
@@ -334,11 +379,37 @@ static void scatter_vertex(const Lines *lines, const Side side[2], const VertexT
         }
 }
 
+/* the pressure's kink load P_v A [t] on the vertex node shared by the two sides, and its derivative */
+static void pressure_kink(const Lines *lines, const Side side[2], double PA, double cK, double *R, double *ab)
+{
+    const LineMesh *mesh = &lines->mesh;
+    int64_t npe = mesh->nodes_per_element;
+    int64_t base = mesh->connectivity[side[0].element * npe], vertex = base + npe - 1;
+    Vec3 jump = axpy3(-1.0, side[0].t, side[1].t);
+    for (int c = 0; c < 3; c++)
+        R[3 * vertex + c] += PA * jump.c[c];
+    if (cK == 0.0 || ab == NULL)
+        return;
+    int64_t kl = lines->bandwidth, kv = 2 * kl, ld = 3 * kl + 1;
+    for (int s = 0; s < 2; s++) {
+        int64_t offset = s == 0 ? 0 : npe - 1;
+        for (int64_t j = 0; j < npe; j++) {
+            Mat3 K = mscale3(cK * PA * side[s].sign * side[s].psi[j], side[s].T);
+            int64_t node = base + offset + j;
+            for (int d = 0; d < 3; d++) {
+                int64_t col = 3 * node + d;
+                for (int c = 0; c < 3; c++)
+                    ab[(kv + 3 * (vertex - node) + c - d) + ld * col] += K.m[3 * c + d];
+            }
+        }
+    }
+}
+
 void bending_vertices(const Lines *lines, int64_t cable, const NodalState *state, double cK, bool ends_only,
                       double *R, double *ab)
 {
     const Section *sec = &lines->sections.properties[cable];
-    int64_t n_el = lines->mesh.first_element[cable + 1] - lines->mesh.first_element[cable];
+    int64_t first = lines->mesh.first_element[cable], n_el = lines->mesh.first_element[cable + 1] - first;
     VertexTerm term;
     for (int64_t i = 0; i <= n_el; i++) {
         if (ends_only && i > 1 && i < n_el - 1)
@@ -346,6 +417,10 @@ void bending_vertices(const Lines *lines, int64_t cable, const NodalState *state
         Side side[2];
         double h_bar;
         if (!vertex_sides(lines, cable, state, i, side, &h_bar))
+            continue;
+        if (sec->pressure_bending != 0 && side[0].inside && side[1].inside)
+            pressure_kink(lines, side, lines->sections.vertex_pressure_force[first + cable + i], cK, R, ab);
+        if (sec->ei == 0.0)
             continue;
         vertex_term(side, sec->bending_penalty / (2.0 * h_bar), cK != 0.0 && ab != NULL, &term);
         scatter_vertex(lines, side, &term, sec->ei, cK, R, ab);

@@ -24,6 +24,12 @@
  * A vertex term couples the 2p + 1 nodes of two elements, which is why a line with EI > 0 needs the band
  * kl = ku = 3(2p + 1) − 1 (pymoorfem.physics.cable.bandwidth_of).
  *
+ * The fluid a line conveys at pressure P (MoorDyn's SetLinePressBend, SetLinePressInt) pushes it outwards
+ * where it bends: f = −P A dt/dS per unit reference length, A = π d²/4. Its nodal load is
+ * R_a += P A ∫ φ_a dt, the smooth part ∫_e φ_a (dt/dr) dr inside the elements (P of the element the mean of
+ * its vertices') and the kink P_v A [t] at each inside vertex; not conservative: its tangent is not
+ * symmetric.
+ *
  * Symbols: ψ_a = dφ_a/dr [1/m], χ_a = d²φ_a/dr² [1/m²]; |J| reference tangent length [-]; EI [N·m²]. */
 #ifndef PYMOORFEM_BENDING_H
 #define PYMOORFEM_BENDING_H
@@ -46,6 +52,9 @@ double bending_energy(const Lines *lines, int64_t cable, const NodalState *state
  * Ke[(a (p+1) + b) 9 + 3c + d] += cK ∂²/∂x_ac∂x_bd of ∫_e EI/2 |κ|² dS */
 void bending_element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, double cK,
                      double *Re, double *Ke);
+/* the internal pressure's load inside element e of cable ``cable`` into Re and cK × its derivative into Ke */
+void pressure_element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, double cK,
+                      double *Re, double *Ke);
 /* the vertex terms of cable ``cable`` added into R and, with cK ≠ 0, cK × their Hessian into the band ab
  * (kl = ku = lines->bandwidth); ``ends_only``: only the vertices whose terms reach the end nodes */
 void bending_vertices(const Lines *lines, int64_t cable, const NodalState *state, double cK, bool ends_only,

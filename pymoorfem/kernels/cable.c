@@ -237,6 +237,8 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         reduced_axial_term(lines, cable, state, e, &law, c, buf);
         bending_element(lines, cable, state, e, c.cK, buf->Re, buf->Ke);
     }
+    if (sec->pressure_bending != 0)
+        pressure_element(lines, cable, state, e, c.cK, buf->Re, buf->Ke);
 }
 
 /* add element e's residual into R and its matrix (row 3a + c, column 3b + d) into the band ab */
@@ -276,7 +278,7 @@ void assemble_cables(const Lines *lines, const NodalState *state, double cK, dou
             element(lines, k, state, e, has_current, c, &buf);
             scatter(lines, e, &buf, want_matrix, R, ab);
         }
-        if (lines->sections.properties[k].ei != 0.0)
+        if (lines->sections.properties[k].ei != 0.0 || lines->sections.properties[k].pressure_bending != 0)
             bending_vertices(lines, k, state, cK, false, R, want_matrix ? ab : NULL);
     }
 }
@@ -294,7 +296,7 @@ void cable_end_residual(const Lines *lines, const NodalState *state, double *R)
             element(lines, k, state, ends[i], has_current, none, &buf);
             scatter(lines, ends[i], &buf, false, R, NULL);
         }
-        if (lines->sections.properties[k].ei != 0.0)
+        if (lines->sections.properties[k].ei != 0.0 || lines->sections.properties[k].pressure_bending != 0)
             bending_vertices(lines, k, state, 0.0, true, R, NULL);
     }
 }

@@ -89,6 +89,7 @@ typedef struct {
     double tangent_b_z;
     double dry_buoyancy_z;        /* the buoyancy ρ_w A_d g taken out of the body force above the still-water
                                    * level z = 0 [N/m] (0: the line is always wet, as cables are today) */
+    int64_t pressure_bending;     /* 1: the internal pressure's bending load (MoorDyn's SetLinePressBend) */
     double dry_band;              /* the height over which the section leaves the water, its diameter d [m]:
                                    * the dry fraction rises as a C¹ cubic from z = −d/2 to z = d/2 */
 } Section;
@@ -99,6 +100,9 @@ typedef struct {
     const double *curve_strain;    /* engineering strain [-] */
     const double *curve_tension;   /* tension [N] */
     const int64_t *curve_start;    /* (n_cables + 1,): cable k's curve is [curve_start[k], curve_start[k+1]) */
+    /* P_i A of the fluid conveyed inside, at every vertex of every cable (cable k's vertices are
+     * first_element[k] + k … first_element[k+1] + k) [N]: read for cables with pressure_bending (bending.h) */
+    const double *vertex_pressure_force;
 } LineSections;
 
 /* stacked cables as one problem's lines; kl = ku = bandwidth of their band matrix */

@@ -308,7 +308,8 @@ class CableStack:
             np.array([c.properties for c in cables], dtype=SECTION),
             np.ascontiguousarray(np.concatenate([m.curve_strain for m in curves]), dtype=float),
             np.ascontiguousarray(np.concatenate([m.curve_tension for m in curves]), dtype=float),
-            np.cumsum([0] + [m.curve_strain.size for m in curves]).astype(np.int64))
+            np.cumsum([0] + [m.curve_strain.size for m in curves]).astype(np.int64),
+            np.zeros(int(elements[-1]) + len(cables)))
         current = first.environment.current
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
@@ -316,6 +317,19 @@ class CableStack:
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
+
+    def set_internal_pressure(self, cable: int, pressure, bending: bool = True) -> None:
+        """The pressure P [Pa] of the fluid cable ``cable`` conveys, at each of its vertices (n_elements + 1
+        values) or one for all, and whether its bending load −P A dt/dS (A = π d²/4) acts (MoorDyn's
+        SetLinePressInt and SetLinePressBend). Read by the next assembly."""
+        k = int(cable)
+        first = int(self.mesh.first_element[k]) + k
+        n_vertices = int(self.mesh.first_element[k + 1] - self.mesh.first_element[k]) + 1
+        p = np.broadcast_to(np.asarray(pressure, dtype=float), (n_vertices,))
+        if not np.all(np.isfinite(p)):
+            raise ParameterError("pressure", pressure, f"{n_vertices} finite pressures [Pa]")
+        self.sections.vertex_pressure_force[first:first + n_vertices] = p * self.cables[k].section.displaced_area
+        self.sections.properties[k]["pressure_bending"] = 1 if bending else 0
 
     def set_end_tangent(self, cable: int, end: int, tangent) -> None:
         """Prescribe the unit tangent (from A to B) of end ``end`` (0: A, 1: B) of cable ``cable``, which makes

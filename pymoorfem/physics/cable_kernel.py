@@ -70,6 +70,7 @@ class LineSections(NamedTuple):
     curve_strain: np.ndarray    # engineering strain [-]
     curve_tension: np.ndarray   # tension [N]
     curve_start: np.ndarray     # (n_cables + 1,) int64: cable k's curve is [curve_start[k]:curve_start[k+1]]
+    vertex_pressure_force: np.ndarray  # (n_elements + n_cables,) P A of the conveyed fluid at each vertex [N]
 
 
 class Water(NamedTuple):
@@ -113,6 +114,7 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
             ("J_norm_reduced", mesh.J_norm_reduced, np.float64, (n_el, npe - 1)),
             ("properties", sections.properties, SECTION, (n_cables,)),
             ("curve_start", sections.curve_start, np.int64, (n_cables + 1,)),
+            ("vertex_pressure_force", sections.vertex_pressure_force, np.float64, (n_el + n_cables,)),
             ("curve_strain", sections.curve_strain, np.float64, sections.curve_strain.shape[:1]),
             ("curve_tension", sections.curve_tension, np.float64, sections.curve_strain.shape[:1]),
             ("current_z", water.current_z, np.float64, water.current_z.shape[:1]),
@@ -162,7 +164,8 @@ class CableKernel:
         properties = ffi.from_buffer("Section[]", sections.properties)
         self._keep.append(properties)
         fill(self.lines.sections, self._keep, curve_strain=sections.curve_strain,
-             curve_tension=sections.curve_tension, curve_start=sections.curve_start)
+             curve_tension=sections.curve_tension, curve_start=sections.curve_start,
+             vertex_pressure_force=sections.vertex_pressure_force)
         self.lines.sections.properties = properties
         fill(self.lines.water, self._keep, n=water.current_z.size, z=water.current_z, velocity=water.current_velocity)
         self.lines.bandwidth = self.bandwidth

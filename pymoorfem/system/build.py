@@ -88,6 +88,8 @@ class SystemLine:
     point_b: int
     nodes_per_segment: int      # vertex stride k·p
     unstretched_length: float   # [m]
+    internal_pressure: np.ndarray | None = None   # at MoorDyn's nodes 0…N [Pa] (SetLinePressInt)
+    pressure_bending: bool = False                # its bending load acts (SetLinePressBend)
 
     @property
     def n_nodes(self) -> int:

@@ -134,7 +134,30 @@ class System:
                               for sl in self.lines] + [1e-6])
         element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
                             / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
+        for i, sl in enumerate(self.lines):
+            if sl.pressure_bending or sl.internal_pressure is not None:
+                self._conveyed_pressure(stack, i)
         return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+
+    def set_line_pressure(self, i: int, pressure=None, bending: bool | None = None) -> None:
+        """The pressure of the fluid line index i conveys at MoorDyn's nodes 0…N [Pa] (SetLinePressInt) and
+        whether its bending load acts (SetLinePressBend); between nodes it is linear along the vertices."""
+        sl = self.lines[i]
+        if pressure is not None:
+            p = np.asarray(pressure, dtype=float).ravel()
+            if p.size != sl.n_segments + 1 or not np.all(np.isfinite(p)):
+                raise ParameterError("pressure", pressure, f"{sl.n_segments + 1} finite pressures [Pa]")
+            sl.internal_pressure = p.copy()
+        if bending is not None:
+            sl.pressure_bending = bool(bending)
+        self._conveyed_pressure(self.problem.stack, i)
+
+    def _conveyed_pressure(self, stack, i: int) -> None:
+        sl = self.lines[i]
+        k = self.elements_per_segment
+        p = np.zeros(sl.n_segments + 1) if sl.internal_pressure is None else sl.internal_pressure
+        vertices = np.interp(np.arange(sl.n_segments * k + 1) / k, np.arange(sl.n_segments + 1), p)
+        stack.set_internal_pressure(i, vertices, sl.pressure_bending)
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:

@@ -19,9 +19,10 @@ INVALID, NON_IMPLEMENTED, NAN, UNHANDLED = -6, -7, -4, -255
 NON_IMPLEMENTED_CODES = (
     "ExternalWaveKinInit", "ExternalWaveKinGetN", "ExternalWaveKinGetCoordinates", "ExternalWaveKinSet",
     "BreakLine", "GetCFL", "SetCFL", "SetTimeScheme",
-    "SetLineUnstretchedLength", "SetLineUnstretchedLengthVel", "SetLineConstantEA", "SetLinePressBend",
-    "SetLinePressInt",
+    "SetLineUnstretchedLength", "SetLineUnstretchedLengthVel", "SetLineConstantEA",
 )
+#: the conveyed fluid's pressure (pymoorfem/kernels/bending.h): set (0), and IsLinePressBend says so after
+PRESSURE_SETTERS = ("SetLinePressBend", "SetLinePressInt")
 #: MoorDyn's VTK writers (pymoorfem.facade.vtk): 0, and the files are written in the host's folder
 VTK_WRITERS = ("SaveVTK", "SaveLineVTK", "SavePointVTK")
 NULL_HANDLES = ("GetWaves", "GetSeafloor", "GetRod")
@@ -120,7 +121,9 @@ def test_serialize_round_trip(real):
 def test_non_implemented_with_the_real_backend(real):
     r, err = real
     ni = r["non_implemented"]
-    assert set(ni) == set(NON_IMPLEMENTED_CODES) | set(NULL_HANDLES) | set(VTK_WRITERS)
+    assert set(ni) == set(NON_IMPLEMENTED_CODES) | set(NULL_HANDLES) | set(VTK_WRITERS) | set(PRESSURE_SETTERS)
+    for name in PRESSURE_SETTERS:
+        assert ni[name] == 0, name
     for name in VTK_WRITERS:
         assert ni[name] == 0, name
     for name in NON_IMPLEMENTED_CODES:
@@ -139,8 +142,9 @@ def test_non_implemented_with_the_real_backend(real):
     assert nodes["BendStiff"][1] == [0.0, 0.0, 0.0] and nodes["FroudeKrilov"][1] == [0.0, 0.0, 0.0]
     m = nodes["M"][1]
     assert m[0] == pytest.approx(113.35 * l_node, rel=1e-12) and m[1] == 0.0 and m[4] == m[0] == m[8]
-    # implemented with constant answers: no pressure bending, straight-line curvature 0
-    assert r["press_bend"] == [0, 0] and r["curv"] == [0, 0.0]
+    # pressure bending switched on by SetLinePressBend (a zero pressure: no load); a cable (EI = 0) reports
+    # MoorDyn's zero curvature
+    assert r["press_bend"] == [0, 1] and r["curv"] == [0, 0.0]
     assert r["v1_wavekin"] == 0 and r["v1_wavekin_live"] == 0
     # the system keeps working after every one of them
     assert r["alive_after"][0] == 0 and r["alive_after"][1][0] == 0
