@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..physics.materials import MaterialLaw
+from ..system.bending import line_vertex_bending, set_line_pressure
 from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _fail, _Line, _Point, _Body, _non_implemented)
 
 # ---------------------------------------------------------------------- Body.h
@@ -156,7 +157,7 @@ def IsLinePressBend(instance):
 def SetLinePressBend(instance, flag):
     """Switch the bending load −P A dt/dS of the fluid the line conveys (A = π d²/4) on or off."""
     l = _l(instance)
-    l.sys.set_line_pressure(l.index, bending=bool(flag))
+    set_line_pressure(l.sys, l.index, bending=bool(flag))
 
 
 def SetLinePressInt(instance, pressures):
@@ -166,7 +167,7 @@ def SetLinePressInt(instance, pressures):
     if p.size != l.line.n_segments + 1 or not np.all(np.isfinite(p)):
         _fail(f"SetLinePressInt: expected {l.line.n_segments + 1} finite pressures, got {p.size}",
               ERRCODE_INVALID_VALUE)
-    l.sys.set_line_pressure(l.index, pressure=p)
+    set_line_pressure(l.sys, l.index, pressure=p)
 
 
 def GetLineNodePos(instance, i):
@@ -229,7 +230,7 @@ def GetLineNodeCurv(instance, i):
     k = _node(l, i)
     if l.sys.lines[l.index].cable.section.ei == 0.0:
         return 0.0
-    return float(l.sys.line_vertex_bending(l.index).curvature[k])
+    return float(line_vertex_bending(l.sys, l.index).curvature[k])
 
 
 def GetLineFairTen(instance):

@@ -24,6 +24,7 @@ import logging
 import numpy as np
 
 from ..errors import UnsupportedFeatureError
+from .bending import line_vertex_bending
 from ..io.model import OutputObject, RodEnd
 from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter, OutputRecorder,
                          line_file_wanted, output_paths)
@@ -146,7 +147,7 @@ def line_file_data(system, i: int, flags: str = "pvUKVtcsdDb") -> dict:
     if "p" in flags:
         out["positions"] = pos
     if "K" in flags:
-        out["curvature"] = (system.line_vertex_bending(i).curvature if sl.cable.section.ei > 0
+        out["curvature"] = (line_vertex_bending(system, i).curvature if sl.cable.section.ei > 0
                             else np.zeros(sl.n_segments + 1))
     if "U" in flags:
         out["fluid_velocity"] = system.environment.current.at(pos[:, 2])

@@ -41,13 +41,13 @@ import numpy as np
 from ..errors import NaNError, ParameterError
 from ..io.model import Model, PointKind
 from ..physics import lumped
-from ..physics.bending import VertexBending, vertex_bending
 from ..physics.cable import CableStack
 from ..physics.catenary import catenary_positions
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from ..solvers.newton import NewtonOptions
 from ..solvers.static import solve_static
+from .bending import conveyed_pressures
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem, StaticView
@@ -134,30 +134,8 @@ class System:
                               for sl in self.lines] + [1e-6])
         element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
                             / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
-        for i, sl in enumerate(self.lines):
-            if sl.pressure_bending or sl.internal_pressure is not None:
-                self._conveyed_pressure(stack, i)
+        conveyed_pressures(self, stack)
         return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
-
-    def set_line_pressure(self, i: int, pressure=None, bending: bool | None = None) -> None:
-        """The pressure of the fluid line index i conveys at MoorDyn's nodes 0…N [Pa] (SetLinePressInt) and
-        whether its bending load acts (SetLinePressBend); between nodes it is linear along the vertices."""
-        sl = self.lines[i]
-        if pressure is not None:
-            p = np.asarray(pressure, dtype=float).ravel()
-            if p.size != sl.n_segments + 1 or not np.all(np.isfinite(p)):
-                raise ParameterError("pressure", pressure, f"{sl.n_segments + 1} finite pressures [Pa]")
-            sl.internal_pressure = p.copy()
-        if bending is not None:
-            sl.pressure_bending = bool(bending)
-        self._conveyed_pressure(self.problem.stack, i)
-
-    def _conveyed_pressure(self, stack, i: int) -> None:
-        sl = self.lines[i]
-        k = self.elements_per_segment
-        p = np.zeros(sl.n_segments + 1) if sl.internal_pressure is None else sl.internal_pressure
-        vertices = np.interp(np.arange(sl.n_segments * k + 1) / k, np.arange(sl.n_segments + 1), p)
-        stack.set_internal_pressure(i, vertices, sl.pressure_bending)
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
@@ -433,12 +411,6 @@ class System:
     def line_node_bending_forces(self, i: int) -> np.ndarray:
         """GetLineNodeBendStiff: MoorDyn's lumped bending forces at its nodes [N], (N+1, 3)."""
         return lumped.node_bending_forces(self.line_positions(i), self.lines[i].cable.section.ei)
-
-    def line_vertex_bending(self, i: int) -> VertexBending:
-        """Curvature [1/m] and bending moment [N·m] of line index i at MoorDyn's nodes 0…N
-        (:func:`pymoorfem.physics.bending.vertex_bending`)."""
-        bending = vertex_bending(self.problem.stack, i, self.dofmap.line_nodes(self.state.q, i))
-        return VertexBending(*(f[::self.elements_per_segment].copy() for f in bending))
 
     def line_node_forces(self, i: int) -> np.ndarray:
         """GetLineNodeForce [N], (N+1, 3): at the ends the line's force on its end points, inside the node
