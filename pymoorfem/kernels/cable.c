@@ -166,28 +166,57 @@ static ALWAYS_INLINE void add_blocks(double *Ke, int64_t npe, const double *phi,
         }
 }
 
+/* the quadrature rule of a cable's axial term: the full one, or the reduced one of a line with bending */
+typedef struct {
+    int64_t n_quad;
+    const double *dphi_dr, *weight_r, *J_norm;
+} AxialRule;
+
+static AxialRule axial_rule(const Lines *lines, int64_t cable)
+{
+    const LineMesh *m = &lines->mesh;
+    if (lines->sections.properties[cable].ei != 0.0) {
+        AxialRule r = {m->n_quad_reduced, m->dphi_dr_reduced, m->weight_r_reduced, m->J_norm_reduced};
+        return r;
+    }
+    AxialRule r = {m->n_quad, m->dphi_dr, m->weight_r, m->J_norm};
+    return r;
+}
+
+/* j = x' and j̇ at point q of element e of an axial rule (from differences to the element's first node) */
+static ALWAYS_INLINE void rule_tangents(const LineMesh *mesh, const AxialRule *rule, const NodalState *state,
+                                        int64_t e, int64_t q, Vec3 *j, Vec3 *jd)
+{
+    int64_t npe = mesh->nodes_per_element;
+    const int64_t *conn = mesh->connectivity + e * npe;
+    const double *psi = rule->dphi_dr + (e * rule->n_quad + q) * npe;
+    const double *x0 = state->x + 3 * conn[0], *v0 = state->v + 3 * conn[0];
+    *j = ZERO3;
+    *jd = ZERO3;
+    for (int64_t a = 0; a < npe; a++) {
+        const double *x = state->x + 3 * conn[a], *v = state->v + 3 * conn[a];
+        for (int d = 0; d < 3; d++) {
+            j->c[d] += psi[a] * (x[d] - x0[d]);
+            jd->c[d] += psi[a] * (v[d] - v0[d]);
+        }
+    }
+}
+
 /* the axial term of element e at the p Gauss points of the reduced rule (lines with bending stiffness, see
  * cable.h): Re[a] += ψ_a f_ψ, Ke[a, b] += ψ_aψ_b G_ψψ */
 static void reduced_axial_term(const Lines *lines, int64_t cable, const NodalState *state, int64_t e,
                                const AxialLaw *law, Coefficients c, ElementBuffers *buf)
 {
     const LineMesh *mesh = &lines->mesh;
+    AxialRule rule = axial_rule(lines, cable);
     double ba = lines->sections.properties[cable].ba;
     bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
-    int64_t npe = mesh->nodes_per_element, nq = mesh->n_quad_reduced;
-    const int64_t *conn = mesh->connectivity + e * npe;
-    const double *x0 = state->x + 3 * conn[0], *v0 = state->v + 3 * conn[0];
+    int64_t npe = mesh->nodes_per_element, nq = rule.n_quad;
     for (int64_t q = 0; q < nq; q++) {
-        const double *psi = mesh->dphi_dr_reduced + (e * nq + q) * npe;
-        double w = mesh->weight_r_reduced[e * nq + q], J = mesh->J_norm_reduced[e * nq + q];
-        Vec3 j = ZERO3, jd = ZERO3;
-        for (int64_t a = 1; a < npe; a++) {
-            const double *x = state->x + 3 * conn[a], *v = state->v + 3 * conn[a];
-            for (int d = 0; d < 3; d++) {
-                j.c[d] += psi[a] * (x[d] - x0[d]);
-                jd.c[d] += psi[a] * (v[d] - v0[d]);
-            }
-        }
+        const double *psi = rule.dphi_dr + (e * nq + q) * npe;
+        double w = rule.weight_r[e * nq + q], J = rule.J_norm[e * nq + q];
+        Vec3 j, jd;
+        rule_tangents(mesh, &rule, state, e, q, &j, &jd);
         AxialTerm axial = axial_term(law, ba, jd, J, stretch_and_tangent(j, J), w, c);
         for (int64_t a = 0; a < npe; a++)
             for (int d = 0; d < 3; d++)
@@ -331,19 +360,20 @@ void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *s
     const LineMesh *mesh = &lines->mesh;
     const Section *sec = &lines->sections.properties[cable];
     AxialLaw law = law_of(&lines->sections, cable);
+    AxialRule rule = axial_rule(lines, cable);
     Coefficients none = {0.0, 0.0, 0.0};
     int64_t e0 = mesh->first_element[cable], n_el = mesh->first_element[cable + 1] - e0;
-    int64_t k = elements_per_segment;
+    int64_t k = elements_per_segment, nq = rule.n_quad;
     for (int64_t seg = 0; seg < n_el / k; seg++) {
         Vec3 f = ZERO3;
         double wsum = 0.0;
         for (int64_t e = e0 + seg * k; e < e0 + seg * k + k; e++)
-            for (int64_t q = 0; q < mesh->n_quad; q++) {
-                double J = mesh->J_norm[e * mesh->n_quad + q];
-                double w = mesh->weight_r[e * mesh->n_quad + q];
-                PointKinematics pk = at_quadrature_point(mesh, state, e, q);
-                Stretch s = stretch_and_tangent(pk.j, J);
-                AxialTerm axial = axial_term(&law, sec->ba, pk.jd, J, s, w, none);
+            for (int64_t q = 0; q < nq; q++) {
+                double J = rule.J_norm[e * nq + q];
+                double w = rule.weight_r[e * nq + q];
+                Vec3 j, jd;
+                rule_tangents(mesh, &rule, state, e, q, &j, &jd);
+                AxialTerm axial = axial_term(&law, sec->ba, jd, J, stretch_and_tangent(j, J), w, none);
                 f = axpy3(1.0, axial.f_psi, f);
                 wsum += w;
             }
@@ -356,24 +386,15 @@ double cable_strain_energy(const Lines *lines, int64_t cable, const NodalState *
 {
     const LineMesh *mesh = &lines->mesh;
     AxialLaw law = law_of(&lines->sections, cable);
-    bool reduced = lines->sections.properties[cable].ei != 0.0;
-    int64_t npe = mesh->nodes_per_element, nq = reduced ? mesh->n_quad_reduced : mesh->n_quad;
-    const double *dphi = reduced ? mesh->dphi_dr_reduced : mesh->dphi_dr;
-    const double *weight = reduced ? mesh->weight_r_reduced : mesh->weight_r;
-    const double *J_norm = reduced ? mesh->J_norm_reduced : mesh->J_norm;
+    AxialRule rule = axial_rule(lines, cable);
+    int64_t nq = rule.n_quad;
     double energy = 0.0;
-    for (int64_t e = mesh->first_element[cable]; e < mesh->first_element[cable + 1]; e++) {
-        const int64_t *conn = mesh->connectivity + e * npe;
-        const double *x0 = state->x + 3 * conn[0];
+    for (int64_t e = mesh->first_element[cable]; e < mesh->first_element[cable + 1]; e++)
         for (int64_t q = 0; q < nq; q++) {
-            const double *psi = dphi + (e * nq + q) * npe;
-            Vec3 j = ZERO3;
-            for (int64_t a = 1; a < npe; a++)
-                for (int d = 0; d < 3; d++)
-                    j.c[d] += psi[a] * (state->x[3 * conn[a] + d] - x0[d]);
-            double J = J_norm[e * nq + q];
-            energy += weight[e * nq + q] * J * strain_energy_density(&law, stretch_and_tangent(j, J).stretch);
+            Vec3 j, jd;
+            rule_tangents(mesh, &rule, state, e, q, &j, &jd);
+            double J = rule.J_norm[e * nq + q];
+            energy += rule.weight_r[e * nq + q] * J * strain_energy_density(&law, stretch_and_tangent(j, J).stretch);
         }
-    }
     return energy;
 }

@@ -128,7 +128,8 @@ void cable_end_residual(const Lines *lines, const NodalState *state, double *R);
  * [-, N, J/m, J/m, m, m, m] */
 void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out);
 /* out[s] = the mean of N t over the quadrature points (weights in r) of elements s·k … s·k + k − 1 of
- * cable ``cable`` [N]: a MoorDyn segment's tension vector, material law plus damping */
+ * cable ``cable`` [N]: a MoorDyn segment's tension vector, material law plus damping (at the points of
+ * the axial term: the reduced rule of a line with bending) */
 void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *state,
                           int64_t elements_per_segment, double *out);
 /* ∫ W(Λ) |J| dr of cable ``cable`` with the rule of its axial term (the reduced one with bending) [J] */

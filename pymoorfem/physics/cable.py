@@ -29,6 +29,7 @@ import numpy as np
 from ..errors import ParameterError
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
+from .bending import vertex_bending
 from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, Water, bandwidth_of
 from .environment import Environment
 from .section import LineSection
@@ -228,6 +229,10 @@ class Cable:
     def bending_energy(self, x) -> float:
         """Π_b, the bending energy with its interior-penalty terms (``kernels/bending.h``) [J]; 0 for a cable."""
         return self.stack.kernel.bending_energy(0, np.ascontiguousarray(x, dtype=float)) if self.has_bending else 0.0
+
+    def vertex_bending(self, x):
+        """Curvature and bending moment at the element vertices (:func:`pymoorfem.physics.bending.vertex_bending`)."""
+        return vertex_bending(self.stack, 0, x)
 
     def potential_energy(self, x) -> float:
         """Strain energy + bending energy + potential of the constant body force + seabed spring energy [J]."""

@@ -24,10 +24,10 @@ import logging
 import numpy as np
 
 from ..errors import UnsupportedFeatureError
-from .bending import line_vertex_bending
 from ..io.model import OutputObject, RodEnd
 from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter, OutputRecorder,
                          line_file_wanted, output_paths)
+from .bending import line_vertex_bending
 
 __all__ = ["ChannelEvaluator", "OutputFiles"]
 
