@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..physics.materials import MaterialLaw
+from ..system.bending import line_vertex_bending, set_line_pressure
 from .core import (ERRCODE_INVALID_VALUE, ERRCODE_SUCCESS, _POINT_TYPES, _BODY_TYPES, _ROD_TYPES, _fail, _guard,
                    _integer, _Line, _Point, _Body, _Rod, _non_implemented)
 
@@ -231,12 +232,24 @@ def SetLineConstantEA(instance, ea):
 
 
 def IsLinePressBend(instance):
-    _l(instance)
-    return False
+    """Whether the bending load of the fluid the line conveys acts (pymoorfem/kernels/bending.h)."""
+    return bool(_l(instance).line.pressure_bending)
 
 
-SetLinePressBend = _non_implemented("SetLinePressBend")
-SetLinePressInt = _non_implemented("SetLinePressInt")
+def SetLinePressBend(instance, flag):
+    """Switch the bending load −P A dt/dS of the fluid the line conveys (A = π d²/4) on or off."""
+    l = _l(instance)
+    set_line_pressure(l.sys, l.index, bending=bool(flag))
+
+
+def SetLinePressInt(instance, pressures):
+    """The pressure of the fluid the line conveys at its nodes 0…N [Pa]."""
+    l = _l(instance)
+    p = np.asarray(pressures, dtype=float).ravel()
+    if p.size != l.line.n_segments + 1 or not np.all(np.isfinite(p)):
+        _fail(f"SetLinePressInt: expected {l.line.n_segments + 1} finite pressures, got {p.size}",
+              ERRCODE_INVALID_VALUE)
+    set_line_pressure(l.sys, l.index, pressure=p)
 
 
 def GetLineNodePos(instance, i):
@@ -274,10 +287,9 @@ GetLineNodeSeabedForce = _node_vector("line_node_seabed_forces")
 GetLineNodeSeabedForce.__doc__ = "Seabed force of MoorDyn's node lump at the node's state [N] (pymoorfem.physics.lumped)."
 
 
-def GetLineNodeBendStiff(instance, i):
-    """Bending-stiffness force [N]: zero (lines carry no bending stiffness in this model)."""
-    _node(_l(instance), i)
-    return (0.0, 0.0, 0.0)
+GetLineNodeBendStiff = _node_vector("line_node_bending_forces")
+GetLineNodeBendStiff.__doc__ = ("Bending-stiffness force of MoorDyn's node lump at the node's position [N] "
+                                "(pymoorfem.physics.lumped; zero for EI = 0).")
 
 
 def GetLineNodeFroudeKrilov(instance, i):
@@ -294,9 +306,13 @@ def GetLineNodeM(instance, i):
 
 
 def GetLineNodeCurv(instance, i):
+    """Curvature of the line at node i, |dt/ds| per unit stretched length [1/m] (pymoorfem.physics.bending;
+    zero along a line without bending stiffness, as MoorDyn reports it)."""
     l = _l(instance)
-    _node(l, i)
-    return 0.0
+    k = _node(l, i)
+    if l.sys.lines[l.index].cable.section.ei == 0.0:
+        return 0.0
+    return float(line_vertex_bending(l.sys, l.index).curvature[k])
 
 
 def GetLineFairTen(instance):

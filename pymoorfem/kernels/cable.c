@@ -2,6 +2,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "bending.h"
 #include "cable.h"
 #include "materials.h"
 
@@ -96,6 +97,23 @@ static ALWAYS_INLINE AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 j
     return r;
 }
 
+/* the dry fraction of a section of height ``band`` centred at z on the still-water level z = 0, the C¹ cubic
+ * 3u² − 2u³ of u = (z + band/2)/band clamped to [0, 1], and its derivative by z [1/m] */
+typedef struct {
+    double fraction, d_z;
+} DryFraction;
+
+static ALWAYS_INLINE DryFraction dry_fraction(double z, double band)
+{
+    DryFraction r = {1.0, 0.0};
+    double u = (z + 0.5 * band) / band;
+    if (u < 1.0) {
+        r.fraction = u * u * (3.0 - 2.0 * u);
+        r.d_z = 6.0 * u * (1.0 - u) / band;
+    }
+    return r;
+}
+
 /* the external and inertial loads of Eqs. 19–26 at a quadrature point, summed into one PointLoad;
  * G_φφ[zz] includes the seabed spring and damper */
 static ALWAYS_INLINE PointLoad point_loads(const Section *sec, const Water *water, bool has_current,
@@ -104,6 +122,11 @@ static ALWAYS_INLINE PointLoad point_loads(const Section *sec, const Water *wate
     bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
     PointLoad r = inertia(k.a, s.t, s.jn, sec->mass, sec->added_mass_normal, sec->added_mass_axial, dm, c);
     r.f_phi = axpy3(-dm, vec3(sec->body_force_x, sec->body_force_y, sec->body_force_z), r.f_phi);  /* 19–20 */
+    if (sec->dry_buoyancy_z != 0.0 && k.x.c[2] > -0.5 * sec->dry_band) {  /* leaving the water */
+        DryFraction dry = dry_fraction(k.x.c[2], sec->dry_band);
+        r.f_phi.c[2] = r.f_phi.c[2] + dm * sec->dry_buoyancy_z * dry.fraction;
+        r.G_pp.m[8] = r.G_pp.m[8] + c.cK * dm * sec->dry_buoyancy_z * dry.d_z;
+    }
     SeabedNormal fn = seabed_normal(k.x.c[2], k.v.c[2], sec->seabed_z, sec->seabed_stiffness,
                                     sec->seabed_damping, sec->seabed_smoothing);                    /* 21 */
     r.f_phi.c[2] = r.f_phi.c[2] - dm * fn.force;
@@ -143,6 +166,72 @@ static ALWAYS_INLINE void add_blocks(double *Ke, int64_t npe, const double *phi,
         }
 }
 
+/* the quadrature rule of a cable's axial term: the full one, or the reduced one of a line with bending */
+typedef struct {
+    int64_t n_quad;
+    const double *dphi_dr, *weight_r, *J_norm;
+} AxialRule;
+
+static AxialRule axial_rule(const Lines *lines, int64_t cable)
+{
+    const LineMesh *m = &lines->mesh;
+    if (lines->sections.properties[cable].ei != 0.0) {
+        AxialRule r = {m->n_quad_reduced, m->dphi_dr_reduced, m->weight_r_reduced, m->J_norm_reduced};
+        return r;
+    }
+    AxialRule r = {m->n_quad, m->dphi_dr, m->weight_r, m->J_norm};
+    return r;
+}
+
+/* j = x' and j̇ at point q of element e of an axial rule (from differences to the element's first node) */
+static ALWAYS_INLINE void rule_tangents(const LineMesh *mesh, const AxialRule *rule, const NodalState *state,
+                                        int64_t e, int64_t q, Vec3 *j, Vec3 *jd)
+{
+    int64_t npe = mesh->nodes_per_element;
+    const int64_t *conn = mesh->connectivity + e * npe;
+    const double *psi = rule->dphi_dr + (e * rule->n_quad + q) * npe;
+    const double *x0 = state->x + 3 * conn[0], *v0 = state->v + 3 * conn[0];
+    *j = ZERO3;
+    *jd = ZERO3;
+    for (int64_t a = 0; a < npe; a++) {
+        const double *x = state->x + 3 * conn[a], *v = state->v + 3 * conn[a];
+        for (int d = 0; d < 3; d++) {
+            j->c[d] += psi[a] * (x[d] - x0[d]);
+            jd->c[d] += psi[a] * (v[d] - v0[d]);
+        }
+    }
+}
+
+/* the axial term of element e at the p Gauss points of the reduced rule (lines with bending stiffness, see
+ * cable.h): Re[a] += ψ_a f_ψ, Ke[a, b] += ψ_aψ_b G_ψψ */
+static void reduced_axial_term(const Lines *lines, int64_t cable, const NodalState *state, int64_t e,
+                               const AxialLaw *law, Coefficients c, ElementBuffers *buf)
+{
+    const LineMesh *mesh = &lines->mesh;
+    AxialRule rule = axial_rule(lines, cable);
+    double ba = lines->sections.properties[cable].ba;
+    bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
+    int64_t npe = mesh->nodes_per_element, nq = rule.n_quad;
+    for (int64_t q = 0; q < nq; q++) {
+        const double *psi = rule.dphi_dr + (e * nq + q) * npe;
+        double w = rule.weight_r[e * nq + q], J = rule.J_norm[e * nq + q];
+        Vec3 j, jd;
+        rule_tangents(mesh, &rule, state, e, q, &j, &jd);
+        AxialTerm axial = axial_term(law, ba, jd, J, stretch_and_tangent(j, J), w, c);
+        for (int64_t a = 0; a < npe; a++)
+            for (int d = 0; d < 3; d++)
+                buf->Re[3 * a + d] += psi[a] * axial.f_psi.c[d];
+        if (!want_matrix)
+            continue;
+        for (int64_t a = 0; a < npe; a++)
+            for (int64_t b = 0; b < npe; b++) {
+                double *K = buf->Ke + (a * npe + b) * 9;
+                for (int i = 0; i < 9; i++)
+                    K[i] += psi[a] * psi[b] * axial.G_ss.m[i];
+            }
+    }
+}
+
 /* the residual Re and, with non-zero coefficients, the blocks Ke of element e of cable ``cable`` */
 static void element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, bool has_current,
                     Coefficients c, ElementBuffers *buf)
@@ -151,6 +240,8 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
     const Section *sec = &lines->sections.properties[cable];
     AxialLaw law = law_of(&lines->sections, cable);
     bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
+    bool bending = sec->ei != 0.0;  /* the axial term at the reduced rule (cable.h) */
+    const AxialTerm no_axial = {0.0, ZERO3, ZERO9};
     int64_t npe = mesh->nodes_per_element;
     memset(buf->Re, 0, sizeof(double) * 3 * npe);
     if (want_matrix)
@@ -163,7 +254,7 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         const double *psi = mesh->dphi_dr + (e * mesh->n_quad + q) * npe;
         PointKinematics k = at_quadrature_point(mesh, state, e, q);
         Stretch s = stretch_and_tangent(k.j, J);
-        AxialTerm axial = axial_term(&law, sec->ba, k.jd, J, s, w, c);
+        AxialTerm axial = bending ? no_axial : axial_term(&law, sec->ba, k.jd, J, s, w, c);
         PointLoad load = point_loads(sec, &lines->water, has_current, k, s, J, dm, c);
         for (int64_t a = 0; a < npe; a++)
             for (int d = 0; d < 3; d++)
@@ -171,6 +262,12 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         if (want_matrix)
             add_blocks(buf->Ke, npe, phi, psi, &axial.G_ss, &load.G_pp, &load.G_px);
     }
+    if (bending) {
+        reduced_axial_term(lines, cable, state, e, &law, c, buf);
+        bending_element(lines, cable, state, e, c.cK, buf->Re, buf->Ke);
+    }
+    if (sec->pressure_bending != 0)
+        pressure_element(lines, cable, state, e, c.cK, buf->Re, buf->Ke);
 }
 
 /* add element e's residual into R and its matrix (row 3a + c, column 3b + d) into the band ab */
@@ -205,11 +302,14 @@ void assemble_cables(const Lines *lines, const NodalState *state, double cK, dou
     bool has_current = water_moves(&lines->water);
     ElementBuffers buf;
     const int64_t *first = lines->mesh.first_element;
-    for (int64_t k = 0; k < lines->mesh.n_cables; k++)
+    for (int64_t k = 0; k < lines->mesh.n_cables; k++) {
         for (int64_t e = first[k]; e < first[k + 1]; e++) {
             element(lines, k, state, e, has_current, c, &buf);
             scatter(lines, e, &buf, want_matrix, R, ab);
         }
+        if (lines->sections.properties[k].ei != 0.0 || lines->sections.properties[k].pressure_bending != 0)
+            bending_vertices(lines, k, state, cK, false, R, want_matrix ? ab : NULL);
+    }
 }
 
 void cable_end_residual(const Lines *lines, const NodalState *state, double *R)
@@ -225,6 +325,8 @@ void cable_end_residual(const Lines *lines, const NodalState *state, double *R)
             element(lines, k, state, ends[i], has_current, none, &buf);
             scatter(lines, ends[i], &buf, false, R, NULL);
         }
+        if (lines->sections.properties[k].ei != 0.0 || lines->sections.properties[k].pressure_bending != 0)
+            bending_vertices(lines, k, state, 0.0, true, R, NULL);
     }
 }
 
@@ -258,23 +360,41 @@ void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *s
     const LineMesh *mesh = &lines->mesh;
     const Section *sec = &lines->sections.properties[cable];
     AxialLaw law = law_of(&lines->sections, cable);
+    AxialRule rule = axial_rule(lines, cable);
     Coefficients none = {0.0, 0.0, 0.0};
     int64_t e0 = mesh->first_element[cable], n_el = mesh->first_element[cable + 1] - e0;
-    int64_t k = elements_per_segment;
+    int64_t k = elements_per_segment, nq = rule.n_quad;
     for (int64_t seg = 0; seg < n_el / k; seg++) {
         Vec3 f = ZERO3;
         double wsum = 0.0;
         for (int64_t e = e0 + seg * k; e < e0 + seg * k + k; e++)
-            for (int64_t q = 0; q < mesh->n_quad; q++) {
-                double J = mesh->J_norm[e * mesh->n_quad + q];
-                double w = mesh->weight_r[e * mesh->n_quad + q];
-                PointKinematics pk = at_quadrature_point(mesh, state, e, q);
-                Stretch s = stretch_and_tangent(pk.j, J);
-                AxialTerm axial = axial_term(&law, sec->ba, pk.jd, J, s, w, none);
+            for (int64_t q = 0; q < nq; q++) {
+                double J = rule.J_norm[e * nq + q];
+                double w = rule.weight_r[e * nq + q];
+                Vec3 j, jd;
+                rule_tangents(mesh, &rule, state, e, q, &j, &jd);
+                AxialTerm axial = axial_term(&law, sec->ba, jd, J, stretch_and_tangent(j, J), w, none);
                 f = axpy3(1.0, axial.f_psi, f);
                 wsum += w;
             }
         for (int c = 0; c < 3; c++)
             out[3 * seg + c] = f.c[c] / wsum;
     }
+}
+
+double cable_strain_energy(const Lines *lines, int64_t cable, const NodalState *state)
+{
+    const LineMesh *mesh = &lines->mesh;
+    AxialLaw law = law_of(&lines->sections, cable);
+    AxialRule rule = axial_rule(lines, cable);
+    int64_t nq = rule.n_quad;
+    double energy = 0.0;
+    for (int64_t e = mesh->first_element[cable]; e < mesh->first_element[cable + 1]; e++)
+        for (int64_t q = 0; q < nq; q++) {
+            Vec3 j, jd;
+            rule_tangents(mesh, &rule, state, e, q, &j, &jd);
+            double J = rule.J_norm[e * nq + q];
+            energy += rule.weight_r[e * nq + q] * J * strain_energy_density(&law, stretch_and_tangent(j, J).stretch);
+        }
+    return energy;
 }

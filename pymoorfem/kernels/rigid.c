@@ -30,21 +30,7 @@
 static inline Vec3 add3(Vec3 a, Vec3 b) { return vec3(a.c[0] + b.c[0], a.c[1] + b.c[1], a.c[2] + b.c[2]); }
 static inline Vec3 sub3(Vec3 a, Vec3 b) { return vec3(a.c[0] - b.c[0], a.c[1] - b.c[1], a.c[2] - b.c[2]); }
 static inline double norm3(Vec3 a) { return sqrt(dot3(a, a)); }
-static inline Vec3 cross3(Vec3 a, Vec3 b)
-{
-    return vec3(a.c[1] * b.c[2] - a.c[2] * b.c[1], a.c[2] * b.c[0] - a.c[0] * b.c[2],
-                a.c[0] * b.c[1] - a.c[1] * b.c[0]);
-}
 static inline Vec3 load3(const double *x) { return vec3(x[0], x[1], x[2]); }
-
-static Mat3 matmul3(Mat3 A, Mat3 B)
-{
-    Mat3 r;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            r.m[3 * i + j] = A.m[3 * i] * B.m[j] + A.m[3 * i + 1] * B.m[3 + j] + A.m[3 * i + 2] * B.m[6 + j];
-    return r;
-}
 
 static Mat3 skew3(Vec3 t)
 {
@@ -59,7 +45,7 @@ static Mat3 skew3(Vec3 t)
 static Mat3 so3_series(Vec3 t, double a, double b)
 {
     Mat3 K = skew3(t);
-    return madd3(b, matmul3(K, K), madd3(a, K, identity3(1.0)));
+    return madd3(b, mmul3(K, K), madd3(a, K, identity3(1.0)));
 }
 
 Mat3 so3_exp(Vec3 theta)
@@ -99,7 +85,7 @@ Pose rigid_pose(const Rigid *rigid, int64_t p, const double *q, const double *v,
     P.R = Rn;
     if (flags & RIGID_OWN_ROTATION) {
         P.theta = load3(q + ur);
-        P.R = matmul3(so3_exp(P.theta), Rn);
+        P.R = mmul3(so3_exp(P.theta), Rn);
         if (level) {
             P.w = load3(v + ur);
             P.dw = load3(a + ur);
