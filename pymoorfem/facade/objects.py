@@ -6,8 +6,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..physics.materials import MaterialLaw
-from .core import (ERRCODE_INVALID_VALUE, ERRCODE_SUCCESS, _POINT_TYPES, _BODY_TYPES, _fail, _guard, _integer,
-                   _Line, _Point, _Body, _non_implemented)
+from ..system.bending import line_vertex_bending, set_line_pressure
+from .core import (ERRCODE_INVALID_VALUE, ERRCODE_SUCCESS, _POINT_TYPES, _BODY_TYPES, _ROD_TYPES, _fail, _guard,
+                   _integer, _Line, _Point, _Body, _Rod, _non_implemented)
 
 # ---------------------------------------------------------------------- Body.h
 def _b(instance) -> _Body:
@@ -49,10 +50,71 @@ def GetBodyForce(instance):
     return tuple(map(float, _b(instance).body.force))
 
 
-GetBodyM = _non_implemented("GetBodyM")
+def _matrix(m) -> tuple:
+    return tuple(tuple(float(v) for v in row) for row in m)
+
+
+def GetBodyM(instance):
+    """The body's mass matrix with added mass about its reference point, world axes [kg, kg·m, kg·m²] (6×6):
+    that of its own terms (core, points, rods on it), as the kernels' Newton block in c_M. The lines'
+    inertia is not lumped onto it (MoorDyn adds the line end nodes' mass)."""
+    b = _b(instance)
+    return _matrix(b.inst.system.object_mass_matrix("body", b.index))
+
+
 UseBodyVTK = _non_implemented("UseBodyVTK")
-GetRodID = GetRodType = GetRodForce = GetRodM = GetRodN = GetRodNumberNodes = _non_implemented("rods")
-GetRodNodePos = GetRodNodeVel = SaveRodVTK = _non_implemented("rods")
+
+
+# ---------------------------------------------------------------------- Rod.h
+def _r(instance) -> _Rod:
+    if not isinstance(instance, _Rod):
+        _fail("not a rod", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def GetRodID(instance):
+    return _r(instance).rod.id
+
+
+def GetRodType(instance):
+    return _ROD_TYPES[_r(instance).rod.kind]
+
+
+def GetRodForce(instance):
+    """Net force on the rod [N] and, unless it is pinned, the moment about end A [N·m]."""
+    return tuple(map(float, _r(instance).rod.force))
+
+
+def GetRodM(instance):
+    """The rod's mass matrix with added mass about end A, world axes (6×6); see :func:`GetBodyM`."""
+    r = _r(instance)
+    return _matrix(r.inst.system.object_mass_matrix("rod", r.index))
+
+
+def GetRodN(instance):
+    return int(_r(instance).rod.n_segments)
+
+
+def GetRodNumberNodes(instance):
+    return int(_r(instance).rod.n_segments) + 1
+
+
+def _rod_node(rod, i) -> int:
+    i = int(i)
+    if not (0 <= i <= rod.n_segments):
+        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    return i
+
+
+def GetRodNodePos(instance, i):
+    rod = _r(instance).rod
+    return tuple(map(float, rod.node_positions()[_rod_node(rod, i)]))
+
+
+def GetRodNodeVel(instance, i):
+    rod = _r(instance).rod
+    return tuple(map(float, rod.node_velocities()[_rod_node(rod, i)]))
+
 
 
 # ---------------------------------------------------------------------- Point.h
@@ -170,12 +232,24 @@ def SetLineConstantEA(instance, ea):
 
 
 def IsLinePressBend(instance):
-    _l(instance)
-    return False
+    """Whether the bending load of the fluid the line conveys acts (pymoorfem/kernels/bending.h)."""
+    return bool(_l(instance).line.pressure_bending)
 
 
-SetLinePressBend = _non_implemented("SetLinePressBend")
-SetLinePressInt = _non_implemented("SetLinePressInt")
+def SetLinePressBend(instance, flag):
+    """Switch the bending load −P A dt/dS of the fluid the line conveys (A = π d²/4) on or off."""
+    l = _l(instance)
+    set_line_pressure(l.sys, l.index, bending=bool(flag))
+
+
+def SetLinePressInt(instance, pressures):
+    """The pressure of the fluid the line conveys at its nodes 0…N [Pa]."""
+    l = _l(instance)
+    p = np.asarray(pressures, dtype=float).ravel()
+    if p.size != l.line.n_segments + 1 or not np.all(np.isfinite(p)):
+        _fail(f"SetLinePressInt: expected {l.line.n_segments + 1} finite pressures, got {p.size}",
+              ERRCODE_INVALID_VALUE)
+    set_line_pressure(l.sys, l.index, pressure=p)
 
 
 def GetLineNodePos(instance, i):
@@ -213,10 +287,9 @@ GetLineNodeSeabedForce = _node_vector("line_node_seabed_forces")
 GetLineNodeSeabedForce.__doc__ = "Seabed force of MoorDyn's node lump at the node's state [N] (pymoorfem.physics.lumped)."
 
 
-def GetLineNodeBendStiff(instance, i):
-    """Bending-stiffness force [N]: zero (lines carry no bending stiffness in this model)."""
-    _node(_l(instance), i)
-    return (0.0, 0.0, 0.0)
+GetLineNodeBendStiff = _node_vector("line_node_bending_forces")
+GetLineNodeBendStiff.__doc__ = ("Bending-stiffness force of MoorDyn's node lump at the node's position [N] "
+                                "(pymoorfem.physics.lumped; zero for EI = 0).")
 
 
 def GetLineNodeFroudeKrilov(instance, i):
@@ -233,9 +306,13 @@ def GetLineNodeM(instance, i):
 
 
 def GetLineNodeCurv(instance, i):
+    """Curvature of the line at node i, |dt/ds| per unit stretched length [1/m] (pymoorfem.physics.bending;
+    zero along a line without bending stiffness, as MoorDyn reports it)."""
     l = _l(instance)
-    _node(l, i)
-    return 0.0
+    k = _node(l, i)
+    if l.sys.lines[l.index].cable.section.ei == 0.0:
+        return 0.0
+    return float(line_vertex_bending(l.sys, l.index).curvature[k])
 
 
 def GetLineFairTen(instance):

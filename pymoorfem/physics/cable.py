@@ -14,6 +14,10 @@ reduces to ψ_a N t, which is the term coded (in C: ``pymoorfem/kernels/cable.c`
 returned combined as c_K ∂R/∂x + c_C ∂R/∂v + c_M ∂R/∂a in banded storage, which is what Newton needs for
 a static solve (c_K = 1) and for a generalised-α step.
 
+A section with bending stiffness EI > 0 adds the energy of a torsion-free Kirchhoff rod with interior-penalty
+jumps of the tangent at element boundaries (``pymoorfem/kernels/bending.h``); its ends are pinned, or
+cantilevered when a unit tangent is prescribed there (:meth:`CableStack.set_end_tangent`).
+
 Symbols: φ_a, ψ_a = dφ_a/dr shape functions; j = x' deformed tangent; Λ = |j|/|J| stretch; t = j/|j|.
 """
 from __future__ import annotations
@@ -26,13 +30,23 @@ import numpy as np
 from ..errors import ParameterError
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
-from .cable_kernel import SECTION, CableKernel, DampingCurves, LineMesh, LineSections, ViscoelasticState, Water
+from .bending import vertex_bending
+from .cable_kernel import (SECTION, CableKernel, DampingCurves, LineMesh, LineSections, ViscoelasticState, Water,
+                           bandwidth_of)
 from .environment import Environment
 from .materials import SaintVenantKirchhoff
 from .section import LineSection
 from .viscoelastic import VISCOELASTIC_LAW
 
-__all__ = ["Cable", "CableStack"]
+__all__ = ["Cable", "CableStack", "default_bending_penalty"]
+
+
+def default_bending_penalty(order: int) -> float:
+    """σ of the interior-penalty bending terms for elements of order p: 1 for p = 1 (the discrete elastic rod's
+    hinge, where the consistency term vanishes), else p² (coercive: the threshold below which a straight
+    beam's bending tangent has a negative eigenvalue is close to p(p − 1)/2, measured for p = 2 … 6 in
+    ``tests/physics/test_bending.py``)."""
+    return 1.0 if order == 1 else float(order * order)
 
 
 @dataclass(frozen=True, eq=False)
@@ -57,6 +71,15 @@ class Cable:
     friction_static_scale : float
         MoorDyn's StatDynFricScale [-]: the damping holds up to this multiple of the kinetic friction
         μ|f_z|, beyond which the friction is the kinetic one (1: F = min(a|v|, μ|f_z|)).
+    bending_penalty : float or None
+        σ of the interior-penalty bending terms [-] (only read when ``section.ei > 0``); by default
+        :func:`default_bending_penalty` of the element order.
+    dry_above_surface : bool
+        No buoyancy where the line is above the still-water level z = 0 (MoorDyn's rule for its nodes), the
+        dry fraction rising smoothly over one diameter about z = 0; by default the line is wet everywhere.
+    end_tangents : tuple of (array (3,) or None)
+        The prescribed unit tangents (pointing from A to B) of cantilevered ends A and B; None: a pinned
+        end. Only read when ``section.ei > 0``.
     """
 
     basis: LineBasis
@@ -66,6 +89,9 @@ class Cable:
     drag_on_stretched_length: bool = True
     friction_length: float | None = None
     friction_static_scale: float = 1.0
+    bending_penalty: float | None = None
+    end_tangents: tuple = (None, None)
+    dry_above_surface: bool = False
 
     def __post_init__(self):
         sec, env = self.section, self.environment
@@ -89,6 +115,9 @@ class Cable:
         else:
             fb = np.asarray(self.body_force, dtype=float).reshape(3)
         record["body_force_x"], record["body_force_y"], record["body_force_z"] = fb
+        if self.dry_above_surface:
+            record["dry_buoyancy_z"] = env.water_density * sec.displaced_area * env.gravity
+            record["dry_band"] = sec.diameter
         if env.seabed_friction > 0:
             length = self.friction_length
             if length is None:
@@ -99,14 +128,32 @@ class Cable:
             raise ParameterError("StatDynFricScale", self.friction_static_scale, "a positive ratio of static to "
                                  "kinetic friction")
         record["friction_static_scale"] = self.friction_static_scale
+        self._bending_record(record)
         object.__setattr__(self, "properties", record)
-        object.__setattr__(self, "bandwidth", 3 * (self.basis.mesh.order + 1) - 1)
+        object.__setattr__(self, "bandwidth", bandwidth_of(self.basis.mesh.order, sec.ei > 0))
         object.__setattr__(self, "_stack", None)
         b = self.basis
         # the reference geometry as built: a change of the reference length rescales these (no drift)
         object.__setattr__(self, "_built", _BuiltGeometry(b.reference_length, b.mesh.vertices.copy(),
                                                           b.weight_r.copy(), b.dphi_dr.copy(), b.X_nodes.copy(),
                                                           self.friction_length))
+
+    def _bending_record(self, record):
+        """EI, σ and the end conditions of the bending terms into the section record."""
+        order = self.basis.mesh.order
+        sigma = default_bending_penalty(order) if self.bending_penalty is None else float(self.bending_penalty)
+        if not (np.isfinite(sigma) and sigma > 0):
+            raise ParameterError("bending_penalty", self.bending_penalty, "a positive penalty factor σ [-]")
+        record["ei"] = self.section.ei
+        record["bending_penalty"] = sigma
+        for end, tangent in zip("ab", self.end_tangents):
+            record[f"clamped_{end}"] = 0 if tangent is None else 1
+            if tangent is not None:
+                _set_tangent(record, end, tangent)
+
+    @property
+    def has_bending(self) -> bool:
+        return self.section.ei > 0
 
     # ------------------------------------------------------------------ sizes
     @property
@@ -220,7 +267,9 @@ class Cable:
         return out
 
     def strain_energy(self, x) -> float:
-        """∫ W(Λ) |J| dr [J]."""
+        """∫ W(Λ) |J| dr [J], with the quadrature of the axial term (the reduced rule with bending)."""
+        if self.has_bending:
+            return self.stack.kernel.strain_energy(0, np.ascontiguousarray(x, dtype=float))
         f = self.fields(x)
         return float(np.sum(f["strain_energy_density"] * f["weight"]))
 
@@ -229,13 +278,24 @@ class Cable:
         f = self.fields(x, v)
         return float(np.sum(f["kinetic_energy_density"] * f["weight"]))
 
+    def bending_energy(self, x) -> float:
+        """Π_b, the bending energy with its interior-penalty terms (``kernels/bending.h``) [J]; 0 for a cable."""
+        return self.stack.kernel.bending_energy(0, np.ascontiguousarray(x, dtype=float)) if self.has_bending else 0.0
+
+    def vertex_bending(self, x):
+        """Curvature and bending moment at the element vertices (:func:`pymoorfem.physics.bending.vertex_bending`)."""
+        return vertex_bending(self.stack, 0, x)
+
     def potential_energy(self, x) -> float:
-        """Strain energy + potential of the constant body force + seabed spring energy [J]."""
+        """Strain energy + bending energy + potential of the constant body force + seabed spring energy [J]."""
         f = self.fields(x)
         w = f["weight"]
         pos = f["position"]
         r = self.properties
-        e = np.sum(f["strain_energy_density"] * w)
+        if self.has_bending:
+            e = self.strain_energy(x) + self.bending_energy(x)
+        else:
+            e = np.sum(f["strain_energy_density"] * w)
         e -= np.sum((pos @ self.body_force_per_length) * w)
         if np.isfinite(r["seabed_z"]):
             pen = r["seabed_z"] - pos[..., 2]
@@ -266,28 +326,37 @@ class _BuiltGeometry:
     dphi_dr: np.ndarray         # [1/m]
     X_nodes: np.ndarray         # [m]
     friction_length: float | None
+def _set_tangent(record, end: str, tangent) -> None:
+    t = np.asarray(tangent, dtype=float).reshape(3)
+    norm = float(np.linalg.norm(t))
+    if not (np.isfinite(norm) and norm > 0):
+        raise ParameterError(f"end_tangents[{'ab'.index(end)}]", tangent, "a non-zero direction")
+    t = t / norm
+    record[f"tangent_{end}_x"], record[f"tangent_{end}_y"], record[f"tangent_{end}_z"] = t
 
 
 class CableStack:
     """Several cables whose nodal unknowns are stacked one after the other (a mooring system's lines),
     assembled by one call of the compiled kernel into one residual and one block-banded matrix.
 
-    All cables must share the element order and the quadrature (the same bandwidth) and the
-    environment's water. :attr:`mesh`, :attr:`sections` and :attr:`water` are the kernel's data, read by
+    All cables must share the element order and the quadrature and the environment's water; the band is
+    the widest any of them needs (kl = ku = 3 (2p + 1) − 1 when one has bending stiffness, else
+    3 (p + 1) − 1). :attr:`mesh`, :attr:`sections` and :attr:`water` are the kernel's data, read by
     the C kernels through :attr:`kernel` (:class:`~pymoorfem.physics.cable_kernel.CableKernel`), which
     points into these arrays: edit them in place, never replace them.
     """
 
-    def __init__(self, cables):
+    def __init__(self, cables, current=None):
         cables = list(cables)
         if not cables:
-            raise ValueError("a CableStack needs at least one cable")
+            self._empty(current)
+            return
         first = cables[0]
         for c in cables:
-            if c.bandwidth != first.bandwidth or c.basis.n_quad != first.basis.n_quad:
+            if c.basis.mesh.order != first.basis.mesh.order or c.basis.n_quad != first.basis.n_quad:
                 raise ValueError("the cables of a stack need the same element order and quadrature")
         self.cables = cables
-        self.bandwidth = first.bandwidth
+        self.bandwidth = max(c.bandwidth for c in cables)
         node_offsets = np.cumsum([0] + [c.n_nodes for c in cables])
         self.node_offsets = node_offsets
         self.n_nodes = int(node_offsets[-1])
@@ -298,13 +367,17 @@ class CableStack:
         wr = np.concatenate([c.basis.weight_r for c in cables])
         Jn = np.concatenate([c.basis.J_norm for c in cables])
         phi = np.ascontiguousarray(first.basis.phi)
-        self.mesh = LineMesh(elements, conn, phi, dphi, wr, Jn)
+        bending = [np.concatenate([getattr(c.basis, name) for c in cables])
+                   for name in ("d2phi_dr2", "dphi_dr_ends", "d2phi_dr2_ends", "J_ends", "element_length",
+                                "dphi_dr_reduced", "weight_r_reduced", "J_norm_reduced")]
+        self.mesh = LineMesh(elements, conn, phi, dphi, wr, Jn, *bending)
         curves = [c.section.material for c in cables]
         self.sections = LineSections(
             np.array([c.properties for c in cables], dtype=SECTION),
             np.ascontiguousarray(np.concatenate([m.curve_strain for m in curves]), dtype=float),
             np.ascontiguousarray(np.concatenate([m.curve_tension for m in curves]), dtype=float),
-            np.cumsum([0] + [m.curve_strain.size for m in curves]).astype(np.int64))
+            np.cumsum([0] + [m.curve_strain.size for m in curves]).astype(np.int64),
+            np.zeros(int(elements[-1]) + len(cables)))
         current = first.environment.current
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
@@ -324,25 +397,33 @@ class CableStack:
 
     @classmethod
     def empty(cls, order: int, current) -> "CableStack":
-        """A stack of no cable (a system of bodies and points only), for elements of ``order`` and the
-        water's current profile ``current``: every array has no element."""
+        """A stack of no cable (a system of bodies, rods and points only), for elements of ``order`` and
+        the water's current profile ``current``: every array has no element."""
         stack = cls.__new__(cls)
-        p, nq = int(order), int(order) + 1
-        stack.cables = []
-        stack.bandwidth = 3 * (p + 1) - 1
-        stack.node_offsets = np.zeros(1, dtype=np.int64)
-        stack.n_nodes, stack.n_dof = 0, 0
-        none = LineMesh(np.zeros(1, np.int64), np.zeros((0, p + 1), np.int64), np.zeros((nq, p + 1)),
-                        np.zeros((0, nq, p + 1)), np.zeros((0, nq)), np.zeros((0, nq)))
-        stack.mesh = none
-        stack.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64))
-        stack.water = Water(np.ascontiguousarray(current.z, dtype=float),
-                            np.ascontiguousarray(current.velocity, dtype=float))
-        stack._no_matrix = np.zeros((1, 1), order="F")
-        stack.viscoelastic = None
-        stack.has_state = False
-        stack.kernel = CableKernel(stack.mesh, stack.sections, stack.water, stack.bandwidth, 0)
+        stack._empty(current, order)
         return stack
+
+    def _empty(self, current, order: int = 1) -> None:
+        """Fill this stack as one of no cable (see :meth:`empty`)."""
+        if current is None:
+            raise ValueError("a CableStack without cables needs the current profile")
+        p, nq = int(order), int(order) + 1
+        self.cables = []
+        self.bandwidth = 3 * (p + 1) - 1
+        self.node_offsets = np.zeros(1, dtype=np.int64)
+        self.n_nodes, self.n_dof = 0, 0
+        self.mesh = LineMesh(np.zeros(1, np.int64), np.zeros((0, p + 1), np.int64), np.zeros((nq, p + 1)),
+                             np.zeros((0, nq, p + 1)), np.zeros((0, nq)), np.zeros((0, nq)),
+                             np.zeros((0, nq, p + 1)), np.zeros((0, 2, p + 1)), np.zeros((0, 2, p + 1)),
+                             np.zeros((0, 2)), np.zeros(0), np.zeros((0, p, p + 1)), np.zeros((0, p)),
+                             np.zeros((0, p)))
+        self.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64),
+                                     np.zeros(0))
+        self.water = Water(np.ascontiguousarray(current.z, dtype=float),
+                           np.ascontiguousarray(current.velocity, dtype=float))
+        self.viscoelastic = None
+        self.has_state = False
+        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, 0)
 
     def set_slow_strain(self, slow) -> None:
         """Give the viscoelastic cables the static-branch strain ``slow`` (n_elements × n_quad values [-]),
@@ -411,6 +492,27 @@ class CableStack:
         self.mesh.weight_r[e0:e1] = c.basis.weight_r
         self.mesh.J_norm[e0:e1] = c.basis.J_norm
         self.sections.properties[k] = c.properties
+    def set_internal_pressure(self, cable: int, pressure, bending: bool = True) -> None:
+        """The pressure P [Pa] of the fluid cable ``cable`` conveys, at each of its vertices (n_elements + 1
+        values) or one for all, and whether its bending load −P A dt/dS (A = π d²/4) acts (MoorDyn's
+        SetLinePressInt and SetLinePressBend). Read by the next assembly."""
+        k = int(cable)
+        first = int(self.mesh.first_element[k]) + k
+        n_vertices = int(self.mesh.first_element[k + 1] - self.mesh.first_element[k]) + 1
+        p = np.broadcast_to(np.asarray(pressure, dtype=float), (n_vertices,))
+        if not np.all(np.isfinite(p)):
+            raise ParameterError("pressure", pressure, f"{n_vertices} finite pressures [Pa]")
+        self.sections.vertex_pressure_force[first:first + n_vertices] = p * self.cables[k].section.displaced_area
+        self.sections.properties[k]["pressure_bending"] = 1 if bending else 0
+
+    def set_end_tangent(self, cable: int, end: int, tangent) -> None:
+        """Prescribe the unit tangent (from A to B) of end ``end`` (0: A, 1: B) of cable ``cable``, which makes
+        that end cantilevered (None: pinned). Read by the next assembly (the kernels point into the records)."""
+        record = self.sections.properties[int(cable)]
+        name = "ab"[int(end)]
+        record[f"clamped_{name}"] = 0 if tangent is None else 1
+        if tangent is not None:
+            _set_tangent(record, name, tangent)
 
     def assemble(self, x, v, a, cK=1.0, cC=0.0, cM=0.0, R=None, ab=None, want_matrix=True):
         """As :meth:`Cable.assemble` for the stacked nodal arrays (n_nodes, 3)."""

@@ -20,7 +20,7 @@ import numpy as np
 from ..errors import InputError, ParameterError, UnsupportedFeatureError
 from ..fem.basis import LineBasis
 from ..fem.mesh import Mesh1D
-from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind
+from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, RodEnd, RodKind, StiffnessKind
 from ..io.options import Material, OptionType, OptionValue, spec_by_name
 from ..limits import MAX_EA, MAX_EXTENT, MAX_FE_NODES, MAX_MASS, MAX_POINT_FORCE, MAX_SEGMENTS, MAX_VOLUME
 from ..physics.cable import Cable
@@ -28,8 +28,9 @@ from ..physics.environment import CurrentProfile, Environment
 from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated, Viscoelastic, WithDampingCurve
 from ..physics.viscoelastic import ViscoelasticLaw, ViscoelasticMode
 from ..physics.reference_curves import straight
-from ..physics.rigid import attached_point_kinematics
+from ..physics.rigid import attached_point_kinematics, rotation
 from ..physics.section import LineSection
+from .bodies import SystemRod
 from .support import unsupported_features
 
 __all__ = ["SystemBody", "SystemPoint", "SystemLine", "Objects", "build", "check_supported", "with_option",
@@ -40,7 +41,7 @@ log = logging.getLogger(__name__)
 
 @dataclass
 class SystemBody:
-    """A body: Coupled (pose from the host) or Fixed (pose from the file)."""
+    """A body: its pose, rates and accelerations (from the host, the file, or its unknowns) and the load on it."""
 
     id: int
     kind: BodyKind
@@ -63,7 +64,8 @@ class SystemPoint:
     cda: float                  # drag area CdA [m²]
     ca: float                   # added-mass coefficient [-]
     body: int | None = None     # index of the body it is fixed to (BODY points)
-    offset: np.ndarray | None = None   # its position in the body frame (BODY points) [m]
+    offset: np.ndarray | None = None   # its position in the body frame (BODY points; rod frame for rod ends) [m]
+    rod: int | None = None      # index of the rod whose end it is (a rod-end point, not one of the file's)
     velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
     acceleration: np.ndarray = field(default_factory=lambda: np.zeros(3))
     attached: list = field(default_factory=list)   # (line index, end 0|1)
@@ -90,6 +92,8 @@ class SystemLine:
     point_b: int
     nodes_per_segment: int      # vertex stride k·p
     unstretched_length: float   # [m]
+    internal_pressure: np.ndarray | None = None   # at MoorDyn's nodes 0…N [Pa] (SetLinePressInt)
+    pressure_bending: bool = False                # its bending load acts (SetLinePressBend)
 
     @property
     def n_nodes(self) -> int:
@@ -108,6 +112,8 @@ class Objects:
     bodies: list
     points: list
     lines: list
+    rods: list = field(default_factory=list)
+    n_file_points: int = 0      # the file's points come first; rod-end points follow
 
 
 def check_supported(model: Model) -> None:
@@ -129,9 +135,11 @@ def build(model: Model) -> Objects:
     _check_limits(model)
     environment = _environment(model)
     bodies = _bodies(model)
+    rods = _rods(model, bodies)
     points = _points(model, bodies)
-    lines = _lines(model, environment, points)
-    return Objects(environment, bodies, points, lines)
+    n_file_points = len(points)
+    lines = _lines(model, environment, points, rods)
+    return Objects(environment, bodies, points, lines, rods, n_file_points)
 
 
 def with_option(model: Model, name: str, value) -> Model:
@@ -244,8 +252,6 @@ def _environment(model: Model) -> Environment:
 def _bodies(model: Model) -> list[SystemBody]:
     bodies = []
     for b in model.bodies:
-        if b.kind not in (BodyKind.COUPLED, BodyKind.FIXED):
-            raise UnsupportedFeatureError(f"{b.kind.value} body", model.path, b.line)
         pose = np.array(list(b.position) + list(b.angles_rad), dtype=float)
         bodies.append(SystemBody(b.id, b.kind, pose, np.zeros(6), np.zeros(6)))
     return bodies
@@ -268,6 +274,46 @@ def _points(model: Model, bodies: list[SystemBody]) -> list[SystemPoint]:
             raise UnsupportedFeatureError(f"{p.kind.value} point", model.path, p.line)
         points.append(sp)
     return points
+
+
+def _rods(model: Model, bodies: list[SystemBody]) -> list[SystemRod]:
+    rods = []
+    for r in model.rods:
+        body = None
+        if r.kind in (RodKind.BODY, RodKind.BODY_PINNED):
+            if r.body_id is None or not (1 <= r.body_id <= len(bodies)):
+                raise InputError(f"rod {r.id} is attached to body {r.body_id}, which does not exist", model.path,
+                                 r.line, "Attachment")
+            body = r.body_id - 1
+        if r.n_segments < 0:
+            raise InputError(f"NumSegs {r.n_segments} must be >= 0", model.path, r.line, "NumSegs")
+        rod = SystemRod(r.id, r.kind, r.rod_type, body, np.array(r.end_a, float), np.array(r.end_b, float),
+                        r.n_segments, r.output_flags, r.line)
+        if body is None:
+            rod.position = rod.end_a.copy()
+        else:
+            b = bodies[body]
+            rod.frame = rotation(b.pose[3:6])
+            rod.position = b.pose[:3] + rod.frame @ rod.end_a
+        rods.append(rod)
+    return rods
+
+
+def _rod_end_point(model: Model, ln, end, field_name: str, points: list, rods: list) -> int:
+    """The point standing for a rod end a line is attached to (made once per rod end)."""
+    if not (1 <= end.id <= len(rods)):
+        raise InputError(f"line {ln.id} refers to rod {end.id}, which does not exist", model.path, ln.line,
+                         field_name)
+    r = end.id - 1
+    offset = np.zeros(3) if end.rod_end is RodEnd.A else rods[r].offset
+    for i, p in enumerate(points):
+        if p.rod == r and np.array_equal(p.offset, offset):
+            return i
+    rod = rods[r]
+    position = rod.position + rod.frame @ offset
+    points.append(SystemPoint(-(len(points) + 1), PointKind.BODY, position, 0.0, 0.0, np.zeros(3), 0.0, 0.0,
+                              body=rod.body, offset=offset, rod=r))
+    return len(points) - 1
 
 
 def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
@@ -307,9 +353,17 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
         except ParameterError as exc:
             raise InputError(f"line type {lt.name}: BA curve {lt.ba.text}: {exc}", model.path, lt.line,
                              "BA") from exc
+    if lt.ei.curve is not None:
+        raise UnsupportedFeatureError("nonlinear bending stiffness (EI curve)", model.path, lt.line, "EI")
+    if ea.kind is StiffnessKind.VISCOELASTIC and lt.ei.value != 0:
+        raise UnsupportedFeatureError("viscoelastic rope with bending stiffness", model.path, lt.line, "EI",
+                                      f"line type {lt.name}: EA = {ea.text}, EI = {lt.ei.text}")
+    if not (np.isfinite(lt.ei.value) and lt.ei.value >= 0):
+        raise InputError(f"line type {lt.name}: EI = {lt.ei.text} must be a non-negative bending stiffness [N·m^2]",
+                         model.path, lt.line, "EI")
     try:
         return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca,
-                           caax=lt.caax)
+                           caax=lt.caax, ei=lt.ei.value)
     except (ParameterError, ValueError, ArithmeticError) as exc:
         raise InputError(f"line type {lt.name}: {exc}", model.path, lt.line) from exc
 
@@ -327,23 +381,25 @@ def _viscoelastic(model: Model, lt, ba: float, ba_dynamic: float):
                          model.path, lt.line, "EA") from exc
 
 
-def _line_ends(model: Model, ln, n_points: int) -> list[int]:
+def _line_ends(model: Model, ln, points: list, rods: list) -> list[int]:
     ends = []
+    n_points = len(model.points)
     for end, name in ((ln.end_a, "AttachA"), (ln.end_b, "AttachB")):
-        if end.kind is not AttachmentKind.POINT:
-            raise UnsupportedFeatureError("line attached to a rod end", model.path, ln.line, name)
+        if end.kind is AttachmentKind.ROD_END:
+            ends.append(_rod_end_point(model, ln, end, name, points, rods))
+            continue
         if not (1 <= end.id <= n_points):
             raise InputError(f"line {ln.id} refers to point {end.id}, which does not exist", model.path, ln.line, name)
         ends.append(end.id - 1)
     return ends
 
 
-def _lines(model: Model, environment: Environment, points: list[SystemPoint]) -> list[SystemLine]:
+def _lines(model: Model, environment: Environment, points: list[SystemPoint], rods: list) -> list[SystemLine]:
     p = model.options.pmf_order
     k = model.options.pmf_elements_per_segment
     lines = []
     for ln in model.lines:
-        a, b = _line_ends(model, ln, len(points))
+        a, b = _line_ends(model, ln, points, rods)
         A, B = points[a].position, points[b].position
         L = ln.unstretched_length
         if not (L > 0):
@@ -354,8 +410,11 @@ def _lines(model: Model, environment: Environment, points: list[SystemPoint]) ->
         section = _section(model, ln.line_type, ln.n_segments, L)
         try:
             basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
-            # MoorDyn's friction damping acts per node, i.e. per segment length L/N
+            # MoorDyn's friction damping acts per node, i.e. per segment length L/N; lines with bending
+            # stiffness (beams, risers) lose their buoyancy above the still-water level, as MoorDyn's nodes do;
+            # cables keep today's wet-everywhere weight until the free surface is modelled
             cable = Cable(basis, section, environment, friction_length=L / ln.n_segments,
+                          dry_above_surface=section.ei > 0,
                           friction_static_scale=float(model.options["StatDynFricScale"]))
         except (ParameterError, ValueError, ArithmeticError) as exc:
             raise InputError(f"line {ln.id} (line type {ln.line_type.name}, line {ln.line_type.line}): {exc}",

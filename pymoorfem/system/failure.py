@@ -23,7 +23,7 @@ import logging
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ParameterError, UnsupportedFeatureError
 from ..io.model import Attachment, AttachmentKind, PointKind
 from ..solvers.generalised_alpha import State
 
@@ -59,25 +59,29 @@ def _broken_model(model, point_index: int, line_indices, position):
 
 
 def _carry_state(old, new, ends) -> State:
-    """The state of ``old`` in the unknowns of ``new``."""
+    """The state of ``old`` in the unknowns of ``new``: the lines' unknowns as they were, the objects'
+    (free points, bodies, rods) with the new point's three inserted where ``new`` numbers it, the new point
+    on the first broken line's end."""
     s = old.state
-    arrays = [np.zeros(new.n_unknowns) for _ in range(3)]
-    for i in range(len(old.lines)):
-        src, dst = old.dofmap.line_slice(i), new.dofmap.line_slice(i)
-        for a, b in zip(arrays, (s.q, s.v, s.a)):
-            a[dst] = b[src]
-    for pi in old.dofmap.free_points:
-        src, dst = old.dofmap.point_slice(int(pi)), new.dofmap.point_slice(int(pi))
-        for a, b in zip(arrays, (s.q, s.v, s.a)):
-            a[dst] = b[src]
+    n_line = old.dofmap.n_line_dof
+    new_point = new.dofmap.point_slice(len(new.points) - 1)
+    at = new_point.start - n_line
+    for pi in old.dofmap.free_points:   # every other object keeps its place, shifted past the new point
+        was, now = old.dofmap.point_slice(int(pi)).start, new.dofmap.point_slice(int(pi)).start
+        if now != was + (3 if was - n_line >= at else 0):
+            raise UnsupportedFeatureError("BreakLine in this system", old.model.path, None, "BreakLine",
+                                          "its objects are renumbered when a point is added")
+    arrays = []
+    for b in (s.q, s.v, s.a):
+        arrays.append(np.concatenate([b[:n_line + at], np.zeros(3), b[n_line + at:]]))
     line_index, end = next(iter(ends.items()))
     block = new.dofmap.line_slice(line_index)
     node = slice(block.start, block.start + 3) if end == "end_a" else slice(block.stop - 3, block.stop)
-    dst = new.dofmap.point_slice(len(new.points) - 1)
     for a in arrays:
-        a[dst] = a[node]
+        a[new_point] = a[node]
     internal = None if s.internal is None else s.internal.copy()
-    return State(s.t, *arrays, internal)
+    frames = None if s.frames is None else s.frames.copy()
+    return State(s.t, *arrays, frames=frames, internal=internal)
 
 
 def break_line(system, point_index: int, line_index: int):
@@ -110,7 +114,7 @@ def break_lines(system, point_index: int, line_indices):
     new.state = _carry_state(system, new, ends)
     new.initialized = True
     new.failed = set(getattr(system, "failed", ()))
-    new._update_objects(new.time)
+    new.update_objects(new.time)
     new._hold(new.state, new.time)
     new.problem.use_internal(new.state)
     new.problem.forget()

@@ -3,9 +3,10 @@
 
 Layout (little-endian): ``PMFSTATE``, the numbers of unknowns n and of coupled DOFs m (two uint64), then
 float64 arrays: (t, t₀ of the coupling step), q, v, a (n each), the coupled x₀, ẋ, ẍ and the previous ẋ
-(m each), and (L, L̇, EA) of every line (its run-time length, reeling rate and axial stiffness,
-:mod:`pymoorfem.system.line_properties`), then, when a line is a viscoelastic rope, the internal
-variables of the state (the static-branch strain of every quadrature point). A state restores bit for bit: kept Newton factors are
+(m each), (L, L̇, EA) of every line (its run-time length, reeling rate and axial stiffness,
+:mod:`pymoorfem.system.line_properties`), the orientations of the rotating objects (9 each, row-major), and,
+when a line is a viscoelastic rope, the internal variables of the state (the static-branch strain of every
+quadrature point). A state restores bit for bit: kept Newton factors are
 forgotten on both sides, so that a continuation does not depend on them.
 """
 from __future__ import annotations
@@ -28,7 +29,7 @@ def serialize(system) -> bytes:
     s = system.state
     system.problem.forget()
     arrays = [np.array([system.time, system._t_start]), s.q, s.v, s.a, system._x_start, system._xd, system._acc,
-              system._xd_prev, system.line_properties.values()]
+              system._xd_prev, system.line_properties.values()] + ([] if s.frames is None else [s.frames.ravel()])
     if _n_internal(system):
         arrays.append(s.internal)
     buf = io.BytesIO()
@@ -47,7 +48,10 @@ def deserialize(system, data: bytes) -> None:
     n, m = struct.unpack("<QQ", data[8:24])
     if n != system.n_unknowns or m != system.n_coupled_dof:
         raise ParameterError("state", (n, m), f"a state of this system ({system.n_unknowns}, {system.n_coupled_dof})")
-    sizes = [2, n, n, n, m, m, m, m, 3 * len(system.lines)] + ([_n_internal(system)] if _n_internal(system) else [])
+    n_frames = 0 if system.state.frames is None else system.state.frames.size
+    n_internal = _n_internal(system)
+    sizes = ([2, n, n, n, m, m, m, m, 3 * len(system.lines)] + ([n_frames] if n_frames else [])
+             + ([n_internal] if n_internal else []))
     flat = np.frombuffer(data[24:], dtype="<f8")
     if flat.size != sum(sizes):
         raise ParameterError("state", flat.size, f"{sum(sizes)} values")
@@ -55,13 +59,15 @@ def deserialize(system, data: bytes) -> None:
         raise NaNError("the state holds NaN or infinite values")
     parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
     system.time, system._t_start = float(parts[0][0]), float(parts[0][1])
-    system.state = State(system.time, parts[1], parts[2], parts[3], parts[9] if len(parts) > 9 else None)
+    frames = parts[9].reshape(-1, 9) if n_frames else None
+    internal = parts[-1] if n_internal else None
+    system.state = State(system.time, parts[1], parts[2], parts[3], frames, internal)
     system.problem.use_internal(system.state)
     system._x_start, system._xd, system._acc, system._xd_prev = parts[4], parts[5], parts[6], parts[7]
     system.line_properties.restore(parts[8])
     system.initialized = True
     system._lines_changed(refresh=False)
-    system._update_objects(system.time)
+    system.update_objects(system.time)
     system._refresh_forces()
 
 

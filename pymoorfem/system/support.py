@@ -5,8 +5,11 @@ raises the first of them (or all, with :func:`describe`). :func:`feature_warning
 are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem computes its own
 equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
-Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
-Fixed, Coupled, Free and Body points (on Coupled bodies); Coupled bodies; seabed contact with
+Supported: line types with constant EA, or an EA table file (tension vs strain); constant, −ζ or curve BA; MoorDyn's viscoelastic ropes;
+constant
+EI (bending stiffness, pinned line ends); Fixed, Coupled, Free and Body points; bodies and rods of every
+MoorDyn type (:mod:`pymoorfem.system.bodies`), lines on rod ends (pinned: a line with EI on a rod end, which
+MoorDyn cantilevers, is refused), EXTERNAL LOADS; seabed contact with
 MoorDyn-C's friction (FrictionCoefficient, FricDamp, StatDynFricScale); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
 on lines, points and bodies.
 
@@ -19,7 +22,7 @@ from dataclasses import dataclass
 
 from ..errors import PymoorfemError, UnsupportedFeatureError
 from ..io.model import (
-    AttachmentKind, BodyKind, Model, PointKind, StiffnessKind,
+    AttachmentKind, BodyKind, Model, PointKind, RodKind, StiffnessKind,
 )
 
 __all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "creation_error", "describe"]
@@ -63,27 +66,30 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
     for lt in _used_line_types(model):
         if lt.ea.kind is StiffnessKind.SYROPE:
             add("Syrope rope model", lt.line, "EA", f"line type {lt.name}: {lt.ea.text}")
-        if not lt.ei.is_zero:
-            add("bending stiffness", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
+        if lt.ei.curve is not None:
+            add("nonlinear bending stiffness (EI curve)", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
+        if lt.ea.kind is StiffnessKind.VISCOELASTIC and not lt.ei.is_zero:
+            add("viscoelastic rope with bending stiffness", lt.line, "EI",
+                f"line type {lt.name}: EA = {lt.ea.text}, EI = {lt.ei.text}")
         if lt.cl != 0.0:
             add("VIV", lt.line, "Cl", f"line type {lt.name}: Cl = {lt.cl:g}")
     if "SYROPE IC" in model.section_lines:
         add("Syrope rope model", model.section_lines["SYROPE IC"], "SYROPE IC", "SYROPE IC section")
 
-    for body in model.bodies:
-        if body.kind is not BodyKind.COUPLED:
-            add(f"{body.kind.value.replace('_', ' ')} body", body.line, "Attachment",
-                f"body {body.id} is {body.attachment_text}; only Coupled bodies are supported")
+    kinds = {b.id: b.kind for b in model.bodies}
     for rod in model.rods:
-        add("rods", rod.line, "RODS", f"rod {rod.id} ({rod.attachment_text})")
+        if rod.kind is RodKind.BODY_PINNED and kinds.get(rod.body_id) is BodyKind.COUPLED_PINNED:
+            add("rod pinned to a CoupledPinned body", rod.line, "Attachment", f"rod {rod.id} ({rod.attachment_text})")
     for point in model.points:
         if point.kind is PointKind.TURBINE:
             add("Turbine<n> attachment (FAST.Farm)", point.line, "Attachment",
                 f"point {point.id} is {point.attachment_text}")
     for line in model.lines:
-        for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
-            if end.kind is AttachmentKind.ROD_END:
-                add("line attached to a rod end", line.line, field, f"line {line.id} end {end.text}")
+        if line.line_type.ei.value > 0 and line.line_type.ei.curve is None:
+            for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
+                if end.kind is AttachmentKind.ROD_END:
+                    add("cantilevered line end (a line with EI on a rod end)", line.line, field,
+                        f"line {line.id} end {end.text}")
     attached = {end.id for line in model.lines for end in (line.end_a, line.end_b)
                 if end.kind is AttachmentKind.POINT}
     for point in model.points:
@@ -95,6 +101,8 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
             add("line failure at a rod end", failure.line, "FAILURE", f"failure {failure.id} at "
                 f"{failure.attachment.text}")
     for extra in model.extra_sections:
+        if extra.name == "EXTERNAL LOADS":
+            continue
         add(f"{extra.name} section (MoorDyn-F)", extra.line, extra.name, f"{len(extra.rows)} rows")
 
     opts = model.options
