@@ -387,7 +387,7 @@ def BreakLine(instance, point, line):
 def _replace_system(inst, new) -> None:
     """Go on with ``new``, the instance's system rebuilt after a line broke (its points appended)."""
     inst.system = new
-    inst.points.extend(_Point(inst, k) for k in range(len(inst.points), len(new.points)))
+    inst.points.extend(_Point(inst, k) for k in range(len(inst.points), new.n_file_points))
     if inst.outputs is not None:
         inst.outputs.follow(new)
 

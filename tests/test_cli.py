@@ -21,7 +21,10 @@ def test_help_lists_every_command(capsys):
 def test_check_reports_contents_and_unsupported_features(capsys):
     assert main(["check", str(CASES / "md_lineFail/moordyn.dat")]) == 0
     text = capsys.readouterr().out.lower()
-    assert "rod" in text and "failure" in text and "unsupported" in text
+    assert "rod" in text and "failures: 4" in text and "supported: yes" in text
+    assert main(["check", str(CASES / "mdc_viv/viv.txt")]) == 0
+    text = capsys.readouterr().out.lower()
+    assert "viv" in text and "unsupported" in text
 
 
 def test_check_names_the_line_of_bad_input(tmp_path, capsys):

@@ -24,7 +24,7 @@ import logging
 import numpy as np
 
 from ..errors import ParameterError, UnsupportedFeatureError
-from ..io.model import Attachment, AttachmentKind, PointKind
+from ..io.model import Attachment, AttachmentKind, Point, PointKind
 from ..solvers.generalised_alpha import State
 
 __all__ = ["break_line", "break_lines", "due_failures", "apply_failures"]
@@ -32,27 +32,29 @@ __all__ = ["break_line", "break_lines", "due_failures", "apply_failures"]
 log = logging.getLogger(__name__)
 
 
-def _held_ends(model, point_index: int, line_index: int) -> list[str]:
-    point, line = model.points[point_index], model.lines[line_index]
-    held = [end for end in ("end_a", "end_b")
-            if getattr(line, end).kind is AttachmentKind.POINT and getattr(line, end).id == point.id]
+def _same_attachment(end: Attachment, at: Attachment) -> bool:
+    return end.kind is at.kind and end.id == at.id and (at.kind is AttachmentKind.POINT or end.rod_end == at.rod_end)
+
+
+def _held_ends(model, at: Attachment, line_index: int) -> list[str]:
+    line = model.lines[line_index]
+    held = [end for end in ("end_a", "end_b") if _same_attachment(getattr(line, end), at)]
     if not held:
-        raise ParameterError("BreakLine", (point.id, line.id), f"a line attached to point {point.id}; line "
-                             f"{line.id} is attached to {line.end_a} and {line.end_b}")
+        raise ParameterError("BreakLine", (str(at), line.id), f"a line attached to {at}; line {line.id} is "
+                             f"attached to {line.end_a} and {line.end_b}")
     return held
 
 
-def _broken_model(model, point_index: int, line_indices, position):
-    """The model with the ends of lines ``line_indices`` at point ``point_index`` on a new massless Free
-    point at ``position``; also the end ("end_a" or "end_b") of each line that moved."""
-    point = model.points[point_index]
+def _broken_model(model, at: Attachment, line_indices, position, row: int):
+    """The model with the ends of lines ``line_indices`` at ``at`` (a point or a rod end) on a new massless
+    Free point at ``position``; also the end ("end_a" or "end_b") of each line that moved."""
     new_id = len(model.points) + 1
-    new_point = dataclasses.replace(point, id=new_id, kind=PointKind.FREE, body_id=None, turbine_id=None,
-                                    position=tuple(float(c) for c in position), mass=0.0, volume=0.0,
-                                    force=(0.0, 0.0, 0.0), cda=0.0, ca=0.0, attachment_text="Free")
+    new_point = Point(id=new_id, kind=PointKind.FREE, body_id=None, turbine_id=None,
+                      position=tuple(float(c) for c in position), mass=0.0, volume=0.0, force=(0.0, 0.0, 0.0),
+                      cda=0.0, ca=0.0, attachment_text="Free", line=row)
     lines, ends = list(model.lines), {}
     for i in line_indices:
-        ends[i] = _held_ends(model, point_index, i)[0]
+        ends[i] = _held_ends(model, at, i)[0]
         lines[i] = dataclasses.replace(lines[i], **{ends[i]: Attachment(AttachmentKind.POINT, new_id, None,
                                                                         f"{new_id}")})
     return dataclasses.replace(model, points=tuple(model.points) + (new_point,), lines=tuple(lines)), ends
@@ -64,7 +66,7 @@ def _carry_state(old, new, ends) -> State:
     on the first broken line's end."""
     s = old.state
     n_line = old.dofmap.n_line_dof
-    new_point = new.dofmap.point_slice(len(new.points) - 1)
+    new_point = new.dofmap.point_slice(new.n_file_points - 1)   # the file's points come first
     at = new_point.start - n_line
     for pi in old.dofmap.free_points:   # every other object keeps its place, shifted past the new point
         was, now = old.dofmap.point_slice(int(pi)).start, new.dofmap.point_slice(int(pi)).start
@@ -80,28 +82,33 @@ def _carry_state(old, new, ends) -> State:
     for a in arrays:
         a[new_point] = a[node]
     internal = None if s.internal is None else s.internal.copy()
-    frames = None if s.frames is None else s.frames.copy()
+    frames = None
+    if s.frames is not None:   # one orientation per object: the new point's (unused) is the identity
+        obj = int(new.dofmap.object_of_point[new.n_file_points - 1])
+        frames = np.insert(np.asarray(s.frames).reshape(-1, 9), obj, np.eye(3).ravel(), axis=0)
     return State(s.t, *arrays, frames=frames, internal=internal)
 
 
 def break_line(system, point_index: int, line_index: int):
     """MoorDyn_BreakLine: the system after line ``line_index`` (0-based) breaks at point ``point_index``
     (0-based), carrying the state of ``system``. ParameterError when the line is not attached there."""
-    return break_lines(system, point_index, (line_index,))
+    point = system.model.points[point_index]
+    return break_lines(system, Attachment(AttachmentKind.POINT, point.id), (line_index,), point.line)
 
 
-def break_lines(system, point_index: int, line_indices):
-    """The system after lines ``line_indices`` break at point ``point_index`` (0-based indices), their
-    ends joined on one new free point, the state of ``system`` carried over."""
+def break_lines(system, at: Attachment, line_indices, row: int = 0):
+    """The system after lines ``line_indices`` (0-based) break at ``at`` (a point or a rod end), their ends
+    joined on one new free point, the state of ``system`` carried over; ``row`` is the file line of the
+    cause (for messages)."""
     from .system import System   # the system module imports this one's callers
     if not system.initialized:
         raise ParameterError("BreakLine", "not initialised", "Init to be called before a line breaks")
     line_indices = tuple(dict.fromkeys(int(i) for i in line_indices))
     first = line_indices[0]
     sl = system.dofmap.line_slice(first)
-    end = _held_ends(system.model, point_index, first)[0]
+    end = _held_ends(system.model, at, first)[0]
     position = system.state.q[sl.start:sl.start + 3] if end == "end_a" else system.state.q[sl.stop - 3:sl.stop]
-    model, ends = _broken_model(system.model, point_index, line_indices, position)
+    model, ends = _broken_model(system.model, at, line_indices, position, row)
     new = System.from_model(model)
     new.integrator = system.integrator
     new.internal_dt = system.internal_dt
@@ -119,37 +126,35 @@ def break_lines(system, point_index: int, line_indices):
     new.problem.use_internal(new.state)
     new.problem.forget()
     new._refresh_forces()
-    log.info("at t = %g s, line(s) %s broke at point %d; their end is the new free point %d", new.time,
-             ", ".join(str(model.lines[i].id) for i in line_indices), model.points[point_index].id,
-             len(model.points))
+    log.info("at t = %g s, line(s) %s broke at %s; their end is the new free point %d", new.time,
+             ", ".join(str(model.lines[i].id) for i in line_indices), at, new.n_file_points)
     return new
 
 
 def due_failures(system) -> list:
     """The FAILURE rows of ``system``'s model that have not happened and are due now (see the module)."""
     done = getattr(system, "failed", set())
-    ids = {p.id: k for k, p in enumerate(system.model.points)}
     due = []
     for f in system.model.failures:
         if f.id in done:
             continue
         timed = f.fail_time > 0 and system.time >= f.fail_time - 1e-9
-        point = ids[f.attachment.id]
         loaded = False
         if f.fail_tension > 0:
             for lid in f.line_ids:
-                i = lid - 1
-                for side, end in enumerate((system.model.lines[i].end_a, system.model.lines[i].end_b)):
-                    if end.kind is AttachmentKind.POINT and end.id == f.attachment.id:
-                        loaded |= float(np.linalg.norm(system.line_end_forces(i)[side])) >= f.fail_tension
+                line = system.model.lines[lid - 1]
+                for side, end in enumerate((line.end_a, line.end_b)):
+                    if _same_attachment(end, f.attachment):
+                        force = system.line_end_forces(lid - 1)[side]
+                        loaded |= float(np.linalg.norm(force)) >= f.fail_tension
         if timed or loaded:
-            due.append((f, point))
+            due.append(f)
     return due
 
 
 def apply_failures(system):
     """``system`` with every due FAILURE row carried out (the same object when none is due)."""
-    for failure, point in due_failures(system):
-        system = break_lines(system, point, [lid - 1 for lid in failure.line_ids])
+    for failure in due_failures(system):
+        system = break_lines(system, failure.attachment, [lid - 1 for lid in failure.line_ids], failure.line)
         system.failed = set(getattr(system, "failed", ())) | {failure.id}
     return system

@@ -96,10 +96,6 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
         if point.kind is PointKind.FREE and point.id not in attached:
             add("free point with no line attached", point.line, "Attachment",
                 f"point {point.id} is Free but no line holds it (it would fall or float away)")
-    for failure in model.failures:
-        if failure.attachment.kind is not AttachmentKind.POINT:
-            add("line failure at a rod end", failure.line, "FAILURE", f"failure {failure.id} at "
-                f"{failure.attachment.text}")
     for extra in model.extra_sections:
         if extra.name == "EXTERNAL LOADS":
             continue

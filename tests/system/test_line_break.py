@@ -142,3 +142,22 @@ def test_failure_at_a_tension(tmp_path):
     assert n_points == 7
     np.testing.assert_allclose(failing[:first], intact[:first], rtol=1e-12)
     assert np.all(failing[first:] == 0.0)
+
+
+def test_md_line_fail_runs_its_four_failures(case):
+    """OpenFAST's md_lineFail (MoorDyn-F): a free rod on three lines and a fairlead line; failure 3 (line 3
+    at R1A, 100 kN, which the 475 m chain exceeds from the start) at the first step, then failure 4 at 5 s
+    (line 4 at R1B: the fairlead keeps only its 10 m line), failure 2 at 11 s, failure 1 at 15 s: one new
+    point each."""
+    s = pmd.Create(str(case("md_lineFail/moordyn.dat")))
+    x = list(pmd.GetPointPos(pmd.GetPoint(s, 4)))
+    pmd.Init(s, x, [0.0] * 3)
+    t, dt, points, force = 0.0, 0.1, {}, {}
+    while t < 16.0 - 1e-9:
+        f = pmd.Step(s, x, [0.0] * 3, t, dt)
+        t += dt
+        points[round(t, 1)], force[round(t, 1)] = pmd.GetNumberPoints(s), np.linalg.norm(f)
+    pmd.Close(s)
+    assert [points[k] for k in (0.1, 4.9, 5.0, 10.9, 11.0, 14.9, 15.0, 16.0)] == [5, 5, 6, 6, 7, 7, 8, 8]
+    w = 685.0 * 9.80665 * 10.0 * (1.0 - 1025.0 * np.pi / 4 * 0.333 ** 2 / 685.0)   # the 10 m line's weight
+    assert force[4.9] > 1e6 and force[16.0] == pytest.approx(w, rel=0.1)

@@ -81,11 +81,11 @@ def test_errors_carry_moordyn_codes(case, tmp_path):
     with pytest.raises(pm.MoorDynError) as info:
         pm.Create(str(tmp_path / "missing.txt"))
     assert info.value.code == pm.ERRCODE_INVALID_INPUT_FILE
-    failing = case("md_lineFail/moordyn.dat")
+    failing = case("mdc_viv/viv.txt")
     with pytest.raises(pm.MoorDynError) as info:
         pm.Create(str(failing))
     assert info.value.code == pm.ERRCODE_NON_IMPLEMENTED
-    assert "line failure" in str(info.value).lower()
+    assert "viv" in str(info.value).lower()
     s = pm.Create(str(case("paper_catenary/catenary.dat")))
     with pytest.raises(pm.MoorDynError) as info:
         pm.GetWaves(s)

@@ -7,7 +7,7 @@ return ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL on the real backend, with the ho
 """
 import pytest
 
-from capi_helpers import CATENARY, LINE_FAIL, REAL_TIMEOUT, clean_env
+from capi_helpers import CATENARY, REAL_TIMEOUT, UNSUPPORTED, clean_env
 from test_ctypes_host import HOST, PYTHON, run
 
 import json
@@ -36,7 +36,7 @@ def host(lib, scenario, workdir, *extra):
 
 @pytest.fixture(scope="module")
 def real(capi, tmp_path_factory):
-    return host(capi["lib"], "real", tmp_path_factory.mktemp("ctypes_real"), LINE_FAIL)
+    return host(capi["lib"], "real", tmp_path_factory.mktemp("ctypes_real"), UNSUPPORTED)
 
 
 def test_null_handles_give_invalid_value(real):
@@ -60,7 +60,7 @@ def test_unsupported_feature_gives_null_and_names_it(real):
     r, err = real
     assert r["create_failing"] is None
     assert "Error (-7) during the Mooring System creation" in err
-    assert "line failure" in err
+    assert "VIV" in err
 
 
 def test_system_counts_and_indices(real):
