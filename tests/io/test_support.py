@@ -19,10 +19,7 @@ EXPECTED = {
     "wecsim_RM3_v2/lines.txt": [],
     "wecsim_RM3_v1/lines.txt": [],
     "mdc_example_driver/body.txt": [],
-    "md_lineFail/moordyn.dat": [
-        ("line failure at a rod end", 32, "FAILURE"), ("line failure at a rod end", 34, "FAILURE"),
-        ("line failure at a rod end", 35, "FAILURE"),
-    ],
+    "md_lineFail/moordyn.dat": [],
     "md_VIV/moordyn.dat": [
         ("VIV", 8, "Cl"),
         ("MoorDyn-F seabed friction (MU_KT/MU_KA)", 23, "MU_KT"),
@@ -111,8 +108,7 @@ def test_describe_lists_counts_and_unsupported_features():
     text = describe(model)
     assert "lines: 4" in text and "points: 4 (1 coupled, 2 fixed, 1 free)" in text
     assert "rod types: 1, rods: 1" in text and "failures: 4" in text
-    assert "supported: no, 3 unsupported feature(s)" in text
-    assert f"{model.path}:32" in text and f"{model.path}:35" in text
+    assert "supported: yes" in text   # FAILURE rows at points and rod ends are modelled
     assert "dtM = 0.001  (line 39)" in text
 
 
