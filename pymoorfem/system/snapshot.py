@@ -66,6 +66,7 @@ def deserialize(system, data: bytes) -> None:
     system._x_start, system._xd, system._acc, system._xd_prev = parts[4], parts[5], parts[6], parts[7]
     system.line_properties.restore(parts[8])
     system.initialized = True
+    system._slow_lengths = None   # the restored state's internal variables are of the restored lengths
     system._lines_changed(refresh=False)
     system.update_objects(system.time)
     system._refresh_forces()

@@ -272,6 +272,7 @@ class System:
                 state.frames = self.problem.fold_rotations(state.q)
             self._hold(state, 0.0)
         state.internal = self.problem.static_internal(state.q)   # viscoelastic ropes at rest
+        self._slow_lengths = np.array([sl.unstretched_length for sl in self.lines], dtype=float)
         if self.motion.any:
             state.a = self._initial_accelerations(state)
         self.state = state
@@ -367,8 +368,25 @@ class System:
         step is about to be solved) refresh the forces of the current state."""
         self.problem.forget()
         self.problem.element_load, self.problem.step_tolerance = self._problem_scales()
+        self._carry_slow_stretch()
         if refresh:
             self._refresh_forces()
+
+    def _carry_slow_stretch(self) -> None:
+        """When a viscoelastic line's unstretched length changes, MoorDyn keeps each segment's static-branch
+        stretch dl_1 [m]: the strain ε₁ = dl_1/l of the state scales by L_old/L_new."""
+        lengths = np.array([sl.unstretched_length for sl in self.lines], dtype=float)
+        old, self._slow_lengths = getattr(self, "_slow_lengths", None), lengths
+        state = getattr(self, "state", None)
+        if old is None or state is None or state.internal is None or np.array_equal(old, lengths):
+            return
+        stack = self.problem.stack
+        internal = state.internal.reshape(stack.viscoelastic.slow_strain.shape).copy()
+        first = stack.mesh.first_element
+        for k in np.flatnonzero(old != lengths):
+            internal[first[k]:first[k + 1]] *= old[k] / lengths[k]
+        state.internal = internal.ravel()
+        self.problem.use_internal(state)
 
     @property
     def cfl(self) -> float:

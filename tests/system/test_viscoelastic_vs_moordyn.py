@@ -5,6 +5,8 @@ relaxation runs (dtIC = 5 s for visco.txt), so it starts them away from rest: it
 half the static one on visco.txt, where pymoorfem starts at rest (N = EA_s ε). The comparison is
 therefore of the periodic response once that start has decayed (τ ≈ 9 s for visco.txt's ElasticMod 3).
 """
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -35,3 +37,43 @@ def test_semi_taut_polyester_follows_moordyn(case):
     for line in res["lines"]:
         assert abs(line["static_fairlead_rel_diff"]) < 0.01, line   # measured 0.6–0.7 %, as with a plain EA
         assert line["Pd_fairlead"] < 2e-4, line                     # measured 2–5e-5 (60 s run)
+
+
+def test_length_change_keeps_the_static_branch_stretch(tmp_path):
+    """SetLineUnstretchedLength on a viscoelastic segment (1 m → 0.98 m at rest under ε = 1): MoorDyn keeps
+    the static branch's stretch dl_1 and reads it at the new length; the tension jumps and then relaxes to
+    EA_s ε of the new length. Both codes after 30 s at rest (MoorDyn's start decayed, τ = 2.6 s)."""
+    import contextlib
+    import os
+    import moordyn
+    from pymoorfem import moordyn as pmd
+    text = (Path(__file__).resolve().parents[2] / "r-test-cases/mdc_polyester/visco.txt").read_bytes()
+    path = tmp_path / "bar.txt"
+    path.write_bytes(text.replace(b"1.424e+08|1.586e+08|0.4", b"1.424e+08|1.586e+08"))
+
+    def run(module):
+        s = module.Create(str(path))
+        module.Init(s, [2.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+        t, out = 0.0, []
+        for k in range(3500):
+            if k == 3000:
+                module.SetLineUnstretchedLength(module.GetLine(s, 1), 0.98)
+            f = module.Step(s, [2.0, 0.0, 0.0], [0.0, 0.0, 0.0], t, 0.01)
+            t += 0.01
+            out.append(-f[0])
+        module.Close(s)
+        return np.array(out)
+
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            ref = run(moordyn)
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+    ours = run(pmd)
+    jump = ref[3000] - ref[2999]
+    assert jump > 1e6                                                   # the tension jumps up, then relaxes
+    assert np.abs(ours[2990:3000] - ref[2990:3000]).max() < 1e-5 * ref[2999]   # the same rest before
+    assert np.abs(ours[3000:] - ref[3000:]).max() < 0.01 * jump         # and the same jump and relaxation
