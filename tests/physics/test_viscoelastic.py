@@ -227,8 +227,7 @@ def test_damping_curve_bar_against_moordyn(tmp_path):
     starts at 0.01 1/s, below which it holds 2e5 N) and returns |N_d| while the rope shortens (a sign slip
     of its mirrored table); the rates here stay where both readings agree."""
     moordyn = pytest.importorskip("moordyn")
-    import contextlib
-    import os
+    from pymoorfem.studies.compare import stdout_to_stderr
     from pymoorfem import moordyn as pmd
     (tmp_path / "ba.txt").write_text("Rate Force\n(1/s) (N)\n" + "\n".join(
         f"{x} {y}" for x, y in zip(BA_RATE, BA_FORCE)))   # MoorDyn 2.7.2 refuses a final newline
@@ -246,14 +245,8 @@ def test_damping_curve_bar_against_moordyn(tmp_path):
         module.Close(system)
         return np.array(out)
 
-    saved = os.dup(1)
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-            ref = run(moordyn)
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
+    with stdout_to_stderr():   # MoorDyn's banner
+        ref = run(moordyn)
     ours = run(pmd)
     law = 2.0e7 * (ours[:, 0] - 1.0) + np.interp(ours[:, 1], BA_RATE, BA_FORCE)
     np.testing.assert_allclose(ours[:, 2], law, rtol=1e-4)

@@ -1,8 +1,6 @@
 """MoorDyn_BreakLine (pymoorfem.system.failure): the end of a line comes loose on a new free point, side by
 side with MoorDyn on MoorDyn's own line_break scenario (its tests' Mooring/lines.txt: three chains to three
 coupled fairleads, the first fairlead moved at 10 m/s, line 1 broken at point 4 after 0.5 s)."""
-import contextlib
-import os
 import shutil
 from pathlib import Path
 
@@ -10,21 +8,10 @@ import numpy as np
 import pytest
 
 import pymoorfem.moordyn as pmd
+from pymoorfem.studies.compare import stdout_to_stderr
 
 moordyn = pytest.importorskip("moordyn")
 DECK = Path("/work/shared/moordyn-suite/snapshot/tests/Mooring/lines.txt")
-
-
-@contextlib.contextmanager
-def _quiet():
-    saved = os.dup(1)
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-            yield
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
 
 
 def _scenario(module, path):
@@ -56,7 +43,7 @@ def _scenario(module, path):
 def test_broken_line_end_falls_as_in_moordyn(tmp_path):
     shutil.copy(DECK, tmp_path / "lines.txt")
     shutil.copy(DECK.with_name("lines.txt.ic"), tmp_path / "lines.txt.ic")
-    with _quiet():
+    with stdout_to_stderr():
         ref = _scenario(moordyn, tmp_path / "lines.txt")
     ours = _scenario(pmd, tmp_path / "lines.txt")
     assert ours[:2] == ref[:2] == (6, 7)   # a new point, appended

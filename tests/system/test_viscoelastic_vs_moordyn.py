@@ -43,8 +43,7 @@ def test_length_change_keeps_the_static_branch_stretch(tmp_path):
     """SetLineUnstretchedLength on a viscoelastic segment (1 m → 0.98 m at rest under ε = 1): MoorDyn keeps
     the static branch's stretch dl_1 and reads it at the new length; the tension jumps and then relaxes to
     EA_s ε of the new length. Both codes after 30 s at rest (MoorDyn's start decayed, τ = 2.6 s)."""
-    import contextlib
-    import os
+    from pymoorfem.studies.compare import stdout_to_stderr
     import moordyn
     from pymoorfem import moordyn as pmd
     text = (Path(__file__).resolve().parents[2] / "r-test-cases/mdc_polyester/visco.txt").read_bytes()
@@ -64,14 +63,8 @@ def test_length_change_keeps_the_static_branch_stretch(tmp_path):
         module.Close(s)
         return np.array(out)
 
-    saved = os.dup(1)
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-            ref = run(moordyn)
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
+    with stdout_to_stderr():   # MoorDyn's banner
+        ref = run(moordyn)
     ours = run(pmd)
     jump = ref[3000] - ref[2999]
     assert jump > 1e6                                                   # the tension jumps up, then relaxes
