@@ -2,6 +2,8 @@
 coercivity, EI = 0 as today's cable bit for bit, and the closed forms of beams: the elastica, Euler–Bernoulli
 deflections and natural frequencies (simply supported and clamped, with and without tension), the string
 limit and a beam-column under internal pressure."""
+import logging
+
 import numpy as np
 import pytest
 from scipy.optimize import brentq
@@ -19,6 +21,7 @@ from pymoorfem.physics.section import LineSection
 from pymoorfem.solvers.newton import NewtonOptions
 from pymoorfem.system.line import LineSolver
 
+log = logging.getLogger(__name__)
 EX = np.array([1.0, 0.0, 0.0])
 STATIC = NewtonOptions(rtol=1e-9, atol=1e-7)
 
@@ -288,3 +291,65 @@ def test_internal_pressure_amplifies_deflection_as_a_beam_column():
     amplification = 12 * (2 / np.cos(u) - 2 - u * u) / (5 * u ** 4)
     middle = x[np.argmin(np.abs(cable.basis.X_nodes[:, 0] - 0.5))]
     assert -middle[2] == pytest.approx(5 * q * length ** 4 / (384 * ei) * amplification, rel=2e-4)
+
+
+# ------------------------------------------------------------------------------------------ rates in h and p
+def loaded_cantilever_error(p, n_el, q=1e-6):
+    """Largest nodal deflection error of a cantilever under a uniform load q [N/m], relative to the tip's
+    q L⁴/(8 EI); exact w(s) = q s² (6L² − 4Ls + s²)/(24 EI) (small q: the linear regime)."""
+    cable = beam(p, n_el, ei=1.0, ea=1e6, clamped=(True, False), body_force=[0, 0, -q])
+    solver = LineSolver(cable, FixedEnd([0, 0, 0]), ForceEnd(np.zeros(3)))
+    x = solver.solve_static(initial="straight", options=STATIC).q.reshape(-1, 3)
+    s = cable.basis.X_nodes[:, 0]
+    exact = q * s * s * (6 - 4 * s + s * s) / 24
+    return np.abs(-x[:, 2] - exact).max() / (q / 8)
+
+
+def observed_rates(errors):
+    e = np.asarray(errors)
+    return np.log2(e[:-1] / e[1:])
+
+
+# the interior-penalty Kirchhoff rod: deflections and eigenvalues converge as h^min(p+1, 2(p−1)) for p ≥ 2;
+# p = 1 (all the curvature in the kinks) as the second-order discrete rod
+THEORY = {1: 2.0, 2: 2.0, 3: 4.0}
+MESHES = {1: (8, 16, 32), 2: (8, 16, 32), 3: (4, 8, 16)}
+LOADED_MESHES = {3: (2, 4, 8)}  # p = 3 reaches 3e-6 on 16 elements
+
+
+@pytest.mark.parametrize("p", [1, 2, 3])
+def test_convergence_rates_with_h(p):
+    """Observed rates on the two finest pairs of meshes (h halved), three analytic cases: the nodal deflection
+    of a uniformly loaded cantilever, the tip of the elastica (α = PL²/EI = 5), the first frequency of a
+    clamped-clamped beam. Rates: p = 1 and 2 second order, p = 3 fourth order (or better)."""
+    meshes = MESHES[p]
+    v_exact, _ = elastica_tip(5.0)
+    loaded = [loaded_cantilever_error(p, n) for n in LOADED_MESHES.get(p, meshes)]
+    elastica = [abs(solve_cantilever(p, n, 5.0)[0] - v_exact) / v_exact for n in meshes]
+    frequency = []
+    for n in meshes:
+        w, tension = beam_frequencies(p, n, 1.0, True)
+        frequency.append(abs(w[0] / clamped_clamped(tension)[0] - 1))
+    table = {"loaded cantilever": loaded, "elastica tip": elastica, "clamped frequency": frequency}
+    log.info("p = %d, elements %s (loaded cantilever %s): %s", p, meshes, LOADED_MESHES.get(p, meshes),
+             {k: (np.round(v, 10).tolist(), np.round(observed_rates(v), 2).tolist()) for k, v in table.items()})
+    for name, errors in table.items():
+        rates = observed_rates(errors)
+        if p < 3:
+            assert np.abs(rates[-1] - THEORY[p]) < 0.12 and rates[0] > THEORY[p] - 0.3, (name, errors, rates)
+        else:
+            assert rates.min() > THEORY[p] - 0.2, (name, errors, rates)
+
+
+def test_convergence_with_p_on_a_fixed_mesh():
+    """Four elements: raising p from 1 to 4 divides the loaded cantilever's error by more than 10⁴ (p = 4
+    holds the quartic exactly) and the clamped beam's frequency error by more than 10²."""
+    loaded = [loaded_cantilever_error(p, 4) for p in (1, 2, 3, 4)]
+    frequency = []
+    for p in (1, 2, 3, 4):
+        w, tension = beam_frequencies(p, 4, 1.0, True)
+        frequency.append(abs(w[0] / clamped_clamped(tension)[0] - 1))
+    log.info("n = 4, p = 1..4: loaded %s, frequency %s", np.round(loaded, 16).tolist(), np.round(frequency, 10).tolist())
+    assert np.all(np.diff(loaded) < 0) and np.all(np.diff(frequency) < 0)
+    assert loaded[3] < 1e-10 and loaded[0] / loaded[2] > 50
+    assert frequency[0] / frequency[3] > 100
