@@ -1,7 +1,9 @@
 """Lines with bending stiffness side by side with MoorDyn (the ``moordyn`` package, run in the same test) on the
 r-test inputs with EI: MoorDyn's simply supported beam (static, against Euler–Bernoulli), the same beam
 conveying a pressurised fluid (against the beam-column closed form), and the MHK RM1 floating moorings
-(EI = 0.8 N·m²: static and dynamic, and the speed of both in the same run)."""
+(EI = 0.8 N·m²: static and dynamic, and the speed of both in the same run), Lowe and Langley's flexible
+jumper (EI = 120.8 kN·m², without the host's waves: static and a heave of its top) and the catenary riser of
+the VIV case (EI = 10.5 N·m², without VIV: static without and with the current)."""
 import logging
 import time
 
@@ -107,3 +109,103 @@ def initial_tension(path) -> float:
     tension = pm.GetLineFairTen(pm.GetLine(s, 1))
     pm.Close(s)
     return tension
+
+
+def without(path, old: str, new: str):
+    """Edit the copied input ``path`` in place (one exact text replacement; it must occur)."""
+    text = path.read_text()
+    assert old in text, old
+    path.write_text(text.replace(old, new))
+    return path
+
+
+def static_state(module, path):
+    """Line 1 after Init: node positions [m], tension magnitudes [N] and curvatures [1/m], Init's wall time [s]."""
+    s = module.Create(str(path))
+    coupled = [module.GetPoint(s, i) for i in range(1, module.GetNumberPoints(s) + 1)]
+    x = [c for p in coupled if module.GetPointType(p) == -1 for c in module.GetPointPos(p)]
+    start = time.perf_counter()
+    module.Init(s, x, [0.0] * len(x))
+    elapsed = time.perf_counter() - start
+    line = module.GetLine(s, 1)
+    n = module.GetLineNumberNodes(line)
+    pos = np.array([module.GetLineNodePos(line, i) for i in range(n)])
+    tension = np.array([np.linalg.norm(module.GetLineNodeTen(line, i)) for i in range(n)])
+    curvature = np.array([module.GetLineNodeCurv(line, i) for i in range(n)])
+    module.Close(s)
+    return pos, tension, curvature, elapsed
+
+
+@pytest.mark.slow
+def test_flexible_jumper_of_lowe_and_langley_follows_moordyn(case):
+    """170 m jumper, 68 segments, EA = 5e8 N, EI = 120.8 kN·m² (MoorDyn's lowe_and_langley_2006 input; its
+    waves come from the host, so WaveKin = 0 here). Static: shape within 0.1 m over the 100 m span (0.09 m
+    measured), tensions within 0.1 % (0.2 % at the ends), curvature within 3 %. Dynamic: a 1 m, 5 s heave of the top, coupling
+    step 5 ms: P_d 8e-4 at the top, 2e-7 at the anchor (MoorDyn's own answer moves towards pymoorfem's as its
+    coupling step shrinks: its fairlead minimum is 24.0, 19.6, 17.4 kN at 20, 10, 5 ms, pymoorfem's 15.3 kN
+    at all three)."""
+    path = without(case("mdc_lowe_and_langley_2006/line.txt"), "1             WaveKin",
+                   "0             WaveKin")
+    ours, t_ours, k_ours, init_ours = static_state(pm, path)
+    theirs, t_theirs, k_theirs, init_theirs = static_state(md, path)
+    assert np.abs(ours - theirs).max() < 0.1
+    # the ends within 0.2 %: pymoorfem's end tension is the support's reaction (with the bending shear),
+    # MoorDyn's after Init its end segment's tension (reference §1.6 of compare)
+    middle = len(t_ours) // 2
+    assert t_ours[middle] == pytest.approx(t_theirs[middle], rel=1e-3)
+    assert t_ours[[0, -1]] == pytest.approx(t_theirs[[0, -1]], rel=2.5e-3)
+    assert k_ours.max() == pytest.approx(k_theirs.max(), rel=3e-2)
+    res = compare(path, [parse_harmonic("point2_z:1.0:5", ramp_cycles=1)], t_end=20.0, dt=0.005)
+    line = res["lines"][0]
+    assert line["Pd_fairlead"] < 2e-3 and line["Pd_anchor"] < 1e-5, line
+    log.info("jumper: Init %.3f s (pymoorfem) vs %.3f s (MoorDyn); 20 s of heave %.2f s vs %.2f s; P_d %.2e, %.2e",
+             init_ours, init_theirs, res["wall_s"]["pymoorfem"], res["wall_s"]["moordyn"], line["Pd_fairlead"],
+             line["Pd_anchor"])
+
+
+def test_catenary_riser_of_the_viv_case_matches_moordyn_at_rest(case):
+    """23.7 m riser, 100 segments, EI = 10.5 N·m², resting on a frictionless seabed (MoorDyn's viv input
+    with Cl = 0, no current: MoorDyn builds its initial state without the current anyway). Shape within
+    2 mm over 21 m (0.6 mm measured), tensions within 0.5 % (0.2 %), peak curvature within 1 % (0.2 %)."""
+    path = case("mdc_viv/viv.txt")
+    without(path, "0.08   0.08   0.7 #", "0.08   0.08   0.0 #")
+    without(path, "0.5      FrictionCoefficient", "0.0      FrictionCoefficient")
+    without(path, "1        Currents", "0        Currents")
+    ours, t_ours, k_ours, init_ours = static_state(pm, path)
+    theirs, t_theirs, k_theirs, init_theirs = static_state(md, path)
+    assert np.abs(ours - theirs).max() < 2e-3
+    assert t_ours == pytest.approx(t_theirs, rel=5e-3)
+    assert k_ours.max() == pytest.approx(k_theirs.max(), rel=1e-2)
+    log.info("riser: Init %.3f s (pymoorfem) vs %.3f s (MoorDyn)", init_ours, init_theirs)
+
+
+def settle(module, path, t_end: float, dt: float = 0.05):
+    """Line 1's node positions [m] and mid-node tension [N] after ``t_end`` [s] of steps, and their wall time."""
+    s = module.Create(str(path))
+    module.Init(s, [], [])
+    line = module.GetLine(s, 1)
+    n = module.GetLineNumberNodes(line)
+    start = time.perf_counter()
+    for k in range(int(round(t_end / dt))):
+        module.Step(s, [], [], k * dt, dt)
+    elapsed = time.perf_counter() - start
+    pos = np.array([module.GetLineNodePos(line, i) for i in range(n)])
+    tension = np.linalg.norm(module.GetLineNodeTen(line, n // 2))
+    module.Close(s)
+    return pos, tension, elapsed
+
+
+@pytest.mark.slow
+def test_catenary_riser_in_the_current_settles_like_moordyn(case):
+    """The same riser in its 0.2 m/s current (frictionless seabed): MoorDyn starts from its still-water state
+    and drifts; after 20 s of steps its nodes are within 1 mm of pymoorfem's (0.17 mm measured after 40 s),
+    which starts in the current's static equilibrium and stays there; the mid tension (54.2 N, 6 % above the
+    still-water 51.2 N) within 0.1 %."""
+    path = case("mdc_viv/viv.txt")
+    without(path, "0.08   0.08   0.7 #", "0.08   0.08   0.0 #")
+    without(path, "0.5      FrictionCoefficient", "0.0      FrictionCoefficient")
+    ours, t_ours, wall_ours = settle(pm, path, 20.0)
+    theirs, t_theirs, wall_theirs = settle(md, path, 20.0)
+    assert np.abs(ours - theirs).max() < 1e-3
+    assert t_ours == pytest.approx(t_theirs, rel=1e-3)
+    log.info("riser in current: 20 s in %.2f s (pymoorfem) vs %.2f s (MoorDyn)", wall_ours, wall_theirs)
