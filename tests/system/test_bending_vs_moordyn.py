@@ -89,7 +89,10 @@ def test_mhk_rm1_floating_with_bending_follows_moordyn(case):
     motion = [parse_harmonic(f"point{p}_x:1.0:10", ramp_cycles=1) for p in range(7, 13)]
     res = compare(path, motion, t_end=30.0, dt=0.05, steady_from=15.0)
     wall = res["wall_s"]
-    log.info("MHK RM1: wall %.2f s (pymoorfem) vs %.2f s (MoorDyn) for 30 s", wall["pymoorfem"], wall["moordyn"])
+    log.info("MHK RM1: wall %.2f s (pymoorfem) vs %.2f s (MoorDyn) for 30 s; per line (P_d fairlead, P_d anchor, "
+             "static fairlead difference): %s", wall["pymoorfem"], wall["moordyn"],
+             [(f"{ln['Pd_fairlead']:.2e}", f"{ln['Pd_anchor']:.2e}", f"{ln['static_fairlead_rel_diff']:.3f}")
+              for ln in res["lines"]])
     assert wall["moordyn"] > 10 * wall["pymoorfem"]
     for line in res["lines"]:
         assert line["Pd_fairlead"] < 0.01, line
