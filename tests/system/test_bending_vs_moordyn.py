@@ -212,3 +212,50 @@ def test_catenary_riser_in_the_current_settles_like_moordyn(case):
     assert np.abs(ours - theirs).max() < 1e-3
     assert t_ours == pytest.approx(t_theirs, rel=1e-3)
     log.info("riser in current: 20 s in %.2f s (pymoorfem) vs %.2f s (MoorDyn)", wall_ours, wall_theirs)
+
+
+def mid_span_history(module, path, t_end: float, dt: float):
+    """Mid node's height above the pins [m] at every coupling step from t = 0, and the steps' wall time [s]."""
+    s = module.Create(str(path))
+    module.Init(s, [], [])
+    line = module.GetLine(s, 1)
+    middle = module.GetLineNumberNodes(line) // 2
+    z = [module.GetLineNodePos(line, middle)[2]]
+    start = time.perf_counter()
+    for k in range(int(round(t_end / dt))):
+        module.Step(s, [], [], k * dt, dt)
+        z.append(module.GetLineNodePos(line, middle)[2])
+    elapsed = time.perf_counter() - start
+    module.Close(s)
+    return np.array(z) - Z0, elapsed
+
+
+def mean_period(z, dt: float) -> float:
+    """Mean time between upward crossings of the mean [s]."""
+    zz = z - z.mean()
+    c = np.flatnonzero((zz[:-1] < 0) & (zz[1:] >= 0))
+    crossings = (c - zz[c] / (zz[c + 1] - zz[c])) * dt
+    return float(np.mean(np.diff(crossings)))
+
+
+@pytest.mark.slow
+def test_simply_supported_beam_released_from_its_catenary_vibrates_like_moordyn(case):
+    """BeamSimplySupported with TmaxIC = 0: both start from the same catenary (5.3 cm sag) and swing about the
+    static sag; over three periods the mid-span histories differ by 3 mm at most (swing 88 mm) and the periods
+    by 0.4 % (0.1951 s and 0.1959 s; the linear beam's first mode without tension 0.2013 s, the swing's mean
+    stretch stiffens it). MoorDyn needs dtM = 5 µs: at the file's CFL = 0.1 (axial waves only) its bending
+    goes unstable within two periods."""
+    path = case("mdc_beam/BeamSimplySupported.txt")
+    without(path, "40.0          TmaxIC", "0             TmaxIC")
+    without(path, "0.1           cfl ", "0.000005      dtM ")
+    dt = 1e-3
+    ours, wall_ours = mid_span_history(pm, path, 0.6, dt)
+    theirs, wall_theirs = mid_span_history(md, path, 0.6, dt)
+    assert ours[0] == pytest.approx(theirs[0], abs=1e-4)
+    assert np.abs(ours - theirs).max() < 5e-3 and np.sqrt(np.mean((ours - theirs) ** 2)) < 2e-3
+    assert mean_period(ours, dt) == pytest.approx(mean_period(theirs, dt), rel=1e-2)
+    first_mode = 2 * np.pi / ((np.pi / L) ** 2 * np.sqrt(EI / W))
+    assert 0.95 * first_mode < mean_period(ours, dt) < first_mode
+    log.info("released beam: periods %.5f s (pymoorfem) %.5f s (MoorDyn), %.5f s (linear, no tension); "
+             "0.6 s in %.3f s vs %.3f s", mean_period(ours, dt), mean_period(theirs, dt), first_mode, wall_ours,
+             wall_theirs)
