@@ -7,7 +7,8 @@ import numpy as np
 
 from ..physics.materials import MaterialLaw
 from ..system.bending import line_vertex_bending, set_line_pressure
-from .core import (ERRCODE_INVALID_VALUE, _POINT_TYPES, _BODY_TYPES, _fail, _Line, _Point, _Body, _non_implemented)
+from .core import (ERRCODE_INVALID_VALUE, ERRCODE_SUCCESS, _POINT_TYPES, _BODY_TYPES, _ROD_TYPES, _fail, _guard,
+                   _integer, _Line, _Point, _Body, _Rod, _non_implemented)
 
 # ---------------------------------------------------------------------- Body.h
 def _b(instance) -> _Body:
@@ -49,10 +50,71 @@ def GetBodyForce(instance):
     return tuple(map(float, _b(instance).body.force))
 
 
-GetBodyM = _non_implemented("GetBodyM")
+def _matrix(m) -> tuple:
+    return tuple(tuple(float(v) for v in row) for row in m)
+
+
+def GetBodyM(instance):
+    """The body's mass matrix with added mass about its reference point, world axes [kg, kg·m, kg·m²] (6×6):
+    that of its own terms (core, points, rods on it), as the kernels' Newton block in c_M. The lines'
+    inertia is not lumped onto it (MoorDyn adds the line end nodes' mass)."""
+    b = _b(instance)
+    return _matrix(b.inst.system.object_mass_matrix("body", b.index))
+
+
 UseBodyVTK = _non_implemented("UseBodyVTK")
-GetRodID = GetRodType = GetRodForce = GetRodM = GetRodN = GetRodNumberNodes = _non_implemented("rods")
-GetRodNodePos = GetRodNodeVel = SaveRodVTK = _non_implemented("rods")
+
+
+# ---------------------------------------------------------------------- Rod.h
+def _r(instance) -> _Rod:
+    if not isinstance(instance, _Rod):
+        _fail("not a rod", ERRCODE_INVALID_VALUE)
+    return instance
+
+
+def GetRodID(instance):
+    return _r(instance).rod.id
+
+
+def GetRodType(instance):
+    return _ROD_TYPES[_r(instance).rod.kind]
+
+
+def GetRodForce(instance):
+    """Net force on the rod [N] and, unless it is pinned, the moment about end A [N·m]."""
+    return tuple(map(float, _r(instance).rod.force))
+
+
+def GetRodM(instance):
+    """The rod's mass matrix with added mass about end A, world axes (6×6); see :func:`GetBodyM`."""
+    r = _r(instance)
+    return _matrix(r.inst.system.object_mass_matrix("rod", r.index))
+
+
+def GetRodN(instance):
+    return int(_r(instance).rod.n_segments)
+
+
+def GetRodNumberNodes(instance):
+    return int(_r(instance).rod.n_segments) + 1
+
+
+def _rod_node(rod, i) -> int:
+    i = int(i)
+    if not (0 <= i <= rod.n_segments):
+        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    return i
+
+
+def GetRodNodePos(instance, i):
+    rod = _r(instance).rod
+    return tuple(map(float, rod.node_positions()[_rod_node(rod, i)]))
+
+
+def GetRodNodeVel(instance, i):
+    rod = _r(instance).rod
+    return tuple(map(float, rod.node_velocities()[_rod_node(rod, i)]))
+
 
 
 # ---------------------------------------------------------------------- Point.h
@@ -97,9 +159,11 @@ def GetPointNAttached(instance):
 def GetPointAttached(instance, i):
     p = _p(instance)
     att = p.point.attached
-    if not (0 <= int(i) < len(att)):
-        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
-    li, end = att[int(i)]
+    i = _integer(i, "attachment")
+    if not (0 <= i < len(att)):
+        _fail(f"MoorDyn reported an error: point {p.point.id} has {len(att)} attachments, not {i + 1}",
+              ERRCODE_INVALID_VALUE)
+    li, end = att[i]
     return p.inst.lines[li], end
 
 
@@ -112,9 +176,10 @@ def _l(instance) -> _Line:
 
 
 def _node(line: _Line, i) -> int:
-    i = int(i)
-    if not (0 <= i <= line.line.n_segments):
-        _fail("MoorDyn reported an error", ERRCODE_INVALID_VALUE)
+    i = _integer(i, "node")
+    n = line.line.n_segments
+    if not (0 <= i <= n):
+        _fail(f"MoorDyn reported an error: there is no node {i} (0 … {n})", ERRCODE_INVALID_VALUE)
     return i
 
 
@@ -134,8 +199,21 @@ def GetLineUnstretchedLength(instance):
     return float(_l(instance).line.unstretched_length)
 
 
-SetLineUnstretchedLength = _non_implemented("SetLineUnstretchedLength")
-SetLineUnstretchedLengthVel = _non_implemented("SetLineUnstretchedLengthVel")
+def SetLineUnstretchedLength(instance, length):
+    """Give the line a new unstretched length [m], shared by its segments; its nodes stay where they are
+    (:mod:`pymoorfem.system.line_properties`)."""
+    l = _l(instance)
+    _guard(lambda: l.sys.set_line_unstretched_length(l.index, float(length)),
+           "MoorDyn_SetLineUnstretchedLength() failed")
+    return ERRCODE_SUCCESS
+
+
+def SetLineUnstretchedLengthVel(instance, v):
+    """Reel the line at ``v`` [m/s] (negative: in): its length changes continuously over the next steps."""
+    l = _l(instance)
+    _guard(lambda: l.sys.set_line_unstretched_length_rate(l.index, float(v)),
+           "MoorDyn_SetLineUnstretchedLengthVel() failed")
+    return ERRCODE_SUCCESS
 
 
 def IsLineConstantEA(instance):
@@ -146,7 +224,11 @@ def GetLineConstantEA(instance):
     return float(_l(instance).line.cable.section.material.ea)
 
 
-SetLineConstantEA = _non_implemented("SetLineConstantEA")
+def SetLineConstantEA(instance, ea):
+    """Give the line a new constant EA [N] (a tabulated EA keeps its curve, as in MoorDyn)."""
+    l = _l(instance)
+    _guard(lambda: l.sys.set_line_axial_stiffness(l.index, float(ea)), "MoorDyn_SetLineConstantEA() failed")
+    return ERRCODE_SUCCESS
 
 
 def IsLinePressBend(instance):

@@ -8,22 +8,6 @@
 /* the nodes of two neighbouring elements of the largest order cable.c holds (16 nodes each) */
 #define MAX_PATCH_NODES 31
 
-static inline Vec3 cross3(Vec3 a, Vec3 b)
-{
-    return vec3(a.c[1] * b.c[2] - a.c[2] * b.c[1], a.c[2] * b.c[0] - a.c[0] * b.c[2],
-                a.c[0] * b.c[1] - a.c[1] * b.c[0]);
-}
-
-/* A B */
-static inline Mat3 mmul3(Mat3 A, Mat3 B)
-{
-    Mat3 r;
-    for (int i = 0; i < 3; i++)
-        for (int k = 0; k < 3; k++)
-            r.m[3 * i + k] = A.m[3 * i] * B.m[k] + A.m[3 * i + 1] * B.m[3 + k] + A.m[3 * i + 2] * B.m[6 + k];
-    return r;
-}
-
 /* Aᵀ */
 static inline Mat3 transpose3(Mat3 A)
 {

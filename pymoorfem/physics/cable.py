@@ -22,6 +22,7 @@ Symbols: φ_a, ψ_a = dφ_a/dr shape functions; j = x' deformed tangent; Λ = |j
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,6 +33,7 @@ from ..fem.basis import LineBasis
 from .bending import vertex_bending
 from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, Water, bandwidth_of
 from .environment import Environment
+from .materials import SaintVenantKirchhoff
 from .section import LineSection
 
 __all__ = ["Cable", "CableStack", "default_bending_penalty"]
@@ -120,6 +122,11 @@ class Cable:
         object.__setattr__(self, "properties", record)
         object.__setattr__(self, "bandwidth", bandwidth_of(self.basis.mesh.order, sec.ei > 0))
         object.__setattr__(self, "_stack", None)
+        b = self.basis
+        # the reference geometry as built: a change of the reference length rescales these (no drift)
+        object.__setattr__(self, "_built", _BuiltGeometry(b.reference_length, b.mesh.vertices.copy(),
+                                                          b.weight_r.copy(), b.dphi_dr.copy(), b.X_nodes.copy(),
+                                                          self.friction_length))
 
     def _bending_record(self, record):
         """EI, σ and the end conditions of the bending terms into the section record."""
@@ -163,6 +170,41 @@ class Cable:
     def new_matrix(self) -> np.ndarray:
         """Zeroed band storage for the Jacobian."""
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
+
+    def with_material(self, material) -> "Cable":
+        """This cable with another axial law (the same basis, environment and loads)."""
+        return dataclasses.replace(self, section=dataclasses.replace(self.section, material=material))
+
+    # ------------------------------------------------------------------ run-time changes (CableStack's)
+    def _rescale_reference(self, length: float) -> None:
+        """Stretch the reference parameter r uniformly so that the reference length is ``length`` [m], in
+        place: r, the quadrature weights dr and the reference curve X scale by f = length/L_built, the
+        shape derivatives d/dr by 1/f (|J| = |dX/dr| is unchanged), exactly as a basis built for the new
+        length; the friction damping per unit length follows its length scale."""
+        built = self._built
+        f = float(length) / built.length
+        b = self.basis
+        b.mesh.vertices[:] = built.vertices[0] + f * (built.vertices - built.vertices[0])
+        b.weight_r[...] = f * built.weight_r
+        b.dphi_dr[...] = built.dphi_dr / f
+        b.X_nodes[...] = built.X_nodes[0] + f * (built.X_nodes - built.X_nodes[0])
+        r = self.properties
+        if r["friction_coefficient"] > 0:
+            friction = None if built.friction_length is None else f * built.friction_length
+            object.__setattr__(self, "friction_length", friction)
+            if friction is None:
+                friction = float(np.sum(b.weight_r * b.J_norm)) / b.mesh.n_elements
+            r["friction_damping"] = r["friction_coefficient"] * self.environment.seabed_friction_damping / friction
+        if self._stack is not None:
+            self._stack._load_cable(0)
+
+    def _set_axial_stiffness(self, ea: float) -> None:
+        """EA [N] of the axial law, in place (its other data unchanged)."""
+        material = dataclasses.replace(self.section.material, ea=float(ea))
+        object.__setattr__(self, "section", dataclasses.replace(self.section, material=material))
+        self.properties["ea"] = float(ea)
+        if self._stack is not None:
+            self._stack._load_cable(0)
 
     # ------------------------------------------------------------------ weak form
     def assemble(self, x, v, a, cK=1.0, cC=0.0, cM=0.0, R=None, ab=None, want_matrix=True):
@@ -264,6 +306,16 @@ class Cable:
         return float(np.sum(f["stretch"] * f["weight"]))
 
 
+@dataclass(frozen=True)
+class _BuiltGeometry:
+    """A cable's reference geometry as its basis was built (see :meth:`Cable._rescale_reference`)."""
+
+    length: float               # [m]
+    vertices: np.ndarray        # element boundaries in r [m]
+    weight_r: np.ndarray        # [m]
+    dphi_dr: np.ndarray         # [1/m]
+    X_nodes: np.ndarray         # [m]
+    friction_length: float | None
 def _set_tangent(record, end: str, tangent) -> None:
     t = np.asarray(tangent, dtype=float).reshape(3)
     norm = float(np.linalg.norm(t))
@@ -284,10 +336,11 @@ class CableStack:
     points into these arrays: edit them in place, never replace them.
     """
 
-    def __init__(self, cables):
+    def __init__(self, cables, current=None):
         cables = list(cables)
         if not cables:
-            raise ValueError("a CableStack needs at least one cable")
+            self._empty(current)
+            return
         first = cables[0]
         for c in cables:
             if c.basis.mesh.order != first.basis.mesh.order or c.basis.n_quad != first.basis.n_quad:
@@ -320,9 +373,88 @@ class CableStack:
                            np.ascontiguousarray(current.velocity, dtype=float))
         self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes)
 
+    @classmethod
+    def empty(cls, order: int, current) -> "CableStack":
+        """A stack of no cable (a system of bodies, rods and points only), for elements of ``order`` and
+        the water's current profile ``current``: every array has no element."""
+        stack = cls.__new__(cls)
+        stack._empty(current, order)
+        return stack
+
+    def _empty(self, current, order: int = 1) -> None:
+        """Fill this stack as one of no cable (see :meth:`empty`)."""
+        if current is None:
+            raise ValueError("a CableStack without cables needs the current profile")
+        p, nq = int(order), int(order) + 1
+        self.cables = []
+        self.bandwidth = 3 * (p + 1) - 1
+        self.node_offsets = np.zeros(1, dtype=np.int64)
+        self.n_nodes, self.n_dof = 0, 0
+        self.mesh = LineMesh(np.zeros(1, np.int64), np.zeros((0, p + 1), np.int64), np.zeros((nq, p + 1)),
+                             np.zeros((0, nq, p + 1)), np.zeros((0, nq)), np.zeros((0, nq)),
+                             np.zeros((0, nq, p + 1)), np.zeros((0, 2, p + 1)), np.zeros((0, 2, p + 1)),
+                             np.zeros((0, 2)), np.zeros(0), np.zeros((0, p, p + 1)), np.zeros((0, p)),
+                             np.zeros((0, p)))
+        self.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64),
+                                     np.zeros(0))
+        self.water = Water(np.ascontiguousarray(current.z, dtype=float),
+                           np.ascontiguousarray(current.velocity, dtype=float))
+        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, 0)
+
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
 
+    # ------------------------------------------------------------------ run-time line properties
+    def set_reference_length(self, k: int, length: float) -> None:
+        """Give cable k the reference (unstretched) length ``length`` [m], in place in the kernels' data.
+
+        The reference parameter is stretched uniformly (every element's reference length, mass and weight
+        scale with the length, as MoorDyn's segments l = L/N do); the nodes stay where they are, so the
+        stretch, and with it the tension, changes at once. Factors kept by a solver must be forgotten.
+        """
+        length = float(length)
+        if not (np.isfinite(length) and length > 0):
+            raise ParameterError("unstretched length", length, "a positive, finite length [m]")
+        self.cables[k]._rescale_reference(length)
+        self._load_cable(k)
+
+    def set_axial_stiffness(self, k: int, ea: float) -> None:
+        """Give cable k the axial stiffness EA [N], in place (a tabulated law keeps its curve: EA then
+        only sets scales, as MoorDyn's constant EA does for a nonlinear line)."""
+        ea = float(ea)
+        if not (np.isfinite(ea) and ea > 0):
+            raise ParameterError("EA", ea, "a positive, finite axial stiffness [N]")
+        self.cables[k]._set_axial_stiffness(ea)
+        self._load_cable(k)
+
+    def compression_resisting(self, lengths=None) -> "CableStack":
+        """The same cables with the Saint Venant–Kirchhoff law of their EA and BA, which resists
+        compression, on copies of their bases (so that they can be changed independently): the problem of
+        a static warm start (:func:`pymoorfem.solvers.static.solve_static`). ``lengths`` maps cable
+        indices to other reference lengths [m] for those cables."""
+        if not self.cables:
+            return self
+        cables = []
+        for c in self.cables:
+            b = c.basis
+            basis = dataclasses.replace(b, mesh=dataclasses.replace(b.mesh, vertices=b.mesh.vertices.copy()),
+                                        dphi_dr=b.dphi_dr.copy(), weight_r=b.weight_r.copy(),
+                                        X_nodes=b.X_nodes.copy(), J_norm=b.J_norm.copy())
+            m = c.section.material
+            cables.append(dataclasses.replace(c.with_material(SaintVenantKirchhoff(m.ea, m.ba)), basis=basis))
+        stack = CableStack(cables)
+        for k, length in (lengths or {}).items():
+            stack.set_reference_length(k, length)
+        return stack
+
+    def _load_cable(self, k: int) -> None:
+        """Copy cable k's basis and section record into the stacked arrays, in place."""
+        c = self.cables[k]
+        e0, e1 = int(self.mesh.first_element[k]), int(self.mesh.first_element[k + 1])
+        self.mesh.dphi_dr[e0:e1] = c.basis.dphi_dr
+        self.mesh.weight_r[e0:e1] = c.basis.weight_r
+        self.mesh.J_norm[e0:e1] = c.basis.J_norm
+        self.sections.properties[k] = c.properties
     def set_internal_pressure(self, cable: int, pressure, bending: bool = True) -> None:
         """The pressure P [Pa] of the fluid cable ``cable`` conveys, at each of its vertices (n_elements + 1
         values) or one for all, and whether its bending load −P A dt/dS (A = π d²/4) acts (MoorDyn's

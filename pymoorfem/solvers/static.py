@@ -1,15 +1,22 @@
 """Static equilibrium: one strategy for a single line and for a whole mooring system.
 
-1. **Warm start** (optional): when the start is crude and the material is tension-only, the energy
-   descent can settle in a folded local minimum; a problem that resists compression (the Saint
-   Venant–Kirchhoff law, within ~0.1 % of the tension-only equilibrium of a hanging line) is solved
-   first and its equilibrium taken as the start.
+1. **Warm start**: a tension-only line started in compression (straight between ends closer than its
+   length, a neutrally buoyant or weightless line whose catenary is degenerate) has no stiffness at all:
+   the energy descent unfolds it one element per iteration, or settles in a folded local minimum. Problems
+   with the same unknowns that resist compression (the Saint Venant–Kirchhoff law, within ~0.1 % of the
+   tension-only equilibrium of a hanging line; first, for a start in compression, with the lines as long
+   as their chords, so that the start is stress-free) are solved in turn, each from the last one's
+   equilibrium, and the last equilibrium taken as the start (``warm_start_first``); otherwise they are
+   the second attempt, after Newton from the start fails. A stage that fails is skipped.
 2. **Damped Newton** (:func:`pymoorfem.solvers.newton.damped_newton`) from the start.
 3. **Dynamic relaxation** when Newton fails (slack or buoyant lines, whose tangent has no transverse
    stiffness): implicit time steps from rest with everything held that is held, until the unknowns stop
-   moving or ``t_max`` passes; then Newton again from where the system settled. A state the relaxation
-   reached whose residual is within 1e-3 of the force scale is accepted (with a warning) when Newton
-   still fails from it: a slack line resting on the seabed.
+   moving, ``t_max`` passes or a step fails; then Newton again from where the system settled. A state
+   the relaxation reached whose residual is within 1e-3 of the force scale is accepted (with a warning)
+   when Newton still fails from it: a slack line resting on the seabed.
+
+A wall-time limit (``wall_time``, the option ``pmf_static_wall_time``) is checked at every Newton
+linearisation and relaxation step; past it the solve stops with :class:`StaticTimeLimit`.
 4. **Fold check** (optional): a converged line that turns back on itself is reported, not returned.
 
 The solver sees algebra only: a static problem (the protocol of :mod:`pymoorfem.solvers.newton`), and
@@ -23,11 +30,12 @@ from typing import Callable
 
 import numpy as np
 
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, NaNError
+from ..limits import Deadline
 from .generalised_alpha import State
 from .newton import NewtonOptions, damped_newton
 
-__all__ = ["StaticResult", "solve_static", "relax"]
+__all__ = ["StaticResult", "StaticTimeLimit", "solve_static", "relax"]
 
 log = logging.getLogger(__name__)
 
@@ -43,32 +51,86 @@ class StaticResult:
     settled_only: bool = False
 
 
-def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: float) -> np.ndarray:
-    """Implicit dynamics from rest at q0 with steps of ``dt`` [s] up to ``t_max`` [s], until the largest
-    speed of the free unknowns stays below 1e-6 m/s for two steps; returns the positions reached."""
+class StaticTimeLimit(ConvergenceError):
+    """The static solve took longer than its wall-time limit."""
+
+
+def _check_deadline(deadline: Deadline | None, where: str) -> None:
+    if deadline is not None and deadline.expired():
+        raise StaticTimeLimit(f"the static solve took longer than its wall-time limit of {deadline.seconds:g} s "
+                              f"(option pmf_static_wall_time), in {where}")
+
+
+class _Timed:
+    """A static problem whose every linearisation first checks a deadline (StaticTimeLimit once past)."""
+
+    def __init__(self, problem, deadline: Deadline, what: str):
+        self._problem, self._deadline, self._what = problem, deadline, what
+        self.free = problem.free
+
+    def linearize(self, q, shift):
+        _check_deadline(self._deadline, f"{self._what}, in a Newton iteration")
+        return self._problem.linearize(q, shift)
+
+    def solve(self, J, rhs):
+        return self._problem.solve(J, rhs)
+
+    def force_scale(self, R):
+        return self._problem.force_scale(R)
+
+    def merit(self, q):
+        return self._problem.merit(q)
+
+
+def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: float,
+          deadline: Deadline | None = None) -> np.ndarray:
+    """Implicit dynamics from rest at q0 with steps of ``dt`` [s] up to ``t_max`` [s], with kinetic
+    damping (Barnes 1977): whenever Σ|v|² over the free unknowns falls, a peak of kinetic energy has just
+    been passed (a swinging pendulum at the bottom of its arc), and the motion restarts from rest there.
+    Stops when the largest speed stays below 1e-6 m/s for two steps, or when a step fails; returns the
+    positions reached. StaticTimeLimit when the ``deadline`` passes first."""
     state = State(0.0, np.array(q0, dtype=float), np.zeros_like(q0), np.zeros_like(q0))
-    previous = np.inf
+    previous_speed = np.inf
+    previous_energy = 0.0
     t = 0.0
     while t < t_max:
-        state = step(state, dt)
+        _check_deadline(deadline, f"the dynamic relaxation (at t = {t:g} s of {t_max:g} s)")
+        try:
+            state = step(state, dt)
+        except StaticTimeLimit:
+            raise
+        except (ConvergenceError, NaNError, np.linalg.LinAlgError) as exc:
+            log.info("dynamic relaxation stopped at t = %.3g s: %s", t, exc)
+            break
         state.t = 0.0  # held objects stay where they are
         t += dt
-        speed = float(np.max(np.abs(state.v[free]))) if np.any(free) else 0.0
-        if speed < 1e-6 and previous < 1e-6:
+        v = state.v[free]
+        speed = float(np.max(np.abs(v))) if v.size else 0.0
+        if speed < 1e-6 and previous_speed < 1e-6:
             break
-        previous = speed
+        previous_speed = speed
+        energy = float(v @ v)
+        if energy < previous_energy:
+            state = State(0.0, state.q, np.zeros_like(state.q), np.zeros_like(state.q))
+            energy = 0.0
+        previous_energy = energy
     return state.q
 
 
 def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=None,
-                 relax_step=None, relax_time: float = 120.0, relax_dt: float = 0.25, is_folded=None,
-                 what: str = "static equilibrium") -> StaticResult:
+                 warm_start_first: bool = True, relax_step=None, relax_time: float = 120.0,
+                 relax_dt: float = 0.25, is_folded=None, what: str = "static equilibrium",
+                 wall_time: float | None = None) -> StaticResult:
     """The equilibrium of ``problem`` (the protocol of :func:`damped_newton`) from ``q0``.
 
     Parameters
     ----------
-    warm_start : problem or None
-        A problem with the same unknowns that resists compression, solved first (step 1).
+    warm_start : callable () -> sequence of problems, or None
+        Makes the problems with the same unknowns that resist compression, solved in turn (step 1);
+        called only when they are needed.
+    warm_start_first : bool
+        Solve ``warm_start`` before the first Newton (a start in compression), or only when Newton from
+        ``q0`` fails.
     relax_step : callable (State, dt) -> State, or None
         One implicit step with everything held (step 3); None: no relaxation.
     relax_time, relax_dt : float
@@ -77,31 +139,73 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
         The fold check (step 4).
     what : str
         Names the problem in messages (a file path).
+    wall_time : float or None
+        A limit on the wall time of the whole solve [s]; StaticTimeLimit when it passes.
     """
-    iterations = 0
+    deadline = None if wall_time is None else Deadline(wall_time)
+    if deadline is not None:
+        problem = _Timed(problem, deadline, what)
+        if warm_start is not None:
+            stages = warm_start
+            warm_start = lambda: [_Timed(p, deadline, what) for p in stages()]  # noqa: E731
     start = np.array(q0, dtype=float)
-    if warm_start is not None:
-        first = damped_newton(warm_start, start, options)
-        start, iterations = first.q, first.iterations
+    iterations = 0
+    if warm_start is not None and warm_start_first:
+        start, iterations = _warm_start(warm_start(), start, options, what)
     try:
         result = damped_newton(problem, start, options)
         out = StaticResult(result.q, iterations + result.iterations)
+    except StaticTimeLimit:
+        raise
     except ConvergenceError as exc:
-        if relax_step is None:
-            raise
-        log.info("%s: static Newton failed (%s); relaxing dynamically", what, exc)
-        out = _after_relaxation(problem, relax(relax_step, start, problem.free, relax_time, relax_dt), options,
-                                what)
+        out = None
+        if warm_start is not None and not warm_start_first:
+            log.info("%s: static Newton failed (%s); trying again from a compression-resisting warm start",
+                     what, exc)
+            warm, iterations = _warm_start(warm_start(), start, options, what)
+            try:
+                result = damped_newton(problem, warm, options)
+                out = StaticResult(result.q, iterations + result.iterations)
+            except StaticTimeLimit:
+                raise
+            except ConvergenceError:
+                start = warm
+        if out is None:
+            if relax_step is None:
+                raise
+            log.info("%s: static Newton failed (%s); relaxing dynamically", what, exc)
+            _check_deadline(deadline, f"{what}, after Newton failed")
+            settled = relax(relax_step, start, problem.free, relax_time, relax_dt, deadline)
+            out = _after_relaxation(problem, settled, options, what)
     if is_folded is not None and is_folded(out.q):
         raise ConvergenceError("static Newton converged to a folded configuration (the line turns back on "
                                "itself); start from initial='catenary' or 'straight'", residual_history=[])
     return out
 
 
+def _warm_start(stages, q0, options, what) -> tuple[np.ndarray, int]:
+    """The equilibrium of the last compression-resisting stage, each solved from the one before (a stage
+    that does not converge is skipped), and the iterations they took."""
+    q = np.array(q0, dtype=float)
+    iterations = 0
+    for k, stage in enumerate(stages):
+        try:
+            result = damped_newton(stage, q, options)
+        except StaticTimeLimit:
+            raise
+        except ConvergenceError as exc:
+            log.info("%s: compression-resisting warm start %d did not converge (%s); skipped", what, k + 1, exc)
+            continue
+        q, iterations = result.q, iterations + result.iterations
+    return q, iterations
+
+
 def _after_relaxation(problem, q, options, what) -> StaticResult:
     try:
         result = damped_newton(problem, q, options)
         return StaticResult(result.q, result.iterations, relaxed=True)
+    except StaticTimeLimit:
+        raise
     except ConvergenceError as exc:
         R, _ = problem.linearize(q, 0.0)
         residual = float(np.max(np.abs(R[problem.free]))) if np.any(problem.free) else 0.0

@@ -15,13 +15,16 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
 * Coupled DOFs: every Coupled body (6: x, y, z, roll, pitch, yaw), then every coupled point (3), each
   group in file order (:class:`~pymoorfem.system.dofmap.CoupledLayout`).
 * ``init(x, xd)``: coupled objects are placed at x; the static equilibrium is solved
-  (:func:`pymoorfem.solvers.static.solve_static`: Newton from the analytic catenary of each line, an
-  implicit dynamic relaxation when Newton fails, e.g. for slack lines); ``TmaxIC 0`` means no IC, as in
-  MoorDyn: the lines start from their initial shapes (catenaries, or straight); time is reset to 0.
+  (:mod:`pymoorfem.system.statics`: Newton from the analytic catenary of each line, compression-resisting
+  warm starts for lines that start slack and straight, an implicit dynamic relaxation when Newton fails);
+  ``TmaxIC 0`` means no IC, as in MoorDyn: the lines start from their initial shapes (catenaries, or
+  straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it; the
   acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
-  min(pmf_dt, remaining) (one step per call by default: the scheme is implicit). dt ≤ 0 returns the
-  current forces without integrating.
+  min(h, remaining), h the internal step (:mod:`pymoorfem.system.time_step`: the file's pmf_dt or the
+  host's SetDt/SetCFL; by default one step per call: the scheme is implicit and needs no stability limit); reeled lines get the length of the end
+  of each internal step (:mod:`pymoorfem.system.line_properties`). dt ≤ 0 returns the current forces
+  without integrating.
 * f is the load the mooring applies on the host's objects in the global frame: for a coupled point the
   reactions of its line ends plus its own weight, buoyancy and constant force; for a body the force and
   the moment about its reference point of its attached points' loads.
@@ -31,26 +34,27 @@ Newton from cycling between contact states (physics notes).
 """
 from __future__ import annotations
 
-import io
 import logging
 import math
-import struct
 
 import numpy as np
 
 from ..errors import NaNError, ParameterError
-from ..io.model import Model, PointKind
+from ..io.model import BodyKind, Model, PointKind, RodKind
+from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics import lumped
 from ..physics.cable import CableStack
-from ..physics.catenary import catenary_positions
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
-from ..solvers.newton import NewtonOptions
-from ..solvers.static import solve_static
+from .bodies import RigidLayout, SystemRod
 from .bending import conveyed_pressures
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
-from .problem import Border, HeldValues, Problem, StaticView
+from .problem import Border, HeldValues, Problem
+from .rigid_motion import RigidMotion
+from . import snapshot, statics, time_step
+from .line_properties import LineProperties
+from .sanity import check_results, check_step, non_finite_lines
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -78,27 +82,42 @@ class System:
         self.order = opts.pmf_order
         self.elements_per_segment = opts.pmf_elements_per_segment
         self.rho_inf = opts.pmf_rho_inf
-        self.internal_dt = opts.pmf_dt
         objects = build(model)
         self.environment = objects.environment
         self.bodies: list[SystemBody] = objects.bodies
+        #: the file's points, then the rod-end points lines are attached to (not MoorDyn's points)
         self.points: list[SystemPoint] = objects.points
+        self.n_file_points = objects.n_file_points
+        self.rods: list[SystemRod] = objects.rods
         self.lines: list[SystemLine] = objects.lines
+        self.layout = RigidLayout(model, self.bodies, self.rods, self.points, self.environment)
         #: MoorDyn's coupled DOFs (order, names, file values)
         self.coupled = CoupledLayout.from_model(model)
         self.n_coupled_dof = self.coupled.n_dof
         self._coupled_bodies = [self.bodies[o.index] for o in self.coupled.of_kind(CoupledKind.BODY)]
         self._coupled_points = [self.points[o.index] for o in self.coupled.of_kind(CoupledKind.POINT)]
-        self._coupled_slices = [slice(o.offset, o.offset + o.used) for o in self.coupled.objects]
-        self._body_points = [p for p in self.points if p.kind is PointKind.BODY]
+        self._coupled_slices = {kind: [slice(o.offset, o.offset + o.used) for o in self.coupled.of_kind(kind)]
+                                for kind in CoupledKind}
+        self._coupled_index = {(o.kind.value, o.index): o for o in self.coupled.objects}
+        #: points on a prescribed body or rod (their kinematics follow it)
+        self._body_points = [p for i, p in enumerate(self.points)
+                             if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
-                             [p.kind is PointKind.FREE for p in self.points])
+                             [p.kind is PointKind.FREE for p in self.points], carriers=self.layout.carrier,
+                             object_sizes=self.layout.sizes)
         self.problem = self._problem()
+        self.motion = RigidMotion(self)
+        #: run-time lengths, reeling rates and EA of the lines (MoorDyn's winch)
+        self.line_properties = LineProperties(self.lines, self.problem.stack)
+        #: the internal step [s] (0: one implicit step per coupling step; :mod:`pymoorfem.system.time_step`)
+        self.internal_dt = time_step.file_dt(opts, self.lines)
+        #: the time scheme the file or the host asked for (pymoorfem integrates with generalised-α)
+        self.time_scheme = _file_time_scheme(opts)
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
         self._point_loads = np.array([p.constant_load(self.environment) for p in self.points]).reshape(-1, 3)
-        self._direct_ends = None if self.bodies else self._ends_from_coupled()
+        self._direct_ends = None if (self.bodies or self.rods) else self._ends_from_coupled()
         # where each coupled point's and body's load goes in f
         self._f_points = np.array([self.points.index(p) for p in self._coupled_points], dtype=np.int64)
         self._f_rows = np.array([o.offset + c for o in self.coupled.of_kind(CoupledKind.POINT) for c in range(3)],
@@ -115,27 +134,31 @@ class System:
         # before Init the coupled objects sit where the file puts them and the lines on their initial
         # shapes, so that every getter answers
         self._set_coupled(0.0, self.coupled.start(), np.zeros(n), np.zeros(n))
-        self._update_objects(0.0)
+        self.update_objects(0.0)
         q = self.initial_guess()
-        self.state = State(0.0, q, np.zeros(self.n_unknowns), np.zeros(self.n_unknowns))
+        self.state = State(0.0, q, np.zeros(self.n_unknowns), np.zeros(self.n_unknowns), self._frames0())
         self._hold(self.state, 0.0)
         self._refresh_forces()
 
     def _problem(self) -> Problem:
         d = self.dofmap
-        env = self.environment
-        free = [self.points[i] for i in d.free_points]
-        border = Border(d.slaved_dof, d.slaved_object, d.object_dof,
-                        np.array([p.inertia(env) for p in free], dtype=float),
-                        np.array([p.constant_load(env) for p in free], dtype=float).reshape(-1, 3),
-                        np.array([0.5 * env.water_density * p.cda for p in free], dtype=float))
-        stack = CableStack([sl.cable for sl in self.lines])
+        rigid = self.layout.rigid_data(d.object_dof)
+        self.layout.check_external_loads_used()
+        border = Border(d.slaved_dof, d.slaved_object, rigid=rigid, slaved_offset=d.slaved_offset)
+        stack = (CableStack([sl.cable for sl in self.lines]) if self.lines
+                 else CableStack.empty(self.order, self.environment.current))
+        conveyed_pressures(self, stack)
+        element_load, step_tolerance = self._problem_scales()
+        return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+
+    def _problem_scales(self) -> tuple[float, float]:
+        """The force floor (the load on one element) [N] and the Newton step tolerance (1e-6 of an
+        element) [m] of the lines as they are."""
         step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
                               for sl in self.lines] + [1e-6])
         element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
                             / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
-        conveyed_pressures(self, stack)
-        return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+        return element_load, step_tolerance
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
@@ -148,18 +171,42 @@ class System:
         self._xd = np.array(xd, dtype=float)
         self._acc = np.array(acc, dtype=float)
 
-    def _update_objects(self, t):
-        """Poses of coupled bodies, positions of coupled and body points at time t (x + ẋ (t − t₀))."""
+    def coupled_values(self, t, kind: str, index: int):
+        """x, ẋ and the acceleration at time t of the coupled object ``kind`` ("body", "rod", "point")
+        number ``index`` (its ``used`` values; x moves linearly over the coupling step)."""
+        o = self._coupled_index[(kind, index)]
+        sl = slice(o.offset, o.offset + o.used)
+        return self._x_start[sl] + self._xd[sl] * (t - self._t_start), self._xd[sl].copy(), self._acc[sl].copy()
+
+    def update_objects(self, t):
+        """Poses of coupled bodies and rods, positions of coupled points, of points on prescribed bodies and
+        of prescribed rods at time t (x + ẋ (t − t₀))."""
         x = self._x_start + self._xd * (t - self._t_start)
         xd, acc = self._xd, self._acc
-        for b, sl in zip(self._coupled_bodies, self._coupled_slices):
-            b.pose, b.rates, b.accelerations = x[sl], xd[sl], acc[sl]
-        for p, sl in zip(self._coupled_points, self._coupled_slices[len(self._coupled_bodies):]):
+        for b, sl in zip(self._coupled_bodies, self._coupled_slices[CoupledKind.BODY]):
+            if b.kind is BodyKind.COUPLED:
+                b.pose, b.rates, b.accelerations = x[sl], xd[sl], acc[sl]
+            else:   # CoupledPinned: the host moves its reference point, its rotation is its own
+                b.pose[:3], b.rates[:3], b.accelerations[:3] = x[sl], xd[sl], acc[sl]
+        for p, sl in zip(self._coupled_points, self._coupled_slices[CoupledKind.POINT]):
             p.position, p.velocity, p.acceleration = x[sl], xd[sl], acc[sl]
+        self.motion.prescribed_rods(t)
         for p in self._body_points:
+            if p.rod is not None:
+                r = self.rods[p.rod]
+                arm = r.frame @ p.offset
+                w, dw = r.angular_velocity, r.acceleration[3:6]
+                p.position, p.velocity = r.position + arm, r.velocity + np.cross(w, arm)
+                p.acceleration = r.acceleration[:3] + np.cross(dw, arm) + np.cross(w, np.cross(w, arm))
+                continue
             b = self.bodies[p.body]
             p.position, p.velocity, p.acceleration = attached_point_kinematics(b.pose, b.rates, b.accelerations,
                                                                                p.offset)
+
+
+    def _frames0(self):
+        """The rotating objects' orientations as the file gives them (None without any)."""
+        return self.motion.frames0.copy() if self.problem.rotation_index.size else None
 
     def _ends_from_coupled(self):
         """Without bodies every prescribed line end is on a fixed or a coupled point: its values are the
@@ -185,7 +232,7 @@ class System:
             a[rows] = self._acc[dofs]
             q[rows] = self._x_start[dofs] + v[rows] * (t - self._t_start)
             return HeldValues(index, q, v, a)
-        self._update_objects(t)
+        self.update_objects(t)
         pts = self.points
         pos = np.array([p.position for p in pts]).reshape(-1, 3)
         vel = np.array([p.velocity for p in pts]).reshape(-1, 3)
@@ -197,11 +244,7 @@ class System:
         slaved ends on their free points."""
         h = self._held_at(t)
         state.q[h.index], state.v[h.index], state.a[h.index] = h.q, h.v, h.a
-        d = self.dofmap
-        for dof, obj in zip(d.slaved_dof, d.slaved_object):
-            u = d.object_dof[obj]
-            for arr in (state.q, state.v, state.a):
-                arr[dof:dof + 3] = arr[u:u + 3]
+        self.motion.hold_slaved(state)
 
     # ------------------------------------------------------------------ MoorDyn life cycle
     def init(self, x=None, xd=None, solve_static: bool = True):
@@ -215,56 +258,50 @@ class System:
             raise NaNError("non-finite coupled state passed to Init")
         self._set_coupled(0.0, x, xd, np.zeros(n))
         self._xd_prev = xd.copy()
-        self._update_objects(0.0)
+        self.update_objects(0.0)
         zero = np.zeros(self.n_unknowns)
-        state = State(0.0, self.initial_guess(), zero.copy(), zero.copy())
+        q0, compressed = statics.starting_positions(self)
+        state = State(0.0, q0, zero.copy(), zero.copy(), self._frames0())
         self._hold(state, 0.0)
-        if solve_static and float(self.model.options["TmaxIC"]) > 0.0:
-            state.q = self._equilibrium(state.q)
+        if solve_static and (self.lines or self.motion.any) and float(self.model.options["TmaxIC"]) > 0.0:
+            result = statics.equilibrium(self, state.q, compressed)
+            self.static_iterations = result.iterations
+            state.q = result.q
+            if state.frames is not None:
+                self.problem.border.rigid.frames[:] = state.frames
+                state.frames = self.problem.fold_rotations(state.q)
             self._hold(state, 0.0)
+        if self.motion.any:
+            state.a = self._initial_accelerations(state)
         self.state = state
         self.time = 0.0
         self.initialized = True
         self.problem.forget()
         self._refresh_forces()
+        check_results(self)
 
-    def _equilibrium(self, q0) -> np.ndarray:
-        """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`)."""
-        opts = self.model.options
-        held = self._held_at(0.0)
-        relax_integrator = GeneralisedAlpha(0.0, rtol=1e-6, max_iterations=self.integrator.max_iterations)
-
-        def relax_step(state, h):
-            return advance(lambda st, hh: self.problem.step(relax_integrator, st, hh, held), state, h,
-                           relax_integrator)
-
-        result = solve_static(StaticView(self.problem), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
-                              relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
-                              relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
-        self.static_iterations = result.iterations
-        return result.q
+    def _initial_accelerations(self, state) -> np.ndarray:
+        """The accelerations that balance the state at rest of its rates (M a = −R(q, v, 0)) on the free
+        unknowns, the held ones as they are: a consistent start for the generalised-α scheme."""
+        self.motion.set_static_pins(state.t, moving=True)
+        self.problem._set_frames(state)
+        a = state.a.copy()
+        free = self.free
+        a[free] = 0.0
+        R = self.problem.residual(state.q, state.v, a, (0.0, 0.0, 1.0))
+        R[~free] = 0.0
+        try:
+            da = self.problem.solve(-R)
+        except np.linalg.LinAlgError:
+            return state.a
+        a[free] += da[free]
+        self.problem.forget()
+        return a
 
     def initial_guess(self) -> np.ndarray:
-        """Lines on the analytic elastic catenary between their end points (straight when that fails)."""
-        q = np.zeros(self.n_unknowns)
-        for pi in self.dofmap.free_points:
-            q[self.dofmap.point_slice(pi)] = self.points[pi].position
-        for i, sl in enumerate(self.lines):
-            pa, pb = self.points[sl.point_a].position, self.points[sl.point_b].position
-            s = np.linspace(0.0, sl.unstretched_length, sl.n_nodes)
-            w = -sl.cable.body_force_per_length[2]
-            pos = None
-            if w > 0 and np.hypot(*(pb - pa)[:2]) > 1e-6 * sl.unstretched_length:
-                try:
-                    pos, _ = catenary_positions(pa, pb, sl.unstretched_length, w, sl.cable.section.material.ea, s,
-                                                self.environment.seabed_z)
-                except Exception as exc:
-                    log.info("line %d: catenary guess failed (%s), starting straight", sl.id, exc)
-            if pos is None:
-                frac = s / s[-1]
-                pos = pa[None, :] + frac[:, None] * (pb - pa)[None, :]
-            q[self.dofmap.line_slice(i)] = pos.ravel()
-        return q
+        """Lines on the analytic elastic catenary between their end points, straight where there is none;
+        free points and objects where the file puts them (:func:`pymoorfem.system.statics.starting_positions`)."""
+        return statics.starting_positions(self)[0]
 
     def step(self, x, xd, dt: float) -> np.ndarray:
         """MoorDyn_Step: advance by dt with the coupled state moving from x with velocity xd; returns f."""
@@ -277,6 +314,7 @@ class System:
             raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
         if not math.isfinite(x.sum() + xd.sum()):   # a NaN or an infinity (or values beyond 1e308)
             raise NaNError("non-finite coupled state passed to Step", time=self.time)
+        check_step(dt, self.internal_dt)
         if not (dt > 0):
             return self.forces()
         self._set_coupled(self.time, x, xd, (xd - self._xd_prev) / dt)
@@ -286,12 +324,16 @@ class System:
         integrator = self.integrator
 
         def one(state, h):
+            self.motion.set_pins(state.t, h, integrator)
             return self.problem.step(integrator, state, h, self._held_at(state.t + h))
 
         while remaining > 1e-12 * dt:
             h = min(h_max, remaining)
             if remaining - h < 1e-9 * dt:
                 h = remaining
+            if self.line_properties.reeling:
+                self.line_properties.reel(h)   # the lengths at the end of this internal step
+                self._lines_changed(refresh=False)
             self.state = advance(one, self.state, h, integrator)
             iterations += integrator.last_iterations
             remaining -= h
@@ -299,9 +341,56 @@ class System:
         self.time = self._t_start + dt
         self.state.t = self.time
         self._xd_prev = xd.copy()
-        self._update_objects(self.time)
+        self.update_objects(self.time)
         self._refresh_forces()
+        check_results(self)
         return self.forces()
+
+    # ------------------------------------------------------------------ run-time settings
+    def set_line_unstretched_length(self, i: int, length: float) -> None:
+        """MoorDyn_SetLineUnstretchedLength for line index i [m] (:mod:`pymoorfem.system.line_properties`)."""
+        self.line_properties.set_length(i, length)
+        self._lines_changed()
+
+    def set_line_unstretched_length_rate(self, i: int, rate: float) -> None:
+        """MoorDyn_SetLineUnstretchedLengthVel: reel line index i at ``rate`` [m/s] from the next step on."""
+        self.line_properties.set_rate(i, rate)
+
+    def set_line_axial_stiffness(self, i: int, ea: float) -> None:
+        """MoorDyn_SetLineConstantEA for line index i [N]."""
+        self.line_properties.set_axial_stiffness(i, ea)
+        self._lines_changed()
+
+    def _lines_changed(self, refresh: bool = True) -> None:
+        """After a change of the lines' data: forget kept factors, rescale the Newton tests, and (unless a
+        step is about to be solved) refresh the forces of the current state."""
+        self.problem.forget()
+        self.problem.element_load, self.problem.step_tolerance = self._problem_scales()
+        if refresh:
+            self._refresh_forces()
+
+    @property
+    def cfl(self) -> float:
+        """MoorDyn's CFL number of the internal step (:mod:`pymoorfem.system.time_step`; 0 when there is
+        one implicit step per coupling step)."""
+        return time_step.cfl_of(self.lines, self.internal_dt)
+
+    def set_internal_dt(self, dt: float) -> None:
+        """MoorDyn_SetDt: the internal step [s] (0: one implicit step per coupling step)."""
+        dt = float(dt)
+        if not (np.isfinite(dt) and dt >= 0):
+            raise ParameterError("dt", dt, "a non-negative, finite time step [s]")
+        self.internal_dt = dt
+
+    def set_cfl(self, cfl: float) -> None:
+        """MoorDyn_SetCFL: the internal step of CFL number ``cfl`` (the smallest over the lines)."""
+        self.internal_dt = time_step.dt_for_cfl(self.lines, cfl)
+
+    def set_time_scheme(self, name: str) -> SchemeName:
+        """MoorDyn_SetTimeScheme: any name MoorDyn accepts (ParameterError otherwise) is recorded; the
+        integration stays generalised-α."""
+        self.time_scheme = parse_time_scheme(name)
+        return self.time_scheme
 
     # ------------------------------------------------------------------ results
     def _refresh_forces(self):
@@ -309,7 +398,7 @@ class System:
         s = self.state
         ends = -self.problem.end_residual(s)[self.dofmap.end_rows]
         if not math.isfinite(ends.sum()):
-            raise NaNError("non-finite line force", time=self.time)
+            raise non_finite_lines(self, ends)
         ends = ends.reshape(len(self.lines), 2, 3)
         self._reactions = ends
         net = self._point_loads + self._incidence @ ends.reshape(-1, 3)
@@ -326,14 +415,91 @@ class System:
             if sp.cda > 0:
                 w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
                 sp.net_force = sp.net_force + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
+        self.motion.update_nouns(s)
         for k, b in enumerate(self.bodies):
+            if self.layout.object_of_body[k] >= 0:
+                continue
             F = np.zeros(6)
             for sp in self._body_points:
                 if sp.body == k:
                     F[:3] += sp.net_force
                     F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
+            for r, rod in enumerate(self.rods):
+                if rod.kind is RodKind.BODY and rod.body == k:
+                    f = self._prescribed_rod_loads(r)
+                    F[:3] += f[:3]
+                    F[3:] += f[3:] + np.cross(rod.position - b.pose[:3], f[:3])
             b.force = F
+        for r, rod in enumerate(self.rods):
+            rod.end_forces = self._rod_end_forces(r)
+            if self.layout.object_of_rod[r] < 0 and not (rod.kind is RodKind.BODY
+                                                         and self.layout.object_of_body[rod.body] >= 0):
+                f = self._prescribed_rod_loads(r)
+                f[:3] += rod.end_forces.sum(axis=0)
+                f[3:] += np.cross(rod.frame @ rod.offset, rod.end_forces[1])
+                rod.force = f
+        if self.motion.any:
+            self._object_forces()
 
+    def object_mass_matrix(self, kind: str, index: int) -> np.ndarray:
+        """The mass matrix with added mass of body or rod ``index`` about its reference point in world axes
+        (6×6) [kg, kg·m, kg·m²]: the kernels' Newton block of its own terms in c_M at the current state (the
+        rotational block only for a pinned one). Raises ParameterError for one without unknowns."""
+        objects = self.layout.object_of_body if kind == "body" else self.layout.object_of_rod
+        o = objects[index]
+        if o < 0:
+            raise ParameterError(kind, index + 1, "a free or pinned body or rod (others have no mass matrix here)")
+        s, d = self.state, self.dofmap
+        self.motion.set_static_pins(self.time, moving=True)
+        self.problem._set_frames(s)
+        _, _, block = self.problem.tangent(s.q, s.v, s.a, (0.0, 0.0, 1.0))
+        self.problem.forget()
+        u = d.object_slice(o)
+        rows = np.arange(u.start, u.stop) - d.n_line_dof
+        M = np.zeros((6, 6))
+        first = 0 if self.layout.objects[o].flags & 1 else 3
+        M[first:, first:] = block[np.ix_(rows, rows)]
+        return M
+
+    def _rod_end_forces(self, r: int) -> np.ndarray:
+        """The lines' forces on the ends A and B of rod r [N], (2, 3)."""
+        out = np.zeros((2, 3))
+        for i, p in enumerate(self.points):
+            if p.rod == r:
+                out[0 if not np.any(p.offset) else 1] += self._incidence[i] @ self._reactions.reshape(-1, 3)
+        return out
+
+    def _prescribed_rod_loads(self, r: int) -> np.ndarray:
+        """A prescribed rod's own loads (weight, buoyancy, drag, inertia) about its end A [N, N·m]."""
+        rod = self.rods[r]
+        pose = np.concatenate([rod.position, rod.frame.ravel(), rod.velocity, rod.angular_velocity,
+                               rod.acceleration])
+        return self.problem.rod_loads(self.layout.prescribed_rod_row[r], pose)
+
+    def _object_forces(self):
+        """Loads on the objects with unknowns: a free body's or free rod's force and moment about its
+        reference point without its own inertia (MoorDyn's F6net: −R(q, v, 0) on its rows); a pinned
+        object's pin force with its inertia (MoorDyn's Fnet − M a of a coupled pinned body or rod)."""
+        s, d = self.state, self.dofmap
+        self.motion.set_static_pins(self.time, moving=True)
+        self.problem._set_frames(s)
+        R = self.problem.residual(s.q, s.v, np.zeros_like(s.a), (0.0, 0.0, 0.0))
+        self.problem.residual(s.q, s.v, s.a, (0.0, 0.0, 0.0))
+        pinned = self.problem.border.rigid.object_force.copy()
+        ends = self._reactions.reshape(-1, 3)
+        for o, spec in enumerate(self.layout.objects):
+            if spec.kind == "point":
+                continue
+            target = self.bodies[spec.index] if spec.kind == "body" else self.rods[spec.index]
+            F = np.zeros(6)
+            if spec.flags & 1:   # own translation: free body or rod
+                F[:spec.size] = -R[d.object_slice(o)]
+            else:
+                F[:3] = pinned[o, :3]
+                for k, (_, pt) in enumerate(d.end_slots):
+                    if self.layout.carrier[pt] is not None and self.layout.carrier[pt][0] == o:
+                        F[:3] += ends[k]
+            target.force = F
     def static_residual(self, q=None) -> np.ndarray:
         """The residual of the static problem at positions ``q`` (default: the current state) [N]: zero on the
         free unknowns at equilibrium, the support reactions on the held ones (see :meth:`force_scale`)."""
@@ -448,36 +614,17 @@ class System:
 
     # ------------------------------------------------------------------ state
     def serialize(self) -> bytes:
-        """The whole dynamic state as bytes (restores bit-identically with :meth:`deserialize`)."""
-        s = self.state
-        # a continuation from here must not depend on factors kept from earlier steps, so that it
-        # repeats bit for bit after deserialize
-        self.problem.forget()
-        arrays = [np.array([self.time, self._t_start]), s.q, s.v, s.a, self._x_start, self._xd, self._acc,
-                  self._xd_prev]
-        buf = io.BytesIO()
-        buf.write(b"PMFSTATE")
-        buf.write(struct.pack("<QQ", self.n_unknowns, self.n_coupled_dof))
-        for arr in arrays:
-            buf.write(np.ascontiguousarray(arr, dtype="<f8").tobytes())
-        return buf.getvalue()
+        """The whole dynamic state as bytes (:func:`pymoorfem.system.snapshot.serialize`)."""
+        return snapshot.serialize(self)
 
     def deserialize(self, data: bytes):
-        data = bytes(data)
-        if data[:8] != b"PMFSTATE":
-            raise ParameterError("state", data[:8], "bytes written by pymoorfem's Serialize")
-        n, m = struct.unpack("<QQ", data[8:24])
-        if n != self.n_unknowns or m != self.n_coupled_dof:
-            raise ParameterError("state", (n, m), f"a state of this system ({self.n_unknowns}, {self.n_coupled_dof})")
-        sizes = [2, n, n, n, m, m, m, m]
-        flat = np.frombuffer(data[24:], dtype="<f8")
-        if flat.size != sum(sizes):
-            raise ParameterError("state", flat.size, f"{sum(sizes)} values")
-        parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
-        self.time, self._t_start = float(parts[0][0]), float(parts[0][1])
-        self.state = State(self.time, parts[1], parts[2], parts[3])
-        self._x_start, self._xd, self._acc, self._xd_prev = parts[4], parts[5], parts[6], parts[7]
-        self.initialized = True
-        self.problem.forget()
-        self._update_objects(self.time)
-        self._refresh_forces()
+        """Restore a state :meth:`serialize` wrote, bit for bit (:func:`pymoorfem.system.snapshot.deserialize`)."""
+        snapshot.deserialize(self, data)
+
+
+def _file_time_scheme(options) -> SchemeName:
+    """The file's tScheme when MoorDyn accepts it, else MoorDyn's RK2 (the reader has warned)."""
+    try:
+        return parse_time_scheme(options["tScheme"])
+    except ParameterError:
+        return parse_time_scheme(DEFAULT_TIME_SCHEME)

@@ -7,7 +7,7 @@ Prints one JSON object with what every call returned.  Scenarios:
   compare  the same stepping sequence on any MoorDyn library (ours with any backend, or MoorDyn's)
   real     the real backend: error codes, indices, two instances, closed handles, Serialize and
            what returns MOORDYN_NON_IMPLEMENTED (INPUT: a file with coupled points; argv[4]: a file
-           with rods)
+           with a FAILURE section)
   real_threads  two Python threads with their own systems on the real backend, then serially
 """
 import ctypes as C
@@ -90,6 +90,7 @@ def load(path):
         "MoorDyn_SetLineUnstretchedLength": (C.c_int, [vp, dbl]),
         "MoorDyn_SetLineUnstretchedLengthVel": (C.c_int, [vp, dbl]),
         "MoorDyn_SetLineConstantEA": (C.c_int, [vp, dbl]),
+        "MoorDyn_GetLineConstantEA": (C.c_int, [vp, P(dbl)]),
         "MoorDyn_SetLinePressBend": (C.c_int, [vp, C.c_int]),
         "MoorDyn_SetLinePressInt": (C.c_int, [vp, P(dbl)]),
         "MoorDyn_IsLinePressBend": (C.c_int, [vp, P(C.c_int)]),
@@ -341,7 +342,7 @@ def surge(L, s, x, nsteps, dt, amp, period=7.5):
 def scenario_real(L, path):
     """The real backend (pymoorfem.moordyn) on a MoorDyn file with one coupled point (the paper's
     catenary): error codes, object and node indices, two instances, a closed handle, Serialize,
-    and every function the model does not support.  Needs LINE_FAIL (a file with rods) in argv[4]."""
+    and every function the model does not support.  Needs LINE_FAIL (a file with a FAILURE section) in argv[4]."""
     r = {}
     u, d, i = C.c_uint(), dbl(), C.c_int()
     NULL = None
@@ -362,7 +363,7 @@ def scenario_real(L, path):
     r["bogus_close"] = L.MoorDyn_Close(0x1234)
     # --- files that cannot be loaded
     r["create_missing"] = L.MoorDyn_Create(b"/no/such/dir/lines.txt")
-    r["create_rods"] = L.MoorDyn_Create(sys.argv[4].encode())
+    r["create_failing"] = L.MoorDyn_Create(sys.argv[4].encode())
     r["v1_init_missing"] = L.MoorDynInit(darr(3), darr(3), b"/no/such/dir/lines.txt")
     r["v1_close_none"] = L.MoorDynClose()
     # --- a system
@@ -436,12 +437,6 @@ def scenario_real(L, path):
         "ExternalWaveKinSet": L.MoorDyn_ExternalWaveKinSet(s, p3, p3, 0.0),
         "BreakLine": L.MoorDyn_BreakLine(s, point2, line),
         "SaveVTK": L.MoorDyn_SaveVTK(s, b"x.vtm"),
-        "GetCFL": L.MoorDyn_GetCFL(s, C.byref(d)),
-        "SetCFL": L.MoorDyn_SetCFL(s, 0.5),
-        "SetTimeScheme": L.MoorDyn_SetTimeScheme(s, b"rk4"),
-        "SetLineUnstretchedLength": L.MoorDyn_SetLineUnstretchedLength(line, 800.0),
-        "SetLineUnstretchedLengthVel": L.MoorDyn_SetLineUnstretchedLengthVel(line, 0.1),
-        "SetLineConstantEA": L.MoorDyn_SetLineConstantEA(line, 1e9),
         "SetLinePressBend": L.MoorDyn_SetLinePressBend(line, 1),
         "SetLinePressInt": L.MoorDyn_SetLinePressInt(line, darr(101)),
         "SaveLineVTK": L.MoorDyn_SaveLineVTK(line, b"x.vtp"),
@@ -459,6 +454,22 @@ def scenario_real(L, path):
     r["press_bend"] = (L.MoorDyn_IsLinePressBend(line, C.byref(i)), i.value)
     r["curv"] = (L.MoorDyn_GetLineNodeCurv(line, 1, C.byref(d)), d.value)
     r["v1_wavekin"] = L.externalWaveKinInit()
+    # --- time step, CFL and time scheme; run-time line length, reeling and EA
+    rt = {"SetTimeScheme_aca10": L.MoorDyn_SetTimeScheme(s, b"aca10"),
+          "SetTimeScheme_rk3": L.MoorDyn_SetTimeScheme(s, b"rk3"),
+          "SetCFL": L.MoorDyn_SetCFL(s, 0.5), "GetDt": (L.MoorDyn_GetDt(s, C.byref(d)), d.value),
+          "SetCFL_bad": L.MoorDyn_SetCFL(s, -1.0)}
+    rt["SetDt"] = L.MoorDyn_SetDt(s, 0.025)
+    rt["GetCFL"] = (L.MoorDyn_GetCFL(s, C.byref(d)), d.value)
+    rt["SetLineConstantEA"] = L.MoorDyn_SetLineConstantEA(line, 1e9)
+    rt["GetLineConstantEA"] = (L.MoorDyn_GetLineConstantEA(line, C.byref(d)), d.value)
+    rt["SetLineUnstretchedLength"] = L.MoorDyn_SetLineUnstretchedLength(line, 830.0)
+    rt["SetLineUnstretchedLength_bad"] = L.MoorDyn_SetLineUnstretchedLength(line, -1.0)
+    rt["SetLineUnstretchedLengthVel"] = L.MoorDyn_SetLineUnstretchedLengthVel(line, 0.5)
+    surge(L, s, x, 4, 0.075, 0.0)
+    rt["GetLineUnstretchedLength"] = (L.MoorDyn_GetLineUnstretchedLength(line, C.byref(d)), d.value)
+    rt["SetLineUnstretchedLengthVel_stop"] = L.MoorDyn_SetLineUnstretchedLengthVel(line, 0.0)
+    r["runtime"] = rt
     # ... and the system still works after all of them
     r["alive_after"] = (surge(L, s, x, 4, 0.075, 0.5)[0], fairten(L, s))
     # --- two instances at once: independent
