@@ -315,6 +315,9 @@ def observed_rates(errors):
 THEORY = {1: 2.0, 2: 2.0, 3: 4.0}
 MESHES = {1: (8, 16, 32), 2: (8, 16, 32), 3: (4, 8, 16)}
 LOADED_MESHES = {3: (2, 4, 8)}  # p = 3 reaches 3e-6 on 16 elements
+# p = 3 on 16 elements: the frequency error (1e-6) is at the floor the axial term's round-off sets (moving the
+# nodes by 7e-16 m shifts it by 2e-6 at EA = 1e9 N)
+FREQUENCY_MESHES = {3: (4, 8)}
 
 
 @pytest.mark.parametrize("p", [1, 2, 3])
@@ -327,7 +330,7 @@ def test_convergence_rates_with_h(p):
     loaded = [loaded_cantilever_error(p, n) for n in LOADED_MESHES.get(p, meshes)]
     elastica = [abs(solve_cantilever(p, n, 5.0)[0] - v_exact) / v_exact for n in meshes]
     frequency = []
-    for n in meshes:
+    for n in FREQUENCY_MESHES.get(p, meshes):
         w, tension = beam_frequencies(p, n, 1.0, True)
         frequency.append(abs(w[0] / clamped_clamped(tension)[0] - 1))
     table = {"loaded cantilever": loaded, "elastica tip": elastica, "clamped frequency": frequency}
