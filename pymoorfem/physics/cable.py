@@ -39,6 +39,14 @@ from .section import LineSection
 __all__ = ["Cable", "CableStack", "default_bending_penalty"]
 
 
+def dry_potential(z, band: float):
+    """∫ F dz of the dry fraction F (kernels/cable.c: 3u² − 2u³, u = (z + band/2)/band clamped to [0, 1]) from
+    below the band [m]: band (u³ − u⁴/2) inside it, z above it; the potential of the buoyancy a line with
+    bending stiffness loses leaving the water, per unit of ρ A g."""
+    u = np.clip((np.asarray(z, dtype=float) + 0.5 * band) / band, 0.0, 1.0)
+    return np.where(u < 1.0, band * u ** 3 * (1.0 - 0.5 * u), np.asarray(z, dtype=float))
+
+
 def default_bending_penalty(order: int) -> float:
     """σ of the interior-penalty bending terms for elements of order p: 1 for p = 1 (the discrete elastic rod's
     hinge, where the consistency term vanishes), else p² (coercive: the threshold below which a straight
@@ -287,6 +295,8 @@ class Cable:
         else:
             e = np.sum(f["strain_energy_density"] * w)
         e -= np.sum((pos @ self.body_force_per_length) * w)
+        if r["dry_buoyancy_z"] != 0.0:
+            e += r["dry_buoyancy_z"] * np.sum(dry_potential(pos[..., 2], r["dry_band"]) * w)
         if np.isfinite(r["seabed_z"]):
             pen = r["seabed_z"] - pos[..., 2]
             h = 0.5 * r["seabed_smoothing"]

@@ -7,18 +7,24 @@ the lines of a :class:`~pymoorfem.system.system.System` and keep what a host set
 :class:`~pymoorfem.system.build.SystemLine` so that a rebuilt problem gets it back.
 
 Cantilevered ends: MoorDyn clamps a line end only where it is attached to a rod (its tangent follows the
-rod's axis, ``Line::setEndOrientation``); points, including those fixed to bodies, pin it. Without rods
-every end here is pinned; :func:`set_line_end_tangent` is the entry the rods' border sets each step.
+rod's axis, ``Line::setEndOrientation``); points, including those fixed to bodies, pin it. The line leaves
+the rod outwards along its axis: at end B of the rod along +q (q: the rod's unit axis A → B), at end A along
+−q; the line's own tangent (A → B of the line) is that direction at its end A and the opposite at its end B.
+:func:`cantilevered_ends` finds them once; :func:`clamp_on_rods` sets their tangents from the rods' frames
+whenever the prescribed rods move (Fixed and Coupled rods, rods on prescribed bodies). A line with EI on a
+free or pinned rod is refused (:mod:`pymoorfem.system.support`): its tangent would follow an unknown rotation.
 """
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 
 from ..errors import ParameterError
-from ..physics.bending import VertexBending, vertex_bending
+from ..physics.bending import VertexBending, clamp_moment, vertex_bending
 
 __all__ = ["line_vertex_bending", "set_line_pressure", "conveyed_pressures", "set_line_end_tangent",
-           "line_end_moments"]
+           "line_end_moments", "CantileveredEnd", "cantilevered_ends", "clamp_on_rods", "rod_end_moments"]
 
 
 def line_vertex_bending(system, i: int) -> VertexBending:
@@ -60,6 +66,7 @@ def set_line_end_tangent(system, i: int, end: int, tangent) -> None:
     """Cantilever end ``end`` (0: A, 1: B) of line index i along the unit ``tangent`` (pointing from A to B),
     or pin it (None). Taken by the next step; a line without bending stiffness ignores it."""
     system.problem.stack.set_end_tangent(i, end, tangent)
+    system.lines[i].cable.stack.set_end_tangent(0, end, tangent)
 
 
 def line_end_moments(system, i: int) -> tuple[np.ndarray, np.ndarray]:
@@ -67,3 +74,50 @@ def line_end_moments(system, i: int) -> tuple[np.ndarray, np.ndarray]:
     end, zero at a pinned one."""
     moment = line_vertex_bending(system, i).moment
     return moment[0].copy(), -moment[-1]
+
+
+class CantileveredEnd(NamedTuple):
+    """End ``end`` (0: A, 1: B) of line index ``line`` clamped on end ``rod_end`` (0: A, 1: B) of rod index
+    ``rod``; ``sign`` turns the rod's axis into the line's tangent there (±1)."""
+
+    line: int
+    end: int
+    rod: int
+    rod_end: int
+    sign: float
+
+
+def cantilevered_ends(system) -> list[CantileveredEnd]:
+    """The ends of lines with bending stiffness that sit on rod ends (MoorDyn cantilevers them)."""
+    out = []
+    for i, sl in enumerate(system.lines):
+        if sl.cable.section.ei <= 0.0:
+            continue
+        for end, p in enumerate((sl.point_a, sl.point_b)):
+            point = system.points[p]
+            if point.rod is None:
+                continue
+            rod_end = 0 if not np.any(point.offset) else 1
+            outward = 1.0 if rod_end == 1 else -1.0
+            out.append(CantileveredEnd(i, end, point.rod, rod_end, outward if end == 0 else -outward))
+    return out
+
+
+def clamp_on_rods(system, ends) -> None:
+    """Set the tangents of the cantilevered ``ends`` from their rods' current frames, in the system's stack
+    and in the line's own (whose energy is the static Newton's merit)."""
+    for c in ends:
+        rod = system.rods[c.rod]
+        tangent = c.sign * (rod.frame @ rod.axis)
+        system.problem.stack.set_end_tangent(c.line, c.end, tangent)
+        system.lines[c.line].cable.stack.set_end_tangent(0, c.end, tangent)
+
+
+def rod_end_moments(system, ends) -> np.ndarray:
+    """The moments [N·m] the cantilevered lines apply on each rod, summed per rod, (n_rods, 3): the ones
+    conjugate to their clamps (:func:`pymoorfem.physics.bending.clamp_moment`)."""
+    out = np.zeros((len(system.rods), 3))
+    for c in ends:
+        x = system.dofmap.line_nodes(system.state.q, c.line)
+        out[c.rod] += clamp_moment(system.problem.stack, c.line, x, c.end)
+    return out

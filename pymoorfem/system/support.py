@@ -6,9 +6,9 @@ are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem co
 equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
 Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA; constant
-EI (bending stiffness, pinned line ends); Fixed, Coupled, Free and Body points; bodies and rods of every
-MoorDyn type (:mod:`pymoorfem.system.bodies`), lines on rod ends (pinned: a line with EI on a rod end, which
-MoorDyn cantilevers, is refused), EXTERNAL LOADS; seabed contact with
+EI (bending stiffness; line ends pinned, or cantilevered on rods); Fixed, Coupled, Free and Body points; bodies and rods of every
+MoorDyn type (:mod:`pymoorfem.system.bodies`), lines on rod ends (pinned; a line with EI is cantilevered on a
+prescribed rod and refused on a moving one), EXTERNAL LOADS; seabed contact with
 MoorDyn-C's friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
 on lines, points and bodies.
 
@@ -86,12 +86,15 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
         if point.kind is PointKind.TURBINE:
             add("Turbine<n> attachment (FAST.Farm)", point.line, "Attachment",
                 f"point {point.id} is {point.attachment_text}")
+    rods = {r.id: r for r in model.rods}
     for line in model.lines:
         if line.line_type.ei.value > 0 and line.line_type.ei.curve is None:
             for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
-                if end.kind is AttachmentKind.ROD_END:
-                    add("cantilevered line end (a line with EI on a rod end)", line.line, field,
-                        f"line {line.id} end {end.text}")
+                rod = rods.get(end.id) if end.kind is AttachmentKind.ROD_END else None
+                if rod is not None and not _prescribed_rod(rod, kinds):
+                    add("line with EI cantilevered on a moving rod (free, pinned, on a free body or of zero "
+                        "length)", line.line, field, f"line {line.id} end {end.text}: rod {rod.id} is "
+                        f"{rod.attachment_text}; only fixed and coupled rods and rods on them clamp a line")
     attached = {end.id for line in model.lines for end in (line.end_a, line.end_b)
                 if end.kind is AttachmentKind.POINT}
     for point in model.points:
@@ -124,6 +127,15 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
 
     out.sort(key=lambda e: (e.line is None, e.line or 0))
     return out
+
+
+def _prescribed_rod(rod, body_kinds) -> bool:
+    """A rod whose pose the file or the host sets (Fixed, Coupled, on a Fixed or Coupled body), of length > 0."""
+    if rod.n_segments == 0 or tuple(rod.end_a) == tuple(rod.end_b):
+        return False
+    if rod.kind is RodKind.BODY:
+        return body_kinds.get(rod.body_id) in (BodyKind.FIXED, BodyKind.COUPLED)
+    return rod.kind in (RodKind.FIXED, RodKind.COUPLED)
 
 
 def feature_warnings(model: Model) -> list[FeatureWarning]:

@@ -47,7 +47,7 @@ from ..physics.cable import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from .bodies import RigidLayout, SystemRod
-from .bending import conveyed_pressures
+from .bending import cantilevered_ends, clamp_on_rods, conveyed_pressures, rod_end_moments
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem
@@ -105,6 +105,8 @@ class System:
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
                              [p.kind is PointKind.FREE for p in self.points], carriers=self.layout.carrier,
                              object_sizes=self.layout.sizes)
+        #: line ends with bending stiffness on rod ends: cantilevered along the rods' axes (system/bending.py)
+        self.cantilevers = cantilevered_ends(self)
         self.problem = self._problem()
         self.motion = RigidMotion(self)
         #: run-time lengths, reeling rates and EA of the lines (MoorDyn's winch)
@@ -191,6 +193,8 @@ class System:
         for p, sl in zip(self._coupled_points, self._coupled_slices[CoupledKind.POINT]):
             p.position, p.velocity, p.acceleration = x[sl], xd[sl], acc[sl]
         self.motion.prescribed_rods(t)
+        if self.cantilevers:
+            clamp_on_rods(self, self.cantilevers)
         for p in self._body_points:
             if p.rod is not None:
                 r = self.rods[p.rod]
@@ -416,10 +420,14 @@ class System:
                 w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
                 sp.net_force = sp.net_force + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
         self.motion.update_nouns(s)
+        moments = rod_end_moments(self, self.cantilevers)
         for k, b in enumerate(self.bodies):
             if self.layout.object_of_body[k] >= 0:
                 continue
             F = np.zeros(6)
+            for r, rod in enumerate(self.rods):   # the moments of lines cantilevered on its rods
+                if rod.kind is RodKind.BODY and rod.body == k:
+                    F[3:] += moments[r]
             for sp in self._body_points:
                 if sp.body == k:
                     F[:3] += sp.net_force
@@ -436,7 +444,7 @@ class System:
                                                          and self.layout.object_of_body[rod.body] >= 0):
                 f = self._prescribed_rod_loads(r)
                 f[:3] += rod.end_forces.sum(axis=0)
-                f[3:] += np.cross(rod.frame @ rod.offset, rod.end_forces[1])
+                f[3:] += np.cross(rod.frame @ rod.offset, rod.end_forces[1]) + moments[r]
                 rod.force = f
         if self.motion.any:
             self._object_forces()
