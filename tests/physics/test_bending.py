@@ -356,3 +356,24 @@ def test_convergence_with_p_on_a_fixed_mesh():
     assert np.all(np.diff(loaded) < 0) and np.all(np.diff(frequency) < 0)
     assert loaded[3] < 1e-10 and loaded[0] / loaded[2] > 50
     assert frequency[0] / frequency[3] > 100
+
+
+def test_energy_of_a_line_leaving_the_water_is_the_potential_of_its_residual():
+    """A line with EI through the still-water level loses its buoyancy over one diameter (kernels/cable.c):
+    its potential energy, with the dry part's ∫ ρ A g F dz, has the residual as its gradient (the static
+    Newton's merit), at random states across the band."""
+    cable = Cable(LineBasis.build(Mesh1D.uniform(1.0, 4, 2), straight(np.array([0.0, 0, -0.4]), np.array([0.6, 0, 0.8]),
+                                                                       1.0)),
+                  LineSection(0.2, 30.0, SaintVenantKirchhoff(1e3, 0.0), ei=2.0), Environment(),
+                  dry_above_surface=True)
+    assert cable.properties["dry_buoyancy_z"] > 0
+    rng = np.random.default_rng(4)
+    x = cable.basis.X_nodes + 0.02 * rng.standard_normal(cable.basis.X_nodes.shape)
+    z = np.zeros_like(x)
+    R, _ = cable.assemble(x, z, z, 0.0, 0.0, 0.0)
+    h, grad = 1e-6, np.zeros(x.size)
+    for i in range(x.size):
+        d = np.zeros(x.size)
+        d[i] = h
+        grad[i] = (cable.potential_energy(x + d.reshape(x.shape)) - cable.potential_energy(x - d.reshape(x.shape))) / (2 * h)
+    assert np.abs(grad - R).max() <= 1e-6 * np.abs(R).max()
