@@ -31,7 +31,7 @@ EXPECTED = {
     ],
     "md_BdyExtLdDmpg/moordyn.dat": [],
     "mdc_BodiesAndRods/BodiesAndRods.dat": [],
-    "mdc_beam/BeamCantilevered.txt": [("cantilevered line end (a line with EI on a rod end)", 22, "AttachA")],
+    "mdc_beam/BeamCantilevered.txt": [],   # its line is cantilevered on a fixed rod (issue 13)
     "mdc_polyester/visco.txt": [("viscoelastic EA", 5, "EA"), ("viscoelastic BA", 5, "BA")],
     "mdc_polyester/simple.txt": [],
     "mdc_syrope/exp_wc/line.txt": [("Syrope rope model", 5, "EA"), ("viscoelastic BA", 5, "BA"),
