@@ -70,10 +70,10 @@ def set_line_end_tangent(system, i: int, end: int, tangent) -> None:
 
 
 def line_end_moments(system, i: int) -> tuple[np.ndarray, np.ndarray]:
-    """The moments [N·m] line index i applies on the objects at its ends A and B: EI t × κ at a cantilevered
-    end, zero at a pinned one."""
-    moment = line_vertex_bending(system, i).moment
-    return moment[0].copy(), -moment[-1]
+    """The moments [N·m] line index i applies on the objects at its ends A and B: the one conjugate to the
+    clamp at a cantilevered end (:func:`pymoorfem.physics.bending.clamp_moment`), zero at a pinned one."""
+    x = system.dofmap.line_nodes(system.state.q, i)
+    return tuple(clamp_moment(system.problem.stack, i, x, end) for end in (0, 1))
 
 
 class CantileveredEnd(NamedTuple):
@@ -118,6 +118,5 @@ def rod_end_moments(system, ends) -> np.ndarray:
     conjugate to their clamps (:func:`pymoorfem.physics.bending.clamp_moment`)."""
     out = np.zeros((len(system.rods), 3))
     for c in ends:
-        x = system.dofmap.line_nodes(system.state.q, c.line)
-        out[c.rod] += clamp_moment(system.problem.stack, c.line, x, c.end)
+        out[c.rod] += line_end_moments(system, c.line)[c.end]
     return out
