@@ -10,6 +10,7 @@ from scipy.optimize import brentq
 from scipy.special import ellipe, ellipeinc, ellipk, ellipkinc
 
 from pymoorfem.fem.banded import band_to_dense
+from pymoorfem.physics.bending import clamp_moment
 from pymoorfem.fem.basis import LineBasis
 from pymoorfem.fem.mesh import Mesh1D
 from pymoorfem.physics.cable import Cable, CableStack, default_bending_penalty
@@ -188,6 +189,9 @@ def test_large_deflection_cantilever_converges_to_the_elastica(alpha):
     bending = solver.cable.vertex_bending(solver.positions())
     assert np.linalg.norm(bending.moment[0]) == pytest.approx(alpha * x3, rel=1e-2)
     assert bending.moment[0][1] > 0  # +y: the load −z at +x bends the clamp about +y
+    # the moment conjugate to the clamp's tangent (what the line applies on its rod) balances the load exactly
+    clamp = clamp_moment(solver.cable.stack, 0, solver.positions(), 0)
+    assert clamp == pytest.approx([0.0, alpha * x3, 0.0], rel=1e-10, abs=1e-12)
 
 
 def test_small_deflection_cantilever_and_simply_supported_beam():
