@@ -18,6 +18,9 @@ MAIN_INPUTS = [
     # with seabed friction
     "mdc_polyester/simple.txt", "mdc_quasi_static_chain/WD0050_Chain.txt",
     "mdc_quasi_static_chain/WD0200_Chain.txt", "mdc_quasi_static_chain/WD0600_Chain.txt",
+    # with bending stiffness (pinned ends, a line cantilevered on a fixed rod)
+    "mdc_beam/BeamSimplySupported.txt", "mdc_beam/BeamCantilevered.txt",
+    "mdc_MHK_RM1_Floating/MHK_RM1_Floating_MoorDyn.dat",
 ]
 
 
