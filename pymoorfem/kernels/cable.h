@@ -29,6 +29,7 @@
 #include <stdint.h>
 
 #include "loads.h"
+#include "viscoelastic.h"
 
 /* >>> python */
 /* the stacked discretisation of cables: cable k owns elements first_element[k] … first_element[k+1] − 1 */
@@ -74,6 +75,7 @@ typedef struct {
     double seabed_smoothing;      /* penetration over which contact is phased in [m] */
     double friction_coefficient;  /* seabed friction μ [-] */
     double friction_damping;      /* μ·FricDamp per unit length [N·s/m²] */
+    double friction_static_scale; /* StatDynFricScale: static over kinetic friction [-] (1: MoorDyn's default) */
     double body_force_x;          /* constant body force (weight and buoyancy) [N/m] */
     double body_force_y;
     double body_force_z;
@@ -111,6 +113,7 @@ typedef struct {
     LineSections sections;
     Water water;
     int64_t bandwidth;
+    RateLaws rate_laws;           /* the rate-dependent parts of the axial laws (viscoelastic.h) */
 } Lines;
 
 /* nodal positions x [m], velocities v [m/s], accelerations a [m/s²], each (n_nodes, 3) */
@@ -132,6 +135,12 @@ void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, do
  * the axial term: the reduced rule of a line with bending) */
 void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *state,
                           int64_t elements_per_segment, double *out);
+/* slow_out[e, q] = the static-branch strain ε₁ of every quadrature point after a step: from the
+ * committed ε₁ⁿ by (V3) of viscoelastic.h over h at the state ``state`` (the step's α-level), moved on by
+ * ``extrapolation`` (1/(1 − αf)) to the end of the step; at rest under ``state`` when h = ∞; 0 where the
+ * cable is not viscoelastic */
+void viscoelastic_commit(const Lines *lines, const NodalState *state, double h, double extrapolation,
+                         double *slow_out);
 /* ∫ W(Λ) |J| dr of cable ``cable`` with the rule of its axial term (the reduced one with bending) [J] */
 double cable_strain_energy(const Lines *lines, int64_t cable, const NodalState *state);
 /* <<< python */

@@ -31,10 +31,12 @@ from ..errors import ParameterError
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
 from .bending import vertex_bending
-from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, Water, bandwidth_of
+from .cable_kernel import (SECTION, CableKernel, DampingCurves, LineMesh, LineSections, ViscoelasticState, Water,
+                           bandwidth_of)
 from .environment import Environment
 from .materials import SaintVenantKirchhoff
 from .section import LineSection
+from .viscoelastic import VISCOELASTIC_LAW
 
 __all__ = ["Cable", "CableStack", "default_bending_penalty"]
 
@@ -74,6 +76,9 @@ class Cable:
     friction_length : float or None
         The length [m] over which MoorDyn's seabed-friction damping μ·FricDamp (a force per node
         and m/s) is spread: MoorDyn's segment length L/N; by default the element length.
+    friction_static_scale : float
+        MoorDyn's StatDynFricScale [-]: the damping holds up to this multiple of the kinetic friction
+        μ|f_z|, beyond which the friction is the kinetic one (1: F = min(a|v|, μ|f_z|)).
     bending_penalty : float or None
         σ of the interior-penalty bending terms [-] (only read when ``section.ei > 0``); by default
         :func:`default_bending_penalty` of the element order.
@@ -91,6 +96,7 @@ class Cable:
     body_force: np.ndarray | None = None
     drag_on_stretched_length: bool = True
     friction_length: float | None = None
+    friction_static_scale: float = 1.0
     bending_penalty: float | None = None
     end_tangents: tuple = (None, None)
     dry_above_surface: bool = False
@@ -126,6 +132,10 @@ class Cable:
                 length = float(np.sum(self.basis.weight_r * self.basis.J_norm)) / self.basis.mesh.n_elements
             record["friction_coefficient"] = env.seabed_friction
             record["friction_damping"] = env.seabed_friction * env.seabed_friction_damping / length
+        if not (np.isfinite(self.friction_static_scale) and self.friction_static_scale > 0):
+            raise ParameterError("StatDynFricScale", self.friction_static_scale, "a positive ratio of static to "
+                                 "kinetic friction")
+        record["friction_static_scale"] = self.friction_static_scale
         self._bending_record(record)
         object.__setattr__(self, "properties", record)
         object.__setattr__(self, "bandwidth", bandwidth_of(self.basis.mesh.order, sec.ei > 0))
@@ -381,7 +391,19 @@ class CableStack:
         current = first.environment.current
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
-        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes)
+        laws = np.zeros(len(cables), dtype=VISCOELASTIC_LAW)
+        for k, m in enumerate(curves):
+            if m.viscoelastic is not None:
+                laws[k] = m.viscoelastic.record()
+        self.viscoelastic = ViscoelasticState(laws, np.zeros(wr.shape))
+        #: whether a cable has a state of its own (a viscoelastic rope)
+        self.has_state = bool(np.any(laws["mode"] != 0))
+        self.damping = DampingCurves(
+            np.ascontiguousarray(np.concatenate([m.damping_rate for m in curves]), dtype=float),
+            np.ascontiguousarray(np.concatenate([m.damping_force for m in curves]), dtype=float),
+            np.cumsum([0] + [m.damping_rate.size for m in curves]).astype(np.int64))
+        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes,
+                                  self.viscoelastic, self.damping)
 
     @classmethod
     def empty(cls, order: int, current) -> "CableStack":
@@ -409,7 +431,22 @@ class CableStack:
                                      np.zeros(0))
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
+        self.viscoelastic = None
+        self.has_state = False
         self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, 0)
+
+    def set_slow_strain(self, slow) -> None:
+        """Give the viscoelastic cables the static-branch strain ``slow`` (n_elements × n_quad values [-]),
+        here and in each cable's own stack (which :meth:`Cable.fields` and the segment forces read)."""
+        if not self.has_state:
+            return
+        own = self.viscoelastic.slow_strain
+        np.copyto(own, np.reshape(slow, own.shape))
+        first = self.mesh.first_element
+        for k, c in enumerate(self.cables):
+            alone = c.stack
+            if alone is not self and alone.has_state:
+                np.copyto(alone.viscoelastic.slow_strain, own[first[k]:first[k + 1]])
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)

@@ -51,17 +51,20 @@ class Scheme(NamedTuple):
 class State:
     """Time t [s] and the unknowns q, their rates v and accelerations a; ``frames`` the orientations of
     the rotating objects (row-major 3×3 each) from which their rotation unknowns in q are increments
-    (None when there are none)."""
+    (None when there are none); ``internal`` the internal variables of the problem's materials (None when
+    it has none), advanced by the problem's step."""
 
     t: float
     q: np.ndarray
     v: np.ndarray
     a: np.ndarray
     frames: np.ndarray | None = None
+    internal: np.ndarray | None = None
 
     def copy(self) -> "State":
         return State(self.t, self.q.copy(), self.v.copy(), self.a.copy(),
-                     None if self.frames is None else self.frames.copy())
+                     None if self.frames is None else self.frames.copy(),
+                     None if self.internal is None else self.internal.copy())
 
 
 class GeneralisedAlpha:

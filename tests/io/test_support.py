@@ -19,10 +19,7 @@ EXPECTED = {
     "wecsim_RM3_v2/lines.txt": [],
     "wecsim_RM3_v1/lines.txt": [],
     "mdc_example_driver/body.txt": [],
-    "md_lineFail/moordyn.dat": [
-        ("line failure", 32, "FAILURE"), ("line failure", 33, "FAILURE"),
-        ("line failure", 34, "FAILURE"), ("line failure", 35, "FAILURE"),
-    ],
+    "md_lineFail/moordyn.dat": [],
     "md_VIV/moordyn.dat": [
         ("VIV", 8, "Cl"),
         ("MoorDyn-F seabed friction (MU_KT/MU_KA)", 23, "MU_KT"),
@@ -32,15 +29,14 @@ EXPECTED = {
     "md_BdyExtLdDmpg/moordyn.dat": [],
     "mdc_BodiesAndRods/BodiesAndRods.dat": [],
     "mdc_beam/BeamCantilevered.txt": [],   # its line is cantilevered on a fixed rod (issue 13)
-    "mdc_polyester/visco.txt": [("viscoelastic EA", 5, "EA"), ("viscoelastic BA", 5, "BA")],
+    "mdc_polyester/visco.txt": [],
     "mdc_polyester/simple.txt": [],
-    "mdc_syrope/exp_wc/line.txt": [("Syrope rope model", 5, "EA"), ("viscoelastic BA", 5, "BA"),
-                                   ("Syrope rope model", 15, "SYROPE IC")],
+    "mdc_syrope/exp_wc/line.txt": [("Syrope rope model", 5, "EA"), ("Syrope rope model", 15, "SYROPE IC")],
     "mdc_seafloor/seafloor.txt": [("3-D seafloor bathymetry", 23, "SeafloorFile")],
     "mdc_wavekin_2/wavekin_2.txt": [("wave kinematics", 28, "WaveKin")],
     "mdc_viv/viv.txt": [("VIV", 6, "Cl")],
     "mdc_lowe_and_langley_2006/line.txt": [("wave kinematics", 30, "WaveKin")],
-    "moorpy_cases/MoordynSemiTautUpd.dat": [("viscoelastic EA", 7, "EA"), ("viscoelastic BA", 7, "BA")],
+    "moorpy_cases/MoordynSemiTautUpd.dat": [],
 }
 
 
@@ -75,10 +71,10 @@ def test_constant_ei_is_supported_but_an_ei_curve_is_not(write):
     assert [(e.feature, e.field) for e in got] == [("nonlinear bending stiffness (EI curve)", "EI")]
 
 
-def test_ea_curve_is_supported_but_ba_curve_is_not(write):
+def test_ea_and_ba_curves_are_supported(write):
     write("h\nh\nh\n0 0\n0.1 1e6\n", "ea.txt")
     model = read(write(MINIMAL.replace("1.0e9  -1.0", "ea.txt  ea.txt")))
-    assert [(e.feature, e.field) for e in unsupported_features(model)] == [("nonlinear BA curve", "BA")]
+    assert unsupported_features(model) == []
 
 
 def test_unused_line_types_are_not_reported(write):
@@ -112,8 +108,7 @@ def test_describe_lists_counts_and_unsupported_features():
     text = describe(model)
     assert "lines: 4" in text and "points: 4 (1 coupled, 2 fixed, 1 free)" in text
     assert "rod types: 1, rods: 1" in text and "failures: 4" in text
-    assert "supported: no, 4 unsupported feature(s)" in text
-    assert f"{model.path}:32" in text and f"{model.path}:35" in text
+    assert "supported: yes" in text   # FAILURE rows at points and rod ends are modelled
     assert "dtM = 0.001  (line 39)" in text
 
 
