@@ -185,7 +185,7 @@ class DofMap:
         for i in free:
             self.object_of_point[i] = carriers[i][0]
         self.free_points = np.array(free, dtype=np.int64)
-        self.object_dof = self.n_line_dof + np.concatenate([[0], np.cumsum(object_sizes)[:-1]]).astype(np.int64)
+        self.object_dof = (self.n_line_dof + np.cumsum(object_sizes) - object_sizes).astype(np.int64)
         self.n = self.n_line_dof + int(object_sizes.sum())
         #: (first unknown, point) of every line end, in the order line 0 A, line 0 B, line 1 A, …
         self.end_slots = [(int(o + (0 if end == 0 else n - 3)), int(pts[end]))

@@ -81,11 +81,11 @@ def test_errors_carry_moordyn_codes(case, tmp_path):
     with pytest.raises(pm.MoorDynError) as info:
         pm.Create(str(tmp_path / "missing.txt"))
     assert info.value.code == pm.ERRCODE_INVALID_INPUT_FILE
-    rods = case("md_lineFail/moordyn.dat")
+    failing = case("md_lineFail/moordyn.dat")
     with pytest.raises(pm.MoorDynError) as info:
-        pm.Create(str(rods))
+        pm.Create(str(failing))
     assert info.value.code == pm.ERRCODE_NON_IMPLEMENTED
-    assert "rod" in str(info.value).lower()
+    assert "line failure" in str(info.value).lower()   # its rods are supported, line failure is not
     s = pm.Create(str(case("paper_catenary/catenary.dat")))
     with pytest.raises(pm.MoorDynError) as info:
         pm.GetWaves(s)

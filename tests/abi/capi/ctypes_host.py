@@ -341,7 +341,7 @@ def surge(L, s, x, nsteps, dt, amp, period=7.5):
 def scenario_real(L, path):
     """The real backend (pymoorfem.moordyn) on a MoorDyn file with one coupled point (the paper's
     catenary): error codes, object and node indices, two instances, a closed handle, Serialize,
-    and every function the model does not support.  Needs LINE_FAIL (a file with rods) in argv[4]."""
+    and every function the model does not support.  Needs LINE_FAIL (a file with line failures) in argv[4]."""
     r = {}
     u, d, i = C.c_uint(), dbl(), C.c_int()
     NULL = None

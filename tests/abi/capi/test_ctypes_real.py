@@ -61,7 +61,7 @@ def test_unsupported_feature_gives_null_and_names_it(real):
     r, err = real
     assert r["create_rods"] is None
     assert "Error (-7) during the Mooring System creation" in err
-    assert "unsupported feature: rods" in err
+    assert "unsupported feature: line failure" in err   # the file's rods are supported, its line failures not
 
 
 def test_system_counts_and_indices(real):
