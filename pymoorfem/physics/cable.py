@@ -18,14 +18,17 @@ Symbols: φ_a, ψ_a = dφ_a/dr shape functions; j = x' deformed tangent; Λ = |j
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import ParameterError
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
 from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, Water
 from .environment import Environment
+from .materials import SaintVenantKirchhoff
 from .section import LineSection
 
 __all__ = ["Cable", "CableStack"]
@@ -90,6 +93,11 @@ class Cable:
         object.__setattr__(self, "properties", record)
         object.__setattr__(self, "bandwidth", 3 * (self.basis.mesh.order + 1) - 1)
         object.__setattr__(self, "_stack", None)
+        b = self.basis
+        # the reference geometry as built: a change of the reference length rescales these (no drift)
+        object.__setattr__(self, "_built", _BuiltGeometry(b.reference_length, b.mesh.vertices.copy(),
+                                                          b.weight_r.copy(), b.dphi_dr.copy(), b.X_nodes.copy(),
+                                                          self.friction_length))
 
     # ------------------------------------------------------------------ sizes
     @property
@@ -116,6 +124,41 @@ class Cable:
     def new_matrix(self) -> np.ndarray:
         """Zeroed band storage for the Jacobian."""
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
+
+    def with_material(self, material) -> "Cable":
+        """This cable with another axial law (the same basis, environment and loads)."""
+        return dataclasses.replace(self, section=dataclasses.replace(self.section, material=material))
+
+    # ------------------------------------------------------------------ run-time changes (CableStack's)
+    def _rescale_reference(self, length: float) -> None:
+        """Stretch the reference parameter r uniformly so that the reference length is ``length`` [m], in
+        place: r, the quadrature weights dr and the reference curve X scale by f = length/L_built, the
+        shape derivatives d/dr by 1/f (|J| = |dX/dr| is unchanged), exactly as a basis built for the new
+        length; the friction damping per unit length follows its length scale."""
+        built = self._built
+        f = float(length) / built.length
+        b = self.basis
+        b.mesh.vertices[:] = built.vertices[0] + f * (built.vertices - built.vertices[0])
+        b.weight_r[...] = f * built.weight_r
+        b.dphi_dr[...] = built.dphi_dr / f
+        b.X_nodes[...] = built.X_nodes[0] + f * (built.X_nodes - built.X_nodes[0])
+        r = self.properties
+        if r["friction_coefficient"] > 0:
+            friction = None if built.friction_length is None else f * built.friction_length
+            object.__setattr__(self, "friction_length", friction)
+            if friction is None:
+                friction = float(np.sum(b.weight_r * b.J_norm)) / b.mesh.n_elements
+            r["friction_damping"] = r["friction_coefficient"] * self.environment.seabed_friction_damping / friction
+        if self._stack is not None:
+            self._stack._load_cable(0)
+
+    def _set_axial_stiffness(self, ea: float) -> None:
+        """EA [N] of the axial law, in place (its other data unchanged)."""
+        material = dataclasses.replace(self.section.material, ea=float(ea))
+        object.__setattr__(self, "section", dataclasses.replace(self.section, material=material))
+        self.properties["ea"] = float(ea)
+        if self._stack is not None:
+            self._stack._load_cable(0)
 
     # ------------------------------------------------------------------ weak form
     def assemble(self, x, v, a, cK=1.0, cC=0.0, cM=0.0, R=None, ab=None, want_matrix=True):
@@ -204,6 +247,18 @@ class Cable:
         return float(np.sum(f["stretch"] * f["weight"]))
 
 
+@dataclass(frozen=True)
+class _BuiltGeometry:
+    """A cable's reference geometry as its basis was built (see :meth:`Cable._rescale_reference`)."""
+
+    length: float               # [m]
+    vertices: np.ndarray        # element boundaries in r [m]
+    weight_r: np.ndarray        # [m]
+    dphi_dr: np.ndarray         # [1/m]
+    X_nodes: np.ndarray         # [m]
+    friction_length: float | None
+
+
 class CableStack:
     """Several cables whose nodal unknowns are stacked one after the other (a mooring system's lines),
     assembled by one call of the compiled kernel into one residual and one block-banded matrix.
@@ -247,25 +302,84 @@ class CableStack:
                            np.ascontiguousarray(current.velocity, dtype=float))
         self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes)
 
-    def _empty(self, current) -> None:
-        """No cable at all (a system of rods or bodies only): no line unknowns; ``current`` (a
-        CurrentProfile) gives the water the objects see."""
+    @classmethod
+    def empty(cls, order: int, current) -> "CableStack":
+        """A stack of no cable (a system of bodies, rods and points only), for elements of ``order`` and
+        the water's current profile ``current``: every array has no element."""
+        stack = cls.__new__(cls)
+        stack._empty(current, order)
+        return stack
+
+    def _empty(self, current, order: int = 1) -> None:
+        """Fill this stack as one of no cable (see :meth:`empty`)."""
         if current is None:
             raise ValueError("a CableStack without cables needs the current profile")
+        p, nq = int(order), int(order) + 1
         self.cables = []
-        self.bandwidth = 5   # 3 (p + 1) − 1 for the P1 layout of the empty arrays
+        self.bandwidth = 3 * (p + 1) - 1
         self.node_offsets = np.zeros(1, dtype=np.int64)
-        self.n_nodes = 0
-        self.n_dof = 0
-        self.mesh = LineMesh(np.zeros(1, np.int64), np.zeros((0, 2), np.int64), np.zeros((2, 2)),
-                             np.zeros((0, 2, 2)), np.zeros((0, 2)), np.zeros((0, 2)))
+        self.n_nodes, self.n_dof = 0, 0
+        self.mesh = LineMesh(np.zeros(1, np.int64), np.zeros((0, p + 1), np.int64), np.zeros((nq, p + 1)),
+                             np.zeros((0, nq, p + 1)), np.zeros((0, nq)), np.zeros((0, nq)))
         self.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64))
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
-        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes)
+        self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, 0)
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)
+
+    # ------------------------------------------------------------------ run-time line properties
+    def set_reference_length(self, k: int, length: float) -> None:
+        """Give cable k the reference (unstretched) length ``length`` [m], in place in the kernels' data.
+
+        The reference parameter is stretched uniformly (every element's reference length, mass and weight
+        scale with the length, as MoorDyn's segments l = L/N do); the nodes stay where they are, so the
+        stretch, and with it the tension, changes at once. Factors kept by a solver must be forgotten.
+        """
+        length = float(length)
+        if not (np.isfinite(length) and length > 0):
+            raise ParameterError("unstretched length", length, "a positive, finite length [m]")
+        self.cables[k]._rescale_reference(length)
+        self._load_cable(k)
+
+    def set_axial_stiffness(self, k: int, ea: float) -> None:
+        """Give cable k the axial stiffness EA [N], in place (a tabulated law keeps its curve: EA then
+        only sets scales, as MoorDyn's constant EA does for a nonlinear line)."""
+        ea = float(ea)
+        if not (np.isfinite(ea) and ea > 0):
+            raise ParameterError("EA", ea, "a positive, finite axial stiffness [N]")
+        self.cables[k]._set_axial_stiffness(ea)
+        self._load_cable(k)
+
+    def compression_resisting(self, lengths=None) -> "CableStack":
+        """The same cables with the Saint Venant–Kirchhoff law of their EA and BA, which resists
+        compression, on copies of their bases (so that they can be changed independently): the problem of
+        a static warm start (:func:`pymoorfem.solvers.static.solve_static`). ``lengths`` maps cable
+        indices to other reference lengths [m] for those cables."""
+        if not self.cables:
+            return self
+        cables = []
+        for c in self.cables:
+            b = c.basis
+            basis = dataclasses.replace(b, mesh=dataclasses.replace(b.mesh, vertices=b.mesh.vertices.copy()),
+                                        dphi_dr=b.dphi_dr.copy(), weight_r=b.weight_r.copy(),
+                                        X_nodes=b.X_nodes.copy(), J_norm=b.J_norm.copy())
+            m = c.section.material
+            cables.append(dataclasses.replace(c.with_material(SaintVenantKirchhoff(m.ea, m.ba)), basis=basis))
+        stack = CableStack(cables)
+        for k, length in (lengths or {}).items():
+            stack.set_reference_length(k, length)
+        return stack
+
+    def _load_cable(self, k: int) -> None:
+        """Copy cable k's basis and section record into the stacked arrays, in place."""
+        c = self.cables[k]
+        e0, e1 = int(self.mesh.first_element[k]), int(self.mesh.first_element[k + 1])
+        self.mesh.dphi_dr[e0:e1] = c.basis.dphi_dr
+        self.mesh.weight_r[e0:e1] = c.basis.weight_r
+        self.mesh.J_norm[e0:e1] = c.basis.J_norm
+        self.sections.properties[k] = c.properties
 
     def assemble(self, x, v, a, cK=1.0, cC=0.0, cM=0.0, R=None, ab=None, want_matrix=True):
         """As :meth:`Cable.assemble` for the stacked nodal arrays (n_nodes, 3)."""

@@ -93,12 +93,11 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
             ("current_z", water.current_z, np.float64, water.current_z.shape[:1]),
             ("current_velocity", water.current_velocity, np.float64, (water.current_z.size, 3))):
         _check(name, array, dtype, shape)
-    # an element's nodes are consecutive unknowns, and every cable has elements
+    # an element's nodes are consecutive unknowns, and every cable has elements (a stack may have no cable)
     conn, first = mesh.connectivity, mesh.first_element
-    if n_el == 0 and n_cables == 0 and n_nodes == 0:
-        return   # no cable at all (a system of rods or bodies only)
-    if not (np.array_equal(conn, conn[:, :1] + np.arange(npe)) and n_el > 0 and conn.min() >= 0
-            and conn.max() < n_nodes and first[0] == 0 and first[-1] == n_el and np.all(np.diff(first) >= 1)):
+    if not (np.array_equal(conn, conn[:, :1] + np.arange(npe)) and (n_el > 0 or n_cables == 0)
+            and (n_el == 0 or (conn.min() >= 0 and conn.max() < n_nodes))
+            and first[0] == 0 and first[-1] == n_el and np.all(np.diff(first) >= 1)):
         raise ValueError("the mesh's connectivity and element ranges do not match its nodes")
     points = np.diff(sections.curve_start)
     tabulated = ~np.isin(sections.properties["law"], (lib.LAW_SVK, lib.LAW_MOORDYN_LINEAR))  # as materials.c reads them

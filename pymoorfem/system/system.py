@@ -15,13 +15,16 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
 * Coupled DOFs: every Coupled body (6: x, y, z, roll, pitch, yaw), then every coupled point (3), each
   group in file order (:class:`~pymoorfem.system.dofmap.CoupledLayout`).
 * ``init(x, xd)``: coupled objects are placed at x; the static equilibrium is solved
-  (:func:`pymoorfem.solvers.static.solve_static`: Newton from the analytic catenary of each line, an
-  implicit dynamic relaxation when Newton fails, e.g. for slack lines); ``TmaxIC 0`` means no IC, as in
-  MoorDyn: the lines start from their initial shapes (catenaries, or straight); time is reset to 0.
+  (:mod:`pymoorfem.system.statics`: Newton from the analytic catenary of each line, compression-resisting
+  warm starts for lines that start slack and straight, an implicit dynamic relaxation when Newton fails);
+  ``TmaxIC 0`` means no IC, as in MoorDyn: the lines start from their initial shapes (catenaries, or
+  straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it; the
   acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
-  min(pmf_dt, remaining) (one step per call by default: the scheme is implicit). dt ≤ 0 returns the
-  current forces without integrating.
+  min(h, remaining), h the internal step (:mod:`pymoorfem.system.time_step`: the file's pmf_dt or the
+  host's SetDt/SetCFL; by default one step per call: the scheme is implicit and needs no stability limit); reeled lines get the length of the end
+  of each internal step (:mod:`pymoorfem.system.line_properties`). dt ≤ 0 returns the current forces
+  without integrating.
 * f is the load the mooring applies on the host's objects in the global frame: for a coupled point the
   reactions of its line ends plus its own weight, buoyancy and constant force; for a body the force and
   the moment about its reference point of its attached points' loads.
@@ -31,27 +34,26 @@ Newton from cycling between contact states (physics notes).
 """
 from __future__ import annotations
 
-import io
 import logging
 import math
-import struct
 
 import numpy as np
 
-from ..errors import ConvergenceError, NaNError, ParameterError
+from ..errors import NaNError, ParameterError
 from ..io.model import BodyKind, Model, PointKind, RodKind
+from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics import lumped
 from ..physics.cable import CableStack
-from ..physics.catenary import catenary_positions
-from ..physics.rigid import attached_point_kinematics, rotation_vector
+from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
-from ..solvers.newton import NewtonOptions
-from ..solvers.static import solve_static
 from .bodies import RigidLayout, SystemRod
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
-from .problem import Border, HeldValues, Problem, StaticView
+from .problem import Border, HeldValues, Problem
 from .rigid_motion import RigidMotion
+from . import snapshot, statics, time_step
+from .line_properties import LineProperties
+from .sanity import check_results, check_step, non_finite_lines
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -79,7 +81,6 @@ class System:
         self.order = opts.pmf_order
         self.elements_per_segment = opts.pmf_elements_per_segment
         self.rho_inf = opts.pmf_rho_inf
-        self.internal_dt = opts.pmf_dt
         objects = build(model)
         self.environment = objects.environment
         self.bodies: list[SystemBody] = objects.bodies
@@ -105,6 +106,12 @@ class System:
                              object_sizes=self.layout.sizes)
         self.problem = self._problem()
         self.motion = RigidMotion(self)
+        #: run-time lengths, reeling rates and EA of the lines (MoorDyn's winch)
+        self.line_properties = LineProperties(self.lines, self.problem.stack)
+        #: the internal step [s] (0: one implicit step per coupling step; :mod:`pymoorfem.system.time_step`)
+        self.internal_dt = time_step.file_dt(opts, self.lines)
+        #: the time scheme the file or the host asked for (pymoorfem integrates with generalised-α)
+        self.time_scheme = _file_time_scheme(opts)
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
@@ -137,12 +144,19 @@ class System:
         rigid = self.layout.rigid_data(d.object_dof)
         self.layout.check_external_loads_used()
         border = Border(d.slaved_dof, d.slaved_object, rigid=rigid, slaved_offset=d.slaved_offset)
-        stack = CableStack([sl.cable for sl in self.lines], self.environment.current)
+        stack = (CableStack([sl.cable for sl in self.lines]) if self.lines
+                 else CableStack.empty(self.order, self.environment.current))
+        element_load, step_tolerance = self._problem_scales()
+        return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+
+    def _problem_scales(self) -> tuple[float, float]:
+        """The force floor (the load on one element) [N] and the Newton step tolerance (1e-6 of an
+        element) [m] of the lines as they are."""
         step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
                               for sl in self.lines] + [1e-6])
         element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
                             / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
-        return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+        return element_load, step_tolerance
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
@@ -187,7 +201,6 @@ class System:
             p.position, p.velocity, p.acceleration = attached_point_kinematics(b.pose, b.rates, b.accelerations,
                                                                                p.offset)
 
-    _update_objects = update_objects
 
     def _frames0(self):
         """The rotating objects' orientations as the file gives them (None without any)."""
@@ -245,10 +258,13 @@ class System:
         self._xd_prev = xd.copy()
         self.update_objects(0.0)
         zero = np.zeros(self.n_unknowns)
-        state = State(0.0, self.initial_guess(), zero.copy(), zero.copy(), self._frames0())
+        q0, compressed = statics.starting_positions(self)
+        state = State(0.0, q0, zero.copy(), zero.copy(), self._frames0())
         self._hold(state, 0.0)
-        if solve_static and float(self.model.options["TmaxIC"]) > 0.0:
-            state.q = self._equilibrium(state.q)
+        if solve_static and (self.lines or self.motion.any) and float(self.model.options["TmaxIC"]) > 0.0:
+            result = statics.equilibrium(self, state.q, compressed)
+            self.static_iterations = result.iterations
+            state.q = result.q
             if state.frames is not None:
                 self.problem.border.rigid.frames[:] = state.frames
                 state.frames = self.problem.fold_rotations(state.q)
@@ -260,6 +276,7 @@ class System:
         self.initialized = True
         self.problem.forget()
         self._refresh_forces()
+        check_results(self)
 
     def _initial_accelerations(self, state) -> np.ndarray:
         """The accelerations that balance the state at rest of its rates (M a = −R(q, v, 0)) on the free
@@ -279,64 +296,10 @@ class System:
         self.problem.forget()
         return a
 
-    def _equilibrium(self, q0) -> np.ndarray:
-        """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`); rotations of
-        objects are returned as rotation vectors from their file orientations."""
-        opts = self.model.options
-        held = self._held_at(0.0)
-        relax_integrator = GeneralisedAlpha(0.0, rtol=1e-6, max_iterations=self.integrator.max_iterations)
-        self.motion.set_static_pins(0.0)
-        frames0 = self._frames0()
-        if frames0 is not None:
-            self.problem.border.rigid.frames[:] = frames0
-
-        def relax_once(st, hh):
-            if frames0 is None:
-                return self.problem.step(relax_integrator, st, hh, held)
-            out = self.problem.step(relax_integrator, State(st.t, st.q, st.v, st.a, frames0), hh, held)
-            for p, u in self.problem.rotation_starts():
-                out.q[u:u + 3] = rotation_vector(out.frames[p].reshape(3, 3) @ frames0[p].reshape(3, 3).T)
-            self.problem.border.rigid.frames[:] = frames0
-            return State(out.t, out.q, out.v, out.a)
-
-        def relax_step(state, h):
-            return advance(relax_once, state, h, relax_integrator)
-
-        try:
-            result = solve_static(StaticView(self.problem), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
-                                  relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
-                                  relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
-        except ConvergenceError as exc:
-            if not self.motion.any:
-                raise
-            # MoorDyn gives up its IC after TmaxIC and runs from where it is: so do systems with free
-            # bodies or rods (one that sinks without bound has no equilibrium)
-            log.warning("%s; the dynamics start from the file's positions", exc)
-            self.static_iterations = -1
-            return q0
-        self.static_iterations = result.iterations
-        return result.q
-
     def initial_guess(self) -> np.ndarray:
-        """Lines on the analytic elastic catenary between their end points (straight when that fails)."""
-        q = np.zeros(self.n_unknowns)
-        self.motion.initial_unknowns(q)
-        for i, sl in enumerate(self.lines):
-            pa, pb = self.points[sl.point_a].position, self.points[sl.point_b].position
-            s = np.linspace(0.0, sl.unstretched_length, sl.n_nodes)
-            w = -sl.cable.body_force_per_length[2]
-            pos = None
-            if w > 0 and np.hypot(*(pb - pa)[:2]) > 1e-6 * sl.unstretched_length:
-                try:
-                    pos, _ = catenary_positions(pa, pb, sl.unstretched_length, w, sl.cable.section.material.ea, s,
-                                                self.environment.seabed_z)
-                except Exception as exc:
-                    log.info("line %d: catenary guess failed (%s), starting straight", sl.id, exc)
-            if pos is None:
-                frac = s / s[-1]
-                pos = pa[None, :] + frac[:, None] * (pb - pa)[None, :]
-            q[self.dofmap.line_slice(i)] = pos.ravel()
-        return q
+        """Lines on the analytic elastic catenary between their end points, straight where there is none;
+        free points and objects where the file puts them (:func:`pymoorfem.system.statics.starting_positions`)."""
+        return statics.starting_positions(self)[0]
 
     def step(self, x, xd, dt: float) -> np.ndarray:
         """MoorDyn_Step: advance by dt with the coupled state moving from x with velocity xd; returns f."""
@@ -349,6 +312,7 @@ class System:
             raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
         if not math.isfinite(x.sum() + xd.sum()):   # a NaN or an infinity (or values beyond 1e308)
             raise NaNError("non-finite coupled state passed to Step", time=self.time)
+        check_step(dt, self.internal_dt)
         if not (dt > 0):
             return self.forces()
         self._set_coupled(self.time, x, xd, (xd - self._xd_prev) / dt)
@@ -365,6 +329,9 @@ class System:
             h = min(h_max, remaining)
             if remaining - h < 1e-9 * dt:
                 h = remaining
+            if self.line_properties.reeling:
+                self.line_properties.reel(h)   # the lengths at the end of this internal step
+                self._lines_changed(refresh=False)
             self.state = advance(one, self.state, h, integrator)
             iterations += integrator.last_iterations
             remaining -= h
@@ -374,7 +341,54 @@ class System:
         self._xd_prev = xd.copy()
         self.update_objects(self.time)
         self._refresh_forces()
+        check_results(self)
         return self.forces()
+
+    # ------------------------------------------------------------------ run-time settings
+    def set_line_unstretched_length(self, i: int, length: float) -> None:
+        """MoorDyn_SetLineUnstretchedLength for line index i [m] (:mod:`pymoorfem.system.line_properties`)."""
+        self.line_properties.set_length(i, length)
+        self._lines_changed()
+
+    def set_line_unstretched_length_rate(self, i: int, rate: float) -> None:
+        """MoorDyn_SetLineUnstretchedLengthVel: reel line index i at ``rate`` [m/s] from the next step on."""
+        self.line_properties.set_rate(i, rate)
+
+    def set_line_axial_stiffness(self, i: int, ea: float) -> None:
+        """MoorDyn_SetLineConstantEA for line index i [N]."""
+        self.line_properties.set_axial_stiffness(i, ea)
+        self._lines_changed()
+
+    def _lines_changed(self, refresh: bool = True) -> None:
+        """After a change of the lines' data: forget kept factors, rescale the Newton tests, and (unless a
+        step is about to be solved) refresh the forces of the current state."""
+        self.problem.forget()
+        self.problem.element_load, self.problem.step_tolerance = self._problem_scales()
+        if refresh:
+            self._refresh_forces()
+
+    @property
+    def cfl(self) -> float:
+        """MoorDyn's CFL number of the internal step (:mod:`pymoorfem.system.time_step`; 0 when there is
+        one implicit step per coupling step)."""
+        return time_step.cfl_of(self.lines, self.internal_dt)
+
+    def set_internal_dt(self, dt: float) -> None:
+        """MoorDyn_SetDt: the internal step [s] (0: one implicit step per coupling step)."""
+        dt = float(dt)
+        if not (np.isfinite(dt) and dt >= 0):
+            raise ParameterError("dt", dt, "a non-negative, finite time step [s]")
+        self.internal_dt = dt
+
+    def set_cfl(self, cfl: float) -> None:
+        """MoorDyn_SetCFL: the internal step of CFL number ``cfl`` (the smallest over the lines)."""
+        self.internal_dt = time_step.dt_for_cfl(self.lines, cfl)
+
+    def set_time_scheme(self, name: str) -> SchemeName:
+        """MoorDyn_SetTimeScheme: any name MoorDyn accepts (ParameterError otherwise) is recorded; the
+        integration stays generalised-α."""
+        self.time_scheme = parse_time_scheme(name)
+        return self.time_scheme
 
     # ------------------------------------------------------------------ results
     def _refresh_forces(self):
@@ -382,7 +396,7 @@ class System:
         s = self.state
         ends = -self.problem.end_residual(s)[self.dofmap.end_rows]
         if not math.isfinite(ends.sum()):
-            raise NaNError("non-finite line force", time=self.time)
+            raise non_finite_lines(self, ends)
         ends = ends.reshape(len(self.lines), 2, 3)
         self._reactions = ends
         net = self._point_loads + self._incidence @ ends.reshape(-1, 3)
@@ -594,38 +608,17 @@ class System:
 
     # ------------------------------------------------------------------ state
     def serialize(self) -> bytes:
-        """The whole dynamic state as bytes (restores bit-identically with :meth:`deserialize`)."""
-        s = self.state
-        # a continuation from here must not depend on factors kept from earlier steps, so that it
-        # repeats bit for bit after deserialize
-        self.problem.forget()
-        arrays = [np.array([self.time, self._t_start]), s.q, s.v, s.a, self._x_start, self._xd, self._acc,
-                  self._xd_prev] + ([] if s.frames is None else [s.frames.ravel()])
-        buf = io.BytesIO()
-        buf.write(b"PMFSTATE")
-        buf.write(struct.pack("<QQ", self.n_unknowns, self.n_coupled_dof))
-        for arr in arrays:
-            buf.write(np.ascontiguousarray(arr, dtype="<f8").tobytes())
-        return buf.getvalue()
+        """The whole dynamic state as bytes (:func:`pymoorfem.system.snapshot.serialize`)."""
+        return snapshot.serialize(self)
 
     def deserialize(self, data: bytes):
-        data = bytes(data)
-        if data[:8] != b"PMFSTATE":
-            raise ParameterError("state", data[:8], "bytes written by pymoorfem's Serialize")
-        n, m = struct.unpack("<QQ", data[8:24])
-        if n != self.n_unknowns or m != self.n_coupled_dof:
-            raise ParameterError("state", (n, m), f"a state of this system ({self.n_unknowns}, {self.n_coupled_dof})")
-        n_frames = 0 if self.state.frames is None else self.state.frames.size
-        sizes = [2, n, n, n, m, m, m, m] + ([n_frames] if n_frames else [])
-        flat = np.frombuffer(data[24:], dtype="<f8")
-        if flat.size != sum(sizes):
-            raise ParameterError("state", flat.size, f"{sum(sizes)} values")
-        parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
-        self.time, self._t_start = float(parts[0][0]), float(parts[0][1])
-        frames = parts[8].reshape(-1, 9) if n_frames else None
-        self.state = State(self.time, parts[1], parts[2], parts[3], frames)
-        self._x_start, self._xd, self._acc, self._xd_prev = parts[4], parts[5], parts[6], parts[7]
-        self.initialized = True
-        self.problem.forget()
-        self._update_objects(self.time)
-        self._refresh_forces()
+        """Restore a state :meth:`serialize` wrote, bit for bit (:func:`pymoorfem.system.snapshot.deserialize`)."""
+        snapshot.deserialize(self, data)
+
+
+def _file_time_scheme(options) -> SchemeName:
+    """The file's tScheme when MoorDyn accepts it, else MoorDyn's RK2 (the reader has warned)."""
+    try:
+        return parse_time_scheme(options["tScheme"])
+    except ParameterError:
+        return parse_time_scheme(DEFAULT_TIME_SCHEME)

@@ -85,7 +85,7 @@ def test_errors_carry_moordyn_codes(case, tmp_path):
     with pytest.raises(pm.MoorDynError) as info:
         pm.Create(str(failing))
     assert info.value.code == pm.ERRCODE_NON_IMPLEMENTED
-    assert "line failure" in str(info.value).lower()   # its rods are supported, line failure is not
+    assert "line failure" in str(info.value).lower()
     s = pm.Create(str(case("paper_catenary/catenary.dat")))
     with pytest.raises(pm.MoorDynError) as info:
         pm.GetWaves(s)
