@@ -196,8 +196,10 @@ OPTIONS: tuple[OptionSpec, ...] = (
           f_aliases=("WaterDepth", "depth")),
     _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),
     _spec("cBot", _F, 3.0e5, "Pa*s/m", "seabed damping", ("cb",), check=_at_least(0)),
-    _spec("dtIC", _F, 1.0, "s", "IC convergence window (MoorDyn-F default 2)", ("ICdt",), check=_at_least(0),
-          support=_NO, note=f"{_IC} (dtIC only sets the step of its dynamic-relaxation fallback)"),
+    _spec("dtIC", _F, 1.0, "s", "IC convergence window (MoorDyn-F default 2); 0 skips the IC", ("ICdt",),
+          check=_at_least(0), support=_NO,
+          note=f"{_IC} (dtIC only sets the step of its dynamic-relaxation fallback; 0 skips the static solve, "
+               f"as MoorDyn's IC loop then runs for no time)"),
     _spec("TmaxIC", _F, 120.0, "s", "maximum IC time (MoorDyn-F default 60); 0 skips the IC", ("ICTmax",),
           check=_at_least(0), note="0 skips the static solve, as in MoorDyn; otherwise it bounds the "
                                    "dynamic-relaxation fallback of the static solve"),

@@ -17,8 +17,9 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
 * ``init(x, xd)``: coupled objects are placed at x; the static equilibrium is solved
   (:mod:`pymoorfem.system.statics`: Newton from the analytic catenary of each line, compression-resisting
   warm starts for lines that start slack and straight, an implicit dynamic relaxation when Newton fails);
-  ``TmaxIC 0`` means no IC, as in MoorDyn: the lines start from their initial shapes (catenaries, or
-  straight); time is reset to 0.
+  ``TmaxIC 0`` or ``dtIC 0`` means no IC, as in MoorDyn (2.7.2 runs its IC loop for no time then: free
+  bodies and rods stay where the file puts them, md_BdyExtLdDmpg): the lines start from their initial
+  shapes (catenaries, or straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it; the
   acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
   min(h, remaining), h the internal step (:mod:`pymoorfem.system.time_step`: the file's pmf_dt or the
@@ -261,7 +262,8 @@ class System:
         q0, compressed = statics.starting_positions(self)
         state = State(0.0, q0, zero.copy(), zero.copy(), self._frames0())
         self._hold(state, 0.0)
-        if solve_static and (self.lines or self.motion.any) and float(self.model.options["TmaxIC"]) > 0.0:
+        opts = self.model.options
+        if solve_static and (self.lines or self.motion.any) and min(float(opts["TmaxIC"]), float(opts["dtIC"])) > 0:
             result = statics.equilibrium(self, state.q, compressed)
             self.static_iterations = result.iterations
             state.q = result.q
