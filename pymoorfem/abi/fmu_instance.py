@@ -86,6 +86,7 @@ class Instance:
         self.system_params = None     # parameter values the system was created with
         self.dirty = True             # inputs or parameters changed since the system was initialised
         self.lines = []
+        self.free_bodies = []
         self.strings = []             # keeps GetString results alive
         self.states: set[int] = set()
 
@@ -98,6 +99,7 @@ class Instance:
     # -------------------------------------------------------------- the backend system
     def close_system(self) -> None:
         s, self.system, self.lines, self.system_params = self.system, None, [], None
+        self.free_bodies = []
         if s is not None:
             try:
                 self.backend.fn("Close")(s)
@@ -142,6 +144,7 @@ class Instance:
         self.system_params = dict(params)
         get_line = fn("GetLine")
         self.lines = [get_line(s, i) for i in range(1, self.L.nlines + 1)]
+        self.free_bodies = [fn("GetBody")(s, i) for i in self.L.free_bodies]
         return s
 
     def ensure_initialized(self) -> None:
@@ -169,6 +172,10 @@ class Instance:
             lines = self.lines
             v[L.fair0:L.anch0] = [float(fair(ln)) for ln in lines]
             v[L.anch0:L.anch0 + L.nlines] = [hypot(*node_ten(ln, 0)) for ln in lines]
+        if self.free_bodies:
+            state = fn("GetBodyState")
+            v[L.body0:L.body0 + 12 * len(self.free_bodies)] = [float(c) for b in self.free_bodies
+                                                              for part in state(b) for c in part]
 
     # -------------------------------------------------------------- the mode machine
     def setup_experiment(self, start: float, stop: float | None, fname: str) -> None:

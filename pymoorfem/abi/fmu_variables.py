@@ -13,7 +13,8 @@ binary and resources that do not belong together are refused.
   _vyaw``, ``point<j>_vx …`` (start 0);
 * outputs: the load of the mooring on each coupled DOF, ``body<i>_fx, _fy, _fz, _mroll, _mpitch,
   _myaw``, ``point<j>_fx, _fy, _fz`` (N, N·m, global frame), then ``line<k>_fairlead_tension`` and
-  ``line<k>_anchor_tension`` for every line (N);
+  ``line<k>_anchor_tension`` for every line (N), then the state of every free body, ``body<i>_x …
+  _yaw`` and ``body<i>_vx … _vyaw`` (m, rad, m/s, rad/s; MoorDyn's GetBodyState);
 * parameters: every pymoorfem option of the option table (:data:`pymoorfem.io.options.OPTIONS`,
   dialect ``pymoorfem``), start = the file's value or the table default, checked with the table's
   own range check when set (:func:`check_parameter`).  ``pmf_material`` is a String parameter.
@@ -31,7 +32,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from pymoorfem.errors import UnsupportedFeatureError
-from pymoorfem.io.model import Model, RodKind
+from pymoorfem.io.model import BodyKind, Model, RodKind
 from pymoorfem.io.options import OPTIONS, Dialect, Material, OptionSpec, OptionType
 from pymoorfem.system.dofmap import CoupledLayout
 
@@ -153,6 +154,10 @@ def variables(model: Model) -> tuple[Variable, ...]:
         out.append(Variable(f"line{line.id}_anchor_tension", next(vr), "Real", Causality.OUTPUT,
                             "continuous", None, "N", f"line {line.id} tension at end A (anchor)",
                             "anchor", k))
+    for k, body in enumerate(b for b in model.bodies if b.kind is BodyKind.FREE):
+        for j, (name, unit, what) in enumerate(_BODY_POS + _BODY_VEL):
+            out.append(Variable(f"body{body.id}_{name}", next(vr), "Real", Causality.OUTPUT, "continuous", None,
+                                unit, f"free body{body.id} {what} (global frame)", "body_state", 12 * k + j))
     for spec in parameter_specs():
         out.append(Variable(spec.name, next(vr), _FMI_TYPE[spec.kind], Causality.PARAMETER, "fixed",
                             _option_start(spec, model.options[spec.name]), _UNITS.get(spec.unit),
@@ -182,8 +187,8 @@ class Layout:
 
     The values of an instance are one list indexed by value reference: ``[0]`` time, then
     ``[x0:xd0]`` the coupled positions, ``[xd0:f0]`` the velocities, ``[f0:fair0]`` the loads,
-    ``[fair0:anch0]`` the fairlead tensions, ``[anch0:anch0 + nlines]`` the anchor tensions, then
-    the parameters.
+    ``[fair0:anch0]`` the fairlead tensions, ``[anch0:body0]`` the anchor tensions, ``[body0:body0 +
+    12 · len(free_bodies)]`` the free bodies' states, then the parameters.
     """
 
     def __init__(self, model: Model, model_identifier: str, fmi_version: int):
@@ -200,6 +205,9 @@ class Layout:
         self.f0 = 1 + 2 * self.n
         self.fair0 = 1 + 3 * self.n
         self.anch0 = self.fair0 + self.nlines
+        self.body0 = self.anch0 + self.nlines
+        #: the numbers (file ids) of the free bodies whose states are outputs
+        self.free_bodies = [b.id for b in model.bodies if b.kind is BodyKind.FREE]
         self.nvr = len(vs)
         self.type = [v.type for v in vs]
         self.kind = [VarKind.TIME if v.role == "time" else

@@ -12,8 +12,6 @@ MoorDyn 2.7.2 runs the latter into NaN at t = 0.025 s (its body has no rotationa
 former stops after 0.12 s on the fairlead-tension criterion with the body where the file puts it, a state far
 from equilibrium (the body then falls 14 m and bobs for minutes).
 """
-import re
-
 import numpy as np
 import pytest
 
@@ -21,30 +19,15 @@ pytest.importorskip("moordyn")
 
 from pymoorfem.io.motion import parse_harmonic  # noqa: E402
 from pymoorfem.studies.compare import compare  # noqa: E402
+from pymoorfem.studies.reproduce.rigid_rtests import CASES, converged_copy  # noqa: E402
 
-#: file, host motion (DOF:amplitude:period), coupling step [s]
-CASES = {
-    "mdc_example_driver/body.txt": (["body1_x:5:20", "body1_pitch:2:20"], 0.05),
-    "moorpy_cases/case9.dat": (["body1_x:2:10", "body2_x:-2:10"], 0.05),
-}
+#: the files of this test (pymoorfem.studies.reproduce.rigid_rtests records the same for case8 and RM3)
+NAMES = ("mdc_example_driver/body.txt", "moorpy_cases/case9.dat")
 
 
-def converged_copy(path, tmp_path):
-    """The case folder copied with threshIC 1e-5, so that MoorDyn's IC converges."""
-    dest = tmp_path / "converged"
-    dest.mkdir()
-    for f in path.parent.iterdir():
-        if f.is_file():
-            (dest / f.name).write_bytes(f.read_bytes())
-    text = path.read_text()
-    text = re.sub(r"(?im)^\s*\S+(\s+)(threshIC|ICthresh)\b", r"1e-5\1\2", text)
-    (dest / path.name).write_text(text)
-    return dest / path.name
-
-
-@pytest.mark.parametrize("name", sorted(CASES))
+@pytest.mark.parametrize("name", NAMES)
 def test_static_end_tensions_agree_with_moordyn_within_one_percent(name, case, tmp_path):
-    path = converged_copy(case(name), tmp_path)
+    path = converged_copy(case(name), tmp_path / "converged")
     res = compare(path, (), t_end=0.1, dt=0.05)
     for line in res["lines"]:
         for where in ("static_fairlead_N", "static_anchor_N"):
@@ -52,7 +35,7 @@ def test_static_end_tensions_agree_with_moordyn_within_one_percent(name, case, t
             assert abs(ours / ref - 1.0) < 0.01, (name, line["line"], where, ours, ref)
 
 
-@pytest.mark.parametrize("name", sorted(CASES))
+@pytest.mark.parametrize("name", NAMES)
 def test_tensions_under_host_motion_agree_with_moordyn(name, case):
     harmonics, dt = CASES[name]
     motion = [parse_harmonic(h, ramp_cycles=1) for h in harmonics]
