@@ -2,21 +2,23 @@
 difference of the static end tensions, the largest P_d of the fairlead and anchor tensions under a harmonic
 host motion, and the wall-time ratio pymoorfem / MoorDyn of the dynamic run (Init included).
 
-Statics are compared on a copy of the file whose ``threshIC`` is 1e-5 (:func:`converged_copy`): MoorDyn stops
-its IC when the fairlead tensions vary by less than threshIC over its last ten windows (1 % in some of these
-files), which leaves its own IC uncertain by that much. Run ``python -m pymoorfem.studies.reproduce.rigid_rtests``.
+Statics: pymoorfem's end tensions after Init against MoorDyn's once its own dynamics has settled with the
+host at rest (:func:`static_agreement`). MoorDyn's IC stops on its fairlead-tension criterion (``threshIC``)
+before some of these systems are at rest: after Init, the buoys of RM3 hang on lines 4–6 with 4 kN where the
+dynamics settles at 169 kN, and case8's lines carry 25 % more than they settle at; pymoorfem's Newton is
+converged. Run ``python -m pymoorfem.studies.reproduce.rigid_rtests``.
 """
 from __future__ import annotations
 
 import json
-import re
-import tempfile
 from pathlib import Path
+
+import numpy as np
 
 from ...io.motion import parse_harmonic
 from ..compare import compare
 
-__all__ = ["CASES", "converged_copy", "agreement"]
+__all__ = ["CASES", "static_agreement", "agreement"]
 
 #: file (under r-test-cases), host motion (DOF:amplitude [m or deg]:period [s]), coupling step [s]
 CASES = {
@@ -27,27 +29,24 @@ CASES = {
 }
 
 
-def converged_copy(path, dest_dir) -> Path:
-    """The folder of ``path`` copied into ``dest_dir`` with threshIC 1e-5, so that MoorDyn's IC converges."""
-    path, dest = Path(path), Path(dest_dir)
-    dest.mkdir(parents=True, exist_ok=True)
-    for f in path.parent.iterdir():
-        if f.is_file():
-            (dest / f.name).write_bytes(f.read_bytes())
-    text = re.sub(r"(?im)^\s*\S+(\s+)(threshIC|ICthresh)\b", r"1e-5\1\2", path.read_text())
-    (dest / path.name).write_text(text)
-    return dest / path.name
+def static_agreement(path, dt: float, t_settle: float = 60.0, window: float = 30.0) -> float:
+    """The largest relative difference between pymoorfem's end tensions after Init and MoorDyn's, averaged
+    over the last ``window`` [s] of ``t_settle`` [s] with the host at rest (the mean of what still swings:
+    RM3's buoys bob for minutes)."""
+    res = compare(path, (), t_end=t_settle, dt=dt)
+    s = res["series"]
+    late = s["time"] >= t_settle - window
+    diffs = [np.max(np.abs(s[f"pymoorfem_{w}"][0] / s[f"moordyn_{w}"][late].mean(axis=0) - 1.0))
+             for w in ("fairlead", "anchor")]
+    return float(max(diffs))
 
 
 def agreement(path, harmonics, dt: float, t_end: float = 40.0, steady_from: float = 20.0) -> dict:
     """Static and dynamic agreement of one file with MoorDyn, and the speed ratio of the dynamic run."""
-    with tempfile.TemporaryDirectory() as tmp:
-        static = compare(converged_copy(path, Path(tmp) / "converged"), (), t_end=dt, dt=dt)
-    rel = [abs(ln[w]["pymoorfem"] / ln[w]["moordyn"] - 1.0) for ln in static["lines"]
-           for w in ("static_fairlead_N", "static_anchor_N") if ln[w]["moordyn"] > 0]
+    static = static_agreement(path, dt)
     motion = [parse_harmonic(h, ramp_cycles=1) for h in harmonics]
     dyn = compare(path, motion, t_end=t_end, dt=dt, steady_from=steady_from)
-    return {"file": str(path), "static_max_rel_diff": max(rel),
+    return {"file": str(path), "static_max_rel_diff": static,
             "Pd_max": max(max(ln["Pd_fairlead"], ln["Pd_anchor"]) for ln in dyn["lines"]),
             "wall_s": dyn["wall_s"], "ratio": dyn["ratio"]}
 
