@@ -60,6 +60,17 @@ class RigidData(NamedTuple):
     def n_objects(self) -> int:
         return int(self.flags.size)
 
+    def load_scale(self) -> float:
+        """The largest constant load on one rigid object [N]: a body's weight or its net of weight and
+        buoyancy, a rod's weight or its displaced weight, a lump's load (0 without objects)."""
+        rho, g = self.environment[0], self.environment[1]
+        loads = [self.core[:, 0] * g, np.linalg.norm(self.core[:, 13:16], axis=1),
+                 np.linalg.norm(self.lump_load, axis=1)]
+        if self.rods.size:
+            length, diameter, mass_per_length = self.rods[:, 6], self.rods[:, 8], self.rods[:, 9]
+            loads += [mass_per_length * length * g, rho * g * 0.25 * np.pi * diameter ** 2 * length]
+        return float(max([np.max(x) for x in loads if np.size(x)] + [0.0]))
+
     def sizes(self) -> np.ndarray:
         """Unknowns of each object (3 or 6)."""
         return 3 * ((self.flags & OWN_TRANSLATION) > 0) + 3 * ((self.flags & OWN_ROTATION) > 0)

@@ -417,6 +417,8 @@ class StaticView:
         # points only: the potential is the cables' plus the points' constant loads; with bodies and rods
         # (submergence) the merit is ½|R|²
         self.conservative = not np.any(water.current_velocity) and problem.border.translation_only
+        #: the rigid objects' own loads (a floating body's weight) also set the size of the forces in play
+        self.rigid_load = problem.border.rigid.load_scale()
 
     def linearize(self, q, shift):
         return self.problem.static_residual(self.problem.project(q), shift, self.loads), None
@@ -425,7 +427,7 @@ class StaticView:
         return self.problem.solve(rhs)
 
     def force_scale(self, R):
-        return self.problem.force_scale(R, self.loads)
+        return max(self.problem.force_scale(R, self.loads), self.rigid_load)
 
     def merit(self, q):
         return self.problem.potential_energy(self.problem.project(q), self.loads) if self.conservative else None

@@ -10,7 +10,10 @@ in compression (straight over a chord shorter than the line: a slack neutrally b
 hanging vertically) they go first, the first one with those lines shortened to their chords and taut with
 the largest load in play, so that a free point hanging from them has the transverse stiffness Newton
 needs to swing it (a stress-free line has none). The fallback is the dynamic relaxation of the system
-itself, with implicit steps of dtIC/4 (at least 0.05 s) for at most TmaxIC (120 s when 0).
+itself, with implicit steps of dtIC/4 (at least 0.05 s) for at most TmaxIC (120 s when 0); with rotating
+objects at least :data:`RIGID_RELAX_TIME` with steps of at least :data:`RIGID_RELAX_DT`. The forces in play
+include the objects' own loads (:meth:`pymoorfem.system.border.RigidData.load_scale`), so that a relaxed
+state within 1e-3 of a floating body's weight is accepted.
 """
 from __future__ import annotations
 
@@ -29,6 +32,11 @@ from .start import line_start
 __all__ = ["starting_positions", "equilibrium"]
 
 log = logging.getLogger(__name__)
+
+#: the relaxation of a system with rotating objects (bodies, rods) lasts at least this long [s], with steps of at
+#: least this [s]: a floating body on slack lines swings in surge and pitch with periods of a minute or more
+#: (mdc_BodiesAndRods settles in some 500 s), and the implicit scheme is stable at any step
+RIGID_RELAX_TIME, RIGID_RELAX_DT = 600.0, 0.25
 
 #: the tightest tension of the taut warm start, as a strain (a line is never stretched more to start)
 MAX_START_STRAIN = 1e-3
@@ -90,11 +98,13 @@ def equilibrium(system, q0, compressed=()) -> StaticResult:
         first = [resisting(taut_lengths(system, q0, compressed))] if compressed else []
         return first + [resisting()]
 
+    relax_time, relax_dt = float(opts["TmaxIC"]) or 120.0, max(float(opts["dtIC"]) / 4.0, 0.05)
+    if frames0 is not None:
+        relax_time, relax_dt = max(relax_time, RIGID_RELAX_TIME), max(relax_dt, RIGID_RELAX_DT)
     try:
         return solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200), warm_start=stages,
                             warm_start_first=bool(compressed), relax_step=relax_step,
-                            relax_time=float(opts["TmaxIC"]) or 120.0,
-                            relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(system.model.path),
+                            relax_time=relax_time, relax_dt=relax_dt, what=str(system.model.path),
                             wall_time=opts.pmf_static_wall_time)
     except StaticTimeLimit:
         raise

@@ -223,3 +223,21 @@ def test_newton_matrix_inverts_the_difference_of_the_residual(tmp_path):
     dq = p.solve(dR)
     dq[r] = kept.T @ (kept @ dq[r])      # the roll is undetermined (a round-off-sized pivot)
     assert np.allclose(dq[p.free], delta[p.free], rtol=0, atol=1e-5 * np.abs(delta).max())
+
+
+def test_bodies_and_rods_r_test_starts_at_rest(case):
+    """r-test mdc_BodiesAndRods: a 1000-t body whose two 10-m rods stand above the water in the file, on three
+    slack nylon lines and a cable with a buoyant section. The static solve (the relaxation of its swinging
+    body, then Newton) finds where it floats: the rods submerged to carry its weight, and the body does not
+    move afterwards (from the file's positions it falls 14 m within 3 s, MoorDyn's run)."""
+    import pymoorfem.moordyn as pm
+    s = pm.Create(str(case("mdc_BodiesAndRods/BodiesAndRods.dat")))
+    pm.Init(s, [], [])
+    body = pm.GetBody(s, 1)
+    start = np.array(pm.GetBodyState(body)[0])
+    assert -9.0 < start[2] < -8.0                     # the rods' bottoms (at z₀ + 2 m) well under water
+    for _ in range(40):
+        pm.Step(s, [], [], 0.0, 0.5)
+    end = np.array(pm.GetBodyState(body)[0])
+    assert abs(end[2] - start[2]) < 0.01 and abs(end[4] - start[4]) < 1e-3   # heave [m] and pitch [rad]
+    pm.Close(s)
