@@ -1,7 +1,8 @@
 """MoorDyn-named output files (and the same numbers as arrays) from a running :class:`System`.
 
 The main ``<base>.out`` carries the OUTPUTS channels; ``<base>_Line<n>.out`` the line's flag columns;
-``<base>_Body<n>.out`` every body. Values follow MoorDyn's definitions (reference §4.6, §1.6):
+``<base>_Body<n>.out`` every body; ``<base>_Rod<n>.out`` the rod's node positions and velocities
+(:mod:`pymoorfem.io.rod_outputs`). Values follow MoorDyn's definitions (reference §4.6, §1.6):
 
 * ``FairTen<n>``, ``AnchTen<n>``, ``L<n>NA/NB…T`` and end-node ``T``: the magnitude of the line's force
   on its end point (MoorDyn's end-node |Fnet|; here the support reaction);
@@ -31,6 +32,7 @@ from ..io.model import OutputObject, RodEnd
 from ..io.output_record import OutputRecorder
 from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter,
                          line_file_wanted, output_paths)
+from ..io.rod_outputs import RodOutputWriter, check_rod_flags, rod_file_wanted
 
 __all__ = ["ChannelEvaluator", "OutputFiles"]
 
@@ -210,12 +212,16 @@ class OutputFiles:
         self.main = None
         self.line_writers = {}
         self.body_writers = {}
+        self.rod_writers = {}
         self._claim = None
         self.notice = ""
         if not self.enabled:
             return
         wanted = [ln for ln in model.lines if line_file_wanted(ln.output_flags)]
-        paths, self._claim = _claim_outputs(model, wanted)
+        rods = [r for r in model.rods if rod_file_wanted(r.output_flags)]
+        for r in rods:
+            check_rod_flags(r.output_flags, model.path, r.line, r.id)
+        paths, self._claim = _claim_outputs(model, wanted, rods)
         weakref.finalize(self, self._claim)
         self._main_path = paths["main"]
         if paths["main"].name != output_paths(model.path)["main"].name:
@@ -230,6 +236,11 @@ class OutputFiles:
                                                                 dt_out=self.dt_out)
             for k, b in enumerate(model.bodies):
                 self.body_writers[k] = BodyOutputWriter(paths["body"][b.id], b.id, dt_out=self.dt_out)
+            for r in rods:
+                k = model.rods.index(r)
+                self.rod_writers[k] = RodOutputWriter(paths["rod"][r.id], r.output_flags,
+                                                      len(system.rods[k].node_positions()),
+                                                      write_units=self.write_units, dt_out=self.dt_out)
         except BaseException:
             self.close()
             raise
@@ -259,14 +270,17 @@ class OutputFiles:
         for k, w in self.body_writers.items():
             b = self.system.bodies[k]
             w.write(t, b.pose[:3], b.pose[3:], dt=dt)
+        for k, w in self.rod_writers.items():
+            rod = self.system.rods[k]
+            w.write(t, rod.node_positions(), rod.node_velocities(), dt=dt)
 
     def close(self):
         """Close the files and release them; drop the record (everything this object holds)."""
-        for w in [self.main, *self.line_writers.values(), *self.body_writers.values()]:
+        for w in [self.main, *self.line_writers.values(), *self.body_writers.values(), *self.rod_writers.values()]:
             if w is not None:
                 w.close()
         self.main = None
-        self.line_writers, self.body_writers = {}, {}
+        self.line_writers, self.body_writers, self.rod_writers = {}, {}, {}
         self.recorder = None
         if self._claim is not None:
             self._claim()
@@ -279,15 +293,16 @@ _CLAIMED: dict[str, str] = {}
 MAX_COPIES = 99
 
 
-def _claim_outputs(model, wanted_lines):
-    """The output paths of ``model`` (its main file, the line files of ``wanted_lines``, every body file)
+def _claim_outputs(model, wanted_lines, wanted_rods=()):
+    """The output paths of ``model`` (its main file, the line files of ``wanted_lines``, every body file, the
+    rod files of ``wanted_rods``)
     with the first suffix ("", ".2", ".3" …) none of whose files a live system claims, claimed; and the
     function releasing them.  OutputFileError when all are taken."""
     for k in range(1, MAX_COPIES + 1):
         paths = output_paths(model.path, [ln.id for ln in model.lines], [b.id for b in model.bodies],
-                             suffix="" if k == 1 else f".{k}")
+                             [r.id for r in model.rods], suffix="" if k == 1 else f".{k}")
         files = [paths["main"], *(paths["line"][ln.id] for ln in wanted_lines),
-                 *(paths["body"][b.id] for b in model.bodies)]
+                 *(paths["body"][b.id] for b in model.bodies), *(paths["rod"][r.id] for r in wanted_rods)]
         release = _claim(files, model.path)
         if release is None and k == 1:
             gc.collect()   # a system dropped without Close still holds its files until it is collected
