@@ -436,7 +436,8 @@ def _extra_sections(sections: dict[SectionKind, Section], path) -> tuple[ExtraSe
         if s is not None:
             extra.append(ExtraSection(kind.value, s.header_text, s.line,
                                       tuple((r.line, r.tokens) for r in s.data_rows(path))))
-            _log.warning("%s:%d: section %s is MoorDyn-F only; kept but not modelled", path, s.line, kind.value)
+            if kind is SectionKind.CONTROL:   # EXTERNAL LOADS are modelled (pymoorfem.system.bodies)
+                _log.warning("%s:%d: section %s is MoorDyn-F only; kept but not modelled", path, s.line, kind.value)
     return tuple(extra)
 
 
