@@ -241,3 +241,20 @@ def test_bodies_and_rods_r_test_starts_at_rest(case):
     end = np.array(pm.GetBodyState(body)[0])
     assert abs(end[2] - start[2]) < 0.01 and abs(end[4] - start[4]) < 1e-3   # heave [m] and pitch [rad]
     pm.Close(s)
+
+
+def test_pinned_rod_on_a_falling_body_does_not_tip(tmp_path):
+    """Equivalence principle: a leaning rod pinned to a body in free fall (in air, no line) feels no gravity
+    torque in the body's frame and keeps its angle, while the body falls ½ g t². (MoorDyn 2.7.2 tips such a
+    rod as if its pin were held: on mdc_BodiesAndRods' body and rods hung on one slack line, falling from the
+    file's position, the tip of its pinned rod moves 0.37 m within 0.5 s, pymoorfem's not at all, while the
+    two bodies fall alike, −1.226 m; MoorDyn's rotation of a pinned rod leaves out its pin's acceleration.)"""
+    s = system(tmp_path, rod_types="pole 0.5 50 1.0 1.0 0.5 0.5", bodies="1 free 0 0 200 0 0 0 5000 0 2000 0 0 0",
+               rods="1 pole Body1Pinned 0 0 0 3 0 12 4 -", options="300 WtrDpth\n0 TmaxIC")
+    s.init()
+    tip0 = s.rods[0].node_positions()[-1] - s.rods[0].position
+    for _ in range(20):
+        s.step(np.zeros(0), np.zeros(0), 0.05)
+    assert abs(s.bodies[0].pose[2] - (200.0 - 0.5 * G * 1.0 ** 2)) < 1e-6 * 200
+    tip = s.rods[0].node_positions()[-1] - s.rods[0].position
+    np.testing.assert_allclose(tip, tip0, atol=1e-8)
