@@ -39,6 +39,7 @@ __all__ = ["ChannelEvaluator", "OutputFiles"]
 log = logging.getLogger(__name__)
 
 _XYZ = {"X": 0, "Y": 1, "Z": 2}
+_ROD_QUANTITIES = ("PX", "PY", "PZ", "VX", "VY", "VZ")
 
 
 class ChannelEvaluator:
@@ -48,8 +49,11 @@ class ChannelEvaluator:
         self.system = system
         self.channels = tuple(system.model.outputs)
         for c in self.channels:
-            if c.object_kind is OutputObject.ROD:
-                raise UnsupportedFeatureError("rod output channel", system.model.path, c.line, c.name_as_typed)
+            if c.object_kind is OutputObject.ROD and (c.quantity.value not in _ROD_QUANTITIES
+                                                      or (c.node is None and c.end is None)):
+                raise UnsupportedFeatureError(f"rod output channel {c.quantity.value}", system.model.path, c.line,
+                                              c.name_as_typed, "rod channels: node positions and velocities "
+                                              "(R<n>N<k>PX … VZ, NA, NB)")
 
         # line-end tensions (FairTen, AnchTen, L<n>NAT, …: the commonest channels) are read together
         # from the system's end reactions; every other channel goes through :meth:`value`
@@ -126,6 +130,11 @@ class ChannelEvaluator:
             if q == "TEN":
                 return float(np.linalg.norm(p.net_force))
             raise UnsupportedFeatureError(f"point output quantity {q}", s.model.path, c.line, c.name_as_typed)
+        if c.object_kind is OutputObject.ROD:   # a node 0…N from end A (NA, NB: the ends)
+            rod = s.rods[c.object_id - 1]
+            nodes = rod.node_positions() if q[0] == "P" else rod.node_velocities()
+            node = c.node if c.end is None else (0 if c.end is RodEnd.A else len(nodes) - 1)
+            return float(nodes[node][_XYZ[q[1]]])
         if c.object_kind is OutputObject.BODY:
             b = s.bodies[c.object_id - 1]
             table = {"PX": b.pose[0], "PY": b.pose[1], "PZ": b.pose[2],

@@ -77,3 +77,20 @@ def test_state_of_free_bodies_and_rods_restores_bit_for_bit(tmp_path):
     second = run()
     assert np.array_equal(first, second)
     assert np.ptp(first[:, -3]) > 1e-4      # the free rod moves
+
+
+def test_rod_node_channels_are_the_rod_nodes(tmp_path):
+    """OUTPUTS channels R<n>N<k>P… and V… (NA, NB: the ends) read the rod's nodes 0…N from end A. (MoorDyn
+    2.7.2 parses none of these spellings: "Rod ID or Node ID missing", and drops them.)"""
+    from pymoorfem.system.recording import ChannelEvaluator
+    s = system(tmp_path, rod_types="pole 0.5 50 1.0 1.0 0.5 0.5", bodies="1 free 0 0 -20 5 0 0 5000 0 2000 8 1 1",
+               rods="1 pole Body1Pinned 1 0 0 4 1 3 4 -",
+               points="1 Fixed 30 0 -100 0 0 0 0\n2 Body1 1 0 -1 0 0 0 0\n3 Fixed -30 0 -100 0 0 0 0\n"
+                      "4 Body1 -1 0 -1 0 0 0 0",
+               lines="1 rope 1 2 90 8 -\n2 rope 3 4 90 8 -",
+               options="100 WtrDpth\n---------------------- OUTPUTS ---------\nR1NAPZ\nRod1NBPX\nR1N2PY\nR1N4VZ")
+    s.init()
+    for _ in range(3):
+        s.step(np.zeros(0), np.zeros(0), 0.1)
+    nodes, rates = s.rods[0].node_positions(), s.rods[0].node_velocities()
+    np.testing.assert_array_equal(ChannelEvaluator(s).values(), [nodes[0, 2], nodes[4, 0], nodes[2, 1], rates[4, 2]])
