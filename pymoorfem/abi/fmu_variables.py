@@ -8,7 +8,7 @@ binary and resources that do not belong together are refused.
 
 * value reference 0: ``time`` (FMI 3 only: the independent variable);
 * inputs, in MoorDyn's coupled-DOF order (:class:`pymoorfem.system.dofmap.CoupledLayout`: bodies,
-  then points, each in file order): positions ``body<i>_x, _y, _z, _roll, _pitch, _yaw`` (m, rad;
+  then rods, then points, each in file order): positions ``body<i>_x, _y, _z, _roll, _pitch, _yaw`` (m, rad;
   start = the file's values) and ``point<j>_x, _y, _z``; then the velocities ``body<i>_vx …
   _vyaw``, ``point<j>_vx …`` (start 0);
 * outputs: the load of the mooring on each coupled DOF, ``body<i>_fx, _fy, _fz, _mroll, _mpitch,
@@ -31,8 +31,7 @@ import uuid
 from dataclasses import dataclass
 from typing import Any
 
-from pymoorfem.errors import UnsupportedFeatureError
-from pymoorfem.io.model import BodyKind, Model, RodKind
+from pymoorfem.io.model import BodyKind, Model
 from pymoorfem.io.options import OPTIONS, Dialect, Material, OptionSpec, OptionType
 from pymoorfem.system.dofmap import CoupledLayout
 
@@ -90,11 +89,8 @@ _UNITS = {"m": "m", "s": "s", "-": None}
 
 def _coupled_objects(model: Model) -> list[tuple[str, int, tuple[float, ...]]]:
     """(prefix, number of DOFs, start positions) of each coupled object, in MoorDyn's DOF order
-    (:class:`pymoorfem.system.dofmap.CoupledLayout`)."""
-    for r in model.rods:
-        if r.kind in (RodKind.COUPLED, RodKind.COUPLED_PINNED):
-            raise UnsupportedFeatureError("coupled rods in an FMU", model.path, r.line,
-                                          detail=f"rod {r.id} is {r.kind.value}")
+    (:class:`pymoorfem.system.dofmap.CoupledLayout`): a Coupled rod has 6 (``rod<i>_x`` … ``_yaw``), a
+    CoupledPinned rod 3 (``rod<i>_x, _y, _z``: its end A)."""
     return [(f"{o.kind.value}{o.id}", o.size, o.start) for o in CoupledLayout.from_model(model).objects]
 
 

@@ -95,6 +95,7 @@ class System:
         self.coupled = CoupledLayout.from_model(model)
         self.n_coupled_dof = self.coupled.n_dof
         self._coupled_bodies = [self.bodies[o.index] for o in self.coupled.of_kind(CoupledKind.BODY)]
+        self._coupled_rods = [self.rods[o.index] for o in self.coupled.of_kind(CoupledKind.ROD)]
         self._coupled_points = [self.points[o.index] for o in self.coupled.of_kind(CoupledKind.POINT)]
         self._coupled_slices = {kind: [slice(o.offset, o.offset + o.used) for o in self.coupled.of_kind(kind)]
                                 for kind in CoupledKind}
@@ -512,11 +513,12 @@ class System:
 
     def forces(self) -> np.ndarray:
         """f: the loads on the coupled objects, in MoorDyn's coupled-DOF order [N, N·m]."""
-        if not self._coupled_bodies:
+        if not (self._coupled_bodies or self._coupled_rods):
             f = np.zeros(self.n_coupled_dof)
             f[self._f_rows] = self._net_forces[self._f_points].ravel()
             return f
-        return self.coupled.pack([b.force for b in self._coupled_bodies] + [p.net_force for p in self._coupled_points])
+        return self.coupled.pack([b.force for b in self._coupled_bodies] + [r.force for r in self._coupled_rods]
+                                 + [p.net_force for p in self._coupled_points])
 
     def _line_vertices(self, vector, i: int) -> np.ndarray:
         """Line i's values at MoorDyn's nodes 0…N (the element vertices), (N+1, 3)."""

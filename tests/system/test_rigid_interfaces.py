@@ -7,7 +7,7 @@ import pymoorfem.moordyn as pm
 from pymoorfem.errors import UnsupportedFeatureError
 from pymoorfem.io.rod_outputs import check_rod_flags
 
-from test_bodies_rods import system
+from test_bodies_rods import RHO, system
 
 
 def test_rod_files_have_moordyns_layout_and_the_rod_nodes(case, tmp_path):
@@ -94,3 +94,22 @@ def test_rod_node_channels_are_the_rod_nodes(tmp_path):
         s.step(np.zeros(0), np.zeros(0), 0.1)
     nodes, rates = s.rods[0].node_positions(), s.rods[0].node_velocities()
     np.testing.assert_array_equal(ChannelEvaluator(s).values(), [nodes[0, 2], nodes[4, 0], nodes[2, 1], rates[4, 2]])
+
+
+def test_coupled_rod_loads_reach_the_host(tmp_path):
+    """f of a Coupled (6 DOFs) and a CoupledPinned rod (3) is the net load on the rod: in still water, for a
+    submerged vertical rod, buoyancy minus weight (ρ π d²/4 − μ) L g upward and no moment about end A; the
+    rods' rows of f come after the bodies' and before the points' (MoorDyn's order)."""
+    from pymoorfem.system.dofmap import CoupledLayout
+    s = system(tmp_path, rod_types="pole 0.5 50 1.0 1.0 0.5 0.5",
+               bodies="1 coupled 50 0 -10 0 0 0 0 0 0 0 0 0",
+               rods="1 pole Coupled 0 0 -20 0 0 -30 4 -\n2 pole CoupledPinned 10 0 -20 10 0 -30 4 -",
+               points="1 Coupled -10 0 -5 0 0 0 0")
+    x = CoupledLayout.from_model(s.model).start()
+    s.init(x)
+    f = s.step(x, np.zeros_like(x), 0.1)
+    net = (RHO * np.pi * 0.25 ** 2 - 50.0) * 10.0 * s.environment.gravity
+    assert f.size == 6 + 6 + 3 + 3
+    np.testing.assert_allclose(f[6:12], [0, 0, net, 0, 0, 0], atol=1e-6 * net)
+    np.testing.assert_allclose(f[12:15], [0, 0, net], atol=1e-6 * net)
+    np.testing.assert_allclose(f[:6], 0.0, atol=1e-9)      # a body of nothing, nothing on it
