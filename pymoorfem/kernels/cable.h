@@ -13,6 +13,11 @@
  * Kinematics (§2.1–2.2, Eqs. 2–14): the deformed tangent j = x' = Σ ψ_a x_a, the stretch Λ = |j|/|J|
  * (Eq. 10), the unit tangent t = j/|j| (Eq. 7), the stretch rate dΛ/dt = (j̇·t)/|J|.
  *
+ * A line with EI > 0 adds the bending terms of bending.h (element terms here, vertex terms after its elements),
+ * and takes its axial term at p Gauss points instead of p + 1: with the full rule, curved quadratic elements
+ * lock (the inextensibility they enforce at three points stiffens their bending: membrane locking); in 1-D
+ * the p-point rule still gives the axial term its full rank.
+ *
  * Symbols: φ_a, ψ_a = dφ_a/dr shape functions; |J| the reference tangent's length [-]; dr [m].
  *
  * The arrays are the numpy arrays of pymoorfem.physics.cable.CableStack, not copies: code that edits a
@@ -38,6 +43,17 @@ typedef struct {
     const double *dphi_dr;         /* (n_elements, n_quad, p + 1) ψ_a [1/m] */
     const double *weight_r;        /* (n_elements, n_quad) quadrature weight × dr/dξ [m] */
     const double *J_norm;          /* (n_elements, n_quad) |J| [-] */
+    /* for the bending terms (bending.h) */
+    const double *d2phi_dr2;       /* (n_elements, n_quad, p + 1) χ_a = d²φ_a/dr² [1/m²] */
+    const double *dphi_dr_ends;    /* (n_elements, 2, p + 1) ψ_a at ξ = −1 and +1 [1/m] */
+    const double *d2phi_dr2_ends;  /* (n_elements, 2, p + 1) χ_a at ξ = −1 and +1 [1/m²] */
+    const double *J_ends;          /* (n_elements, 2) |J| at ξ = −1 and +1 [-] */
+    const double *element_length;  /* (n_elements,) reference length ∫_e |J| dr [m] */
+    /* the axial term of lines with bending at p Gauss points (no membrane locking; cable.c) */
+    int64_t n_quad_reduced;          /* p */
+    const double *dphi_dr_reduced;   /* (n_elements, p, p + 1) ψ_a [1/m] */
+    const double *weight_r_reduced;  /* (n_elements, p) [m] */
+    const double *J_norm_reduced;    /* (n_elements, p) |J| [-] */
 } LineMesh;
 
 /* one cable's section, environment and loads, per unit reference length unless stated (the numpy record
@@ -61,6 +77,21 @@ typedef struct {
     double body_force_x;          /* constant body force (weight and buoyancy) [N/m] */
     double body_force_y;
     double body_force_z;
+    double ei;                    /* bending stiffness EI [N·m²] (0: a cable, no bending term) */
+    double bending_penalty;       /* σ of the interior-penalty terms [-] (bending.h) */
+    int64_t clamped_a;            /* 1: end A is cantilevered (its tangent prescribed), 0: pinned */
+    int64_t clamped_b;
+    double tangent_a_x;           /* the prescribed unit tangent at end A, pointing from A to B [-] */
+    double tangent_a_y;
+    double tangent_a_z;
+    double tangent_b_x;           /* the prescribed unit tangent at end B, pointing from A to B [-] */
+    double tangent_b_y;
+    double tangent_b_z;
+    double dry_buoyancy_z;        /* the buoyancy ρ_w A_d g taken out of the body force above the still-water
+                                   * level z = 0 [N/m] (0: the line is always wet, as cables are today) */
+    int64_t pressure_bending;     /* 1: the internal pressure's bending load (MoorDyn's SetLinePressBend) */
+    double dry_band;              /* the height over which the section leaves the water, its diameter d [m]:
+                                   * the dry fraction rises as a C¹ cubic from z = −d/2 to z = d/2 */
 } Section;
 
 /* per-cable sections and the tabulated-EA curves of all cables, concatenated */
@@ -69,6 +100,9 @@ typedef struct {
     const double *curve_strain;    /* engineering strain [-] */
     const double *curve_tension;   /* tension [N] */
     const int64_t *curve_start;    /* (n_cables + 1,): cable k's curve is [curve_start[k], curve_start[k+1]) */
+    /* P_i A of the fluid conveyed inside, at every vertex of every cable (cable k's vertices are
+     * first_element[k] + k … first_element[k+1] + k) [N]: read for cables with pressure_bending (bending.h) */
+    const double *vertex_pressure_force;
 } LineSections;
 
 /* stacked cables as one problem's lines; kl = ku = bandwidth of their band matrix */
@@ -94,9 +128,12 @@ void cable_end_residual(const Lines *lines, const NodalState *state, double *R);
  * [-, N, J/m, J/m, m, m, m] */
 void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out);
 /* out[s] = the mean of N t over the quadrature points (weights in r) of elements s·k … s·k + k − 1 of
- * cable ``cable`` [N]: a MoorDyn segment's tension vector, material law plus damping */
+ * cable ``cable`` [N]: a MoorDyn segment's tension vector, material law plus damping (at the points of
+ * the axial term: the reduced rule of a line with bending) */
 void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *state,
                           int64_t elements_per_segment, double *out);
+/* ∫ W(Λ) |J| dr of cable ``cable`` with the rule of its axial term (the reduced one with bending) [J] */
+double cable_strain_energy(const Lines *lines, int64_t cable, const NodalState *state);
 /* <<< python */
 
 #endif

@@ -91,6 +91,8 @@ class SystemLine:
     point_b: int
     nodes_per_segment: int      # vertex stride k·p
     unstretched_length: float   # [m]
+    internal_pressure: np.ndarray | None = None   # at MoorDyn's nodes 0…N [Pa] (SetLinePressInt)
+    pressure_bending: bool = False                # its bending load acts (SetLinePressBend)
 
     @property
     def n_nodes(self) -> int:
@@ -333,9 +335,14 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
                     else MoorDynLinear(ea.value, ba))
     else:
         raise UnsupportedFeatureError(f"{ea.kind.value} EA", model.path, lt.line, "EA")
+    if lt.ei.curve is not None:
+        raise UnsupportedFeatureError("nonlinear bending stiffness (EI curve)", model.path, lt.line, "EI")
+    if not (np.isfinite(lt.ei.value) and lt.ei.value >= 0):
+        raise InputError(f"line type {lt.name}: EI = {lt.ei.text} must be a non-negative bending stiffness [N·m^2]",
+                         model.path, lt.line, "EI")
     try:
         return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca,
-                           caax=lt.caax)
+                           caax=lt.caax, ei=lt.ei.value)
     except (ParameterError, ValueError, ArithmeticError) as exc:
         raise InputError(f"line type {lt.name}: {exc}", model.path, lt.line) from exc
 
@@ -369,8 +376,11 @@ def _lines(model: Model, environment: Environment, points: list[SystemPoint], ro
         section = _section(model, ln.line_type, ln.n_segments, L)
         try:
             basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
-            # MoorDyn's friction damping acts per node, i.e. per segment length L/N
-            cable = Cable(basis, section, environment, friction_length=L / ln.n_segments)
+            # MoorDyn's friction damping acts per node, i.e. per segment length L/N; lines with bending
+            # stiffness (beams, risers) lose their buoyancy above the still-water level, as MoorDyn's nodes do;
+            # cables keep today's wet-everywhere weight until the free surface is modelled
+            cable = Cable(basis, section, environment, friction_length=L / ln.n_segments,
+                          dry_above_surface=section.ei > 0)
         except (ParameterError, ValueError, ArithmeticError) as exc:
             raise InputError(f"line {ln.id} (line type {ln.line_type.name}, line {ln.line_type.line}): {exc}",
                              model.path, ln.line) from exc

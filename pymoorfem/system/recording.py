@@ -33,6 +33,7 @@ from ..io.output_record import OutputRecorder
 from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter,
                          line_file_wanted, output_paths)
 from ..io.rod_outputs import RodOutputWriter, check_rod_flags, rod_file_wanted
+from .bending import line_vertex_bending
 
 __all__ = ["ChannelEvaluator", "OutputFiles"]
 
@@ -161,7 +162,8 @@ def line_file_data(system, i: int, flags: str = "pvUKVtcsdDb") -> dict:
     if "p" in flags:
         out["positions"] = pos
     if "K" in flags:
-        out["curvature"] = np.zeros(sl.n_segments + 1)
+        out["curvature"] = (line_vertex_bending(system, i).curvature if sl.cable.section.ei > 0
+                            else np.zeros(sl.n_segments + 1))
     if "U" in flags:
         out["fluid_velocity"] = system.environment.current.at(pos[:, 2])
     if "V" in flags:

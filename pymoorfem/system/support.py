@@ -5,9 +5,10 @@ raises the first of them (or all, with :func:`describe`). :func:`feature_warning
 are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem computes its own
 equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
-Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
-Fixed, Coupled, Free and Body points; bodies and rods of every MoorDyn type (:mod:`pymoorfem.system.bodies`),
-lines on rod ends, EXTERNAL LOADS; seabed contact with
+Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA; constant
+EI (bending stiffness, pinned line ends); Fixed, Coupled, Free and Body points; bodies and rods of every
+MoorDyn type (:mod:`pymoorfem.system.bodies`), lines on rod ends (pinned: a line with EI on a rod end, which
+MoorDyn cantilevers, is refused), EXTERNAL LOADS; seabed contact with
 MoorDyn-C's friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
 on lines, points and bodies.
 
@@ -70,8 +71,8 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
             add("viscoelastic BA", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
         elif lt.ba.kind is DampingKind.CURVE:
             add("nonlinear BA curve", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
-        if not lt.ei.is_zero:
-            add("bending stiffness", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
+        if lt.ei.curve is not None:
+            add("nonlinear bending stiffness (EI curve)", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
         if lt.cl != 0.0:
             add("VIV", lt.line, "Cl", f"line type {lt.name}: Cl = {lt.cl:g}")
     if "SYROPE IC" in model.section_lines:
@@ -85,6 +86,12 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
         if point.kind is PointKind.TURBINE:
             add("Turbine<n> attachment (FAST.Farm)", point.line, "Attachment",
                 f"point {point.id} is {point.attachment_text}")
+    for line in model.lines:
+        if line.line_type.ei.value > 0 and line.line_type.ei.curve is None:
+            for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
+                if end.kind is AttachmentKind.ROD_END:
+                    add("cantilevered line end (a line with EI on a rod end)", line.line, field,
+                        f"line {line.id} end {end.text}")
     attached = {end.id for line in model.lines for end in (line.end_a, line.end_b)
                 if end.kind is AttachmentKind.POINT}
     for point in model.points:

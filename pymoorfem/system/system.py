@@ -48,6 +48,7 @@ from ..physics.cable import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from .bodies import RigidLayout, SystemRod
+from .bending import conveyed_pressures
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem
@@ -148,6 +149,7 @@ class System:
         border = Border(d.slaved_dof, d.slaved_object, rigid=rigid, slaved_offset=d.slaved_offset)
         stack = (CableStack([sl.cable for sl in self.lines]) if self.lines
                  else CableStack.empty(self.order, self.environment.current))
+        conveyed_pressures(self, stack)
         element_load, step_tolerance = self._problem_scales()
         return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
 
@@ -575,6 +577,10 @@ class System:
         """GetLineNodeM: mass plus added mass of MoorDyn's node lumps [kg], (N+1, 3, 3)."""
         sl = self.lines[i]
         return lumped.node_masses(sl.cable.section, self.environment, sl.unstretched_length, self.line_positions(i))
+
+    def line_node_bending_forces(self, i: int) -> np.ndarray:
+        """GetLineNodeBendStiff: MoorDyn's lumped bending forces at its nodes [N], (N+1, 3)."""
+        return lumped.node_bending_forces(self.line_positions(i), self.lines[i].cable.section.ei)
 
     def line_node_forces(self, i: int) -> np.ndarray:
         """GetLineNodeForce [N], (N+1, 3): at the ends the line's force on its end points, inside the node
