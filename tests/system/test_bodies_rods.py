@@ -258,3 +258,27 @@ def test_pinned_rod_on_a_falling_body_does_not_tip(tmp_path):
     assert abs(s.bodies[0].pose[2] - (200.0 - 0.5 * G * 1.0 ** 2)) < 1e-6 * 200
     tip = s.rods[0].node_positions()[-1] - s.rods[0].position
     np.testing.assert_allclose(tip, tip0, atol=1e-8)
+
+
+def test_external_damping_settles_the_body_where_newton_puts_it(case):
+    """r-test md_BdyExtLdDmpg (dtIC 0: no IC, as MoorDyn): from the file's position the body, pulled by its
+    constant force and held back by its EXTERNAL LOADS damping, settles within 1 % of the equilibrium the
+    static Newton finds for the same file with an IC (dtIC 1)."""
+    import pymoorfem.moordyn as pm
+    path = case("md_BdyExtLdDmpg/moordyn.dat")
+    with_ic = path.with_name("with_ic.dat")
+    with_ic.write_text(path.read_text().replace("0.0      dtIC", "1.0      dtIC"))
+    poses = []
+    for p, steps in ((path, 1200), (with_ic, 0)):
+        s = pm.Create(str(p))
+        pm.Init(s, [], [])
+        body, late = pm.GetBody(s, 1), []
+        for k in range(steps):
+            pm.Step(s, [], [], 0.0, 0.05)
+            if k >= steps - 200:
+                late.append(pm.GetBodyState(body)[0][:3])
+        poses.append(np.mean(late, axis=0) if late else np.array(pm.GetBodyState(body)[0][:3]))
+        pm.Close(s)
+    settled, equilibrium = poses
+    assert equilibrium[0] > 15 and equilibrium[2] < -40           # it hangs away from the force
+    np.testing.assert_allclose(settled, equilibrium, atol=0.01 * np.linalg.norm(equilibrium))
