@@ -17,8 +17,9 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
 * ``init(x, xd)``: coupled objects are placed at x; the static equilibrium is solved
   (:mod:`pymoorfem.system.statics`: Newton from the analytic catenary of each line, compression-resisting
   warm starts for lines that start slack and straight, an implicit dynamic relaxation when Newton fails);
-  ``TmaxIC 0`` means no IC, as in MoorDyn: the lines start from their initial shapes (catenaries, or
-  straight); time is reset to 0.
+  ``TmaxIC 0`` or ``dtIC 0`` means no IC, as in MoorDyn (2.7.2 runs its IC loop for no time then: free
+  bodies and rods stay where the file puts them, md_BdyExtLdDmpg): the lines start from their initial
+  shapes (catenaries, or straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it; the
   acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
   min(h, remaining), h the internal step (:mod:`pymoorfem.system.time_step`: the file's pmf_dt or the
@@ -95,6 +96,7 @@ class System:
         self.coupled = CoupledLayout.from_model(model)
         self.n_coupled_dof = self.coupled.n_dof
         self._coupled_bodies = [self.bodies[o.index] for o in self.coupled.of_kind(CoupledKind.BODY)]
+        self._coupled_rods = [self.rods[o.index] for o in self.coupled.of_kind(CoupledKind.ROD)]
         self._coupled_points = [self.points[o.index] for o in self.coupled.of_kind(CoupledKind.POINT)]
         self._coupled_slices = {kind: [slice(o.offset, o.offset + o.used) for o in self.coupled.of_kind(kind)]
                                 for kind in CoupledKind}
@@ -267,7 +269,8 @@ class System:
         q0, compressed = statics.starting_positions(self)
         state = State(0.0, q0, zero.copy(), zero.copy(), self._frames0())
         self._hold(state, 0.0)
-        if solve_static and (self.lines or self.motion.any) and float(self.model.options["TmaxIC"]) > 0.0:
+        opts = self.model.options
+        if solve_static and (self.lines or self.motion.any) and min(float(opts["TmaxIC"]), float(opts["dtIC"])) > 0:
             result = statics.equilibrium(self, state.q, compressed)
             self.static_iterations = result.iterations
             state.q = result.q
@@ -539,11 +542,12 @@ class System:
 
     def forces(self) -> np.ndarray:
         """f: the loads on the coupled objects, in MoorDyn's coupled-DOF order [N, N·m]."""
-        if not self._coupled_bodies:
+        if not (self._coupled_bodies or self._coupled_rods):
             f = np.zeros(self.n_coupled_dof)
             f[self._f_rows] = self._net_forces[self._f_points].ravel()
             return f
-        return self.coupled.pack([b.force for b in self._coupled_bodies] + [p.net_force for p in self._coupled_points])
+        return self.coupled.pack([b.force for b in self._coupled_bodies] + [r.force for r in self._coupled_rods]
+                                 + [p.net_force for p in self._coupled_points])
 
     def _line_vertices(self, vector, i: int) -> np.ndarray:
         """Line i's values at MoorDyn's nodes 0…N (the element vertices), (N+1, 3)."""

@@ -223,3 +223,62 @@ def test_newton_matrix_inverts_the_difference_of_the_residual(tmp_path):
     dq = p.solve(dR)
     dq[r] = kept.T @ (kept @ dq[r])      # the roll is undetermined (a round-off-sized pivot)
     assert np.allclose(dq[p.free], delta[p.free], rtol=0, atol=1e-5 * np.abs(delta).max())
+
+
+def test_bodies_and_rods_r_test_starts_at_rest(case):
+    """r-test mdc_BodiesAndRods: a 1000-t body whose two 10-m rods stand above the water in the file, on three
+    slack nylon lines and a cable with a buoyant section. The static solve (the relaxation of its swinging
+    body, then Newton) finds where it floats: the rods submerged to carry its weight, and the body does not
+    move afterwards (from the file's positions it falls 14 m within 3 s, MoorDyn's run)."""
+    import pymoorfem.moordyn as pm
+    s = pm.Create(str(case("mdc_BodiesAndRods/BodiesAndRods.dat")))
+    pm.Init(s, [], [])
+    body = pm.GetBody(s, 1)
+    start = np.array(pm.GetBodyState(body)[0])
+    assert -9.0 < start[2] < -8.0                     # the rods' bottoms (at z₀ + 2 m) well under water
+    for _ in range(40):
+        pm.Step(s, [], [], 0.0, 0.5)
+    end = np.array(pm.GetBodyState(body)[0])
+    assert abs(end[2] - start[2]) < 0.01 and abs(end[4] - start[4]) < 1e-3   # heave [m] and pitch [rad]
+    pm.Close(s)
+
+
+def test_pinned_rod_on_a_falling_body_does_not_tip(tmp_path):
+    """Equivalence principle: a leaning rod pinned to a body in free fall (in air, no line) feels no gravity
+    torque in the body's frame and keeps its angle, while the body falls ½ g t². (MoorDyn 2.7.2 tips such a
+    rod as if its pin were held: on mdc_BodiesAndRods' body and rods hung on one slack line, falling from the
+    file's position, the tip of its pinned rod moves 0.37 m within 0.5 s, pymoorfem's not at all, while the
+    two bodies fall alike, −1.226 m; MoorDyn's rotation of a pinned rod leaves out its pin's acceleration.)"""
+    s = system(tmp_path, rod_types="pole 0.5 50 1.0 1.0 0.5 0.5", bodies="1 free 0 0 200 0 0 0 5000 0 2000 0 0 0",
+               rods="1 pole Body1Pinned 0 0 0 3 0 12 4 -", options="300 WtrDpth\n0 TmaxIC")
+    s.init()
+    tip0 = s.rods[0].node_positions()[-1] - s.rods[0].position
+    for _ in range(20):
+        s.step(np.zeros(0), np.zeros(0), 0.05)
+    assert abs(s.bodies[0].pose[2] - (200.0 - 0.5 * G * 1.0 ** 2)) < 1e-6 * 200
+    tip = s.rods[0].node_positions()[-1] - s.rods[0].position
+    np.testing.assert_allclose(tip, tip0, atol=1e-8)
+
+
+def test_external_damping_settles_the_body_where_newton_puts_it(case):
+    """r-test md_BdyExtLdDmpg (dtIC 0: no IC, as MoorDyn): from the file's position the body, pulled by its
+    constant force and held back by its EXTERNAL LOADS damping, settles within 1 % of the equilibrium the
+    static Newton finds for the same file with an IC (dtIC 1)."""
+    import pymoorfem.moordyn as pm
+    path = case("md_BdyExtLdDmpg/moordyn.dat")
+    with_ic = path.with_name("with_ic.dat")
+    with_ic.write_text(path.read_text().replace("0.0      dtIC", "1.0      dtIC"))
+    poses = []
+    for p, steps in ((path, 1200), (with_ic, 0)):
+        s = pm.Create(str(p))
+        pm.Init(s, [], [])
+        body, late = pm.GetBody(s, 1), []
+        for k in range(steps):
+            pm.Step(s, [], [], 0.0, 0.05)
+            if k >= steps - 200:
+                late.append(pm.GetBodyState(body)[0][:3])
+        poses.append(np.mean(late, axis=0) if late else np.array(pm.GetBodyState(body)[0][:3]))
+        pm.Close(s)
+    settled, equilibrium = poses
+    assert equilibrium[0] > 15 and equilibrium[2] < -40           # it hangs away from the force
+    np.testing.assert_allclose(settled, equilibrium, atol=0.01 * np.linalg.norm(equilibrium))
