@@ -173,8 +173,8 @@ def _spec(name, kind, default, unit, doc, aliases=(), dialect=Dialect.MOORDYN, c
 _I, _F, _S = OptionType.INT, OptionType.FLOAT, OptionType.STRING
 _MF, _PM = Dialect.MOORDYN_F, Dialect.PYMOORFEM
 _NO, _CHK = Support.NOT_HONOURED, Support.CHECKED
-_IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme, one step per coupling step "
-             "(or pmf_dt)")
+_IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme in the steps its error control "
+             "chooses (pmf_time_tol) or fixed ones (pmf_dt)")
 _IC = "MoorDyn's dynamic-relaxation setting; pymoorfem solves the static equilibrium with Newton instead"
 _NO_WAVES = "waves are not modelled (WaveKin must be 0)"
 _REFUSED = "any other value is refused when the system is built (unsupported feature)"
@@ -255,7 +255,11 @@ OPTIONS: tuple[OptionSpec, ...] = (
           "axial law: moordyn (EA*(stretch-1), tension only) or svk (Saint Venant-Kirchhoff)", (), _PM),
     _spec("pmf_newton_tol", _F, 1e-8, "-", "relative Newton tolerance", (), _PM, _at_least(0, True)),
     _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
-    _spec("pmf_dt", _F, 0.0, "s", "internal time step (0: one step per coupling step)", (), _PM, _at_least(0)),
+    _spec("pmf_dt", _F, 0.0, "s", "fixed internal time step (0: the steps pmf_time_tol asks for)", (), _PM,
+          _at_least(0)),
+    _spec("pmf_time_tol", _F, 1.0e-4, "-", "time-step error tolerance: the estimated error of the line-end "
+          "forces per coupling step, as a fraction of the largest line-end force at Init (0: fixed steps, "
+          "pmf_dt or one per coupling step)", (), _PM, _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
 )
 
@@ -463,6 +467,10 @@ class Options:
     @property
     def pmf_dt(self) -> float:
         return self["pmf_dt"]
+
+    @property
+    def pmf_time_tol(self) -> float:
+        return self["pmf_time_tol"]
 
     @property
     def pmf_seabed_smoothing(self) -> float:

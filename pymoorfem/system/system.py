@@ -19,9 +19,11 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
   implicit dynamic relaxation when Newton fails, e.g. for slack lines); ``TmaxIC 0`` means no IC, as in
   MoorDyn: the lines start from their initial shapes (catenaries, or straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it; the
-  acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
-  min(pmf_dt, remaining) (one step per call by default: the scheme is implicit). dt ≤ 0 returns the
-  current forces without integrating.
+  acceleration is (xd − xd_prev)/dt; the system's time advances by dt; the coupling step is integrated
+  in as many equal implicit steps as the estimated error of the line-end forces asks for
+  (``pmf_time_tol``, :mod:`pymoorfem.system.step_control`), or in fixed steps min(pmf_dt, remaining)
+  when ``pmf_dt`` (or ``SetDt``) gives one or ``pmf_time_tol`` is 0 (then one step per call without
+  ``pmf_dt``). dt ≤ 0 returns the current forces without integrating.
 * f is the load the mooring applies on the host's objects in the global frame: for a coupled point the
   reactions of its line ends plus its own weight, buoyancy and constant force; for a body the force and
   the moment about its reference point of its attached points' loads.
@@ -50,6 +52,7 @@ from ..solvers.static import solve_static
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem, StaticView
+from .step_control import StepControl, force_difference
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -96,6 +99,8 @@ class System:
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
+        #: the choice of the sub-steps of a coupling step (pmf_time_tol; :mod:`pymoorfem.system.step_control`)
+        self.step_control = StepControl(opts.pmf_time_tol)
         self._point_loads = np.array([p.constant_load(self.environment) for p in self.points]).reshape(-1, 3)
         self._direct_ends = None if self.bodies else self._ends_from_coupled()
         # where each coupled point's and body's load goes in f
@@ -225,6 +230,13 @@ class System:
         self.initialized = True
         self.problem.forget()
         self._refresh_forces()
+        self.step_control.set_scale(self.force_scale_of_ends())
+
+    def force_scale_of_ends(self) -> float:
+        """The largest line-end force of the current state, or the weight of one element when that is
+        larger [N] (the scale of the time-step error tolerance)."""
+        ends = np.linalg.norm(self._reactions, axis=-1)
+        return max(float(ends.max()) if ends.size else 0.0, self.problem.element_load)
 
     def _equilibrium(self, q0) -> np.ndarray:
         """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`)."""
@@ -278,28 +290,55 @@ class System:
         if not (dt > 0):
             return self.forces()
         self._set_coupled(self.time, x, xd, (xd - self._xd_prev) / dt)
-        h_max = self.internal_dt if self.internal_dt > 0 else dt
-        remaining = dt
-        iterations = 0
-        integrator = self.integrator
-
-        def one(state, h):
-            return self.problem.step(integrator, state, h, self._held_at(state.t + h))
-
-        while remaining > 1e-12 * dt:
-            h = min(h_max, remaining)
-            if remaining - h < 1e-9 * dt:
-                h = remaining
-            self.state = advance(one, self.state, h, integrator)
-            iterations += integrator.last_iterations
-            remaining -= h
-        self.newton_iterations = iterations
+        self._integrate(dt)
         self.time = self._t_start + dt
         self.state.t = self.time
         self._xd_prev = xd.copy()
         self._update_objects(self.time)
         self._refresh_forces()
         return self.forces()
+
+    def _integrate(self, dt: float) -> None:
+        """Integrate a coupling step of dt [s] in the steps the error control chooses, or in fixed steps,
+        beside the control's shadow run when one is under way (:mod:`pymoorfem.system.step_control`)."""
+        control = self.step_control
+        fixed = not control.enabled or self.internal_dt > 0
+        if fixed:
+            n = max(1, math.ceil(dt / self.internal_dt - 1e-9)) if self.internal_dt > 0 else 1
+        else:
+            n = control.substeps
+        if control.shadow_due(fixed):
+            control.start_shadow(self.state, n)
+        control.count()
+        if control.shadow is None:
+            self._substeps(self.state, dt, n)
+            return
+        start = self.state
+        shadow = self._substeps(control.shadow, dt, control.shadow_substeps)
+        shadow_forces = self.problem.end_residual(shadow)[self.dofmap.end_rows].copy()
+        shadow_iterations = self.newton_iterations
+        main = self._substeps(start, dt, n)
+        self.newton_iterations += shadow_iterations
+        difference = force_difference(self.problem.end_residual(main)[self.dofmap.end_rows], shadow_forces)
+        if control.compare(shadow, difference) and control.end_window(n, fixed):
+            self.state = shadow
+            self.problem.forget()
+
+    def _substeps(self, start: State, dt: float, n: int) -> State:
+        """Integrate a coupling step of dt [s] from ``start`` in n equal steps (halved where Newton fails,
+        :func:`advance`); sets and returns the state, sets the Newton iterations."""
+        integrator, problem = self.integrator, self.problem
+
+        def one(state, step):
+            return problem.step(integrator, state, step, self._held_at(state.t + step))
+
+        state, t_end, iterations, h = start, start.t + dt, 0, dt / n
+        for k in range(n):
+            state = advance(one, state, h if k < n - 1 else t_end - state.t, integrator)
+            iterations += integrator.last_iterations
+        self.state = state
+        self.newton_iterations = iterations
+        return state
 
     # ------------------------------------------------------------------ results
     def _refresh_forces(self):
