@@ -108,9 +108,32 @@ def cmd_bench(args):
         result = {"scaling": rows}
     elif args.case == "oc4":
         result = bench.oc4(t_end=args.tmax)
+    elif args.case == "work-precision":
+        _work_precision(args)
+        return
     else:
         result = bench.CASES[args.case][0]()
     _print(result, args.json)
+
+
+def _work_precision(args):
+    from pathlib import Path
+    from .studies import work_precision as wp
+    names = list(wp.CASES) if args.case_name == "all" else [args.case_name]
+    results = []
+    for name in names:
+        result = wp.work_precision(name, progress=None if args.json else print)
+        if args.out:
+            out = Path(args.out)
+            out.mkdir(parents=True, exist_ok=True)
+            (out / f"work_precision_{name}.json").write_text(json.dumps(_jsonable(result), indent=1))
+            wp.plot(result, out / f"work_precision_{name}.png")
+        results.append({"case": result["case"], "targets": result["targets"]})
+        if not args.json:
+            print(wp.table(result))
+    if args.json:
+        json.dump(_jsonable(results[0] if len(results) == 1 else results), sys.stdout)
+        sys.stdout.write("\n")
 
 
 def cmd_check(args):
@@ -192,7 +215,7 @@ def cmd_run(args):
                      observers=[v for v in (frames, shapes) if v is not None])
     summary = {"input": str(path), "steps": n, "dt": args.dt, "tmax": args.tmax,
                "static_s": res.init_s, "wall_s": res.wall_s, "ms_per_step": 1e3 * res.wall_s / max(n, 1),
-               "outputs": str(folder / f"{base}.out"),
+               "outputs": str(folder / f"{base}.out"), "time_step_error": res.time_error,
                "lines": [{"line": i + 1, "fairlead_N": {"static": float(res.fairlead[0, i]),
                                                         "min": float(res.fairlead[:, i].min()),
                                                         "max": float(res.fairlead[:, i].max())},
@@ -254,8 +277,21 @@ def cmd_compare(args):
               f"{ln['Pd_fairlead']:10.2e} {ln['Pd_anchor']:10.2e}")
     w = res["wall_s"]
     print(f"wall time: pymoorfem {w['pymoorfem']:.2f} s, MoorDyn {w['moordyn']:.2f} s (ratio {res['ratio']:.2f})")
+    print(_time_error_line(res["time_step_error"]))
     if res.get("plot"):
         print(f"plot: {res['plot']}")
+
+
+def _time_error_line(report) -> str:
+    """pymoorfem's estimated time-step error, in one line."""
+    if report is None:
+        return "estimated time-step error: none"
+    pct = report["max_error_pct_of_range"]
+    where = f" ({pct:.3g} % of the coupled forces' range)" if pct is not None else ""
+    tol = report["tolerance_N"]
+    how = (f"error control, tolerance {tol:.4g} N, {report['substeps']} steps per coupling step at the end"
+           if tol is not None else "fixed steps")
+    return f"estimated time-step error of pymoorfem's line-end forces: {report['max_error_N']:.4g} N{where}; {how}"
 
 
 def cmd_campaign(args):
@@ -394,6 +430,9 @@ def _add_study_commands(sub) -> None:
     b.add_argument("--elements", type=int, nargs="+", default=[25, 50, 100, 200, 400, 800, 1600],
                    help="element counts for 'scaling'")
     b.add_argument("--orders", type=int, nargs="+", default=[1, 2, 3], help="element orders for 'scaling'")
+    b.add_argument("--case", dest="case_name", choices=["catenary", "oc4", "all"], default="catenary",
+                   help="the case of 'work-precision' (default catenary)")
+    b.add_argument("--out", metavar="DIR", help="'work-precision': write the full results and the plot into DIR")
     b.set_defaults(func=cmd_bench)
 
 

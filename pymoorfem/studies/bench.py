@@ -46,8 +46,9 @@ from .bench_measure import CompileRecord, FirstRun, describe_machine, range_diff
 from .cases import CATENARY, catenary_surge, paper_catenary, paper_catenary_moordyn_input
 from .compare import difference_measure, stdout_to_stderr
 from .driver import PrescribedMotion
+from .work_precision import work_precision
 
-__all__ = ["CASES", "catenary", "scaling", "oc4", "capi", "fmu", "run_pymoorfem", "run_moordyn"]
+__all__ = ["CASES", "catenary", "scaling", "oc4", "capi", "fmu", "work_precision", "run_pymoorfem", "run_moordyn"]
 
 log = logging.getLogger(__name__)
 
@@ -318,6 +319,11 @@ CASES = {
     "capi": (capi, "the C ABI: the cost a MoorDyn_Step call adds over the Python call (fake and real "
                    "backends) and the OC4 real-time factor of a C host on ours and on MoorDyn's library; "
                    "accuracy: the C host's fairlead-tension ranges against MoorDyn's library's"),
+    "work-precision": (work_precision, "pymoorfem and MoorDyn at several resolutions each against a converged "
+                                       "reference of the same model, on the catenary and on OC4 (--case): wall "
+                                       "time against error of |f|, the cheapest setting of each for 1, 0.3 and "
+                                       "0.1 % of the range and the ratio (a table, --out DIR for the plot; "
+                                       "about 10 minutes a case)"),
     "fmu": (fmu, "the FMU: the cost an FMI 2 and FMI 3 co-simulation step adds over the backend's Python "
                  "calls (the tests' fake backend, so no accuracy to report: it has no physics)"),
 }

@@ -101,6 +101,7 @@ def compare(input_path, harmonics=(), series=None, t_end: float = 60.0, dt: floa
             "wall_s": {"pymoorfem": ours.wall_s, "moordyn": ref.wall_s},
             "init_s": {"pymoorfem": ours.init_s, "moordyn": ref.init_s},
             "ratio": ours.wall_s / ref.wall_s if ref.wall_s > 0 else None,
+            "time_step_error": ours.time_error,
             "series": {"time": ours.time, "pymoorfem_fairlead": ours.fairlead, "moordyn_fairlead": ref.fairlead,
                        "pymoorfem_anchor": ours.anchor, "moordyn_anchor": ref.anchor}}
 

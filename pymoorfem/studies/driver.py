@@ -28,7 +28,8 @@ from ..io.motion import HarmonicSpec
 from ..physics.ends import HarmonicMotion, Ramp
 from ..physics.rigid import rotation
 
-__all__ = ["coupled_layout", "harmonic_motion", "PrescribedMotion", "run_driver", "Progress", "Stages"]
+__all__ = ["coupled_layout", "harmonic_motion", "PrescribedMotion", "run_driver", "Progress", "Stages",
+           "time_error_summary"]
 
 
 def coupled_layout(model: Model) -> tuple[list[str], np.ndarray]:
@@ -161,6 +162,18 @@ class DriverResult:
     wall_s: float
     init_s: float
     static_segment_tensions: np.ndarray | None = None   # (n_lines, 2): |T| of the end segments at B and A [N]
+    time_error: dict | None = None   # pymoorfem's estimate of its time-step error (:func:`time_error_summary`)
+
+
+def time_error_summary(report: dict, forces: np.ndarray) -> dict:
+    """pymoorfem's estimated time-step error of the line-end forces (``StepControl.report``) [N], also in
+    % of the range of the coupled forces' magnitudes over the run (the largest over the coupled objects;
+    None without coupled objects or without an estimate)."""
+    out = dict(report)
+    mags = [np.linalg.norm(forces[1:, i:i + 3], axis=1) for i in range(0, forces.shape[1] - 2, 3)]
+    width = max((float(m.max() - m.min()) for m in mags if m.size), default=0.0)
+    out["max_error_pct_of_range"] = 100.0 * report["max_error_N"] / width if width > 0 else None
+    return out
 
 
 def end_forces(md, system, line_handles):
@@ -219,5 +232,7 @@ def run_driver(md, path, motion: PrescribedMotion, t_end: float, dt: float, prog
         if progress is not None:
             progress(k + 1)
     wall = _time.perf_counter() - wall0
+    report = md.GetSystem(system).step_control.report() if hasattr(md, "GetSystem") else None
     md.Close(system)
-    return DriverResult(time, fair, anch, forces, wall, init_s, np.array(static).reshape(-1, 2))
+    return DriverResult(time, fair, anch, forces, wall, init_s, np.array(static).reshape(-1, 2),
+                        None if report is None else time_error_summary(report, forces))

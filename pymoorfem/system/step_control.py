@@ -48,9 +48,9 @@ SAFETY = 0.7
 #: coupling steps a shadow run lasts
 WINDOW = 10
 #: coupling steps from the start of one shadow run to the next, under error control
-PROBE_EVERY = 30
+PROBE_EVERY = 100
 #: the same with fixed steps (the shadow then only reports the error)
-FIXED_PROBE_EVERY = 100
+FIXED_PROBE_EVERY = 500
 #: the largest number of steps of one coupling step
 MAX_SUBSTEPS = 256
 

@@ -1,0 +1,276 @@
+"""Work against precision, pymoorfem and MoorDyn side by side (``pymoorfem bench work-precision``).
+
+Each code runs the same MoorDyn input at several resolutions, through the same ``moordyn``-shaped
+module calls and the same host motion, and each result is measured against a converged run of the same
+model by the same code (its reference setting). The model is made independent of the resolution: the
+internal damping BA is a fixed value [N·s], not MoorDyn's ``−zeta`` (which scales with the segment
+length).
+
+Host coupling, as in the issue's measurements: a coupling step Δt, the coupled points' positions x(t_k)
+of a harmonic surge ramped in over a few cycles (cosine ramp), and their *secant* velocities
+(x(t_{k+1}) − x(t_k))/Δt, so that the motion MoorDyn's contract moves them along (x + ẋ(t − t_k)) ends
+where the host's next step starts. Only the Step calls are timed.
+
+Error of a run: over the steady part, the largest |‖f_i‖ − ‖f_i,ref‖| over the coupling steps and the
+coupled points i, in % of the reference's range of ‖f_i‖ (the largest over the points).
+
+Cases (:data:`CASES`):
+
+* ``catenary``: the paper's catenary (Table 3) as a MoorDyn file, BA = 305 183 N·s, fairlead surge
+  0.5 m at 1/7.5 Hz ramped over 5 cycles, 20 cycles, Δt = 0.075 s, error over the last 5 cycles;
+  pymoorfem: P3 elements and steps per coupling step (fixed), reference 40 P3 at Δt/128; MoorDyn: its
+  segments and dtM (RK2), reference 400 segments at 2e-4 s (within 0.03 % of 800 segments at 1e-4 s).
+* ``oc4``: the OC4 semi's three lines, BA fixed at the file's 20-segment value (ζ = 1), the three
+  fairleads surging 2 m at 10 s ramped over 2 cycles, 40 s, Δt = 0.0125 s, error over the last 20 s.
+
+:func:`targets` picks, for 1, 0.3 and 0.1 % of the range, each code's cheapest setting within it.
+"""
+from __future__ import annotations
+
+import logging
+import os
+import re
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .. import moordyn as pm
+from ..physics.ends import HarmonicMotion, Ramp
+from .cases import CATENARY, paper_catenary_moordyn_input
+from .compare import stdout_to_stderr
+
+__all__ = ["Setting", "Case", "CASES", "run_setting", "work_precision", "targets", "plot"]
+
+log = logging.getLogger(__name__)
+
+#: the accuracies of the targets [% of the range]
+ACCURACIES = (1.0, 0.3, 0.1)
+
+
+@dataclass(frozen=True)
+class Setting:
+    """One resolution of one code: a label, the options added to the file, the segments per line."""
+
+    label: str
+    segments: int
+    options: str = ""
+
+
+@dataclass(frozen=True)
+class Case:
+    """A work-precision case: the input (a function of segments and options), the motion of the
+    coupled points, the coupling step, the simulated time and the steady window, the settings."""
+
+    name: str
+    describe: str
+    text: object            # (segments, options) → MoorDyn input text
+    points: int             # coupled points
+    x0: tuple               # their initial positions, flattened [m]
+    amplitude: float        # surge amplitude [m]
+    period: float           # [s]
+    ramp_cycles: float
+    dt: float               # coupling step [s]
+    t_end: float            # [s]
+    steady_from: float      # [s]
+    pymoorfem: tuple        # Settings
+    pymoorfem_reference: Setting
+    moordyn: tuple
+    moordyn_reference: Setting
+
+
+def _pm(elements: int, order: int, substeps: int, dt: float) -> Setting:
+    options = f"{order} pmf_order\n0 pmf_time_tol\n"
+    if substeps > 1:
+        options += f"{dt / substeps!r} pmf_dt\n"
+    return Setting(f"{elements} P{order}, {substeps} step{'s' if substeps > 1 else ''}/coupling step",
+                   elements, options)
+
+
+def _md(segments: int, dtm: float) -> Setting:
+    return Setting(f"{segments} segments, dtM {dtm:g} s", segments, f"{dtm!r} dtM\n")
+
+
+def _catenary_text(segments: int, options: str) -> str:
+    """The issue's catenary file: BA fixed, dtM from the options (MoorDyn's) or a placeholder."""
+    dtm = re.search(r"^(\S+) dtM$", options, re.M)
+    rest = re.sub(r"^\S+ dtM\n", "", options, flags=re.M)
+    return paper_catenary_moordyn_input(segments, ba=305183.0, dtm=float(dtm.group(1)) if dtm else 1e-3,
+                                        extra_options="1 disableOutput\n" + rest)
+
+
+_OC4 = "OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
+#: the file's BA = −1 (ζ = 1) at its 20 segments: ζ (L/N) √(EA m) [N·s]
+OC4_BA = 1.0 * (835.35 / 20) * np.sqrt(7.536e8 * 113.35)
+
+
+def _oc4_text(segments: int, options: str) -> str:
+    from .bench import _repo_case
+    text = _repo_case(_OC4).read_text()
+    text = text.replace("7.536E8     -1.0", f"7.536E8     {OC4_BA:.6e}")
+    text = re.sub(r"^(\d\s+main\s+\d\s+\d\s+835\.35\s+)20", lambda m: f"{m.group(1)}{segments}", text, flags=re.M)
+    dtm = re.search(r"^(\S+) dtM$", options, re.M)
+    if dtm:
+        text = text.replace("0.001    dtM", f"{dtm.group(1)}    dtM")
+        options = re.sub(r"^\S+ dtM\n", "", options, flags=re.M)
+    return text.replace("------------------------ OUTPUTS", f"1 disableOutput\n{options}------------------------ OUTPUTS")
+
+
+def _catenary() -> Case:
+    dt = 0.075
+    pm_settings = tuple(_pm(e, 3, n, dt) for e, ns in ((10, (1, 2, 8, 32, 64)), (20, (1, 2, 8, 32, 64)),
+                                                        (40, (1, 2, 64))) for n in ns)
+    md_settings = (_md(25, 8e-3), _md(50, 4e-3), _md(100, 2e-3), _md(100, 5e-4), _md(200, 1e-3), _md(400, 5e-4))
+    return Case("catenary", "paper catenary (Table 3), BA 305183 N*s, surge 0.5 m at 1/7.5 Hz ramped over 5 "
+                            "cycles, 20 cycles, coupling step 0.075 s, secant velocities; error of |f| over the "
+                            "last 5 cycles in % of its range",
+                _catenary_text, 1, tuple(CATENARY["fairlead"]), 0.5, 7.5, 5.0, dt, 150.0, 112.5,
+                pm_settings, _pm(40, 3, 128, dt), md_settings, _md(400, 2e-4))
+
+
+def _oc4() -> Case:
+    dt = 0.0125
+    pm_settings = (_pm(20, 1, 1, dt), _pm(20, 2, 1, dt), _pm(20, 3, 1, dt), _pm(20, 3, 2, dt), _pm(40, 3, 1, dt),
+                   _pm(40, 3, 4, dt))
+    md_settings = (_md(20, 1e-3), _md(20, 2e-3), _md(40, 5e-4), _md(80, 2.5e-4))
+    x0 = (20.434, 35.393, -14.0, -40.868, 0.0, -14.0, 20.434, -35.393, -14.0)
+    return Case("oc4", "OC4 semi, 3 lines, BA fixed at the file's (zeta 1 at 20 segments), fairleads surging 2 m "
+                       "at 10 s ramped over 2 cycles, 40 s, coupling step 0.0125 s, secant velocities; error of "
+                       "|f| over the last 20 s in % of its range",
+                _oc4_text, 3, x0, 2.0, 10.0, 2.0, dt, 40.0, 20.0, pm_settings, _pm(40, 3, 16, dt), md_settings,
+                _md(80, 1e-4))
+
+
+#: name → a function making the :class:`Case`
+CASES = {"catenary": _catenary, "oc4": _oc4}
+
+
+def host_positions(case: Case) -> np.ndarray:
+    """x(t_k), k = 0…K, of the coupled points (K coupling steps) [m], (K + 1, 3·points)."""
+    n = int(round(case.t_end / case.dt))
+    t = np.arange(n + 1) * case.dt
+    surge = HarmonicMotion(0.0, case.amplitude, 1.0 / case.period, case.ramp_cycles, Ramp.COSINE)
+    x = np.tile(np.asarray(case.x0, dtype=float), (n + 1, 1))
+    dx = np.array([float(surge.at(tk)[0]) for tk in t])
+    x[:, 0::3] += dx[:, None]
+    return x
+
+
+def run_setting(module, case: Case, setting: Setting) -> tuple[np.ndarray, float]:
+    """‖f_i‖ of each coupled point after every coupling step [N], (K, points), and the seconds of the
+    Step calls."""
+    x = host_positions(case)
+    xd = np.diff(x, axis=0) / case.dt
+    with tempfile.TemporaryDirectory() as tmp, stdout_to_stderr():
+        path = os.path.join(tmp, "case.dat")
+        Path(path).write_text(case.text(setting.segments, setting.options))
+        system = module.Create(path)
+        module.Init(system, list(x[0]), [0.0] * x.shape[1])
+        out = np.empty((xd.shape[0], case.points))
+        wall, clock, t = 0.0, time.perf_counter, 0.0
+        for k in range(xd.shape[0]):
+            xl, xdl = list(x[k]), list(xd[k])
+            t0 = clock()
+            f = module.Step(system, xl, xdl, t, case.dt)
+            wall += clock() - t0
+            t = (k + 1) * case.dt
+            out[k] = np.linalg.norm(np.asarray(f, dtype=float).reshape(-1, 3), axis=1)
+        module.Close(system)
+    return out, wall
+
+
+def error_pct(forces: np.ndarray, reference: np.ndarray, steady: np.ndarray) -> float:
+    """max |‖f‖ − ‖f_ref‖| over the steady coupling steps and points, in % of the reference's range."""
+    ref = reference[steady]
+    width = float(np.max(ref.max(axis=0) - ref.min(axis=0)))
+    return 100.0 * float(np.max(np.abs(forces[steady] - ref))) / width
+
+
+def _side(module, case: Case, settings, reference: Setting, progress) -> dict:
+    ref, ref_s = run_setting(module, case, reference)
+    steady = (np.arange(1, ref.shape[0] + 1) * case.dt) >= case.steady_from
+    rows = []
+    for s in settings:
+        f, wall = run_setting(module, case, s)
+        rows.append({"setting": s.label, "wall_s": wall, "error_pct": error_pct(f, ref, steady)})
+        if progress:
+            progress(f"{module.__name__}: {s.label}: {wall:.2f} s, {rows[-1]['error_pct']:.3f} %")
+    return {"reference": reference.label, "reference_wall_s": ref_s, "runs": rows,
+            "reference_range_N": [float(v) for v in (ref[steady].min(), ref[steady].max())], "series": ref}
+
+
+def work_precision(name: str = "catenary", progress=None) -> dict:
+    """Both codes at all their settings against their references; the targets of :func:`targets`."""
+    import moordyn as md
+    case = CASES[name]()
+    ours = _side(pm, case, case.pymoorfem, case.pymoorfem_reference, progress)
+    theirs = _side(md, case, case.moordyn, case.moordyn_reference, progress)
+    steady = (np.arange(1, ours["series"].shape[0] + 1) * case.dt) >= case.steady_from
+    gap = error_pct(ours.pop("series"), theirs.pop("series"), steady)
+    return {"case": case.describe, "pymoorfem": ours, "moordyn": theirs,
+            "reference_gap_pct": gap, "targets": targets(ours["runs"], theirs["runs"])}
+
+
+def _cheapest(runs, accuracy: float):
+    within = [r for r in runs if r["error_pct"] <= accuracy]
+    return min(within, key=lambda r: r["wall_s"]) if within else None
+
+
+def targets(pymoorfem_runs, moordyn_runs) -> list[dict]:
+    """Per accuracy of :data:`ACCURACIES`: each code's cheapest setting within it and the ratio of
+    MoorDyn's wall time to pymoorfem's (None where a code has no setting within it)."""
+    out = []
+    for accuracy in ACCURACIES:
+        a, b = _cheapest(pymoorfem_runs, accuracy), _cheapest(moordyn_runs, accuracy)
+        out.append({"accuracy_pct": accuracy,
+                    "pymoorfem_s": a and a["wall_s"], "pymoorfem_setting": a and a["setting"],
+                    "moordyn_s": b and b["wall_s"], "moordyn_setting": b and b["setting"],
+                    "ratio": b["wall_s"] / a["wall_s"] if a and b else None})
+    return out
+
+
+def plot(result: dict, path) -> bool:
+    """Wall time against error of every setting of both codes, with the targets; False without
+    matplotlib."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return False
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    for side, style in (("pymoorfem", "ro-"), ("moordyn", "ks--")):
+        runs = sorted(result[side]["runs"], key=lambda r: r["wall_s"])
+        ax.loglog([r["error_pct"] for r in runs], [r["wall_s"] for r in runs], style, label=side, ms=5, lw=0.8)
+    for accuracy in ACCURACIES:
+        ax.axvline(accuracy, color="0.7", lw=0.6)
+    ax.set_xlabel("error of |f| [% of its range]")
+    ax.set_ylabel("wall time of the Step calls [s]")
+    ax.set_title(result["case"][:90], fontsize=8)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
+
+
+def table(result: dict) -> str:
+    """The runs of both codes and the targets, as text."""
+    lines = [result["case"], ""]
+    for side in ("pymoorfem", "moordyn"):
+        r = result[side]
+        lines.append(f"{side} (reference {r['reference']}: {r['reference_wall_s']:.2f} s)")
+        lines.append(f"  {'setting':<44} {'wall [s]':>9} {'error [%]':>10}")
+        for run in r["runs"]:
+            lines.append(f"  {run['setting']:<44} {run['wall_s']:>9.3f} {run['error_pct']:>10.3f}")
+    lines.append(f"references: pymoorfem's against MoorDyn's: {result['reference_gap_pct']:.3f} % of the range")
+    lines.append("")
+    lines.append(f"{'accuracy':>9} {'pymoorfem [s]':>14} {'MoorDyn [s]':>12} {'ratio':>7}  settings")
+    for t in result["targets"]:
+        fmt = (lambda v: f"{v:.3f}" if v is not None else "-")
+        ratio = f"{t['ratio']:.1f}" if t["ratio"] is not None else "-"
+        lines.append(f"{t['accuracy_pct']:>8g}% {fmt(t['pymoorfem_s']):>14} {fmt(t['moordyn_s']):>12} {ratio:>7}  "
+                     f"{t['pymoorfem_setting'] or '-'} | {t['moordyn_setting'] or '-'}")
+    return "\n".join(lines)
