@@ -255,8 +255,8 @@ OPTIONS: tuple[OptionSpec, ...] = (
           "axial law: moordyn (EA*(stretch-1), tension only) or svk (Saint Venant-Kirchhoff)", (), _PM),
     _spec("pmf_newton_tol", _F, 1e-8, "-", "relative Newton tolerance", (), _PM, _at_least(0, True)),
     _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
-    _spec("pmf_dt", _F, 0.0, "s", "fixed internal time step (0: the steps pmf_time_tol asks for)", (), _PM,
-          _at_least(0)),
+    _spec("pmf_dt", _F, 0.0, "s", "fixed internal time step: a coupling step is split into equal steps no "
+          "longer than it (0: the steps pmf_time_tol asks for)", (), _PM, _at_least(0)),
     _spec("pmf_time_tol", _F, 1.0e-4, "-", "time-step error tolerance: the estimated error of the line-end "
           "forces per coupling step, as a fraction of the largest line-end force at Init (0: fixed steps, "
           "pmf_dt or one per coupling step)", (), _PM, _at_least(0)),

@@ -1,10 +1,12 @@
 """Speed beside accuracy, pymoorfem against the real MoorDyn in one run (``pymoorfem bench CASE``).
 
 Every case runs its work once untimed before it times it, and reports that first run (``first_run``:
-its wall time, what numba compiled and how long compiling took: on a fresh install the kernels are
-compiled, afterwards they load from numba's cache), so the timed figures never include the compiler.
-Each case reports the accuracy of what it timed beside the speed (``accuracy``), and the in-process cases
-list what numba compiled while they timed (``compiled_while_timed``: empty, or the warm-up missed a kernel).
+its wall time and the same work warm; the hot kernels are C, built when pymoorfem is installed, so the
+first run pays only for loading them, for numpy's and scipy's first calls and for whatever numba
+compiles: the list of the functions it compiled and how long that took, empty on the path of a coupled
+run), so the timed figures never include a compiler. Each case reports the accuracy of what it timed
+beside the speed (``accuracy``), and the in-process cases list what numba compiled while they timed
+(``compiled_while_timed``: empty, or the warm-up missed a function).
 
 Cases (:data:`CASES`, also listed by ``pymoorfem bench --help``):
 

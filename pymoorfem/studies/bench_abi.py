@@ -13,14 +13,14 @@ ABI tests in ``tests/abi/capi`` and ``tests/abi/fmu``).
     (b) ``capi_rtf.overhead``: the same on the *real* backend, with a tiny system (the paper's catenary
         line with 2 segments, held still: one Newton iteration per step, so the edge is visible). The
         Python side runs in a fresh process like the C host; its first run (Create, Init and the 1000
-        untimed steps: what numba compiled, how long) is reported.
+        untimed steps: what numba compiled, how long, nothing on this path since the kernels are C) is
+        reported.
     (c) ``capi_rtf.rtf``: the real-time factor of the OC4 three-line system (3 coupled fairleads, 20
         segments each) driven through the C ABI by ``md_host`` with a harmonic surge of the fairleads
         (2 m, 12.5 s, ramped over one period) at dt = 0.0125 s, ours beside MoorDyn's own library (its
-        file has dtM = 0.001 s). Each host runs first for a few steps untimed (numba compiles and fills
-        its cache there: ``first_run``); the timed runs then load the kernels from that cache, and
-        ``warm_ms_per_step`` is the difference of a long and a short run per extra step, the host's
-        start-up and first-step cache loading excluded. Accuracy: each fairlead's tension range over the
+        file has dtM = 0.001 s). Each host runs first for a few steps untimed (``first_run``: the
+        interpreter starts and loads the C kernels built at install), and ``warm_ms_per_step`` is the
+        difference of a long and a short run per extra step, the host's start-up excluded. Accuracy: each fairlead's tension range over the
         run against MoorDyn's library's, the difference in % of its range.
 
 ``fmu``

@@ -1,9 +1,11 @@
 """What every ``pymoorfem bench`` case measures besides speed: the machine, what numba compiled on the
 first (cold) run and how long it took, and how far a result is from its reference.
 
-The rule of the benchmarks: a case runs its work once before it times it (the *first run*: numba compiles
-each kernel on first use, or loads it from its on-disk cache, so a fresh install's first call can cost
-seconds), reports that first run beside the timed one, and reports the accuracy of what it timed.
+The rule of the benchmarks: a case runs its work once before it times it (the *first run*: the C kernels
+built at install are loaded, numpy and scipy make their first calls, and numba compiles what is still
+numba, none of it on the path of a coupled run: the ROM's and a few studies' functions, which load from
+numba's on-disk cache after their first use), reports that first run beside the timed one, and reports
+the accuracy of what it timed.
 """
 from __future__ import annotations
 

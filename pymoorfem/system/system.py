@@ -326,16 +326,18 @@ class System:
 
     def _substeps(self, start: State, dt: float, n: int) -> State:
         """Integrate a coupling step of dt [s] from ``start`` in n equal steps (halved where Newton fails,
-        :func:`advance`); sets and returns the state, sets the Newton iterations."""
+        :func:`advance`; the held values of the last are those at start.t + dt up to rounding); sets and
+        returns the state, sets the Newton iterations."""
         integrator, problem = self.integrator, self.problem
 
         def one(state, step):
             return problem.step(integrator, state, step, self._held_at(state.t + step))
 
-        state, t_end, iterations, h = start, start.t + dt, 0, dt / n
-        for k in range(n):
-            state = advance(one, state, h if k < n - 1 else t_end - state.t, integrator)
+        state, iterations, h = start, 0, dt / n
+        for _ in range(n):   # equal steps, so that the factors of the Newton matrix are kept between them
+            state = advance(one, state, h, integrator)
             iterations += integrator.last_iterations
+        state.t = start.t + dt
         self.state = state
         self.newton_iterations = iterations
         return state
