@@ -163,6 +163,16 @@ def run_setting(module, case: Case, setting: Setting) -> tuple[np.ndarray, float
     Step calls."""
     x = host_positions(case)
     xd = np.diff(x, axis=0) / case.dt
+    quiet = logging.getLogger("pymoorfem.io")   # the options MoorDyn has and pymoorfem does not honour
+    level = quiet.level
+    quiet.setLevel(logging.ERROR)
+    try:
+        return _run(module, case, setting, x, xd)
+    finally:
+        quiet.setLevel(level)
+
+
+def _run(module, case: Case, setting: Setting, x, xd):
     with tempfile.TemporaryDirectory() as tmp, stdout_to_stderr():
         path = os.path.join(tmp, "case.dat")
         Path(path).write_text(case.text(setting.segments, setting.options))

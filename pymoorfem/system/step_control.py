@@ -1,14 +1,15 @@
 """Time-step error control of the coupling loop: how many implicit steps a coupling step needs.
 
-The error estimate: a shadow run at twice the resolution, measured on the line-end forces
------------------------------------------------------------------------------------------
+The error estimate: a shadow run at another resolution, measured on the line-end forces
+--------------------------------------------------------------------------------------
 A coupling step of Δt is integrated in n equal implicit steps Δt/n (equal, so that the factors of the
-Newton matrix are kept from one step to the next). Every :data:`PROBE_EVERY` coupling steps (and from
-the first one after Init) a *shadow* state starts from the current one and follows the same coupled
-motion for :data:`WINDOW` coupling steps in 2n steps each. Generalised-α is second order, so the
-line-end forces of the two differ by ≈ ¾ of the error of the n-step run, and
+Newton matrix are kept from one step to the next). Now and then (from the first coupling step after
+Init, then so that the shadows add :data:`OVERHEAD` of the work) a *shadow* state starts from the current one and follows the same coupled
+motion for :data:`WINDOW` coupling steps in m steps each: m = n/2 (rounded down) when n ≥ 2, which costs
+a quarter of the window's work, else m = 2. Generalised-α is second order, the error of the forces is
+≈ C (Δt/n)², so with r = n/m
 
-    e(n) ≈ (4/3) max over the window and the line ends |f_n − f_2n|   [N].
+    e(n) ≈ max over the window and the line ends |f_n − f_m| / |r² − 1|   [N].
 
 A window, not one coupling step: a host's coupled velocities jump at every coupling step (its secant
 velocities), which rings the lines' lightly damped axial modes; near the coupling frequency that
@@ -22,16 +23,20 @@ first underestimates the error by several times there, the second stays large ho
 The control
 -----------
 The tolerance is ``pmf_time_tol`` times the force scale of the system (its largest line-end force at
-Init, or the weight of one element when that is larger) [N]. At the end of a window:
+Init, or the weight of one element when that is larger) [N]. At the end of a window the next coupling
+steps take
 
-* when e(n) exceeds the tolerance, the run goes on from the shadow (the more accurate of the two, with
-  e(2n) ≈ e(n)/4), and the next coupling steps take n' = ⌈n √(e(n) / (SAFETY·tol))⌉ steps;
-* otherwise n' is the same formula, at least n/2 (never more than n): fewer steps where the motion
-  allows.
+    n' = ⌈n √(e(n) / (SAFETY·tol))⌉,
 
-n' is at most :data:`MAX_SUBSTEPS`. With fixed steps (``pmf_time_tol 0``, or an internal step from
-``pmf_dt`` or ``SetDt``) the shadow runs all the same, every :data:`FIXED_PROBE_EVERY` coupling steps,
-only to report the error of the fixed step.
+at least n/2 (the error follows the motion, which changes slowly over a few coupling steps) and at most
+:data:`MAX_SUBSTEPS`; when n' differs from n the next window starts at once (the control has not
+settled), and when the shadow is the finer run (n = 1, m = 2) and e(n) exceeds the tolerance the run
+goes on from the shadow. The coupling steps of a window before its end cannot be taken again: the
+control follows the error, it does not bound it step by step.
+
+With fixed steps (``pmf_time_tol 0``, or an internal step from ``pmf_dt`` or ``SetDt``) the shadow runs
+all the same, every :data:`FIXED_PROBE_EVERY` coupling steps, only to report the error of the fixed
+step.
 """
 from __future__ import annotations
 
@@ -47,8 +52,9 @@ __all__ = ["StepControl", "force_difference"]
 SAFETY = 0.7
 #: coupling steps a shadow run lasts
 WINDOW = 10
-#: coupling steps from the start of one shadow run to the next, under error control
-PROBE_EVERY = 100
+#: the share of the work the shadow runs may add, under error control: a window of m steps per coupling
+#: step beside a run of n starts WINDOW·m/(n·OVERHEAD) coupling steps after the one before
+OVERHEAD = 0.1
 #: the same with fixed steps (the shadow then only reports the error)
 FIXED_PROBE_EVERY = 500
 #: the largest number of steps of one coupling step
@@ -98,22 +104,27 @@ class StepControl:
         self.shadow = None
         self.shadow_substeps = 0
         self._steps = 0
+        self._next_window = 0
         self._window_difference = 0.0
 
     def shadow_due(self, fixed: bool) -> bool:
         """Whether a shadow run starts at this coupling step."""
-        every = FIXED_PROBE_EVERY if fixed else PROBE_EVERY
-        return self.shadow is None and self._steps % every == 0
+        return self.shadow is None and self._steps >= self._next_window
+
+    @staticmethod
+    def shadow_steps(n: int) -> int:
+        """The steps per coupling step of a shadow of a run of n: n/2 (rounded down), or 2 for n = 1."""
+        return n // 2 if n >= 2 else 2
 
     def start_shadow(self, state, n: int) -> None:
-        """A shadow run from ``state`` at 2n steps per coupling step."""
+        """A shadow run from ``state`` beside a run of n steps per coupling step."""
         self.shadow = state
-        self.shadow_substeps = 2 * n
+        self.shadow_substeps = self.shadow_steps(n)
         self._window_length = 0
         self._window_difference = 0.0
 
     def compare(self, shadow_state, difference: float) -> bool:
-        """Record a coupling step of the shadow (its state, and |f_n − f_2n| [N]); True when its window
+        """Record a coupling step of the shadow (its state, and |f_n − f_m| [N]); True when its window
         has ended (then :meth:`end_window`)."""
         self.shadow = shadow_state
         self._window_length += 1
@@ -122,19 +133,27 @@ class StepControl:
 
     def end_window(self, n: int, fixed: bool) -> bool:
         """Estimate e(n) and choose the next steps; True when the run is to go on from the shadow."""
-        error = 4.0 / 3.0 * self._window_difference
+        m = self.shadow_substeps
+        error = self._window_difference / abs((n / m) ** 2 - 1.0)
         self.windows += 1
         self.shadow = None
-        adopt = not fixed and error > self.tolerance
-        if not fixed:
-            wanted = math.ceil(n * math.sqrt(error / (SAFETY * self.tolerance))) if error > 0 else 1
-            lo = 2 * n if adopt else max(1, n // 2)
-            self.substeps = min(MAX_SUBSTEPS, max(wanted, lo) if adopt else max(min(wanted, n), lo))
-            # the error of what the run goes on with: the shadow's (2n), or that of n' steps
-            error = error * (n / self.substeps) ** 2
+        every = FIXED_PROBE_EVERY if fixed else math.ceil(WINDOW * m / (n * OVERHEAD))
+        self._next_window = self._steps + every - WINDOW
+        if fixed:
+            self._record(error)
+            return False
+        adopt = m > n and error > self.tolerance
+        wanted = math.ceil(n * math.sqrt(error / (SAFETY * self.tolerance))) if error > 0 else 1
+        self.substeps = min(MAX_SUBSTEPS, max(wanted, max(1, n // 2)))
+        if self.substeps != n:
+            self._next_window = self._steps
+        # the error of what the run goes on with: the shadow's, or that of n' steps
+        self._record(error * (n / (m if adopt else self.substeps)) ** 2)
+        return adopt
+
+    def _record(self, error: float) -> None:
         self.last_error = error
         self.max_error = max(self.max_error, error)
-        return adopt
 
     def count(self) -> None:
         """One coupling step done."""

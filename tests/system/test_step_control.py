@@ -1,0 +1,116 @@
+"""Time-step error control (pymoorfem.system.step_control): the estimate follows the error of the coupled
+forces, the control keeps that error near its tolerance, and fixed steps stay available.
+
+The case: the paper's catenary chain as a MoorDyn file with 10 quadratic elements, BA fixed, the fairlead
+surging 0.5 m at 1/7.5 Hz (ramped over one cycle), coupled every 0.075 s with secant velocities, as the
+issue's measurements; the reference is the same model at 64 steps per coupling step.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from pymoorfem.errors import InputError, ParameterError
+from pymoorfem.physics.ends import HarmonicMotion, Ramp
+from pymoorfem.studies.cases import CATENARY, paper_catenary_moordyn_input
+from pymoorfem.system import step_control
+from pymoorfem.system.step_control import StepControl, force_difference
+from pymoorfem.system.system import System
+
+DT = 0.075
+STEPS = 40
+
+
+def _system(tmp_path, options: str) -> System:
+    text = paper_catenary_moordyn_input(10, ba=305183.0, dtm=1e-3, extra_options="1 disableOutput\n" + options)
+    path = tmp_path / "catenary.dat"
+    path.write_text(text)
+    s = System.from_file(path)
+    s.init(np.array(CATENARY["fairlead"]), np.zeros(3))
+    return s
+
+
+def _drive(s: System, steps: int = STEPS) -> np.ndarray:
+    surge = HarmonicMotion(0.0, 0.5, 1.0 / 7.5, 1.0, Ramp.COSINE)
+    x0 = np.array(CATENARY["fairlead"])
+    out = []
+    for k in range(steps):
+        x = x0 + [surge.at(k * DT)[0], 0.0, 0.0]
+        x1 = x0 + [surge.at((k + 1) * DT)[0], 0.0, 0.0]
+        out.append(s.step(x, (x1 - x) / DT, DT))
+    return np.array(out)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    return _drive(_system(tmp_path_factory.mktemp("ref"), f"0 pmf_time_tol\n{DT / 64!r} pmf_dt\n"))
+
+
+def test_fixed_steps_report_an_estimate_of_their_error(tmp_path, reference):
+    """One step per coupling step (pmf_time_tol 0): the shadow run of the first window estimates the error
+    of the coupled force over it within a factor of 3 of the error against the reference."""
+    s = _system(tmp_path, "0 pmf_time_tol\n")
+    f = _drive(s, step_control.WINDOW)
+    actual = max(force_difference(a, b) for a, b in zip(f, reference))
+    report = s.step_control.report()
+    assert report["tolerance_N"] is None and report["windows"] == 1
+    assert actual / 3 <= report["max_error_N"] <= 3 * actual
+
+
+def test_control_takes_the_steps_the_error_asks_for(tmp_path, reference):
+    """Under error control the first window (one step per coupling step) finds the error and the steps go
+    up; after it the coupled force is several times closer to the reference than with one step per
+    coupling step, and a tighter tolerance takes more steps and comes closer still."""
+    runs = {name: _system(tmp_path, f"{tol} pmf_time_tol\n")
+            for name, tol in (("loose", 3e-4), ("tight", 3e-5), ("fixed", 0))}
+    after = slice(step_control.WINDOW, None)
+    errors = {}
+    for name, s in runs.items():
+        f = _drive(s)
+        errors[name] = max(force_difference(a, b) for a, b in zip(f[after], reference[after]))
+    assert errors["tight"] < errors["loose"] < errors["fixed"]
+    assert errors["tight"] < errors["fixed"] / 3
+    assert runs["tight"].step_control.substeps > runs["loose"].step_control.substeps > 1
+    static = _system(tmp_path, "")
+    assert math.isclose(runs["tight"].step_control.tolerance, 3e-5 * float(np.linalg.norm(static.forces())))
+
+
+def test_fixed_step_splits_a_coupling_step_into_equal_steps(tmp_path):
+    """pmf_dt = Δt/3.5 gives four equal steps per coupling step: the same run as pmf_dt = Δt/4."""
+    a = _drive(_system(tmp_path, f"{DT / 3.5!r} pmf_dt\n"), 12)
+    b = _drive(_system(tmp_path, f"{DT / 4!r} pmf_dt\n"), 12)
+    np.testing.assert_array_equal(a, b)
+
+
+def test_next_steps_follow_the_error_to_the_power_one_half():
+    """A run of 4 steps per coupling step is shadowed at 2: e(4) = |f_4 − f_2|/3; e(4) = 4 × SAFETY·tol
+    asks for 8 next, and the next window starts at once; a window far within the tolerance halves the
+    steps at most. A run of 1 is shadowed at 2 and goes on from the shadow when it is off."""
+    c = StepControl(1e-4)
+    c.set_scale(1e6)
+    tol = c.tolerance
+    c.start_shadow(None, 4)
+    assert c.shadow_substeps == 2
+    c.compare(None, 3 * 4 * step_control.SAFETY * tol)
+    assert c.end_window(4, fixed=False) is False
+    assert c.substeps == 8 and c.shadow_due(fixed=False)
+    c.start_shadow(None, 8)
+    c.compare(None, 1e-6 * tol)
+    assert c.end_window(8, fixed=False) is False
+    assert c.substeps == 4 and c.last_error < tol
+    c.start_shadow(None, 1)
+    assert c.shadow_substeps == 2
+    c.compare(None, 3 * tol)
+    assert c.end_window(1, fixed=False) is True
+
+
+def test_bad_tolerance_is_refused(tmp_path):
+    with pytest.raises(ParameterError):
+        StepControl(-1.0)
+    with pytest.raises(ParameterError):
+        StepControl(float("nan"))
+    path = tmp_path / "bad.dat"
+    path.write_text(paper_catenary_moordyn_input(10, ba=305183.0, extra_options="-1 pmf_time_tol\n"))
+    with pytest.raises(InputError) as err:
+        System.from_file(path)
+    assert "pmf_time_tol" in str(err.value) and "bad.dat" in str(err.value)
