@@ -257,9 +257,9 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
     _spec("pmf_dt", _F, 0.0, "s", "fixed internal time step: a coupling step is split into equal steps no "
           "longer than it (0: the steps pmf_time_tol asks for)", (), _PM, _at_least(0)),
-    _spec("pmf_time_tol", _F, 1.0e-4, "-", "time-step error tolerance: the estimated error of the line-end "
-          "forces per coupling step, as a fraction of the largest line-end force at Init (0: fixed steps, "
-          "pmf_dt or one per coupling step)", (), _PM, _at_least(0)),
+    _spec("pmf_time_tol", _F, 1.0e-3, "-", "time-step error tolerance: the estimated error of the line-end "
+          "forces, as a fraction of their range (0: fixed steps, pmf_dt or one per coupling step)", (), _PM,
+          _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
 )
 

@@ -18,8 +18,10 @@ Cases (:data:`CASES`):
 
 * ``catenary``: the paper's catenary (Table 3) as a MoorDyn file, BA = 305 183 N·s, fairlead surge
   0.5 m at 1/7.5 Hz ramped over 5 cycles, 20 cycles, Δt = 0.075 s, error over the last 5 cycles;
-  pymoorfem: P3 elements and steps per coupling step (fixed), reference 40 P3 at Δt/128; MoorDyn: its
-  segments and dtM (RK2), reference 400 segments at 2e-4 s (within 0.03 % of 800 segments at 1e-4 s).
+  pymoorfem: P3 elements and steps per coupling step (fixed, and under the error control), reference
+  40 P3 at Δt/128 (within 0.03 % of Δt/256); MoorDyn: its segments and dtM (RK2, at or below a third of
+  the segments' axial wave transit time: at two thirds it diverges), reference 400 segments at 2e-4 s
+  (within 0.03 % of 800 segments at 1e-4 s).
 * ``oc4``: the OC4 semi's three lines, BA fixed at the file's 20-segment value (ζ = 1), the three
   fairleads surging 2 m at 10 s ramped over 2 cycles, 40 s, Δt = 0.0125 s, error over the last 20 s.
 
@@ -89,6 +91,11 @@ def _pm(elements: int, order: int, substeps: int, dt: float) -> Setting:
                    elements, options)
 
 
+def _pm_controlled(elements: int, order: int, tolerance: float) -> Setting:
+    return Setting(f"{elements} P{order}, error control pmf_time_tol {tolerance:g}", elements,
+                   f"{order} pmf_order\n{tolerance!r} pmf_time_tol\n")
+
+
 def _md(segments: int, dtm: float) -> Setting:
     return Setting(f"{segments} segments, dtM {dtm:g} s", segments, f"{dtm!r} dtM\n")
 
@@ -120,9 +127,12 @@ def _oc4_text(segments: int, options: str) -> str:
 
 def _catenary() -> Case:
     dt = 0.075
-    pm_settings = tuple(_pm(e, 3, n, dt) for e, ns in ((10, (1, 2, 8, 32, 64)), (20, (1, 2, 8, 32, 64)),
-                                                        (40, (1, 2, 64))) for n in ns)
-    md_settings = (_md(25, 8e-3), _md(50, 4e-3), _md(100, 2e-3), _md(100, 5e-4), _md(200, 1e-3), _md(400, 5e-4))
+    pm_settings = tuple(_pm(e, 3, n, dt) for e, ns in ((20, (2, 64)), (40, (1, 2, 4, 16, 64)), (80, (2, 64)))
+                        for n in ns) + (_pm_controlled(40, 3, 1e-3),)
+    # MoorDyn's RK2 at about a third of its segments' axial wave transit time L/(N c) (twice that
+    # diverges on this case)
+    md_settings = (_md(25, 4e-3), _md(50, 2e-3), _md(100, 1e-3), _md(100, 5e-4), _md(200, 5e-4),
+                   _md(200, 2.5e-4), _md(400, 2.5e-4))
     return Case("catenary", "paper catenary (Table 3), BA 305183 N*s, surge 0.5 m at 1/7.5 Hz ramped over 5 "
                             "cycles, 20 cycles, coupling step 0.075 s, secant velocities; error of |f| over the "
                             "last 5 cycles in % of its range",
@@ -133,7 +143,7 @@ def _catenary() -> Case:
 def _oc4() -> Case:
     dt = 0.0125
     pm_settings = (_pm(20, 1, 1, dt), _pm(20, 2, 1, dt), _pm(20, 3, 1, dt), _pm(20, 3, 2, dt), _pm(40, 3, 1, dt),
-                   _pm(40, 3, 4, dt))
+                   _pm(40, 3, 4, dt), _pm_controlled(20, 2, 1e-3))
     md_settings = (_md(20, 1e-3), _md(20, 2e-3), _md(40, 5e-4), _md(80, 2.5e-4))
     x0 = (20.434, 35.393, -14.0, -40.868, 0.0, -14.0, 20.434, -35.393, -14.0)
     return Case("oc4", "OC4 semi, 3 lines, BA fixed at the file's (zeta 1 at 20 segments), fairleads surging 2 m "

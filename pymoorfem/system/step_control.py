@@ -1,38 +1,42 @@
 """Time-step error control of the coupling loop: how many implicit steps a coupling step needs.
 
-The error estimate: a shadow run at another resolution, measured on the line-end forces
---------------------------------------------------------------------------------------
+The error estimate: a shadow run at twice the resolution, measured on the line-end forces
+-----------------------------------------------------------------------------------------
 A coupling step of Δt is integrated in n equal implicit steps Δt/n (equal, so that the factors of the
 Newton matrix are kept from one step to the next). Now and then (from the first coupling step after
-Init, then so that the shadows add :data:`OVERHEAD` of the work) a *shadow* state starts from the current one and follows the same coupled
-motion for :data:`WINDOW` coupling steps in m steps each: m = n/2 (rounded down) when n ≥ 2, which costs
-a quarter of the window's work, else m = 2. Generalised-α is second order, the error of the forces is
-≈ C (Δt/n)², so with r = n/m
+Init, then as often as :data:`OVERHEAD` of the work allows) a *shadow* state starts from the current one
+and follows the same coupled motion for :data:`WINDOW` coupling steps in 2n steps each. Generalised-α is
+second order, the error of the forces ≈ C (Δt/n)², so
 
-    e(n) ≈ max over the window and the line ends |f_n − f_m| / |r² − 1|   [N].
+    e(n) ≈ (4/3) max over the window and the line ends |f_n − f_2n|   [N].
 
 A window, not one coupling step: a host's coupled velocities jump at every coupling step (its secant
 velocities), which rings the lines' lightly damped axial modes; near the coupling frequency that
-response builds up over many coupling steps (on the paper's catenary, mode 9 of the line at 13.9 Hz
-against a coupling at 13.3 Hz, damping ratio BA ω/(2EA) ≈ 0.017), and it is what sets the error of
-the forces a host receives. The error of one coupling step from a common start (step doubling), or a
-local estimate from the Newmark update (c Δt² (a_{n+1} − a_n), Zienkiewicz & Xie), misses it: the
-first underestimates the error by several times there, the second stays large however small the step
-(the acceleration rings up to the mesh's highest modes).
+response builds up over several coupling steps (on the paper's catenary, mode 9 of the line at 13.9 Hz
+against a coupling at 13.3 Hz, damping ratio BA ω/(2EA) ≈ 0.017), and it is what sets the error of the
+forces a host receives. The error of one coupling step from a common start (step doubling), or a local
+estimate from the Newmark update (c Δt² (a_{n+1} − a_n), Zienkiewicz & Xie), misses it: the first
+underestimates the error by several times there, the second stays large however small the step (the
+acceleration rings up to the mesh's highest modes). The shadow is the finer run, not the coarser: on
+that case the forces at 2 to 8 steps per coupling step agree with each other to 0.1 % of their range
+(the scheme's numerical damping removes the ringing alike) and are 0.5 % off the converged forces, which
+a coarser shadow cannot see.
+
+The tolerance
+-------------
+``pmf_time_tol`` is a fraction of the range of the line-end forces: the tolerance is pmf_time_tol ×
+max(R, R_min) [N], R the largest range (max − min over the run so far) of the magnitude of a line-end
+force, R_min = :data:`RANGE_FLOOR` × the largest line-end force at Init (before the motion has built a
+range). Default 1e-3: on the paper's catenary driven as in the issue it keeps the coupled force within
+0.3 % of its range of MoorDyn's converged one (:mod:`pymoorfem.studies.work_precision`).
 
 The control
 -----------
-The tolerance is ``pmf_time_tol`` times the force scale of the system (its largest line-end force at
-Init, or the weight of one element when that is larger) [N]. At the end of a window the next coupling
-steps take
-
-    n' = ⌈n √(e(n) / (SAFETY·tol))⌉,
-
-at least n/2 (the error follows the motion, which changes slowly over a few coupling steps) and at most
-:data:`MAX_SUBSTEPS`; when n' differs from n the next window starts at once (the control has not
-settled), and when the shadow is the finer run (n = 1, m = 2) and e(n) exceeds the tolerance the run
-goes on from the shadow. The coupling steps of a window before its end cannot be taken again: the
-control follows the error, it does not bound it step by step.
+At the end of a window the next coupling steps take n' = ⌈n √(e(n) / (SAFETY·tol))⌉ steps, at least n/2
+(the error follows the motion, which changes slowly) and at most :data:`MAX_SUBSTEPS`; when e(n)
+exceeds the tolerance the run goes on from the shadow (with e(2n) ≈ e(n)/4), and when n' differs from n
+the next window starts at once (the control has not settled). Coupling steps before the end of a window
+are not taken again: the control follows the error, it does not bound it step by step.
 
 With fixed steps (``pmf_time_tol 0``, or an internal step from ``pmf_dt`` or ``SetDt``) the shadow runs
 all the same, every :data:`FIXED_PROBE_EVERY` coupling steps, only to report the error of the fixed
@@ -52,13 +56,17 @@ __all__ = ["StepControl", "force_difference"]
 SAFETY = 0.7
 #: coupling steps a shadow run lasts
 WINDOW = 10
-#: the share of the work the shadow runs may add, under error control: a window of m steps per coupling
-#: step beside a run of n starts WINDOW·m/(n·OVERHEAD) coupling steps after the one before
+#: the share of the work the shadow runs may add under error control (a window of 2n steps per
+#: coupling step starts 2·WINDOW/OVERHEAD coupling steps after the one before)
 OVERHEAD = 0.1
-#: the same with fixed steps (the shadow then only reports the error)
+#: coupling steps from the start of one shadow run to the next with fixed steps (only to report)
 FIXED_PROBE_EVERY = 500
 #: the largest number of steps of one coupling step
 MAX_SUBSTEPS = 256
+#: the smallest force range the tolerance refers to, as a fraction of the largest line-end force at Init
+RANGE_FLOOR = 0.02
+#: the scalars of :meth:`StepControl.snapshot` before the two arrays of end-force bounds
+SNAPSHOT_SCALARS = 12
 
 
 def force_difference(f, g) -> float:
@@ -73,7 +81,7 @@ class StepControl:
     Parameters
     ----------
     tolerance : float
-        ``pmf_time_tol``: the error allowed in the line-end forces as a fraction of the force scale [-]
+        ``pmf_time_tol``: the error allowed in the line-end forces as a fraction of their range [-]
         (0: fixed steps, whose error the shadow only reports).
     """
 
@@ -82,21 +90,24 @@ class StepControl:
         if not (math.isfinite(tolerance) and tolerance >= 0):
             raise ParameterError("pmf_time_tol", tolerance, "a non-negative, finite fraction")
         self.relative_tolerance = tolerance
-        self.set_scale(1.0)
+        self.start(np.zeros((0, 3)))
 
     @property
     def enabled(self) -> bool:
         return self.relative_tolerance > 0
 
-    def set_scale(self, force_scale: float) -> None:
-        """Start over (at Init): the tolerance is ``pmf_time_tol`` × ``force_scale`` [N]."""
-        self.force_scale = float(force_scale)
-        #: the force tolerance [N] (inf with fixed steps)
-        self.tolerance = self.relative_tolerance * self.force_scale if self.enabled else math.inf
+    def start(self, end_forces) -> None:
+        """Start over (at Init) from the line-end forces ``end_forces`` (k, 3) [N]."""
+        magnitudes = np.linalg.norm(np.asarray(end_forces, dtype=float).reshape(-1, 3), axis=1)
+        self.force_scale = max(float(magnitudes.max()) if magnitudes.size else 0.0, 1.0)
+        self._low = magnitudes.copy()
+        self._high = magnitudes.copy()
+        #: the largest range of a line-end force's magnitude so far [N]
+        self.force_range = 0.0
         #: steps of the next coupling step (under error control)
         self.substeps = 1
-        #: estimated force error of the run as it goes [N] (None before the first window ends), and the
-        #: largest estimate since Init [N]
+        #: estimated force error of the run as it goes [N] (None before the first window ends), the
+        #: largest estimate since Init [N] and the tolerance it was held to then [N]
         self.last_error = None
         self.max_error = 0.0
         self.windows = 0
@@ -105,26 +116,39 @@ class StepControl:
         self.shadow_substeps = 0
         self._steps = 0
         self._next_window = 0
+        self._window_length = 0
         self._window_difference = 0.0
 
-    def shadow_due(self, fixed: bool) -> bool:
+    @property
+    def tolerance(self) -> float:
+        """The force tolerance [N] now: pmf_time_tol × max(range so far, RANGE_FLOOR × force scale)
+        (inf with fixed steps)."""
+        if not self.enabled:
+            return math.inf
+        return self.relative_tolerance * max(self.force_range, RANGE_FLOOR * self.force_scale)
+
+    def observe(self, end_forces) -> None:
+        """The line-end forces (k, 3) [N] after a coupling step: they widen the range."""
+        if self._low.size == 0:
+            return
+        magnitudes = np.linalg.norm(np.asarray(end_forces).reshape(-1, 3), axis=1)
+        np.minimum(self._low, magnitudes, out=self._low)
+        np.maximum(self._high, magnitudes, out=self._high)
+        self.force_range = float(np.max(self._high - self._low))
+
+    def shadow_due(self) -> bool:
         """Whether a shadow run starts at this coupling step."""
         return self.shadow is None and self._steps >= self._next_window
 
-    @staticmethod
-    def shadow_steps(n: int) -> int:
-        """The steps per coupling step of a shadow of a run of n: n/2 (rounded down), or 2 for n = 1."""
-        return n // 2 if n >= 2 else 2
-
     def start_shadow(self, state, n: int) -> None:
-        """A shadow run from ``state`` beside a run of n steps per coupling step."""
+        """A shadow run from ``state`` at 2n steps per coupling step."""
         self.shadow = state
-        self.shadow_substeps = self.shadow_steps(n)
+        self.shadow_substeps = 2 * n
         self._window_length = 0
         self._window_difference = 0.0
 
     def compare(self, shadow_state, difference: float) -> bool:
-        """Record a coupling step of the shadow (its state, and |f_n − f_m| [N]); True when its window
+        """Record a coupling step of the shadow (its state, and |f_n − f_2n| [N]); True when its window
         has ended (then :meth:`end_window`)."""
         self.shadow = shadow_state
         self._window_length += 1
@@ -133,22 +157,22 @@ class StepControl:
 
     def end_window(self, n: int, fixed: bool) -> bool:
         """Estimate e(n) and choose the next steps; True when the run is to go on from the shadow."""
-        m = self.shadow_substeps
-        error = self._window_difference / abs((n / m) ** 2 - 1.0)
+        error = 4.0 / 3.0 * self._window_difference
         self.windows += 1
         self.shadow = None
-        every = FIXED_PROBE_EVERY if fixed else math.ceil(WINDOW * m / (n * OVERHEAD))
+        every = FIXED_PROBE_EVERY if fixed else math.ceil(2 * WINDOW / OVERHEAD)
         self._next_window = self._steps + every - WINDOW
         if fixed:
             self._record(error)
             return False
-        adopt = m > n and error > self.tolerance
-        wanted = math.ceil(n * math.sqrt(error / (SAFETY * self.tolerance))) if error > 0 else 1
-        self.substeps = min(MAX_SUBSTEPS, max(wanted, max(1, n // 2)))
+        tol = self.tolerance
+        adopt = error > tol
+        wanted = math.ceil(n * math.sqrt(error / (SAFETY * tol))) if error > 0 else 1
+        self.substeps = min(MAX_SUBSTEPS, max(wanted, 2 * n if adopt else max(1, n // 2)))
         if self.substeps != n:
             self._next_window = self._steps
-        # the error of what the run goes on with: the shadow's, or that of n' steps
-        self._record(error * (n / (m if adopt else self.substeps)) ** 2)
+        # the error of what the run goes on with: the shadow's (2n), or that of n' steps
+        self._record(error * (n / (2 * n if adopt else self.substeps)) ** 2)
         return adopt
 
     def _record(self, error: float) -> None:
@@ -159,11 +183,44 @@ class StepControl:
         """One coupling step done."""
         self._steps += 1
 
+    def snapshot(self) -> np.ndarray:
+        """The control's state as floats, :data:`SNAPSHOT_SCALARS` + 2k for k line ends (Serialize; the
+        shadow state, when one runs, is saved beside it by the caller)."""
+        last = math.nan if self.last_error is None else self.last_error
+        scalars = [self.substeps, self._steps, self._next_window, self.force_scale, self.force_range, last,
+                   self.max_error, self.windows, self.shadow_substeps, self._window_length,
+                   self._window_difference, float(self.shadow is not None)]
+        return np.concatenate([np.array(scalars, dtype=float), self._low, self._high])
+
+    @staticmethod
+    def snapshot_size(line_ends: int) -> int:
+        """The length of :meth:`snapshot` for ``line_ends`` line ends."""
+        return SNAPSHOT_SCALARS + 2 * line_ends
+
+    @staticmethod
+    def snapshot_has_shadow(values) -> bool:
+        """Whether a :meth:`snapshot` was taken while a shadow ran."""
+        return bool(values[SNAPSHOT_SCALARS - 1])
+
+    def restore(self, values, shadow) -> None:
+        """Back to a :meth:`snapshot` (``values``), with the shadow state ``shadow`` (None between windows)."""
+        values = np.asarray(values, dtype=float)
+        k = (values.size - SNAPSHOT_SCALARS) // 2
+        (substeps, steps, next_window, self.force_scale, self.force_range, last, self.max_error, windows,
+         shadow_substeps, window_length, self._window_difference, _) = values[:SNAPSHOT_SCALARS].tolist()
+        self.substeps, self._steps, self._next_window = int(substeps), int(steps), int(next_window)
+        self.windows, self.shadow_substeps, self._window_length = int(windows), int(shadow_substeps), int(window_length)
+        self.last_error = None if math.isnan(last) else last
+        self._low = values[SNAPSHOT_SCALARS:SNAPSHOT_SCALARS + k].copy()
+        self._high = values[SNAPSHOT_SCALARS + k:].copy()
+        self.shadow = shadow
+
     def report(self) -> dict:
-        """What the control did since Init: the tolerance [N] (None with fixed steps), the last and the
-        largest estimated errors [N] and the largest in % of the force scale, the steps of the next
-        coupling step and the number of shadow windows."""
+        """What the control did since Init: the tolerance now [N] (None with fixed steps), the last and the
+        largest estimated errors [N], the largest in % of the range of the line-end forces so far, the steps
+        of the next coupling step and the number of shadow windows."""
+        width = max(self.force_range, RANGE_FLOOR * self.force_scale)
         return {"tolerance_N": self.tolerance if self.enabled else None,
                 "last_error_N": self.last_error, "max_error_N": self.max_error,
-                "max_error_pct_of_force": 100.0 * self.max_error / self.force_scale,
+                "max_error_pct_of_end_force_range": 100.0 * self.max_error / width,
                 "substeps": self.substeps if self.enabled else None, "windows": self.windows}

@@ -230,13 +230,7 @@ class System:
         self.initialized = True
         self.problem.forget()
         self._refresh_forces()
-        self.step_control.set_scale(self.force_scale_of_ends())
-
-    def force_scale_of_ends(self) -> float:
-        """The largest line-end force of the current state, or the weight of one element when that is
-        larger [N] (the scale of the time-step error tolerance)."""
-        ends = np.linalg.norm(self._reactions, axis=-1)
-        return max(float(ends.max()) if ends.size else 0.0, self.problem.element_load)
+        self.step_control.start(self._reactions)
 
     def _equilibrium(self, q0) -> np.ndarray:
         """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`)."""
@@ -296,6 +290,7 @@ class System:
         self._xd_prev = xd.copy()
         self._update_objects(self.time)
         self._refresh_forces()
+        self.step_control.observe(self._reactions)
         return self.forces()
 
     def _integrate(self, dt: float) -> None:
@@ -307,7 +302,7 @@ class System:
             n = max(1, math.ceil(dt / self.internal_dt - 1e-9)) if self.internal_dt > 0 else 1
         else:
             n = control.substeps
-        if control.shadow_due(fixed):
+        if control.shadow_due():
             control.start_shadow(self.state, n)
         control.count()
         if control.shadow is None:
@@ -488,8 +483,12 @@ class System:
         # a continuation from here must not depend on factors kept from earlier steps, so that it
         # repeats bit for bit after deserialize
         self.problem.forget()
+        control = self.step_control
         arrays = [np.array([self.time, self._t_start]), s.q, s.v, s.a, self._x_start, self._xd, self._acc,
-                  self._xd_prev]
+                  self._xd_prev, control.snapshot()]
+        if control.shadow is not None:   # the error control's shadow run, under way
+            sh = control.shadow
+            arrays += [np.array([sh.t]), sh.q, sh.v, sh.a]
         buf = io.BytesIO()
         buf.write(b"PMFSTATE")
         buf.write(struct.pack("<QQ", self.n_unknowns, self.n_coupled_dof))
@@ -504,14 +503,19 @@ class System:
         n, m = struct.unpack("<QQ", data[8:24])
         if n != self.n_unknowns or m != self.n_coupled_dof:
             raise ParameterError("state", (n, m), f"a state of this system ({self.n_unknowns}, {self.n_coupled_dof})")
-        sizes = [2, n, n, n, m, m, m, m]
+        control = self.step_control
+        sizes = [2, n, n, n, m, m, m, m, control.snapshot_size(2 * len(self.lines))]
         flat = np.frombuffer(data[24:], dtype="<f8")
+        if flat.size >= sum(sizes) and control.snapshot_has_shadow(flat[sum(sizes) - sizes[-1]:]):
+            sizes += [1, n, n, n]
         if flat.size != sum(sizes):
             raise ParameterError("state", flat.size, f"{sum(sizes)} values")
         parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
         self.time, self._t_start = float(parts[0][0]), float(parts[0][1])
         self.state = State(self.time, parts[1], parts[2], parts[3])
         self._x_start, self._xd, self._acc, self._xd_prev = parts[4], parts[5], parts[6], parts[7]
+        shadow = State(float(parts[9][0]), parts[10], parts[11], parts[12]) if len(parts) > 9 else None
+        control.restore(parts[8], shadow)
         self.initialized = True
         self.problem.forget()
         self._update_objects(self.time)

@@ -47,8 +47,9 @@ def reference(tmp_path_factory):
 
 
 def test_fixed_steps_report_an_estimate_of_their_error(tmp_path, reference):
-    """One step per coupling step (pmf_time_tol 0): the shadow run of the first window estimates the error
-    of the coupled force over it within a factor of 3 of the error against the reference."""
+    """One step per coupling step (pmf_time_tol 0): the shadow run of the first window (at two steps)
+    estimates the error of the coupled force over it within a factor of 3 of the error against the
+    reference."""
     s = _system(tmp_path, "0 pmf_time_tol\n")
     f = _drive(s, step_control.WINDOW)
     actual = max(force_difference(a, b) for a, b in zip(f, reference))
@@ -62,7 +63,7 @@ def test_control_takes_the_steps_the_error_asks_for(tmp_path, reference):
     up; after it the coupled force is several times closer to the reference than with one step per
     coupling step, and a tighter tolerance takes more steps and comes closer still."""
     runs = {name: _system(tmp_path, f"{tol} pmf_time_tol\n")
-            for name, tol in (("loose", 3e-4), ("tight", 3e-5), ("fixed", 0))}
+            for name, tol in (("loose", 3e-3), ("tight", 3e-4), ("fixed", 0))}
     after = slice(step_control.WINDOW, None)
     errors = {}
     for name, s in runs.items():
@@ -70,9 +71,24 @@ def test_control_takes_the_steps_the_error_asks_for(tmp_path, reference):
         errors[name] = max(force_difference(a, b) for a, b in zip(f[after], reference[after]))
     assert errors["tight"] < errors["loose"] < errors["fixed"]
     assert errors["tight"] < errors["fixed"] / 3
-    assert runs["tight"].step_control.substeps > runs["loose"].step_control.substeps > 1
-    static = _system(tmp_path, "")
-    assert math.isclose(runs["tight"].step_control.tolerance, 3e-5 * float(np.linalg.norm(static.forces())))
+    tight = runs["tight"].step_control
+    assert tight.substeps > runs["loose"].step_control.substeps > 1
+    # the tolerance is a fraction of the range of the line-end forces so far
+    ranges = np.ptp(np.linalg.norm(_drive(_system(tmp_path, "0 pmf_time_tol\n")), axis=1))
+    assert 0.5 * ranges < tight.force_range < 2 * ranges
+    assert math.isclose(tight.tolerance, 3e-4 * tight.force_range)
+
+
+def test_tolerance_refers_to_the_range_of_the_end_forces():
+    """pmf_time_tol × the largest range of a line-end force's magnitude, or of RANGE_FLOOR × the largest
+    static end force while the motion has not built a range."""
+    c = StepControl(1e-3)
+    c.start(np.array([[0.0, 0.0, 1e6], [0.0, 3e5, 0.0]]))
+    assert math.isclose(c.tolerance, 1e-3 * step_control.RANGE_FLOOR * 1e6)
+    c.observe(np.array([[0.0, 0.0, 1.1e6], [0.0, 2e5, 0.0]]))
+    c.observe(np.array([[0.0, 0.0, 0.95e6], [0.0, 2.5e5, 0.0]]))
+    assert math.isclose(c.force_range, 1.5e5) and math.isclose(c.tolerance, 150.0)
+    assert math.isinf(StepControl(0.0).tolerance)
 
 
 def test_fixed_step_splits_a_coupling_step_into_equal_steps(tmp_path):
@@ -83,25 +99,21 @@ def test_fixed_step_splits_a_coupling_step_into_equal_steps(tmp_path):
 
 
 def test_next_steps_follow_the_error_to_the_power_one_half():
-    """A run of 4 steps per coupling step is shadowed at 2: e(4) = |f_4 − f_2|/3; e(4) = 4 × SAFETY·tol
-    asks for 8 next, and the next window starts at once; a window far within the tolerance halves the
-    steps at most. A run of 1 is shadowed at 2 and goes on from the shadow when it is off."""
-    c = StepControl(1e-4)
-    c.set_scale(1e6)
+    """e(n) = (4/3)|f_n − f_2n|: e(4) = 4 × SAFETY·tol asks for 8 next, the run goes on from the shadow
+    (it exceeds the tolerance) and the next window starts at once; a window far within the tolerance
+    halves the steps at most."""
+    c = StepControl(1e-3)
+    c.start(np.array([[0.0, 0.0, 1e6]]))
     tol = c.tolerance
     c.start_shadow(None, 4)
-    assert c.shadow_substeps == 2
-    c.compare(None, 3 * 4 * step_control.SAFETY * tol)
-    assert c.end_window(4, fixed=False) is False
-    assert c.substeps == 8 and c.shadow_due(fixed=False)
+    assert c.shadow_substeps == 8
+    c.compare(None, 0.75 * 4 * step_control.SAFETY * tol)
+    assert c.end_window(4, fixed=False) is True
+    assert c.substeps == 8 and c.shadow_due()
     c.start_shadow(None, 8)
     c.compare(None, 1e-6 * tol)
     assert c.end_window(8, fixed=False) is False
     assert c.substeps == 4 and c.last_error < tol
-    c.start_shadow(None, 1)
-    assert c.shadow_substeps == 2
-    c.compare(None, 3 * tol)
-    assert c.end_window(1, fixed=False) is True
 
 
 def test_bad_tolerance_is_refused(tmp_path):
