@@ -223,4 +223,6 @@ def test_state_space_against_a_small_amplitude_time_domain_run(case):
         scale = np.abs(nonlinear[late, c]).max()
         assert scale > 10.0
         assert np.abs(nonlinear[late, c] - linear[late, c]).max() <= 0.01 * scale, c
-    assert np.abs(nonlinear[:, 3:]).max() < 1e-6 * np.abs(nonlinear[:, :3]).max()   # other fairleads: still
+    # other fairleads: still, to Newton's tolerance (pmf_newton_tol 1e-8 of the force scale; the error
+    # control's shadow runs refresh the Newton factors, so the converged iterates differ within it)
+    assert np.abs(nonlinear[:, 3:]).max() < 1e-8 * np.abs(f0).max()
