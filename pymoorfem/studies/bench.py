@@ -161,7 +161,7 @@ def scaling(n_elements=(25, 50, 100, 200, 400, 800, 1600), orders=(1, 2, 3), cyc
                          "newton_per_step": r["newton_per_step"],
                          "us_per_step_per_element": 1e3 * r["ms_per_step"] / n,
                          "fairlead_range_N": r["fairlead_range_N"],
-                         "first_run_overhead_s": r["first_run"].cold_s - r["first_run"].warm_s})
+                         "first_run": r["first_run"].report(steps=WARMUP_STEPS)})
             log.info("p=%d N=%d: %.3f ms/step", p, n, r["ms_per_step"])
     finest = max(rows, key=lambda row: (row["order"], row["n_elements"]))
     for row in rows:

@@ -26,6 +26,10 @@ Cases (:data:`CASES`):
   fairleads surging 2 m at 10 s ramped over 2 cycles, 40 s, Δt = 0.0125 s, error over the last 20 s.
 
 :func:`targets` picks, for 1, 0.3 and 0.1 % of the range, each code's cheapest setting within it.
+
+Each code's reference runs first, untimed in the targets: it is the warm-up of the timed settings, and
+its wall time and what numba compiled during it (``first_run``; nothing on the coupled path, whose
+kernels are C built at install) are reported.
 """
 from __future__ import annotations
 
@@ -41,6 +45,7 @@ import numpy as np
 
 from .. import moordyn as pm
 from ..physics.ends import HarmonicMotion, Ramp
+from .bench_measure import CompileRecord
 from .cases import CATENARY, paper_catenary_moordyn_input
 from .compare import stdout_to_stderr
 
@@ -209,7 +214,11 @@ def error_pct(forces: np.ndarray, reference: np.ndarray, steady: np.ndarray) -> 
 
 
 def _side(module, case: Case, settings, reference: Setting, progress) -> dict:
-    ref, ref_s = run_setting(module, case, reference)
+    # the reference runs first: it is also the untimed warm-up of the settings' runs
+    with CompileRecord() as compiled:
+        t0 = time.perf_counter()
+        ref, ref_s = run_setting(module, case, reference)
+        first_s = time.perf_counter() - t0
     steady = (np.arange(1, ref.shape[0] + 1) * case.dt) >= case.steady_from
     rows = []
     for s in settings:
@@ -218,6 +227,7 @@ def _side(module, case: Case, settings, reference: Setting, progress) -> dict:
         if progress:
             progress(f"{module.__name__}: {s.label}: {wall:.2f} s, {rows[-1]['error_pct']:.3f} %")
     return {"reference": reference.label, "reference_wall_s": ref_s, "runs": rows,
+            "first_run": {"setting": reference.label, "wall_s": first_s, **compiled.summary()},
             "reference_range_N": [float(v) for v in (ref[steady].min(), ref[steady].max())], "series": ref}
 
 

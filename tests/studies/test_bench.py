@@ -69,3 +69,5 @@ def test_bench_scaling_json(capsys):
     assert rows[1]["range_difference_pct_vs_finest"] == {"min_pct": 0.0, "max_pct": 0.0}
     assert abs(rows[0]["range_difference_pct_vs_finest"]["max_pct"]) < 5
     assert all(r["ms_per_step"] > 0 and r["newton_per_step"] >= 1 for r in rows)
+    # each mesh reports its untimed first run: what numba compiled (nothing on this path) and how long
+    assert all(r["first_run"]["functions"] == [] and r["first_run"]["cold_s"] > 0 for r in rows)
