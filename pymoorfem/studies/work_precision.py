@@ -49,7 +49,7 @@ from .bench_measure import CompileRecord
 from .cases import CATENARY, paper_catenary_moordyn_input
 from .compare import stdout_to_stderr
 
-__all__ = ["Setting", "Case", "CASES", "run_setting", "work_precision", "targets", "plot"]
+__all__ = ["Setting", "Case", "CASES", "Timing", "run_setting", "work_precision", "targets", "plot"]
 
 log = logging.getLogger(__name__)
 
@@ -173,9 +173,17 @@ def host_positions(case: Case) -> np.ndarray:
     return x
 
 
-def run_setting(module, case: Case, setting: Setting) -> tuple[np.ndarray, float]:
+@dataclass(frozen=True)
+class Timing:
+    """The seconds of a run's Step calls: wall clock and the process's CPU time."""
+
+    wall_s: float
+    cpu_s: float
+
+
+def run_setting(module, case: Case, setting: Setting) -> tuple[np.ndarray, Timing]:
     """‖f_i‖ of each coupled point after every coupling step [N], (K, points), and the seconds of the
-    Step calls."""
+    Step calls (:class:`Timing`)."""
     x = host_positions(case)
     xd = np.diff(x, axis=0) / case.dt
     quiet = logging.getLogger("pymoorfem.io")   # the options MoorDyn has and pymoorfem does not honour
@@ -194,16 +202,17 @@ def _run(module, case: Case, setting: Setting, x, xd):
         system = module.Create(path)
         module.Init(system, list(x[0]), [0.0] * x.shape[1])
         out = np.empty((xd.shape[0], case.points))
-        wall, clock, t = 0.0, time.perf_counter, 0.0
+        wall, cpu, clock, cpu_clock, t = 0.0, 0.0, time.perf_counter, time.process_time, 0.0
         for k in range(xd.shape[0]):
             xl, xdl = list(x[k]), list(xd[k])
-            t0 = clock()
+            c0, t0 = cpu_clock(), clock()
             f = module.Step(system, xl, xdl, t, case.dt)
             wall += clock() - t0
+            cpu += cpu_clock() - c0
             t = (k + 1) * case.dt
             out[k] = np.linalg.norm(np.asarray(f, dtype=float).reshape(-1, 3), axis=1)
         module.Close(system)
-    return out, wall
+    return out, Timing(wall, cpu)
 
 
 def error_pct(forces: np.ndarray, reference: np.ndarray, steady: np.ndarray) -> float:
@@ -222,11 +231,13 @@ def _side(module, case: Case, settings, reference: Setting, progress) -> dict:
     steady = (np.arange(1, ref.shape[0] + 1) * case.dt) >= case.steady_from
     rows = []
     for s in settings:
-        f, wall = run_setting(module, case, s)
-        rows.append({"setting": s.label, "wall_s": wall, "error_pct": error_pct(f, ref, steady)})
+        f, timing = run_setting(module, case, s)
+        rows.append({"setting": s.label, "wall_s": timing.wall_s, "cpu_s": timing.cpu_s,
+                     "error_pct": error_pct(f, ref, steady)})
         if progress:
-            progress(f"{module.__name__}: {s.label}: {wall:.2f} s, {rows[-1]['error_pct']:.3f} %")
-    return {"reference": reference.label, "reference_wall_s": ref_s, "runs": rows,
+            progress(f"{module.__name__}: {s.label}: {timing.wall_s:.2f} s ({timing.cpu_s:.2f} s CPU), "
+                     f"{rows[-1]['error_pct']:.3f} %")
+    return {"reference": reference.label, "reference_wall_s": ref_s.wall_s, "runs": rows,
             "first_run": {"setting": reference.label, "wall_s": first_s, **compiled.summary()},
             "reference_range_N": [float(v) for v in (ref[steady].min(), ref[steady].max())], "series": ref}
 
@@ -245,19 +256,24 @@ def work_precision(name: str = "catenary", progress=None) -> dict:
 
 def _cheapest(runs, accuracy: float):
     within = [r for r in runs if r["error_pct"] <= accuracy]
-    return min(within, key=lambda r: r["wall_s"]) if within else None
+    return min(within, key=lambda r: r.get("cpu_s", r["wall_s"])) if within else None
 
 
 def targets(pymoorfem_runs, moordyn_runs) -> list[dict]:
-    """Per accuracy of :data:`ACCURACIES`: each code's cheapest setting within it and the ratio of
-    MoorDyn's wall time to pymoorfem's (None where a code has no setting within it)."""
+    """Per accuracy of :data:`ACCURACIES`: each code's cheapest setting within it (the least CPU time,
+    which a shared machine disturbs less than the wall clock), its wall and CPU times, and the ratios of
+    MoorDyn's times to pymoorfem's (None where a code has no setting within it)."""
     out = []
     for accuracy in ACCURACIES:
         a, b = _cheapest(pymoorfem_runs, accuracy), _cheapest(moordyn_runs, accuracy)
-        out.append({"accuracy_pct": accuracy,
-                    "pymoorfem_s": a and a["wall_s"], "pymoorfem_setting": a and a["setting"],
-                    "moordyn_s": b and b["wall_s"], "moordyn_setting": b and b["setting"],
-                    "ratio": b["wall_s"] / a["wall_s"] if a and b else None})
+        row = {"accuracy_pct": accuracy,
+               "pymoorfem_s": a and a["wall_s"], "pymoorfem_setting": a and a["setting"],
+               "moordyn_s": b and b["wall_s"], "moordyn_setting": b and b["setting"],
+               "ratio": b["wall_s"] / a["wall_s"] if a and b else None}
+        if a and b and "cpu_s" in a and "cpu_s" in b:
+            row.update({"pymoorfem_cpu_s": a["cpu_s"], "moordyn_cpu_s": b["cpu_s"],
+                        "ratio_cpu": b["cpu_s"] / a["cpu_s"]})
+        out.append(row)
     return out
 
 
@@ -292,15 +308,17 @@ def table(result: dict) -> str:
     for side in ("pymoorfem", "moordyn"):
         r = result[side]
         lines.append(f"{side} (reference {r['reference']}: {r['reference_wall_s']:.2f} s)")
-        lines.append(f"  {'setting':<44} {'wall [s]':>9} {'error [%]':>10}")
+        lines.append(f"  {'setting':<44} {'wall [s]':>9} {'CPU [s]':>9} {'error [%]':>10}")
         for run in r["runs"]:
-            lines.append(f"  {run['setting']:<44} {run['wall_s']:>9.3f} {run['error_pct']:>10.3f}")
+            lines.append(f"  {run['setting']:<44} {run['wall_s']:>9.3f} {run['cpu_s']:>9.3f} "
+                         f"{run['error_pct']:>10.3f}")
     lines.append(f"references: pymoorfem's against MoorDyn's: {result['reference_gap_pct']:.3f} % of the range")
     lines.append("")
-    lines.append(f"{'accuracy':>9} {'pymoorfem [s]':>14} {'MoorDyn [s]':>12} {'ratio':>7}  settings")
+    lines.append(f"{'accuracy':>9} {'pymoorfem [s]':>14} {'MoorDyn [s]':>12} {'ratio':>7} {'CPU ratio':>10}  "
+                 "settings")
     for t in result["targets"]:
-        fmt = (lambda v: f"{v:.3f}" if v is not None else "-")
-        ratio = f"{t['ratio']:.1f}" if t["ratio"] is not None else "-"
-        lines.append(f"{t['accuracy_pct']:>8g}% {fmt(t['pymoorfem_s']):>14} {fmt(t['moordyn_s']):>12} {ratio:>7}  "
+        fmt = (lambda v, f=".3f": format(v, f) if v is not None else "-")
+        lines.append(f"{t['accuracy_pct']:>8g}% {fmt(t['pymoorfem_s']):>14} {fmt(t['moordyn_s']):>12} "
+                     f"{fmt(t['ratio'], '.1f'):>7} {fmt(t.get('ratio_cpu'), '.1f'):>10}  "
                      f"{t['pymoorfem_setting'] or '-'} | {t['moordyn_setting'] or '-'}")
     return "\n".join(lines)

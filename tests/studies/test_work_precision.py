@@ -9,12 +9,16 @@ from pymoorfem.studies import work_precision as wp
 
 
 def test_targets_pick_the_cheapest_setting_within_each_accuracy():
-    ours = [{"setting": "a", "wall_s": 1.0, "error_pct": 0.05}, {"setting": "b", "wall_s": 0.2, "error_pct": 0.5},
-            {"setting": "c", "wall_s": 0.1, "error_pct": 2.0}]
-    theirs = [{"setting": "x", "wall_s": 3.0, "error_pct": 0.9}, {"setting": "y", "wall_s": 9.0, "error_pct": 0.2}]
+    """The least CPU time within each accuracy; wall and CPU ratios of MoorDyn's to pymoorfem's."""
+    ours = [{"setting": "a", "wall_s": 1.0, "cpu_s": 1.0, "error_pct": 0.05},
+            {"setting": "b", "wall_s": 0.2, "cpu_s": 0.1, "error_pct": 0.5},
+            {"setting": "c", "wall_s": 0.1, "cpu_s": 0.1, "error_pct": 2.0},
+            {"setting": "d", "wall_s": 0.1, "cpu_s": 0.2, "error_pct": 0.6}]   # d: less wall, more CPU than b
+    theirs = [{"setting": "x", "wall_s": 3.0, "cpu_s": 2.0, "error_pct": 0.9},
+              {"setting": "y", "wall_s": 9.0, "cpu_s": 8.0, "error_pct": 0.2}]
     rows = {r["accuracy_pct"]: r for r in wp.targets(ours, theirs)}
     assert rows[1.0]["pymoorfem_setting"] == "b" and rows[1.0]["moordyn_setting"] == "x"
-    assert rows[1.0]["ratio"] == 3.0 / 0.2
+    assert rows[1.0]["ratio"] == 3.0 / 0.2 and rows[1.0]["ratio_cpu"] == 2.0 / 0.1
     assert rows[0.3]["pymoorfem_setting"] == "a" and rows[0.3]["ratio"] == 9.0
     assert rows[0.1]["moordyn_s"] is None and rows[0.1]["ratio"] is None
 
