@@ -19,11 +19,16 @@ Cases (:data:`CASES`):
 * ``catenary``: the paper's catenary (Table 3) as a MoorDyn file, BA = 305 183 N·s, fairlead surge
   0.5 m at 1/7.5 Hz ramped over 5 cycles, 20 cycles, Δt = 0.075 s, error over the last 5 cycles;
   pymoorfem: P3 elements and steps per coupling step (fixed, and under the error control), reference
-  40 P3 at Δt/128 (within 0.03 % of Δt/256); MoorDyn: its segments and dtM (RK2, at or below a third of
-  the segments' axial wave transit time: at two thirds it diverges), reference 400 segments at 2e-4 s
-  (within 0.03 % of 800 segments at 1e-4 s).
+  80 P3 at Δt/128 (40 and 80 P3 at Δt/64 differ by 0.22 %, Δt/64 and Δt/128 of 80 P3 by 0.1 %);
+  MoorDyn: its segments and dtM (RK2, at or below a third of the segments' axial wave transit time: at
+  two thirds it diverges), reference 400 segments at 2e-4 s (200 and 400 segments differ by 0.11 %).
 * ``oc4``: the OC4 semi's three lines, BA fixed at the file's 20-segment value (ζ = 1), the three
-  fairleads surging 2 m at 10 s ramped over 2 cycles, 40 s, Δt = 0.0125 s, error over the last 20 s.
+  fairleads surging 2 m at 10 s ramped over 2 cycles, 40 s, Δt = 0.0125 s, error over the last 20 s;
+  references 80 P3 at Δt/16 and 160 segments at 5e-5 s.
+
+Every reference is finer in space than the settings measured against it (a setting on the reference's
+mesh would show only its time error); what is left of a reference's own error is the floor of the
+0.1 % row.
 
 :func:`targets` picks, for 1, 0.3 and 0.1 % of the range, each code's cheapest setting within it.
 
@@ -132,30 +137,30 @@ def _oc4_text(segments: int, options: str) -> str:
 
 def _catenary() -> Case:
     dt = 0.075
-    pm_settings = tuple(_pm(e, 3, n, dt) for e, ns in ((20, (2, 64)), (40, (1, 2, 4, 16, 64)), (80, (2, 64)))
-                        for n in ns) + (_pm_controlled(40, 3, 1e-3),)
+    pm_settings = tuple(_pm(e, 3, n, dt) for e, ns in ((20, (2, 64)), (40, (1, 2, 4, 16, 64)))
+                        for n in ns) + (_pm_controlled(20, 2, 1e-3), _pm_controlled(40, 3, 1e-3))
     # MoorDyn's RK2 at about a third of its segments' axial wave transit time L/(N c) (twice that
     # diverges on this case)
     md_settings = (_md(25, 4e-3), _md(50, 2e-3), _md(100, 1e-3), _md(100, 5e-4), _md(200, 5e-4),
-                   _md(200, 2.5e-4), _md(400, 2.5e-4))
+                   _md(200, 2.5e-4))
     return Case("catenary", "paper catenary (Table 3), BA 305183 N*s, surge 0.5 m at 1/7.5 Hz ramped over 5 "
                             "cycles, 20 cycles, coupling step 0.075 s, secant velocities; error of |f| over the "
                             "last 5 cycles in % of its range",
                 _catenary_text, 1, tuple(CATENARY["fairlead"]), 0.5, 7.5, 5.0, dt, 150.0, 112.5,
-                pm_settings, _pm(40, 3, 128, dt), md_settings, _md(400, 2e-4))
+                pm_settings, _pm(80, 3, 128, dt), md_settings, _md(400, 2e-4))
 
 
 def _oc4() -> Case:
     dt = 0.0125
     pm_settings = (_pm(20, 1, 1, dt), _pm(20, 2, 1, dt), _pm(20, 3, 1, dt), _pm(20, 3, 2, dt), _pm(40, 3, 1, dt),
                    _pm(40, 3, 4, dt), _pm_controlled(20, 2, 1e-3))
-    md_settings = (_md(20, 1e-3), _md(20, 2e-3), _md(40, 5e-4), _md(80, 2.5e-4))
+    md_settings = (_md(20, 1e-3), _md(20, 2e-3), _md(40, 5e-4), _md(40, 2.5e-4), _md(80, 2.5e-4))
     x0 = (20.434, 35.393, -14.0, -40.868, 0.0, -14.0, 20.434, -35.393, -14.0)
     return Case("oc4", "OC4 semi, 3 lines, BA fixed at the file's (zeta 1 at 20 segments), fairleads surging 2 m "
                        "at 10 s ramped over 2 cycles, 40 s, coupling step 0.0125 s, secant velocities; error of "
                        "|f| over the last 20 s in % of its range",
-                _oc4_text, 3, x0, 2.0, 10.0, 2.0, dt, 40.0, 20.0, pm_settings, _pm(40, 3, 16, dt), md_settings,
-                _md(80, 1e-4))
+                _oc4_text, 3, x0, 2.0, 10.0, 2.0, dt, 40.0, 20.0, pm_settings, _pm(80, 3, 16, dt), md_settings,
+                _md(160, 5e-5))
 
 
 #: name → a function making the :class:`Case`
