@@ -26,6 +26,16 @@ Cases (:data:`CASES`):
   fairleads surging 2 m at 10 s ramped over 2 cycles, 40 s, Δt = 0.0125 s, error over the last 20 s;
   references 80 P3 at Δt/16 and 160 segments at 5e-5 s.
 
+The two codes' converged solutions of the catenary agree (issue 16, item 4, measured with these
+functions on 2026-12-19): 80 P3 at Δt/128 against MoorDyn's 400 segments at 2e-4 s, 0.097 % of the
+range of |f|; with pymoorfem extrapolated in time (Richardson, second order) and in space (the step from
+80 to 160 P3 added), 0.055 % against MoorDyn's 400 segments and 0.073 % against MoorDyn extrapolated
+from 200 and 400 segments; the ranges 153.29 kN (pymoorfem) and 153.28 kN (MoorDyn), the means
+1103.32 kN both. The gap of 0.7–1 % the issue reported was pymoorfem short of convergence (at Δt/16
+with ρ∞ 0.5 the scheme's numerical damping takes 1.8 % off the range of the ringing the host's
+velocity jumps excite), not a difference of the models. The host's coupling step itself moves the
+answer: at 0.015 s instead of 0.075 s the range is 156.4 kN in both codes (they agree to 0.16 %).
+
 Every reference is finer in space than the settings measured against it (a setting on the reference's
 mesh would show only its time error); what is left of a reference's own error is the floor of the
 0.1 % row.
