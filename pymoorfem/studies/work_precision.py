@@ -31,9 +31,9 @@ functions on 2026-12-19): 80 P3 at Δt/128 against MoorDyn's 400 segments at 2e-
 range of |f|; with pymoorfem extrapolated in time (Richardson, second order) and in space (the step from
 80 to 160 P3 added), 0.055 % against MoorDyn's 400 segments and 0.073 % against MoorDyn extrapolated
 from 200 and 400 segments; the ranges 153.29 kN (pymoorfem) and 153.28 kN (MoorDyn), the means
-1103.32 kN both. The gap of 0.7–1 % the issue reported was pymoorfem short of convergence (at Δt/16
-with ρ∞ 0.5 the scheme's numerical damping takes 1.8 % off the range of the ringing the host's
-velocity jumps excite), not a difference of the models. The host's coupling step itself moves the
+1103.32 kN both. The gap of 0.7–1 % the issue reported came from pymoorfem short of convergence in time
+(its run at Δt/16, ρ∞ 0.5, had a 1.8 % smaller range; here 80 P3 at Δt/64 and Δt/128 still differ by
+0.14 %: the ringing the host's velocity jumps excite needs small steps), not from the models. The host's coupling step itself moves the
 answer: at 0.015 s instead of 0.075 s the range is 156.4 kN in both codes (they agree to 0.16 %).
 
 Every reference is finer in space than the settings measured against it (a setting on the reference's
