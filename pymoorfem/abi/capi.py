@@ -25,8 +25,8 @@ Backend contract (what the C layer calls, and how it reads the results)
 * Errors: raise.  The code is :func:`pymoorfem.errors.to_code`'s: a
   :class:`~pymoorfem.errors.PymoorfemError` or anything with an integer MoorDyn ``.code``
   (``pymoorfem.moordyn.MoorDynError``) maps to it, ``NotImplementedError`` to
-  ``MOORDYN_NON_IMPLEMENTED``, ``MemoryError`` to ``MOORDYN_MEM_ERROR``, ``FloatingPointError`` to
-  ``MOORDYN_NAN_ERROR``, anything else to ``MOORDYN_UNHANDLED_ERROR``.  Functions returning a
+  ``MOORDYN_NON_IMPLEMENTED``, ``MemoryError`` to ``MOORDYN_MEM_ERROR``, ``FloatingPointError`` and
+  ``OverflowError`` to ``MOORDYN_NAN_ERROR``, anything else to ``MOORDYN_UNHANDLED_ERROR``.  Functions returning a
   status may instead return a MoorDyn code (``int``, 0 = success) or ``None`` (success).
 * A function the backend does not define makes the C call return ``MOORDYN_NON_IMPLEMENTED``
   (handle getters return ``NULL``), with a message.
@@ -78,7 +78,11 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
 6.  ``MoorDyn_GetFASTtens``: ``*numLines`` > number of lines (or < 0) gives -6; 0 does nothing.
 7.  ``MoorDyn_GetTimeScheme``: writes the whole name plus NUL when ``name`` is not NULL (the
     buffer must be large enough, as in MoorDyn) and the length including the NUL into
-    ``*name_len`` when that is not NULL.
+    ``*name_len`` when that is not NULL.  ``MoorDyn_SetTimeScheme`` accepts every name MoorDyn 2.7
+    accepts and gives -6 for the others, as MoorDyn; the integration stays generalised-alpha.
+    ``GetDt``/``SetDt`` are the internal step, ``GetCFL``/``SetCFL`` MoorDyn's CFL number of it
+    (:mod:`pymoorfem.system.time_step`); ``SetLineUnstretchedLength(Vel)``/``SetLineConstantEA``
+    change the line during the simulation (:mod:`pymoorfem.system.line_properties`).
 8.  ``MoorDyn_Serialize``: ``*size`` in bytes; call once with ``data`` NULL for the size, then
     with a buffer.  The blob is ``u64 payload length`` + the backend's bytes, zero-padded to a
     multiple of 8, so that ``MoorDyn_Deserialize`` (which gets no size) knows how much to read.
@@ -95,25 +99,31 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     system, -6 for bad indices.  ``getWaveKinCoordinates``/``setWaveKin`` log and do nothing
     without a system.  ``AllOutput`` is a no-op (message once), ``SetDisableConsole`` is a no-op.
 11. Not supported by the model, hence ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL, unless the backend
-    provides the function: rods, waves, seafloor, external wave kinematics,
-    BreakLine, CFL, pressure bending/internal pressure, ... (decided by the backend: a missing
-    function or ``NotImplementedError``/``UnsupportedFeatureError``).  With the default backend
-    ``pymoorfem.moordyn`` (checked by ``tests/abi/capi/test_ctypes_real.py``), -7 with an
-    "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``,
-    ``BreakLine``, ``GetCFL``, ``SetCFL``, ``SetTimeScheme`` (generalised-alpha only),
-    ``SetLineUnstretchedLength(Vel)``, ``SetLineConstantEA``, ``SetLinePressBend``,
-    ``SetLinePressInt``, ``GetBodyM``; NULL: ``GetWaves``,
-    ``GetSeafloor``, ``GetRod`` (no rods: count 0), hence -6 from every ``Waves.h``,
-    ``Seafloor.h`` and ``Rod.h`` getter (NULL handle).  ``externalWaveKinInit()`` returns 0.
-    Constant answers: ``IsLinePressBend`` false, ``GetLineNodeCurv`` 0, ``GetNumberRods`` 0.  A
-    file using an unsupported feature (rods, line failure, ...) makes Create return NULL with
-    "Error (-7) during the Mooring System creation: ... unsupported feature: rods ...".
+    provides the function: waves, seafloor, external wave kinematics, BreakLine, ... (decided by the
+    backend: a missing function or ``NotImplementedError``/``UnsupportedFeatureError``).  With the default
+    backend ``pymoorfem.moordyn`` (checked by ``tests/abi/capi/test_ctypes_real.py``), -7 with an
+    "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``, ``BreakLine``;
+    NULL: ``GetWaves``, ``GetSeafloor``, hence -6 from every ``Waves.h`` and ``Seafloor.h`` getter (NULL
+    handle).  ``externalWaveKinInit()`` returns 0.  A file using an unsupported feature (line failure,
+    ...) makes Create return NULL with "Error (-7) during the Mooring System creation: ... unsupported
+    feature: line failure ...".
 12. Extensions (``pymoorfem_ext.h``, prefix ``PMF_``, never a ``MoorDyn_`` name):
     ``PMF_GetCoupledStiffness/Damping/Mass(system, double* out)`` write NCoupledDOF² values row by
     row (the backend's ``GetCoupledStiffness`` …, nested sequences); NULL system or out gives -6; a
     backend without them gives -7.
 13. Errors are reported on stderr (or through the backend's ``Log``) as
-    "Error (code) in MoorDyn_X: message"; unexpected exceptions add their traceback.
+    "Error (code) in MoorDyn_X: message"; unexpected exceptions add their traceback.  The default
+    backend raises none: every function of :mod:`pymoorfem.moordyn` turns whatever goes wrong inside it
+    into a ``MoorDynError`` with MoorDyn's code and a message (``pymoorfem.facade.core._edge``).
+14. Reliability (the default backend; issue 17, the bounds in :mod:`pymoorfem.limits`): a non-finite
+    ``*dt`` gives -6 and leaves ``*t``; more internal steps than the limit (``MoorDyn_SetDt``/``pmf_dt``)
+    gives -6; a result that is not finite or not physical (a line's force on its end points above 10 EA)
+    gives ``MOORDYN_NAN_ERROR`` (-4), where MoorDyn reports NaN; ``MoorDyn_Save`` to an unwritable path
+    gives -2, as MoorDyn; a failed ``MoorDyn_Load`` leaves the state as it was; two live systems never
+    write the same file (a second system of the same input writes ``<base>.2.out`` … and says so), and
+    output files are never opened through a symbolic link; an input reads only regular files of at most
+    64 MiB inside its own folder tree (NULL, -1 otherwise); a system without lines works, as MoorDyn's.
+    Memory does not grow with the steps: output rows stream to their files.
 """
 from __future__ import annotations
 

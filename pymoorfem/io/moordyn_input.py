@@ -48,6 +48,7 @@ from pathlib import Path
 
 from pymoorfem.errors import InputError, InputFileError
 from pymoorfem.io.curves import axial_damping, axial_stiffness, bending_stiffness, current_profile
+from pymoorfem.io.files import read_limited
 from pymoorfem.io.lexer import (
     SECTION_KEYWORDS, Fields, Row, Section, SectionKind, ascii_strip, ascii_upper, split_sections, tokens,
 )
@@ -371,7 +372,7 @@ def read(path: str | os.PathLike) -> Model:
     """
     p = Path(path)
     try:
-        data = p.read_bytes()
+        data = read_limited(p)
     except OSError as exc:
         raise InputFileError(f"cannot read MoorDyn input file: {exc.strerror or exc}", p) from None
     return read_text(data.decode("utf-8", errors="replace"), p)
@@ -414,8 +415,8 @@ def _rod_types(sections: dict[SectionKind, Section], path) -> dict[str, RodType]
 def _lines(sections, path, format_version: str, line_types: dict[str, LineType], n_points: int,
            n_rods: int) -> tuple[Line, ...]:
     lines_section = sections.get(SectionKind.LINES)
-    if lines_section is None:
-        raise InputError("no LINES (LINE LIST, LINE PROPERTIES) section", path, None, SectionKind.LINES.value)
+    if lines_section is None:  # MoorDyn reads a system of bodies, rods and points only
+        return ()
     line_rows = lines_section.data_rows(path)
     if line_rows and SectionKind.LINE_TYPES not in sections:
         raise InputError("LINES are given but there is no LINE TYPES (LINE DICTIONARY) section", path,

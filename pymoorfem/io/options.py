@@ -31,7 +31,6 @@ from __future__ import annotations
 
 import enum
 import logging
-import re
 import types
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
@@ -39,6 +38,8 @@ from typing import Any, Callable, Mapping
 from pymoorfem.errors import InputError
 from pymoorfem.io.lexer import ascii_lower
 from pymoorfem.io.numbers import NumberSyntaxError, is_float, looks_numeric, read_float, read_int
+from pymoorfem.io.time_schemes import TIME_SCHEMES, parse_time_scheme
+from pymoorfem.limits import MAX_DENSITY, MAX_ELEMENT_ORDER, MAX_GRAVITY, STATIC_WALL_TIME
 
 __all__ = [
     "OptionType", "Dialect", "Support", "Material", "OptionSpec", "OptionValue", "UnknownOption", "OptionNote",
@@ -86,9 +87,6 @@ class Material(enum.Enum):
     """Saint Venant–Kirchhoff law of the paper (second Piola–Kirchhoff stress ∝ Green strain)."""
 
 
-_TIME_SCHEME_RE = re.compile(r"(EULER|LEULER|HEUN|RK2|RK4|AB[234]|LAB[234]|(BEULER|MIDPOINT|ACA|WILSON)[0-9]+)",
-                             re.IGNORECASE | re.ASCII)
-TIME_SCHEMES = "Euler, LEuler, Heun, RK2, RK4, AB2..4, LAB2..4, BEuler<N>, Midpoint<N>, ACA<N>, Wilson<N>"
 
 
 @dataclass(frozen=True)
@@ -182,13 +180,18 @@ _REFUSED = "any other value is refused when the system is built (unsupported fea
 OPTIONS: tuple[OptionSpec, ...] = (
     # --- MoorDyn-C v2.7 (reference §4.5); the MoorDyn-F spellings of the same quantity are aliases ---
     _spec("dtM", _F, None, "s", "maximum internal time step; when set, CFL is ignored", ("dt",),
-          check=_at_least(0, True), support=_NO, note=f"{_IMPLICIT}; dtM does not set its step"),
+          check=_at_least(0, True), support=_NO,
+          note="MoorDyn's explicit-scheme step, set for its stability; pymoorfem's implicit scheme takes the steps "
+               "its error control chooses (pmf_time_tol), or pmf_dt, or the step a host sets with MoorDyn_SetDt/SetCFL"),
     _spec("CFL", _F, 0.5, "-", "target Courant number, used only when dtM is unset", (), check=_at_least(0, True),
-          support=_NO, note=f"{_IMPLICIT}; CFL does not set its step"),
+          support=_NO,
+          note="MoorDyn's stability target for its explicit step; pymoorfem reports the CFL of its own internal "
+               "step (MoorDyn_GetCFL) and a host's MoorDyn_SetCFL sets that step"),
     _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})", support=_NO,
           note=f"{_IMPLICIT}, whatever tScheme names"),
-    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_at_least(0)),
-    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_at_least(0), f_aliases=("rhoW",)),
+    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_between(0, MAX_GRAVITY)),
+    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_between(0, MAX_DENSITY),
+          f_aliases=("rhoW",)),
     _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", check=_at_least(0),
           f_aliases=("WaterDepth", "depth")),
     _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),
@@ -246,7 +249,7 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("Echo", _S, "", "-", "MoorDyn-F echo flag (MoorDyn-F ignores it too)", (), _MF, support=_NO,
           agrees=lambda v: True, note="the input is not echoed; MoorDyn-F ignores Echo too"),
     # --- pymoorfem's own options ---
-    _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, _at_least(1)),
+    _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, _between(1, MAX_ELEMENT_ORDER)),
     _spec("pmf_elements_per_segment", _I, 1, "-", "finite elements (of order p) per MoorDyn segment", (), _PM,
           _at_least(1)),
     _spec("pmf_rho_inf", _F, 0.0, "-", "generalised-alpha spectral radius at infinite frequency", (), _PM,
@@ -255,12 +258,14 @@ OPTIONS: tuple[OptionSpec, ...] = (
           "axial law: moordyn (EA*(stretch-1), tension only) or svk (Saint Venant-Kirchhoff)", (), _PM),
     _spec("pmf_newton_tol", _F, 1e-8, "-", "relative Newton tolerance", (), _PM, _at_least(0, True)),
     _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
-    _spec("pmf_dt", _F, 0.0, "s", "fixed internal time step: a coupling step is split into equal steps no "
-          "longer than it (0: the steps pmf_time_tol asks for)", (), _PM, _at_least(0)),
+    _spec("pmf_dt", _F, 0.0, "s", "fixed internal time step, overriding dtM and CFL: a coupling step is split "
+          "into equal steps no longer than it (0: the steps pmf_time_tol asks for)", (), _PM, _at_least(0)),
     _spec("pmf_time_tol", _F, 1.0e-3, "-", "time-step error tolerance: the estimated error of the line-end "
           "forces, as a fraction of their range (0: fixed steps, pmf_dt or one per coupling step)", (), _PM,
           _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
+    _spec("pmf_static_wall_time", _F, STATIC_WALL_TIME, "s", "wall-time limit of the static solve of Init", (),
+          _PM, _at_least(0, True)),
 )
 
 _LOOKUP: Mapping[str, OptionSpec] = types.MappingProxyType(
@@ -325,9 +330,12 @@ def parse_option_value(spec: OptionSpec, text: str, path=None, line: int | None 
         problem = spec.check(value)
         if problem is not None:
             raise bad(problem)
-    if spec.name == "tScheme" and not _TIME_SCHEME_RE.fullmatch(value):
-        _log.warning("%s:%s: unknown time scheme %r (MoorDyn falls back to RK2; expected one of %s)",
-                     path, line, value, TIME_SCHEMES)
+    if spec.name == "tScheme":
+        try:
+            parse_time_scheme(value)
+        except ValueError:
+            _log.warning("%s:%s: unknown time scheme %r (MoorDyn falls back to RK2; expected one of %s)",
+                         path, line, value, TIME_SCHEMES)
     return value
 
 
@@ -475,6 +483,10 @@ class Options:
     @property
     def pmf_seabed_smoothing(self) -> float:
         return self["pmf_seabed_smoothing"]
+
+    @property
+    def pmf_static_wall_time(self) -> float:
+        return self["pmf_static_wall_time"]
 
 
 def spec_by_name(name: str) -> OptionSpec:

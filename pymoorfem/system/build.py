@@ -20,14 +20,16 @@ import numpy as np
 from ..errors import InputError, ParameterError, UnsupportedFeatureError
 from ..fem.basis import LineBasis
 from ..fem.mesh import Mesh1D
-from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind
-from ..io.options import Material, OptionValue, spec_by_name
+from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, RodEnd, RodKind, StiffnessKind
+from ..io.options import Material, OptionType, OptionValue, spec_by_name
+from ..limits import MAX_EA, MAX_EXTENT, MAX_FE_NODES, MAX_MASS, MAX_POINT_FORCE, MAX_SEGMENTS, MAX_VOLUME
 from ..physics.cable import Cable
 from ..physics.environment import CurrentProfile, Environment
 from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated
 from ..physics.reference_curves import straight
-from ..physics.rigid import attached_point_kinematics
+from ..physics.rigid import attached_point_kinematics, rotation
 from ..physics.section import LineSection
+from .bodies import SystemRod
 from .support import unsupported_features
 
 __all__ = ["SystemBody", "SystemPoint", "SystemLine", "Objects", "build", "check_supported", "with_option",
@@ -38,7 +40,7 @@ log = logging.getLogger(__name__)
 
 @dataclass
 class SystemBody:
-    """A body: Coupled (pose from the host) or Fixed (pose from the file)."""
+    """A body: its pose, rates and accelerations (from the host, the file, or its unknowns) and the load on it."""
 
     id: int
     kind: BodyKind
@@ -61,7 +63,8 @@ class SystemPoint:
     cda: float                  # drag area CdA [m²]
     ca: float                   # added-mass coefficient [-]
     body: int | None = None     # index of the body it is fixed to (BODY points)
-    offset: np.ndarray | None = None   # its position in the body frame (BODY points) [m]
+    offset: np.ndarray | None = None   # its position in the body frame (BODY points; rod frame for rod ends) [m]
+    rod: int | None = None      # index of the rod whose end it is (a rod-end point, not one of the file's)
     velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
     acceleration: np.ndarray = field(default_factory=lambda: np.zeros(3))
     attached: list = field(default_factory=list)   # (line index, end 0|1)
@@ -88,6 +91,8 @@ class SystemLine:
     point_b: int
     nodes_per_segment: int      # vertex stride k·p
     unstretched_length: float   # [m]
+    internal_pressure: np.ndarray | None = None   # at MoorDyn's nodes 0…N [Pa] (SetLinePressInt)
+    pressure_bending: bool = False                # its bending load acts (SetLinePressBend)
 
     @property
     def n_nodes(self) -> int:
@@ -106,6 +111,8 @@ class Objects:
     bodies: list
     points: list
     lines: list
+    rods: list = field(default_factory=list)
+    n_file_points: int = 0      # the file's points come first; rod-end points follow
 
 
 def check_supported(model: Model) -> None:
@@ -124,20 +131,26 @@ def check_supported(model: Model) -> None:
 def build(model: Model) -> Objects:
     """The environment, bodies, points and lines of ``model`` (supported features only)."""
     check_supported(model)
+    _check_limits(model)
     environment = _environment(model)
     bodies = _bodies(model)
+    rods = _rods(model, bodies)
     points = _points(model, bodies)
-    lines = _lines(model, environment, points)
-    return Objects(environment, bodies, points, lines)
+    n_file_points = len(points)
+    lines = _lines(model, environment, points, rods)
+    return Objects(environment, bodies, points, lines, rods, n_file_points)
 
 
 def with_option(model: Model, name: str, value) -> Model:
-    """``model`` with the pymoorfem option ``name`` set to ``value`` (as if the file said so)."""
-    spec = spec_by_name(name)
-    if not spec.name.startswith("pmf_"):
+    """``model`` with the pymoorfem option ``name`` set to ``value`` (as if the file said so); ParameterError
+    for an unknown option, one that is not pymoorfem's, or a value of the wrong type or range."""
+    try:
+        spec = spec_by_name(name)
+    except KeyError:
+        spec = None
+    if spec is None or not spec.name.startswith("pmf_"):
         raise ParameterError(name, value, "a pymoorfem option (pmf_…): the others are fixed once the file is read")
-    if spec.name == "pmf_material" and not isinstance(value, Material):
-        value = Material(str(value).lower())
+    value = _option_value(spec, value)
     problem = spec.check(value) if getattr(spec, "check", None) is not None else None
     if problem:
         raise ParameterError(name, value, problem)
@@ -151,6 +164,58 @@ def replace_given_option(model: Model, spec, value, text: str | None = None) -> 
     given[spec.name] = OptionValue(spec, value, str(value) if text is None else text, spec.name, 0)
     options = dataclasses.replace(model.options, given=types.MappingProxyType(given))
     return dataclasses.replace(model, options=options)
+
+
+def _option_value(spec, value):
+    """``value`` converted to the type of option ``spec`` (ParameterError when it is not of that type)."""
+    if spec.kind is OptionType.MATERIAL:
+        if isinstance(value, Material):
+            return value
+        try:
+            return Material(str(value).lower())
+        except ValueError:
+            raise ParameterError(spec.name, value, "one of " + ", ".join(m.value for m in Material)) from None
+    if spec.kind is OptionType.INT:
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)) or \
+                not float(value).is_integer():
+            raise ParameterError(spec.name, value, "an integer")
+        return int(value)
+    if spec.kind is OptionType.FLOAT:
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)) or \
+                not np.isfinite(value):
+            raise ParameterError(spec.name, value, "a finite number")
+        return float(value)
+    return str(value)
+
+
+def _check_limits(model: Model) -> None:
+    """The limits of :mod:`pymoorfem.limits`, checked before anything is allocated: the extent of the points,
+    bodies and lines, NumSegs of each line and the finite-element nodes of the whole system."""
+    for kind, objects in (("point", model.points), ("body", model.bodies)):
+        for o in objects:
+            force = max(abs(c) for c in getattr(o, "force", (0.0,)))
+            for value, bound, column, unit, name in (
+                    (max(abs(c) for c in o.position), MAX_EXTENT, "X Y Z", "m", "MAX_EXTENT"),
+                    (o.mass, MAX_MASS, "Mass", "kg", "MAX_MASS"), (o.volume, MAX_VOLUME, "Volume", "m^3", "MAX_VOLUME"),
+                    (force, MAX_POINT_FORCE, "FX FY FZ", "N", "MAX_POINT_FORCE")):
+                if not value <= bound:
+                    raise InputError(f"{kind} {o.id}: {column} = {value:g} {unit} is beyond the physical bound "
+                                     f"{bound:g} {unit} (pymoorfem.limits.{name})", model.path, o.line, column)
+    p = model.options.pmf_order
+    k = model.options.pmf_elements_per_segment
+    nodes = 0
+    for ln in model.lines:
+        if not ln.unstretched_length <= MAX_EXTENT:
+            raise InputError(f"UnstrLen = {ln.unstretched_length:g} m is longer than {MAX_EXTENT:g} m "
+                             f"(pymoorfem.limits.MAX_EXTENT)", model.path, ln.line, "UnstrLen")
+        if ln.n_segments > MAX_SEGMENTS:
+            raise InputError(f"NumSegs = {ln.n_segments} is above the limit of {MAX_SEGMENTS} segments per line "
+                             f"(pymoorfem.limits.MAX_SEGMENTS)", model.path, ln.line, "NumSegs")
+        nodes += ln.n_segments * k * p + 1
+        if nodes > MAX_FE_NODES:
+            raise InputError(f"the lines up to line {ln.id} need {nodes} finite-element nodes (NumSegs × "
+                             f"pmf_elements_per_segment {k} × pmf_order {p} + 1 per line), above the limit of "
+                             f"{MAX_FE_NODES} (pymoorfem.limits.MAX_FE_NODES)", model.path, ln.line, "NumSegs")
 
 
 # ---------------------------------------------------------------------------------- the pieces
@@ -167,20 +232,25 @@ def _environment(model: Model) -> Environment:
     current = CurrentProfile.still()
     if model.current_profile is not None and int(opts["Currents"]) in (1, 3):
         cp = model.current_profile
-        current = CurrentProfile(np.asarray(cp.z), np.column_stack([cp.ux, cp.uy, cp.uz]))
-    return Environment(gravity=float(opts["g"]), water_density=float(opts["rho"]),
-                       depth=depth if depth > 0 else np.inf,
-                       seabed_stiffness=float(opts["kBot"]), seabed_damping=float(opts["cBot"]),
-                       seabed_smoothing=opts.pmf_seabed_smoothing, current=current,
-                       seabed_friction=float(opts["FrictionCoefficient"]),
-                       seabed_friction_damping=float(opts["FricDamp"]))
+        try:
+            current = CurrentProfile(np.asarray(cp.z), np.column_stack([cp.ux, cp.uy, cp.uz]))
+        except (ParameterError, ValueError) as exc:
+            raise InputError(f"current profile: {exc}", cp.path, None, "z ux uy uz") from exc
+    try:
+        return Environment(gravity=float(opts["g"]), water_density=float(opts["rho"]),
+                           depth=depth if depth > 0 else np.inf,
+                           seabed_stiffness=float(opts["kBot"]), seabed_damping=float(opts["cBot"]),
+                           seabed_smoothing=opts.pmf_seabed_smoothing, current=current,
+                           seabed_friction=float(opts["FrictionCoefficient"]),
+                           seabed_friction_damping=float(opts["FricDamp"]))
+    except (ParameterError, ValueError) as exc:
+        raise InputError(f"the environment of the OPTIONS: {exc}", model.path, model.section_lines.get("OPTIONS"),
+                         "OPTIONS") from exc
 
 
 def _bodies(model: Model) -> list[SystemBody]:
     bodies = []
     for b in model.bodies:
-        if b.kind not in (BodyKind.COUPLED, BodyKind.FIXED):
-            raise UnsupportedFeatureError(f"{b.kind.value} body", model.path, b.line)
         pose = np.array(list(b.position) + list(b.angles_rad), dtype=float)
         bodies.append(SystemBody(b.id, b.kind, pose, np.zeros(6), np.zeros(6)))
     return bodies
@@ -205,8 +275,52 @@ def _points(model: Model, bodies: list[SystemBody]) -> list[SystemPoint]:
     return points
 
 
+def _rods(model: Model, bodies: list[SystemBody]) -> list[SystemRod]:
+    rods = []
+    for r in model.rods:
+        body = None
+        if r.kind in (RodKind.BODY, RodKind.BODY_PINNED):
+            if r.body_id is None or not (1 <= r.body_id <= len(bodies)):
+                raise InputError(f"rod {r.id} is attached to body {r.body_id}, which does not exist", model.path,
+                                 r.line, "Attachment")
+            body = r.body_id - 1
+        if r.n_segments < 0:
+            raise InputError(f"NumSegs {r.n_segments} must be >= 0", model.path, r.line, "NumSegs")
+        rod = SystemRod(r.id, r.kind, r.rod_type, body, np.array(r.end_a, float), np.array(r.end_b, float),
+                        r.n_segments, r.output_flags, r.line)
+        if body is None:
+            rod.position = rod.end_a.copy()
+        else:
+            b = bodies[body]
+            rod.frame = rotation(b.pose[3:6])
+            rod.position = b.pose[:3] + rod.frame @ rod.end_a
+        rods.append(rod)
+    return rods
+
+
+def _rod_end_point(model: Model, ln, end, field_name: str, points: list, rods: list) -> int:
+    """The point standing for a rod end a line is attached to (made once per rod end)."""
+    if not (1 <= end.id <= len(rods)):
+        raise InputError(f"line {ln.id} refers to rod {end.id}, which does not exist", model.path, ln.line,
+                         field_name)
+    r = end.id - 1
+    offset = np.zeros(3) if end.rod_end is RodEnd.A else rods[r].offset
+    for i, p in enumerate(points):
+        if p.rod == r and np.array_equal(p.offset, offset):
+            return i
+    rod = rods[r]
+    position = rod.position + rod.frame @ offset
+    points.append(SystemPoint(-(len(points) + 1), PointKind.BODY, position, 0.0, 0.0, np.zeros(3), 0.0, 0.0,
+                              body=rod.body, offset=offset, rod=r))
+    return len(points) - 1
+
+
 def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
     ea = lt.ea
+    if ea.kind in (StiffnessKind.CONSTANT, StiffnessKind.CURVE) and not ea.value <= MAX_EA:
+        raise InputError(f"line type {lt.name}: EA = {ea.value:g} N is above the physical bound of {MAX_EA:g} N "
+                         f"(pymoorfem.limits.MAX_EA; a solid steel bar of 10 m diameter has 1.6e13 N)",
+                         model.path, lt.line, "EA")
     if lt.ba.kind is DampingKind.CRITICAL_FRACTION:
         # MoorDyn: BA = ζ·(L/N)·√(EA·m), per segment of the MoorDyn discretisation
         ba = lt.ba.zeta * (length / n_segments) * np.sqrt(ea.value * lt.mass_per_length)
@@ -221,26 +335,37 @@ def _section(model: Model, lt, n_segments: int, length: float) -> LineSection:
                     else MoorDynLinear(ea.value, ba))
     else:
         raise UnsupportedFeatureError(f"{ea.kind.value} EA", model.path, lt.line, "EA")
-    return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca, caax=lt.caax)
+    if lt.ei.curve is not None:
+        raise UnsupportedFeatureError("nonlinear bending stiffness (EI curve)", model.path, lt.line, "EI")
+    if not (np.isfinite(lt.ei.value) and lt.ei.value >= 0):
+        raise InputError(f"line type {lt.name}: EI = {lt.ei.text} must be a non-negative bending stiffness [N·m^2]",
+                         model.path, lt.line, "EI")
+    try:
+        return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca,
+                           caax=lt.caax, ei=lt.ei.value)
+    except (ParameterError, ValueError, ArithmeticError) as exc:
+        raise InputError(f"line type {lt.name}: {exc}", model.path, lt.line) from exc
 
 
-def _line_ends(model: Model, ln, n_points: int) -> list[int]:
+def _line_ends(model: Model, ln, points: list, rods: list) -> list[int]:
     ends = []
+    n_points = len(model.points)
     for end, name in ((ln.end_a, "AttachA"), (ln.end_b, "AttachB")):
-        if end.kind is not AttachmentKind.POINT:
-            raise UnsupportedFeatureError("line attached to a rod end", model.path, ln.line, name)
+        if end.kind is AttachmentKind.ROD_END:
+            ends.append(_rod_end_point(model, ln, end, name, points, rods))
+            continue
         if not (1 <= end.id <= n_points):
             raise InputError(f"line {ln.id} refers to point {end.id}, which does not exist", model.path, ln.line, name)
         ends.append(end.id - 1)
     return ends
 
 
-def _lines(model: Model, environment: Environment, points: list[SystemPoint]) -> list[SystemLine]:
+def _lines(model: Model, environment: Environment, points: list[SystemPoint], rods: list) -> list[SystemLine]:
     p = model.options.pmf_order
     k = model.options.pmf_elements_per_segment
     lines = []
     for ln in model.lines:
-        a, b = _line_ends(model, ln, len(points))
+        a, b = _line_ends(model, ln, points, rods)
         A, B = points[a].position, points[b].position
         L = ln.unstretched_length
         if not (L > 0):
@@ -248,10 +373,17 @@ def _lines(model: Model, environment: Environment, points: list[SystemPoint]) ->
         if ln.n_segments < 1:
             raise InputError(f"NumSegs {ln.n_segments} must be >= 1", model.path, ln.line, "NumSegs")
         direction = B - A if np.linalg.norm(B - A) > 0 else np.array([1.0, 0.0, 0.0])
-        basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
-        # MoorDyn's friction damping acts per node, i.e. per segment length L/N
-        cable = Cable(basis, _section(model, ln.line_type, ln.n_segments, L), environment,
-                      friction_length=L / ln.n_segments)
+        section = _section(model, ln.line_type, ln.n_segments, L)
+        try:
+            basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
+            # MoorDyn's friction damping acts per node, i.e. per segment length L/N; lines with bending
+            # stiffness (beams, risers) lose their buoyancy above the still-water level, as MoorDyn's nodes do;
+            # cables keep today's wet-everywhere weight until the free surface is modelled
+            cable = Cable(basis, section, environment, friction_length=L / ln.n_segments,
+                          dry_above_surface=section.ei > 0)
+        except (ParameterError, ValueError, ArithmeticError) as exc:
+            raise InputError(f"line {ln.id} (line type {ln.line_type.name}, line {ln.line_type.line}): {exc}",
+                             model.path, ln.line) from exc
         points[a].attached.append((len(lines), 0))
         points[b].attached.append((len(lines), 1))
         lines.append(SystemLine(ln.id, cable, ln.n_segments, a, b, k * p, L))

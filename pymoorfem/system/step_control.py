@@ -190,7 +190,7 @@ class StepControl:
     def snapshot(self) -> np.ndarray:
         """The control's state as floats, :data:`SNAPSHOT_SCALARS` + 2k for k line ends (Serialize; the
         shadow state, when one runs, is saved beside it by the caller)."""
-        last = math.nan if self.last_error is None else self.last_error
+        last = -1.0 if self.last_error is None else self.last_error   # no estimate yet: −1
         scalars = [self.substeps, self._steps, self._next_window, self.force_scale, self.force_range, last,
                    self.max_error, self.windows, self.shadow_substeps, self._window_length,
                    self._window_difference, float(self.shadow is not None)]
@@ -214,7 +214,7 @@ class StepControl:
          shadow_substeps, window_length, self._window_difference, _) = values[:SNAPSHOT_SCALARS].tolist()
         self.substeps, self._steps, self._next_window = int(substeps), int(steps), int(next_window)
         self.windows, self.shadow_substeps, self._window_length = int(windows), int(shadow_substeps), int(window_length)
-        self.last_error = None if math.isnan(last) else last
+        self.last_error = None if last < 0 else last
         self._low = values[SNAPSHOT_SCALARS:SNAPSHOT_SCALARS + k].copy()
         self._high = values[SNAPSHOT_SCALARS + k:].copy()
         self.shadow = shadow

@@ -5,8 +5,10 @@ raises the first of them (or all, with :func:`describe`). :func:`feature_warning
 are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem computes its own
 equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
-Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
-Fixed, Coupled, Free and Body points (on Coupled bodies); Coupled bodies; seabed contact with
+Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA; constant
+EI (bending stiffness, pinned line ends); Fixed, Coupled, Free and Body points; bodies and rods of every
+MoorDyn type (:mod:`pymoorfem.system.bodies`), lines on rod ends (pinned: a line with EI on a rod end, which
+MoorDyn cantilevers, is refused), EXTERNAL LOADS; seabed contact with
 MoorDyn-C's friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
 on lines, points and bodies.
 
@@ -17,12 +19,12 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass
 
-from ..errors import UnsupportedFeatureError
+from ..errors import PymoorfemError, UnsupportedFeatureError
 from ..io.model import (
-    AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind,
+    AttachmentKind, BodyKind, DampingKind, Model, PointKind, RodKind, StiffnessKind,
 )
 
-__all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "describe"]
+__all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "creation_error", "describe"]
 
 _SUPPORTED_CURRENTS = (0, 1, 3)
 
@@ -69,30 +71,38 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
             add("viscoelastic BA", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
         elif lt.ba.kind is DampingKind.CURVE:
             add("nonlinear BA curve", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
-        if not lt.ei.is_zero:
-            add("bending stiffness", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
+        if lt.ei.curve is not None:
+            add("nonlinear bending stiffness (EI curve)", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
         if lt.cl != 0.0:
             add("VIV", lt.line, "Cl", f"line type {lt.name}: Cl = {lt.cl:g}")
     if "SYROPE IC" in model.section_lines:
         add("Syrope rope model", model.section_lines["SYROPE IC"], "SYROPE IC", "SYROPE IC section")
 
-    for body in model.bodies:
-        if body.kind is not BodyKind.COUPLED:
-            add(f"{body.kind.value.replace('_', ' ')} body", body.line, "Attachment",
-                f"body {body.id} is {body.attachment_text}; only Coupled bodies are supported")
+    kinds = {b.id: b.kind for b in model.bodies}
     for rod in model.rods:
-        add("rods", rod.line, "RODS", f"rod {rod.id} ({rod.attachment_text})")
+        if rod.kind is RodKind.BODY_PINNED and kinds.get(rod.body_id) is BodyKind.COUPLED_PINNED:
+            add("rod pinned to a CoupledPinned body", rod.line, "Attachment", f"rod {rod.id} ({rod.attachment_text})")
     for point in model.points:
         if point.kind is PointKind.TURBINE:
             add("Turbine<n> attachment (FAST.Farm)", point.line, "Attachment",
                 f"point {point.id} is {point.attachment_text}")
     for line in model.lines:
-        for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
-            if end.kind is AttachmentKind.ROD_END:
-                add("line attached to a rod end", line.line, field, f"line {line.id} end {end.text}")
+        if line.line_type.ei.value > 0 and line.line_type.ei.curve is None:
+            for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
+                if end.kind is AttachmentKind.ROD_END:
+                    add("cantilevered line end (a line with EI on a rod end)", line.line, field,
+                        f"line {line.id} end {end.text}")
+    attached = {end.id for line in model.lines for end in (line.end_a, line.end_b)
+                if end.kind is AttachmentKind.POINT}
+    for point in model.points:
+        if point.kind is PointKind.FREE and point.id not in attached:
+            add("free point with no line attached", point.line, "Attachment",
+                f"point {point.id} is Free but no line holds it (it would fall or float away)")
     for failure in model.failures:
         add("line failure", failure.line, "FAILURE", f"failure {failure.id} at {failure.attachment.text}")
     for extra in model.extra_sections:
+        if extra.name == "EXTERNAL LOADS":
+            continue
         add(f"{extra.name} section (MoorDyn-F)", extra.line, extra.name, f"{len(extra.rows)} rows")
 
     opts = model.options
@@ -143,8 +153,24 @@ def feature_warnings(model: Model) -> list[FeatureWarning]:
     return out
 
 
+def creation_error(model: Model) -> PymoorfemError | None:
+    """What ``Create`` would raise for ``model`` (None when it accepts it): the system is built exactly as
+    Create builds it (objects, unknowns, initial shapes, output channels), without stepping and without
+    creating any output file.  An unexpected exception is returned too, never raised."""
+    from .recording import ChannelEvaluator   # imported here: the builder imports this module
+    from .system import System
+    try:
+        ChannelEvaluator(System.from_model(model))
+    except PymoorfemError as exc:
+        return exc
+    except Exception as exc:  # Create reports it as MoorDyn's unhandled error: so does check
+        return PymoorfemError(f"{type(exc).__name__}: {exc}")
+    return None
+
+
 def describe(model: Model) -> str:
-    """Human summary of a model for ``pymoorfem check FILE``."""
+    """Human summary of a model for ``pymoorfem check FILE``: what it holds, and whether ``Create`` accepts
+    it ("supported: yes" only when the system builds, :func:`creation_error`)."""
     points = Counter(p.kind.value for p in model.points)
     bodies = Counter(b.kind.value for b in model.bodies)
     outputs = Counter(o.object_kind.value for o in model.outputs)
@@ -170,9 +196,15 @@ def describe(model: Model) -> str:
         lines.append(f"  current profile: {len(model.current_profile.z)} rows from {model.current_profile.path}")
     unsupported = unsupported_features(model)
     warnings = feature_warnings(model)
-    lines.append("  supported: " + ("yes" if not unsupported else f"no, {len(unsupported)} unsupported feature(s)"))
+    refused = None if unsupported else creation_error(model)
+    if unsupported:
+        lines.append(f"  supported: no, {len(unsupported)} unsupported feature(s)")
+    else:
+        lines.append("  supported: " + ("yes" if refused is None else "no, Create refuses it"))
     for err in unsupported:
         lines.append(f"    unsupported: {err}")
+    if refused is not None:
+        lines.append(f"    error ({int(refused.code)}): {refused}")
     for w in warnings:
         lines.append(f"    note: {w}")
     return "\n".join(lines)

@@ -18,10 +18,10 @@ INVALID, NON_IMPLEMENTED, NAN, UNHANDLED = -6, -7, -4, -255
 #: What the finite-strain model does not support: every one returns -7 (handle getters NULL).
 NON_IMPLEMENTED_CODES = (
     "ExternalWaveKinInit", "ExternalWaveKinGetN", "ExternalWaveKinGetCoordinates", "ExternalWaveKinSet",
-    "BreakLine", "GetCFL", "SetCFL", "SetTimeScheme",
-    "SetLineUnstretchedLength", "SetLineUnstretchedLengthVel", "SetLineConstantEA", "SetLinePressBend",
-    "SetLinePressInt",
+    "BreakLine",
 )
+#: the conveyed fluid's pressure (pymoorfem/kernels/bending.h): set (0), and IsLinePressBend says so after
+PRESSURE_SETTERS = ("SetLinePressBend", "SetLinePressInt")
 #: MoorDyn's VTK writers (pymoorfem.facade.vtk): 0, and the files are written in the host's folder
 VTK_WRITERS = ("SaveVTK", "SaveLineVTK", "SavePointVTK")
 NULL_HANDLES = ("GetWaves", "GetSeafloor", "GetRod")
@@ -59,9 +59,9 @@ def test_missing_file(real):
 
 def test_unsupported_feature_gives_null_and_names_it(real):
     r, err = real
-    assert r["create_rods"] is None
+    assert r["create_failing"] is None
     assert "Error (-7) during the Mooring System creation" in err
-    assert "unsupported feature: rods" in err
+    assert "line failure" in err
 
 
 def test_system_counts_and_indices(real):
@@ -120,7 +120,9 @@ def test_serialize_round_trip(real):
 def test_non_implemented_with_the_real_backend(real):
     r, err = real
     ni = r["non_implemented"]
-    assert set(ni) == set(NON_IMPLEMENTED_CODES) | set(NULL_HANDLES) | set(VTK_WRITERS)
+    assert set(ni) == set(NON_IMPLEMENTED_CODES) | set(NULL_HANDLES) | set(VTK_WRITERS) | set(PRESSURE_SETTERS)
+    for name in PRESSURE_SETTERS:
+        assert ni[name] == 0, name
     for name in VTK_WRITERS:
         assert ni[name] == 0, name
     for name in NON_IMPLEMENTED_CODES:
@@ -139,8 +141,9 @@ def test_non_implemented_with_the_real_backend(real):
     assert nodes["BendStiff"][1] == [0.0, 0.0, 0.0] and nodes["FroudeKrilov"][1] == [0.0, 0.0, 0.0]
     m = nodes["M"][1]
     assert m[0] == pytest.approx(113.35 * l_node, rel=1e-12) and m[1] == 0.0 and m[4] == m[0] == m[8]
-    # implemented with constant answers: no pressure bending, straight-line curvature 0
-    assert r["press_bend"] == [0, 0] and r["curv"] == [0, 0.0]
+    # pressure bending switched on by SetLinePressBend (a zero pressure: no load); a cable (EI = 0) reports
+    # MoorDyn's zero curvature
+    assert r["press_bend"] == [0, 1] and r["curv"] == [0, 0.0]
     assert r["v1_wavekin"] == 0 and r["v1_wavekin_live"] == 0
     # the system keeps working after every one of them
     assert r["alive_after"][0] == 0 and r["alive_after"][1][0] == 0
@@ -167,3 +170,21 @@ def test_two_python_threads_on_the_real_backend(capi, tmp_path):
         assert p["t"] == pytest.approx(30 * 0.075)
         assert p["f"] == s["f"] and p["fairten"] == s["fairten"]     # bit for bit
     assert par[0]["f"] != par[1]["f"]
+
+
+def test_time_step_scheme_and_winch_with_the_real_backend(real):
+    """SetCFL/GetDt in MoorDyn's terms (the catenary chain: 100 segments of 8.3535 m, EA 753.6 MN,
+    113.35 kg/m), any MoorDyn scheme name accepted, a name MoorDyn refuses gives -6; the line's length,
+    reeling rate and EA set at run time."""
+    r, err = real
+    rt = r["runtime"]
+    period = 2 * 3.141592653589793 * (835.35 / 100) / (753.6e6 / 113.35) ** 0.5
+    assert rt["SetTimeScheme_aca10"] == 0 and rt["SetTimeScheme_rk3"] == INVALID
+    assert rt["SetCFL"] == 0 and rt["GetDt"][0] == 0 and rt["GetDt"][1] == pytest.approx(0.5 * period, rel=1e-12)
+    assert rt["SetCFL_bad"] == INVALID and rt["SetDt"] == 0
+    assert rt["GetCFL"][0] == 0 and rt["GetCFL"][1] == pytest.approx(0.025 / period, rel=1e-12)
+    assert rt["SetLineConstantEA"] == 0 and rt["GetLineConstantEA"] == [0, 1e9]
+    assert rt["SetLineUnstretchedLength"] == 0 and rt["SetLineUnstretchedLength_bad"] == INVALID
+    assert rt["SetLineUnstretchedLengthVel"] == 0 and rt["SetLineUnstretchedLengthVel_stop"] == 0
+    assert rt["GetLineUnstretchedLength"][1] == pytest.approx(830.0 + 0.5 * 4 * 0.075, rel=1e-12)
+    assert "Error (-6) in MoorDyn_SetTimeScheme" in err
