@@ -41,6 +41,7 @@ import numpy as np
 
 from .io import generator as Generator  # moordyn.Generator: MoorDyn's input-file generator
 from .io.files import read_limited
+from .system import snapshot
 from .system.build import with_option
 from .system.recording import OutputFiles
 from .system.system import System
@@ -354,7 +355,7 @@ def LoadState(instance, filepath):
     """Restore the state saved in ``filepath`` (atomic, as Deserialize)."""
     s = _instance(instance).check()
     try:
-        data = read_limited(os.fspath(filepath), limit=64 + 8 * (3 * s.n_unknowns + 4 * s.n_coupled_dof + 2))
+        data = read_limited(os.fspath(filepath), limit=64 + snapshot.largest_size(s))
     except (OSError, ValueError) as exc:
         raise MoorDynError(f"MoorDyn_Load(): cannot read {filepath!r}: {_describe(exc)}",
                            ERRCODE_INVALID_INPUT_FILE) from exc

@@ -19,7 +19,7 @@ import numpy as np
 from ..errors import NaNError, ParameterError
 from ..solvers.generalised_alpha import State
 
-__all__ = ["serialize", "deserialize"]
+__all__ = ["serialize", "deserialize", "largest_size"]
 
 MAGIC = b"PMFSTATE"
 
@@ -41,6 +41,15 @@ def serialize(system) -> bytes:
     for arr in arrays:
         buf.write(np.ascontiguousarray(arr, dtype="<f8").tobytes())
     return buf.getvalue()
+
+
+def largest_size(system) -> int:
+    """The most bytes :func:`serialize` writes for ``system`` (with a shadow run of the error control)."""
+    n, m = system.n_unknowns, system.n_coupled_dof
+    frames = 0 if system.state.frames is None else system.state.frames.size
+    state = 3 * n + frames
+    values = 2 + state + 4 * m + 3 * len(system.lines) + system.step_control.snapshot_size(2 * len(system.lines))
+    return 24 + 8 * (values + 1 + state)
 
 
 def deserialize(system, data: bytes) -> None:

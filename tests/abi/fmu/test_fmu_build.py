@@ -33,7 +33,8 @@ def test_oc4_variables():
     assert by_causality["output"] == [f"point{i}_f{c}" for i in (4, 5, 6) for c in "xyz"] + \
         [f"line{i}_fairlead_tension" for i in (1, 2, 3)] + [f"line{i}_anchor_tension" for i in (1, 2, 3)]
     assert by_causality["parameter"] == ["pmf_order", "pmf_elements_per_segment", "pmf_rho_inf", "pmf_material",
-                                         "pmf_newton_tol", "pmf_newton_maxit", "pmf_dt", "pmf_seabed_smoothing",
+                                         "pmf_newton_tol", "pmf_newton_maxit", "pmf_dt", "pmf_time_tol",
+                                         "pmf_seabed_smoothing",
                                          "pmf_static_wall_time"]
     start = {v.name: v.start for v in vs}
     assert (start["point4_x"], start["point4_y"], start["point4_z"]) == (20.434, 35.393, -14.0)
