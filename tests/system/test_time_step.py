@@ -86,8 +86,9 @@ def test_dt_and_cfl_as_the_real_moordyn(tmp_path):
 
 
 def test_internal_steps_are_steps_of_the_same_scheme(tmp_path):
-    """One coupling step of 0.2 s in internal steps of 0.05 s is four coupling steps of 0.05 s."""
-    path = deck(tmp_path)
+    """One coupling step of 0.2 s in internal steps of 0.05 s is four coupling steps of 0.05 s (of one
+    step each: no error control)."""
+    path = deck(tmp_path, "0 pmf_time_tol\n")
     one, four = System.from_file(path), System.from_file(path)
     xd = np.array([0.5, 0.0, 0.2])
     for s in (one, four):
@@ -96,8 +97,10 @@ def test_internal_steps_are_steps_of_the_same_scheme(tmp_path):
     one.step(X0, xd, 0.2)
     for k in range(4):
         four.step(np.array(X0) + 0.05 * k * xd, xd, 0.05)
-    np.testing.assert_allclose(one.state.q, four.state.q, rtol=0, atol=1e-9)
-    np.testing.assert_allclose(one.forces(), four.forces(), rtol=1e-9)
+    # to Newton's tolerance: the error control's shadow run (which reports the error of fixed steps)
+    # refreshes the Newton factors, so the two converge to iterates a little apart
+    np.testing.assert_allclose(one.state.q, four.state.q, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(one.forces(), four.forces(), rtol=1e-8)
     coarse = System.from_file(path)
     coarse.init(X0, xd)
     coarse.step(X0, xd, 0.2)
