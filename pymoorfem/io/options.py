@@ -260,8 +260,9 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
     _spec("pmf_dt", _F, 0.0, "s", "fixed internal time step, overriding dtM and CFL: a coupling step is split "
           "into equal steps no longer than it (0: the steps pmf_time_tol asks for)", (), _PM, _at_least(0)),
-    _spec("pmf_time_tol", _F, 1.0e-3, "-", "time-step error tolerance: the estimated error of the line-end "
-          "forces, as a fraction of their range (0: fixed steps, pmf_dt or one per coupling step)", (), _PM,
+    _spec("pmf_time_tol", _F, 0.0, "-", "time-step error tolerance: the estimated error of the line-end "
+          "forces, as a fraction of their range, e.g. 1e-3 (0, the default: fixed steps, pmf_dt or one per "
+          "coupling step, whose error is reported)", (), _PM,
           _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
     _spec("pmf_static_wall_time", _F, STATIC_WALL_TIME, "s", "wall-time limit of the static solve of Init", (),

@@ -27,12 +27,15 @@ The tolerance
 ``pmf_time_tol`` is a fraction of the range of the line-end forces: the tolerance is pmf_time_tol ×
 max(R, R_min) [N], R the largest range (max − min over the run so far) of the magnitude of a line-end
 force, R_min = :data:`RANGE_FLOOR` × the largest line-end force at Init (before the motion has built a
-range). Default 1e-3. It bounds the time-step error only, not the mesh's: on the paper's catenary
+range). Default 0 (fixed steps, the error only reported): the control was measured too dear to be
+on by default. At 1e-3 it bounds the time-step error only, not the mesh's: on the paper's catenary
 driven as in the issue (:mod:`pymoorfem.studies.work_precision`), 40 P2 elements under the default take
 82 steps per coupling step on average and are 0.37 % of the range off the converged solution (80 P3 at
 Δt/128) and 0.45 % off MoorDyn's converged one, the rest being the mesh's error; the velocity jumps of
 the host's coupling ring the line's axial modes, and resolving that ringing in time is what costs the
-steps (80 P3 at Δt/64 and Δt/128 still differ by 0.14 %).
+steps (80 P3 at Δt/64 and Δt/128 still differ by 0.14 %). On OC4 at 0.0125 s it takes 2.4 times the
+work of one step per coupling step for 0.42 % instead of 0.61 % (the mesh's error dominates), and on a
+line with bending stiffness it made a run 2.4 times slower than MoorDyn's instead of 10 times faster.
 
 The control
 -----------
