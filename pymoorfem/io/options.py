@@ -171,8 +171,8 @@ def _spec(name, kind, default, unit, doc, aliases=(), dialect=Dialect.MOORDYN, c
 _I, _F, _S = OptionType.INT, OptionType.FLOAT, OptionType.STRING
 _MF, _PM = Dialect.MOORDYN_F, Dialect.PYMOORFEM
 _NO, _CHK = Support.NOT_HONOURED, Support.CHECKED
-_IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme, whatever tScheme names (any "
-             "name MoorDyn accepts is accepted, and GetTimeScheme reports it)")
+_IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme in the steps its error control "
+             "chooses (pmf_time_tol) or fixed ones (pmf_dt)")
 _IC = "MoorDyn's dynamic-relaxation setting; pymoorfem solves the static equilibrium with Newton instead"
 _NO_WAVES = "waves are not modelled (WaveKin must be 0)"
 _REFUSED = "any other value is refused when the system is built (unsupported feature)"
@@ -181,8 +181,8 @@ OPTIONS: tuple[OptionSpec, ...] = (
     # --- MoorDyn-C v2.7 (reference §4.5); the MoorDyn-F spellings of the same quantity are aliases ---
     _spec("dtM", _F, None, "s", "maximum internal time step; when set, CFL is ignored", ("dt",),
           check=_at_least(0, True), support=_NO,
-          note="MoorDyn's explicit-scheme step, set for its stability; pymoorfem's implicit scheme takes one step "
-               "per coupling step, or pmf_dt, or the step a host sets with MoorDyn_SetDt/SetCFL"),
+          note="MoorDyn's explicit-scheme step, set for its stability; pymoorfem's implicit scheme takes the steps "
+               "its error control chooses (pmf_time_tol), or pmf_dt, or the step a host sets with MoorDyn_SetDt/SetCFL"),
     _spec("CFL", _F, 0.5, "-", "target Courant number, used only when dtM is unset", (), check=_at_least(0, True),
           support=_NO,
           note="MoorDyn's stability target for its explicit step; pymoorfem reports the CFL of its own internal "
@@ -260,8 +260,12 @@ OPTIONS: tuple[OptionSpec, ...] = (
           "axial law: moordyn (EA*(stretch-1), tension only) or svk (Saint Venant-Kirchhoff)", (), _PM),
     _spec("pmf_newton_tol", _F, 1e-8, "-", "relative Newton tolerance", (), _PM, _at_least(0, True)),
     _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
-    _spec("pmf_dt", _F, 0.0, "s", "internal time step, overriding dtM and CFL (0: one step per coupling step)", (),
-          _PM, _at_least(0)),
+    _spec("pmf_dt", _F, 0.0, "s", "fixed internal time step, overriding dtM and CFL: a coupling step is split "
+          "into equal steps no longer than it (0: the steps pmf_time_tol asks for)", (), _PM, _at_least(0)),
+    _spec("pmf_time_tol", _F, 0.0, "-", "time-step error tolerance: the estimated error of the line-end "
+          "forces, as a fraction of their range, e.g. 1e-3 (0, the default: fixed steps, pmf_dt or one per "
+          "coupling step, whose error is reported)", (), _PM,
+          _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
     _spec("pmf_static_wall_time", _F, STATIC_WALL_TIME, "s", "wall-time limit of the static solve of Init", (),
           _PM, _at_least(0, True)),
@@ -474,6 +478,10 @@ class Options:
     @property
     def pmf_dt(self) -> float:
         return self["pmf_dt"]
+
+    @property
+    def pmf_time_tol(self) -> float:
+        return self["pmf_time_tol"]
 
     @property
     def pmf_seabed_smoothing(self) -> float:

@@ -1,10 +1,12 @@
 """Speed beside accuracy, pymoorfem against the real MoorDyn in one run (``pymoorfem bench CASE``).
 
 Every case runs its work once untimed before it times it, and reports that first run (``first_run``:
-its wall time, what numba compiled and how long compiling took: on a fresh install the kernels are
-compiled, afterwards they load from numba's cache), so the timed figures never include the compiler.
-Each case reports the accuracy of what it timed beside the speed (``accuracy``), and the in-process cases
-list what numba compiled while they timed (``compiled_while_timed``: empty, or the warm-up missed a kernel).
+its wall time and the same work warm; the hot kernels are C, built when pymoorfem is installed, so the
+first run pays only for loading them, for numpy's and scipy's first calls and for whatever numba
+compiles: the list of the functions it compiled and how long that took, empty on the path of a coupled
+run), so the timed figures never include a compiler. Each case reports the accuracy of what it timed
+beside the speed (``accuracy``), and the in-process cases list what numba compiled while they timed
+(``compiled_while_timed``: empty, or the warm-up missed a function).
 
 Cases (:data:`CASES`, also listed by ``pymoorfem bench --help``):
 
@@ -47,8 +49,9 @@ from .bench_measure import CompileRecord, FirstRun, describe_machine, range_diff
 from .cases import CATENARY, catenary_surge, paper_catenary, paper_catenary_moordyn_input
 from .compare import difference_measure, stdout_to_stderr
 from .driver import PrescribedMotion
+from .work_precision import work_precision
 
-__all__ = ["CASES", "catenary", "scaling", "oc4", "capi", "fmu", "run_pymoorfem", "run_moordyn"]
+__all__ = ["CASES", "catenary", "scaling", "oc4", "capi", "fmu", "work_precision", "run_pymoorfem", "run_moordyn"]
 
 log = logging.getLogger(__name__)
 
@@ -159,7 +162,7 @@ def scaling(n_elements=(25, 50, 100, 200, 400, 800, 1600), orders=(1, 2, 3), cyc
                          "newton_per_step": r["newton_per_step"],
                          "us_per_step_per_element": 1e3 * r["ms_per_step"] / n,
                          "fairlead_range_N": r["fairlead_range_N"],
-                         "first_run_overhead_s": r["first_run"].cold_s - r["first_run"].warm_s})
+                         "first_run": r["first_run"].report(steps=WARMUP_STEPS)})
             log.info("p=%d N=%d: %.3f ms/step", p, n, r["ms_per_step"])
     finest = max(rows, key=lambda row: (row["order"], row["n_elements"]))
     for row in rows:
@@ -321,6 +324,11 @@ CASES = {
     "capi": (capi, "the C ABI: the cost a MoorDyn_Step call adds over the Python call (fake and real "
                    "backends) and the OC4 real-time factor of a C host on ours and on MoorDyn's library; "
                    "accuracy: the C host's fairlead-tension ranges against MoorDyn's library's"),
+    "work-precision": (work_precision, "pymoorfem and MoorDyn at several resolutions each against a converged "
+                                       "reference of the same model, on the catenary and on OC4 (--case): wall "
+                                       "time against error of |f|, the cheapest setting of each for 1, 0.3 and "
+                                       "0.1 % of the range and the ratio (a table, --out DIR for the plot; "
+                                       "about 10 minutes a case)"),
     "fmu": (fmu, "the FMU: the cost an FMI 2 and FMI 3 co-simulation step adds over the backend's Python "
                  "calls (the tests' fake backend, so no accuracy to report: it has no physics)"),
 }

@@ -21,9 +21,11 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
   bodies and rods stay where the file puts them, md_BdyExtLdDmpg): the lines start from their initial
   shapes (catenaries, or straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it; the
-  acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
-  min(h, remaining), h the internal step (:mod:`pymoorfem.system.time_step`: the file's pmf_dt or the
-  host's SetDt/SetCFL; by default one step per call: the scheme is implicit and needs no stability limit); reeled lines get the length of the end
+  acceleration is (xd − xd_prev)/dt; the system's time advances by dt; the coupling step
+  is integrated in as many equal implicit steps as the estimated error of the line-end forces asks for
+  (``pmf_time_tol``, :mod:`pymoorfem.system.step_control`), or in equal fixed steps no longer than the
+  internal step h (:mod:`pymoorfem.system.time_step`: the file's pmf_dt or the host's SetDt/SetCFL; one
+  step per call with ``pmf_time_tol`` 0 and no h); reeled lines get the length of the end
   of each internal step (:mod:`pymoorfem.system.line_properties`). dt ≤ 0 returns the current forces
   without integrating.
 * f is the load the mooring applies on the host's objects in the global frame: for a coupled point the
@@ -52,6 +54,7 @@ from .bending import cantilevered_ends, clamp_on_rods, conveyed_pressures, rod_e
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem
+from .step_control import StepControl, force_difference
 from .rigid_motion import RigidMotion
 from . import snapshot, statics, time_step
 from .line_properties import LineProperties
@@ -120,6 +123,8 @@ class System:
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
+        #: the choice of the sub-steps of a coupling step (pmf_time_tol; :mod:`pymoorfem.system.step_control`)
+        self.step_control = StepControl(opts.pmf_time_tol)
         self._point_loads = np.array([p.constant_load(self.environment) for p in self.points]).reshape(-1, 3)
         self._direct_ends = None if (self.bodies or self.rods) else self._ends_from_coupled()
         # where each coupled point's and body's load goes in f
@@ -287,6 +292,7 @@ class System:
         self.initialized = True
         self.problem.forget()
         self._refresh_forces()
+        self.step_control.start(self._reactions)
         check_results(self)
 
     def _initial_accelerations(self, state) -> np.ndarray:
@@ -327,33 +333,65 @@ class System:
         if not (dt > 0):
             return self.forces()
         self._set_coupled(self.time, x, xd, (xd - self._xd_prev) / dt)
-        h_max = self.internal_dt if self.internal_dt > 0 else dt
-        remaining = dt
-        iterations = 0
-        integrator = self.integrator
-
-        def one(state, h):
-            self.motion.set_pins(state.t, h, integrator)
-            return self.problem.step(integrator, state, h, self._held_at(state.t + h))
-
-        while remaining > 1e-12 * dt:
-            h = min(h_max, remaining)
-            if remaining - h < 1e-9 * dt:
-                h = remaining
-            if self.line_properties.reeling:
-                self.line_properties.reel(h)   # the lengths at the end of this internal step
-                self._lines_changed(refresh=False)
-            self.state = advance(one, self.state, h, integrator)
-            iterations += integrator.last_iterations
-            remaining -= h
-        self.newton_iterations = iterations
+        self._integrate(dt)
         self.time = self._t_start + dt
         self.state.t = self.time
         self._xd_prev = xd.copy()
         self.update_objects(self.time)
         self._refresh_forces()
+        self.step_control.observe(self._reactions)
         check_results(self)
         return self.forces()
+
+    def _integrate(self, dt: float) -> None:
+        """Integrate a coupling step of dt [s] in the steps the error control chooses, or in fixed steps,
+        beside the control's shadow run when one is under way (:mod:`pymoorfem.system.step_control`)."""
+        control = self.step_control
+        fixed = not control.enabled or self.internal_dt > 0
+        if fixed:
+            n = max(1, math.ceil(dt / self.internal_dt - 1e-9)) if self.internal_dt > 0 else 1
+        else:
+            n = control.substeps
+        if self.line_properties.reeling:   # the lengths follow the steps taken: no shadow run beside them
+            control.shadow = None
+        elif control.shadow_due():
+            control.start_shadow(self.state, n)
+        control.count()
+        if control.shadow is None:
+            self._substeps(self.state, dt, n)
+            return
+        start = self.state
+        shadow = self._substeps(control.shadow, dt, control.shadow_substeps)
+        shadow_forces = self.problem.end_residual(shadow)[self.dofmap.end_rows].copy()
+        shadow_iterations = self.newton_iterations
+        main = self._substeps(start, dt, n)
+        self.newton_iterations += shadow_iterations
+        difference = force_difference(self.problem.end_residual(main)[self.dofmap.end_rows], shadow_forces)
+        if control.compare(shadow, difference) and control.end_window(n, fixed):
+            self.state = shadow
+            self.problem.forget()
+
+    def _substeps(self, start: State, dt: float, n: int) -> State:
+        """Integrate a coupling step of dt [s] from ``start`` in n equal steps (halved where Newton fails,
+        :func:`advance`; the held values of the last are those at start.t + dt up to rounding); sets and
+        returns the state, sets the Newton iterations."""
+        integrator, problem = self.integrator, self.problem
+
+        def one(state, step):
+            self.motion.set_pins(state.t, step, integrator)
+            return problem.step(integrator, state, step, self._held_at(state.t + step))
+
+        state, iterations, h = start, 0, dt / n
+        for _ in range(n):   # equal steps, so that the factors of the Newton matrix are kept between them
+            if self.line_properties.reeling:
+                self.line_properties.reel(h)   # the lengths at the end of this internal step
+                self._lines_changed(refresh=False)
+            state = advance(one, state, h, integrator)
+            iterations += integrator.last_iterations
+        state.t = start.t + dt
+        self.state = state
+        self.newton_iterations = iterations
+        return state
 
     # ------------------------------------------------------------------ run-time settings
     def set_line_unstretched_length(self, i: int, length: float) -> None:
