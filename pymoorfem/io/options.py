@@ -171,8 +171,8 @@ def _spec(name, kind, default, unit, doc, aliases=(), dialect=Dialect.MOORDYN, c
 _I, _F, _S = OptionType.INT, OptionType.FLOAT, OptionType.STRING
 _MF, _PM = Dialect.MOORDYN_F, Dialect.PYMOORFEM
 _NO, _CHK = Support.NOT_HONOURED, Support.CHECKED
-_IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme in the steps its error control "
-             "chooses (pmf_time_tol) or fixed ones (pmf_dt)")
+_IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme: fixed steps (one per coupling "
+             "step, or pmf_dt) or the steps its error control chooses (pmf_time_tol)")
 _IC = "MoorDyn's dynamic-relaxation setting; pymoorfem solves the static equilibrium with Newton instead"
 _NO_WAVES = "waves are not modelled (WaveKin must be 0)"
 _REFUSED = "any other value is refused when the system is built (unsupported feature)"
@@ -181,8 +181,9 @@ OPTIONS: tuple[OptionSpec, ...] = (
     # --- MoorDyn-C v2.7 (reference §4.5); the MoorDyn-F spellings of the same quantity are aliases ---
     _spec("dtM", _F, None, "s", "maximum internal time step; when set, CFL is ignored", ("dt",),
           check=_at_least(0, True), support=_NO,
-          note="MoorDyn's explicit-scheme step, set for its stability; pymoorfem's implicit scheme takes the steps "
-               "its error control chooses (pmf_time_tol), or pmf_dt, or the step a host sets with MoorDyn_SetDt/SetCFL"),
+          note="MoorDyn's explicit-scheme step, set for its stability; pymoorfem's implicit scheme takes one step "
+               "per coupling step, or the steps its error control chooses (pmf_time_tol), or pmf_dt, or the step "
+               "a host sets with MoorDyn_SetDt/SetCFL"),
     _spec("CFL", _F, 0.5, "-", "target Courant number, used only when dtM is unset", (), check=_at_least(0, True),
           support=_NO,
           note="MoorDyn's stability target for its explicit step; pymoorfem reports the CFL of its own internal "

@@ -182,6 +182,13 @@ class StepControl:
         self._record(error * (n / (2 * n if adopt else self.substeps)) ** 2)
         return adopt
 
+    def abandon(self, fixed: bool) -> None:
+        """Drop the shadow run under way (its Newton failed) without an estimate; the next one starts
+        when a window would have."""
+        self.shadow = None
+        every = FIXED_PROBE_EVERY if fixed else math.ceil(2 * WINDOW / OVERHEAD)
+        self._next_window = self._steps + every - WINDOW
+
     def _record(self, error: float) -> None:
         self.last_error = error
         self.max_error = max(self.max_error, error)

@@ -42,7 +42,7 @@ import math
 
 import numpy as np
 
-from ..errors import NaNError, ParameterError
+from ..errors import ConvergenceError, NaNError, ParameterError
 from ..io.model import BodyKind, Model, PointKind, RodKind
 from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics import lumped
@@ -361,7 +361,16 @@ class System:
             self._substeps(self.state, dt, n)
             return
         start = self.state
-        shadow = self._substeps(control.shadow, dt, control.shadow_substeps)
+        try:
+            shadow = self._substeps(control.shadow, dt, control.shadow_substeps)
+        except (ConvergenceError, NaNError) as exc:
+            # the estimate is a by-product: a shadow run that fails never stops the run itself
+            log.info("t = %.6g s: the error estimate's shadow run stopped (%s); the run goes on without it",
+                     self.time, exc)
+            control.abandon(fixed)
+            self.problem.forget()
+            self._substeps(start, dt, n)
+            return
         shadow_forces = self.problem.end_residual(shadow)[self.dofmap.end_rows].copy()
         shadow_iterations = self.newton_iterations
         main = self._substeps(start, dt, n)

@@ -126,3 +126,26 @@ def test_bad_tolerance_is_refused(tmp_path):
     with pytest.raises(InputError) as err:
         System.from_file(path)
     assert "pmf_time_tol" in str(err.value) and "bad.dat" in str(err.value)
+
+
+def test_a_shadow_run_that_fails_never_stops_the_run(tmp_path):
+    """The estimate is a by-product: when the shadow's Newton fails (forced here), the run goes on with
+    exactly the forces of a run without a shadow, the window is dropped without an estimate, and the
+    next window starts later."""
+    from pymoorfem.errors import ConvergenceError
+    plain = _system(tmp_path, "0 pmf_time_tol\n")
+    plain.step_control.shadow_due = lambda: False
+    expected = _drive(plain, 3)
+    s = _system(tmp_path, "0 pmf_time_tol\n")
+    substeps = s._substeps
+
+    def failing_shadow(start, dt, n):
+        if start is s.step_control.shadow:
+            raise ConvergenceError("forced failure of the shadow run")
+        return substeps(start, dt, n)
+
+    s._substeps = failing_shadow
+    got = _drive(s, 3)
+    np.testing.assert_array_equal(got, expected)
+    assert s.step_control.shadow is None and s.step_control.report()["windows"] == 0
+    assert not s.step_control.shadow_due()
