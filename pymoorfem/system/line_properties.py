@@ -34,6 +34,7 @@ class LineProperties:
         self.stack = stack
         #: L̇ of every line [m/s]
         self.rates = np.zeros(len(lines))
+        self._reeling = False
 
     def length(self, i: int) -> float:
         """The unstretched length of line index i [m]."""
@@ -59,6 +60,7 @@ class LineProperties:
             raise ParameterError(f"unstretched length rate of line {self.lines[i].id}", rate,
                                  "a finite rate [m/s]")
         self.rates[i] = rate
+        self._reeling = bool(np.any(self.rates != 0.0))
 
     def set_axial_stiffness(self, i: int, ea: float) -> None:
         """Give line index i the axial stiffness ``ea`` [N] (a tabulated law keeps its curve)."""
@@ -70,7 +72,7 @@ class LineProperties:
     @property
     def reeling(self) -> bool:
         """Whether any line is being reeled."""
-        return bool(np.any(self.rates != 0.0))
+        return self._reeling
 
     def reel(self, h: float) -> None:
         """Advance the length of every reeled line by L̇·h [m] (h [s]: the coming internal step)."""

@@ -49,12 +49,15 @@ def check_results(system) -> None:
     """Raise NaNError when a line's end force is above MAX_TENSION_OVER_EA × EA or a coupled load is not
     finite (after Init and every Step)."""
     reactions = system.end_reactions
-    for i, sl in enumerate(system.lines):
-        force = float(np.max(np.linalg.norm(reactions[i], axis=1)))
-        limit = MAX_TENSION_OVER_EA * float(sl.cable.section.material.ea)
-        if not np.isfinite(force):
-            raise NaNError(f"the force of {_where(system, i)} on its end points is not finite", time=system.time)
-        if not force <= limit:
+    if len(system.lines):
+        forces = np.sqrt(np.einsum("lek,lek->le", reactions, reactions)).max(axis=1)
+        limits = MAX_TENSION_OVER_EA * np.array([sl.cable.section.material.ea for sl in system.lines], dtype=float)
+        bad = np.flatnonzero(~(forces <= limits))   # NaN too
+        if bad.size:
+            i = int(bad[0])
+            force, limit = float(forces[i]), float(limits[i])
+            if not np.isfinite(force):
+                raise NaNError(f"the force of {_where(system, i)} on its end points is not finite", time=system.time)
             raise NaNError(f"the force of {_where(system, i)} on its end points, {force:.4g} N, is above "
                            f"{MAX_TENSION_OVER_EA:g} EA = {limit:.4g} N, more than any rope, wire or chain can "
                            f"carry (pymoorfem.limits.MAX_TENSION_OVER_EA): the input or the motion of the coupled "

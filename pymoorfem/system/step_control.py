@@ -138,7 +138,8 @@ class StepControl:
         """The line-end forces (k, 3) [N] after a coupling step: they widen the range."""
         if self._low.size == 0:
             return
-        magnitudes = np.linalg.norm(np.asarray(end_forces).reshape(-1, 3), axis=1)
+        f = np.asarray(end_forces).reshape(-1, 3)
+        magnitudes = np.sqrt(np.einsum("ek,ek->e", f, f))
         np.minimum(self._low, magnitudes, out=self._low)
         np.maximum(self._high, magnitudes, out=self._high)
         self.force_range = float(np.max(self._high - self._low))
