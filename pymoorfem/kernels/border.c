@@ -6,36 +6,13 @@
 #include "banded.h"
 #include "border.h"
 #include "dense.h"
-
-/* the drag −½ρCdA|u|u of object p against the current, u = U(z) − v, and its c_C-block */
-static void object_drag(const Border *border, const Water *water, bool has_current, Workspace *work, int64_t p,
-                        double cC, bool want)
-{
-    int64_t u = border->object_dof[p];
-    double cd = border->drag[p];
-    Vec3 U = ZERO3;
-    if (has_current)
-        U = current_at(water, work->qa[u + 2]).U;
-    double ur[3] = {U.c[0] - work->va[u], U.c[1] - work->va[u + 1], U.c[2] - work->va[u + 2]};
-    double un = sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
-    for (int c = 0; c < 3; c++)
-        work->R[u + c] -= cd * un * ur[c];
-    if (!want)
-        return;
-    double *jac = work->object_jac + 9 * p;
-    for (int c = 0; c < 3; c++)
-        for (int d = 0; d < 3; d++) {
-            double dd = c == d ? un : 0.0;
-            if (un > 0.0)
-                dd += ur[c] * ur[d] / un;
-            jac[3 * c + d] += cC * cd * dd;
-        }
-}
+#include "object_water.h"
 
 /* Move the residual of slaved line ends onto their objects, then add each object's inertia M a, constant
- * load −f₀ and drag; with ``want`` the objects' 3×3 Newton blocks c_M M I + c_C ∂(drag)/∂v go to
- * work->object_jac. */
-void object_terms(const Border *border, const Water *water, Workspace *work, double cC, double cM, bool want)
+ * load −f₀ and the water's loads (object_water.h); with ``want`` the objects' 3×3 Newton blocks
+ * c_K ∂R/∂x + c_C ∂R/∂v + c_M ∂R/∂a go to work->object_jac. */
+void object_terms(const Border *border, const Water *water, Workspace *work, double cK, double cC, double cM,
+                  bool want)
 {
     double *R = work->R;
     for (int64_t k = 0; k < border->n_slaved; k++) {
@@ -45,7 +22,6 @@ void object_terms(const Border *border, const Water *water, Workspace *work, dou
             R[s + c] = 0.0;
         }
     }
-    bool has_current = water_moves(water);
     for (int64_t p = 0; p < border->n_objects; p++) {
         int64_t u = border->object_dof[p];
         double M = border->mass[p];
@@ -54,8 +30,7 @@ void object_terms(const Border *border, const Water *water, Workspace *work, dou
         if (want)
             for (int c = 0; c < 9; c++)
                 work->object_jac[9 * p + c] = c % 4 == 0 ? cM * M : 0.0;
-        if (border->drag[p] > 0.0)
-            object_drag(border, water, has_current, work, p, cC, want);
+        object_water(border, water, work, p, cK, cC, cM, want);
     }
 }
 

@@ -55,7 +55,8 @@ typedef struct {
 } Workspace;
 /* <<< python */
 
-void object_terms(const Border *border, const Water *water, Workspace *work, double cC, double cM, bool want);
+void object_terms(const Border *border, const Water *water, Workspace *work, double cK, double cC, double cM,
+                  bool want);
 int factorize_newton(const Border *border, int64_t kl, Workspace *work, bool *pivoted);
 void substitute_newton(const Border *border, int64_t kl, Workspace *work, bool pivoted, const double *rhs,
                        double *dq);

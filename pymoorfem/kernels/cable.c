@@ -96,38 +96,104 @@ static ALWAYS_INLINE AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 j
     return r;
 }
 
-/* the external and inertial loads of Eqs. 19–26 at a quadrature point, summed into one PointLoad;
- * G_φφ[zz] includes the seabed spring and damper */
-static ALWAYS_INLINE PointLoad point_loads(const Section *sec, const Water *water, bool has_current,
-                                           PointKinematics k, Stretch s, double J, double dm, Coefficients c)
+/* the water's motion at a quadrature point, interpolated from its samples at the nodes */
+typedef struct {
+    Vec3 U, dU_dt;   /* [m/s], [m/s²] */
+} FluidSample;
+
+/* the loads of a quadrature point and ∂f_φ/∂s, the part of f_φ on the wetted fraction */
+typedef struct {
+    PointLoad load;
+    Vec3 wet_part;
+} QuadratureLoad;
+
+static ALWAYS_INLINE FluidSample fluid_at(const Water *water, const LineMesh *mesh, int64_t e, int64_t q)
+{
+    FluidSample f = {ZERO3, ZERO3};
+    if (water->node_velocity == NULL)
+        return f;
+    int64_t npe = mesh->nodes_per_element;
+    const int64_t *conn = mesh->connectivity + e * npe;
+    const double *phi = mesh->phi + q * npe;
+    for (int64_t a = 0; a < npe; a++) {
+        const double *u = water->node_velocity + 3 * conn[a], *ud = water->node_acceleration + 3 * conn[a];
+        for (int c = 0; c < 3; c++) {
+            f.U.c[c] += phi[a] * u[c];
+            f.dU_dt.c[c] += phi[a] * ud[c];
+        }
+    }
+    return f;
+}
+
+/* the wetted part of element e: its nodes' heights above the free surface, z_b − ζ_b */
+static void element_wet_part(const Lines *lines, const NodalState *state, int64_t e, WetPart *wet)
+{
+    int64_t npe = lines->mesh.nodes_per_element;
+    const int64_t *conn = lines->mesh.connectivity + e * npe;
+    const double *zeta = lines->water.node_elevation;
+    double g[WET_MAX];
+    if (!lines->water.surface) {
+        wet->state = WET_ALL;
+        for (int64_t q = 0; q < lines->mesh.n_quad; q++)
+            wet->s[q] = 1.0;
+        return;
+    }
+    for (int64_t a = 0; a < npe; a++)
+        g[a] = state->x[3 * conn[a] + 2] - (zeta != NULL ? zeta[conn[a]] : 0.0);
+    wet_part(&lines->wet, g, wet);
+}
+
+/* the external and inertial loads of Eqs. 19–26 at a quadrature point of wetted fraction ``wet``, summed
+ * into one PointLoad; G_φφ includes the seabed spring and damper */
+static ALWAYS_INLINE QuadratureLoad point_loads(const Section *sec, const Water *water, bool has_current,
+                                                PointKinematics k, FluidSample fluid, double wet, Stretch s,
+                                                double J, double dm, Coefficients c)
 {
     bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
-    PointLoad r = inertia(k.a, s.t, s.jn, sec->mass, sec->added_mass_normal, sec->added_mass_axial, dm, c);
+    QuadratureLoad out;
+    PointLoad r = inertia(k.a, fluid.dU_dt, s.t, s.jn, sec->mass, sec->added_mass_normal, sec->added_mass_axial,
+                          sec->displaced_mass, wet, dm, c, &out.wet_part);
     r.f_phi = axpy3(-dm, vec3(sec->body_force_x, sec->body_force_y, sec->body_force_z), r.f_phi);  /* 19–20 */
-    SeabedNormal fn = seabed_normal(k.x.c[2], k.v.c[2], sec->seabed_z, sec->seabed_stiffness,
-                                    sec->seabed_damping, sec->seabed_smoothing);                    /* 21 */
-    r.f_phi.c[2] = r.f_phi.c[2] - dm * fn.force;
-    double gzz = dm * (c.cK * fn.d_penetration - c.cC * fn.d_velocity);
-    if (sec->friction_coefficient > 0.0 && fn.force != 0.0) {
-        PointLoad f = seabed_friction(k.v, fn, sec->friction_coefficient, sec->friction_damping, dm, c);
-        r.f_phi = axpy3(1.0, f.f_phi, r.f_phi);
+    if (wet != 1.0)   /* the buoyancy of the dry part is not there */
+        r.f_phi.c[2] = r.f_phi.c[2] + dm * (1.0 - wet) * sec->buoyancy;
+    out.wet_part.c[2] = out.wet_part.c[2] - dm * sec->buoyancy;
+    if (isfinite(sec->seabed_z)) {                                                                  /* 21 */
+        SeabedPoint bed = seabed_at(&water->seabed, sec->seabed_z, k.x.c[0], k.x.c[1]);
+        PointLoad b = seabed_contact(k.x, k.v, bed, sec->seabed_stiffness, sec->seabed_damping,
+                                     sec->seabed_smoothing, sec->friction_coefficient, sec->friction_damping, dm,
+                                     c);
+        r.f_phi = axpy3(1.0, b.f_phi, r.f_phi);
         if (want_matrix)
-            r.G_pp = madd3(1.0, f.G_pp, r.G_pp);
+            r.G_pp = madd3(1.0, b.G_pp, r.G_pp);
     }
     if (sec->drag_normal != 0.0 || sec->drag_axial != 0.0) {                                        /* 22–26 */
         CurrentSample current = {ZERO3, ZERO3};
         if (has_current)
             current = current_at(water, k.x.c[2]);
+        current.U = axpy3(1.0, fluid.U, current.U);
         PointLoad d = drag(k.v, current, s.t, s.stretch, s.jn, J, sec->drag_normal, sec->drag_axial,
                            sec->drag_on_stretched != 0, dm, c);
-        r.f_phi = axpy3(1.0, d.f_phi, r.f_phi);
+        out.wet_part = axpy3(1.0, d.f_phi, out.wet_part);
+        r.f_phi = axpy3(wet, d.f_phi, r.f_phi);
         if (want_matrix) {
-            r.G_pp = madd3(1.0, d.G_pp, r.G_pp);
-            r.G_px = madd3(1.0, d.G_px, r.G_px);
+            r.G_pp = madd3(wet, d.G_pp, r.G_pp);
+            r.G_px = madd3(wet, d.G_px, r.G_px);
         }
     }
-    r.G_pp.m[8] = r.G_pp.m[8] + gzz;
-    return r;
+    out.load = r;
+    return out;
+}
+
+/* Ke[a, b] column z += c_K φ_a (∂f_φ/∂s) ∂s/∂z_b: the waterline of an element cut by the surface */
+static void add_waterline(double *Ke, int64_t npe, const double *phi, Vec3 wet_part, const double *ds, double cK)
+{
+    for (int64_t a = 0; a < npe; a++)
+        for (int64_t b = 0; b < npe; b++) {
+            double *K = Ke + (a * npe + b) * 9;
+            double f = cK * phi[a] * ds[b];
+            for (int i = 0; i < 3; i++)
+                K[3 * i + 2] += f * wet_part.c[i];
+        }
 }
 
 /* Ke[a, b] += ψ_aψ_b G_ψψ + φ_aφ_b G_φφ + φ_aψ_b G_φψ at one quadrature point */
@@ -155,6 +221,8 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
     memset(buf->Re, 0, sizeof(double) * 3 * npe);
     if (want_matrix)
         memset(buf->Ke, 0, sizeof(double) * 9 * npe * npe);
+    WetPart wet;
+    element_wet_part(lines, state, e, &wet);
     for (int64_t q = 0; q < mesh->n_quad; q++) {
         double w = mesh->weight_r[e * mesh->n_quad + q];
         double J = mesh->J_norm[e * mesh->n_quad + q];
@@ -164,12 +232,16 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         PointKinematics k = at_quadrature_point(mesh, state, e, q);
         Stretch s = stretch_and_tangent(k.j, J);
         AxialTerm axial = axial_term(&law, sec->ba, k.jd, J, s, w, c);
-        PointLoad load = point_loads(sec, &lines->water, has_current, k, s, J, dm, c);
+        QuadratureLoad ql = point_loads(sec, &lines->water, has_current, k, fluid_at(&lines->water, mesh, e, q),
+                                        wet.s[q], s, J, dm, c);
+        const PointLoad *load = &ql.load;
         for (int64_t a = 0; a < npe; a++)
             for (int d = 0; d < 3; d++)
-                buf->Re[3 * a + d] += phi[a] * load.f_phi.c[d] + psi[a] * axial.f_psi.c[d];
+                buf->Re[3 * a + d] += phi[a] * load->f_phi.c[d] + psi[a] * axial.f_psi.c[d];
         if (want_matrix)
-            add_blocks(buf->Ke, npe, phi, psi, &axial.G_ss, &load.G_pp, &load.G_px);
+            add_blocks(buf->Ke, npe, phi, psi, &axial.G_ss, &load->G_pp, &load->G_px);
+        if (want_matrix && wet.state == WET_CUT && c.cK != 0.0)
+            add_waterline(buf->Ke, npe, phi, ql.wet_part, wet.ds + q * npe, c.cK);
     }
 }
 

@@ -7,7 +7,9 @@
  *
  * and the Jacobian block (a, b), combined as c_K ∂/∂x + c_C ∂/∂v + c_M ∂/∂a, is
  * ψ_aψ_b G_ψψ + φ_aφ_b G_φφ + φ_aψ_b G_φψ (loads.h defines the terms and their derivatives, materials.h
- * the axial force N(Λ)). The internal term is (∇_r w·Qᵀ) : K |J| dr with Q = J/|J|² and
+ * the axial force N(Λ)). The hydrodynamic terms act on the wetted fraction s_q of the point (surface.h);
+ * in an element cut by the free surface, s_q depends on the nodal heights above it, which adds
+ * φ_a (∂f_φ/∂s) ∂s_q/∂z_b to the column z of block (a, b). The internal term is (∇_r w·Qᵀ) : K |J| dr with Q = J/|J|² and
  * K = (N/A)(j/|j|) ⊗ T, which reduces to ψ_a N t.
  *
  * Kinematics (§2.1–2.2, Eqs. 2–14): the deformed tangent j = x' = Σ ψ_a x_a, the stretch Λ = |j|/|J|
@@ -24,6 +26,7 @@
 #include <stdint.h>
 
 #include "loads.h"
+#include "surface.h"
 
 /* >>> python */
 /* the stacked discretisation of cables: cable k owns elements first_element[k] … first_element[k+1] − 1 */
@@ -61,6 +64,8 @@ typedef struct {
     double body_force_x;          /* constant body force (weight and buoyancy) [N/m] */
     double body_force_y;
     double body_force_z;
+    double displaced_mass;        /* ρ_w A_d [kg/m]: Froude–Krylov on the water's acceleration */
+    double buoyancy;              /* ρ_w g A_d [N/m]: the upward part of the body force that acts on the wetted part */
 } Section;
 
 /* per-cable sections and the tabulated-EA curves of all cables, concatenated */
@@ -76,6 +81,7 @@ typedef struct {
     LineMesh mesh;
     LineSections sections;
     Water water;
+    WetRule wet;                  /* the wetted part of elements cut by the free surface */
     int64_t bandwidth;
 } Lines;
 

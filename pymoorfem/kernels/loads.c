@@ -3,33 +3,37 @@
 
 #include "loads.h"
 
-/* ρ₀A ü plus the added mass m_n (I − t⊗t) + m_t t⊗t acting on the acceleration ``aq`` [m/s²] */
-ALWAYS_INLINE PointLoad inertia(Vec3 aq, Vec3 t, double jn, double m, double m_n, double m_t, double dm, Coefficients c)
+/* ρ₀A ü plus, on the wetted fraction s, the added mass M_a = m_n (I − t⊗t) + m_t t⊗t on the relative
+ * acceleration ü − a_f and MoorDyn's Froude–Krylov force −m_d a_f (loads.h); *wet_part = ∂f_φ/∂s */
+ALWAYS_INLINE PointLoad inertia(Vec3 aq, Vec3 af, Vec3 t, double jn, double m, double m_n, double m_t, double m_d,
+                                double wet, double dm, Coefficients c, Vec3 *wet_part)
 {
     PointLoad r;
-    double ta = dot3(t, aq);
+    Vec3 ar = axpy3(-1.0, af, aq);
+    double ta = dot3(t, ar);
     double dmt = m_t - m_n;
-    r.f_phi = axpy3(dm * (m + m_n), aq, scale3(dm * dmt * ta, t));
+    r.f_phi = axpy3(dm * (m + wet * m_n), aq, scale3(dm * wet * dmt * ta, t));
+    r.f_phi = axpy3(-dm * wet * (m_n + m_d), af, r.f_phi);
+    *wet_part = axpy3(dm * m_n, ar, axpy3(-dm * m_d, af, scale3(dm * dmt * ta, t)));
     Mat3 tt = outer3(t, t);
-    r.G_pp = mscale3(c.cM * dm, madd3(dmt, tt, identity3(m + m_n)));
-    if (dmt == 0.0 || c.cK == 0.0) {
+    r.G_pp = mscale3(c.cM * dm, madd3(wet * dmt, tt, identity3(m + wet * m_n)));
+    if (dmt == 0.0 || c.cK == 0.0 || wet == 0.0) {
         r.G_px = ZERO9;
         return r;
     }
-    /* ∂/∂t of (t·a) t, projected by (I − t⊗t)/|j|: t_c a_d + (t·a) δ_cd − 2 (t·a) t_c t_d */
-    Mat3 S = madd3(-2.0 * ta, tt, madd3(1.0, outer3(t, aq), identity3(ta)));
-    r.G_px = mscale3(c.cK * dm * dmt / jn, S);
+    /* ∂/∂t of (t·a_r) t, projected by (I − t⊗t)/|j|: t_c a_d + (t·a_r) δ_cd − 2 (t·a_r) t_c t_d */
+    Mat3 S = madd3(-2.0 * ta, tt, madd3(1.0, outer3(t, ar), identity3(ta)));
+    r.G_px = mscale3(c.cK * dm * wet * dmt / jn, S);
     return r;
 }
 
-/* Eq. 21: f_z = k δ − c ż s(δ) for the penetration δ = z_bed − z, rounded off over ``smoothing`` δ_s so
- * that Newton does not cycle between contact states: the damping is phased in by the C¹ step
- * s(δ) = 3u² − 2u³, u = min(δ/δ_s, 1), and the spring is the C¹ blend k (δ + δ_s/2)²/(2δ_s) for
- * |δ| < δ_s/2 (exactly k δ deeper than δ_s/2). */
-ALWAYS_INLINE SeabedNormal seabed_normal(double z, double vz, double z_bed, double k, double c, double smoothing)
+/* Eq. 21 along the seabed normal: F = k δ − c v_n s(δ) for the penetration δ and the velocity v_n along
+ * the normal, rounded off over ``smoothing`` δ_s so that Newton does not cycle between contact states:
+ * the damping is phased in by the C¹ step s(δ) = 3u² − 2u³, u = min(δ/δ_s, 1), and the spring is the C¹
+ * blend k (δ + δ_s/2)²/(2δ_s) for |δ| < δ_s/2 (exactly k δ deeper than δ_s/2). */
+ALWAYS_INLINE SeabedNormal seabed_normal(double pen, double vn, double k, double c, double smoothing)
 {
     SeabedNormal r = {0.0, 0.0, 0.0};
-    double pen = z_bed - z;
     double h = 0.5 * smoothing;
     if (pen <= -h || (smoothing == 0.0 && pen <= 0.0))
         return r;
@@ -53,29 +57,84 @@ ALWAYS_INLINE SeabedNormal seabed_normal(double z, double vz, double z_bed, doub
         s = 1.0;
         ds = 0.0;
     }
-    r.force = fk - c * vz * s;
-    r.d_penetration = dk - c * vz * ds;
+    r.force = fk - c * vn * s;
+    r.d_penetration = dk - c * vn * ds;
     r.d_velocity = -c * s;
     return r;
 }
 
-/* MoorDyn's seabed friction (saturated damping) per unit reference length, horizontal:
- * f = −F v_h/|v_h| with F = min(a |v_h|, μ |f_z|), v_h = (u̇_x, u̇_y, 0), f_z the seabed normal force
- * [N/m]; ``a`` = μ·FricDamp / (MoorDyn's node length) [N·s/m²]. The kink where the damping meets the
- * saturation is rounded off (C¹) over ±FRICTION_BLEND of it. Returns f_φ and G_φφ. */
-ALWAYS_INLINE PointLoad seabed_friction(Vec3 vq, SeabedNormal fz, double mu, double a, double dm, Coefficients c)
+/* the cell of ``axis`` (n values) holding v, as (i0, i1, f): v ≈ (1 − f) axis[i0] + f axis[i1], clamped
+ * outside (i0 = i1, f = 0) */
+static ALWAYS_INLINE void axis_cell(const double *axis, int64_t n, double v, int64_t *i0, int64_t *i1, double *f)
+{
+    if (n == 1 || v <= axis[0]) {
+        *i0 = *i1 = 0;
+        *f = 0.0;
+        return;
+    }
+    if (v >= axis[n - 1]) {
+        *i0 = *i1 = n - 1;
+        *f = 0.0;
+        return;
+    }
+    int64_t lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+        int64_t mid = (lo + hi) / 2;
+        if (axis[mid] <= v)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *i0 = lo;
+    *i1 = hi;
+    *f = (v - axis[lo]) / (axis[hi] - axis[lo]);
+}
+
+/* the seabed at (x, y): the bilinear surface of the grid (slopes and twist 0 along an axis where the point
+ * is outside the grid, as MoorDyn-F), or the flat plane z = flat_z when there is no grid */
+ALWAYS_INLINE SeabedPoint seabed_at(const Bathymetry *bed, double flat_z, double x, double y)
+{
+    SeabedPoint r = {flat_z, 0.0, 0.0, 0.0};
+    if (bed->nx == 0)
+        return r;
+    int64_t i0, i1, j0, j1;
+    double fx, fy;
+    axis_cell(bed->x, bed->nx, x, &i0, &i1, &fx);
+    axis_cell(bed->y, bed->ny, y, &j0, &j1, &fy);
+    int64_t ny = bed->ny;
+    double c00 = bed->z[i0 * ny + j0], c01 = bed->z[i0 * ny + j1];
+    double c10 = bed->z[i1 * ny + j0], c11 = bed->z[i1 * ny + j1];
+    double dx = bed->x[i1] - bed->x[i0], dy = bed->y[j1] - bed->y[j0];
+    double at_y0 = c00 * (1.0 - fx) + c10 * fx, at_y1 = c01 * (1.0 - fx) + c11 * fx;
+    r.z = at_y0 * (1.0 - fy) + at_y1 * fy;
+    if (dx > 0.0)
+        r.slope_x = ((c10 * (1.0 - fy) + c11 * fy) - (c00 * (1.0 - fy) + c01 * fy)) / dx;
+    if (dy > 0.0)
+        r.slope_y = (at_y1 - at_y0) / dy;
+    if (dx > 0.0 && dy > 0.0)
+        r.twist = (c11 - c10 - c01 + c00) / (dx * dy);
+    return r;
+}
+
+/* MoorDyn's seabed friction (saturated damping) per unit reference length, along the seabed:
+ * f = −F w/|w| with F = min(a |w|, μ |F_n|), w = u̇ − (u̇·n) n the velocity along the seabed and F_n the
+ * normal force [N/m]; ``a`` = μ·FricDamp / (MoorDyn's node length) [N·s/m²]. The kink where the damping
+ * meets the saturation is rounded off (C¹) over ±FRICTION_BLEND of it. ``dw_dv``, ``dw_dx`` are ∂w/∂u̇ and
+ * ∂w/∂x, ``dfn_dv``, ``dfn_dx`` the gradients of F_n. Returns f_φ and G_φφ. */
+static ALWAYS_INLINE PointLoad seabed_friction(Vec3 w, Mat3 dw_dv, Mat3 dw_dx, double fn, Vec3 dfn_dv, Vec3 dfn_dx,
+                                               double mu, double a, double dm, Coefficients c)
 {
     PointLoad r = {ZERO3, ZERO9, ZERO9};
-    double fmax = mu * fabs(fz.force);
+    double fmax = mu * fabs(fn);
     if (fmax <= 0.0 || a <= 0.0)
         return r;
-    double sgn = fz.force > 0.0 ? 1.0 : -1.0;
-    double sh = sqrt(vq.c[0] * vq.c[0] + vq.c[1] * vq.c[1]);
+    double sgn = fn > 0.0 ? 1.0 : -1.0;
+    double sh = sqrt(dot3(w, w));
     double ratio = a * sh / fmax;
     double lo = 1.0 - FRICTION_BLEND;
-    if (ratio <= lo) {  /* linear damping: f = −a v_h, smooth through v_h = 0 */
-        r.f_phi = vec3(dm * a * vq.c[0], dm * a * vq.c[1], 0.0);
-        r.G_pp.m[0] = r.G_pp.m[4] = c.cC * dm * a;
+    if (ratio <= lo) {  /* linear damping: f = −a w, smooth through w = 0 */
+        r.f_phi = scale3(dm * a, w);
+        r.G_pp = madd3(c.cC * dm * a, dw_dv, mscale3(c.cK * dm * a, dw_dx));
         return r;
     }
     double h = 1.0, dh = 0.0;
@@ -85,23 +144,74 @@ ALWAYS_INLINE PointLoad seabed_friction(Vec3 vq, SeabedNormal fz, double mu, dou
         dh = 1.0 - e / (2.0 * FRICTION_BLEND);
     }
     double F = fmax * h;
-    double dF_ds = a * dh;              /* ∂F/∂|v_h| */
+    double dF_ds = a * dh;              /* ∂F/∂|w| */
     double dF_dfmax = h - ratio * dh;   /* ∂F/∂F_max */
-    double ex = vq.c[0] / sh, ey = vq.c[1] / sh;
-    r.f_phi = vec3(dm * F * ex, dm * F * ey, 0.0);  /* −(−F ê) per reference length: residual sign */
-    /* ∂(F ê)/∂v_h = F'(s) ê êᵀ + (F/s)(I − ê êᵀ);  through F_max = μ|f_z|: ∂/∂z and ∂/∂ż of f_z */
-    double Fs = F / sh;
-    double gxx = dF_ds * ex * ex + Fs * (1.0 - ex * ex);
-    double gxy = dF_ds * ex * ey - Fs * ex * ey;
-    double gyy = dF_ds * ey * ey + Fs * (1.0 - ey * ey);
+    Vec3 e = scale3(1.0 / sh, w);
+    r.f_phi = scale3(dm * F, e);        /* −(−F ê) per reference length: residual sign */
+    /* ∂(F ê)/∂w = F'(s) ê êᵀ + (F/s)(I − ê êᵀ);  through F_max = μ|F_n|: its gradients */
+    Mat3 ee = outer3(e, e);
+    Mat3 Dw = madd3(dF_ds - F / sh, ee, identity3(F / sh));
     double cz = dF_dfmax * mu * sgn;
-    double dfz = c.cK * -fz.d_penetration + c.cC * fz.d_velocity;   /* ∂f_z/∂z = −∂f_z/∂δ */
-    r.G_pp.m[0] = c.cC * dm * gxx;
-    r.G_pp.m[1] = c.cC * dm * gxy;
-    r.G_pp.m[2] = dm * cz * ex * dfz;
-    r.G_pp.m[3] = c.cC * dm * gxy;
-    r.G_pp.m[4] = c.cC * dm * gyy;
-    r.G_pp.m[5] = dm * cz * ey * dfz;
+    Mat3 Gv = madd3(cz, outer3(e, dfn_dv), matmul3(Dw, dw_dv));
+    Mat3 Gx = madd3(cz, outer3(e, dfn_dx), matmul3(Dw, dw_dx));
+    r.G_pp = madd3(c.cC * dm, Gv, mscale3(c.cK * dm, Gx));
+    return r;
+}
+
+/* ∂n/∂b_x (k = 0) or ∂n/∂b_y (k = 1) of n = (−b_x, −b_y, 1)/N, N = √(1 + b_x² + b_y²) */
+static ALWAYS_INLINE Vec3 normal_by_slope(Vec3 n, double N, double slope, int k)
+{
+    Vec3 d = scale3(-slope / (N * N), n);
+    d.c[k] -= 1.0 / N;
+    return d;
+}
+
+/* Eq. 21 on the seabed b(x, y) (MoorDyn-F's contact): the force F n along the upward normal n for the
+ * penetration δ = (b − z) n_z (the distance below the local tangent plane) and the normal velocity
+ * v_n = u̇·n, plus the friction along the seabed (seabed_friction). On a flat seabed n = e_z and
+ * δ = b − z: MoorDyn-C's vertical contact. Returns f_φ and G_φφ. */
+ALWAYS_INLINE PointLoad seabed_contact(Vec3 xq, Vec3 vq, SeabedPoint bed, double k, double c, double smoothing,
+                                       double mu, double a, double dm, Coefficients co)
+{
+    PointLoad r = {ZERO3, ZERO9, ZERO9};
+    double N = sqrt(1.0 + bed.slope_x * bed.slope_x + bed.slope_y * bed.slope_y);
+    Vec3 n = vec3(-bed.slope_x / N, -bed.slope_y / N, 1.0 / N);
+    double height = bed.z - xq.c[2];
+    double pen = height * n.c[2];
+    double vn = dot3(vq, n);
+    SeabedNormal fn = seabed_normal(pen, vn, k, c, smoothing);
+    if (fn.force == 0.0 && fn.d_penetration == 0.0)
+        return r;
+    r.f_phi = scale3(-dm * fn.force, n);
+    bool want = co.cK != 0.0 || co.cC != 0.0;
+    bool flat = bed.slope_x == 0.0 && bed.slope_y == 0.0 && bed.twist == 0.0;
+    /* ∂n/∂x, ∂n/∂y (columns of Dn) through the twist of the bilinear surface */
+    Vec3 dn_dx = flat ? ZERO3 : scale3(bed.twist, normal_by_slope(n, N, bed.slope_y, 1));
+    Vec3 dn_dy = flat ? ZERO3 : scale3(bed.twist, normal_by_slope(n, N, bed.slope_x, 0));
+    /* ∇δ = (b_x n_z + h ∂n_z/∂x, b_y n_z + h ∂n_z/∂y, −n_z), ∇v_n = (u̇·∂n/∂x, u̇·∂n/∂y, 0) */
+    Vec3 dpen = vec3(bed.slope_x * n.c[2] + height * dn_dx.c[2], bed.slope_y * n.c[2] + height * dn_dy.c[2],
+                     -n.c[2]);
+    Vec3 dvn = vec3(dot3(vq, dn_dx), dot3(vq, dn_dy), 0.0);
+    Vec3 dfn_dx = axpy3(fn.d_penetration, dpen, scale3(fn.d_velocity, dvn));
+    Vec3 dfn_dv = scale3(fn.d_velocity, n);
+    Mat3 Dn = ZERO9;
+    for (int i = 0; i < 3; i++) {
+        Dn.m[3 * i] = dn_dx.c[i];
+        Dn.m[3 * i + 1] = dn_dy.c[i];
+    }
+    if (want)   /* ∂(−F n) = −n ⊗ ∇F − F ∂n */
+        r.G_pp = madd3(-co.cK * dm, madd3(1.0, outer3(n, dfn_dx), mscale3(fn.force, Dn)),
+                       mscale3(-co.cC * dm, outer3(n, dfn_dv)));
+    if (mu > 0.0 && fn.force != 0.0) {
+        /* w = u̇ − v_n n: ∂w/∂u̇ = I − n⊗n, ∂w/∂x = −n ⊗ ∇v_n − v_n ∂n */
+        Vec3 w = axpy3(-vn, n, vq);
+        Mat3 dw_dv = madd3(-1.0, outer3(n, n), identity3(1.0));
+        Mat3 dw_dx = madd3(-1.0, outer3(n, dvn), mscale3(-vn, Dn));
+        PointLoad f = seabed_friction(w, dw_dv, dw_dx, fn.force, dfn_dv, dfn_dx, mu, a, dm, co);
+        r.f_phi = axpy3(1.0, f.f_phi, r.f_phi);
+        if (want)
+            r.G_pp = madd3(1.0, f.G_pp, r.G_pp);
+    }
     return r;
 }
 

@@ -5,8 +5,10 @@ import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 #: in dependency order
-HEADERS = ["inline.h", "vec3.h", "materials.h", "loads.h", "cable.h", "banded.h", "dense.h", "border.h", "step.h"]
-SOURCES = ["materials.c", "loads.c", "cable.c", "banded.c", "dense.c", "border.c", "step.c"]
+HEADERS = ["inline.h", "vec3.h", "materials.h", "loads.h", "surface.h", "cable.h", "banded.h", "dense.h", "border.h",
+           "object_water.h", "step.h"]
+SOURCES = ["materials.c", "loads.c", "surface.c", "cable.c", "banded.c", "dense.c", "object_water.c", "border.c",
+           "step.c"]
 
 
 def source_digest(folder: str = HERE) -> str | None:

@@ -12,7 +12,8 @@ void problem_residual(const ImplicitProblem *problem, const NodalLoads *loads, d
     for (int64_t i = w->n_line_dof; i < w->n; i++)
         w->R[i] = 0.0;
     if (problem->border->n_objects > 0)
-        object_terms(problem->border, &problem->lines->water, w, cC, cM, cK != 0.0 || cC != 0.0 || cM != 0.0);
+        object_terms(problem->border, &problem->lines->water, w, cK, cC, cM,
+                     cK != 0.0 || cC != 0.0 || cM != 0.0);
     for (int64_t k = 0; k < loads->n; k++)
         w->R[loads->index[k]] -= loads->force[k];
 }

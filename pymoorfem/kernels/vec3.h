@@ -73,4 +73,14 @@ static inline Vec3 matvec3(Mat3 A, Vec3 v)
                 A.m[6] * v.c[0] + A.m[7] * v.c[1] + A.m[8] * v.c[2]);
 }
 
+/* A B */
+static inline Mat3 matmul3(Mat3 A, Mat3 B)
+{
+    Mat3 r;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            r.m[3 * i + j] = A.m[3 * i] * B.m[j] + A.m[3 * i + 1] * B.m[3 + j] + A.m[3 * i + 2] * B.m[6 + j];
+    return r;
+}
+
 #endif

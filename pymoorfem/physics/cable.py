@@ -24,7 +24,7 @@ import numpy as np
 
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
-from .cable_kernel import SECTION, CableKernel, LineMesh, LineSections, Water
+from .cable_kernel import SECTION, Bathymetry, CableKernel, LineMesh, LineSections, Water, WaterSamples
 from .environment import Environment
 from .section import LineSection
 
@@ -71,6 +71,8 @@ class Cable:
         record["added_mass_axial"] = env.water_density * Ad * sec.caax
         record["drag_normal"] = 0.5 * env.water_density * sec.cd * sec.diameter
         record["drag_axial"] = 0.5 * env.water_density * sec.cdax * np.pi * sec.diameter
+        record["displaced_mass"] = env.water_density * Ad
+        record["buoyancy"] = env.water_density * env.gravity * Ad
         record["drag_on_stretched"] = 1 if self.drag_on_stretched_length else 0
         record["seabed_z"] = env.seabed_z if np.isfinite(env.depth) else -np.inf
         record["seabed_stiffness"] = env.seabed_stiffness * sec.diameter
@@ -204,6 +206,19 @@ class Cable:
         return float(np.sum(f["stretch"] * f["weight"]))
 
 
+def _water(env: Environment, n_nodes: int) -> Water:
+    """The kernels' water of an environment: its current profile, samples at the n nodes when the water
+    moves (env.water), the free surface and the 3-D seabed."""
+    current = env.current
+    seabed = None
+    if env.seafloor is not None and not env.seafloor.is_flat:
+        sea = env.seafloor
+        seabed = Bathymetry(np.ascontiguousarray(sea.tables.x), np.ascontiguousarray(sea.tables.y),
+                            np.ascontiguousarray(sea.grid_z))
+    return Water(np.ascontiguousarray(current.z, dtype=float), np.ascontiguousarray(current.velocity, dtype=float),
+                 WaterSamples.zeros(n_nodes) if env.water is not None else None, bool(env.free_surface), seabed)
+
+
 class CableStack:
     """Several cables whose nodal unknowns are stacked one after the other (a mooring system's lines),
     assembled by one call of the compiled kernel into one residual and one block-banded matrix.
@@ -241,9 +256,7 @@ class CableStack:
             np.ascontiguousarray(np.concatenate([m.curve_strain for m in curves]), dtype=float),
             np.ascontiguousarray(np.concatenate([m.curve_tension for m in curves]), dtype=float),
             np.cumsum([0] + [m.curve_strain.size for m in curves]).astype(np.int64))
-        current = first.environment.current
-        self.water = Water(np.ascontiguousarray(current.z, dtype=float),
-                           np.ascontiguousarray(current.velocity, dtype=float))
+        self.water = _water(first.environment, self.n_nodes)
         self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes)
 
     def new_matrix(self) -> np.ndarray:

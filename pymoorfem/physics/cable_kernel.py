@@ -7,7 +7,10 @@ Eqs. 19–26 and ``materials.c`` for the axial force N(Λ)); they read the numpy
                   derivatives, quadrature weights, |J| (:class:`pymoorfem.fem.basis.LineBasis`);
 ``LineSections``  one record of :data:`SECTION` per line (material, mass, hydrodynamic and seabed
                   coefficients) and the tabulated-EA curves;
-``Water``         what the water does at a point: today a steady current profile U(z).
+``Water``         what the water does: a steady current profile U(z), the water's motion sampled at the
+                  nodes (waves, currents, the host's kinematics), the free surface and the seabed;
+``WetRule``       the reference element and its quadrature, for the wetted part of elements cut by the
+                  free surface (``surface.h``).
 
 :class:`CableKernel` builds the C struct ``Lines`` that points into those arrays ONCE: code that edits
 them in place (a line's unstretched length changed at run time) is seen by the next call, while
@@ -23,7 +26,8 @@ import numpy as np
 
 from ..kernels import ffi, fill, lib
 
-__all__ = ["SECTION", "LineMesh", "LineSections", "Water", "CableKernel", "MAX_NODES_PER_ELEMENT"]
+__all__ = ["SECTION", "LineMesh", "LineSections", "Water", "WaterSamples", "ObjectWater", "Bathymetry", "WetRule",
+           "CableKernel", "MAX_NODES_PER_ELEMENT"]
 
 #: the element buffers of cable.c hold elements of up to this many nodes (order 15)
 MAX_NODES_PER_ELEMENT = 16
@@ -56,11 +60,78 @@ class LineSections(NamedTuple):
     curve_start: np.ndarray     # (n_cables + 1,) int64: cable k's curve is [curve_start[k]:curve_start[k+1]]
 
 
+class WaterSamples(NamedTuple):
+    """The water's motion sampled at n points (the lines' nodes, or the free objects), written in place
+    at each step by :class:`pymoorfem.system.water_sampling.WaterSampler`."""
+
+    velocity: np.ndarray       # (n, 3) U [m/s]
+    acceleration: np.ndarray   # (n, 3) dU/dt [m/s²]
+    elevation: np.ndarray      # (n,) ζ of the free surface above each point [m]
+
+    @classmethod
+    def zeros(cls, n: int) -> "WaterSamples":
+        return cls(np.zeros((n, 3)), np.zeros((n, 3)), np.zeros(n))
+
+
+class ObjectWater(NamedTuple):
+    """The free objects' own hydrostatics and inertia in the water (``object_water.h``), n values each."""
+
+    buoyancy: np.ndarray        # ρ_w g V [N]
+    fluid_inertia: np.ndarray   # ρ_w V (1 + Ca) [kg]
+    added_mass: np.ndarray      # ρ_w V Ca [kg]
+    radius: np.ndarray          # of the sphere of volume V [m]
+    samples: WaterSamples | None = None
+
+    @classmethod
+    def none(cls, n: int) -> "ObjectWater":
+        """Objects without volume (always wet, no buoyancy nor added mass of their own)."""
+        return cls(np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n))
+
+
+class Bathymetry(NamedTuple):
+    """A seabed elevation b(x, y) [m] on a rectilinear grid (``Bathymetry`` of loads.h)."""
+
+    x: np.ndarray   # (nx,) [m]
+    y: np.ndarray   # (ny,) [m]
+    z: np.ndarray   # (nx, ny) [m]
+
+
 class Water(NamedTuple):
-    """The water's velocity field: a steady current profile U(z), linear between rows."""
+    """What the water does around the lines: a steady current profile U(z), linear between rows,
+    evaluated at each quadrature point; the water's motion sampled at the lines' nodes (None: still, or
+    the profile only); whether it ends at a free surface; the seabed grid (None: each cable's plane)."""
 
     current_z: np.ndarray         # (n,) strictly increasing z [m]
     current_velocity: np.ndarray  # (n, 3) [m/s]
+    nodes: WaterSamples | None = None
+    surface: bool = False
+    seabed: Bathymetry | None = None
+
+
+class WetRule(NamedTuple):
+    """The reference Lagrange element (equispaced nodes) and its Gauss rule as ``surface.h`` reads them:
+    the moment-fitting matrix M = V⁻¹ of the Legendre Vandermonde V_mq = P_m(ξ_q), and the Lebesgue
+    constant Λ of the element's interpolation (with a 1 % margin: it bounds g between the nodes)."""
+
+    xi_nodes: np.ndarray   # (p + 1,)
+    xi_quad: np.ndarray    # (n_quad,)
+    w_quad: np.ndarray     # (n_quad,)
+    moments: np.ndarray    # (n_quad, n_quad)
+    lebesgue: float
+
+    @classmethod
+    def of(cls, order: int, n_quad: int) -> "WetRule":
+        from ..fem.lagrange import LagrangeElement
+        from ..fem.quadrature import gauss_legendre
+        if order + 1 > lib.WET_MAX or n_quad > lib.WET_MAX:
+            raise ValueError(f"the wetted part handles elements of at most {lib.WET_MAX} nodes and rules of at "
+                             f"most {lib.WET_MAX} points, got {order + 1} and {n_quad}")
+        element = LagrangeElement(order)
+        xi, w = gauss_legendre(n_quad)
+        V = np.polynomial.legendre.legvander(xi, n_quad - 1).T       # V[m, q] = P_m(ξ_q)
+        phi, _ = element.values(np.linspace(-1.0, 1.0, 4001))
+        lebesgue = 1.01 * float(np.max(np.sum(np.abs(phi), axis=1)))
+        return cls(np.ascontiguousarray(element.nodes), xi, w, np.ascontiguousarray(np.linalg.inv(V)), lebesgue)
 
 
 def _check(name, array, dtype, shape):
@@ -68,6 +139,12 @@ def _check(name, array, dtype, shape):
             and array.flags.c_contiguous):
         raise ValueError(f"{name}: expected a C-contiguous {np.dtype(dtype).name} array of shape {shape}, got "
                          f"{getattr(array, 'dtype', type(array).__name__)} {getattr(array, 'shape', '')}")
+
+
+def _check_samples(name: str, samples: WaterSamples, n: int):
+    for part, array, shape in (("velocity", samples.velocity, (n, 3)), ("acceleration", samples.acceleration, (n, 3)),
+                               ("elevation", samples.elevation, (n,))):
+        _check(f"{name} {part}", array, np.float64, shape)
 
 
 def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidth: int, n_nodes: int):
@@ -93,6 +170,15 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
             ("current_z", water.current_z, np.float64, water.current_z.shape[:1]),
             ("current_velocity", water.current_velocity, np.float64, (water.current_z.size, 3))):
         _check(name, array, dtype, shape)
+    if water.nodes is not None:
+        _check_samples("nodes", water.nodes, n_nodes)
+    if water.seabed is not None:
+        bed = water.seabed
+        for name, array, shape in (("seabed x", bed.x, bed.x.shape[:1]), ("seabed y", bed.y, bed.y.shape[:1]),
+                                   ("seabed z", bed.z, (bed.x.size, bed.y.size))):
+            _check(name, array, np.float64, shape)
+        if bed.x.size < 1 or bed.y.size < 1 or np.any(np.diff(bed.x) <= 0) or np.any(np.diff(bed.y) <= 0):
+            raise ValueError("the seabed grid needs strictly increasing axes")
     # an element's nodes are consecutive unknowns, and every cable has elements
     conn, first = mesh.connectivity, mesh.first_element
     if not (np.array_equal(conn, conn[:, :1] + np.arange(npe)) and n_el > 0 and conn.min() >= 0
@@ -136,9 +222,39 @@ class CableKernel:
         fill(self.lines.sections, self._keep, curve_strain=sections.curve_strain,
              curve_tension=sections.curve_tension, curve_start=sections.curve_start)
         self.lines.sections.properties = properties
-        fill(self.lines.water, self._keep, n=water.current_z.size, z=water.current_z, velocity=water.current_velocity)
+        fill(self.lines.water, self._keep, n=water.current_z.size, z=water.current_z, velocity=water.current_velocity,
+             surface=int(bool(water.surface)))
+        if water.nodes is not None:
+            fill(self.lines.water, self._keep, node_velocity=water.nodes.velocity,
+                 node_acceleration=water.nodes.acceleration, node_elevation=water.nodes.elevation)
+        if water.seabed is not None:
+            fill(self.lines.water.seabed, self._keep, nx=water.seabed.x.size, ny=water.seabed.y.size,
+                 x=water.seabed.x, y=water.seabed.y, z=water.seabed.z)
+        self.wet = WetRule.of(npe - 1, n_quad)
+        fill(self.lines.wet, self._keep, n_nodes=npe, n_quad=n_quad, xi_nodes=self.wet.xi_nodes,
+             xi_quad=self.wet.xi_quad, w_quad=self.wet.w_quad, moments=self.wet.moments,
+             lebesgue=self.wet.lebesgue)
+        self.bind_objects(ObjectWater.none(0))
         self.lines.bandwidth = self.bandwidth
         self._state = ffi.new("NodalState *")
+
+    def bind_objects(self, objects: ObjectWater):
+        """Point the kernels at the free objects' water (``ObjectWater``), n values each; their samples
+        (None: still water) are written in place by the system."""
+        n = objects.buoyancy.size
+        for name, array in (("buoyancy", objects.buoyancy), ("fluid_inertia", objects.fluid_inertia),
+                            ("added_mass", objects.added_mass), ("radius", objects.radius)):
+            _check(f"objects {name}", array, np.float64, (n,))
+        keep = []
+        fill(self.lines.water.objects, keep, n=n, buoyancy=objects.buoyancy, fluid_inertia=objects.fluid_inertia,
+             added_mass=objects.added_mass, radius=objects.radius)
+        o = self.lines.water.objects
+        o.velocity = o.acceleration = o.elevation = ffi.NULL
+        if objects.samples is not None:
+            _check_samples("objects", objects.samples, n)
+            fill(o, keep, velocity=objects.samples.velocity, acceleration=objects.samples.acceleration,
+                 elevation=objects.samples.elevation)
+        self._objects_keep = (objects, keep)
 
     def _nodal(self, x, v, a):
         """The NodalState struct over (n_nodes, 3) float64 arrays (kept alive until the next call)."""

@@ -1,4 +1,6 @@
-"""The water the line hangs in: gravity, density, depth and seabed, and a steady current profile.
+"""The water the line hangs in: gravity, density, depth and seabed (flat or MoorDyn's 3-D bathymetry), a
+steady current profile, the water's motion (waves, unsteady or gridded currents: a
+:class:`~pymoorfem.physics.water_kinematics.WaterKinematics`) and whether it ends at a free surface.
 
 Symbols: g [m/s²], ρ_w [kg/m³], h water depth [m] (seabed at z = −h, free surface at z = 0),
 k_b seabed stiffness [Pa/m], c_b seabed damping [Pa·s/m] (MoorDyn's kBot and cBot: pressures over
@@ -75,6 +77,14 @@ class Environment:
                                MoorDyn's FricDamp [N·s/m per node]: below saturation the friction
                                force of a node is μ·FricDamp·|v_h|
     current : CurrentProfile
+    water : WaterKinematics or None
+                               the water's motion beyond the steady profile (waves, unsteady or gridded
+                               currents, the host's kinematics), sampled at the lines' nodes once per step
+    free_surface : bool        the water ends at its free surface (z = ζ, 0 in still water) as in MoorDyn:
+                               buoyancy, added mass and drag act on the wetted part only; False: the
+                               water fills space (the paper's single-line studies)
+    seafloor : Seafloor or None
+                               MoorDyn's 3-D bathymetry (None: the plane z = −h)
     """
 
     gravity: float = 9.80665
@@ -86,6 +96,9 @@ class Environment:
     seabed_friction: float = 0.0
     seabed_friction_damping: float = 200.0
     current: CurrentProfile = field(default_factory=CurrentProfile.still)
+    water: object = None
+    free_surface: bool = False
+    seafloor: object = None
 
     def __post_init__(self):
         for name, value in (("gravity", self.gravity), ("water_density", self.water_density),

@@ -360,7 +360,7 @@ class StaticView:
         self.loads = loads
         self.free = problem.free
         water = problem.lines.water
-        self.conservative = not np.any(water.current_velocity)
+        self.conservative = not np.any(water.current_velocity) and water.nodes is None
 
     def linearize(self, q, shift):
         return self.problem.static_residual(q, shift, self.loads), None
