@@ -15,6 +15,7 @@ values, then one row ``y d(x1) … d(xn)`` per y with positive-down depths d.
 """
 from __future__ import annotations
 
+import logging
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,9 +23,12 @@ from pathlib import Path
 import numpy as np
 
 from pymoorfem.errors import InputError, InputFileError
+from pymoorfem.io.options import is_bathymetry_file_name
 from pymoorfem.io.water_kinematics import (
     frozen, increasing, index_on_axis, integer, number, numbers, read_lines, tokens,
 )
+
+_log = logging.getLogger(__name__)
 
 __all__ = ["Bathymetry", "read_seafloor_file", "read_moordyn_f_bathymetry", "depth_or_bathymetry_file",
            "find_seafloor_file"]
@@ -111,16 +115,13 @@ def read_moordyn_f_bathymetry(path) -> Bathymetry:
                       frozen(-np.array(depth).T), str(path))
 
 
-_NOT_A_NUMBER = set("abcdfghijklmnopqrstuvwxyzABCDFGHIJKLMNOPQRSTUVWXYZ")
-
-
 def depth_or_bathymetry_file(text: str, path=None, line: int | None = None) -> float | str | None:
     """MoorDyn-F's reading of ``WtrDpth``: None when empty, a depth [m] when the text holds no letter other
     than ``e``/``E``, otherwise the bathymetry file name."""
     text = text.strip().strip('"')
     if not text:
         return None
-    if _NOT_A_NUMBER.isdisjoint(text):
+    if not is_bathymetry_file_name(text):
         return number(text, path, line, "WtrDpth")
     return text
 
@@ -129,12 +130,21 @@ def find_seafloor_file(text: str, input_path) -> Path:
     """The bathymetry file a ``SeafloorFile`` (or MoorDyn-F ``WtrDpth``) value names.
 
     MoorDyn opens the path as written (relative to the working directory); when no such file exists, the
-    path relative to the input file's directory is tried. InputFileError names both when neither exists.
+    path relative to the input file's directory is tried, then (with a warning) the trailing parts of the
+    path beside the input file (``Mooring/3D_seafloor/s.txt`` as ``3D_seafloor/s.txt``: a deck copied out
+    of the folder its path was written for). InputFileError names the paths tried when none exists.
     """
     as_written = Path(text)
     beside_input = Path(input_path).parent / text
     for candidate in (as_written, beside_input):
         if candidate.is_file():
+            return candidate
+    parts = as_written.parts
+    for k in range(1, len(parts)):
+        candidate = Path(input_path).parent.joinpath(*parts[k:])
+        if candidate.is_file():
+            _log.warning("%s: seafloor file %r not found as written nor beside the input file; using %s",
+                         input_path, text, candidate)
             return candidate
     raise InputFileError(f"seafloor file {text!r} not found (tried {os.path.abspath(as_written)} and "
                          f"{os.path.abspath(beside_input)})", input_path)

@@ -1,4 +1,4 @@
-"""The line-type fields that may name a table (EA, BA, EI) and the steady current profile. No physics.
+"""The line-type fields that may name a table (EA, BA, EI). No physics.
 
 EA, BA and EI are a number, ``|``-separated numbers (viscoelastic), ``SYROPE:<file>|…`` (EA only) or
 the name of an ``x y`` curve file, resolved relative to the input file's folder. As in MoorDyn-C, a
@@ -19,18 +19,15 @@ from pathlib import Path
 from pymoorfem.errors import InputError, InputFileError
 from pymoorfem.io.lexer import Fields, ascii_strip, ascii_upper, split_lines, tokens
 from pymoorfem.io.model import (
-    AxialDamping, AxialStiffness, BendingStiffness, CurrentProfile, Curve, DampingKind, StiffnessKind,
+    AxialDamping, AxialStiffness, BendingStiffness, Curve, DampingKind, StiffnessKind,
 )
 from pymoorfem.io.numbers import NumberSyntaxError, foreign_digit, is_float, looks_numeric, read_float
-from pymoorfem.io.options import Options
 
-__all__ = ["axial_stiffness", "axial_damping", "bending_stiffness", "read_curve", "current_profile",
-           "CURRENT_PROFILE"]
+__all__ = ["axial_stiffness", "axial_damping", "bending_stiffness", "read_curve"]
 
 _log = logging.getLogger(__name__)
 
 _MAX_CURVE_POINTS = 30  # MoorDyn's nCoef
-CURRENT_PROFILE = "current_profile.txt"
 
 
 def _resolve(base_dir: Path, name: str) -> Path:
@@ -130,33 +127,3 @@ def bending_stiffness(f: Fields, i: int, base_dir: Path) -> BendingStiffness:
     if looks_numeric(text):
         return BendingStiffness(f.non_negative(i, "N*m^2"), text)
     return BendingStiffness(0.0, text, curve=read_curve(base_dir, text, f, i))
-
-
-def current_profile(options: Options, base_dir: Path, path) -> CurrentProfile | None:
-    """``current_profile.txt`` beside the input file when Currents is 1 or 3, else None."""
-    if options["Currents"] not in (1, 3):
-        return None
-    full = base_dir / CURRENT_PROFILE
-    try:
-        data = _read_text(full)
-    except OSError as exc:
-        raise InputFileError(f"Currents = {options['Currents']} needs {CURRENT_PROFILE} next to the input file "
-                             f"({full}): {exc.strerror or exc}", path, options.line_of("Currents"),
-                             "Currents") from None
-    rows: list[list[float]] = []
-    for number, raw in enumerate(split_lines(data), start=1):
-        if number <= 3:  # MoorDyn: 3 header lines
-            continue
-        toks = tokens(raw.replace(",", " "))
-        if not toks:
-            continue
-        if len(toks) < 2:
-            raise InputError(f"current profile row must hold 'z ux [uy [uz]]', got {ascii_strip(raw)!r}", full,
-                             number, "z ux uy uz")
-        nums = _row_numbers(toks, 4, full, number, "z ux uy uz")
-        rows.append(nums + [0.0] * (4 - len(nums)))
-    if not rows:
-        raise InputError("current profile holds no rows", full, None, "z ux uy uz")
-    cols = list(zip(*rows))
-    as_arr = [Curve.from_points(c, c, "").x for c in cols]  # read-only float arrays
-    return CurrentProfile(as_arr[0], as_arr[1], as_arr[2], as_arr[3], str(full.resolve()))

@@ -377,6 +377,9 @@ class Model:
     outputs : tuple of OutputChannel
     extra_sections : tuple of ExtraSection
     current_profile : CurrentProfile or None
+        The steady current of ``Currents`` 1 or 3 (also in ``water``).
+    water : WaterInputs or None
+        The water-kinematics and seabed files the options call for (:mod:`pymoorfem.io.water_inputs`).
     section_lines : Mapping[str, int]
         Canonical section name → header line number, for every section present.
     """
@@ -396,6 +399,7 @@ class Model:
     outputs: tuple[OutputChannel, ...]
     extra_sections: tuple[ExtraSection, ...] = ()
     current_profile: CurrentProfile | None = None
+    water: "WaterInputs | None" = None
     section_lines: Mapping[str, int] = field(default_factory=dict)
 
     def line_type(self, name: str) -> LineType:

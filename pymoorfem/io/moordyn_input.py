@@ -47,7 +47,8 @@ import types
 from pathlib import Path
 
 from pymoorfem.errors import InputError, InputFileError
-from pymoorfem.io.curves import axial_damping, axial_stiffness, bending_stiffness, current_profile
+from pymoorfem.io.curves import axial_damping, axial_stiffness, bending_stiffness
+from pymoorfem.io.water_inputs import read_water_inputs, steady_current_profile
 from pymoorfem.io.lexer import (
     SECTION_KEYWORDS, Fields, Row, Section, SectionKind, ascii_strip, ascii_upper, split_sections, tokens,
 )
@@ -359,8 +360,8 @@ def read(path: str | os.PathLike) -> Model:
     Parameters
     ----------
     path : str or path-like
-        The main input file. Curve files, Syrope files and ``current_profile.txt`` are looked up
-        relative to its directory.
+        The main input file. Curve files, Syrope files and the water files (``current_profile.txt``,
+        ``wave_frequencies.txt`` …, a WaterKin file) are looked up relative to its directory.
 
     Raises
     ------
@@ -461,6 +462,7 @@ def read_text(text: str, path: str | os.PathLike) -> Model:
                      for r in _rows(sections, SectionKind.FAILURE, path))
     syrope_ic = tuple(_syrope_ic(Fields(r, _SYR, SectionKind.SYROPE_IC.value, path), len(lines))
                       for r in _rows(sections, SectionKind.SYROPE_IC, path))
+    water = read_water_inputs(options, base_dir, path)
     counts = ObjectCounts({ln.id: ln.n_segments for ln in lines}, len(points),
                           {rd.id: rd.n_segments for rd in rods}, len(bodies))
     return Model(
@@ -468,6 +470,6 @@ def read_text(text: str, path: str | os.PathLike) -> Model:
         line_types=tuple(line_types.values()), rod_types=tuple(rod_types.values()), bodies=bodies, rods=rods,
         points=points, lines=lines, failures=failures, syrope_ic=syrope_ic, options=options,
         outputs=read_outputs(sections.get(SectionKind.OUTPUTS), counts, path), extra_sections=extra,
-        current_profile=current_profile(options, base_dir, path),
+        current_profile=steady_current_profile(water), water=water,
         section_lines=types.MappingProxyType({k.value: s.line for k, s in sections.items()}),
     )

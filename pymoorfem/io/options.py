@@ -38,12 +38,12 @@ from typing import Any, Callable, Mapping
 
 from pymoorfem.errors import InputError
 from pymoorfem.io.lexer import ascii_lower
-from pymoorfem.io.numbers import NumberSyntaxError, is_float, looks_numeric, read_float, read_int
+from pymoorfem.io.numbers import NumberSyntaxError, is_float, read_float, read_int
 
 __all__ = [
     "OptionType", "Dialect", "Support", "Material", "OptionSpec", "OptionValue", "UnknownOption", "OptionNote",
     "Options", "OPTIONS", "MOORDYN_F_NAMES", "lookup", "parse_option_value", "TIME_SCHEMES",
-    "parse_float", "spec_by_name",
+    "parse_float", "spec_by_name", "is_bathymetry_file_name",
 ]
 
 _log = logging.getLogger(__name__)
@@ -176,7 +176,6 @@ _NO, _CHK = Support.NOT_HONOURED, Support.CHECKED
 _IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme, one step per coupling step "
              "(or pmf_dt)")
 _IC = "MoorDyn's dynamic-relaxation setting; pymoorfem solves the static equilibrium with Newton instead"
-_NO_WAVES = "waves are not modelled (WaveKin must be 0)"
 _REFUSED = "any other value is refused when the system is built (unsupported feature)"
 
 OPTIONS: tuple[OptionSpec, ...] = (
@@ -189,8 +188,8 @@ OPTIONS: tuple[OptionSpec, ...] = (
           note=f"{_IMPLICIT}, whatever tScheme names"),
     _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_at_least(0)),
     _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_at_least(0), f_aliases=("rhoW",)),
-    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", check=_at_least(0),
-          f_aliases=("WaterDepth", "depth")),
+    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point); MoorDyn-F: or a bathymetry file",
+          check=_at_least(0), f_aliases=("WaterDepth", "depth")),
     _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),
     _spec("cBot", _F, 3.0e5, "Pa*s/m", "seabed damping", ("cb",), check=_at_least(0)),
     _spec("dtIC", _F, 1.0, "s", "IC convergence window (MoorDyn-F default 2)", ("ICdt",), check=_at_least(0),
@@ -208,14 +207,14 @@ OPTIONS: tuple[OptionSpec, ...] = (
           note="the state file is not loaded; pymoorfem computes its own static equilibrium",
           agrees=lambda v: not v),
     _spec("WaveKin", _I, 0, "-", "wave kinematics mode 0..7", (), check=_wavekin, support=_CHK,
-          note=f"only 0 (no waves) is modelled; {_REFUSED}"),
-    _spec("dtWave", _F, 0.25, "s", "wave grid time step", (), check=_at_least(0), support=_NO, note=_NO_WAVES),
+          note="every mode but 6 (MoorDyn-C defines no file for a kinematics grid); 6 is refused when the system "
+               "is built (unsupported feature)"),
+    _spec("dtWave", _F, 0.25, "s", "wave grid time step", (), check=_at_least(0)),
     _spec("WaveKin_rampT", _F, 0.0, "s", "ramp time of the wave kinematics (0: no ramp)", (), check=_at_least(0),
-          support=_NO, note=_NO_WAVES, agrees=lambda v: v == 0),
-    _spec("Currents", _I, 0, "-", "current mode 0..5", (), check=_currents, support=_CHK,
-          note=f"0 and the steady profiles 1 and 3 are modelled; {_REFUSED}"),
-    _spec("UnifyCurrentGrid", _I, 1, "-", "merge the current grid with the wave grid", (), check=_flag,
-          support=_NO, note=_NO_WAVES),
+          support=_NO, note="the wave kinematics are not ramped (as MoorDyn-C 2.7 computes them)",
+          agrees=lambda v: v == 0),
+    _spec("Currents", _I, 0, "-", "current mode 0..5", (), check=_currents),
+    _spec("UnifyCurrentGrid", _I, 1, "-", "merge the current grid with the wave grid", (), check=_flag),
     _spec("WriteUnits", _I, 1, "-", "write the units row in .out files", (), check=_flag),
     _spec("writeLog", _I, 0, "-", "> 0 writes <base>.log (1 warnings, 2 messages, >= 3 debug; MoorDyn-F "
           "default -1)", (), support=_NO, agrees=lambda v: v <= 0,
@@ -225,14 +224,14 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("StatDynFricScale", _F, 1.0, "-", "static/dynamic friction ratio", (), check=_at_least(0),
           f_aliases=("MC",), support=_CHK, note=f"only 1 is modelled when there is friction; {_REFUSED}"),
     _spec("dtOut", _F, 0.0, "s", "output period (0: every coupling step)", (), check=_at_least(0)),
-    _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file", support=_CHK,
-          note=f"a flat seabed only; {_REFUSED}"),
+    _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file"),
     _spec("disableOutput", _I, 0, "-", "1 suppresses file and console output", (), check=_flag),
     _spec("disableOutTime", _I, 0, "-", "1 suppresses the console time print", (), check=_flag,
           note="pymoorfem never prints the time to the console"),
     # --- MoorDyn-F only (MoorDyn-C warns "Unrecognized option") ---
     _spec("WaterKin", _S, "", "-", "MoorDyn-F water kinematics file or SEASTATE", (), _MF, support=_CHK,
-          note=f"no water kinematics are modelled; {_REFUSED}"),
+          note="SEASTATE (the host's kinematics) and files with WaveKinMod 0 and CurrentMod 0 or 1 are modelled; "
+               f"{_REFUSED}"),
     _spec("MU_KT", _F, 0.0, "-", "MoorDyn-F transverse seabed friction coefficient", (), _MF, _at_least(0),
           support=_CHK, note=f"only 0 is modelled (MoorDyn-C's FrictionCoefficient is); {_REFUSED}"),
     _spec("MU_KA", _F, 0.0, "-", "MoorDyn-F axial seabed friction coefficient", (), _MF, _at_least(0),
@@ -286,10 +285,23 @@ def _number(spec: OptionSpec, text: str) -> int | float:
     """The number of an INT or FLOAT option; raises NumberSyntaxError."""
     if spec.kind is OptionType.INT:
         return read_int(text)
-    if spec.name == "WtrDpth" and not looks_numeric(text):
-        raise NumberSyntaxError(text, "MoorDyn-F's bathymetry file in WtrDpth is not supported; give the "
-                                      "depth in m")
+    if spec.name == "WtrDpth" and is_bathymetry_file_name(text):
+        return 0.0   # MoorDyn-F's bathymetry file (pymoorfem.io.water_inputs reads it; the text keeps its name)
     return read_float(text)
+
+
+_NOT_A_NUMBER = frozenset("abcdfghijklmnopqrstuvwxyzABCDFGHIJKLMNOPQRSTUVWXYZ")
+
+
+_FLOAT_WORDS = frozenset({"inf", "infinity", "nan"})
+
+
+def is_bathymetry_file_name(text: str) -> bool:
+    """MoorDyn-F's reading of a ``WtrDpth`` value: a bathymetry file name when the text holds a letter
+    other than ``e``/``E`` (and is not a word for a non-finite number, refused as one), otherwise a
+    depth [m]."""
+    word = text.strip().strip('"')
+    return not _NOT_A_NUMBER.isdisjoint(word) and word.lstrip("+-").lower() not in _FLOAT_WORDS
 
 
 def parse_option_value(spec: OptionSpec, text: str, path=None, line: int | None = None):

@@ -26,19 +26,22 @@ void object_water(const Border *border, const Water *water, Workspace *work, int
     int64_t u = border->object_dof[p];
     double *R = work->R + u;
     const double *x = work->qa + u, *v = work->va + u, *a = work->aa + u;
-    double zeta = ow->elevation != NULL ? ow->elevation[p] : 0.0;
+    double zeta = ow->elevation != NULL && p < ow->n ? ow->elevation[p] : 0.0;
     double s, ds_dh;
-    sphere_wet_fraction(zeta - x[2], water->surface ? ow->radius[p] : 0.0, &s, &ds_dh);
+    sphere_wet_fraction(zeta - x[2], water->surface && p < ow->n ? ow->radius[p] : 0.0, &s, &ds_dh);
     CurrentSample current = {ZERO3, ZERO3};
     if (water_moves(water))
         current = current_at(water, x[2]);
     Vec3 af = ZERO3;
-    if (ow->velocity != NULL) {
+    if (ow->velocity != NULL && p < ow->n) {
         current.U = axpy3(1.0, vec3(ow->velocity[3 * p], ow->velocity[3 * p + 1], ow->velocity[3 * p + 2]),
                           current.U);
         af = vec3(ow->acceleration[3 * p], ow->acceleration[3 * p + 1], ow->acceleration[3 * p + 2]);
     }
-    double cd = border->drag[p], A = ow->added_mass[p], FI = ow->fluid_inertia[p], B = ow->buoyancy[p];
+    bool known = p < ow->n;   /* objects without water data: drag only, always wet */
+    double cd = border->drag[p];
+    double A = known ? ow->added_mass[p] : 0.0, FI = known ? ow->fluid_inertia[p] : 0.0;
+    double B = known ? ow->buoyancy[p] : 0.0;
     Vec3 ur = vec3(current.U.c[0] - v[0], current.U.c[1] - v[1], current.U.c[2] - v[2]);
     double un = sqrt(dot3(ur, ur));
     /* ∂R/∂s: the wet part of the residual */

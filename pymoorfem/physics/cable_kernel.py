@@ -256,6 +256,11 @@ class CableKernel:
                  elevation=objects.samples.elevation)
         self._objects_keep = (objects, keep)
 
+    @property
+    def objects(self) -> ObjectWater:
+        """The free objects' water the kernels read."""
+        return self._objects_keep[0]
+
     def _nodal(self, x, v, a):
         """The NodalState struct over (n_nodes, 3) float64 arrays (kept alive until the next call)."""
         arrays = []

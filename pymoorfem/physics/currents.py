@@ -99,14 +99,23 @@ def current_4d(grid) -> GridTables:
 
 
 def merged_into_waves(wave_kinematics: GridTables, current: GridTables) -> GridTables:
-    """The wave grid (data u, a, p_dyn) with ``current`` added at its nodes and sample times."""
-    data = np.array(wave_kinematics.data)
-    _add_current(wave_kinematics.x, wave_kinematics.y, wave_kinematics.z, wave_kinematics.t, current, data)
-    return wave_kinematics._replace(data=data)
+    """The wave grid (data u, a, p_dyn) with ``current`` added at its nodes and sample times, in place (the
+    wave grid's data array is changed and returned). A current uniform in x and y (one point on each
+    axis: Currents 1 and 2) is sampled along z and t only and added to every (x, y)."""
+    data = wave_kinematics.data
+    g = wave_kinematics
+    if current.x.size == 1 and current.y.size == 1:
+        column = np.zeros((1, 1, g.z.size, g.t.size, _COMPONENTS))
+        _add_current(current.x[:1], current.y[:1], g.z, g.t, current, column)
+        data[..., :_COMPONENTS] += column
+    else:
+        _add_current(g.x, g.y, g.z, g.t, current, data)
+    return wave_kinematics
 
 
 @njit(cache=True)
 def _add_current(x, y, z, t, current, data):
+    """data[i, j, k, n, :6] += the current at (x_i, y_j, z_k, t_n)."""
     value = np.empty(_COMPONENTS)
     for i in range(x.shape[0]):
         for j in range(y.shape[0]):

@@ -34,7 +34,7 @@ from typing import Iterable
 import numpy as np
 
 from ..errors import InputError
-from ..io.curves import current_profile
+from ..io.water_inputs import WATER_OPTIONS, read_water_inputs, steady_current_profile
 from ..io.model import AttachmentKind, Model, OutputObject, PointKind
 from ..io.options import lookup
 from ..system.build import replace_given_option, with_option
@@ -50,16 +50,17 @@ def with_moordyn_option(model: Model, name: str, value, text: str | None = None)
     """``model`` as if its file set the MoorDyn option ``name`` (any spelling) to ``value``.
 
     ``value`` must already be converted and checked (:func:`pymoorfem.io.options.parse_option_value`);
-    ``text`` is the value as written (default ``str(value)``). The current profile is read again when
-    ``Currents`` changes. ``pmf_`` options go through :func:`pymoorfem.system.build.with_option`.
+    ``text`` is the value as written (default ``str(value)``). The water and seabed files are read again
+    when an option that names them changes (``WaveKin``, ``Currents``, ``SeafloorFile``, ``WaterKin``,
+    ``WtrDpth``). ``pmf_`` options go through :func:`pymoorfem.system.build.with_option`.
     """
     spec = lookup(name)
     if spec is None or spec.name.startswith("pmf_"):
         raise KeyError(f"{name!r} is not a MoorDyn option")
     model = replace_given_option(model, spec, value, text)
-    if spec.name == "Currents":
-        model = dataclasses.replace(model, current_profile=current_profile(model.options, Path(model.path).parent,
-                                                                           model.path))
+    if spec.name in WATER_OPTIONS:
+        water = read_water_inputs(model.options, Path(model.path).parent, model.path)
+        model = dataclasses.replace(model, current_profile=steady_current_profile(water), water=water)
     return model
 
 
@@ -76,7 +77,7 @@ def with_options(model: Model, settings: Iterable[tuple[str, object]]) -> Model:
 
 def referenced_files(model: Model) -> list[str]:
     """The files besides the input file that ``model`` was read from: curve tables, Syrope configuration
-    files and the current profile (absolute paths, sorted, no repeats)."""
+    files, and the water and seabed files (absolute paths, sorted, no repeats)."""
     files = set()
     for lt in model.line_types:
         for curve in (lt.ea.curve, lt.ba.curve, lt.ei.curve):
@@ -84,8 +85,13 @@ def referenced_files(model: Model) -> list[str]:
                 files.add(curve.path)
         if lt.ea.syrope_file:
             files.add(lt.ea.syrope_file)
-    if model.current_profile is not None:
-        files.add(model.current_profile.path)
+    water = model.water
+    if water is not None:
+        kin = water.files
+        for data in (kin.grid, kin.elevation, kin.frequencies, kin.steady_current, kin.dynamic_current,
+                     kin.current_4d, water.waterkin, water.bathymetry):
+            if data is not None:
+                files.add(str(Path(data.path).resolve()))
     return sorted(files)
 
 

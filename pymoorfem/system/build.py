@@ -23,12 +23,13 @@ from ..fem.mesh import Mesh1D
 from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, StiffnessKind
 from ..io.options import Material, OptionValue, spec_by_name
 from ..physics.cable import Cable
-from ..physics.environment import CurrentProfile, Environment
+from ..physics.environment import Environment
 from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated
 from ..physics.reference_curves import straight
 from ..physics.rigid import attached_point_kinematics
 from ..physics.section import LineSection
 from .support import unsupported_features
+from .water import nominal_depth, water_setup
 
 __all__ = ["SystemBody", "SystemPoint", "SystemLine", "Objects", "build", "check_supported", "with_option",
            "replace_given_option"]
@@ -156,7 +157,8 @@ def replace_given_option(model: Model, spec, value, text: str | None = None) -> 
 # ---------------------------------------------------------------------------------- the pieces
 def _environment(model: Model) -> Environment:
     opts = model.options
-    depth = float(opts["WtrDpth"])
+    water = model.water
+    depth = nominal_depth(water, float(opts["WtrDpth"]))
     deepest = max([-p.position[2] for p in model.points
                    if p.kind in (PointKind.FIXED, PointKind.COUPLED, PointKind.FREE)] + [0.0])
     if depth < deepest:
@@ -164,16 +166,17 @@ def _environment(model: Model) -> Environment:
             log.warning("%s: WtrDpth = %g m raised to the deepest point, %g m (as MoorDyn does)",
                         model.path, depth, deepest)
         depth = deepest
-    current = CurrentProfile.still()
-    if model.current_profile is not None and int(opts["Currents"]) in (1, 3):
-        cp = model.current_profile
-        current = CurrentProfile(np.asarray(cp.z), np.column_stack([cp.ux, cp.uy, cp.uz]))
+    if not (depth > 0) and water is not None and not water.is_still:
+        raise InputError("waves and currents need a water depth (WtrDpth > 0 or a point below z = 0)", model.path,
+                         opts.line_of("WtrDpth"), "WtrDpth")
+    setup = water_setup(water, opts, depth if depth > 0 else np.inf)
     return Environment(gravity=float(opts["g"]), water_density=float(opts["rho"]),
                        depth=depth if depth > 0 else np.inf,
                        seabed_stiffness=float(opts["kBot"]), seabed_damping=float(opts["cBot"]),
-                       seabed_smoothing=opts.pmf_seabed_smoothing, current=current,
+                       seabed_smoothing=opts.pmf_seabed_smoothing, current=setup.current,
                        seabed_friction=float(opts["FrictionCoefficient"]),
-                       seabed_friction_damping=float(opts["FricDamp"]))
+                       seabed_friction_damping=float(opts["FricDamp"]), water=setup.kinematics,
+                       free_surface=True, seafloor=setup.seafloor)
 
 
 def _bodies(model: Model) -> list[SystemBody]:

@@ -7,8 +7,10 @@ equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
 Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
 Fixed, Coupled, Free and Body points (on Coupled bodies); Coupled bodies; seabed contact with
-MoorDyn-C's friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); steady current profiles (Currents 1 or 3, ``current_profile.txt``); every OUTPUTS channel
-on lines, points and bodies.
+MoorDyn-C's friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); every MoorDyn-C wave mode but
+WaveKin 6 and every current mode (Currents 0–5), MoorDyn-F WaterKin files without waves and SEASTATE (the
+host's kinematics), 3-D seabeds (SeafloorFile, MoorDyn-F's WtrDpth file); every OUTPUTS channel on lines,
+points and bodies.
 
 Line-type properties are checked only for line types used by at least one line.
 """
@@ -24,7 +26,6 @@ from ..io.model import (
 
 __all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "describe"]
 
-_SUPPORTED_CURRENTS = (0, 1, 3)
 
 
 @dataclass(frozen=True)
@@ -96,15 +97,7 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
         add(f"{extra.name} section (MoorDyn-F)", extra.line, extra.name, f"{len(extra.rows)} rows")
 
     opts = model.options
-    if opts["WaveKin"] != 0:
-        add("wave kinematics", opts.line_of("WaveKin"), "WaveKin", f"WaveKin = {opts['WaveKin']}")
-    if opts.is_set("WaterKin") and opts["WaterKin"]:
-        add("wave kinematics", opts.line_of("WaterKin"), "WaterKin", f"MoorDyn-F WaterKin = {opts['WaterKin']}")
-    if opts["Currents"] not in _SUPPORTED_CURRENTS:
-        add("currents", opts.line_of("Currents"), "Currents",
-            f"Currents = {opts['Currents']}; only 0 and the steady profile 1/3 are supported")
-    if opts.is_set("SeafloorFile") and opts["SeafloorFile"]:
-        add("3-D seafloor bathymetry", opts.line_of("SeafloorFile"), "SeafloorFile", opts["SeafloorFile"])
+    out.extend(_water_features(model))
     if opts["FrictionCoefficient"] > 0 and opts["StatDynFricScale"] != 1:
         add("static/dynamic seabed friction (StatDynFricScale != 1)", opts.line_of("StatDynFricScale"),
             "StatDynFricScale", f"StatDynFricScale = {opts['StatDynFricScale']:g}; only 1 is supported")
@@ -113,6 +106,26 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
             add("MoorDyn-F seabed friction (MU_KT/MU_KA)", opts.line_of(name), name, f"{name} = {opts[name]:g}")
 
     out.sort(key=lambda e: (e.line is None, e.line or 0))
+    return out
+
+
+def _water_features(model: Model) -> list[UnsupportedFeatureError]:
+    """The water inputs the model cannot represent: WaveKin 6 (no file format), MoorDyn-F WaterKin files
+    with their own wave grid (WaveKinMod 1, 2) or SeaState's current (CurrentMod 2)."""
+    opts, out = model.options, []
+    if opts["WaveKin"] == 6:
+        out.append(UnsupportedFeatureError("wave kinematics", model.path, opts.line_of("WaveKin"), "WaveKin",
+                                           "WaveKin = 6 (a velocity/acceleration/elevation grid) has no input file "
+                                           "format in MoorDyn-C"))
+    waterkin = model.water.waterkin if model.water is not None else None
+    if waterkin is not None:
+        for name, value, refused in (("WaveKinMod", waterkin.wave_mode, (1, 2)),
+                                     ("CurrentMod", waterkin.current_mode, (2,))):
+            if value in refused:
+                out.append(UnsupportedFeatureError(
+                    "MoorDyn-F water kinematics", model.path, opts.line_of("WaterKin"), "WaterKin",
+                    f"{waterkin.path}:{waterkin.lines[name]}: {name} = {value}; WaveKinMod 0 with CurrentMod 0 or "
+                    f"1 (or WaterKin SEASTATE: the host's kinematics) is supported"))
     return out
 
 
@@ -168,6 +181,7 @@ def describe(model: Model) -> str:
         lines.append(f"    {name} = {ov.text}  (line {ov.line})")
     if model.current_profile is not None:
         lines.append(f"  current profile: {len(model.current_profile.z)} rows from {model.current_profile.path}")
+    lines.extend(_describe_water(model))
     unsupported = unsupported_features(model)
     warnings = feature_warnings(model)
     lines.append("  supported: " + ("yes" if not unsupported else f"no, {len(unsupported)} unsupported feature(s)"))
@@ -176,6 +190,27 @@ def describe(model: Model) -> str:
     for w in warnings:
         lines.append(f"    note: {w}")
     return "\n".join(lines)
+
+
+def _describe_water(model: Model) -> list[str]:
+    """The water and seabed inputs, one line each."""
+    water = model.water
+    if water is None:
+        return []
+    out = []
+    kin = water.files
+    if kin.wave_kin or kin.currents:
+        read = [d.path for d in (kin.grid, kin.elevation, kin.frequencies, kin.dynamic_current, kin.current_4d)
+                if d is not None]
+        out.append(f"  water kinematics: WaveKin {int(kin.wave_kin)} ({kin.wave_kin.name}), Currents "
+                   f"{int(kin.currents)} ({kin.currents.name})" + (f" from {', '.join(read)}" if read else ""))
+    if water.waterkin_source.name != "NONE":
+        where = f" ({water.waterkin.path})" if water.waterkin is not None else ""
+        out.append(f"  MoorDyn-F water kinematics: {water.waterkin_source.value}{where}")
+    if water.bathymetry is not None:
+        b = water.bathymetry
+        out.append(f"  seabed: {b.x.size} x {b.y.size} bathymetry grid from {b.path}")
+    return out
 
 
 def _counts(counter: Counter) -> str:

@@ -50,6 +50,9 @@ from ..solvers.static import solve_static
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem, StaticView
+from .water import host_sets_kinematics
+from .water_sampling import HostNodes, WaterSampler
+from ..physics.cable_kernel import ObjectWater, WaterSamples
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -93,6 +96,7 @@ class System:
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
                              [p.kind is PointKind.FREE for p in self.points])
         self.problem = self._problem()
+        self.water = self._water_sampler()
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
@@ -129,11 +133,70 @@ class System:
                         np.array([p.constant_load(env) for p in free], dtype=float).reshape(-1, 3),
                         np.array([0.5 * env.water_density * p.cda for p in free], dtype=float))
         stack = CableStack([sl.cable for sl in self.lines])
+        stack.kernel.bind_objects(self._object_water(free))
         step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
                               for sl in self.lines] + [1e-6])
         element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
                             / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
         return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+
+    def _object_water(self, free) -> ObjectWater:
+        """The free points' own hydrostatics and inertia (spheres of their volume) for the kernels."""
+        env = self.environment
+        rho, g = env.water_density, env.gravity
+        volume = np.array([p.volume for p in free], dtype=float)
+        ca = np.array([p.ca for p in free], dtype=float)
+        samples = WaterSamples.zeros(len(free)) if env.water is not None else None
+        return ObjectWater(rho * g * volume, rho * volume * (1.0 + ca), rho * volume * ca,
+                           np.cbrt(3.0 * volume / (4.0 * np.pi)), samples)
+
+    def _water_sampler(self) -> WaterSampler | None:
+        """The sampler of the water's motion (None when only a steady profile moves the water)."""
+        env = self.environment
+        if env.water is None:
+            return None
+        host = None
+        if host_sets_kinematics(self.model.water):
+            host = HostNodes([sl.n_nodes for sl in self.lines], [sl.nodes_per_segment for sl in self.lines],
+                             len(self.points), self.dofmap.free_points, len(self.bodies))
+        objects = self.problem.stack.kernel.objects.samples
+        return WaterSampler(env.water, self.problem.stack.water.nodes, objects, host)
+
+    def _sample_water(self, state: State, t: float, dt: float = 0.0) -> None:
+        """The water's motion at t [s], at the nodes and free points of ``state`` moved on by dt·v."""
+        if self.water is None:
+            return
+        d = self.dofmap
+        nl = self.problem.stack.n_dof
+        x = state.q[:nl] + dt * state.v[:nl]
+        objects = np.array([state.q[u:u + 3] + dt * state.v[u:u + 3] for u in d.object_dof]).reshape(-1, 3)
+        self.water.sample(t, x.reshape(-1, 3), objects)
+
+    # ------------------------------------------------------------------ the host's water kinematics
+    def external_wave_kin_init(self) -> int:
+        """MoorDyn's ExternalWaveKinInit: the number of nodes of the host's kinematics (0 unless the model
+        takes them: WaveKin 1, WaterKin SEASTATE)."""
+        host = self.water.host if self.water is not None else None
+        return 0 if host is None else host.n
+
+    def external_wave_kin_coordinates(self) -> np.ndarray:
+        """The current positions of MoorDyn's node list for the host's kinematics, (n, 3) [m]: every line's
+        nodes 0…N, every point, the ground body (the origin), every body."""
+        if self.external_wave_kin_init() == 0:
+            return np.zeros((0, 3))
+        parts = [self.line_positions(i) for i in range(len(self.lines))]
+        parts.append(np.array([p.position for p in self.points]).reshape(-1, 3))
+        parts.append(np.zeros((1, 3)))
+        parts.append(np.array([b.pose[:3] for b in self.bodies]).reshape(-1, 3))
+        return np.concatenate(parts)
+
+    def external_wave_kin_set(self, velocity, acceleration, t: float) -> None:
+        """MoorDyn's ExternalWaveKinSet: the host's U and dU/dt at the node list (n × 3 each), held until set
+        again."""
+        if self.external_wave_kin_init() == 0:
+            raise ParameterError("external wave kinematics", 0,
+                                 "a model that takes the host's kinematics (WaveKin 1 or WaterKin SEASTATE)")
+        self.water.host.values.set(velocity, acceleration, t)
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
@@ -224,6 +287,7 @@ class System:
         self.time = 0.0
         self.initialized = True
         self.problem.forget()
+        self._sample_water(state, 0.0)
         self._refresh_forces()
 
     def _equilibrium(self, q0) -> np.ndarray:
@@ -232,11 +296,17 @@ class System:
         held = self._held_at(0.0)
         relax_integrator = GeneralisedAlpha(0.0, rtol=1e-6, max_iterations=self.integrator.max_iterations)
 
-        def relax_step(state, h):
-            return advance(lambda st, hh: self.problem.step(relax_integrator, st, hh, held), state, h,
-                           relax_integrator)
+        def relax(st, hh):
+            self._sample_water(st, 0.0)
+            return self.problem.step(relax_integrator, st, hh, held)
 
-        result = solve_static(StaticView(self.problem), q0, NewtonOptions(rtol=1e-10, max_iterations=200),
+        def relax_step(state, h):
+            return advance(relax, state, h, relax_integrator)
+
+        zero = np.zeros(self.n_unknowns)
+        sample = None if self.water is None else (lambda q: self._sample_water(State(0.0, q, zero, zero), 0.0))
+        result = solve_static(StaticView(self.problem, sample=sample), q0,
+                              NewtonOptions(rtol=1e-10, max_iterations=200),
                               relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
                               relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
         self.static_iterations = result.iterations
@@ -284,6 +354,8 @@ class System:
         integrator = self.integrator
 
         def one(state, h):
+            balance = (1.0 - integrator.alpha_f) * h
+            self._sample_water(state, state.t + balance, balance)
             return self.problem.step(integrator, state, h, self._held_at(state.t + h))
 
         while remaining > 1e-12 * dt:
@@ -317,12 +389,15 @@ class System:
         for sp in self._body_points:
             sp.net_force = sp.net_force - sp.mass * sp.acceleration
         rho = self.environment.water_density
-        for pi in self.dofmap.free_points:
+        samples = self.problem.stack.kernel.objects.samples
+        for k, pi in enumerate(self.dofmap.free_points):
             sp = self.points[pi]
             u = self.dofmap.point_slice(pi)
             sp.position, sp.velocity, sp.acceleration = s.q[u].copy(), s.v[u].copy(), s.a[u].copy()
             if sp.cda > 0:
                 w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
+                if samples is not None:
+                    w = w + samples.velocity[k]
                 sp.net_force = sp.net_force + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
         for k, b in enumerate(self.bodies):
             F = np.zeros(6)

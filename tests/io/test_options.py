@@ -29,8 +29,20 @@ def _with_options(rows: str, text: str = MINIMAL) -> str:
     return text.replace(_ANCHOR, _ANCHOR + rows)
 
 
+#: the options that name water or seabed files: a value and the files it needs beside the input file
+_WATER_SAMPLES = {
+    "WaveKin": ("1", {}),   # the host's kinematics: no file
+    "Currents": ("1", {"current_profile.txt": "h\nh\nz ux uy uz\n-10 0.5 0 0\n0 1.0 0 0\n"}),
+    "SeafloorFile": ("some_file.txt", {"some_file.txt": "2 2\n-10 10\n-10 10\n-10 -10 -30\n-10 10 -30\n"
+                                                       "10 -10 -31\n10 10 -31\n"}),
+    "WaterKin": ("SEASTATE", {}),
+}
+
+
 def _sample(spec) -> str:
     """A value valid for the option at parse time, different from its default where possible."""
+    if spec.name in _WATER_SAMPLES:
+        return _WATER_SAMPLES[spec.name][0]
     if spec.kind is OptionType.MATERIAL:
         return "svk"
     if spec.kind is OptionType.STRING:
@@ -51,6 +63,8 @@ def test_every_spelling_reaches_the_model_under_its_canonical_name(write, name, 
     spec = spec_by_name(name)
     value = _sample(spec)
     text = _with_options(f"{value}  {alias.upper() if len(alias) > 3 else alias}  set through an alias\n")
+    for file_name, content in _WATER_SAMPLES.get(name, ("", {}))[1].items():
+        write(content, file_name)
     options = read(write(text)).options
     expected = Material(value) if spec.kind is OptionType.MATERIAL else (
         value if spec.kind is OptionType.STRING else float(value))
@@ -94,12 +108,14 @@ def test_rhow_is_the_water_density_the_system_uses(write):
 
 # ----------------------------------------------------------------------------- not honoured / checked
 NOT_HONOURED = {"dtM": "0.01", "CFL": "0.3", "tScheme": "RK4", "dtIC": "2", "CdScaleIC": "3", "threshIC": "0.01",
-                "ICgenDynamic": "1", "fileIC": "state.ic", "dtWave": "0.5", "WaveKin_rampT": "5",
-                "UnifyCurrentGrid": "0", "writeLog": "1", "inertialF": "1", "inertialF_rampT": "10",
-                "OutSwitch": "0"}
+                "ICgenDynamic": "1", "fileIC": "state.ic", "WaveKin_rampT": "5", "writeLog": "1", "inertialF": "1",
+                "inertialF_rampT": "10", "OutSwitch": "0"}
 AGREEING = {"writeLog": "0", "ICgenDynamic": "0", "OutSwitch": "1", "WaveKin_rampT": "0", "Echo": "True"}
-CHECKED = {"WaveKin": "2", "Currents": "2", "WaterKin": "wk.dat", "SeafloorFile": "bathy.txt", "MU_KT": "0.5",
-           "MU_KA": "0.5", "StatDynFricScale": "0.5"}
+CHECKED = {"WaveKin": "6", "WaterKin": "wk.dat", "MU_KT": "0.5", "MU_KA": "0.5", "StatDynFricScale": "0.5"}
+#: a MoorDyn-F WaterKin file with its own wave grid (WaveKinMod 1): read, then refused by the builder
+_WAVE_GRID_WATERKIN = ("MoorDyn Waves and Currents input file\nnotes\n----- WAVES -----\n1 WaveKinMod\n"
+                       "\"elev.txt\" WaveKinFile\n0.5 dtWave\n0 WaveDir\n0 x\n0\n0 y\n0\n2 z\n-10, 0, 3\n"
+                       "----- CURRENT -----\n0 CurrentMod\n")
 
 
 def test_the_tables_above_cover_every_option():
@@ -135,6 +151,8 @@ def test_values_pymoorfem_already_matches_draw_no_note(write, name):
 def test_checked_option_with_an_unsupported_value_is_refused_by_the_builder(write, name):
     rows = f"{CHECKED[name]}  {name}  checked\n" + ("0.3  FrictionCoefficient\n" if name == "StatDynFricScale" else "")
     text = _with_options(rows)
+    if name == "WaterKin":
+        write(_WAVE_GRID_WATERKIN, "wk.dat")
     model = read(write(text))
     assert name not in {n.name for n in model.options.not_honoured}
     refused = [(e.line, e.field) for e in unsupported_features(model)]

@@ -31,7 +31,6 @@ EXPECTED = {
         ("bending stiffness", 8, "EI"), ("VIV", 8, "Cl"),
         ("MoorDyn-F seabed friction (MU_KT/MU_KA)", 23, "MU_KT"),
         ("MoorDyn-F seabed friction (MU_KT/MU_KA)", 24, "MU_KA"),
-        ("wave kinematics", 31, "WaterKin"),
     ],
     "md_BdyExtLdDmpg/moordyn.dat": [("free body", 9, "Attachment"),
                                     ("EXTERNAL LOADS section (MoorDyn-F)", 19, "EXTERNAL LOADS")],
@@ -43,10 +42,10 @@ EXPECTED = {
     "mdc_polyester/simple.txt": [],
     "mdc_syrope/exp_wc/line.txt": [("Syrope rope model", 5, "EA"), ("viscoelastic BA", 5, "BA"),
                                    ("Syrope rope model", 15, "SYROPE IC")],
-    "mdc_seafloor/seafloor.txt": [("3-D seafloor bathymetry", 23, "SeafloorFile")],
-    "mdc_wavekin_2/wavekin_2.txt": [("wave kinematics", 28, "WaveKin")],
+    "mdc_seafloor/seafloor.txt": [],
+    "mdc_wavekin_2/wavekin_2.txt": [],
     "mdc_viv/viv.txt": [("bending stiffness", 6, "EI"), ("VIV", 6, "Cl")],
-    "mdc_lowe_and_langley_2006/line.txt": [("bending stiffness", 6, "EI"), ("wave kinematics", 30, "WaveKin")],
+    "mdc_lowe_and_langley_2006/line.txt": [("bending stiffness", 6, "EI")],
     "moorpy_cases/MoordynSemiTautUpd.dat": [("viscoelastic EA", 7, "EA"), ("viscoelastic BA", 7, "BA")],
 }
 
@@ -70,7 +69,7 @@ def test_shared_mooring_turbines():
 def test_tank_scaled_rods_and_seastate():
     errs = unsupported_features(read(CASES / "MHK_RM1_Floating_Tank-scaled/FRM1Q_MoorDyn.dat"))
     assert sum(e.feature == "rods" for e in errs) == 35
-    assert ("wave kinematics", 88, "WaterKin") in [(e.feature, e.line, e.field) for e in errs]
+    assert "WaterKin" not in {e.field for e in errs}      # SEASTATE: the host's kinematics
 
 
 def test_ea_curve_is_supported_but_ba_curve_is_not(write):
@@ -86,13 +85,19 @@ def test_unused_line_types_are_not_reported(write):
     assert unsupported_features(read(write(text))) == []
 
 
-def test_steady_currents_supported_other_modes_not(write):
+def test_every_current_mode_and_every_wave_mode_but_6_are_supported(write):
     write("h\nh\nz ux uy uz\n-100 0.5 0 0\n0 1.0 0 0\n", "current_profile.txt")
+    write("h\nh\nh\nh\n-100 0\nh\n0 0.1 0.2\n10 0.3 0.4\n", "current_profile_dynamic.txt")
+    write("h\nh\nh\n1\n-5 0 5\n0\n0\n1\n-100 -50 0\n", "water_grid.txt")
+    write("0 0 0\n0.5 0.2 0\n1.0 0 0\n", "wave_frequencies.txt")
     steady = read(write(MINIMAL.replace("100.0  WtrDpth", "100.0  WtrDpth\n1 Currents")))
     assert unsupported_features(steady) == []
     assert list(steady.current_profile.ux) == [0.5, 1.0]
-    dynamic = read(write(MINIMAL.replace("100.0  WtrDpth", "100.0  WtrDpth\n2 Currents")))
-    assert [e.field for e in unsupported_features(dynamic)] == ["Currents"]
+    for waves, currents in ((2, 2), (4, 4), (7, 3), (1, 1)):
+        model = read(write(MINIMAL.replace("100.0  WtrDpth", f"100.0  WtrDpth\n{waves} WaveKin\n{currents} Currents")))
+        assert unsupported_features(model) == [], (waves, currents)
+    grid = read(write(MINIMAL.replace("100.0  WtrDpth", "100.0  WtrDpth\n6 WaveKin")))
+    assert [(e.feature, e.field) for e in unsupported_features(grid)] == [("wave kinematics", "WaveKin")]
 
 
 def test_feature_warnings():

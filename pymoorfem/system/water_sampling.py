@@ -1,0 +1,117 @@
+"""The water's motion sampled for the compiled step: once per step, at the lines' nodes and the free points.
+
+Design
+------
+The kernels read the water's velocity U, acceleration dU/dt and free-surface elevation ζ as arrays at the
+lines' finite-element nodes and at the free points (``Water`` of ``loads.h``), and interpolate them at the
+quadrature points with the shape functions. :class:`WaterSampler` fills those arrays in place before each
+generalised-α step, at the time its balance is taken, t_{n+1−αf} = t_n + (1 − αf) Δt, and at the nodes'
+positions extrapolated to that time, x_n + (1 − αf) Δt ẋ_n; within the step (Newton's iterations) they are
+data, so the tangent has no ∂U/∂x (only the steady current profile, evaluated at each quadrature point,
+carries its dU/dz). The static solve samples at t = 0 at each Newton iterate.
+
+MoorDyn instead evaluates the kinematics at its nodes at every evaluation of its state derivative (every
+stage of its explicit schemes), at the nodes' current positions (``Waves::updateWaves``), and applies them
+to the lumped node. Sampling once per step keeps the step one compiled call; the positions are off by
+O(Δt²), the interpolation between nodes is of the element's order (MoorDyn's nodes are our element
+vertices, with interior nodes in between).
+
+The host's kinematics
+---------------------
+MoorDyn's node list for ``ExternalWaveKinSet`` is the lines' nodes 0…N of each line (our element vertices),
+then every point, then the ground body at the origin and every body (what MoorDyn-C 2.7 lists). The host's
+values are held until it sets them again; at the finite-element nodes between two vertices they are
+interpolated linearly along the line, and a free point takes its own entry. They add to the kinematics of
+the file's modes (a current given with ``WaveKin 1``), as in MoorDyn.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy import sparse
+
+from ..physics.cable_kernel import WaterSamples
+from ..physics.water_kinematics import ExternalWaveKinematics, WaterKinematics
+
+__all__ = ["WaterSampler", "HostNodes"]
+
+
+class HostNodes:
+    """MoorDyn's node list of the host's kinematics and its map onto the finite-element nodes.
+
+    Parameters
+    ----------
+    line_nodes : list of int
+        The finite-element nodes of each line (in stack order).
+    line_stride : list of int
+        The node stride k·p between MoorDyn's nodes (element vertices) of each line.
+    n_points : int
+        The system's points (all kinds), listed after the lines' nodes.
+    free_points : sequence of int
+        The indices of the free points, in border order.
+    n_bodies : int
+        The system's bodies (after the ground body).
+    """
+
+    def __init__(self, line_nodes, line_stride, n_points: int, free_points, n_bodies: int):
+        rows, cols, vals = [], [], []
+        offset_fe, offset_md = 0, 0
+        for n, k in zip(line_nodes, line_stride):
+            j = np.arange(n)
+            v = np.minimum(j // k, (n - 1) // k - 1)
+            f = (j - v * k) / k
+            rows += [offset_fe + j, offset_fe + j]
+            cols += [offset_md + v, offset_md + v + 1]
+            vals += [1.0 - f, f]
+            offset_fe += n
+            offset_md += (n - 1) // k + 1
+        self.n_line_vertices = offset_md
+        self.n = offset_md + n_points + 1 + n_bodies
+        self.to_nodes = sparse.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                                          shape=(offset_fe, self.n))
+        free = np.asarray(free_points, dtype=np.int64)
+        self.to_objects = sparse.csr_matrix((np.ones(free.size), (np.arange(free.size), offset_md + free)),
+                                            shape=(free.size, self.n))
+        self.values = ExternalWaveKinematics(np.zeros((self.n, 3)))
+
+
+class WaterSampler:
+    """Fills the water samples of the lines' nodes and the free points (the kernels' arrays) in place.
+
+    Parameters
+    ----------
+    kinematics : WaterKinematics
+        The water's motion of the file's modes (without the host's).
+    nodes, objects : WaterSamples or None
+        The kernels' arrays at the lines' nodes and at the free points.
+    host : HostNodes or None
+        MoorDyn's node list when the host sets kinematics.
+    """
+
+    def __init__(self, kinematics: WaterKinematics, nodes: WaterSamples | None, objects: WaterSamples | None,
+                 host: HostNodes | None = None):
+        self.kinematics = kinematics
+        self.nodes = nodes
+        self.objects = objects
+        self.host = host
+        #: (time, positions) of the last sampling
+        self.last = None
+
+    def _fill(self, samples: WaterSamples | None, positions: np.ndarray, t: float, host_map) -> None:
+        if samples is None or positions.shape[0] == 0:
+            return
+        k = self.kinematics.kinematics_at(positions, t)
+        samples.velocity[:] = k.velocity
+        samples.acceleration[:] = k.acceleration
+        samples.elevation[:] = k.elevation
+        if self.host is not None and self.host.values.time is not None:
+            samples.velocity += host_map @ self.host.values.velocity
+            samples.acceleration += host_map @ self.host.values.acceleration
+
+    def sample(self, t: float, node_positions, object_positions) -> None:
+        """The water at the nodes' positions (n_nodes, 3) and the free points' (n_objects, 3) [m] at t [s]."""
+        node_positions = np.ascontiguousarray(node_positions, dtype=float).reshape(-1, 3)
+        object_positions = np.ascontiguousarray(object_positions, dtype=float).reshape(-1, 3)
+        host = self.host
+        self._fill(self.nodes, node_positions, t, host.to_nodes if host is not None else None)
+        self._fill(self.objects, object_positions, t, host.to_objects if host is not None else None)
+        self.last = (float(t), node_positions)
