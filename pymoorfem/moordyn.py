@@ -16,12 +16,14 @@ coupled stiffness, damping and mass ``GetCoupledStiffness``, ``GetCoupledDamping
 
 The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``,
 ``…M``, ``…Force``) apply MoorDyn's lump definitions to the finite-element vertices that are its nodes
-(:mod:`pymoorfem.physics.lumped`); ``…BendStiff`` and ``…FroudeKrilov`` are zero (no bending stiffness, no
-waves).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
+(:mod:`pymoorfem.physics.lumped`), with the water's motion of the last step at the nodes; ``…BendStiff`` is
+zero (no bending stiffness).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
 acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped masses.
 
-What the finite-strain model does not support (rods, waves, seafloor files, line breaking,
-bending stiffness …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
+The water and seabed functions (``GetWaves``, ``GetWavesKin``, ``GetSeafloor``, ``GetDepthAt``, the host's
+``ExternalWaveKin…``) are :mod:`pymoorfem.facade.water`'s.
+
+What the finite-strain model does not support (rods, line breaking, bending stiffness …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
 """
 from __future__ import annotations
 
@@ -54,6 +56,9 @@ from .facade.objects import (  # Body.h, Point.h, Line.h
     GetLineNodeWeight, GetLineNodeDrag, GetLineNodeSeabedForce, GetLineNodeBendStiff,
     GetLineNodeFroudeKrilov, GetLineNodeM, GetLineNodeCurv, GetLineFairTen, GetLineMaxTen)
 from .facade.vtk import SaveBodyVTK, SaveLineVTK, SavePointVTK, SaveVTK  # MoorDyn's VTK output
+from .facade.water import (  # Waves.h, Seafloor.h and the host's wave kinematics
+    ExternalWaveKinGetCoordinates, ExternalWaveKinGetN, ExternalWaveKinInit, ExternalWaveKinSet, GetAverageDepth,
+    GetDepthAt, GetMinDepth, GetSeafloor, GetWaveKinCoordinates, GetWaves, GetWavesKin, SetWaveKin)
 from .facade.linear import GetCoupledDamping, GetCoupledMass, GetCoupledStiffness  # pymoorfem extensions
 
 __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the module docstring)
@@ -177,19 +182,7 @@ def Close(instance):
     return ERRCODE_SUCCESS
 
 
-GetWaves = _non_implemented("GetWaves")
-GetSeafloor = _non_implemented("GetSeafloor")
-ExternalWaveKinInit = _non_implemented("ExternalWaveKinInit")
-ExternalWaveKinGetN = _non_implemented("ExternalWaveKinGetN")
-ExternalWaveKinGetCoordinates = _non_implemented("ExternalWaveKinGetCoordinates")
-GetWaveKinCoordinates = _non_implemented("GetWaveKinCoordinates")
-ExternalWaveKinSet = _non_implemented("ExternalWaveKinSet")
-SetWaveKin = _non_implemented("SetWaveKin")
 BreakLine = _non_implemented("BreakLine")
-GetWavesKin = _non_implemented("GetWavesKin")
-GetDepthAt = _non_implemented("GetDepthAt")
-GetAverageDepth = _non_implemented("GetAverageDepth")
-GetMinDepth = _non_implemented("GetMinDepth")
 GetCFL = _non_implemented("GetCFL")
 SetCFL = _non_implemented("SetCFL")
 

@@ -198,10 +198,9 @@ def GetLineNodeBendStiff(instance, i):
     return (0.0, 0.0, 0.0)
 
 
-def GetLineNodeFroudeKrilov(instance, i):
-    """Froude–Krylov force [N]: zero (no waves; a steady current has no acceleration)."""
-    _node(_l(instance), i)
-    return (0.0, 0.0, 0.0)
+GetLineNodeFroudeKrilov = _node_vector("line_node_froude_krylov")
+GetLineNodeFroudeKrilov.__doc__ = ("Froude–Krylov force (with the added mass on the water's acceleration) of "
+                                   "MoorDyn's node lump [N] (pymoorfem.physics.lumped).")
 
 
 def GetLineNodeM(instance, i):

@@ -10,9 +10,12 @@ finite-element vertices that are MoorDyn's nodes:
   stretched length λ_i: half of each adjacent chord |r_{i±1} − r_i|;
 * node tangent q_i: the mean of the adjacent chords' directions (the chord itself at the ends);
 * weight and buoyancy W_i = −(m − ρ_w A) g l_i e_z (fully submerged nodes);
-* seabed B_i = (k_b δ − c_b ż) d l_i e_z for a penetration δ = z_bed − z > 0 (no smoothing), plus the
-  friction −min(μ·FricDamp·|v_h|, μ|B_z|) v_h/|v_h| along the seabed;
-* drag D_i = ½ρ_w Cd d λ_i |v_n| v_n + ½ρ_w CdAx π d λ_i |v_t| v_t, v = U(z) − ṙ split along q_i;
+* seabed B_i = (k_b δ − c_b ż) d l_i e_z for a penetration δ = b(x, y) − z > 0 (no smoothing; b the flat or
+  3-D seabed, MoorDyn-C's vertical contact), plus the friction −min(μ·FricDamp·|v_h|, μ|B_z|) v_h/|v_h|;
+* drag D_i = ½ρ_w Cd d λ_i |v_n| v_n + ½ρ_w CdAx π d λ_i |v_t| v_t, v = U − ṙ split along q_i, U the
+  water's velocity at the node;
+* Froude–Krylov (with added mass on the water's acceleration a_f) ρ_w A l_i [(1 + Ca)(I − q qᵀ)
+  + (1 + CaAx) q qᵀ] a_f;
 * mass M_i = m l_i I + ρ_w A l_i [Ca (I − q qᵀ) + CaAx q qᵀ];
 * net force: at the ends the line's force on its end point (its support reaction, what MoorDyn's end
   node transmits), inside M_i a_i (a static line: zero).
@@ -25,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["node_lengths", "node_tangents", "node_weights", "node_seabed_forces", "node_drag",
-           "node_masses", "end_node_mass"]
+           "node_froude_krylov", "node_masses", "end_node_mass"]
 
 
 def node_lengths(length: float, n_segments: int) -> np.ndarray:
@@ -65,7 +68,8 @@ def node_weights(section, environment, length: float, n_segments: int) -> np.nda
 def node_seabed_forces(section, environment, length: float, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
     """Seabed contact force on each node [N], (N+1, 3)."""
     l = node_lengths(length, pos.shape[0] - 1)
-    pen = environment.seabed_z - pos[:, 2]
+    bed = environment.seabed_z if environment.seafloor is None else environment.seafloor.z_at(pos[:, 0], pos[:, 1])
+    pen = bed - pos[:, 2]
     out = np.zeros_like(pos)
     touching = pen > 0
     d = section.diameter
@@ -80,17 +84,26 @@ def node_seabed_forces(section, environment, length: float, pos: np.ndarray, vel
     return out
 
 
-def node_drag(section, environment, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
-    """Morison drag on each node [N], (N+1, 3), against the current at the node."""
+def node_drag(section, environment, pos: np.ndarray, vel: np.ndarray, water_velocity: np.ndarray) -> np.ndarray:
+    """Morison drag on each node [N], (N+1, 3), against the water's velocity at the node (N+1, 3) [m/s]."""
     q = node_tangents(pos)
     lam = _stretched_lengths(pos)
-    vr = environment.current.at(pos[:, 2]) - vel
+    vr = water_velocity - vel
     vt = np.einsum("ij,ij->i", vr, q)[:, None] * q
     vn = vr - vt
     rho, d = environment.water_density, section.diameter
     cn = 0.5 * rho * section.cd * d * lam
     ct = 0.5 * rho * section.cdax * np.pi * d * lam
     return (cn * np.linalg.norm(vn, axis=1))[:, None] * vn + (ct * np.linalg.norm(vt, axis=1))[:, None] * vt
+
+
+def node_froude_krylov(section, environment, length: float, pos: np.ndarray, water_acceleration) -> np.ndarray:
+    """MoorDyn's Froude–Krylov force of each node [N], (N+1, 3), for the water's acceleration (N+1, 3)."""
+    l = node_lengths(length, pos.shape[0] - 1)
+    q = node_tangents(pos)
+    along = np.einsum("ij,ij->i", water_acceleration, q)[:, None] * q
+    va = environment.water_density * section.displaced_area * l
+    return va[:, None] * ((1.0 + section.ca) * (water_acceleration - along) + (1.0 + section.caax) * along)
 
 
 def node_masses(section, environment, length: float, pos: np.ndarray) -> np.ndarray:

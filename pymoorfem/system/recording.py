@@ -148,7 +148,7 @@ def line_file_data(system, i: int, flags: str = "pvUKVtcsdDb") -> dict:
     if "K" in flags:
         out["curvature"] = np.zeros(sl.n_segments + 1)
     if "U" in flags:
-        out["fluid_velocity"] = system.environment.current.at(pos[:, 2])
+        out["fluid_velocity"] = system.line_node_water(i)[0]
     if "V" in flags:
         out["viv"] = np.zeros((sl.n_segments + 1, 3))
     if "D" in flags:

@@ -471,10 +471,28 @@ class System:
         return lumped.node_seabed_forces(sl.cable.section, self.environment, sl.unstretched_length,
                                          self.line_positions(i), self.line_velocities(i))
 
+    def line_node_water(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        """The water's velocity [m/s] and acceleration [m/s²] at MoorDyn's nodes 0…N of line index i, each
+        (N+1, 3): the steady current at the node plus the samples of the last step."""
+        pos = self.line_positions(i)
+        u, ud = self.environment.current.at(pos[:, 2]), np.zeros_like(pos)
+        nodes = self.problem.stack.water.nodes
+        if nodes is not None:
+            u = u + self._line_vertices(nodes.velocity.ravel(), i)
+            ud = self._line_vertices(nodes.acceleration.ravel(), i)
+        return u, ud
+
     def line_node_drag(self, i: int) -> np.ndarray:
         """GetLineNodeDrag [N], (N+1, 3)."""
         sl = self.lines[i]
-        return lumped.node_drag(sl.cable.section, self.environment, self.line_positions(i), self.line_velocities(i))
+        return lumped.node_drag(sl.cable.section, self.environment, self.line_positions(i), self.line_velocities(i),
+                                self.line_node_water(i)[0])
+
+    def line_node_froude_krylov(self, i: int) -> np.ndarray:
+        """GetLineNodeFroudeKrilov [N], (N+1, 3)."""
+        sl = self.lines[i]
+        return lumped.node_froude_krylov(sl.cable.section, self.environment, sl.unstretched_length,
+                                         self.line_positions(i), self.line_node_water(i)[1])
 
     def line_node_masses(self, i: int) -> np.ndarray:
         """GetLineNodeM: mass plus added mass of MoorDyn's node lumps [kg], (N+1, 3, 3)."""

@@ -88,7 +88,7 @@ def test_errors_carry_moordyn_codes(case, tmp_path):
     assert "rod" in str(info.value).lower()
     s = pm.Create(str(case("paper_catenary/catenary.dat")))
     with pytest.raises(pm.MoorDynError) as info:
-        pm.GetWaves(s)
+        pm.BreakLine(s, 1, 1)
     assert info.value.code == pm.ERRCODE_NON_IMPLEMENTED
     assert pm.Close(s) == 0
     with pytest.raises(pm.MoorDynError):

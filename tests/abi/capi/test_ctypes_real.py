@@ -17,14 +17,16 @@ INVALID, NON_IMPLEMENTED, NAN, UNHANDLED = -6, -7, -4, -255
 
 #: What the finite-strain model does not support: every one returns -7 (handle getters NULL).
 NON_IMPLEMENTED_CODES = (
-    "ExternalWaveKinInit", "ExternalWaveKinGetN", "ExternalWaveKinGetCoordinates", "ExternalWaveKinSet",
     "BreakLine", "GetCFL", "SetCFL", "SetTimeScheme",
     "SetLineUnstretchedLength", "SetLineUnstretchedLengthVel", "SetLineConstantEA", "SetLinePressBend",
     "SetLinePressInt",
 )
 #: MoorDyn's VTK writers (pymoorfem.facade.vtk): 0, and the files are written in the host's folder
 VTK_WRITERS = ("SaveVTK", "SaveLineVTK", "SavePointVTK")
-NULL_HANDLES = ("GetWaves", "GetSeafloor", "GetRod")
+NULL_HANDLES = ("GetSeafloor", "GetRod")
+#: the host's wave kinematics of a file without them (WaveKin 0): no nodes, and nothing to set
+STILL_WATER = {"GetWaves": "handle", "ExternalWaveKinInit": 0, "ExternalWaveKinGetN": 0,
+               "ExternalWaveKinGetCoordinates": 0, "ExternalWaveKinSet": -6}
 
 
 def host(lib, scenario, workdir, *extra):
@@ -120,7 +122,9 @@ def test_serialize_round_trip(real):
 def test_non_implemented_with_the_real_backend(real):
     r, err = real
     ni = r["non_implemented"]
-    assert set(ni) == set(NON_IMPLEMENTED_CODES) | set(NULL_HANDLES) | set(VTK_WRITERS)
+    assert set(ni) == set(NON_IMPLEMENTED_CODES) | set(NULL_HANDLES) | set(VTK_WRITERS) | set(STILL_WATER)
+    for name, expected in STILL_WATER.items():
+        assert (ni[name] is not None) if expected == "handle" else ni[name] == expected, name
     for name in VTK_WRITERS:
         assert ni[name] == 0, name
     for name in NON_IMPLEMENTED_CODES:
@@ -128,7 +132,6 @@ def test_non_implemented_with_the_real_backend(real):
         assert f"Error (-7) in MoorDyn_{name}" in err, name
     for name in NULL_HANDLES:
         assert ni[name] is None, name
-    assert "Error (-7) in MoorDyn_GetWaves" in err
     # MoorDyn's lumped node quantities at node 1 of the catenary (100 segments of 8.3535 m):
     # submerged weight (113.35 − 1025·π·0.0766²/4)·9.80665 N/m per node length, mass m·l (Ca = 0)
     nodes = r["node_getters"]
