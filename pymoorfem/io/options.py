@@ -256,6 +256,9 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
     _spec("pmf_dt", _F, 0.0, "s", "internal time step (0: one step per coupling step)", (), _PM, _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
+    _spec("pmf_seabed_contact", _S, "normal", "-", "contact with a sloped 3-D seabed: along its normal (normal, "
+          "MoorDyn-F) or vertical (vertical, MoorDyn-C)", (), _PM,
+          lambda v: None if v.lower() in ("normal", "vertical") else "normal or vertical"),
 )
 
 _LOOKUP: Mapping[str, OptionSpec] = types.MappingProxyType(
@@ -479,6 +482,11 @@ class Options:
     @property
     def pmf_seabed_smoothing(self) -> float:
         return self["pmf_seabed_smoothing"]
+
+    @property
+    def pmf_vertical_seabed_contact(self) -> bool:
+        """MoorDyn-C's vertical contact on a sloped seabed (``pmf_seabed_contact vertical``)."""
+        return self["pmf_seabed_contact"].lower() == "vertical"
 
 
 def spec_by_name(name: str) -> OptionSpec:

@@ -159,9 +159,9 @@ static ALWAYS_INLINE QuadratureLoad point_loads(const Section *sec, const Water 
     out.wet_part.c[2] = out.wet_part.c[2] - dm * sec->buoyancy;
     if (isfinite(sec->seabed_z)) {                                                                  /* 21 */
         SeabedPoint bed = seabed_at(&water->seabed, sec->seabed_z, k.x.c[0], k.x.c[1]);
-        PointLoad b = seabed_contact(k.x, k.v, bed, sec->seabed_stiffness, sec->seabed_damping,
-                                     sec->seabed_smoothing, sec->friction_coefficient, sec->friction_damping, dm,
-                                     c);
+        PointLoad b = seabed_contact(k.x, k.v, bed, sec->seabed_vertical != 0, sec->seabed_stiffness,
+                                     sec->seabed_damping, sec->seabed_smoothing, sec->friction_coefficient,
+                                     sec->friction_damping, dm, c);
         r.f_phi = axpy3(1.0, b.f_phi, r.f_phi);
         if (want_matrix)
             r.G_pp = madd3(1.0, b.G_pp, r.G_pp);

@@ -59,6 +59,7 @@ typedef struct {
     double seabed_stiffness;      /* kBot·d [N/m²] */
     double seabed_damping;        /* cBot·d [N·s/m²] */
     double seabed_smoothing;      /* penetration over which contact is phased in [m] */
+    int64_t seabed_vertical;      /* 1: MoorDyn-C's vertical contact on a sloped seabed, 0: along its normal */
     double friction_coefficient;  /* seabed friction μ [-] */
     double friction_damping;      /* μ·FricDamp per unit length [N·s/m²] */
     double body_force_x;          /* constant body force (weight and buoyancy) [N/m] */

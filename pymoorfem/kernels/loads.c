@@ -166,16 +166,18 @@ static ALWAYS_INLINE Vec3 normal_by_slope(Vec3 n, double N, double slope, int k)
     return d;
 }
 
-/* Eq. 21 on the seabed b(x, y) (MoorDyn-F's contact): the force F n along the upward normal n for the
- * penetration δ = (b − z) n_z (the distance below the local tangent plane) and the normal velocity
- * v_n = u̇·n, plus the friction along the seabed (seabed_friction). On a flat seabed n = e_z and
- * δ = b − z: MoorDyn-C's vertical contact. Returns f_φ and G_φφ. */
-ALWAYS_INLINE PointLoad seabed_contact(Vec3 xq, Vec3 vq, SeabedPoint bed, double k, double c, double smoothing,
-                                       double mu, double a, double dm, Coefficients co)
+/* Eq. 21 on the seabed b(x, y): by default (MoorDyn-F's contact) the force F n along the upward normal
+ * n for the penetration δ = (b − z) n_z (the distance below the local tangent plane) and the normal
+ * velocity v_n = u̇·n, plus the friction along the seabed (seabed_friction); with ``vertical``
+ * (MoorDyn-C's contact) n = e_z and δ = b − z whatever the slope, and the friction is horizontal. On a
+ * flat seabed the two are the same. Returns f_φ and G_φφ. */
+ALWAYS_INLINE PointLoad seabed_contact(Vec3 xq, Vec3 vq, SeabedPoint bed, bool vertical, double k, double c,
+                                       double smoothing, double mu, double a, double dm, Coefficients co)
 {
     PointLoad r = {ZERO3, ZERO9, ZERO9};
-    double N = sqrt(1.0 + bed.slope_x * bed.slope_x + bed.slope_y * bed.slope_y);
-    Vec3 n = vec3(-bed.slope_x / N, -bed.slope_y / N, 1.0 / N);
+    double sx = vertical ? 0.0 : bed.slope_x, sy = vertical ? 0.0 : bed.slope_y;
+    double N = sqrt(1.0 + sx * sx + sy * sy);
+    Vec3 n = vec3(-sx / N, -sy / N, 1.0 / N);
     double height = bed.z - xq.c[2];
     double pen = height * n.c[2];
     double vn = dot3(vq, n);
@@ -184,10 +186,10 @@ ALWAYS_INLINE PointLoad seabed_contact(Vec3 xq, Vec3 vq, SeabedPoint bed, double
         return r;
     r.f_phi = scale3(-dm * fn.force, n);
     bool want = co.cK != 0.0 || co.cC != 0.0;
-    bool flat = bed.slope_x == 0.0 && bed.slope_y == 0.0 && bed.twist == 0.0;
+    bool flat = sx == 0.0 && sy == 0.0 && (vertical || bed.twist == 0.0);
     /* ∂n/∂x, ∂n/∂y (columns of Dn) through the twist of the bilinear surface */
-    Vec3 dn_dx = flat ? ZERO3 : scale3(bed.twist, normal_by_slope(n, N, bed.slope_y, 1));
-    Vec3 dn_dy = flat ? ZERO3 : scale3(bed.twist, normal_by_slope(n, N, bed.slope_x, 0));
+    Vec3 dn_dx = flat ? ZERO3 : scale3(bed.twist, normal_by_slope(n, N, sy, 1));
+    Vec3 dn_dy = flat ? ZERO3 : scale3(bed.twist, normal_by_slope(n, N, sx, 0));
     /* ∇δ = (b_x n_z + h ∂n_z/∂x, b_y n_z + h ∂n_z/∂y, −n_z), ∇v_n = (u̇·∂n/∂x, u̇·∂n/∂y, 0) */
     Vec3 dpen = vec3(bed.slope_x * n.c[2] + height * dn_dx.c[2], bed.slope_y * n.c[2] + height * dn_dy.c[2],
                      -n.c[2]);

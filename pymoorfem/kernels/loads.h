@@ -102,8 +102,8 @@ PointLoad inertia(Vec3 aq, Vec3 af, Vec3 t, double jn, double m, double m_n, dou
                   double dm, Coefficients c, Vec3 *wet_part);
 SeabedNormal seabed_normal(double penetration, double vn, double k, double c, double smoothing);
 SeabedPoint seabed_at(const Bathymetry *bed, double flat_z, double x, double y);
-PointLoad seabed_contact(Vec3 xq, Vec3 vq, SeabedPoint bed, double k, double c, double smoothing, double mu,
-                         double a, double dm, Coefficients co);
+PointLoad seabed_contact(Vec3 xq, Vec3 vq, SeabedPoint bed, bool vertical, double k, double c, double smoothing,
+                         double mu, double a, double dm, Coefficients co);
 bool water_moves(const Water *water);
 CurrentSample current_at(const Water *water, double z);
 PointLoad drag(Vec3 vq, CurrentSample current, Vec3 t, double stretch, double jn, double J, double c_n,

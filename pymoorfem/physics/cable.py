@@ -78,6 +78,7 @@ class Cable:
         record["seabed_stiffness"] = env.seabed_stiffness * sec.diameter
         record["seabed_damping"] = env.seabed_damping * sec.diameter
         record["seabed_smoothing"] = env.seabed_smoothing
+        record["seabed_vertical"] = 1 if env.vertical_seabed_contact else 0
         if self.body_force is None:
             fb = np.array([0.0, 0.0, -sec.submerged_weight(env.gravity, env.water_density)])
         else:

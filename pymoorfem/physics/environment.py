@@ -85,6 +85,9 @@ class Environment:
                                water fills space (the paper's single-line studies)
     seafloor : Seafloor or None
                                MoorDyn's 3-D bathymetry (None: the plane z = −h)
+    vertical_seabed_contact : bool
+                               on a sloped seabed, MoorDyn-C's vertical contact and horizontal friction
+                               instead of the contact along the seabed's normal (MoorDyn-F's)
     """
 
     gravity: float = 9.80665
@@ -99,6 +102,7 @@ class Environment:
     water: object = None
     free_surface: bool = False
     seafloor: object = None
+    vertical_seabed_contact: bool = False
 
     def __post_init__(self):
         for name, value in (("gravity", self.gravity), ("water_density", self.water_density),

@@ -176,7 +176,8 @@ def _environment(model: Model) -> Environment:
                        seabed_smoothing=opts.pmf_seabed_smoothing, current=setup.current,
                        seabed_friction=float(opts["FrictionCoefficient"]),
                        seabed_friction_damping=float(opts["FricDamp"]), water=setup.kinematics,
-                       free_surface=True, seafloor=setup.seafloor)
+                       free_surface=True, seafloor=setup.seafloor,
+                       vertical_seabed_contact=opts.pmf_vertical_seabed_contact)
 
 
 def _bodies(model: Model) -> list[SystemBody]:

@@ -353,20 +353,16 @@ class Problem:
 class StaticView:
     """The static problem R(q) = 0 of a :class:`Problem` (with optional applied loads), in the protocol
     of :func:`pymoorfem.solvers.newton.damped_newton`: the merit is the potential energy when the water
-    is still (the problem is then conservative), else ½|R|². ``sample(q)``, when given, samples the water's
-    motion at the positions q before each linearisation."""
+    is still (the problem is then conservative), else ½|R|²."""
 
-    def __init__(self, problem: Problem, loads: NodalLoads | None = None, sample=None):
+    def __init__(self, problem: Problem, loads: NodalLoads | None = None):
         self.problem = problem
         self.loads = loads
-        self.sample = sample
         self.free = problem.free
         water = problem.lines.water
         self.conservative = not np.any(water.current_velocity) and water.nodes is None
 
     def linearize(self, q, shift):
-        if self.sample is not None:   # the water's motion at the positions q (pymoorfem.system.water_sampling)
-            self.sample(q)
         return self.problem.static_residual(q, shift, self.loads), None
 
     def solve(self, J, rhs):

@@ -303,14 +303,36 @@ class System:
         def relax_step(state, h):
             return advance(relax, state, h, relax_integrator)
 
+        def solve(q):
+            return solve_static(StaticView(self.problem), q, NewtonOptions(rtol=1e-10, max_iterations=200),
+                                relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
+                                relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
+
+        if self.water is None:
+            result = solve(q0)
+            self.static_iterations = result.iterations
+            return result.q
+        return self._equilibrium_in_moving_water(q0, solve)
+
+    def _equilibrium_in_moving_water(self, q, solve, max_rounds: int = 30) -> np.ndarray:
+        """The static equilibrium in the water of t = 0 sampled at the nodes: a consistent Newton with the
+        samples held, then the samples taken again at its solution, until the positions settle (the
+        samples' dependence on the positions is not in the tangent)."""
         zero = np.zeros(self.n_unknowns)
-        sample = None if self.water is None else (lambda q: self._sample_water(State(0.0, q, zero, zero), 0.0))
-        result = solve_static(StaticView(self.problem, sample=sample), q0,
-                              NewtonOptions(rtol=1e-10, max_iterations=200),
-                              relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
-                              relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
-        self.static_iterations = result.iterations
-        return result.q
+        scale = max(sl.unstretched_length for sl in self.lines) if self.lines else 1.0
+        self.static_iterations = 0
+        for _ in range(max_rounds):
+            self._sample_water(State(0.0, q, zero, zero), 0.0)
+            result = solve(q)
+            self.static_iterations += result.iterations
+            moved = float(np.max(np.abs(result.q - q))) if q.size else 0.0
+            q = result.q
+            if moved <= 1e-7 * scale:
+                break
+        else:
+            log.warning("%s: the static equilibrium in moving water moved %.3g m in its last round", self.model.path,
+                        moved)
+        return q
 
     def initial_guess(self) -> np.ndarray:
         """Lines on the analytic elastic catenary between their end points (straight when that fails)."""

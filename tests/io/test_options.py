@@ -46,7 +46,7 @@ def _sample(spec) -> str:
     if spec.kind is OptionType.MATERIAL:
         return "svk"
     if spec.kind is OptionType.STRING:
-        return "RK4" if spec.name == "tScheme" else "some_file.txt"
+        return {"tScheme": "RK4", "pmf_seabed_contact": "vertical"}.get(spec.name, "some_file.txt")
     for candidate in (2, 1, 0.5, 0):
         value = int(candidate) if spec.kind is OptionType.INT else float(candidate)
         if (spec.kind is OptionType.FLOAT or candidate == int(candidate)) and (

@@ -27,7 +27,7 @@ def sloped_seafloor():
     return Seafloor.from_grid(x, y, z)
 
 
-def make_cable(order, friction, seafloor, surface=True, field=True, current=True):
+def make_cable(order, friction, seafloor, surface=True, field=True, current=True, vertical=False):
     mesh = Mesh1D.uniform(40.0, 6, order)
     curve = lambda r: np.stack([0.6 * r, 0.15 * r, -26.3 + 0.74 * r], axis=1)   # from the seabed up through z = 0
     basis = LineBasis.build(mesh, curve)
@@ -38,7 +38,7 @@ def make_cable(order, friction, seafloor, surface=True, field=True, current=True
                if current else CurrentProfile.still())
     env = Environment(depth=26.0, seabed_stiffness=3e5, seabed_damping=3e4, seabed_smoothing=0.05, current=current,
                       seabed_friction=friction, seabed_friction_damping=2.0e3, water=STILL if field else None,
-                      free_surface=surface, seafloor=seafloor)
+                      free_surface=surface, seafloor=seafloor, vertical_seabed_contact=vertical)
     return Cable(basis, section, env)
 
 
@@ -76,8 +76,9 @@ def check_tangent(cable, x, v, a, tol=2e-6):
 
 @pytest.mark.parametrize("order", [1, 2, 3])
 @pytest.mark.parametrize("friction", [0.0, 0.6])
-def test_water_and_seabed_tangents(order, friction):
-    cable = make_cable(order, friction, sloped_seafloor())
+@pytest.mark.parametrize("vertical", [False, True])
+def test_water_and_seabed_tangents(order, friction, vertical):
+    cable = make_cable(order, friction, sloped_seafloor(), vertical=vertical)
     x, v, a = random_state(cable, seed=10 + order)
     z = x[:, 2] - cable.stack.water.nodes.elevation
     assert z.min() < -20 and z.max() > 1.5                        # the line pierces the surface
