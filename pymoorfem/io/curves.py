@@ -17,6 +17,7 @@ import logging
 from pathlib import Path
 
 from pymoorfem.errors import InputError, InputFileError
+from pymoorfem.io.files import read_limited, resolve_inside
 from pymoorfem.io.lexer import Fields, ascii_strip, ascii_upper, split_lines, tokens
 from pymoorfem.io.model import (
     AxialDamping, AxialStiffness, BendingStiffness, Curve, DampingKind, StiffnessKind,
@@ -30,13 +31,8 @@ _log = logging.getLogger(__name__)
 _MAX_CURVE_POINTS = 30  # MoorDyn's nCoef
 
 
-def _resolve(base_dir: Path, name: str) -> Path:
-    p = Path(name)
-    return p if p.is_absolute() else base_dir / p
-
-
 def _read_text(full: Path) -> str:
-    return full.read_bytes().decode("utf-8", errors="replace")
+    return read_limited(full).decode("utf-8", errors="replace")
 
 
 def _row_numbers(toks: tuple[str, ...], count: int, full: Path, number: int, what: str) -> list[float]:
@@ -49,7 +45,7 @@ def _row_numbers(toks: tuple[str, ...], count: int, full: Path, number: int, wha
 def read_curve(base_dir: Path, name: str, f: Fields, i: int) -> Curve:
     """Read an ``x y`` table: leading header lines (MoorDyn skips 3; corpus files have 2 or 3) are the
     lines before the first row starting with two numbers."""
-    full = _resolve(base_dir, name)
+    full = resolve_inside(base_dir, name, f"{f.section}: curve file", f.path, f.row.line, f.column(i))
     try:
         data = _read_text(full)
     except OSError as exc:
@@ -88,7 +84,8 @@ def axial_stiffness(f: Fields, i: int, base_dir: Path) -> AxialStiffness:
     text = f.str(i)
     if ascii_upper(text).startswith("SYROPE:"):
         parts = text[len("SYROPE:"):].split("|")
-        cfg = _resolve(base_dir, parts[0])
+        cfg = resolve_inside(base_dir, parts[0], f"{f.section}: Syrope configuration file", f.path, f.row.line,
+                             f.column(i))
         if not cfg.is_file():
             raise InputFileError(f"{f.section}: Syrope configuration file {parts[0]!r} not found ({cfg})",
                                  f.path, f.row.line, f.column(i))

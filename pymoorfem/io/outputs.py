@@ -46,6 +46,7 @@ Python users who want arrays instead of files can use :class:`OutputRecorder`.
 """
 from __future__ import annotations
 
+import errno
 import math
 import os
 from pathlib import Path
@@ -53,7 +54,12 @@ from typing import IO, Mapping, Sequence
 
 import numpy as np
 
-from pymoorfem.errors import InputError
+try:  # POSIX advisory locks; elsewhere outputs are still never opened twice by one process
+    import fcntl
+except ImportError:  # pragma: no cover - not POSIX
+    fcntl = None
+
+from pymoorfem.errors import OutputFileError
 from pymoorfem.io.model import OutputChannel, OutputQuantity
 
 __all__ = [
@@ -71,8 +77,6 @@ __all__ = [
     "MainOutputWriter",
     "LineOutputWriter",
     "BodyOutputWriter",
-    "OutputRecorder",
-    "read_out_file",
 ]
 
 TIME_WIDTH = 10
@@ -154,6 +158,38 @@ def _data_row(t: float, values) -> str:
     return fmt % ((float(t),) + values)
 
 
+def _open_exclusive(path: Path) -> IO[str]:
+    """``path`` opened for writing (truncated), never through a symbolic link, and locked against every
+    other writer (another system of this process or another process: ``flock``).
+
+    Raises
+    ------
+    OutputFileError
+        The folder is missing or read-only, ``path`` is a symbolic link or a folder, or another writer
+        holds it.
+    """
+    flags = os.O_WRONLY | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0)
+    try:
+        fd = os.open(path, flags, 0o666)
+    except OSError as exc:
+        why = ("it is a symbolic link, which outputs never follow" if exc.errno == errno.ELOOP
+               else exc.strerror or str(exc))
+        raise OutputFileError(f"cannot write output file: {why}", path) from None
+    try:
+        if fcntl is not None:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                raise OutputFileError("cannot write output file: another system or process is writing it "
+                                      "(close that system first, or set disableOutput 1)", path) from None
+        os.ftruncate(fd, 0)
+        # newline="" so that "\n" is written as is on every platform, as MoorDyn's std::endl.
+        return os.fdopen(fd, "w", encoding="ascii", newline="")
+    except BaseException:
+        os.close(fd)
+        raise
+
+
 class _FileWriter:
     """Common open/close/context-manager plumbing."""
 
@@ -161,8 +197,8 @@ class _FileWriter:
 
     def __init__(self, path):
         self.path = Path(path)
-        # newline="" so that "\n" is written as is on every platform, as MoorDyn's std::endl.
-        self._fh = open(self.path, "w", encoding="ascii", newline="")
+        self._fh = None
+        self._fh = _open_exclusive(self.path)
 
     @property
     def closed(self) -> bool:
@@ -447,15 +483,17 @@ def output_base(input_path) -> tuple[Path, str]:
 
 
 def output_paths(input_path, line_ids: Sequence[int] = (), body_ids: Sequence[int] = (),
-                 rod_ids: Sequence[int] = ()) -> dict:
+                 rod_ids: Sequence[int] = (), suffix: str = "") -> dict:
     """MoorDyn-C's output file names for an input file.
 
     Returns ``{"main": <dir>/<base>.out, "line": {n: <dir>/<base>_Line<n>.out},
     "body": {n: ..._Body<n>.out}, "rod": {n: ..._Rod<n>.out}, "log": <dir>/<base>.log}`` for the
     given ids. Which lines get a file is the caller's call (:func:`line_file_wanted`); MoorDyn writes
-    a body file for every body.
+    a body file for every body.  ``suffix`` is appended to the base (``lines.2.out``: a second system of
+    the same input, see :class:`pymoorfem.system.recording.OutputFiles`).
     """
     d, base = output_base(input_path)
+    base += suffix
     return {
         "main": d / f"{base}.out",
         "line": {int(n): d / f"{base}_Line{int(n)}.out" for n in line_ids},
@@ -463,121 +501,3 @@ def output_paths(input_path, line_ids: Sequence[int] = (), body_ids: Sequence[in
         "rod": {int(n): d / f"{base}_Rod{int(n)}.out" for n in rod_ids},
         "log": d / f"{base}.log",
     }
-
-
-class OutputRecorder:
-    """In-memory twin of :class:`MainOutputWriter` for Python users: same rows, as numpy arrays.
-
-    Parameters
-    ----------
-    channels : sequence of OutputChannel
-    dt_out : float
-        ``dtOut`` [s] (default 0: keep every call), with the same throttle as the file.
-    """
-
-    def __init__(self, channels: Sequence[OutputChannel], dt_out: float = 0.0):
-        self.channels = tuple(channels)
-        self.names = tuple(c.name_as_typed for c in self.channels)
-        self.units = tuple(units_of(c.quantity) for c in self.channels)
-        self._throttle = _Throttle(dt_out)
-        self._t: list[float] = []
-        self._rows: list[np.ndarray] = []
-
-    def __len__(self) -> int:
-        return len(self._t)
-
-    def append(self, t: float, values: Sequence[float], dt: float | None = None) -> bool:
-        """Record a row if the throttle lets it through (see :meth:`MainOutputWriter.write`)."""
-        values = np.array(values, dtype=float).reshape(-1)
-        if values.size != len(self.channels):
-            raise ValueError(f"{values.size} values given for {len(self.channels)} channels "
-                             f"{list(self.names)}")
-        if not self._throttle.due(t, dt):
-            return False
-        self._t.append(float(t))
-        self._rows.append(values)
-        return True
-
-    @property
-    def time(self) -> np.ndarray:
-        """Recorded times [s], shape (n,)."""
-        return np.array(self._t, dtype=float)
-
-    @property
-    def values(self) -> np.ndarray:
-        """Recorded values, shape (n, n_channels)."""
-        if not self._rows:
-            return np.zeros((0, len(self.channels)))
-        return np.vstack(self._rows)
-
-    def as_arrays(self) -> dict[str, np.ndarray]:
-        """``{"Time": t, <name as typed>: column, ...}``; a repeated name gets ``#2``, ``#3``… ."""
-        out = {"Time": self.time}
-        vals = self.values
-        for k, name in enumerate(self.names):
-            key, i = name, 1
-            while key in out:
-                i += 1
-                key = f"{name}#{i}"
-            out[key] = vals[:, k].copy()
-        return out
-
-
-def _is_number(tok: str) -> bool:
-    try:
-        float(tok)
-    except ValueError:
-        return False
-    return True
-
-
-def _split_fixed(line: str) -> list[str]:
-    cells = [line[:TIME_WIDTH].strip()]
-    rest = line[TIME_WIDTH:]
-    cells += [rest[i:i + COLUMN_WIDTH].strip() for i in range(0, len(rest), COLUMN_WIDTH)]
-    return cells
-
-
-def read_out_file(path) -> tuple[tuple[str, ...], tuple[str, ...] | None, np.ndarray]:
-    """Read a MoorDyn ``.out`` file (main, line, rod or body).
-
-    Returns ``(names, units, data)``: column names including ``Time``; units (None when the file has
-    no units row, i.e. WriteUnits = 0); data of shape (n_rows, n_columns). Headerless body files get
-    :data:`BODY_COLUMNS` / :data:`BODY_UNITS`. Cells are split on whitespace; a header whose names
-    touch (a name of 20+ characters) is split on MoorDyn's fixed 10/20-column grid instead.
-    """
-    path = Path(path)
-    lines = path.read_text(encoding="ascii", errors="replace").splitlines()
-    while lines and not lines[-1].strip():
-        lines.pop()
-    if not lines:
-        raise InputError("empty output file", path=path)
-    first = lines[0].split()
-    if first and _is_number(first[0]):  # body file: no header
-        names, units, body = BODY_COLUMNS, BODY_UNITS, lines
-    else:
-        names = tuple(first)
-        body = lines[1:]
-        units = None
-        if body and body[0].split()[:1] == ["(s)"]:
-            units = tuple(body[0].split())
-            body = body[1:]
-    rows = []
-    for k, line in enumerate(body):
-        toks = line.split()
-        try:
-            rows.append([float(x) for x in toks])
-        except ValueError:
-            raise InputError(f"non-numeric value in row {line.strip()[:60]!r}", path=path,
-                             line=len(lines) - len(body) + k + 1) from None
-    ncol = len(rows[0]) if rows else len(names)
-    if len(names) != ncol and lines[0].startswith("      Time"):
-        names = tuple(_split_fixed(lines[0]))
-        if units is not None:
-            units = tuple(_split_fixed(lines[1]))
-    for k, r in enumerate(rows):
-        if len(r) != len(names):
-            raise InputError(f"{len(r)} values for {len(names)} columns", path=path,
-                             line=len(lines) - len(body) + k + 1)
-    data = np.array(rows, dtype=float).reshape(len(rows), len(names))
-    return names, units, data

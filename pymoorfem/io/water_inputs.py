@@ -25,7 +25,10 @@ from pymoorfem.io.bathymetry import (
 )
 from pymoorfem.io.model import CurrentProfile
 from pymoorfem.io.options import Options, is_bathymetry_file_name
-from pymoorfem.io.water_kinematics import Currents, WaterKinematicsFiles, WaveKin, read_water_kinematics_files
+from pymoorfem.io.files import resolve_inside
+from pymoorfem.io.water_kinematics import (
+    Currents, WaterKinematicsFiles, WaveKin, files_needed, read_water_kinematics_files,
+)
 from pymoorfem.io.waterkin_file import WaterKinFile, WaterKinSource, parse_waterkin_option, read_waterkin_file
 
 __all__ = ["WaterInputs", "read_water_inputs", "steady_current_profile", "WATER_OPTIONS"]
@@ -81,6 +84,9 @@ def _kinematics_files(options: Options, base_dir: Path, path) -> WaterKinematics
     name = "WaveKin" if wave_kin is not WaveKin.NONE else "Currents"
     if wave_kin is WaveKin.NONE and currents is Currents.NONE:
         return WaterKinematicsFiles(WaveKin(int(options["WaveKin"])), currents)
+    for needed in files_needed(wave_kin, currents):   # inside the input's folder tree (symbolic links too)
+        resolve_inside(base_dir, needed, f"{name} = {options[name]}: the water file", path, options.line_of(name),
+                       name)
     files = _needed(options, name, path, lambda: read_water_kinematics_files(base_dir, wave_kin, currents))
     return WaterKinematicsFiles(WaveKin(int(options["WaveKin"])), currents, files.grid, files.elevation,
                                 files.frequencies, files.steady_current, files.dynamic_current, files.current_4d)

@@ -179,10 +179,11 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
             _check(name, array, np.float64, shape)
         if bed.x.size < 1 or bed.y.size < 1 or np.any(np.diff(bed.x) <= 0) or np.any(np.diff(bed.y) <= 0):
             raise ValueError("the seabed grid needs strictly increasing axes")
-    # an element's nodes are consecutive unknowns, and every cable has elements
+    # an element's nodes are consecutive unknowns, and every cable has elements (a stack may have no cable)
     conn, first = mesh.connectivity, mesh.first_element
-    if not (np.array_equal(conn, conn[:, :1] + np.arange(npe)) and n_el > 0 and conn.min() >= 0
-            and conn.max() < n_nodes and first[0] == 0 and first[-1] == n_el and np.all(np.diff(first) >= 1)):
+    if not (np.array_equal(conn, conn[:, :1] + np.arange(npe)) and (n_el > 0 or n_cables == 0)
+            and (n_el == 0 or (conn.min() >= 0 and conn.max() < n_nodes))
+            and first[0] == 0 and first[-1] == n_el and np.all(np.diff(first) >= 1)):
         raise ValueError("the mesh's connectivity and element ranges do not match its nodes")
     points = np.diff(sections.curve_start)
     tabulated = ~np.isin(sections.properties["law"], (lib.LAW_SVK, lib.LAW_MOORDYN_LINEAR))  # as materials.c reads them

@@ -19,13 +19,17 @@ chord; the nodal drag (D) and seabed (b) forces are MoorDyn's lumps at the node 
 """
 from __future__ import annotations
 
+import gc
 import logging
+import weakref
+from pathlib import Path
 
 import numpy as np
 
-from ..errors import UnsupportedFeatureError
+from ..errors import OutputFileError, UnsupportedFeatureError
 from ..io.model import OutputObject, RodEnd
-from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter, OutputRecorder,
+from ..io.output_record import OutputRecorder
+from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter,
                          line_file_wanted, output_paths)
 
 __all__ = ["ChannelEvaluator", "OutputFiles"]
@@ -184,8 +188,15 @@ class OutputFiles:
 
     MoorDyn creates the line and body files at Create and the main file at Init; a row follows Init
     (t = 0) and every Step, throttled by ``dtOut``. With ``enabled=False`` (or ``disableOutput 1``)
-    nothing is evaluated or written. The same main-file rows are kept as arrays in :attr:`recorder`
-    (``as_arrays()``).
+    nothing is evaluated or written.  Rows stream to the files and are not kept; :meth:`record` keeps the
+    newest main-file rows in memory as well (:attr:`recorder`, bounded).
+
+    Two live systems never write the same file.  Every file of a live OutputFiles is claimed when it is
+    constructed (and released by :meth:`close`, or when the system is collected); a second system of the
+    same input in this process writes ``<base>.2.out``, ``<base>.2_Line1.out`` … instead (``.3`` for a
+    third …, up to :data:`MAX_COPIES`), and says so in :attr:`notice` (logged as a warning; the ``moordyn``
+    module prints it).  A file another *process* writes (an advisory lock) is an
+    :class:`~pymoorfem.errors.OutputFileError` (MoorDyn's ``MOORDYN_INVALID_OUTPUT_FILE``).
     """
 
     def __init__(self, system, enabled: bool = True):
@@ -195,25 +206,43 @@ class OutputFiles:
         self.evaluator = ChannelEvaluator(system)
         self.dt_out = float(model.options["dtOut"])
         self.write_units = bool(int(model.options["WriteUnits"]))
-        self.recorder = OutputRecorder(self.evaluator.channels, dt_out=self.dt_out)
+        self.recorder: OutputRecorder | None = None
         self.main = None
         self.line_writers = {}
         self.body_writers = {}
+        self._claim = None
+        self.notice = ""
         if not self.enabled:
             return
-        paths = output_paths(model.path, [ln.id for ln in model.lines], [b.id for b in model.bodies])
+        wanted = [ln for ln in model.lines if line_file_wanted(ln.output_flags)]
+        paths, self._claim = _claim_outputs(model, wanted)
+        weakref.finalize(self, self._claim)
         self._main_path = paths["main"]
-        for ln in model.lines:
-            if line_file_wanted(ln.output_flags):
+        if paths["main"].name != output_paths(model.path)["main"].name:
+            self.notice = (f"{output_paths(model.path)['main']} and the other output files of {model.path} are "
+                           f"written by another live system: this one writes {paths['main'].name} and its "
+                           f"companions instead")
+            log.warning("%s", self.notice)
+        try:
+            for ln in wanted:
                 self.line_writers[ln.id - 1] = LineOutputWriter(paths["line"][ln.id], ln.id, ln.output_flags,
                                                                 ln.n_segments, write_units=self.write_units,
                                                                 dt_out=self.dt_out)
-        for k, b in enumerate(model.bodies):
-            self.body_writers[k] = BodyOutputWriter(paths["body"][b.id], b.id, dt_out=self.dt_out)
+            for k, b in enumerate(model.bodies):
+                self.body_writers[k] = BodyOutputWriter(paths["body"][b.id], b.id, dt_out=self.dt_out)
+        except BaseException:
+            self.close()
+            raise
+
+    def record(self, max_rows: int) -> None:
+        """Keep the newest ``max_rows`` main-file rows in memory too (:attr:`recorder`), from now on."""
+        self.recorder = OutputRecorder(self.evaluator.channels, dt_out=self.dt_out, max_rows=max_rows)
 
     def start(self):
         """After Init: create the main file and write the t = 0 rows."""
         if self.enabled:
+            if self.main is not None:
+                self.main.close()
             self.main = MainOutputWriter(self._main_path, self.evaluator.channels, self.write_units, self.dt_out)
         self.write(0.0, 0.0)
 
@@ -221,7 +250,8 @@ class OutputFiles:
         if not self.enabled:  # disableOutput: MoorDyn evaluates nothing either
             return
         values = self.evaluator.values()
-        self.recorder.append(t, values, dt=dt)
+        if self.recorder is not None:
+            self.recorder.append(t, values, dt=dt)
         if self.main is not None:
             self.main.write(t, values, dt=dt)
         for i, w in self.line_writers.items():
@@ -231,6 +261,56 @@ class OutputFiles:
             w.write(t, b.pose[:3], b.pose[3:], dt=dt)
 
     def close(self):
+        """Close the files and release them; drop the record (everything this object holds)."""
         for w in [self.main, *self.line_writers.values(), *self.body_writers.values()]:
             if w is not None:
                 w.close()
+        self.main = None
+        self.line_writers, self.body_writers = {}, {}
+        self.recorder = None
+        if self._claim is not None:
+            self._claim()
+            self._claim = None
+
+
+#: output files claimed by live OutputFiles of this process: resolved path -> the input that claimed it
+_CLAIMED: dict[str, str] = {}
+#: the most systems of one input that write files at once (``<base>.out`` … ``<base>.99.out``)
+MAX_COPIES = 99
+
+
+def _claim_outputs(model, wanted_lines):
+    """The output paths of ``model`` (its main file, the line files of ``wanted_lines``, every body file)
+    with the first suffix ("", ".2", ".3" …) none of whose files a live system claims, claimed; and the
+    function releasing them.  OutputFileError when all are taken."""
+    for k in range(1, MAX_COPIES + 1):
+        paths = output_paths(model.path, [ln.id for ln in model.lines], [b.id for b in model.bodies],
+                             suffix="" if k == 1 else f".{k}")
+        files = [paths["main"], *(paths["line"][ln.id] for ln in wanted_lines),
+                 *(paths["body"][b.id] for b in model.bodies)]
+        release = _claim(files, model.path)
+        if release is None and k == 1:
+            gc.collect()   # a system dropped without Close still holds its files until it is collected
+            release = _claim(files, model.path)
+        if release is not None:
+            return paths, release
+    raise OutputFileError(f"{MAX_COPIES} live systems of this input write output files already; Close some, or "
+                          f"set disableOutput 1", output_paths(model.path)["main"])
+
+
+def _claim(paths, owner: str):
+    """Claim ``paths`` for the input ``owner``: the function releasing them, or None when one of them is
+    claimed by a live system."""
+    keys = [str(Path(p).parent.resolve() / Path(p).name) for p in paths]
+    if any(k in _CLAIMED for k in keys):
+        return None
+    for k in keys:
+        _CLAIMED[k] = str(owner)
+    released = []
+
+    def release():
+        if not released:
+            released.append(True)
+            for k in keys:
+                _CLAIMED.pop(k, None)
+    return release

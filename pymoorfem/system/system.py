@@ -15,13 +15,16 @@ Coupling semantics (MoorDyn-C v2, reference §1.5)
 * Coupled DOFs: every Coupled body (6: x, y, z, roll, pitch, yaw), then every coupled point (3), each
   group in file order (:class:`~pymoorfem.system.dofmap.CoupledLayout`).
 * ``init(x, xd)``: coupled objects are placed at x; the static equilibrium is solved
-  (:func:`pymoorfem.solvers.static.solve_static`: Newton from the analytic catenary of each line, an
-  implicit dynamic relaxation when Newton fails, e.g. for slack lines); ``TmaxIC 0`` means no IC, as in
-  MoorDyn: the lines start from their initial shapes (catenaries, or straight); time is reset to 0.
+  (:mod:`pymoorfem.system.statics`: Newton from the analytic catenary of each line, compression-resisting
+  warm starts for lines that start slack and straight, an implicit dynamic relaxation when Newton fails);
+  ``TmaxIC 0`` means no IC, as in MoorDyn: the lines start from their initial shapes (catenaries, or
+  straight); time is reset to 0.
 * ``step(x, xd, dt)``: x is the state at the start of the interval, moved linearly with xd over it; the
   acceleration is (xd − xd_prev)/dt; the system's time advances by dt; internal steps are
-  min(pmf_dt, remaining) (one step per call by default: the scheme is implicit). dt ≤ 0 returns the
-  current forces without integrating.
+  min(h, remaining), h the internal step (:mod:`pymoorfem.system.time_step`: the file's pmf_dt or the
+  host's SetDt/SetCFL; by default one step per call: the scheme is implicit and needs no stability limit); reeled lines get the length of the end
+  of each internal step (:mod:`pymoorfem.system.line_properties`). dt ≤ 0 returns the current forces
+  without integrating.
 * f is the load the mooring applies on the host's objects in the global frame: for a coupled point the
   reactions of its line ends plus its own weight, buoyancy and constant force; for a body the force and
   the moment about its reference point of its attached points' loads.
@@ -31,25 +34,24 @@ Newton from cycling between contact states (physics notes).
 """
 from __future__ import annotations
 
-import io
 import logging
 import math
-import struct
 
 import numpy as np
 
 from ..errors import NaNError, ParameterError
 from ..io.model import Model, PointKind
+from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics import lumped
 from ..physics.cable import CableStack
-from ..physics.catenary import catenary_positions
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
-from ..solvers.newton import NewtonOptions
-from ..solvers.static import solve_static
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
-from .problem import Border, HeldValues, Problem, StaticView
+from .problem import Border, HeldValues, Problem
+from . import snapshot, statics, time_step
+from .line_properties import LineProperties
+from .sanity import check_results, check_step, non_finite_lines
 from .water import host_sets_kinematics
 from .water_sampling import HostNodes, WaterSampler
 from ..physics.cable_kernel import ObjectWater, WaterSamples
@@ -80,7 +82,6 @@ class System:
         self.order = opts.pmf_order
         self.elements_per_segment = opts.pmf_elements_per_segment
         self.rho_inf = opts.pmf_rho_inf
-        self.internal_dt = opts.pmf_dt
         objects = build(model)
         self.environment = objects.environment
         self.bodies: list[SystemBody] = objects.bodies
@@ -97,6 +98,12 @@ class System:
                              [p.kind is PointKind.FREE for p in self.points])
         self.problem = self._problem()
         self.water = self._water_sampler()
+        #: run-time lengths, reeling rates and EA of the lines (MoorDyn's winch)
+        self.line_properties = LineProperties(self.lines, self.problem.stack)
+        #: the internal step [s] (0: one implicit step per coupling step; :mod:`pymoorfem.system.time_step`)
+        self.internal_dt = time_step.file_dt(opts, self.lines)
+        #: the time scheme the file or the host asked for (pymoorfem integrates with generalised-α)
+        self.time_scheme = _file_time_scheme(opts)
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
@@ -132,13 +139,20 @@ class System:
                         np.array([p.inertia(env) for p in free], dtype=float),
                         np.array([p.constant_load(env) for p in free], dtype=float).reshape(-1, 3),
                         np.array([0.5 * env.water_density * p.cda for p in free], dtype=float))
-        stack = CableStack([sl.cable for sl in self.lines])
+        stack = (CableStack([sl.cable for sl in self.lines]) if self.lines
+                 else CableStack.empty(self.order, self.environment.current))
         stack.kernel.bind_objects(self._object_water(free))
+        element_load, step_tolerance = self._problem_scales()
+        return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+
+    def _problem_scales(self) -> tuple[float, float]:
+        """The force floor (the load on one element) [N] and the Newton step tolerance (1e-6 of an
+        element) [m] of the lines as they are."""
         step_tolerance = min([1e-6 * sl.unstretched_length / sl.cable.basis.mesh.n_elements
                               for sl in self.lines] + [1e-6])
         element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
                             / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
-        return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
+        return element_load, step_tolerance
 
     def _object_water(self, free) -> ObjectWater:
         """The free points' own hydrostatics and inertia (spheres of their volume) for the kernels."""
@@ -278,10 +292,13 @@ class System:
         self._xd_prev = xd.copy()
         self._update_objects(0.0)
         zero = np.zeros(self.n_unknowns)
-        state = State(0.0, self.initial_guess(), zero.copy(), zero.copy())
+        q0, compressed = statics.starting_positions(self)
+        state = State(0.0, q0, zero.copy(), zero.copy())
         self._hold(state, 0.0)
-        if solve_static and float(self.model.options["TmaxIC"]) > 0.0:
-            state.q = self._equilibrium(state.q)
+        if solve_static and self.lines and float(self.model.options["TmaxIC"]) > 0.0:
+            result = statics.equilibrium(self, state.q, compressed)
+            self.static_iterations = result.iterations
+            state.q = result.q
             self._hold(state, 0.0)
         self.state = state
         self.time = 0.0
@@ -289,72 +306,12 @@ class System:
         self.problem.forget()
         self._sample_water(state, 0.0)
         self._refresh_forces()
-
-    def _equilibrium(self, q0) -> np.ndarray:
-        """Static equilibrium from ``q0`` with the coupled objects held (:func:`solve_static`)."""
-        opts = self.model.options
-        held = self._held_at(0.0)
-        relax_integrator = GeneralisedAlpha(0.0, rtol=1e-6, max_iterations=self.integrator.max_iterations)
-
-        def relax(st, hh):
-            self._sample_water(st, 0.0)
-            return self.problem.step(relax_integrator, st, hh, held)
-
-        def relax_step(state, h):
-            return advance(relax, state, h, relax_integrator)
-
-        def solve(q):
-            return solve_static(StaticView(self.problem), q, NewtonOptions(rtol=1e-10, max_iterations=200),
-                                relax_step=relax_step, relax_time=float(opts["TmaxIC"]) or 120.0,
-                                relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05), what=str(self.model.path))
-
-        if self.water is None:
-            result = solve(q0)
-            self.static_iterations = result.iterations
-            return result.q
-        return self._equilibrium_in_moving_water(q0, solve)
-
-    def _equilibrium_in_moving_water(self, q, solve, max_rounds: int = 30) -> np.ndarray:
-        """The static equilibrium in the water of t = 0 sampled at the nodes: a consistent Newton with the
-        samples held, then the samples taken again at its solution, until the positions settle (the
-        samples' dependence on the positions is not in the tangent)."""
-        zero = np.zeros(self.n_unknowns)
-        scale = max(sl.unstretched_length for sl in self.lines) if self.lines else 1.0
-        self.static_iterations = 0
-        for _ in range(max_rounds):
-            self._sample_water(State(0.0, q, zero, zero), 0.0)
-            result = solve(q)
-            self.static_iterations += result.iterations
-            moved = float(np.max(np.abs(result.q - q))) if q.size else 0.0
-            q = result.q
-            if moved <= 1e-7 * scale:
-                break
-        else:
-            log.warning("%s: the static equilibrium in moving water moved %.3g m in its last round", self.model.path,
-                        moved)
-        return q
+        check_results(self)
 
     def initial_guess(self) -> np.ndarray:
-        """Lines on the analytic elastic catenary between their end points (straight when that fails)."""
-        q = np.zeros(self.n_unknowns)
-        for pi in self.dofmap.free_points:
-            q[self.dofmap.point_slice(pi)] = self.points[pi].position
-        for i, sl in enumerate(self.lines):
-            pa, pb = self.points[sl.point_a].position, self.points[sl.point_b].position
-            s = np.linspace(0.0, sl.unstretched_length, sl.n_nodes)
-            w = -sl.cable.body_force_per_length[2]
-            pos = None
-            if w > 0 and np.hypot(*(pb - pa)[:2]) > 1e-6 * sl.unstretched_length:
-                try:
-                    pos, _ = catenary_positions(pa, pb, sl.unstretched_length, w, sl.cable.section.material.ea, s,
-                                                self.environment.seabed_z)
-                except Exception as exc:
-                    log.info("line %d: catenary guess failed (%s), starting straight", sl.id, exc)
-            if pos is None:
-                frac = s / s[-1]
-                pos = pa[None, :] + frac[:, None] * (pb - pa)[None, :]
-            q[self.dofmap.line_slice(i)] = pos.ravel()
-        return q
+        """Lines on the analytic elastic catenary between their end points, straight where there is none;
+        free points where the file puts them (:func:`pymoorfem.system.statics.starting_positions`)."""
+        return statics.starting_positions(self)[0]
 
     def step(self, x, xd, dt: float) -> np.ndarray:
         """MoorDyn_Step: advance by dt with the coupled state moving from x with velocity xd; returns f."""
@@ -367,6 +324,7 @@ class System:
             raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
         if not math.isfinite(x.sum() + xd.sum()):   # a NaN or an infinity (or values beyond 1e308)
             raise NaNError("non-finite coupled state passed to Step", time=self.time)
+        check_step(dt, self.internal_dt)
         if not (dt > 0):
             return self.forces()
         self._set_coupled(self.time, x, xd, (xd - self._xd_prev) / dt)
@@ -384,6 +342,9 @@ class System:
             h = min(h_max, remaining)
             if remaining - h < 1e-9 * dt:
                 h = remaining
+            if self.line_properties.reeling:
+                self.line_properties.reel(h)   # the lengths at the end of this internal step
+                self._lines_changed(refresh=False)
             self.state = advance(one, self.state, h, integrator)
             iterations += integrator.last_iterations
             remaining -= h
@@ -393,7 +354,54 @@ class System:
         self._xd_prev = xd.copy()
         self._update_objects(self.time)
         self._refresh_forces()
+        check_results(self)
         return self.forces()
+
+    # ------------------------------------------------------------------ run-time settings
+    def set_line_unstretched_length(self, i: int, length: float) -> None:
+        """MoorDyn_SetLineUnstretchedLength for line index i [m] (:mod:`pymoorfem.system.line_properties`)."""
+        self.line_properties.set_length(i, length)
+        self._lines_changed()
+
+    def set_line_unstretched_length_rate(self, i: int, rate: float) -> None:
+        """MoorDyn_SetLineUnstretchedLengthVel: reel line index i at ``rate`` [m/s] from the next step on."""
+        self.line_properties.set_rate(i, rate)
+
+    def set_line_axial_stiffness(self, i: int, ea: float) -> None:
+        """MoorDyn_SetLineConstantEA for line index i [N]."""
+        self.line_properties.set_axial_stiffness(i, ea)
+        self._lines_changed()
+
+    def _lines_changed(self, refresh: bool = True) -> None:
+        """After a change of the lines' data: forget kept factors, rescale the Newton tests, and (unless a
+        step is about to be solved) refresh the forces of the current state."""
+        self.problem.forget()
+        self.problem.element_load, self.problem.step_tolerance = self._problem_scales()
+        if refresh:
+            self._refresh_forces()
+
+    @property
+    def cfl(self) -> float:
+        """MoorDyn's CFL number of the internal step (:mod:`pymoorfem.system.time_step`; 0 when there is
+        one implicit step per coupling step)."""
+        return time_step.cfl_of(self.lines, self.internal_dt)
+
+    def set_internal_dt(self, dt: float) -> None:
+        """MoorDyn_SetDt: the internal step [s] (0: one implicit step per coupling step)."""
+        dt = float(dt)
+        if not (np.isfinite(dt) and dt >= 0):
+            raise ParameterError("dt", dt, "a non-negative, finite time step [s]")
+        self.internal_dt = dt
+
+    def set_cfl(self, cfl: float) -> None:
+        """MoorDyn_SetCFL: the internal step of CFL number ``cfl`` (the smallest over the lines)."""
+        self.internal_dt = time_step.dt_for_cfl(self.lines, cfl)
+
+    def set_time_scheme(self, name: str) -> SchemeName:
+        """MoorDyn_SetTimeScheme: any name MoorDyn accepts (ParameterError otherwise) is recorded; the
+        integration stays generalised-α."""
+        self.time_scheme = parse_time_scheme(name)
+        return self.time_scheme
 
     # ------------------------------------------------------------------ results
     def _refresh_forces(self):
@@ -401,7 +409,7 @@ class System:
         s = self.state
         ends = -self.problem.end_residual(s)[self.dofmap.end_rows]
         if not math.isfinite(ends.sum()):
-            raise NaNError("non-finite line force", time=self.time)
+            raise non_finite_lines(self, ends)
         ends = ends.reshape(len(self.lines), 2, 3)
         self._reactions = ends
         net = self._point_loads + self._incidence @ ends.reshape(-1, 3)
@@ -557,36 +565,17 @@ class System:
 
     # ------------------------------------------------------------------ state
     def serialize(self) -> bytes:
-        """The whole dynamic state as bytes (restores bit-identically with :meth:`deserialize`)."""
-        s = self.state
-        # a continuation from here must not depend on factors kept from earlier steps, so that it
-        # repeats bit for bit after deserialize
-        self.problem.forget()
-        arrays = [np.array([self.time, self._t_start]), s.q, s.v, s.a, self._x_start, self._xd, self._acc,
-                  self._xd_prev]
-        buf = io.BytesIO()
-        buf.write(b"PMFSTATE")
-        buf.write(struct.pack("<QQ", self.n_unknowns, self.n_coupled_dof))
-        for arr in arrays:
-            buf.write(np.ascontiguousarray(arr, dtype="<f8").tobytes())
-        return buf.getvalue()
+        """The whole dynamic state as bytes (:func:`pymoorfem.system.snapshot.serialize`)."""
+        return snapshot.serialize(self)
 
     def deserialize(self, data: bytes):
-        data = bytes(data)
-        if data[:8] != b"PMFSTATE":
-            raise ParameterError("state", data[:8], "bytes written by pymoorfem's Serialize")
-        n, m = struct.unpack("<QQ", data[8:24])
-        if n != self.n_unknowns or m != self.n_coupled_dof:
-            raise ParameterError("state", (n, m), f"a state of this system ({self.n_unknowns}, {self.n_coupled_dof})")
-        sizes = [2, n, n, n, m, m, m, m]
-        flat = np.frombuffer(data[24:], dtype="<f8")
-        if flat.size != sum(sizes):
-            raise ParameterError("state", flat.size, f"{sum(sizes)} values")
-        parts = np.split(flat.copy(), np.cumsum(sizes)[:-1])
-        self.time, self._t_start = float(parts[0][0]), float(parts[0][1])
-        self.state = State(self.time, parts[1], parts[2], parts[3])
-        self._x_start, self._xd, self._acc, self._xd_prev = parts[4], parts[5], parts[6], parts[7]
-        self.initialized = True
-        self.problem.forget()
-        self._update_objects(self.time)
-        self._refresh_forces()
+        """Restore a state :meth:`serialize` wrote, bit for bit (:func:`pymoorfem.system.snapshot.deserialize`)."""
+        snapshot.deserialize(self, data)
+
+
+def _file_time_scheme(options) -> SchemeName:
+    """The file's tScheme when MoorDyn accepts it, else MoorDyn's RK2 (the reader has warned)."""
+    try:
+        return parse_time_scheme(options["tScheme"])
+    except ParameterError:
+        return parse_time_scheme(DEFAULT_TIME_SCHEME)

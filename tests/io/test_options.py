@@ -107,9 +107,10 @@ def test_rhow_is_the_water_density_the_system_uses(write):
 
 
 # ----------------------------------------------------------------------------- not honoured / checked
-NOT_HONOURED = {"dtM": "0.01", "CFL": "0.3", "tScheme": "RK4", "dtIC": "2", "CdScaleIC": "3", "threshIC": "0.01",
-                "ICgenDynamic": "1", "fileIC": "state.ic", "WaveKin_rampT": "5", "writeLog": "1", "inertialF": "1",
-                "inertialF_rampT": "10", "OutSwitch": "0"}
+# dtM and CFL are honoured: they set the internal step (tests/system/test_time_step.py)
+NOT_HONOURED = {"dtM": "0.001", "CFL": "0.3", "tScheme": "RK4", "dtIC": "2", "CdScaleIC": "3", "threshIC": "0.01",
+                "ICgenDynamic": "1", "fileIC": "state.ic", "WaveKin_rampT": "5", "writeLog": "1", "inertialF": "1", "inertialF_rampT": "10",
+                "OutSwitch": "0"}
 AGREEING = {"writeLog": "0", "ICgenDynamic": "0", "OutSwitch": "1", "WaveKin_rampT": "0", "Echo": "True"}
 CHECKED = {"WaveKin": "6", "WaterKin": "wk.dat", "MU_KT": "0.5", "MU_KA": "0.5", "StatDynFricScale": "0.5"}
 #: a MoorDyn-F WaterKin file with its own wave grid (WaveKinMod 1): read, then refused by the builder

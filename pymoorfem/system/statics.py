@@ -1,0 +1,119 @@
+"""The static equilibrium of a mooring system: where its unknowns start and how
+:func:`pymoorfem.solvers.static.solve_static` is posed for it.
+
+Start: every line on its analytic elastic catenary between its end points, straight where there is none
+(:func:`pymoorfem.system.start.line_start`); free points where the file puts them.
+
+Strategy: Newton on the system's static problem with the coupled objects held. Its warm starts are the
+same system with the Saint Venant–Kirchhoff law (which resists compression); when the start holds lines
+in compression (straight over a chord shorter than the line: a slack neutrally buoyant line, a line
+hanging vertically) they go first, the first one with those lines shortened to their chords and taut with
+the largest load in play, so that a free point hanging from them has the transverse stiffness Newton
+needs to swing it (a stress-free line has none). The fallback is the dynamic relaxation of the system
+itself, with implicit steps of dtIC/4 (at least 0.05 s) for at most TmaxIC (120 s when 0).
+"""
+from __future__ import annotations
+
+import dataclasses
+import logging
+
+import numpy as np
+
+from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
+from ..solvers.newton import NewtonOptions
+from ..solvers.static import StaticResult, solve_static
+from .problem import Problem, StaticView
+from .start import line_start
+
+
+__all__ = ["starting_positions", "equilibrium"]
+
+#: the tightest tension of the taut warm start, as a strain (a line is never stretched more to start)
+MAX_START_STRAIN = 1e-3
+#: rounds of sampling the water at the positions and solving with the samples held
+MAX_WATER_ROUNDS = 30
+log = logging.getLogger(__name__)
+
+
+def starting_positions(system) -> tuple[np.ndarray, list]:
+    """The unknowns' starting values and the indices of the lines they hold in compression."""
+    q = np.zeros(system.n_unknowns)
+    d = system.dofmap
+    for pi in d.free_points:
+        q[d.point_slice(pi)] = system.points[pi].position
+    compressed = []
+    for i, sl in enumerate(system.lines):
+        start = line_start(system.points[sl.point_a].position, system.points[sl.point_b].position,
+                           sl.unstretched_length, np.linspace(0.0, sl.unstretched_length, sl.n_nodes),
+                           -sl.cable.body_force_per_length[2], sl.cable.section.material.ea,
+                           system.environment.seabed_z, name=f"line {sl.id}")
+        q[d.line_slice(i)] = start.positions.ravel()
+        if start.compressed:
+            compressed.append(i)
+    return q, compressed
+
+
+def equilibrium(system, q0, compressed=()) -> StaticResult:
+    """The static equilibrium of ``system`` from ``q0`` (held unknowns already in place), the coupled
+    objects held where they are at t = 0; ``compressed``: the lines ``q0`` holds in compression.
+
+    In moving water (``system.water``) the water of t = 0 is sampled at the nodes and held while a
+    consistent Newton solves, then sampled again at its solution, until the positions settle (the
+    samples' dependence on the positions is not in the tangent)."""
+    if system.water is None:
+        return _equilibrium_held_water(system, q0, compressed)
+    zero = np.zeros(system.n_unknowns)
+    scale = max(sl.unstretched_length for sl in system.lines)
+    iterations, moved = 0, np.inf
+    for _ in range(MAX_WATER_ROUNDS):
+        system._sample_water(State(0.0, q0, zero, zero), 0.0)
+        result = _equilibrium_held_water(system, q0, compressed)
+        iterations += result.iterations
+        moved = float(np.max(np.abs(result.q - q0))) if q0.size else 0.0
+        q0, compressed = result.q, ()
+        if moved <= 1e-7 * scale:
+            break
+    else:
+        log.warning("%s: the static equilibrium in moving water moved %.3g m in its last round", system.model.path,
+                    moved)
+    return dataclasses.replace(result, iterations=iterations)
+
+
+def _equilibrium_held_water(system, q0, compressed) -> StaticResult:
+    """:func:`equilibrium` with the water's samples held as they are."""
+    opts = system.model.options
+    p = system.problem
+    held = system._held_at(0.0)
+    relax_integrator = GeneralisedAlpha(0.0, rtol=1e-4, max_iterations=2 * system.integrator.max_iterations)
+
+    def relax_step(state, h):
+        return advance(lambda st, hh: p.step(relax_integrator, st, hh, held), state, h, relax_integrator)
+
+    def resisting(lengths=None):
+        return StaticView(Problem(p.stack.compression_resisting(lengths), p.prescribed, p.border,
+                                  element_load=p.element_load, step_tolerance=p.step_tolerance))
+
+    def stages():
+        first = [resisting(taut_lengths(system, q0, compressed))] if compressed else []
+        return first + [resisting()]
+
+    return solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200), warm_start=stages,
+                        warm_start_first=bool(compressed), relax_step=relax_step,
+                        relax_time=float(opts["TmaxIC"]) or 120.0, relax_dt=max(float(opts["dtIC"]) / 4.0, 0.05),
+                        what=str(system.model.path), wall_time=opts.pmf_static_wall_time)
+
+
+def taut_lengths(system, q0, compressed) -> dict:
+    """Reference lengths [m] that make the lines ``compressed`` in ``q0`` taut along their chords, with
+    the tension of the largest load in play (a line's weight, a free point's weight and buoyancy), at
+    most a strain of :data:`MAX_START_STRAIN`."""
+    load = max([abs(float(sl.cable.body_force_per_length[2])) * sl.unstretched_length for sl in system.lines]
+               + [float(np.linalg.norm(f)) for f in system.problem.border.load] + [1.0])
+    lengths = {}
+    for i in compressed:
+        sl = system.lines[i]
+        x = system.dofmap.line_nodes(q0, i)
+        chord = float(np.linalg.norm(x[-1] - x[0]))
+        strain = min(load / sl.cable.section.material.ea, MAX_START_STRAIN)
+        lengths[i] = max(chord, 1e-6 * sl.unstretched_length) / (1.0 + strain)
+    return lengths
