@@ -74,6 +74,11 @@ def check_finite(array, what: str, time=None):
         raise NaNError(f"non-finite value in {what}", time=time)
 
 
+#: plain Newton steps the watchdog may take past a rejected step when the merit is ½|R|² (the water moves:
+#: no energy), whose first steps from a near-solution of a stiff line can raise |R| by 10³ before it falls
+WATCHDOG_STEPS_RESIDUAL = 6
+
+
 def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> NewtonResult:
     """Solve R(q) = 0 on the free unknowns from ``q0`` (constrained entries of ``q0`` are kept)."""
     q = np.array(q0, dtype=float)
@@ -119,15 +124,21 @@ def damped_newton(problem, q0, options: NewtonOptions = NewtonOptions()) -> Newt
                     accept = trial <= current + 1e-12 * abs(current)
                 else:
                     accept = trial < current or r_trial <= 0.5 * rnorm
-                if not accept and energy:
+                if not accept:
                     # the watchdog: a step along the tangent of a rotation (a line swinging about an end)
                     # stretches the stiff axial direction and is rejected however good its direction;
-                    # one Newton step from the trial point takes the stretch back out. Accept both when
-                    # they descend together.
-                    second = _watchdog(problem, q_trial, R_trial, J_trial, merit)
-                    if second is not None and second[3] <= current + 1e-12 * abs(current):
-                        q_trial, R_trial, J_trial, trial = second
-                        accept = True
+                    # one Newton step from the trial point takes the stretch back out (with ½|R|² as the
+                    # merit, in moving water, up to WATCHDOG_STEPS_RESIDUAL). Accept them all when they
+                    # descend together.
+                    second = (q_trial, R_trial, J_trial, trial)
+                    for _ in range(1 if energy else WATCHDOG_STEPS_RESIDUAL):
+                        second = _watchdog(problem, *second[:3], merit)
+                        if second is None:
+                            break
+                        if second[3] <= current + 1e-12 * abs(current):
+                            q_trial, R_trial, J_trial, trial = second
+                            accept = True
+                            break
                 alpha = 1.0
                 while not accept and energy and alpha > 0.2:
                     alpha *= 0.5

@@ -34,7 +34,7 @@ def test_oc4_variables():
         [f"line{i}_fairlead_tension" for i in (1, 2, 3)] + [f"line{i}_anchor_tension" for i in (1, 2, 3)]
     assert by_causality["parameter"] == ["pmf_order", "pmf_elements_per_segment", "pmf_rho_inf", "pmf_material",
                                          "pmf_newton_tol", "pmf_newton_maxit", "pmf_dt", "pmf_seabed_smoothing",
-                                         "pmf_static_wall_time"]
+                                         "pmf_seabed_contact", "pmf_static_wall_time"]
     start = {v.name: v.start for v in vs}
     assert (start["point4_x"], start["point4_y"], start["point4_z"]) == (20.434, 35.393, -14.0)
     assert start["pmf_order"] == 2 and start["pmf_material"] == "moordyn" and start["pmf_newton_tol"] == 1e-8
