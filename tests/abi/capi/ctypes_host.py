@@ -7,7 +7,7 @@ Prints one JSON object with what every call returned.  Scenarios:
   compare  the same stepping sequence on any MoorDyn library (ours with any backend, or MoorDyn's)
   real     the real backend: error codes, indices, two instances, closed handles, Serialize and
            what returns MOORDYN_NON_IMPLEMENTED (INPUT: a file with coupled points; argv[4]: a file
-           with rods)
+           with a FAILURE section)
   real_threads  two Python threads with their own systems on the real backend, then serially
 """
 import ctypes as C
@@ -342,7 +342,7 @@ def surge(L, s, x, nsteps, dt, amp, period=7.5):
 def scenario_real(L, path):
     """The real backend (pymoorfem.moordyn) on a MoorDyn file with one coupled point (the paper's
     catenary): error codes, object and node indices, two instances, a closed handle, Serialize,
-    and every function the model does not support.  Needs LINE_FAIL (a file with rods) in argv[4]."""
+    and every function the model does not support.  Needs LINE_FAIL (a file with a FAILURE section) in argv[4]."""
     r = {}
     u, d, i = C.c_uint(), dbl(), C.c_int()
     NULL = None
@@ -363,7 +363,7 @@ def scenario_real(L, path):
     r["bogus_close"] = L.MoorDyn_Close(0x1234)
     # --- files that cannot be loaded
     r["create_missing"] = L.MoorDyn_Create(b"/no/such/dir/lines.txt")
-    r["create_rods"] = L.MoorDyn_Create(sys.argv[4].encode())
+    r["create_failing"] = L.MoorDyn_Create(sys.argv[4].encode())
     r["v1_init_missing"] = L.MoorDynInit(darr(3), darr(3), b"/no/such/dir/lines.txt")
     r["v1_close_none"] = L.MoorDynClose()
     # --- a system
