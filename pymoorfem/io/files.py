@@ -78,7 +78,8 @@ def referenced_files(model: Model) -> list[Path]:
     """Every file the input file refers to, relative to its folder, in a stable order.
 
     Curve files (EA, BA, EI) and Syrope files of the line types, ``current_profile.txt`` (when the
-    Currents mode reads it), and the files named by the ``fileIC`` and ``SeafloorFile`` options when
+    Currents mode reads it), the water and seabed files of the WaveKin, Currents, WaterKin, SeafloorFile
+    and WtrDpth options, and the files named by the ``fileIC`` and ``SeafloorFile`` options when
     they exist.  Raises :class:`~pymoorfem.errors.InputFileError` for a file outside the input file's
     folder (it could not be found again from a copy of the folder).
     """
@@ -106,6 +107,13 @@ def referenced_files(model: Model) -> list[Path]:
             add(lt.ea.syrope_file, f"Syrope file of line type {lt.name}")
     if model.current_profile is not None:
         add(model.current_profile.path, "current profile")
+    water = model.water
+    if water is not None:   # the water kinematics, WaterKin and bathymetry files the options call for
+        kin = water.files
+        for data in (kin.grid, kin.elevation, kin.frequencies, kin.steady_current, kin.dynamic_current,
+                     kin.current_4d, water.waterkin, water.bathymetry):
+            if data is not None and data.path:
+                add(data.path, "water file")
     for option in ("fileIC", "SeafloorFile"):
         name = model.options[option] if model.options.is_set(option) else ""
         if name and (base / name).is_file():

@@ -87,7 +87,8 @@ def test_rows_are_checked_against_their_input_file_before_running(folder, row, c
 
 def test_an_option_the_model_does_not_support_is_the_error_of_its_column(folder):
     path = folder / "cases.csv"
-    path.write_text("name,input,harmonic,tmax,dt,wavekin\na,oc4.dat,point4_x:2:10,30,0.1,1\n")
+    # WaveKin 6 (a velocity/acceleration/elevation grid): MoorDyn-C defines no file for it
+    path.write_text("name,input,harmonic,tmax,dt,wavekin\na,oc4.dat,point4_x:2:10,30,0.1,6\n")
     with pytest.raises(InputError, match="unsupported feature: wave kinematics") as err:
         plan_runs(path)
     assert (err.value.line, err.value.field) == (2, "wavekin") and "oc4.dat" not in str(err.value)
