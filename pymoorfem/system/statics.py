@@ -64,7 +64,8 @@ def equilibrium(system, q0, compressed=()) -> StaticResult:
 
     In moving water (``system.water``) the water of t = 0 is sampled at the nodes and held while a
     consistent Newton solves, then sampled again at its solution, until the positions settle (the
-    samples' dependence on the positions is not in the tangent).
+    samples' dependence on the positions is not in the tangent). When no equilibrium is found in it, the
+    still water's is taken (MoorDyn-C generates its initial conditions in still water), with a warning.
 
     Rotating objects (bodies, rods) keep their file orientations as the reference of their rotation
     unknowns (rotation vectors) throughout. A system with free bodies or rods that has no equilibrium
@@ -72,6 +73,16 @@ def equilibrium(system, q0, compressed=()) -> StaticResult:
     on from where its IC stage stops."""
     if system.water is None:
         return _equilibrium_held_water(system, q0, compressed)
+    try:
+        return _equilibrium_in_moving_water(system, q0, compressed)
+    except ConvergenceError as exc:
+        log.warning("%s; solved again in still water, as MoorDyn-C generates its initial conditions", exc)
+        system.water.still()
+        return _equilibrium_held_water(system, q0, compressed)
+
+
+def _equilibrium_in_moving_water(system, q0, compressed) -> StaticResult:
+    """Rounds of :func:`_equilibrium_held_water` with the water of t = 0 sampled at the last positions."""
     zero = np.zeros(system.n_unknowns)
     scale = max(sl.unstretched_length for sl in system.lines)
     iterations, moved = 0, np.inf

@@ -107,6 +107,14 @@ class WaterSampler:
             samples.velocity += host_map @ self.host.values.velocity
             samples.acceleration += host_map @ self.host.values.acceleration
 
+    def still(self) -> None:
+        """Still water at every sample (until the next :meth:`sample`)."""
+        for samples in (self.nodes, self.objects):
+            if samples is not None:
+                for array in samples:
+                    array[...] = 0.0
+        self.last = None
+
     def sample(self, t: float, node_positions, object_positions) -> None:
         """The water at the nodes' positions (n_nodes, 3) and the free points' (n_objects, 3) [m] at t [s]."""
         node_positions = np.ascontiguousarray(node_positions, dtype=float).reshape(-1, 3)

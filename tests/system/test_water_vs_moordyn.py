@@ -30,3 +30,15 @@ def test_lines_in_waves_and_currents_follow_moordyn(case, deck, static):
         ours, ref = series["pymoorfem_fairlead"][1], series["moordyn_fairlead"][1]
         assert ours == pytest.approx(ref, rel=5e-3)
     assert res["ratio"] is not None and res["ratio"] > 0.0
+
+
+def test_static_beyond_newton_in_a_strong_current_is_moordyns_still_water_one(case, caplog):
+    """wavekin_3_curr5: a 5 m/s 4-D current on the chain at t = 0; its static equilibrium in that water is
+    not found, so the still water's is taken, as MoorDyn-C takes it (its IC generation ignores waves and
+    currents): the tensions right after Init agree."""
+    with caplog.at_level(logging.WARNING, logger="pymoorfem.system.statics"):
+        res = compare(case("mdc_wavekin_2/wavekin_3_curr5.txt"), (), t_end=0.5, dt=0.05)
+    assert any("still water" in r.getMessage() for r in caplog.records)
+    s = res["series"]
+    assert s["pymoorfem_fairlead"][0] == pytest.approx(s["moordyn_fairlead"][0], rel=5e-3)
+    assert s["pymoorfem_anchor"][0] == pytest.approx(s["moordyn_anchor"][0], rel=1e-2)
