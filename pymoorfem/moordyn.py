@@ -24,14 +24,17 @@ failed ``Load``/``Deserialize`` leaves the state unchanged; ``Close`` frees the 
 
 The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``,
 ``…M``, ``…Force``) apply MoorDyn's lump definitions to the finite-element vertices that are its nodes
-(:mod:`pymoorfem.physics.lumped`), with the water's motion of the last step at the nodes; ``…BendStiff`` is
-zero (no bending stiffness).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
-acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped masses.
+(:mod:`pymoorfem.physics.lumped`, ``…BendStiff`` included: MoorDyn's lumped bending forces at those nodes),
+with the water's motion of the last step at the nodes. ``GetLineNodeCurv`` is the finite-element curvature at
+the node (:mod:`pymoorfem.physics.bending`).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times
+the smooth finite-element acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped
+masses.
 
 The water and seabed functions (``GetWaves``, ``GetWavesKin``, ``GetSeafloor``, ``GetDepthAt``, the host's
 ``ExternalWaveKin…``) are :mod:`pymoorfem.facade.water`'s.
 
-What the finite-strain model does not support (rods, line breaking, bending stiffness …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
+What the finite-strain model does not support (line breaking, EI curves …) raises :class:`MoorDynError` with
+``ERRCODE_NON_IMPLEMENTED``.
 """
 from __future__ import annotations
 

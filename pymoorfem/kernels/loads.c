@@ -152,8 +152,8 @@ static ALWAYS_INLINE PointLoad seabed_friction(Vec3 w, Mat3 dw_dv, Mat3 dw_dx, d
     Mat3 ee = outer3(e, e);
     Mat3 Dw = madd3(dF_ds - F / sh, ee, identity3(F / sh));
     double cz = dF_dfmax * mu * sgn;
-    Mat3 Gv = madd3(cz, outer3(e, dfn_dv), matmul3(Dw, dw_dv));
-    Mat3 Gx = madd3(cz, outer3(e, dfn_dx), matmul3(Dw, dw_dx));
+    Mat3 Gv = madd3(cz, outer3(e, dfn_dv), mmul3(Dw, dw_dv));
+    Mat3 Gx = madd3(cz, outer3(e, dfn_dx), mmul3(Dw, dw_dx));
     r.G_pp = madd3(c.cC * dm, Gv, mscale3(c.cK * dm, Gx));
     return r;
 }

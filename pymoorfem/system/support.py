@@ -5,12 +5,13 @@ raises the first of them (or all, with :func:`describe`). :func:`feature_warning
 are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem computes its own
 equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
-Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA;
-Fixed, Coupled, Free and Body points; bodies and rods of every MoorDyn type (:mod:`pymoorfem.system.bodies`),
-lines on rod ends, EXTERNAL LOADS; seabed contact with MoorDyn-C's friction (FrictionCoefficient, FricDamp;
-StatDynFricScale 1); every MoorDyn-C wave mode but WaveKin 6 and every current mode (Currents 0–5),
-MoorDyn-F WaterKin files without waves and SEASTATE (the host's kinematics), 3-D seabeds (SeafloorFile,
-MoorDyn-F's WtrDpth file); every OUTPUTS channel on lines, points and bodies.
+Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA; constant
+EI (bending stiffness; line ends pinned, or cantilevered on rods); Fixed, Coupled, Free and Body points; bodies and
+rods of every MoorDyn type (:mod:`pymoorfem.system.bodies`), lines on rod ends (pinned; a line with EI is
+cantilevered on a prescribed rod and refused on a moving one), EXTERNAL LOADS; seabed contact with MoorDyn-C's
+friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); every MoorDyn-C wave mode but WaveKin 6 and every
+current mode (Currents 0–5), MoorDyn-F WaterKin files without waves and SEASTATE (the host's kinematics), 3-D
+seabeds (SeafloorFile, MoorDyn-F's WtrDpth file); every OUTPUTS channel on lines, points and bodies.
 
 Line-type properties are checked only for line types used by at least one line.
 """
@@ -70,8 +71,8 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
             add("viscoelastic BA", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
         elif lt.ba.kind is DampingKind.CURVE:
             add("nonlinear BA curve", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
-        if not lt.ei.is_zero:
-            add("bending stiffness", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
+        if lt.ei.curve is not None:
+            add("nonlinear bending stiffness (EI curve)", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
         if lt.cl != 0.0:
             add("VIV", lt.line, "Cl", f"line type {lt.name}: Cl = {lt.cl:g}")
     if "SYROPE IC" in model.section_lines:
@@ -85,6 +86,15 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
         if point.kind is PointKind.TURBINE:
             add("Turbine<n> attachment (FAST.Farm)", point.line, "Attachment",
                 f"point {point.id} is {point.attachment_text}")
+    rods = {r.id: r for r in model.rods}
+    for line in model.lines:
+        if line.line_type.ei.value > 0 and line.line_type.ei.curve is None:
+            for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
+                rod = rods.get(end.id) if end.kind is AttachmentKind.ROD_END else None
+                if rod is not None and not _prescribed_rod(rod, kinds):
+                    add("line with EI cantilevered on a moving rod (free, pinned, on a free body or of zero "
+                        "length)", line.line, field, f"line {line.id} end {end.text}: rod {rod.id} is "
+                        f"{rod.attachment_text}; only fixed and coupled rods and rods on them clamp a line")
     attached = {end.id for line in model.lines for end in (line.end_a, line.end_b)
                 if end.kind is AttachmentKind.POINT}
     for point in model.points:
@@ -129,6 +139,15 @@ def _water_features(model: Model) -> list[UnsupportedFeatureError]:
                     f"{waterkin.path}:{waterkin.lines[name]}: {name} = {value}; WaveKinMod 0 with CurrentMod 0 or "
                     f"1 (or WaterKin SEASTATE: the host's kinematics) is supported"))
     return out
+
+
+def _prescribed_rod(rod, body_kinds) -> bool:
+    """A rod whose pose the file or the host sets (Fixed, Coupled, on a Fixed or Coupled body), of length > 0."""
+    if rod.n_segments == 0 or tuple(rod.end_a) == tuple(rod.end_b):
+        return False
+    if rod.kind is RodKind.BODY:
+        return body_kinds.get(rod.body_id) in (BodyKind.FIXED, BodyKind.COUPLED)
+    return rod.kind in (RodKind.FIXED, RodKind.COUPLED)
 
 
 def feature_warnings(model: Model) -> list[FeatureWarning]:

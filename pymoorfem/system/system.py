@@ -47,6 +47,7 @@ from ..physics.cable import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from .bodies import RigidLayout, SystemRod
+from .bending import cantilevered_ends, clamp_on_rods, conveyed_pressures, rod_end_moments
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem
@@ -106,6 +107,8 @@ class System:
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
                              [p.kind is PointKind.FREE for p in self.points], carriers=self.layout.carrier,
                              object_sizes=self.layout.sizes)
+        #: line ends with bending stiffness on rod ends: cantilevered along the rods' axes (system/bending.py)
+        self.cantilevers = cantilevered_ends(self)
         self.problem = self._problem()
         self.water = self._water_sampler()
         self.motion = RigidMotion(self)
@@ -149,6 +152,7 @@ class System:
         border = Border(d.slaved_dof, d.slaved_object, rigid=rigid, slaved_offset=d.slaved_offset)
         stack = (CableStack([sl.cable for sl in self.lines]) if self.lines
                  else CableStack.empty(self.order, self.environment.current))
+        conveyed_pressures(self, stack)
         element_load, step_tolerance = self._problem_scales()
         return Problem(stack, d.prescribed_index, border, element_load=element_load, step_tolerance=step_tolerance)
 
@@ -238,6 +242,8 @@ class System:
         for p, sl in zip(self._coupled_points, self._coupled_slices[CoupledKind.POINT]):
             p.position, p.velocity, p.acceleration = x[sl], xd[sl], acc[sl]
         self.motion.prescribed_rods(t)
+        if self.cantilevers:
+            clamp_on_rods(self, self.cantilevers)
         for p in self._body_points:
             if p.rod is not None:
                 r = self.rods[p.rod]
@@ -469,10 +475,14 @@ class System:
                     w = w + samples.velocity[k]
                 sp.net_force = sp.net_force + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
         self.motion.update_nouns(s)
+        moments = rod_end_moments(self, self.cantilevers)
         for k, b in enumerate(self.bodies):
             if self.layout.object_of_body[k] >= 0:
                 continue
             F = np.zeros(6)
+            for r, rod in enumerate(self.rods):   # the moments of lines cantilevered on its rods
+                if rod.kind is RodKind.BODY and rod.body == k:
+                    F[3:] += moments[r]
             for sp in self._body_points:
                 if sp.body == k:
                     F[:3] += sp.net_force
@@ -489,7 +499,7 @@ class System:
                                                          and self.layout.object_of_body[rod.body] >= 0):
                 f = self._prescribed_rod_loads(r)
                 f[:3] += rod.end_forces.sum(axis=0)
-                f[3:] += np.cross(rod.frame @ rod.offset, rod.end_forces[1])
+                f[3:] += np.cross(rod.frame @ rod.offset, rod.end_forces[1]) + moments[r]
                 rod.force = f
         if self.motion.any:
             self._object_forces()
@@ -644,6 +654,10 @@ class System:
         """GetLineNodeM: mass plus added mass of MoorDyn's node lumps [kg], (N+1, 3, 3)."""
         sl = self.lines[i]
         return lumped.node_masses(sl.cable.section, self.environment, sl.unstretched_length, self.line_positions(i))
+
+    def line_node_bending_forces(self, i: int) -> np.ndarray:
+        """GetLineNodeBendStiff: MoorDyn's lumped bending forces at its nodes [N], (N+1, 3)."""
+        return lumped.node_bending_forces(self.line_positions(i), self.lines[i].cable.section.ei)
 
     def line_node_forces(self, i: int) -> np.ndarray:
         """GetLineNodeForce [N], (N+1, 3): at the ends the line's force on its end points, inside the node
