@@ -414,9 +414,9 @@ class StaticView:
         self.loads = loads
         self.free = problem.free
         water = problem.lines.water
-        # points only: the potential is the cables' plus the points' constant loads; with bodies and rods
-        # (submergence) the merit is ½|R|²
-        self.conservative = (not np.any(water.current_velocity) and water.nodes is None
+        # points only: the potential is the cables' plus the points' constant loads (on a flat seabed); with
+        # bodies and rods (submergence) or a 3-D seabed (contact along its normal) the merit is ½|R|²
+        self.conservative = (not np.any(water.current_velocity) and water.nodes is None and water.seabed is None
                              and problem.border.translation_only)
 
     def linearize(self, q, shift):
