@@ -104,8 +104,8 @@ class WaterSampler:
         samples.acceleration[:] = k.acceleration
         samples.elevation[:] = k.elevation
         if self.host is not None and self.host.values.time is not None:
-            samples.velocity += host_map @ self.host.values.velocity
-            samples.acceleration += host_map @ self.host.values.acceleration
+            samples.velocity[...] += host_map @ self.host.values.velocity
+            samples.acceleration[...] += host_map @ self.host.values.acceleration
 
     def still(self) -> None:
         """Still water at every sample (until the next :meth:`sample`)."""
