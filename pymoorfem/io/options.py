@@ -195,8 +195,10 @@ OPTIONS: tuple[OptionSpec, ...] = (
           f_aliases=("WaterDepth", "depth")),
     _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),
     _spec("cBot", _F, 3.0e5, "Pa*s/m", "seabed damping", ("cb",), check=_at_least(0)),
-    _spec("dtIC", _F, 1.0, "s", "IC convergence window (MoorDyn-F default 2)", ("ICdt",), check=_at_least(0),
-          support=_NO, note=f"{_IC} (dtIC only sets the step of its dynamic-relaxation fallback)"),
+    _spec("dtIC", _F, 1.0, "s", "IC convergence window (MoorDyn-F default 2); 0 skips the IC", ("ICdt",),
+          check=_at_least(0), support=_NO,
+          note=f"{_IC} (dtIC only sets the step of its dynamic-relaxation fallback; 0 skips the static solve, "
+               f"as MoorDyn's IC loop then runs for no time)"),
     _spec("TmaxIC", _F, 120.0, "s", "maximum IC time (MoorDyn-F default 60); 0 skips the IC", ("ICTmax",),
           check=_at_least(0), note="0 skips the static solve, as in MoorDyn; otherwise it bounds the "
                                    "dynamic-relaxation fallback of the static solve"),
@@ -225,7 +227,7 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("FrictionCoefficient", _F, 0.0, "-", "seabed friction coefficient", (), check=_at_least(0)),
     _spec("FricDamp", _F, 200.0, "-", "seabed friction damping", (), check=_at_least(0), f_aliases=("CV",)),
     _spec("StatDynFricScale", _F, 1.0, "-", "static/dynamic friction ratio", (), check=_at_least(0),
-          f_aliases=("MC",), support=_CHK, note=f"only 1 is modelled when there is friction; {_REFUSED}"),
+          f_aliases=("MC",), support=_CHK, note=f"any positive ratio is modelled when there is friction; 0 is refused"),
     _spec("dtOut", _F, 0.0, "s", "output period (0: every coupling step)", (), check=_at_least(0)),
     _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file"),
     _spec("disableOutput", _I, 0, "-", "1 suppresses file and console output", (), check=_flag),

@@ -4,6 +4,7 @@
 
 #include "bending.h"
 #include "cable.h"
+#include "viscoelastic.h"
 #include "materials.h"
 
 /* the largest element order + 1 the element buffers hold (checked on the Python side) */
@@ -75,15 +76,50 @@ static Stretch stretch_and_tangent(Vec3 j, double J)
     return s;
 }
 
-/* the axial force of the material law and its internal damping, f_ψ = N t w (Eq. 48), and G_ψψ:
- * ∂(N t)/∂j = (kN/|J|) t tᵀ + (N/|j|)(I − t tᵀ) + (BA/(|j||J|)) t ⊗ (I − t tᵀ) j̇ ;  ∂/∂j̇ = (BA/|J|) t tᵀ */
-static ALWAYS_INLINE AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 jd, double J, Stretch s, double w,
+/* N [N], dN/dΛ [N] and dN/dΛ̇ [N·s] at a quadrature point */
+typedef struct {
+    double force, stiffness, damping;
+} AxialResponse;
+
+/* the material law plus its internal damping N(Λ) + BA Λ̇ (or + N_d(Λ̇) of a BA curve), or the viscoelastic
+ * rate law of point ``point`` (viscoelastic.h) over the lines' relaxation step ``h`` [s] */
+static ALWAYS_INLINE AxialResponse axial_response(const Lines *lines, int64_t cable, const AxialLaw *law,
+                                                  double ba, int64_t point, double stretch, double rate,
+                                                  double h)
+{
+    AxialResponse r;
+    if (law->law == LAW_VISCOELASTIC) {
+        const ViscoelasticLaw *ve = &lines->rate_laws.laws[cable];
+        ViscoelasticForce f = viscoelastic_force(ve, law->ea, ba, stretch - 1.0, rate,
+                                                 lines->rate_laws.slow_strain[point], h);
+        r.force = f.force;
+        r.stiffness = f.stiffness;
+        r.damping = f.damping;
+        return r;
+    }
+    AxialForce f = axial_force(law, stretch);
+    r.force = f.force + ba * rate;
+    r.stiffness = f.stiffness;
+    r.damping = ba;
+    const int64_t *d0 = lines->rate_laws.damping_start;
+    if (d0[cable + 1] - d0[cable] >= 2) {  /* a BA curve instead of BA */
+        double value, slope;
+        damping_curve(lines->rate_laws.damping_rate + d0[cable], lines->rate_laws.damping_force + d0[cable],
+                      d0[cable + 1] - d0[cable], rate, &value, &slope);
+        r.force = f.force + value;
+        r.damping = slope;
+    }
+    return r;
+}
+
+/* f_ψ = N t w (Eq. 48) and G_ψψ of an axial response, with c = dN/dΛ̇:
+ * ∂(N t)/∂j = (k/|J|) t tᵀ + (N/|j|)(I − t tᵀ) + (c/(|j||J|)) t ⊗ (I − t tᵀ) j̇ ;  ∂/∂j̇ = (c/|J|) t tᵀ */
+static ALWAYS_INLINE AxialTerm axial_term(AxialResponse f, Vec3 jd, double J, Stretch s, double w,
                                           Coefficients c)
 {
     AxialTerm r;
-    AxialForce f = axial_force(law, s.stretch);
     double tjd = dot3(s.t, jd);
-    r.N = f.force + ba * tjd / J;
+    r.N = f.force;
     r.f_psi = scale3(w * r.N, s.t);
     if (c.cK == 0.0 && c.cC == 0.0) {
         r.G_ss = ZERO9;
@@ -91,10 +127,21 @@ static ALWAYS_INLINE AxialTerm axial_term(const AxialLaw *law, double ba, Vec3 j
     }
     Vec3 pjd = axpy3(-tjd, s.t, jd);
     Mat3 tt = outer3(s.t, s.t);
-    Mat3 G = madd3(c.cK * f.stiffness / J - c.cK * r.N / s.jn + c.cC * ba / J, tt, identity3(c.cK * r.N / s.jn));
-    G = madd3(c.cK * ba / (s.jn * J), outer3(s.t, pjd), G);
+    Mat3 G = madd3(c.cK * f.stiffness / J - c.cK * r.N / s.jn + c.cC * f.damping / J, tt,
+                   identity3(c.cK * r.N / s.jn));
+    G = madd3(c.cK * f.damping / (s.jn * J), outer3(s.t, pjd), G);
     r.G_ss = mscale3(w, G);
     return r;
+}
+
+/* the axial term at quadrature point ``point`` (element e × the rule's points + q) with tangents j, j̇ */
+static ALWAYS_INLINE AxialTerm axial_at(const Lines *lines, int64_t cable, const AxialLaw *law, double ba,
+                                        int64_t point, Vec3 j, Vec3 jd, double J, double w, double h,
+                                        Coefficients c)
+{
+    Stretch s = stretch_and_tangent(j, J);
+    AxialResponse f = axial_response(lines, cable, law, ba, point, s.stretch, dot3(s.t, jd) / J, h);
+    return axial_term(f, jd, J, s, w, c);
 }
 
 /* the water's motion at a quadrature point, interpolated from its samples at the nodes */
@@ -162,7 +209,7 @@ static ALWAYS_INLINE QuadratureLoad point_loads(const Section *sec, const Water 
         SeabedPoint bed = seabed_at(&water->seabed, sec->seabed_z, k.x.c[0], k.x.c[1]);
         PointLoad b = seabed_contact(k.x, k.v, bed, sec->seabed_vertical != 0, sec->seabed_stiffness,
                                      sec->seabed_damping, sec->seabed_smoothing, sec->friction_coefficient,
-                                     sec->friction_damping, dm, c);
+                                     sec->friction_damping, sec->friction_static_scale, dm, c);
         r.f_phi = axpy3(1.0, b.f_phi, r.f_phi);
         if (want_matrix)
             r.G_pp = madd3(1.0, b.G_pp, r.G_pp);
@@ -261,7 +308,8 @@ static void reduced_axial_term(const Lines *lines, int64_t cable, const NodalSta
         double w = rule.weight_r[e * nq + q], J = rule.J_norm[e * nq + q];
         Vec3 j, jd;
         rule_tangents(mesh, &rule, state, e, q, &j, &jd);
-        AxialTerm axial = axial_term(law, ba, jd, J, stretch_and_tangent(j, J), w, c);
+        AxialTerm axial = axial_at(lines, cable, law, ba, e * nq + q, j, jd, J, w,
+                                   lines->rate_laws.relaxation_step, c);
         for (int64_t a = 0; a < npe; a++)
             for (int d = 0; d < 3; d++)
                 buf->Re[3 * a + d] += psi[a] * axial.f_psi.c[d];
@@ -300,7 +348,8 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         const double *psi = mesh->dphi_dr + (e * mesh->n_quad + q) * npe;
         PointKinematics k = at_quadrature_point(mesh, state, e, q);
         Stretch s = stretch_and_tangent(k.j, J);
-        AxialTerm axial = bending ? no_axial : axial_term(&law, sec->ba, k.jd, J, s, w, c);
+        AxialTerm axial = bending ? no_axial : axial_at(lines, cable, &law, sec->ba, e * mesh->n_quad + q, k.j,
+                                                        k.jd, J, w, lines->rate_laws.relaxation_step, c);
         QuadratureLoad ql = point_loads(sec, &lines->water, has_current, k, fluid_at(&lines->water, mesh, e, q),
                                         wet.s[q], s, J, dm, c);
         const PointLoad *load = &ql.load;
@@ -392,7 +441,8 @@ void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, do
             double J = mesh->J_norm[e * mesh->n_quad + q];
             PointKinematics k = at_quadrature_point(mesh, state, e, q);
             Stretch s = stretch_and_tangent(k.j, J);
-            AxialTerm axial = axial_term(&law, sec->ba, k.jd, J, s, 1.0, none);
+            AxialTerm axial = axial_at(lines, cable, &law, sec->ba, e * mesh->n_quad + q, k.j, k.jd, J, 1.0, 0.0,
+                                       none);
             double *o = out + ((e - e0) * mesh->n_quad + q) * 7;
             o[0] = s.stretch;
             o[1] = axial.N;
@@ -423,7 +473,7 @@ void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *s
                 double w = rule.weight_r[e * nq + q];
                 Vec3 j, jd;
                 rule_tangents(mesh, &rule, state, e, q, &j, &jd);
-                AxialTerm axial = axial_term(&law, sec->ba, jd, J, stretch_and_tangent(j, J), w, none);
+                AxialTerm axial = axial_at(lines, cable, &law, sec->ba, e * nq + q, j, jd, J, w, 0.0, none);
                 f = axpy3(1.0, axial.f_psi, f);
                 wsum += w;
             }
@@ -472,4 +522,32 @@ double cable_dry_potential(const Lines *lines, int64_t cable, const NodalState *
         }
     }
     return energy;
+}
+
+void viscoelastic_commit(const Lines *lines, const NodalState *state, double h, double extrapolation,
+                         double *slow_out)
+{
+    const LineMesh *mesh = &lines->mesh;
+    const RateLaws *ve = &lines->rate_laws;
+    for (int64_t k = 0; k < mesh->n_cables; k++) {
+        const Section *sec = &lines->sections.properties[k];
+        for (int64_t e = mesh->first_element[k]; e < mesh->first_element[k + 1]; e++)
+            for (int64_t q = 0; q < mesh->n_quad; q++) {
+                int64_t point = e * mesh->n_quad + q;
+                if (sec->law != LAW_VISCOELASTIC) {  /* (viscoelastic lines have no bending: build.py) */
+                    slow_out[point] = 0.0;
+                    continue;
+                }
+                double J = mesh->J_norm[point];
+                PointKinematics pk = at_quadrature_point(mesh, state, e, q);
+                Stretch s = stretch_and_tangent(pk.j, J);
+                if (isinf(h)) {
+                    slow_out[point] = viscoelastic_rest_strain(&ve->laws[k], sec->ea, s.stretch - 1.0);
+                    continue;
+                }
+                ViscoelasticForce f = viscoelastic_force(&ve->laws[k], sec->ea, sec->ba, s.stretch - 1.0,
+                                                         dot3(s.t, pk.jd) / J, ve->slow_strain[point], h);
+                slow_out[point] = ve->slow_strain[point] + extrapolation * (f.slow - ve->slow_strain[point]);
+            }
+    }
 }

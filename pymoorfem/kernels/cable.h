@@ -32,6 +32,7 @@
 
 #include "loads.h"
 #include "surface.h"
+#include "viscoelastic.h"
 
 /* >>> python */
 /* the stacked discretisation of cables: cable k owns elements first_element[k] … first_element[k+1] − 1 */
@@ -78,6 +79,7 @@ typedef struct {
     int64_t seabed_vertical;      /* 1: MoorDyn-C's vertical contact on a sloped seabed, 0: along its normal */
     double friction_coefficient;  /* seabed friction μ [-] */
     double friction_damping;      /* μ·FricDamp per unit length [N·s/m²] */
+    double friction_static_scale; /* StatDynFricScale: static over kinetic friction [-] (1: MoorDyn's default) */
     double body_force_x;          /* constant body force (weight and buoyancy) [N/m] */
     double body_force_y;
     double body_force_z;
@@ -114,6 +116,7 @@ typedef struct {
     Water water;
     WetRule wet;                  /* the wetted part of elements cut by the free surface */
     int64_t bandwidth;
+    RateLaws rate_laws;           /* the rate-dependent parts of the axial laws (viscoelastic.h) */
 } Lines;
 
 /* nodal positions x [m], velocities v [m/s], accelerations a [m/s²], each (n_nodes, 3) */
@@ -135,6 +138,12 @@ void cable_fields(const Lines *lines, int64_t cable, const NodalState *state, do
  * the axial term: the reduced rule of a line with bending) */
 void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *state,
                           int64_t elements_per_segment, double *out);
+/* slow_out[e, q] = the static-branch strain ε₁ of every quadrature point after a step: from the
+ * committed ε₁ⁿ by (V3) of viscoelastic.h over h at the state ``state`` (the step's α-level), moved on by
+ * ``extrapolation`` (1/(1 − αf)) to the end of the step; at rest under ``state`` when h = ∞; 0 where the
+ * cable is not viscoelastic */
+void viscoelastic_commit(const Lines *lines, const NodalState *state, double h, double extrapolation,
+                         double *slow_out);
 /* ∫ W(Λ) |J| dr of cable ``cable`` with the rule of its axial term (the reduced one with bending) [J] */
 double cable_strain_energy(const Lines *lines, int64_t cable, const NodalState *state);
 /* the potential of the buoyancy the dry part of cable ``cable`` does not have, B Σ_q (1 − s_q) g_q |J| dr with

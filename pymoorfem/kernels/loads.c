@@ -117,12 +117,31 @@ ALWAYS_INLINE SeabedPoint seabed_at(const Bathymetry *bed, double flat_z, double
 }
 
 /* MoorDyn's seabed friction (saturated damping) per unit reference length, along the seabed:
- * f = −F w/|w| with F = min(a |w|, μ |F_n|), w = u̇ − (u̇·n) n the velocity along the seabed and F_n the
- * normal force [N/m]; ``a`` = μ·FricDamp / (MoorDyn's node length) [N·s/m²]. The kink where the damping
- * meets the saturation is rounded off (C¹) over ±FRICTION_BLEND of it. ``dw_dv``, ``dw_dx`` are ∂w/∂u̇ and
- * ∂w/∂x, ``dfn_dv``, ``dfn_dx`` the gradients of F_n. Returns f_φ and G_φφ. */
+ * f = −F w/|w| with F = a |w| while a |w| ≤ s μ |F_n|, else F = μ |F_n| (MoorDyn's StatDynFricScale s: the
+ * static limit s μ |F_n| held by the damping, the kinetic one beyond; s = 1 is F = min(a |w|, μ |F_n|)),
+ * w = u̇ − (u̇·n) n the velocity along the seabed and F_n the normal force [N/m]; ``a`` = μ·FricDamp /
+ * (MoorDyn's node length) [N·s/m²]. The switch is rounded off (C¹) over ±FRICTION_BLEND (of μ |F_n|) about s
+ * (over ±s/2 when s is below 2 FRICTION_BLEND). ``dw_dv``, ``dw_dx`` are ∂w/∂u̇ and ∂w/∂x, ``dfn_dv``,
+ * ``dfn_dx`` the gradients of F_n. Returns f_φ and G_φφ. */
+static void friction_profile(double ratio, double scale, double *h, double *dh)
+{
+    double w = scale < 2.0 * FRICTION_BLEND ? 0.5 * scale : FRICTION_BLEND;
+    if (ratio >= scale + w) {
+        *h = 1.0;
+        *dh = 0.0;
+    } else if (scale == 1.0) {  /* the quadratic blend of min(r, 1) */
+        double e = ratio - (1.0 - w);
+        *h = ratio - e * e / (4.0 * w);
+        *dh = 1.0 - e / (2.0 * w);
+    } else {  /* the cubic Hermite from (s − w, s − w, slope 1) to (s + w, 1, slope 0) */
+        double L = 2.0 * w, u = (ratio - (scale - w)) / L, y0 = scale - w;
+        *h = (2 * u * u * u - 3 * u * u + 1) * y0 + (u * u * u - 2 * u * u + u) * L + (-2 * u * u * u + 3 * u * u);
+        *dh = ((6 * u * u - 6 * u) * y0 + (3 * u * u - 4 * u + 1) * L + (-6 * u * u + 6 * u)) / L;
+    }
+}
+
 static ALWAYS_INLINE PointLoad seabed_friction(Vec3 w, Mat3 dw_dv, Mat3 dw_dx, double fn, Vec3 dfn_dv, Vec3 dfn_dx,
-                                               double mu, double a, double dm, Coefficients c)
+                                               double mu, double a, double scale, double dm, Coefficients c)
 {
     PointLoad r = {ZERO3, ZERO9, ZERO9};
     double fmax = mu * fabs(fn);
@@ -131,18 +150,14 @@ static ALWAYS_INLINE PointLoad seabed_friction(Vec3 w, Mat3 dw_dv, Mat3 dw_dx, d
     double sgn = fn > 0.0 ? 1.0 : -1.0;
     double sh = sqrt(dot3(w, w));
     double ratio = a * sh / fmax;
-    double lo = 1.0 - FRICTION_BLEND;
+    double lo = scale - (scale < 2.0 * FRICTION_BLEND ? 0.5 * scale : FRICTION_BLEND);
     if (ratio <= lo) {  /* linear damping: f = −a w, smooth through w = 0 */
         r.f_phi = scale3(dm * a, w);
         r.G_pp = madd3(c.cC * dm * a, dw_dv, mscale3(c.cK * dm * a, dw_dx));
         return r;
     }
-    double h = 1.0, dh = 0.0;
-    if (ratio < 1.0 + FRICTION_BLEND) {
-        double e = ratio - lo;
-        h = ratio - e * e / (4.0 * FRICTION_BLEND);
-        dh = 1.0 - e / (2.0 * FRICTION_BLEND);
-    }
+    double h, dh;
+    friction_profile(ratio, scale, &h, &dh);
     double F = fmax * h;
     double dF_ds = a * dh;              /* ∂F/∂|w| */
     double dF_dfmax = h - ratio * dh;   /* ∂F/∂F_max */
@@ -172,7 +187,8 @@ static ALWAYS_INLINE Vec3 normal_by_slope(Vec3 n, double N, double slope, int k)
  * (MoorDyn-C's contact) n = e_z and δ = b − z whatever the slope, and the friction is horizontal. On a
  * flat seabed the two are the same. Returns f_φ and G_φφ. */
 ALWAYS_INLINE PointLoad seabed_contact(Vec3 xq, Vec3 vq, SeabedPoint bed, bool vertical, double k, double c,
-                                       double smoothing, double mu, double a, double dm, Coefficients co)
+                                       double smoothing, double mu, double a, double scale, double dm,
+                                       Coefficients co)
 {
     PointLoad r = {ZERO3, ZERO9, ZERO9};
     double sx = vertical ? 0.0 : bed.slope_x, sy = vertical ? 0.0 : bed.slope_y;
@@ -209,7 +225,7 @@ ALWAYS_INLINE PointLoad seabed_contact(Vec3 xq, Vec3 vq, SeabedPoint bed, bool v
         Vec3 w = axpy3(-vn, n, vq);
         Mat3 dw_dv = madd3(-1.0, outer3(n, n), identity3(1.0));
         Mat3 dw_dx = madd3(-1.0, outer3(n, dvn), mscale3(-vn, Dn));
-        PointLoad f = seabed_friction(w, dw_dv, dw_dx, fn.force, dfn_dv, dfn_dx, mu, a, dm, co);
+        PointLoad f = seabed_friction(w, dw_dv, dw_dx, fn.force, dfn_dv, dfn_dx, mu, a, scale, dm, co);
         r.f_phi = axpy3(1.0, f.f_phi, r.f_phi);
         if (want)
             r.G_pp = madd3(1.0, f.G_pp, r.G_pp);

@@ -10,7 +10,9 @@ Eqs. 19–26 and ``materials.c`` for the axial force N(Λ)); they read the numpy
 ``Water``         what the water does: a steady current profile U(z), the water's motion sampled at the
                   nodes (waves, currents, the host's kinematics), the free surface and the seabed;
 ``WetRule``       the reference element and its quadrature, for the wetted part of elements cut by the
-                  free surface (``surface.h``).
+                  free surface (``surface.h``);
+``ViscoelasticState``  the viscoelastic cables' laws (one :data:`~pymoorfem.physics.viscoelastic.VISCOELASTIC_LAW`
+                  record per cable) and the static-branch strain ε₁ of every quadrature point.
 
 :class:`CableKernel` builds the C struct ``Lines`` that points into those arrays ONCE: code that edits
 them in place (a line's unstretched length changed at run time) is seen by the next call, while
@@ -25,9 +27,10 @@ from typing import NamedTuple
 import numpy as np
 
 from ..kernels import ffi, fill, lib
+from .viscoelastic import VISCOELASTIC_LAW
 
 __all__ = ["SECTION", "LineMesh", "LineSections", "Water", "WaterSamples", "ObjectWater", "Bathymetry", "WetRule",
-           "CableKernel", "MAX_NODES_PER_ELEMENT", "bandwidth_of"]
+           "ViscoelasticState", "DampingCurves", "CableKernel", "MAX_NODES_PER_ELEMENT", "bandwidth_of"]
 
 #: the element buffers of cable.c hold elements of up to this many nodes (order 15)
 MAX_NODES_PER_ELEMENT = 16
@@ -151,6 +154,21 @@ class WetRule(NamedTuple):
         return cls(np.ascontiguousarray(element.nodes), xi, w, np.ascontiguousarray(np.linalg.inv(V)), lebesgue)
 
 
+class DampingCurves(NamedTuple):
+    """MoorDyn's BA curves of stacked cables, concatenated (kernels/viscoelastic.h)."""
+
+    rate: np.ndarray    # strain rate ε̇ [1/s]
+    force: np.ndarray   # damping force N_d [N]
+    start: np.ndarray   # (n_cables + 1,) int64: cable k's curve is [start[k]:start[k+1]] (empty: BA ε̇)
+
+
+class ViscoelasticState(NamedTuple):
+    """The viscoelastic laws of stacked cables and their state (kernels/viscoelastic.h)."""
+
+    laws: np.ndarray          # (n_cables,) records of VISCOELASTIC_LAW (mode 0: not viscoelastic)
+    slow_strain: np.ndarray   # (n_elements, n_quad) the committed static-branch strain ε₁ [-]
+
+
 def _check(name, array, dtype, shape):
     if not (isinstance(array, np.ndarray) and array.dtype == dtype and array.shape == shape
             and array.flags.c_contiguous):
@@ -213,7 +231,7 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
             and first[0] == 0 and first[-1] == n_el and np.all(np.diff(first) >= 1)):
         raise ValueError("the mesh's connectivity and element ranges do not match its nodes")
     points = np.diff(sections.curve_start)
-    tabulated = ~np.isin(sections.properties["law"], (lib.LAW_SVK, lib.LAW_MOORDYN_LINEAR))  # as materials.c reads them
+    tabulated = ~np.isin(sections.properties["law"], (lib.LAW_SVK, lib.LAW_MOORDYN_LINEAR, lib.LAW_VISCOELASTIC))  # as materials.c reads them
     if not (sections.curve_start[0] == 0 and np.all(points >= 0) and np.all(points[tabulated] >= 2)
             and sections.curve_start[-1] <= sections.curve_strain.size and water.current_z.size >= 1):
         raise ValueError("the sections' curves or the current profile do not match their ranges")
@@ -232,8 +250,24 @@ class CableKernel:
     n_nodes : int
     """
 
-    def __init__(self, mesh: LineMesh, sections: LineSections, water: Water, bandwidth: int, n_nodes: int):
+    def __init__(self, mesh: LineMesh, sections: LineSections, water: Water, bandwidth: int, n_nodes: int,
+                 viscoelastic: ViscoelasticState | None = None, damping: DampingCurves | None = None):
         _check_layout(mesh, sections, water, bandwidth, n_nodes)
+        if viscoelastic is None:
+            viscoelastic = ViscoelasticState(np.zeros(mesh.first_element.size - 1, dtype=VISCOELASTIC_LAW),
+                                             np.zeros(mesh.weight_r.shape))
+        _check("viscoelastic laws", viscoelastic.laws, VISCOELASTIC_LAW, (mesh.first_element.size - 1,))
+        _check("slow_strain", viscoelastic.slow_strain, np.float64, mesh.weight_r.shape)
+        n_cables = mesh.first_element.size - 1
+        if damping is None:
+            damping = DampingCurves(np.zeros(0), np.zeros(0), np.zeros(n_cables + 1, dtype=np.int64))
+        _check("damping start", damping.start, np.int64, (n_cables + 1,))
+        _check("damping rate", damping.rate, np.float64, damping.rate.shape[:1])
+        _check("damping force", damping.force, np.float64, damping.rate.shape[:1])
+        points = np.diff(damping.start)
+        if not (damping.start[0] == 0 and np.all((points == 0) | (points >= 2))
+                and damping.start[-1] <= damping.rate.size):
+            raise ValueError("the BA curves do not match their ranges")
         n_cables = mesh.first_element.size - 1
         npe, n_quad = mesh.connectivity.shape[1], mesh.phi.shape[0]
         self.n_nodes = int(n_nodes)
@@ -268,6 +302,13 @@ class CableKernel:
              lebesgue=self.wet.lebesgue)
         self.bind_objects(ObjectWater.none(0))
         self.lines.bandwidth = self.bandwidth
+        laws = ffi.from_buffer("ViscoelasticLaw[]", viscoelastic.laws)
+        self._keep += [viscoelastic, laws]
+        self.lines.rate_laws.laws = laws
+        fill(self.lines.rate_laws, self._keep, slow_strain=viscoelastic.slow_strain, damping_rate=damping.rate,
+             damping_force=damping.force, damping_start=damping.start)
+        self.lines.rate_laws.relaxation_step = float("inf")
+        self.viscoelastic = viscoelastic
         self._state = ffi.new("NodalState *")
 
     def bind_objects(self, objects: ObjectWater):
@@ -359,3 +400,20 @@ class CableKernel:
     def bending_energy(self, cable: int, x) -> float:
         """The bending energy Π_b of cable ``cable`` [J] (bending.h)."""
         return float(lib.bending_energy(self.lines, int(cable), self._nodal(x, x, x)))
+
+    # ------------------------------------------------------------------ the viscoelastic state
+    @property
+    def relaxation_step(self) -> float:
+        """h [s] over which the viscoelastic state relaxes in the residual: ∞ = statics, 0 = the committed
+        state, (1 − αf)Δt within a generalised-α step."""
+        return float(self.lines.rate_laws.relaxation_step)
+
+    @relaxation_step.setter
+    def relaxation_step(self, h: float) -> None:
+        self.lines.rate_laws.relaxation_step = float(h)
+
+    def commit_viscoelastic(self, x, v, h: float, extrapolation: float, out):
+        """out (n_elements, n_quad) = the static-branch strain after a step: (V3) over h from the committed
+        state at the nodal state (x, v), moved on by ``extrapolation``; at rest under x when h = ∞."""
+        lib.viscoelastic_commit(self.lines, self._nodal(x, v, v), float(h), float(extrapolation),
+                                self._out("out", out, self.viscoelastic.slow_strain.size))

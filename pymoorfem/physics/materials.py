@@ -11,6 +11,9 @@ Laws
     force is K = F·S, of magnitude N = EA·e·Λ; it carries compression.
 ``MoorDynLinear``  MoorDyn's law: N = EA·(Λ − 1) in tension and zero in compression (the switch
     is rounded off over a strain of ±1e-6, see ``SLACK_SMOOTHING``).
+``Viscoelastic``  MoorDyn's viscoelastic synthetic rope (:mod:`pymoorfem.physics.viscoelastic`): a law
+    with a state; N(Λ) here is its static law (MoorDynLinear of the static EA_s), the cable kernels
+    evaluate its rate law.
 ``Tabulated``  MoorDyn's nonlinear EA curve: tension against engineering strain ε = Λ − 1, linear
     interpolation between the points, zero in compression, and held constant past the last point
     (MoorDyn clamps the table; it does not extrapolate).
@@ -25,6 +28,7 @@ at most EA·ε_s/4 (190 N for a 750 MN chain, against MN of line tension).
 """
 from __future__ import annotations
 
+import dataclasses
 import enum
 from dataclasses import dataclass, field
 
@@ -32,8 +36,11 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..kernels import ffi, lib
+from .viscoelastic import ViscoelasticLaw
 
-__all__ = ["MaterialLaw", "AxialMaterial", "SaintVenantKirchhoff", "MoorDynLinear", "Tabulated", "SLACK_SMOOTHING"]
+__all__ = ["MaterialLaw", "AxialMaterial", "SaintVenantKirchhoff", "MoorDynLinear", "Tabulated", "Viscoelastic",
+           "WithDampingCurve",
+           "SLACK_SMOOTHING"]
 
 #: the strain ε_s [-] over which a tension-only law is rounded off at zero strain (materials.c)
 SLACK_SMOOTHING = float(lib.SLACK_SMOOTHING)
@@ -45,6 +52,7 @@ class MaterialLaw(enum.IntEnum):
     SVK = lib.LAW_SVK
     MOORDYN_LINEAR = lib.LAW_MOORDYN_LINEAR
     TABULATED = lib.LAW_TABULATED
+    VISCOELASTIC = lib.LAW_VISCOELASTIC
 
 
 @dataclass(frozen=True, eq=False)
@@ -62,6 +70,12 @@ class AxialMaterial:
     curve_strain, curve_tension : ndarray
         The table of ``Tabulated`` (engineering strain [-], tension [N]); a (0, 0) point is prepended
         when the table starts above zero strain. Empty for the other laws.
+    viscoelastic : ViscoelasticLaw or None
+        The dynamic branch of ``Viscoelastic`` (``ea`` and ``ba`` are then the static EA_s and BA).
+    damping_rate, damping_force : ndarray
+        MoorDyn's BA curve (strain rate [1/s], damping force [N]), which replaces BA·Λ̇ (``ba`` is then
+        0): linear between the points, constant beyond them, mirrored when the rates are not negative.
+        Empty without one.
     """
 
     law: MaterialLaw
@@ -69,6 +83,9 @@ class AxialMaterial:
     ba: float = 0.0
     curve_strain: np.ndarray = field(default_factory=lambda: np.zeros(1))
     curve_tension: np.ndarray = field(default_factory=lambda: np.zeros(1))
+    viscoelastic: ViscoelasticLaw | None = None
+    damping_rate: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    damping_force: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def __post_init__(self):
         if not np.isfinite(self.ea) or self.ea <= 0:
@@ -79,6 +96,27 @@ class AxialMaterial:
                                                       and self.curve_tension.size == self.curve_strain.size):
             raise ParameterError("curve", (self.curve_strain.size, self.curve_tension.size),
                                  "a tabulated law of at least two (strain, tension) points")
+        if (self.law == MaterialLaw.VISCOELASTIC) != (self.viscoelastic is not None):
+            raise ParameterError("viscoelastic", self.viscoelastic, "a dynamic branch with, and only with, the "
+                                 "viscoelastic law")
+        if self.viscoelastic is not None:
+            self.viscoelastic.check(self.ea, self.ba)
+        if self.damping_rate.size:
+            _check_damping_curve(self.damping_rate, self.damping_force)
+            if self.viscoelastic is not None or self.ba != 0:
+                raise ParameterError("BA curve", self.ba, "a BA curve alone (no BA, no viscoelastic law)")
+
+    def damping(self, strain_rate):
+        """The damping force [N] and its derivative [N·s] at an array of strain rates Λ̇ [1/s]."""
+        s = np.ascontiguousarray(np.atleast_1d(np.asarray(strain_rate, dtype=np.float64)).ravel())
+        if not self.damping_rate.size:
+            return self.ba * s, np.full(s.size, self.ba)
+        out = np.empty((s.size, 2))
+        x = np.ascontiguousarray(self.damping_rate, dtype=np.float64)
+        y = np.ascontiguousarray(self.damping_force, dtype=np.float64)
+        lib.damping_curve_at(ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", y), x.size,
+                             ffi.from_buffer("double[]", s), s.size, ffi.from_buffer("double[]", out))
+        return out[:, 0], out[:, 1]
 
     def _curve(self):
         x = np.ascontiguousarray(self.curve_strain, dtype=np.float64)
@@ -128,3 +166,28 @@ def Tabulated(strain, tension, ba: float = 0.0) -> AxialMaterial:
     if y[-1] <= 0:
         raise ParameterError("curve tension", y, "a table with a positive last tension")
     return AxialMaterial(MaterialLaw.TABULATED, float(y[-1] / x[-1]), float(ba), x, y)
+
+
+def _check_damping_curve(rate, force) -> None:
+    if not (rate.size >= 2 and force.size == rate.size and np.all(np.isfinite(rate)) and np.all(np.isfinite(force))):
+        raise ParameterError("BA curve", (rate.size, force.size), "at least two finite (strain rate, force) points")
+    if np.any(np.diff(rate) <= 0):
+        raise ParameterError("BA curve strain rate", rate, "strictly increasing strain rates")
+    if rate[0] >= 0 and not (rate[0] == 0 and force[0] == 0):
+        raise ParameterError("BA curve", (rate[0], force[0]), "a mirrored curve (no negative rates) through (0, 0)")
+
+
+def WithDampingCurve(material: AxialMaterial, rate, force) -> AxialMaterial:
+    """``material`` with MoorDyn's BA curve (strain rate [1/s], damping force [N]) instead of its BA. A
+    mirrored curve (rates ≥ 0) starting above zero rate gets a (0, 0) point: MoorDyn holds the first force
+    down to zero rate, a jump of twice it at rest that no implicit step can cross."""
+    x = np.asarray(rate, dtype=float).ravel()
+    y = np.asarray(force, dtype=float).ravel()
+    if x.size and x.size == y.size and x[0] > 0:
+        x, y = np.concatenate(([0.0], x)), np.concatenate(([0.0], y))
+    return dataclasses.replace(material, ba=0.0, damping_rate=x, damping_force=y)
+
+
+def Viscoelastic(ea_static: float, ba_static: float, law: ViscoelasticLaw) -> AxialMaterial:
+    """MoorDyn's viscoelastic rope of static EA_s [N] and BA [N·s] with the dynamic branch ``law``."""
+    return AxialMaterial(MaterialLaw.VISCOELASTIC, float(ea_static), float(ba_static), viscoelastic=law)

@@ -5,13 +5,14 @@ raises the first of them (or all, with :func:`describe`). :func:`feature_warning
 are accepted but handled differently from MoorDyn (e.g. ``fileIC``: pymoorfem computes its own
 equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
-Supported: line types with constant EA, or an EA table file (tension vs strain); constant or −ζ BA; constant
-EI (bending stiffness; line ends pinned, or cantilevered on rods); Fixed, Coupled, Free and Body points; bodies and
-rods of every MoorDyn type (:mod:`pymoorfem.system.bodies`), lines on rod ends (pinned; a line with EI is
-cantilevered on a prescribed rod and refused on a moving one), EXTERNAL LOADS; seabed contact with MoorDyn-C's
-friction (FrictionCoefficient, FricDamp; StatDynFricScale 1); every MoorDyn-C wave mode but WaveKin 6 and every
-current mode (Currents 0–5), MoorDyn-F WaterKin files without waves and SEASTATE (the host's kinematics), 3-D
-seabeds (SeafloorFile, MoorDyn-F's WtrDpth file); every OUTPUTS channel on lines, points and bodies.
+Supported: line types with constant EA, or an EA table file (tension vs strain); constant, −ζ or curve BA;
+MoorDyn's viscoelastic ropes; constant EI (bending stiffness; line ends pinned, or cantilevered on rods); Fixed,
+Coupled, Free and Body points; bodies and rods of every MoorDyn type (:mod:`pymoorfem.system.bodies`), lines on rod
+ends (pinned; a line with EI is cantilevered on a prescribed rod and refused on a moving one), EXTERNAL LOADS;
+FAILURE rows and BreakLine; seabed contact with MoorDyn-C's friction (FrictionCoefficient, FricDamp,
+StatDynFricScale); every MoorDyn-C wave mode but WaveKin 6 and every current mode (Currents 0–5), MoorDyn-F
+WaterKin files without waves and SEASTATE (the host's kinematics), 3-D seabeds (SeafloorFile, MoorDyn-F's WtrDpth
+file); every OUTPUTS channel on lines, points and bodies.
 
 Line-type properties are checked only for line types used by at least one line.
 """
@@ -22,7 +23,7 @@ from dataclasses import dataclass
 
 from ..errors import PymoorfemError, UnsupportedFeatureError
 from ..io.model import (
-    AttachmentKind, BodyKind, DampingKind, Model, PointKind, RodKind, StiffnessKind,
+    AttachmentKind, BodyKind, Model, PointKind, RodKind, StiffnessKind,
 )
 
 __all__ = ["unsupported_features", "feature_warnings", "FeatureWarning", "creation_error", "describe"]
@@ -65,14 +66,11 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
     for lt in _used_line_types(model):
         if lt.ea.kind is StiffnessKind.SYROPE:
             add("Syrope rope model", lt.line, "EA", f"line type {lt.name}: {lt.ea.text}")
-        elif lt.ea.kind is StiffnessKind.VISCOELASTIC:
-            add("viscoelastic EA", lt.line, "EA", f"line type {lt.name}: {lt.ea.text}")
-        if lt.ba.kind is DampingKind.VISCOELASTIC:
-            add("viscoelastic BA", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
-        elif lt.ba.kind is DampingKind.CURVE:
-            add("nonlinear BA curve", lt.line, "BA", f"line type {lt.name}: {lt.ba.text}")
         if lt.ei.curve is not None:
             add("nonlinear bending stiffness (EI curve)", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
+        if lt.ea.kind is StiffnessKind.VISCOELASTIC and not lt.ei.is_zero:
+            add("viscoelastic rope with bending stiffness", lt.line, "EI",
+                f"line type {lt.name}: EA = {lt.ea.text}, EI = {lt.ei.text}")
         if lt.cl != 0.0:
             add("VIV", lt.line, "Cl", f"line type {lt.name}: Cl = {lt.cl:g}")
     if "SYROPE IC" in model.section_lines:
@@ -101,8 +99,6 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
         if point.kind is PointKind.FREE and point.id not in attached:
             add("free point with no line attached", point.line, "Attachment",
                 f"point {point.id} is Free but no line holds it (it would fall or float away)")
-    for failure in model.failures:
-        add("line failure", failure.line, "FAILURE", f"failure {failure.id} at {failure.attachment.text}")
     for extra in model.extra_sections:
         if extra.name == "EXTERNAL LOADS":
             continue
@@ -110,9 +106,9 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
 
     opts = model.options
     out.extend(_water_features(model))
-    if opts["FrictionCoefficient"] > 0 and opts["StatDynFricScale"] != 1:
-        add("static/dynamic seabed friction (StatDynFricScale != 1)", opts.line_of("StatDynFricScale"),
-            "StatDynFricScale", f"StatDynFricScale = {opts['StatDynFricScale']:g}; only 1 is supported")
+    if opts["FrictionCoefficient"] > 0 and opts["StatDynFricScale"] <= 0:
+        add("static/dynamic seabed friction (StatDynFricScale = 0)", opts.line_of("StatDynFricScale"),
+            "StatDynFricScale", "StatDynFricScale = 0 gives no friction below the kinetic level; use a positive ratio")
     for name in ("MU_KT", "MU_KA"):
         if opts[name] > 0:
             add("MoorDyn-F seabed friction (MU_KT/MU_KA)", opts.line_of(name), name, f"{name} = {opts[name]:g}")

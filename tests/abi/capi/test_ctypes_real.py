@@ -7,7 +7,7 @@ return ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL on the real backend, with the ho
 """
 import pytest
 
-from capi_helpers import CATENARY, LINE_FAIL, REAL_TIMEOUT, clean_env
+from capi_helpers import CATENARY, REAL_TIMEOUT, UNSUPPORTED, clean_env
 from test_ctypes_host import HOST, PYTHON, run
 
 import json
@@ -17,7 +17,6 @@ INVALID, NON_IMPLEMENTED, NAN, UNHANDLED = -6, -7, -4, -255
 
 #: What the finite-strain model does not support: every one returns -7 (handle getters NULL).
 NON_IMPLEMENTED_CODES = (
-    "BreakLine",
 )
 #: the conveyed fluid's pressure (pymoorfem/kernels/bending.h): set (0), and IsLinePressBend says so after
 PRESSURE_SETTERS = ("SetLinePressBend", "SetLinePressInt")
@@ -39,7 +38,7 @@ def host(lib, scenario, workdir, *extra):
 
 @pytest.fixture(scope="module")
 def real(capi, tmp_path_factory):
-    return host(capi["lib"], "real", tmp_path_factory.mktemp("ctypes_real"), LINE_FAIL)
+    return host(capi["lib"], "real", tmp_path_factory.mktemp("ctypes_real"), UNSUPPORTED)
 
 
 def test_null_handles_give_invalid_value(real):
@@ -63,7 +62,7 @@ def test_unsupported_feature_gives_null_and_names_it(real):
     r, err = real
     assert r["create_failing"] is None
     assert "Error (-7) during the Mooring System creation" in err
-    assert "line failure" in err
+    assert "VIV" in err
 
 
 def test_system_counts_and_indices(real):
@@ -117,6 +116,12 @@ def test_serialize_round_trip(real):
     before, moved, after = r["restore"]
     assert moved != pytest.approx(before, rel=1e-3)
     assert after == before
+
+
+def test_break_line_with_the_real_backend(real):
+    """MoorDyn_BreakLine: 0, a new point, and the broken point holds nothing after the next step."""
+    rc, before, after, rc_step, force = real[0]["break_line"]
+    assert (rc, after - before, rc_step) == (0, 1, 0)
 
 
 def test_non_implemented_with_the_real_backend(real):
