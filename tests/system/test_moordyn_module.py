@@ -88,8 +88,8 @@ def test_errors_carry_moordyn_codes(case, tmp_path):
     assert "viv" in str(info.value).lower()
     s = pm.Create(str(case("paper_catenary/catenary.dat")))
     with pytest.raises(pm.MoorDynError) as info:
-        pm.BreakLine(s, 1, 1)
-    assert info.value.code == pm.ERRCODE_NON_IMPLEMENTED
+        pm.BreakLine(s, 1, 1)   # numbers, not a point and a line of this system
+    assert info.value.code == pm.ERRCODE_INVALID_VALUE
     assert pm.Close(s) == 0
     with pytest.raises(pm.MoorDynError):
         pm.NCoupledDOF(s)
