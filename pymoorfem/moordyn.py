@@ -24,13 +24,17 @@ failed ``Load``/``Deserialize`` leaves the state unchanged; ``Close`` frees the 
 
 The per-node getters of MoorDyn's lumped masses (``GetLineNodeWeight``, ``…SeabedForce``, ``…Drag``,
 ``…M``, ``…Force``) apply MoorDyn's lump definitions to the finite-element vertices that are its nodes
-(:mod:`pymoorfem.physics.lumped`, ``…BendStiff`` included: MoorDyn's lumped bending forces at those nodes);
-``…FroudeKrilov`` is zero (no waves). ``GetLineNodeCurv`` is the finite-element curvature at the node
-(:mod:`pymoorfem.physics.bending`).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times the smooth finite-element
-acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped masses.
+(:mod:`pymoorfem.physics.lumped`, ``…BendStiff`` included: MoorDyn's lumped bending forces at those nodes),
+with the water's motion of the last step at the nodes. ``GetLineNodeCurv`` is the finite-element curvature at
+the node (:mod:`pymoorfem.physics.bending`).  Inside a moving line ``GetLineNodeForce`` is the lump's mass times
+the smooth finite-element acceleration, which does not carry the node-to-node oscillation of MoorDyn's lumped
+masses.
 
-What the finite-strain model does not support (rods, waves, seafloor files, line breaking,
-EI curves …) raises :class:`MoorDynError` with ``ERRCODE_NON_IMPLEMENTED``.
+The water and seabed functions (``GetWaves``, ``GetWavesKin``, ``GetSeafloor``, ``GetDepthAt``, the host's
+``ExternalWaveKin…``) are :mod:`pymoorfem.facade.water`'s.
+
+What the finite-strain model does not support (line breaking, EI curves …) raises :class:`MoorDynError` with
+``ERRCODE_NON_IMPLEMENTED``.
 """
 from __future__ import annotations
 
@@ -66,6 +70,9 @@ from .facade.objects import (  # Body.h, Point.h, Line.h
     GetLineNodeWeight, GetLineNodeDrag, GetLineNodeSeabedForce, GetLineNodeBendStiff,
     GetLineNodeFroudeKrilov, GetLineNodeM, GetLineNodeCurv, GetLineFairTen, GetLineMaxTen)
 from .facade.vtk import SaveBodyVTK, SaveLineVTK, SavePointVTK, SaveRodVTK, SaveVTK  # MoorDyn's VTK output
+from .facade.water import (  # Waves.h, Seafloor.h and the host's wave kinematics
+    ExternalWaveKinGetCoordinates, ExternalWaveKinGetN, ExternalWaveKinInit, ExternalWaveKinSet, GetAverageDepth,
+    GetDepthAt, GetMinDepth, GetSeafloor, GetWaveKinCoordinates, GetWaves, GetWavesKin, SetWaveKin)
 from .facade.linear import GetCoupledDamping, GetCoupledMass, GetCoupledStiffness  # pymoorfem extensions
 
 __all__ = [  # the moordyn package's names (and pymoorfem's extensions: see the module docstring)
@@ -202,18 +209,6 @@ def Close(instance):
     return ERRCODE_SUCCESS
 
 
-GetWaves = _non_implemented("GetWaves")
-GetSeafloor = _non_implemented("GetSeafloor")
-ExternalWaveKinInit = _non_implemented("ExternalWaveKinInit")
-ExternalWaveKinGetN = _non_implemented("ExternalWaveKinGetN")
-ExternalWaveKinGetCoordinates = _non_implemented("ExternalWaveKinGetCoordinates")
-GetWaveKinCoordinates = _non_implemented("GetWaveKinCoordinates")
-ExternalWaveKinSet = _non_implemented("ExternalWaveKinSet")
-SetWaveKin = _non_implemented("SetWaveKin")
-GetWavesKin = _non_implemented("GetWavesKin")
-GetDepthAt = _non_implemented("GetDepthAt")
-GetAverageDepth = _non_implemented("GetAverageDepth")
-GetMinDepth = _non_implemented("GetMinDepth")
 
 
 def _object(instance, collection: str, index, what: str):

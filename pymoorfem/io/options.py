@@ -44,7 +44,7 @@ from pymoorfem.limits import MAX_DENSITY, MAX_ELEMENT_ORDER, MAX_GRAVITY, STATIC
 __all__ = [
     "OptionType", "Dialect", "Support", "Material", "OptionSpec", "OptionValue", "UnknownOption", "OptionNote",
     "Options", "OPTIONS", "MOORDYN_F_NAMES", "lookup", "parse_option_value", "TIME_SCHEMES",
-    "parse_float", "spec_by_name",
+    "parse_float", "spec_by_name", "is_bathymetry_file_name",
 ]
 
 _log = logging.getLogger(__name__)
@@ -174,7 +174,6 @@ _NO, _CHK = Support.NOT_HONOURED, Support.CHECKED
 _IMPLICIT = ("pymoorfem integrates with its implicit generalised-alpha scheme: fixed steps (one per coupling "
              "step, or pmf_dt) or the steps its error control chooses (pmf_time_tol)")
 _IC = "MoorDyn's dynamic-relaxation setting; pymoorfem solves the static equilibrium with Newton instead"
-_NO_WAVES = "waves are not modelled (WaveKin must be 0)"
 _REFUSED = "any other value is refused when the system is built (unsupported feature)"
 
 OPTIONS: tuple[OptionSpec, ...] = (
@@ -193,7 +192,7 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_between(0, MAX_GRAVITY)),
     _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_between(0, MAX_DENSITY),
           f_aliases=("rhoW",)),
-    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point)", check=_at_least(0),
+    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point); MoorDyn-F: or a bathymetry file", check=_at_least(0),
           f_aliases=("WaterDepth", "depth")),
     _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),
     _spec("cBot", _F, 3.0e5, "Pa*s/m", "seabed damping", ("cb",), check=_at_least(0)),
@@ -214,14 +213,14 @@ OPTIONS: tuple[OptionSpec, ...] = (
           note="the state file is not loaded; pymoorfem computes its own static equilibrium",
           agrees=lambda v: not v),
     _spec("WaveKin", _I, 0, "-", "wave kinematics mode 0..7", (), check=_wavekin, support=_CHK,
-          note=f"only 0 (no waves) is modelled; {_REFUSED}"),
-    _spec("dtWave", _F, 0.25, "s", "wave grid time step", (), check=_at_least(0), support=_NO, note=_NO_WAVES),
+          note="every mode but 6 (MoorDyn-C defines no file for a kinematics grid); 6 is refused when the system "
+               "is built (unsupported feature)"),
+    _spec("dtWave", _F, 0.25, "s", "wave grid time step", (), check=_at_least(0)),
     _spec("WaveKin_rampT", _F, 0.0, "s", "ramp time of the wave kinematics (0: no ramp)", (), check=_at_least(0),
-          support=_NO, note=_NO_WAVES, agrees=lambda v: v == 0),
-    _spec("Currents", _I, 0, "-", "current mode 0..5", (), check=_currents, support=_CHK,
-          note=f"0 and the steady profiles 1 and 3 are modelled; {_REFUSED}"),
-    _spec("UnifyCurrentGrid", _I, 1, "-", "merge the current grid with the wave grid", (), check=_flag,
-          support=_NO, note=_NO_WAVES),
+          support=_NO, note="the wave kinematics are not ramped (as MoorDyn-C 2.7 computes them)",
+          agrees=lambda v: v == 0),
+    _spec("Currents", _I, 0, "-", "current mode 0..5", (), check=_currents),
+    _spec("UnifyCurrentGrid", _I, 1, "-", "merge the current grid with the wave grid", (), check=_flag),
     _spec("WriteUnits", _I, 1, "-", "write the units row in .out files", (), check=_flag),
     _spec("writeLog", _I, 0, "-", "> 0 writes <base>.log (1 warnings, 2 messages, >= 3 debug; MoorDyn-F "
           "default -1)", (), support=_NO, agrees=lambda v: v <= 0,
@@ -231,14 +230,14 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("StatDynFricScale", _F, 1.0, "-", "static/dynamic friction ratio", (), check=_at_least(0),
           f_aliases=("MC",), support=_CHK, note=f"any positive ratio is modelled when there is friction; 0 is refused"),
     _spec("dtOut", _F, 0.0, "s", "output period (0: every coupling step)", (), check=_at_least(0)),
-    _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file", support=_CHK,
-          note=f"a flat seabed only; {_REFUSED}"),
+    _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file"),
     _spec("disableOutput", _I, 0, "-", "1 suppresses file and console output", (), check=_flag),
     _spec("disableOutTime", _I, 0, "-", "1 suppresses the console time print", (), check=_flag,
           note="pymoorfem never prints the time to the console"),
     # --- MoorDyn-F only (MoorDyn-C warns "Unrecognized option") ---
     _spec("WaterKin", _S, "", "-", "MoorDyn-F water kinematics file or SEASTATE", (), _MF, support=_CHK,
-          note=f"no water kinematics are modelled; {_REFUSED}"),
+          note="SEASTATE (the host's kinematics) and files with WaveKinMod 0 and CurrentMod 0 or 1 are modelled; "
+               f"{_REFUSED}"),
     _spec("MU_KT", _F, 0.0, "-", "MoorDyn-F transverse seabed friction coefficient", (), _MF, _at_least(0),
           support=_CHK, note=f"only 0 is modelled (MoorDyn-C's FrictionCoefficient is); {_REFUSED}"),
     _spec("MU_KA", _F, 0.0, "-", "MoorDyn-F axial seabed friction coefficient", (), _MF, _at_least(0),
@@ -268,6 +267,9 @@ OPTIONS: tuple[OptionSpec, ...] = (
           "coupling step, whose error is reported)", (), _PM,
           _at_least(0)),
     _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
+    _spec("pmf_seabed_contact", _S, "normal", "-", "contact with a sloped 3-D seabed: along its normal (normal, "
+          "MoorDyn-F) or vertical (vertical, MoorDyn-C)", (), _PM,
+          lambda v: None if v.lower() in ("normal", "vertical") else "normal or vertical"),
     _spec("pmf_static_wall_time", _F, STATIC_WALL_TIME, "s", "wall-time limit of the static solve of Init", (),
           _PM, _at_least(0, True)),
 )
@@ -299,10 +301,23 @@ def _number(spec: OptionSpec, text: str) -> int | float:
     """The number of an INT or FLOAT option; raises NumberSyntaxError."""
     if spec.kind is OptionType.INT:
         return read_int(text)
-    if spec.name == "WtrDpth" and not looks_numeric(text):
-        raise NumberSyntaxError(text, "MoorDyn-F's bathymetry file in WtrDpth is not supported; give the "
-                                      "depth in m")
+    if spec.name == "WtrDpth" and is_bathymetry_file_name(text):
+        return 0.0   # MoorDyn-F's bathymetry file (pymoorfem.io.water_inputs reads it; the text keeps its name)
     return read_float(text)
+
+
+_NOT_A_NUMBER = frozenset("abcdfghijklmnopqrstuvwxyzABCDFGHIJKLMNOPQRSTUVWXYZ")
+
+
+_FLOAT_WORDS = frozenset({"inf", "infinity", "nan"})
+
+
+def is_bathymetry_file_name(text: str) -> bool:
+    """MoorDyn-F's reading of a ``WtrDpth`` value: a bathymetry file name when the text holds a letter
+    other than ``e``/``E`` (and is not a word for a non-finite number, refused as one), otherwise a
+    depth [m]."""
+    word = text.strip().strip('"')
+    return not _NOT_A_NUMBER.isdisjoint(word) and word.lstrip("+-").lower() not in _FLOAT_WORDS
 
 
 def parse_option_value(spec: OptionSpec, text: str, path=None, line: int | None = None):
@@ -487,6 +502,11 @@ class Options:
     @property
     def pmf_seabed_smoothing(self) -> float:
         return self["pmf_seabed_smoothing"]
+
+    @property
+    def pmf_vertical_seabed_contact(self) -> bool:
+        """MoorDyn-C's vertical contact on a sloped seabed (``pmf_seabed_contact vertical``)."""
+        return self["pmf_seabed_contact"].lower() == "vertical"
 
     @property
     def pmf_static_wall_time(self) -> float:

@@ -7,7 +7,9 @@
  *
  * and the Jacobian block (a, b), combined as c_K ∂/∂x + c_C ∂/∂v + c_M ∂/∂a, is
  * ψ_aψ_b G_ψψ + φ_aφ_b G_φφ + φ_aψ_b G_φψ (loads.h defines the terms and their derivatives, materials.h
- * the axial force N(Λ)). The internal term is (∇_r w·Qᵀ) : K |J| dr with Q = J/|J|² and
+ * the axial force N(Λ)). The hydrodynamic terms act on the wetted fraction s_q of the point (surface.h);
+ * in an element cut by the free surface, s_q depends on the nodal heights above it, which adds
+ * φ_a (∂f_φ/∂s) ∂s_q/∂z_b to the column z of block (a, b). The internal term is (∇_r w·Qᵀ) : K |J| dr with Q = J/|J|² and
  * K = (N/A)(j/|j|) ⊗ T, which reduces to ψ_a N t.
  *
  * Kinematics (§2.1–2.2, Eqs. 2–14): the deformed tangent j = x' = Σ ψ_a x_a, the stretch Λ = |j|/|J|
@@ -29,6 +31,7 @@
 #include <stdint.h>
 
 #include "loads.h"
+#include "surface.h"
 #include "viscoelastic.h"
 
 /* >>> python */
@@ -73,12 +76,15 @@ typedef struct {
     double seabed_stiffness;      /* kBot·d [N/m²] */
     double seabed_damping;        /* cBot·d [N·s/m²] */
     double seabed_smoothing;      /* penetration over which contact is phased in [m] */
+    int64_t seabed_vertical;      /* 1: MoorDyn-C's vertical contact on a sloped seabed, 0: along its normal */
     double friction_coefficient;  /* seabed friction μ [-] */
     double friction_damping;      /* μ·FricDamp per unit length [N·s/m²] */
     double friction_static_scale; /* StatDynFricScale: static over kinetic friction [-] (1: MoorDyn's default) */
     double body_force_x;          /* constant body force (weight and buoyancy) [N/m] */
     double body_force_y;
     double body_force_z;
+    double displaced_mass;        /* ρ_w A_d [kg/m]: Froude–Krylov on the water's acceleration */
+    double buoyancy;              /* ρ_w g A_d [N/m]: the upward part of the body force that acts on the wetted part */
     double ei;                    /* bending stiffness EI [N·m²] (0: a cable, no bending term) */
     double bending_penalty;       /* σ of the interior-penalty terms [-] (bending.h) */
     int64_t clamped_a;            /* 1: end A is cantilevered (its tangent prescribed), 0: pinned */
@@ -89,11 +95,7 @@ typedef struct {
     double tangent_b_x;           /* the prescribed unit tangent at end B, pointing from A to B [-] */
     double tangent_b_y;
     double tangent_b_z;
-    double dry_buoyancy_z;        /* the buoyancy ρ_w A_d g taken out of the body force above the still-water
-                                   * level z = 0 [N/m] (0: the line is always wet, as cables are today) */
     int64_t pressure_bending;     /* 1: the internal pressure's bending load (MoorDyn's SetLinePressBend) */
-    double dry_band;              /* the height over which the section leaves the water, its diameter d [m]:
-                                   * the dry fraction rises as a C¹ cubic from z = −d/2 to z = d/2 */
 } Section;
 
 /* per-cable sections and the tabulated-EA curves of all cables, concatenated */
@@ -112,6 +114,7 @@ typedef struct {
     LineMesh mesh;
     LineSections sections;
     Water water;
+    WetRule wet;                  /* the wetted part of elements cut by the free surface */
     int64_t bandwidth;
     RateLaws rate_laws;           /* the rate-dependent parts of the axial laws (viscoelastic.h) */
 } Lines;
@@ -143,6 +146,12 @@ void viscoelastic_commit(const Lines *lines, const NodalState *state, double h, 
                          double *slow_out);
 /* ∫ W(Λ) |J| dr of cable ``cable`` with the rule of its axial term (the reduced one with bending) [J] */
 double cable_strain_energy(const Lines *lines, int64_t cable, const NodalState *state);
+/* the potential of the buoyancy the dry part of cable ``cable`` does not have, B Σ_q (1 − s_q) g_q |J| dr with
+ * B = ρ_w g A_d, s_q the wetted fractions and g_q the height above the free surface [J] (0 without a free
+ * surface). Its gradient is that buoyancy's term of the residual: g is a polynomial of degree p, which the
+ * moment-fitted weights integrate exactly over the dry part (n_quad > p), and ∫_dry g |J| dr does not
+ * change to first order when the crossings move, since g = 0 there (straight reference elements). */
+double cable_dry_potential(const Lines *lines, int64_t cable, const NodalState *state);
 /* <<< python */
 
 #endif

@@ -31,22 +31,14 @@ from ..errors import ParameterError
 from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
 from .bending import vertex_bending
-from .cable_kernel import (SECTION, CableKernel, DampingCurves, LineMesh, LineSections, ViscoelasticState, Water,
-                           bandwidth_of)
+from .cable_kernel import (SECTION, Bathymetry, CableKernel, DampingCurves, LineMesh, LineSections, ViscoelasticState,
+                           Water, WaterSamples, bandwidth_of)
 from .environment import Environment
 from .materials import SaintVenantKirchhoff
 from .section import LineSection
 from .viscoelastic import VISCOELASTIC_LAW
 
 __all__ = ["Cable", "CableStack", "default_bending_penalty"]
-
-
-def dry_potential(z, band: float):
-    """∫ F dz of the dry fraction F (kernels/cable.c: 3u² − 2u³, u = (z + band/2)/band clamped to [0, 1]) from
-    below the band [m]: band (u³ − u⁴/2) inside it, z above it; the potential of the buoyancy a line with
-    bending stiffness loses leaving the water, per unit of ρ A g."""
-    u = np.clip((np.asarray(z, dtype=float) + 0.5 * band) / band, 0.0, 1.0)
-    return np.where(u < 1.0, band * u ** 3 * (1.0 - 0.5 * u), np.asarray(z, dtype=float))
 
 
 def default_bending_penalty(order: int) -> float:
@@ -82,9 +74,6 @@ class Cable:
     bending_penalty : float or None
         σ of the interior-penalty bending terms [-] (only read when ``section.ei > 0``); by default
         :func:`default_bending_penalty` of the element order.
-    dry_above_surface : bool
-        No buoyancy where the line is above the still-water level z = 0 (MoorDyn's rule for its nodes), the
-        dry fraction rising smoothly over one diameter about z = 0; by default the line is wet everywhere.
     end_tangents : tuple of (array (3,) or None)
         The prescribed unit tangents (pointing from A to B) of cantilevered ends A and B; None: a pinned
         end. Only read when ``section.ei > 0``.
@@ -99,7 +88,6 @@ class Cable:
     friction_static_scale: float = 1.0
     bending_penalty: float | None = None
     end_tangents: tuple = (None, None)
-    dry_above_surface: bool = False
 
     def __post_init__(self):
         sec, env = self.section, self.environment
@@ -113,19 +101,19 @@ class Cable:
         record["added_mass_axial"] = env.water_density * Ad * sec.caax
         record["drag_normal"] = 0.5 * env.water_density * sec.cd * sec.diameter
         record["drag_axial"] = 0.5 * env.water_density * sec.cdax * np.pi * sec.diameter
+        record["displaced_mass"] = env.water_density * Ad
+        record["buoyancy"] = env.water_density * env.gravity * Ad
         record["drag_on_stretched"] = 1 if self.drag_on_stretched_length else 0
         record["seabed_z"] = env.seabed_z if np.isfinite(env.depth) else -np.inf
         record["seabed_stiffness"] = env.seabed_stiffness * sec.diameter
         record["seabed_damping"] = env.seabed_damping * sec.diameter
         record["seabed_smoothing"] = env.seabed_smoothing
+        record["seabed_vertical"] = 1 if env.vertical_seabed_contact else 0
         if self.body_force is None:
             fb = np.array([0.0, 0.0, -sec.submerged_weight(env.gravity, env.water_density)])
         else:
             fb = np.asarray(self.body_force, dtype=float).reshape(3)
         record["body_force_x"], record["body_force_y"], record["body_force_z"] = fb
-        if self.dry_above_surface:
-            record["dry_buoyancy_z"] = env.water_density * sec.displaced_area * env.gravity
-            record["dry_band"] = sec.diameter
         if env.seabed_friction > 0:
             length = self.friction_length
             if length is None:
@@ -295,7 +283,8 @@ class Cable:
         return vertex_bending(self.stack, 0, x)
 
     def potential_energy(self, x) -> float:
-        """Strain energy + bending energy + potential of the constant body force + seabed spring energy [J]."""
+        """Strain energy + bending energy + potential of the constant body force + the buoyancy the dry part above
+        the free surface does not have (with ``environment.free_surface``) + seabed spring energy [J]."""
         f = self.fields(x)
         w = f["weight"]
         pos = f["position"]
@@ -305,8 +294,8 @@ class Cable:
         else:
             e = np.sum(f["strain_energy_density"] * w)
         e -= np.sum((pos @ self.body_force_per_length) * w)
-        if r["dry_buoyancy_z"] != 0.0:
-            e += r["dry_buoyancy_z"] * np.sum(dry_potential(pos[..., 2], r["dry_band"]) * w)
+        if self.environment.free_surface:  # the buoyancy the dry part does not have
+            e += self.stack.kernel.dry_potential(0, np.ascontiguousarray(x, dtype=float))
         if np.isfinite(r["seabed_z"]):
             pen = r["seabed_z"] - pos[..., 2]
             h = 0.5 * r["seabed_smoothing"]
@@ -324,6 +313,19 @@ class Cable:
         """∫ |j| dr = ∫ Λ |J| dr [m]."""
         f = self.fields(x)
         return float(np.sum(f["stretch"] * f["weight"]))
+
+
+def _water(env: Environment, n_nodes: int) -> Water:
+    """The kernels' water of an environment: its current profile, samples at the n nodes when the water
+    moves (env.water), the free surface and the 3-D seabed."""
+    current = env.current
+    seabed = None
+    if env.seafloor is not None and not env.seafloor.is_flat:
+        sea = env.seafloor
+        seabed = Bathymetry(np.ascontiguousarray(sea.tables.x), np.ascontiguousarray(sea.tables.y),
+                            np.ascontiguousarray(sea.grid_z))
+    return Water(np.ascontiguousarray(current.z, dtype=float), np.ascontiguousarray(current.velocity, dtype=float),
+                 WaterSamples.zeros(n_nodes) if env.water is not None else None, bool(env.free_surface), seabed)
 
 
 @dataclass(frozen=True)
@@ -388,9 +390,7 @@ class CableStack:
             np.ascontiguousarray(np.concatenate([m.curve_tension for m in curves]), dtype=float),
             np.cumsum([0] + [m.curve_strain.size for m in curves]).astype(np.int64),
             np.zeros(int(elements[-1]) + len(cables)))
-        current = first.environment.current
-        self.water = Water(np.ascontiguousarray(current.z, dtype=float),
-                           np.ascontiguousarray(current.velocity, dtype=float))
+        self.water = _water(first.environment, self.n_nodes)
         laws = np.zeros(len(cables), dtype=VISCOELASTIC_LAW)
         for k, m in enumerate(curves):
             if m.viscoelastic is not None:

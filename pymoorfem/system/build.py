@@ -24,7 +24,7 @@ from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, 
 from ..io.options import Material, OptionType, OptionValue, spec_by_name
 from ..limits import MAX_EA, MAX_EXTENT, MAX_FE_NODES, MAX_MASS, MAX_POINT_FORCE, MAX_SEGMENTS, MAX_VOLUME
 from ..physics.cable import Cable
-from ..physics.environment import CurrentProfile, Environment
+from ..physics.environment import Environment
 from ..physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated, Viscoelastic, WithDampingCurve
 from ..physics.viscoelastic import ViscoelasticLaw, ViscoelasticMode
 from ..physics.reference_curves import straight
@@ -32,6 +32,7 @@ from ..physics.rigid import attached_point_kinematics, rotation
 from ..physics.section import LineSection
 from .bodies import SystemRod
 from .support import unsupported_features
+from .water import nominal_depth, water_setup
 
 __all__ = ["SystemBody", "SystemPoint", "SystemLine", "Objects", "build", "check_supported", "with_option",
            "replace_given_option"]
@@ -222,7 +223,8 @@ def _check_limits(model: Model) -> None:
 # ---------------------------------------------------------------------------------- the pieces
 def _environment(model: Model) -> Environment:
     opts = model.options
-    depth = float(opts["WtrDpth"])
+    water = model.water
+    depth = nominal_depth(water, float(opts["WtrDpth"]))
     deepest = max([-p.position[2] for p in model.points
                    if p.kind in (PointKind.FIXED, PointKind.COUPLED, PointKind.FREE)] + [0.0])
     if depth < deepest:
@@ -230,20 +232,19 @@ def _environment(model: Model) -> Environment:
             log.warning("%s: WtrDpth = %g m raised to the deepest point, %g m (as MoorDyn does)",
                         model.path, depth, deepest)
         depth = deepest
-    current = CurrentProfile.still()
-    if model.current_profile is not None and int(opts["Currents"]) in (1, 3):
-        cp = model.current_profile
-        try:
-            current = CurrentProfile(np.asarray(cp.z), np.column_stack([cp.ux, cp.uy, cp.uz]))
-        except (ParameterError, ValueError) as exc:
-            raise InputError(f"current profile: {exc}", cp.path, None, "z ux uy uz") from exc
+    if not (depth > 0) and water is not None and not water.is_still:
+        raise InputError("waves and currents need a water depth (WtrDpth > 0 or a point below z = 0)", model.path,
+                         opts.line_of("WtrDpth"), "WtrDpth")
+    setup = water_setup(water, opts, depth if depth > 0 else np.inf)
     try:
         return Environment(gravity=float(opts["g"]), water_density=float(opts["rho"]),
                            depth=depth if depth > 0 else np.inf,
                            seabed_stiffness=float(opts["kBot"]), seabed_damping=float(opts["cBot"]),
-                           seabed_smoothing=opts.pmf_seabed_smoothing, current=current,
+                           seabed_smoothing=opts.pmf_seabed_smoothing, current=setup.current,
                            seabed_friction=float(opts["FrictionCoefficient"]),
-                           seabed_friction_damping=float(opts["FricDamp"]))
+                           seabed_friction_damping=float(opts["FricDamp"]), water=setup.kinematics,
+                           free_surface=True, seafloor=setup.seafloor,
+                           vertical_seabed_contact=opts.pmf_vertical_seabed_contact)
     except (ParameterError, ValueError) as exc:
         raise InputError(f"the environment of the OPTIONS: {exc}", model.path, model.section_lines.get("OPTIONS"),
                          "OPTIONS") from exc
@@ -410,11 +411,9 @@ def _lines(model: Model, environment: Environment, points: list[SystemPoint], ro
         section = _section(model, ln.line_type, ln.n_segments, L)
         try:
             basis = LineBasis.build(Mesh1D.uniform(L, ln.n_segments * k, p), straight(A, A + direction, L))
-            # MoorDyn's friction damping acts per node, i.e. per segment length L/N; lines with bending
-            # stiffness (beams, risers) lose their buoyancy above the still-water level, as MoorDyn's nodes do;
-            # cables keep today's wet-everywhere weight until the free surface is modelled
+            # MoorDyn's friction damping acts per node, i.e. per segment length L/N; every line (with or
+            # without bending stiffness) is wet below the free surface of its environment only
             cable = Cable(basis, section, environment, friction_length=L / ln.n_segments,
-                          dry_above_surface=section.ei > 0,
                           friction_static_scale=float(model.options["StatDynFricScale"]))
         except (ParameterError, ValueError, ArithmeticError) as exc:
             raise InputError(f"line {ln.id} (line type {ln.line_type.name}, line {ln.line_type.line}): {exc}",

@@ -462,9 +462,10 @@ class StaticView:
         self.loads = loads
         self.free = problem.free
         water = problem.lines.water
-        # points only: the potential is the cables' plus the points' constant loads; with bodies and rods
-        # (submergence) the merit is ½|R|²
-        self.conservative = not np.any(water.current_velocity) and problem.border.translation_only
+        # points only: the potential is the cables' plus the points' constant loads (on a flat seabed); with
+        # bodies and rods (submergence) or a 3-D seabed (contact along its normal) the merit is ½|R|²
+        self.conservative = (not np.any(water.current_velocity) and water.nodes is None and water.seabed is None
+                             and problem.border.translation_only)
         #: the rigid objects' own loads (a floating body's weight) also set the size of the forces in play
         self.rigid_load = problem.border.rigid.load_scale()
 

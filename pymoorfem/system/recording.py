@@ -165,7 +165,7 @@ def line_file_data(system, i: int, flags: str = "pvUKVtcsdDb") -> dict:
         out["curvature"] = (line_vertex_bending(system, i).curvature if sl.cable.section.ei > 0
                             else np.zeros(sl.n_segments + 1))
     if "U" in flags:
-        out["fluid_velocity"] = system.environment.current.at(pos[:, 2])
+        out["fluid_velocity"] = system.line_node_water(i)[0]
     if "V" in flags:
         out["viv"] = np.zeros((sl.n_segments + 1, 3))
     if "D" in flags:

@@ -17,6 +17,7 @@ state within 1e-3 of a floating body's weight is accepted.
 """
 from __future__ import annotations
 
+import dataclasses
 import logging
 
 import numpy as np
@@ -29,6 +30,7 @@ from ..solvers.static import StaticResult, StaticTimeLimit, solve_static
 from .problem import Problem, StaticView
 from .start import line_start
 
+
 __all__ = ["starting_positions", "equilibrium"]
 
 log = logging.getLogger(__name__)
@@ -40,6 +42,9 @@ RIGID_RELAX_TIME, RIGID_RELAX_DT = 600.0, 0.25
 
 #: the tightest tension of the taut warm start, as a strain (a line is never stretched more to start)
 MAX_START_STRAIN = 1e-3
+#: rounds of sampling the water at the positions and solving with the samples held
+MAX_WATER_ROUNDS = 30
+log = logging.getLogger(__name__)
 
 
 def starting_positions(system) -> tuple[np.ndarray, list]:
@@ -65,10 +70,46 @@ def equilibrium(system, q0, compressed=()) -> StaticResult:
     """The static equilibrium of ``system`` from ``q0`` (held unknowns already in place), the coupled
     objects held where they are at t = 0; ``compressed``: the lines ``q0`` holds in compression.
 
+    In moving water (``system.water``) the water of t = 0 is sampled at the nodes and held while a
+    consistent Newton solves, then sampled again at its solution, until the positions settle (the
+    samples' dependence on the positions is not in the tangent). When no equilibrium is found in it, the
+    still water's is taken (MoorDyn-C generates its initial conditions in still water), with a warning.
+
     Rotating objects (bodies, rods) keep their file orientations as the reference of their rotation
     unknowns (rotation vectors) throughout. A system with free bodies or rods that has no equilibrium
     within the relaxation (one that sinks without bound) starts its dynamics from ``q0``, as MoorDyn runs
     on from where its IC stage stops."""
+    if system.water is None:
+        return _equilibrium_held_water(system, q0, compressed)
+    try:
+        return _equilibrium_in_moving_water(system, q0, compressed)
+    except ConvergenceError as exc:
+        log.warning("%s; solved again in still water, as MoorDyn-C generates its initial conditions", exc)
+        system.water.still()
+        return _equilibrium_held_water(system, q0, compressed)
+
+
+def _equilibrium_in_moving_water(system, q0, compressed) -> StaticResult:
+    """Rounds of :func:`_equilibrium_held_water` with the water of t = 0 sampled at the last positions."""
+    zero = np.zeros(system.n_unknowns)
+    scale = max(sl.unstretched_length for sl in system.lines)
+    iterations, moved = 0, np.inf
+    for _ in range(MAX_WATER_ROUNDS):
+        system._sample_water(State(0.0, q0, zero, zero), 0.0)
+        result = _equilibrium_held_water(system, q0, compressed)
+        iterations += result.iterations
+        moved = float(np.max(np.abs(result.q - q0))) if q0.size else 0.0
+        q0, compressed = result.q, ()
+        if moved <= 1e-7 * scale:
+            break
+    else:
+        log.warning("%s: the static equilibrium in moving water moved %.3g m in its last round", system.model.path,
+                    moved)
+    return dataclasses.replace(result, iterations=iterations)
+
+
+def _equilibrium_held_water(system, q0, compressed) -> StaticResult:
+    """:func:`equilibrium` with the water's samples held as they are."""
     opts = system.model.options
     p = system.problem
     held = system._held_at(0.0)

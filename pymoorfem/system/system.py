@@ -59,6 +59,8 @@ from .rigid_motion import RigidMotion
 from . import snapshot, statics, time_step
 from .line_properties import LineProperties
 from .sanity import check_results, check_step, non_finite_lines
+from .water import host_sets_kinematics
+from .water_sampling import HostNodes, WaterSampler
 
 __all__ = ["System", "SystemLine", "SystemPoint", "SystemBody"]
 
@@ -113,6 +115,7 @@ class System:
         #: line ends with bending stiffness on rod ends: cantilevered along the rods' axes (system/bending.py)
         self.cantilevers = cantilevered_ends(self)
         self.problem = self._problem()
+        self.water = self._water_sampler()
         self.motion = RigidMotion(self)
         #: run-time lengths, reeling rates and EA of the lines (MoorDyn's winch)
         self.line_properties = LineProperties(self.lines, self.problem.stack)
@@ -168,6 +171,52 @@ class System:
         element_load = max([float(np.linalg.norm(sl.cable.body_force_per_length)) * sl.unstretched_length
                             / sl.cable.basis.mesh.n_elements for sl in self.lines] + [1.0])
         return element_load, step_tolerance
+
+    def _water_sampler(self) -> WaterSampler | None:
+        """The sampler of the water's motion (None when only a steady profile moves the water)."""
+        env = self.environment
+        if env.water is None:
+            return None
+        host = None
+        if host_sets_kinematics(self.model.water):
+            host = HostNodes([sl.n_nodes for sl in self.lines], [sl.nodes_per_segment for sl in self.lines],
+                             len(self.points), self.dofmap.free_points, len(self.bodies))
+        # free points, bodies and rods take the steady current only (pymoorfem.kernels.rigid)
+        return WaterSampler(env.water, self.problem.stack.water.nodes, None, host)
+
+    def _sample_water(self, state: State, t: float, dt: float = 0.0) -> None:
+        """The water's motion at t [s], at the lines' nodes of ``state`` moved on by dt·v."""
+        if self.water is None:
+            return
+        nl = self.problem.stack.n_dof
+        x = state.q[:nl] + dt * state.v[:nl]
+        self.water.sample(t, x.reshape(-1, 3), np.zeros((0, 3)))
+
+    # ------------------------------------------------------------------ the host's water kinematics
+    def external_wave_kin_init(self) -> int:
+        """MoorDyn's ExternalWaveKinInit: the number of nodes of the host's kinematics (0 unless the model
+        takes them: WaveKin 1, WaterKin SEASTATE)."""
+        host = self.water.host if self.water is not None else None
+        return 0 if host is None else host.n
+
+    def external_wave_kin_coordinates(self) -> np.ndarray:
+        """The current positions of MoorDyn's node list for the host's kinematics, (n, 3) [m]: every line's
+        nodes 0…N, every point, the ground body (the origin), every body."""
+        if self.external_wave_kin_init() == 0:
+            return np.zeros((0, 3))
+        parts = [self.line_positions(i) for i in range(len(self.lines))]
+        parts.append(np.array([p.position for p in self.points]).reshape(-1, 3))
+        parts.append(np.zeros((1, 3)))
+        parts.append(np.array([b.pose[:3] for b in self.bodies]).reshape(-1, 3))
+        return np.concatenate(parts)
+
+    def external_wave_kin_set(self, velocity, acceleration, t: float) -> None:
+        """MoorDyn's ExternalWaveKinSet: the host's U and dU/dt at the node list (n × 3 each), held until set
+        again."""
+        if self.external_wave_kin_init() == 0:
+            raise ParameterError("external wave kinematics", 0,
+                                 "a model that takes the host's kinematics (WaveKin 1 or WaterKin SEASTATE)")
+        self.water.host.values.set(velocity, acceleration, t)
 
     # ------------------------------------------------------------------ coupled kinematics
     def file_coupled_state(self) -> np.ndarray:
@@ -291,6 +340,7 @@ class System:
         self.time = 0.0
         self.initialized = True
         self.problem.forget()
+        self._sample_water(state, 0.0)
         self._refresh_forces()
         self.step_control.start(self._reactions)
         check_results(self)
@@ -388,6 +438,8 @@ class System:
 
         def one(state, step):
             self.motion.set_pins(state.t, step, integrator)
+            balance = (1.0 - integrator.alpha_f) * step   # the water at the step's balance time
+            self._sample_water(state, state.t + balance, balance)
             return problem.step(integrator, state, step, self._held_at(state.t + step))
 
         state, iterations, h = start, 0, dt / n
@@ -481,12 +533,15 @@ class System:
         for sp in self._body_points:
             sp.net_force = sp.net_force - sp.mass * sp.acceleration
         rho = self.environment.water_density
-        for pi in self.dofmap.free_points:
+        samples = self.problem.stack.kernel.objects.samples
+        for k, pi in enumerate(self.dofmap.free_points):
             sp = self.points[pi]
             u = self.dofmap.point_slice(pi)
             sp.position, sp.velocity, sp.acceleration = s.q[u].copy(), s.v[u].copy(), s.a[u].copy()
             if sp.cda > 0:
                 w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
+                if samples is not None:
+                    w = w + samples.velocity[k]
                 sp.net_force = sp.net_force + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
         self.motion.update_nouns(s)
         moments = rod_end_moments(self, self.cantilevers)
@@ -642,10 +697,28 @@ class System:
         return lumped.node_seabed_forces(sl.cable.section, self.environment, sl.unstretched_length,
                                          self.line_positions(i), self.line_velocities(i))
 
+    def line_node_water(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        """The water's velocity [m/s] and acceleration [m/s²] at MoorDyn's nodes 0…N of line index i, each
+        (N+1, 3): the steady current at the node plus the samples of the last step."""
+        pos = self.line_positions(i)
+        u, ud = self.environment.current.at(pos[:, 2]), np.zeros_like(pos)
+        nodes = self.problem.stack.water.nodes
+        if nodes is not None:
+            u = u + self._line_vertices(nodes.velocity.ravel(), i)
+            ud = self._line_vertices(nodes.acceleration.ravel(), i)
+        return u, ud
+
     def line_node_drag(self, i: int) -> np.ndarray:
         """GetLineNodeDrag [N], (N+1, 3)."""
         sl = self.lines[i]
-        return lumped.node_drag(sl.cable.section, self.environment, self.line_positions(i), self.line_velocities(i))
+        return lumped.node_drag(sl.cable.section, self.environment, self.line_positions(i), self.line_velocities(i),
+                                self.line_node_water(i)[0])
+
+    def line_node_froude_krylov(self, i: int) -> np.ndarray:
+        """GetLineNodeFroudeKrilov [N], (N+1, 3)."""
+        sl = self.lines[i]
+        return lumped.node_froude_krylov(sl.cable.section, self.environment, sl.unstretched_length,
+                                         self.line_positions(i), self.line_node_water(i)[1])
 
     def line_node_masses(self, i: int) -> np.ndarray:
         """GetLineNodeM: mass plus added mass of MoorDyn's node lumps [kg], (N+1, 3, 3)."""

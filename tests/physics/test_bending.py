@@ -363,18 +363,22 @@ def test_convergence_with_p_on_a_fixed_mesh():
 
 
 def test_energy_of_a_line_leaving_the_water_is_the_potential_of_its_residual():
-    """A line with EI through the still-water level loses its buoyancy over one diameter (kernels/cable.c):
-    its potential energy, with the dry part's ∫ ρ A g F dz, has the residual as its gradient (the static
-    Newton's merit), at random states across the band."""
-    cable = Cable(LineBasis.build(Mesh1D.uniform(1.0, 4, 2), straight(np.array([0.0, 0, -0.4]), np.array([0.6, 0, 0.8]),
-                                                                       1.0)),
-                  LineSection(0.2, 30.0, SaintVenantKirchhoff(1e3, 0.0), ei=2.0), Environment(),
-                  dry_above_surface=True)
-    assert cable.properties["dry_buoyancy_z"] > 0
+    """A line with EI through the free surface (still water: z = 0) has no buoyancy on its dry part
+    (kernels/surface.h): its potential energy, with the dry part's B ∫ (1 − s) z |J| dr, has the residual as
+    its gradient (the static Newton's merit), at random states around the waterline."""
+    basis = LineBasis.build(Mesh1D.uniform(1.0, 4, 2), straight(np.array([0.0, 0, -0.4]), np.array([0.6, 0, 0.8]), 1.0))
+    section = LineSection(0.2, 30.0, SaintVenantKirchhoff(1e3, 0.0), ei=2.0)
+    cable = Cable(basis, section, Environment(free_surface=True))
+    wet = Cable(basis, section, Environment())
     rng = np.random.default_rng(4)
     x = cable.basis.X_nodes + 0.02 * rng.standard_normal(cable.basis.X_nodes.shape)
     z = np.zeros_like(x)
     R, _ = cable.assemble(x, z, z, 0.0, 0.0, 0.0)
+    R_wet, _ = wet.assemble(x, z, z, 0.0, 0.0, 0.0)
+    # the dry part's missing buoyancy, downwards: ρ_w g A over the length above z = 0 (the line is straight)
+    bottom, top = cable.basis.X_nodes[0, 2], cable.basis.X_nodes[-1, 2]
+    dry = section.displaced_area * 1025.0 * 9.80665 * 1.0 * top / (top - bottom)
+    assert abs(np.sum(R[2::3] - R_wet[2::3]) - dry) < 0.05 * dry
     h, grad = 1e-6, np.zeros(x.size)
     for i in range(x.size):
         d = np.zeros(x.size)
