@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "bending.h"
+#include "materials.h"
 
 /* the nodes of two neighbouring elements of the largest order cable.c holds (16 nodes each) */
 #define MAX_PATCH_NODES 31
@@ -37,6 +38,79 @@ static void tangents(const LineMesh *mesh, const NodalState *s, int64_t e, const
             b->c[c] += chi[k] * (x[c] - x0[c]);
         }
     }
+}
+
+/* ------------------------------------------------------------------------------------ the moment law */
+/* the moment–curvature law of a cable: M = EI k, or MoorDyn's EI table (n ≥ 2 points, M linear between them,
+ * constant beyond its ends: materials.c's clamped_interpolation) */
+typedef struct {
+    double ei;                       /* EI [N·m²]; with a table, the reference stiffness of the penalty */
+    const double *curvature, *moment;
+    int64_t n;                       /* 0: M = EI k */
+} BendingLaw;
+
+static BendingLaw bending_law(const Lines *lines, int64_t cable)
+{
+    const LineSections *s = &lines->sections;
+    BendingLaw law = {s->properties[cable].ei, NULL, NULL, 0};
+    if (s->bending_start != NULL) {
+        int64_t first = s->bending_start[cable];
+        law.n = s->bending_start[cable + 1] - first;
+        law.curvature = s->bending_curvature + first;
+        law.moment = s->bending_moment + first;
+    }
+    return law;
+}
+
+/* M(k) [N·m], the secant S = M/k and the tangent M' = dM/dk [N·m²] at a curvature k ≥ 0 [1/m] */
+typedef struct {
+    double moment, secant, stiffness;
+} Moment;
+
+static Moment moment_at(const BendingLaw *law, double k)
+{
+    Moment r;
+    if (law->n == 0) {
+        r.moment = law->ei * k;
+        r.secant = r.stiffness = law->ei;
+        return r;
+    }
+    clamped_interpolation(law->curvature, law->moment, law->n, k, &r.moment, &r.stiffness);
+    r.secant = k > 0.0 ? r.moment / k : r.stiffness;
+    return r;
+}
+
+/* W(k) = ∫₀^k M(s) ds [J/m] */
+static double moment_energy(const BendingLaw *law, double k)
+{
+    if (law->n == 0)
+        return 0.5 * law->ei * k * k;
+    const double *x = law->curvature, *y = law->moment;
+    int64_t n = law->n;
+    double w = y[0] * (fmin(k, x[0]) - fmin(0.0, x[0]));  /* below the table: M = y₀ */
+    for (int64_t i = 0; i + 1 < n && x[i] < k; i++) {
+        double lo = fmax(x[i], 0.0), hi = fmin(x[i + 1], k);
+        if (hi <= lo)
+            continue;
+        double slope = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+        w += (hi - lo) * (y[i] + slope * (0.5 * (lo + hi) - x[i]));
+    }
+    if (k > x[n - 1])
+        w += y[n - 1] * (k - fmax(x[n - 1], 0.0));
+    return w;
+}
+
+/* G(κ) = M(|κ|) κ/|κ| (the moment vector, ∂W/∂κ) and H = ∂G/∂κ = S I + (M' − S) κ̂ κ̂ᵀ */
+static void moment_vector(const BendingLaw *law, Vec3 kappa, Vec3 *G, Mat3 *H)
+{
+    double k = sqrt(dot3(kappa, kappa));
+    Moment m = moment_at(law, k);
+    *G = scale3(m.secant, kappa);
+    if (H == NULL)
+        return;
+    *H = identity3(m.secant);
+    if (k > 0.0 && m.stiffness != m.secant)
+        *H = madd3((m.stiffness - m.secant) / (k * k), outer3(kappa, kappa), *H);
 }
 
 /* ------------------------------------------------------------------------------------ element term */
@@ -76,7 +150,7 @@ void bending_element(const Lines *lines, int64_t cable, const NodalState *state,
                      double *Re, double *Ke)
 {
     const LineMesh *mesh = &lines->mesh;
-    double EI = lines->sections.properties[cable].ei;
+    BendingLaw law = bending_law(lines, cable);
     int64_t npe = mesh->nodes_per_element, nq = mesh->n_quad;
     for (int64_t q = 0; q < nq; q++) {
         const double *psi = mesh->dphi_dr + (e * nq + q) * npe;
@@ -84,19 +158,29 @@ void bending_element(const Lines *lines, int64_t cable, const NodalState *state,
         Vec3 a, b;
         tangents(mesh, state, e, psi, chi, &a, &b);
         CurvatureSquare g = curvature_square(a, b, cK != 0.0);
-        /* ∫ EI/2 |κ|² |J| dr with |κ|² = g/|J|² */
-        double k = mesh->weight_r[e * nq + q] * EI / (2.0 * mesh->J_norm[e * nq + q]);
+        /* ∫ W(|κ|) |J| dr with |κ|² = g/|J|²: ∂/∂y = w S/(2|J|) ∂g/∂y (S = M/|κ|; EI for a constant EI) and
+         * ∂²/∂y∂z = w/(2|J|) (S ∂²g/∂y∂z + (M' − S)/(2g) ∂g/∂y ∂g/∂z) */
+        double J = mesh->J_norm[e * nq + q];
+        Moment m = moment_at(&law, sqrt(g.g) / J);
+        double w = mesh->weight_r[e * nq + q] / (2.0 * J), k = w * m.secant;
         for (int64_t i = 0; i < npe; i++)
             for (int c = 0; c < 3; c++)
                 Re[3 * i + c] += k * (psi[i] * g.ga.c[c] + chi[i] * g.gb.c[c]);
         if (cK == 0.0)
             continue;
+        double k2 = (g.g > 0.0 && m.stiffness != m.secant) ? w * (m.stiffness - m.secant) / (2.0 * g.g) : 0.0;
         for (int64_t i = 0; i < npe; i++)
             for (int64_t j = 0; j < npe; j++) {
                 double pp = psi[i] * psi[j], pc = psi[i] * chi[j], cp = chi[i] * psi[j], cc = chi[i] * chi[j];
                 double *K = Ke + (i * npe + j) * 9;
-                for (int m = 0; m < 9; m++)
-                    K[m] += cK * k * (pp * g.aa.m[m] + pc * g.ab.m[m] + cp * g.ba.m[m] + cc * g.bb.m[m]);
+                for (int m9 = 0; m9 < 9; m9++)
+                    K[m9] += cK * k * (pp * g.aa.m[m9] + pc * g.ab.m[m9] + cp * g.ba.m[m9] + cc * g.bb.m[m9]);
+                if (k2 == 0.0)
+                    continue;
+                Vec3 gi = axpy3(psi[i], g.ga, scale3(chi[i], g.gb)), gj = axpy3(psi[j], g.ga, scale3(chi[j], g.gb));
+                for (int r = 0; r < 3; r++)
+                    for (int c = 0; c < 3; c++)
+                        K[3 * r + c] += cK * k2 * gi.c[r] * gj.c[c];
             }
     }
 }
@@ -104,12 +188,14 @@ void bending_element(const Lines *lines, int64_t cable, const NodalState *state,
 static double element_bending_energy(const Lines *lines, int64_t cable, const NodalState *state, int64_t e)
 {
     const LineMesh *mesh = &lines->mesh;
-    double EI = lines->sections.properties[cable].ei, energy = 0.0;
+    BendingLaw law = bending_law(lines, cable);
+    double energy = 0.0;
     int64_t npe = mesh->nodes_per_element, nq = mesh->n_quad;
     for (int64_t q = 0; q < nq; q++) {
         Vec3 a, b;
         tangents(mesh, state, e, mesh->dphi_dr + (e * nq + q) * npe, mesh->d2phi_dr2 + (e * nq + q) * npe, &a, &b);
-        energy += mesh->weight_r[e * nq + q] * EI / (2.0 * mesh->J_norm[e * nq + q]) * curvature_square(a, b, false).g;
+        double J = mesh->J_norm[e * nq + q];
+        energy += mesh->weight_r[e * nq + q] * J * moment_energy(&law, sqrt(curvature_square(a, b, false).g) / J);
     }
     return energy;
 }
@@ -234,30 +320,73 @@ static void kappa_curvature(const Side *s, Vec3 w, Mat3 *aa, Mat3 *ab)
     *aa = mscale3(1.0 / s->J, h);
 }
 
-/* the gradient (by the variables y = a_L, b_L, a_R, b_R) and the Hessian of one vertex term
- * {κ}·[t] + c |[t]|² (per unit EI) */
+/* a vertex term E(m, v) of the mean curvature m = {κ} and the jump v = [t]: with κ_v = m + v/h̄ (the vertex
+ * curvature) and the reference stiffness EI₀ of the law,
+ *     E = h̄ (W(|κ_v|) − W(|m|)) + (σ − 1) EI₀/(2h̄) |v|²,
+ * which for M = EI k is EI (m·v + σ/(2h̄) |v|²) (computed so); its first and second derivatives */
+typedef struct {
+    double energy;
+    Vec3 Em, Ev;          /* ∂E/∂m [N·m²], ∂E/∂v [N·m] */
+    Mat3 Emm, Emv, Evv;   /* ∂²E/∂m∂m, ∂²E/∂m∂v (symmetric), ∂²E/∂v∂v */
+} VertexEnergy;
+
+static void vertex_energy(const BendingLaw *law, Vec3 m, Vec3 v, double h_bar, double sigma, bool want_hessian,
+                          VertexEnergy *out)
+{
+    double c = (sigma - 1.0) * law->ei / (2.0 * h_bar);
+    if (law->n == 0) {
+        double EI = law->ei;
+        out->energy = EI * (dot3(m, v) + sigma / (2.0 * h_bar) * dot3(v, v));
+        out->Em = scale3(EI, v);
+        out->Ev = scale3(EI, axpy3(sigma / h_bar, v, m));
+        out->Emm = ZERO9;
+        out->Emv = identity3(EI);
+        out->Evv = identity3(EI * sigma / h_bar);
+        return;
+    }
+    Vec3 kv = axpy3(1.0 / h_bar, v, m), Gv, Gm;
+    Mat3 Hv, Hm;
+    moment_vector(law, kv, &Gv, want_hessian ? &Hv : NULL);
+    moment_vector(law, m, &Gm, want_hessian ? &Hm : NULL);
+    out->energy = h_bar * (moment_energy(law, sqrt(dot3(kv, kv))) - moment_energy(law, sqrt(dot3(m, m))))
+                  + c * dot3(v, v);
+    out->Em = scale3(h_bar, axpy3(-1.0, Gm, Gv));
+    out->Ev = axpy3(2.0 * c, v, Gv);
+    if (!want_hessian)
+        return;
+    out->Emm = mscale3(h_bar, madd3(-1.0, Hm, Hv));
+    out->Emv = Hv;
+    out->Evv = madd3(1.0 / h_bar, Hv, identity3(2.0 * c));
+}
+
+/* Aᵀ M B */
+static inline Mat3 sandwich3(Mat3 A, Mat3 M, Mat3 B) { return mmul3(transpose3(A), mmul3(M, B)); }
+
+/* the gradient (by the variables y = a_L, b_L, a_R, b_R) and the Hessian of one vertex term */
 typedef struct {
     double energy;
     Vec3 grad[4];
     Mat3 hess[4][4];
 } VertexTerm;
 
-static void vertex_term(const Side *side, double c, bool want_hessian, VertexTerm *out)
+static void vertex_term(const Side *side, const BendingLaw *law, double h_bar, double sigma, bool want_hessian,
+                        VertexTerm *out)
 {
     Vec3 v = axpy3(-1.0, side[0].t, side[1].t);
     Vec3 m = ZERO3;
     for (int s = 0; s < 2; s++)
         if (side[s].inside)
             m = axpy3(side[s].weight, side[s].kappa, m);
-    Vec3 mv = axpy3(2.0 * c, v, m);  /* ∂E/∂[t] */
-    out->energy = dot3(m, v) + c * dot3(v, v);
+    VertexEnergy E;
+    vertex_energy(law, m, v, h_bar, sigma, want_hessian, &E);
+    out->energy = E.energy;
     for (int s = 0; s < 2; s++) {
         const Side *S = &side[s];
         out->grad[2 * s] = out->grad[2 * s + 1] = ZERO3;
         if (!S->inside)
             continue;
-        out->grad[2 * s] = axpy3(S->weight, matvec3(transpose3(S->Ka), v), scale3(S->sign, matvec3(S->T, mv)));
-        out->grad[2 * s + 1] = scale3(S->weight, matvec3(transpose3(S->Kb), v));
+        out->grad[2 * s] = axpy3(S->weight, matvec3(transpose3(S->Ka), E.Em), scale3(S->sign, matvec3(S->T, E.Ev)));
+        out->grad[2 * s + 1] = scale3(S->weight, matvec3(transpose3(S->Kb), E.Em));
     }
     if (!want_hessian)
         return;
@@ -268,21 +397,28 @@ static void vertex_term(const Side *side, double c, bool want_hessian, VertexTer
         const Side *S = &side[s];
         if (!S->inside)
             continue;
+        Mat3 ma_s = mscale3(S->weight, S->Ka), mb_s = mscale3(S->weight, S->Kb), va_s = mscale3(S->sign, S->T);
         for (int u = 0; u < 2; u++) {
             const Side *U = &side[u];
             if (!U->inside)
                 continue;
-            Mat3 dv_u = mscale3(U->sign, U->T);  /* ∂[t]/∂a_u */
-            Mat3 dv_s = mscale3(S->sign, S->T);
-            /* (∂m/∂y_s)ᵀ ∂[t]/∂a_u + (∂[t]/∂a_s)ᵀ ∂m/∂y_u + 2c (∂[t]/∂a_s)ᵀ ∂[t]/∂a_u */
-            Mat3 h = madd3(S->weight, mmul3(transpose3(S->Ka), dv_u), mmul3(transpose3(dv_s), mscale3(U->weight, U->Ka)));
-            out->hess[2 * s][2 * u] = madd3(2.0 * c, mmul3(transpose3(dv_s), dv_u), madd3(1.0, h, out->hess[2 * s][2 * u]));
-            out->hess[2 * s + 1][2 * u] = madd3(S->weight, mmul3(transpose3(S->Kb), dv_u), out->hess[2 * s + 1][2 * u]);
-            out->hess[2 * s][2 * u + 1] = madd3(U->weight, mmul3(transpose3(dv_s), U->Kb), out->hess[2 * s][2 * u + 1]);
+            /* ∂m/∂a = w Ka, ∂m/∂b = w Kb, ∂v/∂a = sign T (∂v/∂b = 0) */
+            Mat3 ma_u = mscale3(U->weight, U->Ka), mb_u = mscale3(U->weight, U->Kb), va_u = mscale3(U->sign, U->T);
+            Mat3 *aa = &out->hess[2 * s][2 * u], *ba = &out->hess[2 * s + 1][2 * u];
+            Mat3 *ab = &out->hess[2 * s][2 * u + 1], *bb = &out->hess[2 * s + 1][2 * u + 1];
+            *aa = madd3(1.0, sandwich3(ma_s, E.Emm, ma_u), *aa);
+            *aa = madd3(1.0, sandwich3(ma_s, E.Emv, va_u), *aa);
+            *aa = madd3(1.0, sandwich3(va_s, E.Emv, ma_u), *aa);
+            *aa = madd3(1.0, sandwich3(va_s, E.Evv, va_u), *aa);
+            *ba = madd3(1.0, sandwich3(mb_s, E.Emm, ma_u), *ba);
+            *ba = madd3(1.0, sandwich3(mb_s, E.Emv, va_u), *ba);
+            *ab = madd3(1.0, sandwich3(ma_s, E.Emm, mb_u), *ab);
+            *ab = madd3(1.0, sandwich3(va_s, E.Emv, mb_u), *ab);
+            *bb = madd3(1.0, sandwich3(mb_s, E.Emm, mb_u), *bb);
         }
         Mat3 faa, fab;
-        kappa_curvature(S, v, &faa, &fab);
-        out->hess[2 * s][2 * s] = madd3(S->weight, faa, madd3(S->sign, tangent_curvature(S, mv), out->hess[2 * s][2 * s]));
+        kappa_curvature(S, E.Em, &faa, &fab);
+        out->hess[2 * s][2 * s] = madd3(S->weight, faa, madd3(S->sign, tangent_curvature(S, E.Ev), out->hess[2 * s][2 * s]));
         out->hess[2 * s][2 * s + 1] = madd3(S->weight, fab, out->hess[2 * s][2 * s + 1]);
         out->hess[2 * s + 1][2 * s] = madd3(S->weight, transpose3(fab), out->hess[2 * s + 1][2 * s]);
     }
@@ -315,9 +451,9 @@ static bool vertex_sides(const Lines *lines, int64_t k, const NodalState *state,
     return true;
 }
 
-/* R += EI ∂E/∂x and ab += cK EI ∂²E/∂x² of one vertex term, through the shape-function coefficients of its
+/* R += ∂E/∂x and ab += cK ∂²E/∂x² of one vertex term, through the shape-function coefficients of its
  * variables at the 2p + 1 (or p + 1 at an end) nodes it reaches */
-static void scatter_vertex(const Lines *lines, const Side side[2], const VertexTerm *term, double EI, double cK,
+static void scatter_vertex(const Lines *lines, const Side side[2], const VertexTerm *term, double cK,
                            double *R, double *ab)
 {
     const LineMesh *mesh = &lines->mesh;
@@ -341,7 +477,7 @@ static void scatter_vertex(const Lines *lines, const Side side[2], const VertexT
         for (int y = 0; y < 4; y++)
             if (coef[y][i] != 0.0)
                 for (int c = 0; c < 3; c++)
-                    R[3 * (base + i) + c] += EI * coef[y][i] * term->grad[y].c[c];
+                    R[3 * (base + i) + c] += coef[y][i] * term->grad[y].c[c];
     if (cK == 0.0 || ab == NULL)
         return;
     int64_t kl = lines->bandwidth, kv = 2 * kl, ld = 3 * kl + 1;
@@ -358,7 +494,7 @@ static void scatter_vertex(const Lines *lines, const Side side[2], const VertexT
             for (int d = 0; d < 3; d++) {
                 int64_t col = 3 * (base + j) + d;
                 for (int c = 0; c < 3; c++)
-                    ab[(kv + 3 * (i - j) + c - d) + ld * col] += cK * EI * K.m[3 * c + d];
+                    ab[(kv + 3 * (i - j) + c - d) + ld * col] += cK * K.m[3 * c + d];
             }
         }
 }
@@ -393,6 +529,7 @@ void bending_vertices(const Lines *lines, int64_t cable, const NodalState *state
                       double *R, double *ab)
 {
     const Section *sec = &lines->sections.properties[cable];
+    BendingLaw law = bending_law(lines, cable);
     int64_t first = lines->mesh.first_element[cable], n_el = lines->mesh.first_element[cable + 1] - first;
     VertexTerm term;
     for (int64_t i = 0; i <= n_el; i++) {
@@ -406,16 +543,19 @@ void bending_vertices(const Lines *lines, int64_t cable, const NodalState *state
             pressure_kink(lines, side, lines->sections.vertex_pressure_force[first + cable + i], cK, R, ab);
         if (sec->ei == 0.0)
             continue;
-        vertex_term(side, sec->bending_penalty / (2.0 * h_bar), cK != 0.0 && ab != NULL, &term);
-        scatter_vertex(lines, side, &term, sec->ei, cK, R, ab);
+        vertex_term(side, &law, h_bar, sec->bending_penalty, cK != 0.0 && ab != NULL, &term);
+        scatter_vertex(lines, side, &term, cK, R, ab);
     }
 }
 
 double bending_energy(const Lines *lines, int64_t cable, const NodalState *state)
 {
     const Section *sec = &lines->sections.properties[cable];
+    BendingLaw law = bending_law(lines, cable);
     int64_t e0 = lines->mesh.first_element[cable], n_el = lines->mesh.first_element[cable + 1] - e0;
     double energy = 0.0;
+    if (sec->ei == 0.0)
+        return 0.0;
     for (int64_t e = e0; e < e0 + n_el; e++)
         energy += element_bending_energy(lines, cable, state, e);
     VertexTerm term;
@@ -424,56 +564,84 @@ double bending_energy(const Lines *lines, int64_t cable, const NodalState *state
         double h_bar;
         if (!vertex_sides(lines, cable, state, i, side, &h_bar))
             continue;
-        vertex_term(side, sec->bending_penalty / (2.0 * h_bar), false, &term);
-        energy += sec->ei * term.energy;
+        vertex_term(side, &law, h_bar, sec->bending_penalty, false, &term);
+        energy += term.energy;
     }
     return energy;
+}
+
+/* the mean curvature m = {κ} and the jump v = [t] of a vertex's sides */
+static void vertex_mean_and_jump(const Side side[2], Vec3 *m, Vec3 *v)
+{
+    *v = axpy3(-1.0, side[0].t, side[1].t);
+    *m = ZERO3;
+    for (int s = 0; s < 2; s++)
+        if (side[s].inside)
+            *m = axpy3(side[s].weight, side[s].kappa, *m);
 }
 
 void bending_vertex_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out)
 {
     const LineMesh *mesh = &lines->mesh;
+    const Section *sec = &lines->sections.properties[cable];
+    BendingLaw law = bending_law(lines, cable);
     int64_t e0 = mesh->first_element[cable], n_el = mesh->first_element[cable + 1] - e0;
     for (int64_t i = 0; i <= n_el; i++) {
         Side side[2];
         double h_bar;
-        Vec3 jump = ZERO3;
+        Vec3 kappa = ZERO3, moment = ZERO3, t;
         if (vertex_sides(lines, cable, state, i, side, &h_bar)) {
-            jump = scale3(1.0 / h_bar, axpy3(-1.0, side[0].t, side[1].t));
-        } else if (i == 0) {  /* a pinned end: the end element's curvature, no jump */
+            Vec3 m, v;
+            vertex_mean_and_jump(side, &m, &v);
+            if (side[0].inside && side[1].inside) {  /* inside: κ_v = {κ} + [t]/h̄, M = t × G(κ_v) */
+                Vec3 G;
+                kappa = axpy3(1.0 / h_bar, v, m);
+                t = axpy3(1.0, side[0].t, side[1].t);
+                t = scale3(1.0 / sqrt(dot3(t, t)), t);
+                moment_vector(&law, kappa, &G, NULL);
+                moment = cross3(t, G);
+            } else {  /* a clamp: the curvature and moment conjugate to t₀, {κ} + σ[t]/h̄ and t₀ × ∂E/∂[t] */
+                VertexEnergy E;
+                vertex_energy(&law, m, v, h_bar, sec->bending_penalty, false, &E);
+                kappa = axpy3(sec->bending_penalty / h_bar, v, m);
+                t = side[0].inside ? side[1].t : side[0].t;
+                moment = cross3(t, E.Ev);
+            }
+        } else if (i == 0) {  /* a pinned end: no curvature, no moment (the natural condition) */
             side[1] = element_side(mesh, state, e0, 0, 1.0, 1.0);
             side[0] = outer_side(side[1].t, -1.0);
+            t = side[1].t;
         } else {
             side[0] = element_side(mesh, state, e0 + n_el - 1, 1, 1.0, -1.0);
             side[1] = outer_side(side[0].t, 1.0);
+            t = side[0].t;
         }
-        Vec3 kappa = jump, t = axpy3(1.0, side[0].t, side[1].t);
         double stretch = 0.0, n_inside = 0.0;
         for (int s = 0; s < 2; s++)
             if (side[s].inside) {
-                kappa = axpy3(side[s].weight, side[s].kappa, kappa);
                 stretch += side[s].n / side[s].J;
                 n_inside += 1.0;
             }
-        t = scale3(1.0 / sqrt(dot3(t, t)), t);
-        double *o = out + 7 * i;
+        double *o = out + BENDING_VERTEX_FIELDS * i;
         for (int c = 0; c < 3; c++) {
             o[c] = kappa.c[c];
             o[4 + c] = t.c[c];
+            o[7 + c] = moment.c[c];
         }
         o[3] = stretch / n_inside;
     }
 }
 
 /* The clamp of a cantilevered end as a function of its tangent t₀ (the outer side o of the end vertex, ∂[t]/∂t₀
- * = σ_o I): with ∂E/∂[t] = {κ} + 2c[t] (per unit EI), g = EI σ_o ({κ} + 2c[t]), ∂g/∂t₀ = 2c EI I and, through
- * the inner side u (weight 1, sign σ_u), ∂g/∂a_u = EI σ_o (∂κ_u/∂a_u + 2c σ_u ∂t_u/∂a_u),
- * ∂g/∂b_u = EI σ_o ∂κ_u/∂b_u, spread onto the end element's nodes by ψ_i and χ_i. */
+ * = σ_o I, {κ} = κ_u of the inner side u): g = σ_o ∂E/∂[t], ∂g/∂t₀ = ∂²E/∂[t]², and through u (weight 1, sign
+ * σ_u) ∂g/∂a_u = σ_o (∂²E/∂[t]∂m ∂κ_u/∂a_u + ∂²E/∂[t]² σ_u ∂t_u/∂a_u), ∂g/∂b_u = σ_o ∂²E/∂[t]∂m ∂κ_u/∂b_u,
+ * spread onto the end element's nodes by ψ_i and χ_i. */
 int bending_clamp(const Lines *lines, int64_t cable, const NodalState *state, int64_t end, double cK, double *out,
                   int64_t *first_node)
 {
     const LineMesh *mesh = &lines->mesh;
     const Section *sec = &lines->sections.properties[cable];
+    BendingLaw law = bending_law(lines, cable);
     int64_t e0 = mesh->first_element[cable], n_el = mesh->first_element[cable + 1] - e0;
     int64_t npe = mesh->nodes_per_element;
     Side side[2];
@@ -481,19 +649,21 @@ int bending_clamp(const Lines *lines, int64_t cable, const NodalState *state, in
     if (npe > 16 || !vertex_sides(lines, cable, state, end == 0 ? 0 : n_el, side, &h_bar))
         return 1;
     const Side *o = side[0].inside ? &side[1] : &side[0], *u = side[0].inside ? &side[0] : &side[1];
-    double EI = sec->ei, c = sec->bending_penalty / (2.0 * h_bar);
-    Vec3 jump = axpy3(-1.0, side[0].t, side[1].t);
-    Vec3 g = scale3(EI * o->sign, axpy3(2.0 * c, jump, u->kappa));
-    Mat3 ga = mscale3(EI * o->sign, madd3(2.0 * c * u->sign, u->T, u->Ka));
-    Mat3 gb = mscale3(EI * o->sign, u->Kb);
+    Vec3 m, v;
+    vertex_mean_and_jump(side, &m, &v);
+    VertexEnergy E;
+    vertex_energy(&law, m, v, h_bar, sec->bending_penalty, true, &E);
+    Vec3 g = scale3(o->sign, E.Ev);
+    Mat3 ga = mscale3(o->sign, madd3(1.0, mmul3(E.Emv, u->Ka), mmul3(E.Evv, mscale3(u->sign, u->T))));
+    Mat3 gb = mscale3(o->sign, mmul3(E.Emv, u->Kb));
     memset(out, 0, sizeof(double) * BENDING_CLAMP_FIELDS);
-    for (int d = 0; d < 3; d++) {
+    for (int d = 0; d < 3; d++)
         out[d] = g.c[d];
-        out[3 + 4 * d] = cK * 2.0 * c * EI;
-    }
+    for (int k = 0; k < 9; k++)
+        out[3 + k] = cK * E.Evv.m[k];
     for (int64_t i = 0; i < npe; i++)
-        for (int m = 0; m < 9; m++)
-            out[12 + 9 * i + m] = cK * (u->psi[i] * ga.m[m] + u->chi[i] * gb.m[m]);
+        for (int k = 0; k < 9; k++)
+            out[12 + 9 * i + k] = cK * (u->psi[i] * ga.m[k] + u->chi[i] * gb.m[k]);
     *first_node = mesh->connectivity[u->element * npe];
     return 0;
 }

@@ -30,6 +30,19 @@
  * its vertices') and the kink P_v A [t] at each inside vertex; not conservative: its tangent is not
  * symmetric.
  *
+ * A nonlinear bending stiffness (MoorDyn's EI table: bending moment M [N·m] against curvature k [1/m], linear
+ * between its points and constant beyond its ends, M(0) = 0) is the material law of the same energy: with
+ * W(k) = ∫₀^k M(s) ds,
+ *
+ *     Π_b = Σ_e ∫_e W(|κ|) dS  +  Σ_vertices [ h̄ (W(|κ_v|) − W(|{κ}|)) + (σ − 1) EI₀/(2h̄) |[t]|² ],
+ *
+ * κ_v = {κ} + [t]/h̄ the vertex curvature and EI₀ the reference stiffness of the penalty (the table's steepest
+ * slope). For M = EI k it is the energy above; for p = 1 (κ = 0 inside, σ = 1) each vertex carries
+ * h̄ W(|[t]|/h̄), MoorDyn's moment M(k) at its node curvature k = |[t]|/h̄, and for any p the variation of
+ * the vertex term is the consistency term M({κ})·δ[t] where [t] = 0. The curvature is per unit reference
+ * length, as EI's is. Residual and tangent are the exact derivatives (the tangent of the law, M', jumps at the
+ * table's points).
+ *
  * Symbols: ψ_a = dφ_a/dr [1/m], χ_a = d²φ_a/dr² [1/m²]; |J| reference tangent length [-]; EI [N·m²]. */
 #ifndef PYMOORFEM_BENDING_H
 #define PYMOORFEM_BENDING_H
@@ -40,9 +53,14 @@
 #include "cable.h"
 
 /* >>> python */
-/* per vertex i = 0 … n_elements of cable ``cable``: out[7 i …] = (κ_x, κ_y, κ_z, Λ, t_x, t_y, t_z): the
- * nodal curvature per unit reference length {κ} + [t]/h̄ [1/m] (pinned ends: the end element's κ), the
- * mean stretch of the two sides [-] and the unit tangent (t_L + t_R)/|t_L + t_R| [-] */
+/* the fields of bending_vertex_fields per vertex */
+#define BENDING_VERTEX_FIELDS 10
+/* per vertex i = 0 … n_elements of cable ``cable``: out[10 i …] = (κ (3), Λ, t (3), M (3)): inside, the nodal
+ * curvature per unit reference length κ_v = {κ} + [t]/h̄ [1/m], the unit tangent (t_L + t_R)/|t_L + t_R| [-]
+ * and the bending moment M = t × M(|κ_v|) κ_v/|κ_v| [N·m] (the part towards B on the part towards A); at a
+ * cantilevered end the ones conjugate to its tangent t₀, κ = {κ} + σ[t]/h̄, t = t₀ and M = t₀ × ∂E/∂[t]
+ * (what balances the line's loads about the clamp: −t₀ × g of bending_clamp at A, t₀ × g at B); at a pinned
+ * end κ = M = 0 and t the end element's; Λ the mean stretch of the vertex's elements [-] */
 void bending_vertex_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out);
 /* Π_b of cable ``cable`` [J] */
 double bending_energy(const Lines *lines, int64_t cable, const NodalState *state);

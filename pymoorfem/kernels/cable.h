@@ -102,7 +102,7 @@ typedef struct {
     double wet_radius;            /* R = d/2, the radius of the section the free surface cuts (surface.h) [m] */
 } Section;
 
-/* per-cable sections and the tabulated-EA curves of all cables, concatenated */
+/* per-cable sections and the tabulated-EA and EI curves of all cables, concatenated */
 typedef struct {
     const Section *properties;     /* (n_cables,) */
     const double *curve_strain;    /* engineering strain [-] */
@@ -111,6 +111,11 @@ typedef struct {
     /* P_i A of the fluid conveyed inside, at every vertex of every cable (cable k's vertices are
      * first_element[k] + k … first_element[k+1] + k) [N]: read for cables with pressure_bending (bending.h) */
     const double *vertex_pressure_force;
+    /* the EI tables of all cables, concatenated: cable k's is [bending_start[k], bending_start[k+1]), empty for
+     * a constant EI (bending.h) */
+    const double *bending_curvature;  /* curvature [1/m] */
+    const double *bending_moment;     /* bending moment [N·m] */
+    const int64_t *bending_start;     /* (n_cables + 1,) */
 } LineSections;
 
 /* stacked cables as one problem's lines; kl = ku = bandwidth of their band matrix */

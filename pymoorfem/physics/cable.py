@@ -316,6 +316,17 @@ class Cable:
         return float(np.sum(f["stretch"] * f["weight"]))
 
 
+def _bending_tables(sections) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The EI tables of ``sections``, concatenated (curvature [1/m], moment [N·m], start), as bending.h reads
+    them: empty for a constant EI."""
+    tables = [s.bending_curve for s in sections]
+    k = [np.zeros(0) if t is None else t.curvature for t in tables]
+    m = [np.zeros(0) if t is None else t.moment for t in tables]
+    start = np.cumsum([0] + [a.size for a in k]).astype(np.int64)
+    return (np.ascontiguousarray(np.concatenate([np.zeros(0)] + k), dtype=float),
+            np.ascontiguousarray(np.concatenate([np.zeros(0)] + m), dtype=float), start)
+
+
 def _water(env: Environment, n_nodes: int) -> Water:
     """The kernels' water of an environment: its current profile, samples at the n nodes when the water
     moves (env.water), the free surface and the 3-D seabed."""
@@ -402,7 +413,7 @@ class CableStack:
             np.ascontiguousarray(np.concatenate([m.curve_strain for m in curves]), dtype=float),
             np.ascontiguousarray(np.concatenate([m.curve_tension for m in curves]), dtype=float),
             np.cumsum([0] + [m.curve_strain.size for m in curves]).astype(np.int64),
-            np.zeros(int(elements[-1]) + len(cables)))
+            np.zeros(int(elements[-1]) + len(cables)), *_bending_tables([c.section for c in cables]))
         self.water = _water(first.environment, self.n_nodes)
         laws = np.zeros(len(cables), dtype=VISCOELASTIC_LAW)
         syrope = np.zeros(len(cables), dtype=SYROPE_LAW)
@@ -447,7 +458,7 @@ class CableStack:
                              np.zeros((0, 2)), np.zeros(0), np.zeros((0, p, p + 1)), np.zeros((0, p)),
                              np.zeros((0, p)))
         self.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64),
-                                     np.zeros(0))
+                                     np.zeros(0), *_bending_tables([]))
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
         self.viscoelastic = None

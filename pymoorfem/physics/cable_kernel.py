@@ -75,13 +75,17 @@ class LineMesh(NamedTuple):
 
 
 class LineSections(NamedTuple):
-    """Per-cable section records and the tabulated-EA curves of all cables, concatenated."""
+    """Per-cable section records and the tabulated-EA and EI curves of all cables, concatenated (an empty EI
+    table: a constant EI)."""
 
     properties: np.ndarray      # (n_cables,) records of SECTION
     curve_strain: np.ndarray    # engineering strain [-]
     curve_tension: np.ndarray   # tension [N]
     curve_start: np.ndarray     # (n_cables + 1,) int64: cable k's curve is [curve_start[k]:curve_start[k+1]]
     vertex_pressure_force: np.ndarray  # (n_elements + n_cables,) P A of the conveyed fluid at each vertex [N]
+    bending_curvature: np.ndarray  # the EI tables, concatenated: curvature [1/m]
+    bending_moment: np.ndarray     # bending moment [N·m]
+    bending_start: np.ndarray      # (n_cables + 1,) int64: cable k's table is [bending_start[k]:bending_start[k+1]]
 
 
 class WaterSamples(NamedTuple):
@@ -208,6 +212,9 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
             ("vertex_pressure_force", sections.vertex_pressure_force, np.float64, (n_el + n_cables,)),
             ("curve_strain", sections.curve_strain, np.float64, sections.curve_strain.shape[:1]),
             ("curve_tension", sections.curve_tension, np.float64, sections.curve_strain.shape[:1]),
+            ("bending_start", sections.bending_start, np.int64, (n_cables + 1,)),
+            ("bending_curvature", sections.bending_curvature, np.float64, sections.bending_curvature.shape[:1]),
+            ("bending_moment", sections.bending_moment, np.float64, sections.bending_curvature.shape[:1]),
             ("current_z", water.current_z, np.float64, water.current_z.shape[:1]),
             ("current_velocity", water.current_velocity, np.float64, (water.current_z.size, 3))):
         _check(name, array, dtype, shape)
@@ -232,6 +239,10 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
     if not (sections.curve_start[0] == 0 and np.all(points >= 0) and np.all(points[tabulated] >= 2)
             and sections.curve_start[-1] <= sections.curve_strain.size and water.current_z.size >= 1):
         raise ValueError("the sections' curves or the current profile do not match their ranges")
+    table = np.diff(sections.bending_start)
+    if not (sections.bending_start[0] == 0 and np.all((table == 0) | (table >= 2))
+            and sections.bending_start[-1] <= sections.bending_curvature.size):
+        raise ValueError("the EI tables do not match their ranges")
 
 
 class CableKernel:
@@ -288,7 +299,8 @@ class CableKernel:
         self._keep.append(properties)
         fill(self.lines.sections, self._keep, curve_strain=sections.curve_strain,
              curve_tension=sections.curve_tension, curve_start=sections.curve_start,
-             vertex_pressure_force=sections.vertex_pressure_force)
+             vertex_pressure_force=sections.vertex_pressure_force, bending_curvature=sections.bending_curvature,
+             bending_moment=sections.bending_moment, bending_start=sections.bending_start)
         self.lines.sections.properties = properties
         fill(self.lines.water, self._keep, n=water.current_z.size, z=water.current_z, velocity=water.current_velocity,
              surface=int(bool(water.surface)))
@@ -368,8 +380,8 @@ class CableKernel:
                                  self._out("out", out, 3 * (n_el // k)))
 
     def bending_vertex_fields(self, cable: int, x, out):
-        """out[i] = (κ_x, κ_y, κ_z, Λ, t_x, t_y, t_z) at vertex i of cable ``cable`` (bending.h) [1/m, -, -]."""
-        n = (int(np.diff(self._keep[0].first_element)[cable]) + 1) * 7
+        """out[i] = (κ (3), Λ, t (3), M (3)) at vertex i of cable ``cable`` (bending.h) [1/m, -, -, N·m]."""
+        n = (int(np.diff(self._keep[0].first_element)[cable]) + 1) * lib.BENDING_VERTEX_FIELDS
         lib.bending_vertex_fields(self.lines, int(cable), self._nodal(x, x, x), self._out("out", out, n))
 
     def strain_energy(self, cable: int, x) -> float:

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterError
+from .bending import BendingCurve
 from .materials import AxialMaterial
 
 __all__ = ["LineSection"]
@@ -28,7 +29,10 @@ class LineSection:
     cd, cdax : float           normal / axial drag coefficients [-]
     ca, caax : float           normal / axial added-mass coefficients [-]
     area : float or None       structural area for stresses [m²]; defaults to π d²/4
-    ei : float                 bending stiffness EI [N·m²], ≥ 0 (0: a cable)
+    ei : float                 bending stiffness EI [N·m²], ≥ 0 (0: a cable); with ``bending_curve``, set to its
+                               reference stiffness (the steepest slope of the table)
+    bending_curve : BendingCurve or None
+                               a nonlinear bending stiffness: MoorDyn's moment–curvature table
     """
 
     diameter: float
@@ -40,8 +44,11 @@ class LineSection:
     caax: float = 0.0
     area: float | None = None
     ei: float = 0.0
+    bending_curve: BendingCurve | None = None
 
     def __post_init__(self):
+        if self.bending_curve is not None:
+            object.__setattr__(self, "ei", self.bending_curve.reference_stiffness)
         if not np.isfinite(self.diameter) or self.diameter <= 0:
             raise ParameterError("diameter", self.diameter, "a positive diameter [m]")
         if not np.isfinite(self.mass_per_length) or self.mass_per_length <= 0:
