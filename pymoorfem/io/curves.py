@@ -54,7 +54,7 @@ def read_curve(base_dir: Path, name: str, f: Fields, i: int) -> Curve:
         hint = f"; note that {digit} is not a digit to MoorDyn, so the field is not a number" if digit else ""
         raise InputFileError(f"{f.section}: cannot read curve file {name!r} ({full}): {exc.strerror or exc}{hint}",
                              f.path, f.row.line, f.column(i)) from None
-    xs, ys = [], []
+    xs, ys, rows = [], [], []
     started = False
     for number, raw in enumerate(split_lines(data), start=1):
         toks = tokens(raw)
@@ -71,13 +71,14 @@ def read_curve(base_dir: Path, name: str, f: Fields, i: int) -> Curve:
         x, y = _row_numbers(toks, 2, full, number, "x y")
         xs.append(x)
         ys.append(y)
+        rows.append(number)
     if not xs:
         raise InputError(f"curve file {name!r} holds no 'x y' rows", full, None, "x y")
     if any(b <= a for a, b in zip(xs, xs[1:])):
         raise InputError(f"curve file {name!r}: x must be strictly increasing", full, None, "x")
     if len(xs) > _MAX_CURVE_POINTS:
         _log.warning("%s: %d points; MoorDyn reads at most %d", full, len(xs), _MAX_CURVE_POINTS)
-    return Curve.from_points(xs, ys, str(full.resolve()))
+    return Curve.from_points(xs, ys, str(full.resolve()), rows)
 
 
 def axial_stiffness(f: Fields, i: int, base_dir: Path) -> AxialStiffness:
@@ -125,8 +126,25 @@ def axial_damping(f: Fields, i: int, base_dir: Path) -> AxialDamping:
 
 
 def bending_stiffness(f: Fields, i: int, base_dir: Path) -> BendingStiffness:
-    """EI of a line type (column i): a constant >= 0 [N·m²] or a curvature → moment table."""
+    """EI of a line type (column i): a constant >= 0 [N·m²] or a curvature [1/m] → bending moment [N·m]
+    table (MoorDyn-C's ``Line::getNonlinearEI``: linear between the points, constant beyond them) of at
+    least two points, curvatures >= 0, moments >= 0 and a zero first moment (MoorDyn holds the first moment
+    down to zero curvature, which would bend a straight line)."""
     text = f.str(i)
     if looks_numeric(text):
         return BendingStiffness(f.non_negative(i, "N*m^2"), text)
-    return BendingStiffness(0.0, text, curve=read_curve(base_dir, text, f, i))
+    curve = read_curve(base_dir, text, f, i)
+    full = Path(curve.path)
+    if curve.x.size < 2:
+        raise InputError(f"EI curve file {text!r}: a moment-curvature table needs at least two rows, got "
+                         f"{curve.x.size}", full, curve.rows[0], "curvature moment")
+    for x, y, row in zip(curve.x, curve.y, curve.rows):
+        if x < 0:
+            raise InputError(f"EI curve file {text!r}: curvature {x:g} must be >= 0 [1/m]", full, row, "curvature")
+        if y < 0:
+            raise InputError(f"EI curve file {text!r}: bending moment {y:g} must be >= 0 [N*m]", full, row, "moment")
+    if curve.y[0] != 0.0:
+        raise InputError(f"EI curve file {text!r}: the first bending moment must be 0 (got {curve.y[0]:g} N*m at "
+                         f"curvature {curve.x[0]:g} 1/m): MoorDyn holds it down to zero curvature, a moment on a "
+                         f"straight line; start the table with '0 0'", full, curve.rows[0], "moment")
+    return BendingStiffness(0.0, text, curve=curve)

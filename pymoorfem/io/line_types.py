@@ -30,15 +30,18 @@ class Curve:
         bending moment [N·m].
     path : str
         Absolute path of the curve file.
+    rows : tuple of int
+        The file's line of each point (empty when not read from a file).
     """
 
     x: np.ndarray
     y: np.ndarray
     path: str
+    rows: tuple[int, ...] = ()
 
     @classmethod
-    def from_points(cls, x, y, path: str) -> "Curve":
-        return cls(frozen_array(x), frozen_array(y), str(path))
+    def from_points(cls, x, y, path: str, rows=()) -> "Curve":
+        return cls(frozen_array(x), frozen_array(y), str(path), tuple(int(r) for r in rows))
 
     @property
     def secant_last(self) -> float:

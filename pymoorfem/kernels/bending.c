@@ -100,6 +100,19 @@ static double moment_energy(const BendingLaw *law, double k)
     return w;
 }
 
+/* the smallest curvature k ≥ 0 [1/m] of moment M(k) = moment [N·m] (the inverse of the law), or −1 when the
+ * law never reaches it (beyond an EI table's last moment, or on a constant stretch of it) */
+static double curvature_of_moment(const BendingLaw *law, double moment)
+{
+    if (law->n == 0)
+        return law->ei > 0.0 ? moment / law->ei : -1.0;
+    const double *x = law->curvature, *y = law->moment;
+    for (int64_t i = 0; i + 1 < law->n; i++)
+        if (y[i + 1] > y[i] && moment >= y[i] && moment <= y[i + 1])
+            return x[i] + (moment - y[i]) * (x[i + 1] - x[i]) / (y[i + 1] - y[i]);
+    return moment == 0.0 ? 0.0 : -1.0;
+}
+
 /* G(κ) = M(|κ|) κ/|κ| (the moment vector, ∂W/∂κ) and H = ∂G/∂κ = S I + (M' − S) κ̂ κ̂ᵀ */
 static void moment_vector(const BendingLaw *law, Vec3 kappa, Vec3 *G, Mat3 *H)
 {
@@ -600,12 +613,13 @@ void bending_vertex_fields(const Lines *lines, int64_t cable, const NodalState *
                 t = scale3(1.0 / sqrt(dot3(t, t)), t);
                 moment_vector(&law, kappa, &G, NULL);
                 moment = cross3(t, G);
-            } else {  /* a clamp: the curvature and moment conjugate to t₀, {κ} + σ[t]/h̄ and t₀ × ∂E/∂[t] */
+            } else {  /* a clamp: the moment conjugate to t₀, t₀ × ∂E/∂[t], and the law's curvature of it */
                 VertexEnergy E;
                 vertex_energy(&law, m, v, h_bar, sec->bending_penalty, false, &E);
-                kappa = axpy3(sec->bending_penalty / h_bar, v, m);
                 t = side[0].inside ? side[1].t : side[0].t;
                 moment = cross3(t, E.Ev);
+                double M = sqrt(dot3(E.Ev, E.Ev)), k = curvature_of_moment(&law, M);
+                kappa = (k >= 0.0 && M > 0.0) ? scale3(k / M, E.Ev) : axpy3(sec->bending_penalty / h_bar, v, m);
             }
         } else if (i == 0) {  /* a pinned end: no curvature, no moment (the natural condition) */
             side[1] = element_side(mesh, state, e0, 0, 1.0, 1.0);

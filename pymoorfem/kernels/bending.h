@@ -58,8 +58,9 @@
 /* per vertex i = 0 … n_elements of cable ``cable``: out[10 i …] = (κ (3), Λ, t (3), M (3)): inside, the nodal
  * curvature per unit reference length κ_v = {κ} + [t]/h̄ [1/m], the unit tangent (t_L + t_R)/|t_L + t_R| [-]
  * and the bending moment M = t × M(|κ_v|) κ_v/|κ_v| [N·m] (the part towards B on the part towards A); at a
- * cantilevered end the ones conjugate to its tangent t₀, κ = {κ} + σ[t]/h̄, t = t₀ and M = t₀ × ∂E/∂[t]
- * (what balances the line's loads about the clamp: −t₀ × g of bending_clamp at A, t₀ × g at B); at a pinned
+ * cantilevered end the ones conjugate to its tangent t₀: M = t₀ × ∂E/∂[t] (what balances the line's loads about
+ * the clamp: −t₀ × g of bending_clamp at A, t₀ × g at B), κ the law's curvature of that moment along ∂E/∂[t]
+ * ({κ} + σ[t]/h̄ for a constant EI, and where a table never reaches the moment) and t = t₀; at a pinned
  * end κ = M = 0 and t the end element's; Λ the mean stretch of the vertex's elements [-] */
 void bending_vertex_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out);
 /* Π_b of cable ``cable`` [J] */

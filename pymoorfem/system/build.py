@@ -23,6 +23,7 @@ from ..fem.mesh import Mesh1D
 from ..io.model import AttachmentKind, BodyKind, DampingKind, Model, PointKind, RodEnd, RodKind, StiffnessKind
 from ..io.options import Material, OptionType, OptionValue, spec_by_name
 from ..limits import MAX_EA, MAX_EXTENT, MAX_FE_NODES, MAX_MASS, MAX_POINT_FORCE, MAX_SEGMENTS, MAX_VOLUME
+from ..physics.bending import BendingCurve
 from ..physics.cable import Cable
 from ..physics.environment import Environment
 from ..physics.materials import (
@@ -364,17 +365,16 @@ def _section(model: Model, lt, n_segments: int, length: float, line_id: int) -> 
         except ParameterError as exc:
             raise InputError(f"line type {lt.name}: BA curve {lt.ba.text}: {exc}", model.path, lt.line,
                              "BA") from exc
-    if lt.ei.curve is not None:
-        raise UnsupportedFeatureError("nonlinear bending stiffness (EI curve)", model.path, lt.line, "EI")
-    if ea.kind in (StiffnessKind.VISCOELASTIC, StiffnessKind.SYROPE) and lt.ei.value != 0:
+    if ea.kind in (StiffnessKind.VISCOELASTIC, StiffnessKind.SYROPE) and not lt.ei.is_zero:
         raise UnsupportedFeatureError(f"{ea.kind.value} rope with bending stiffness", model.path, lt.line, "EI",
                                       f"line type {lt.name}: EA = {ea.text}, EI = {lt.ei.text}")
     if not (np.isfinite(lt.ei.value) and lt.ei.value >= 0):
         raise InputError(f"line type {lt.name}: EI = {lt.ei.text} must be a non-negative bending stiffness [N·m^2]",
                          model.path, lt.line, "EI")
     try:
+        bending_curve = None if lt.ei.curve is None else BendingCurve(lt.ei.curve.x, lt.ei.curve.y)
         return LineSection(lt.diameter, lt.mass_per_length, material, cd=lt.cd, cdax=lt.cdax, ca=lt.ca,
-                           caax=lt.caax, ei=lt.ei.value)
+                           caax=lt.caax, ei=lt.ei.value, bending_curve=bending_curve)
     except (ParameterError, ValueError, ArithmeticError) as exc:
         raise InputError(f"line type {lt.name}: {exc}", model.path, lt.line) from exc
 

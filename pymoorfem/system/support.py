@@ -7,7 +7,7 @@ equilibrium). :func:`describe` is the text of ``pymoorfem check FILE``.
 
 Supported: line types with constant EA, or an EA table file (tension vs strain); constant, −ζ or curve BA;
 MoorDyn's viscoelastic ropes; MoorDyn's Syrope ropes (EA = SYROPE:<file>|α|β and the SYROPE IC section);
-constant EI (bending stiffness; line ends pinned, or cantilevered on rods); Fixed, Coupled, Free and Body points;
+constant EI or an EI table file (moment vs curvature) (bending stiffness; line ends pinned, or cantilevered on rods); Fixed, Coupled, Free and Body points;
 bodies and rods of every MoorDyn type (:mod:`pymoorfem.system.bodies`), lines on rod ends (pinned; a line with EI
 is cantilevered: on prescribed, free and pinned rods and rods on bodies, and on zero-length rods only when they
 are Free, MoorDyn's joints), EXTERNAL LOADS; FAILURE rows and BreakLine;
@@ -66,8 +66,6 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
         out.append(UnsupportedFeatureError(feature, path, line, field, detail))
 
     for lt in _used_line_types(model):
-        if lt.ei.curve is not None:
-            add("nonlinear bending stiffness (EI curve)", lt.line, "EI", f"line type {lt.name}: EI = {lt.ei.text}")
         if lt.ea.kind in (StiffnessKind.VISCOELASTIC, StiffnessKind.SYROPE) and not lt.ei.is_zero:
             add(f"{lt.ea.kind.value} rope with bending stiffness", lt.line, "EI",
                 f"line type {lt.name}: EA = {lt.ea.text}, EI = {lt.ei.text}")
@@ -84,7 +82,7 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
                 f"point {point.id} is {point.attachment_text}")
     rods = {r.id: r for r in model.rods}
     for line in model.lines:
-        if line.line_type.ei.value > 0 and line.line_type.ei.curve is None:
+        if not line.line_type.ei.is_zero:
             for field, end in (("AttachA", line.end_a), ("AttachB", line.end_b)):
                 rod = rods.get(end.id) if end.kind is AttachmentKind.ROD_END else None
                 if rod is not None and _zero_length(rod) and rod.kind is not RodKind.FREE:
