@@ -583,6 +583,21 @@ double bending_energy(const Lines *lines, int64_t cable, const NodalState *state
     return energy;
 }
 
+/* the mean stretch Λ = |a|/|J| of element e at the points of its axial term (the reduced rule of a line with
+ * bending): the stretch its tension sees; at the element's ends |a|/|J| is not held by the axial energy */
+static double element_stretch(const LineMesh *mesh, const NodalState *state, int64_t e)
+{
+    int64_t npe = mesh->nodes_per_element, nq = mesh->n_quad_reduced;
+    double sum = 0.0;
+    for (int64_t q = 0; q < nq; q++) {
+        const double *psi = mesh->dphi_dr_reduced + (e * nq + q) * npe;
+        Vec3 a, b;
+        tangents(mesh, state, e, psi, psi, &a, &b);
+        sum += sqrt(dot3(a, a)) / mesh->J_norm_reduced[e * nq + q];
+    }
+    return sum / (double)nq;
+}
+
 /* the mean curvature m = {κ} and the jump v = [t] of a vertex's sides */
 static void vertex_mean_and_jump(const Side side[2], Vec3 *m, Vec3 *v)
 {
@@ -633,7 +648,7 @@ void bending_vertex_fields(const Lines *lines, int64_t cable, const NodalState *
         double stretch = 0.0, n_inside = 0.0;
         for (int s = 0; s < 2; s++)
             if (side[s].inside) {
-                stretch += side[s].n / side[s].J;
+                stretch += element_stretch(mesh, state, side[s].element);
                 n_inside += 1.0;
             }
         double *o = out + BENDING_VERTEX_FIELDS * i;

@@ -61,7 +61,8 @@
  * cantilevered end the ones conjugate to its tangent t₀: M = t₀ × ∂E/∂[t] (what balances the line's loads about
  * the clamp: −t₀ × g of bending_clamp at A, t₀ × g at B), κ the law's curvature of that moment along ∂E/∂[t]
  * ({κ} + σ[t]/h̄ for a constant EI, and where a table never reaches the moment) and t = t₀; at a pinned
- * end κ = M = 0 and t the end element's; Λ the mean stretch of the vertex's elements [-] */
+ * end κ = M = 0 and t the end element's; Λ the mean stretch of the vertex's elements at the points of their
+ * axial term [-] */
 void bending_vertex_fields(const Lines *lines, int64_t cable, const NodalState *state, double *out);
 /* Π_b of cable ``cable`` [J] */
 double bending_energy(const Lines *lines, int64_t cable, const NodalState *state);
