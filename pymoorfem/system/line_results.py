@@ -91,7 +91,8 @@ class LineResults:
 
     def line_node_bending_forces(self, i: int) -> np.ndarray:
         """GetLineNodeBendStiff: MoorDyn's lumped bending forces at its nodes [N], (N+1, 3)."""
-        return lumped.node_bending_forces(self.line_positions(i), self.lines[i].cable.section.ei)
+        section = self.lines[i].cable.section
+        return lumped.node_bending_forces(self.line_positions(i), section.ei, section.bending_curve)
 
     def line_node_forces(self, i: int) -> np.ndarray:
         """GetLineNodeForce [N], (N+1, 3): at the ends the line's force on its end points, inside the node

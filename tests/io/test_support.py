@@ -57,13 +57,14 @@ def test_tank_scaled_rods_and_seastate():
     assert "WaterKin" not in {e.field for e in errs}      # SEASTATE: the host's kinematics
 
 
-def test_constant_ei_is_supported_but_an_ei_curve_is_not(write):
+def test_constant_ei_and_an_ei_curve_are_supported(write):
     write("h\nh\nh\n0 0\n0.1 1e3\n", "ei.txt")
     model = read(CASES / "mdc_beam/BeamSimplySupported.txt")
     assert unsupported_features(model) == []
     text = (CASES / "mdc_beam/BeamSimplySupported.txt").read_text().replace("1e7        0.0", "ei.txt     0.0", 1)
-    got = unsupported_features(read(write(text)))
-    assert [(e.feature, e.field) for e in got] == [("nonlinear bending stiffness (EI curve)", "EI")]
+    model = read(write(text))
+    assert model.line_types[0].ei.curve.y.tolist() == [0.0, 1e3]
+    assert unsupported_features(model) == []
 
 
 def test_ea_and_ba_curves_are_supported(write):

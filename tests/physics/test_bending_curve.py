@@ -148,3 +148,16 @@ def test_pure_bending_is_an_arc_of_the_tables_curvature(p, n_el, theta, law):
     assert bending.curvature[[0, -1]] == pytest.approx(k, rel=5e-3)
     assert bending.curvature[1:-1] == pytest.approx(k, rel=1.2e-2)
     assert bending.moment[1:-1, 1] == pytest.approx(moment, rel=1e-2)
+
+
+def test_moordyns_lumped_bending_forces_take_the_tables_moment():
+    """GetLineNodeBendStiff (pymoorfem.physics.lumped): the force pair of an inside node is M(k)/λ, the table's
+    moment at MoorDyn's node curvature k = 4 sin(θ/2)/(λ₀ + λ₁), where a constant EI gives EI k/λ."""
+    from pymoorfem.physics.lumped import node_bending_forces
+    pos = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0 + np.cos(0.5), 0.0, -np.sin(0.5)]])
+    k = 4 * np.sin(0.25) / 2.0
+    ei = SOFTENING.reference_stiffness
+    constant = node_bending_forces(pos, ei)
+    table = node_bending_forces(pos, ei, SOFTENING)
+    assert np.abs(constant).max() > 0
+    assert table == pytest.approx(constant * float(SOFTENING.moment_at(k)) / (ei * k), rel=1e-12)
