@@ -94,3 +94,27 @@ def test_a_pinned_end_has_no_clamp():
     cable = clamped_line(2, 0)
     x = cable.basis.X_nodes.copy()
     assert cable.stack.kernel.bending_clamp(0, x, 1) is None
+
+
+@pytest.mark.parametrize("p", [1, 2, 3])
+@pytest.mark.parametrize("n_el", [4, 16])
+def test_reported_clamp_moment_and_curvature_are_the_reaction(p, n_el):
+    """A cantilever of EI = 1e3 N·m² under a tip load P = 1 N (P L²/EI = 1e-3): the moment reported at the clamp
+    vertex (the K output and GetLineNodeCurv through its curvature) is the reaction P x_tip = P L (1 − 7e-8) to
+    round-off, and the curvature P L/EI. Measured on the vertex curvature {κ} + [t]/h̄ it was 10.8 % (4
+    elements) and 2.7 % (16) low for p = 2 (σ = 4: the boundary term's (σ − 1)[t]/h̄ missing); p = 1 and 3 were
+    within 1e-8."""
+    from pymoorfem.physics.ends import FixedEnd, ForceEnd
+    from pymoorfem.solvers.newton import NewtonOptions
+    from pymoorfem.system.line import LineSolver
+    basis = LineBasis.build(Mesh1D.uniform(1.0, n_el, p), straight(np.zeros(3), EX, 1.0))
+    cable = Cable(basis, LineSection(0.01, 1.0, SaintVenantKirchhoff(1e6, 0.0), ei=1e3), Environment(),
+                  body_force=[0, 0, 0], end_tangents=(EX, None))
+    solver = LineSolver(cable, FixedEnd([0.0, 0.0, 0.0]), ForceEnd(np.array([0.0, 0.0, -1.0])))
+    x = solver.solve_static(initial=basis.X_nodes.copy(), options=NewtonOptions(rtol=1e-10, atol=1e-9)).q.reshape(-1, 3)
+    bending = cable.vertex_bending(x)
+    lever = x[-1, 0]
+    assert lever == pytest.approx(1.0, abs=1e-7)
+    assert bending.moment[0] == pytest.approx([0.0, lever, 0.0], rel=1e-12, abs=1e-12)
+    assert clamp_moment(cable.stack, 0, x, 0) == pytest.approx(bending.moment[0], rel=1e-12, abs=1e-12)
+    assert bending.curvature[0] == pytest.approx(1e-3, rel=1e-6)

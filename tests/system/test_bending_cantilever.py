@@ -47,8 +47,9 @@ def test_beam_cantilevered_on_a_fixed_rod_matches_euler_bernoulli_and_moordyn(ca
     assert ours[-1, 2] - Z0 == pytest.approx(tip, rel=1e-2)
     assert np.abs(ours[:, 2] - Z0 - exact).max() < 1e-2 * abs(tip)
     assert theirs[-1, 2] - Z0 == pytest.approx(tip, rel=0.25)   # MoorDyn's own test: within 50 %
-    # curvature at the clamp q L²/(2 EI) = 4.9e-3 1/m (the vertex value: within 5 %), zero at the free tip
-    assert k_ours[0] == pytest.approx(W * G * L * L / (2 * EI), rel=5e-2)
+    # curvature at the clamp q L²/(2 EI) = 4.903e-3 1/m: the reaction's, 4.936e-3 per stretched length (the first
+    # element shortens by 0.75 %: MoorDyn's law carries no compression), zero at the free tip
+    assert k_ours[0] == pytest.approx(W * G * L * L / (2 * EI), rel=1e-2)
     assert k_ours[-1] == pytest.approx(0.0, abs=2e-2 * k_ours[0])
 
 
