@@ -14,7 +14,8 @@ reduces to ψ_a N t, which is the term coded (in C: ``pymoorfem/kernels/cable.c`
 returned combined as c_K ∂R/∂x + c_C ∂R/∂v + c_M ∂R/∂a in banded storage, which is what Newton needs for
 a static solve (c_K = 1) and for a generalised-α step.
 
-A section with bending stiffness EI > 0 adds the energy of a torsion-free Kirchhoff rod with interior-penalty
+A section with bending stiffness EI > 0, or a moment–curvature table (MoorDyn's EI curve, the material law of
+the same energy), adds the energy of a torsion-free Kirchhoff rod with interior-penalty
 jumps of the tangent at element boundaries (``pymoorfem/kernels/bending.h``); its ends are pinned, or
 cantilevered when a unit tangent is prescribed there (:meth:`CableStack.set_end_tangent`).
 
