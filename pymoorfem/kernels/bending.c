@@ -174,7 +174,7 @@ void bending_element(const Lines *lines, int64_t cable, const NodalState *state,
         /* ∫ W(|κ|) |J| dr with |κ|² = g/|J|²: ∂/∂y = w S/(2|J|) ∂g/∂y (S = M/|κ|; EI for a constant EI) and
          * ∂²/∂y∂z = w/(2|J|) (S ∂²g/∂y∂z + (M' − S)/(2g) ∂g/∂y ∂g/∂z) */
         double J = mesh->J_norm[e * nq + q];
-        Moment m = moment_at(&law, sqrt(g.g) / J);
+        Moment m = moment_at(&law, law.n == 0 ? 0.0 : sqrt(g.g) / J);  /* a constant EI needs no |κ| */
         double w = mesh->weight_r[e * nq + q] / (2.0 * J), k = w * m.secant;
         for (int64_t i = 0; i < npe; i++)
             for (int c = 0; c < 3; c++)
