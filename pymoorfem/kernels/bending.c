@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "bending.h"
-#include "materials.h"
+#include "bending_law.h"
 
 /* the nodes of two neighbouring elements of the largest order cable.c holds (16 nodes each) */
 #define MAX_PATCH_NODES 31
@@ -38,92 +38,6 @@ static void tangents(const LineMesh *mesh, const NodalState *s, int64_t e, const
             b->c[c] += chi[k] * (x[c] - x0[c]);
         }
     }
-}
-
-/* ------------------------------------------------------------------------------------ the moment law */
-/* the moment–curvature law of a cable: M = EI k, or MoorDyn's EI table (n ≥ 2 points, M linear between them,
- * constant beyond its ends: materials.c's clamped_interpolation) */
-typedef struct {
-    double ei;                       /* EI [N·m²]; with a table, the reference stiffness of the penalty */
-    const double *curvature, *moment;
-    int64_t n;                       /* 0: M = EI k */
-} BendingLaw;
-
-static BendingLaw bending_law(const Lines *lines, int64_t cable)
-{
-    const LineSections *s = &lines->sections;
-    BendingLaw law = {s->properties[cable].ei, NULL, NULL, 0};
-    if (s->bending_start != NULL) {
-        int64_t first = s->bending_start[cable];
-        law.n = s->bending_start[cable + 1] - first;
-        law.curvature = s->bending_curvature + first;
-        law.moment = s->bending_moment + first;
-    }
-    return law;
-}
-
-/* M(k) [N·m], the secant S = M/k and the tangent M' = dM/dk [N·m²] at a curvature k ≥ 0 [1/m] */
-typedef struct {
-    double moment, secant, stiffness;
-} Moment;
-
-static Moment moment_at(const BendingLaw *law, double k)
-{
-    Moment r;
-    if (law->n == 0) {
-        r.moment = law->ei * k;
-        r.secant = r.stiffness = law->ei;
-        return r;
-    }
-    clamped_interpolation(law->curvature, law->moment, law->n, k, &r.moment, &r.stiffness);
-    r.secant = k > 0.0 ? r.moment / k : r.stiffness;
-    return r;
-}
-
-/* W(k) = ∫₀^k M(s) ds [J/m] */
-static double moment_energy(const BendingLaw *law, double k)
-{
-    if (law->n == 0)
-        return 0.5 * law->ei * k * k;
-    const double *x = law->curvature, *y = law->moment;
-    int64_t n = law->n;
-    double w = y[0] * (fmin(k, x[0]) - fmin(0.0, x[0]));  /* below the table: M = y₀ */
-    for (int64_t i = 0; i + 1 < n && x[i] < k; i++) {
-        double lo = fmax(x[i], 0.0), hi = fmin(x[i + 1], k);
-        if (hi <= lo)
-            continue;
-        double slope = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
-        w += (hi - lo) * (y[i] + slope * (0.5 * (lo + hi) - x[i]));
-    }
-    if (k > x[n - 1])
-        w += y[n - 1] * (k - fmax(x[n - 1], 0.0));
-    return w;
-}
-
-/* the smallest curvature k ≥ 0 [1/m] of moment M(k) = moment [N·m] (the inverse of the law), or −1 when the
- * law never reaches it (beyond an EI table's last moment, or on a constant stretch of it) */
-static double curvature_of_moment(const BendingLaw *law, double moment)
-{
-    if (law->n == 0)
-        return law->ei > 0.0 ? moment / law->ei : -1.0;
-    const double *x = law->curvature, *y = law->moment;
-    for (int64_t i = 0; i + 1 < law->n; i++)
-        if (y[i + 1] > y[i] && moment >= y[i] && moment <= y[i + 1])
-            return x[i] + (moment - y[i]) * (x[i + 1] - x[i]) / (y[i + 1] - y[i]);
-    return moment == 0.0 ? 0.0 : -1.0;
-}
-
-/* G(κ) = M(|κ|) κ/|κ| (the moment vector, ∂W/∂κ) and H = ∂G/∂κ = S I + (M' − S) κ̂ κ̂ᵀ */
-static void moment_vector(const BendingLaw *law, Vec3 kappa, Vec3 *G, Mat3 *H)
-{
-    double k = sqrt(dot3(kappa, kappa));
-    Moment m = moment_at(law, k);
-    *G = scale3(m.secant, kappa);
-    if (H == NULL)
-        return;
-    *H = identity3(m.secant);
-    if (k > 0.0 && m.stiffness != m.secant)
-        *H = madd3((m.stiffness - m.secant) / (k * k), outer3(kappa, kappa), *H);
 }
 
 /* ------------------------------------------------------------------------------------ element term */
@@ -331,45 +245,6 @@ static void kappa_curvature(const Side *s, Vec3 w, Mat3 *aa, Mat3 *ab)
     h = madd3(3.0 * aw / n5, sym_outer3(a, b), h);
     h = madd3(3.0 * sab / n5, sym_outer3(a, w), h);
     *aa = mscale3(1.0 / s->J, h);
-}
-
-/* a vertex term E(m, v) of the mean curvature m = {κ} and the jump v = [t]: with κ_v = m + v/h̄ (the vertex
- * curvature) and the reference stiffness EI₀ of the law,
- *     E = h̄ (W(|κ_v|) − W(|m|)) + (σ − 1) EI₀/(2h̄) |v|²,
- * which for M = EI k is EI (m·v + σ/(2h̄) |v|²) (computed so); its first and second derivatives */
-typedef struct {
-    double energy;
-    Vec3 Em, Ev;          /* ∂E/∂m [N·m²], ∂E/∂v [N·m] */
-    Mat3 Emm, Emv, Evv;   /* ∂²E/∂m∂m, ∂²E/∂m∂v (symmetric), ∂²E/∂v∂v */
-} VertexEnergy;
-
-static void vertex_energy(const BendingLaw *law, Vec3 m, Vec3 v, double h_bar, double sigma, bool want_hessian,
-                          VertexEnergy *out)
-{
-    double c = (sigma - 1.0) * law->ei / (2.0 * h_bar);
-    if (law->n == 0) {
-        double EI = law->ei;
-        out->energy = EI * (dot3(m, v) + sigma / (2.0 * h_bar) * dot3(v, v));
-        out->Em = scale3(EI, v);
-        out->Ev = scale3(EI, axpy3(sigma / h_bar, v, m));
-        out->Emm = ZERO9;
-        out->Emv = identity3(EI);
-        out->Evv = identity3(EI * sigma / h_bar);
-        return;
-    }
-    Vec3 kv = axpy3(1.0 / h_bar, v, m), Gv, Gm;
-    Mat3 Hv, Hm;
-    moment_vector(law, kv, &Gv, want_hessian ? &Hv : NULL);
-    moment_vector(law, m, &Gm, want_hessian ? &Hm : NULL);
-    out->energy = h_bar * (moment_energy(law, sqrt(dot3(kv, kv))) - moment_energy(law, sqrt(dot3(m, m))))
-                  + c * dot3(v, v);
-    out->Em = scale3(h_bar, axpy3(-1.0, Gm, Gv));
-    out->Ev = axpy3(2.0 * c, v, Gv);
-    if (!want_hessian)
-        return;
-    out->Emm = mscale3(h_bar, madd3(-1.0, Hm, Hv));
-    out->Emv = Hv;
-    out->Evv = madd3(1.0 / h_bar, Hv, identity3(2.0 * c));
 }
 
 /* Aᵀ M B */
