@@ -7,7 +7,8 @@
  * Every int result is an FMI status, numbered as in FMI 2 and FMI 3 alike:
  * 0 OK, 1 Warning, 2 Discard, 3 Error, 4 Fatal.  Value references are uint32_t in both versions
  * (fmi2ValueReference is unsigned int); FMI 2 Integer is int (32 bit here), FMI 3 Int32 int32_t.
- * FMU states are 64-bit ids (never 0) cast to fmi2FMUstate / fmi3FMUState pointers.
+ * Real get/set take nvalues as well as n: an FMI 3 array is one value reference with many values (FMI 2
+ * passes n twice).  FMU states are 64-bit ids (never 0) cast to fmi2FMUstate / fmi3FMUState pointers.
  */
 int _pmf_instantiate(pmf_instance *inst, const char *token, const char *resources);
 void _pmf_free_instance(pmf_instance *inst);
@@ -18,8 +19,8 @@ int _pmf_exit_initialization_mode(pmf_instance *inst);
 int _pmf_terminate(pmf_instance *inst);
 int _pmf_reset(pmf_instance *inst);
 int _pmf_do_step(pmf_instance *inst, double t, double h);
-int _pmf_get_real(pmf_instance *inst, const uint32_t *vr, size_t n, double *values);
-int _pmf_set_real(pmf_instance *inst, const uint32_t *vr, size_t n, const double *values);
+int _pmf_get_real(pmf_instance *inst, const uint32_t *vr, size_t n, double *values, size_t nvalues);
+int _pmf_set_real(pmf_instance *inst, const uint32_t *vr, size_t n, const double *values, size_t nvalues);
 int _pmf_get_integer(pmf_instance *inst, const uint32_t *vr, size_t n, int32_t *values);
 int _pmf_set_integer(pmf_instance *inst, const uint32_t *vr, size_t n, const int32_t *values);
 int _pmf_get_string(pmf_instance *inst, const uint32_t *vr, size_t n, const char **values);

@@ -132,14 +132,14 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
 {
     PMF_BEGIN(c, "fmi2GetReal");
     PMF_ARRAYS(vr, value);
-    return (fmi2Status)_pmf_get_real(I, (const uint32_t *)vr, nvr, value);
+    return (fmi2Status)_pmf_get_real(I, (const uint32_t *)vr, nvr, value, nvr);
 }
 
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[])
 {
     PMF_BEGIN(c, "fmi2SetReal");
     PMF_ARRAYS(vr, value);
-    return (fmi2Status)_pmf_set_real(I, (const uint32_t *)vr, nvr, value);
+    return (fmi2Status)_pmf_set_real(I, (const uint32_t *)vr, nvr, value, nvr);
 }
 
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[])

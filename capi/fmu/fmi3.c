@@ -172,20 +172,27 @@ fmi3Status fmi3Reset(fmi3Instance instance)
         return fmi3Error;                                                                           \
     }
 
+/* Float64 variables include arrays (the host's wave kinematics): nValues is checked on the Python side */
+#define PMF_ARRAY_POINTERS(vr, values)                                                              \
+    if (nValueReferences && !(vr))                                                                  \
+        return (fmi3Status)pmf_null(I, FN, "valueReferences");                                      \
+    if (nValues && !(values))                                                                       \
+        return (fmi3Status)pmf_null(I, FN, "values");
+
 fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueReferences[],
                           size_t nValueReferences, fmi3Float64 values[], size_t nValues)
 {
     PMF_BEGIN(instance, "fmi3GetFloat64");
-    PMF_ARRAYS(valueReferences, values);
-    return (fmi3Status)_pmf_get_real(I, valueReferences, nValueReferences, values);
+    PMF_ARRAY_POINTERS(valueReferences, values);
+    return (fmi3Status)_pmf_get_real(I, valueReferences, nValueReferences, values, nValues);
 }
 
 fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference valueReferences[],
                           size_t nValueReferences, const fmi3Float64 values[], size_t nValues)
 {
     PMF_BEGIN(instance, "fmi3SetFloat64");
-    PMF_ARRAYS(valueReferences, values);
-    return (fmi3Status)_pmf_set_real(I, valueReferences, nValueReferences, values);
+    PMF_ARRAY_POINTERS(valueReferences, values);
+    return (fmi3Status)_pmf_set_real(I, valueReferences, nValueReferences, values, nValues);
 }
 
 fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference valueReferences[],

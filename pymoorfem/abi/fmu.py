@@ -28,6 +28,12 @@ Coupling semantics (MoorDyn's, ``moordyn-reference.md`` §1.5)
 * A backend exception during a step returns Error with the message (and, for unexpected
   exceptions, the traceback) in the log; the instance then refuses further steps until
   ``SetFMUstate`` or ``Reset``.
+* The host's wave kinematics (a model with ``WaveKin 1`` or ``WaterKin SEASTATE``; the variables of
+  :mod:`pymoorfem.abi.fmu_variables`): after ``Init``, ``ExternalWaveKinInit(s)`` (its node count must be
+  the FMU's); before every ``Step`` (the initial one too), ``ExternalWaveKinSet(s, U, dU/dt, t)`` with the
+  inputs as set, at the start of the interval like x and xd (held by the system until the next step);
+  after it, the node positions ``ExternalWaveKinGetCoordinates(s)`` are the outputs.  FMI 3 reads and
+  writes them as arrays (``nValues`` = 3 n per array); FMI 2 as 9 n scalars.
 * FMU state: ``GetFMUstate`` snapshots the backend's ``Serialize(s)`` plus the FMU's own values
   (time, every variable, mode); ``SetFMUstate`` restores it with ``Deserialize`` (re-creating the
   system first if it is missing or was created with other parameters).  A serialized state is
@@ -40,7 +46,8 @@ A module with the functions of the ``moordyn`` PyPI package (:class:`pymoorfem.a
 file; ``$PYMOORFEM_FMU_PATH`` (``os.pathsep``-separated) is put in front of ``sys.path`` by the
 binary's start-up code.  A backend that cannot be imported makes instantiation Fatal.  Used:
 ``Create, NCoupledDOF, Init, Step, Close, GetNumberLines, GetLine, GetLineFairTen,
-GetLineNodeTen, Serialize, Deserialize``, optionally ``SetOption(s, name, value)`` (``value`` as
+GetLineNodeTen, Serialize, Deserialize`` (and ``ExternalWaveKinInit, ExternalWaveKinSet,
+ExternalWaveKinGetCoordinates`` for the host's wave kinematics), optionally ``SetOption(s, name, value)`` (``value`` as
 :class:`~pymoorfem.io.options.Options` gives it: int, float or
 :class:`~pymoorfem.io.options.Material`) and ``Init_NoIC`` (used before ``Deserialize`` when a
 state is restored into a fresh system).
@@ -234,18 +241,18 @@ class Binding:
         inst.do_step(t, h)
 
     # ================================================================ get / set
-    def _read(self, c, vr, n, want_type: str, name: str):
+    def _read(self, c, vr, n, want_type: str, name: str, nvalues: int | None = None):
         inst = self.instances.get(int(c.id))
         if inst is None:
             raise FmuError("unknown or freed instance")
-        if n == 0:
+        if n == 0 and not nvalues:
             return inst, []
-        return inst, inst.read(self.ffi.unpack(vr, n), want_type, self.fname[name])
+        return inst, inst.read(self.ffi.unpack(vr, n), want_type, self.fname[name], nvalues)
 
-    def _pmf_get_real(self, c, vr, n, values):
-        inst, vals = self._read(c, vr, n, "Real", "_pmf_get_real")
-        if n:
-            values[0:n] = vals
+    def _pmf_get_real(self, c, vr, n, values, nvalues):
+        inst, vals = self._read(c, vr, n, "Real", "_pmf_get_real", nvalues)
+        if vals:
+            values[0:len(vals)] = vals
 
     def _pmf_get_integer(self, c, vr, n, values):
         inst, vals = self._read(c, vr, n, "Integer", "_pmf_get_integer")
@@ -259,11 +266,11 @@ class Binding:
             for i, p in enumerate(inst.strings):
                 values[i] = p
 
-    def _pmf_set_real(self, c, vr, n, values):
+    def _pmf_set_real(self, c, vr, n, values, nvalues):
         inst = self.instance(c)
-        if n:
+        if n or nvalues:
             unpack = self.ffi.unpack
-            inst.write(unpack(vr, n), unpack(values, n), "Real", self.fname["_pmf_set_real"])
+            inst.write(unpack(vr, n), unpack(values, nvalues), "Real", self.fname["_pmf_set_real"])
 
     def _pmf_set_integer(self, c, vr, n, values):
         if n:

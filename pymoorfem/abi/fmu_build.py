@@ -11,6 +11,10 @@ The FMU holds::
     resources/<every file it refers to>        curve files of line types, Syrope files,
                                                current_profile.txt, fileIC / SeafloorFile when set
 
+A model that takes the host's wave kinematics (``WaveKin 1``) also has the node positions as outputs
+and the fluid velocity and acceleration at each node as inputs (FMI 3 arrays, FMI 2 scalars;
+:mod:`pymoorfem.abi.fmu_variables`).
+
 How the binary is put together (the recipe of ``embedding.md`` and :mod:`pymoorfem.abi.capi_build`)
 ----------------------------------------------------------------------------------------------
 * cffi embedding mode with no cffi exports: the Python side is the ``extern "Python"`` callbacks of
@@ -69,7 +73,8 @@ PLATFORM_DIR = {2: "linux64", 3: "x86_64-linux"}
 
 _UNIT_BASE = {  # SI base-unit exponents of the units used by the variables
     "m": {"m": 1}, "s": {"s": 1}, "rad": {"rad": 1}, "m/s": {"m": 1, "s": -1},
-    "rad/s": {"rad": 1, "s": -1}, "N": {"kg": 1, "m": 1, "s": -2}, "N.m": {"kg": 1, "m": 2, "s": -2},
+    "m/s2": {"m": 1, "s": -2}, "rad/s": {"rad": 1, "s": -1}, "N": {"kg": 1, "m": 1, "s": -2},
+    "N.m": {"kg": 1, "m": 2, "s": -2},
 }
 
 
@@ -136,8 +141,10 @@ def _model_variables(root: ET.Element, listed, fmi_version: int) -> None:
             if v.unit and v.type == "Real":
                 attrs["unit"] = v.unit
             if v.start is not None and v.type != "String":
-                attrs["start"] = _fmt(v.start)
+                attrs["start"] = " ".join(map(_fmt, v.start)) if v.shape else _fmt(v.start)
             el = ET.SubElement(mv, tag, attrs)
+            for extent in v.shape:
+                ET.SubElement(el, "Dimension", {"start": str(extent)})
             if v.type == "String" and v.start is not None:
                 ET.SubElement(el, "Start", {"value": str(v.start)})
 
@@ -167,7 +174,7 @@ def model_description(model: Model, model_identifier: str, fmi_version: int,
     """The text of ``modelDescription.xml`` (FMI 2.0 or 3.0) for ``model``."""
     if fmi_version not in (2, 3):
         raise ValueError(f"fmi_version must be 2 or 3, got {fmi_version!r}")
-    vs = variables(model)
+    vs = variables(model, fmi_version)
     tok = token(model_identifier, fmi_version, vs)
     stamp = os.environ.get("SOURCE_DATE_EPOCH")
     now = (datetime.datetime.fromtimestamp(int(stamp), datetime.timezone.utc) if stamp
@@ -368,7 +375,7 @@ def build_fmu(input_path: str | os.PathLike, output_fmu: str | os.PathLike, fmi_
     ident = model_identifier or model_identifier_for(input_path)
     if not re.fullmatch(r"[A-Za-z_]\w*", ident, flags=re.ASCII):
         raise ValueError(f"model_identifier must be a C identifier, got {ident!r}")
-    vs = variables(model)
+    vs = variables(model, fmi_version)
     tok = token(ident, fmi_version, vs)
     xml = model_description(model, ident, fmi_version, step_size)
     extra = referenced_files(model)

@@ -155,8 +155,29 @@ class Instance:
         s = self.create_system(self.params())
         x, xd = v[L.x0:L.xd0], v[L.xd0:L.f0]
         _check_status(fn("Init")(s, x, xd), "Init")
+        self.start_wave_kinematics()
+        self.set_wave_kinematics(v[0])
         self.refresh(fn("Step")(s, x, xd, v[0], 0.0))
         self.dirty = False
+
+    def start_wave_kinematics(self) -> None:
+        """``ExternalWaveKinInit`` after ``Init`` when the model takes the host's kinematics; its node count
+        must be the FMU's."""
+        L = self.L
+        if L.nwave == 0:
+            return
+        n = int(self.backend.fn("ExternalWaveKinInit")(self.system))
+        if n != L.nwave:
+            raise FmuError(f"the backend reports {n} nodes of the host's wave kinematics, the FMU was built "
+                           f"for {L.nwave}")
+
+    def set_wave_kinematics(self, t: float) -> None:
+        """``ExternalWaveKinSet(s, U, dU/dt, t)`` with the inputs as set (before each Step)."""
+        L, v = self.L, self.values
+        if L.nwave:
+            n3 = 3 * L.nwave
+            _check_status(self.backend.fn("ExternalWaveKinSet")(
+                self.system, v[L.wave_u0:L.wave_u0 + n3], v[L.wave_a0:L.wave_a0 + n3], t), "ExternalWaveKinSet")
 
     def refresh(self, forces) -> None:
         """Store the loads returned by Step and read the line tensions."""
@@ -176,6 +197,9 @@ class Instance:
             state = fn("GetBodyState")
             v[L.body0:L.body0 + 12 * len(self.free_bodies)] = [float(c) for b in self.free_bodies
                                                               for part in state(b) for c in part]
+        if L.nwave:
+            v[L.wave_x0:L.wave_x0 + 3 * L.nwave] = [float(c) for node in
+                                                    fn("ExternalWaveKinGetCoordinates")(self.system) for c in node]
 
     # -------------------------------------------------------------- the mode machine
     def setup_experiment(self, start: float, stop: float | None, fname: str) -> None:
@@ -220,6 +244,7 @@ class Instance:
             raise FmuError(f"communicationStepSize must be >= 0, got {h!r}")
         L, v = self.L, self.values
         try:
+            self.set_wave_kinematics(t)
             self.refresh(self.backend.fn("Step")(self.system, v[L.x0:L.xd0], v[L.xd0:L.f0], t, h))
         except BaseException:
             self.mode = Mode.FAILED
@@ -238,31 +263,42 @@ class Instance:
                 raise FmuError(f"{fname}: value reference {r} ({L.variables[r].name}) is a {L.type[r]}, "
                                f"not a {want_type}")
 
-    def read(self, vrs: list, want_type: str, fname: str) -> list:
-        """The values of ``vrs`` (outputs read in initialisation mode initialise the system first)."""
+    def _slots(self, vrs: list, nvalues: int | None, want_type: str, fname: str) -> list[int]:
+        """The slots of ``vrs`` (checked); FmuError unless they hold ``nvalues`` values (FMI 3's nValues)."""
         L = self.L
         if not L.by_type[want_type].issuperset(vrs):
             self.check_references(vrs, want_type, fname)
-        if self.mode is Mode.INITIALIZATION and self.dirty and not L.outputs.isdisjoint(vrs):
+        slots = L.slots(vrs)
+        if nvalues is not None and nvalues != len(slots):
+            raise FmuError(f"{fname}: nValues = {nvalues}, but the {len(vrs)} value references hold "
+                           f"{len(slots)} values")
+        return slots
+
+    def read(self, vrs: list, want_type: str, fname: str, nvalues: int | None = None) -> list:
+        """The values of ``vrs`` (outputs read in initialisation mode initialise the system first)."""
+        slots = self._slots(vrs, nvalues, want_type, fname)
+        if self.mode is Mode.INITIALIZATION and self.dirty and not self.L.outputs.isdisjoint(vrs):
             self.ensure_initialized()
         v = self.values
-        return [v[r] for r in vrs]
+        return [v[r] for r in slots]
 
     def write(self, vrs: list, vals: list, want_type: str, fname: str) -> None:
-        """Set inputs (any time before Terminate) and parameters (before initialisation ends)."""
+        """Set inputs (any time before Terminate) and parameters (before initialisation ends); ``vals`` holds
+        every element of an array."""
         L, v, mode = self.L, self.values, self.mode
+        slots = self._slots(vrs, len(vals), want_type, fname)
         if mode is Mode.STEP and want_type == "Real" and L.inputs.issuperset(vrs):
-            for r, x in zip(vrs, vals):        # the per-step fast path
+            for r, x in zip(slots, vals):        # the per-step fast path
                 v[r] = x
             return
-        for r, x in zip(vrs, vals):
-            if r >= L.nvr or L.type[r] != want_type:
-                self.check_references([r], want_type, fname)
+        pos = 0
+        for r in vrs:
             kind, var = L.kind[r], L.variables[r]
+            first, size = L.slot[r], var.size
             if kind is VarKind.INPUT:
                 if mode is Mode.TERMINATED:
                     raise FmuError(f"{fname}: cannot set {var.name} after Terminate")
-                v[r] = x
+                v[first:first + size] = vals[pos:pos + size]
                 if mode is not Mode.STEP and mode is not Mode.FAILED:
                     self.dirty = True
             elif kind is VarKind.PARAMETER:
@@ -270,12 +306,13 @@ class Instance:
                     raise FmuError(f"{fname}: parameter {var.name} is fixed; it can only be set before "
                                    f"initialization ends ({MODE_TEXT[mode]})")
                 try:
-                    v[r] = check_parameter(var, x)
+                    v[first] = check_parameter(var, vals[pos])
                 except ValueError as exc:
                     raise FmuError(str(exc)) from None
                 self.dirty = True
             else:
                 raise FmuError(f"{fname}: {var.name} is {var.causality.value} and cannot be set")
+            pos += size
 
     # -------------------------------------------------------------- FMU states
     def snapshot(self) -> Snapshot:
@@ -297,6 +334,7 @@ class Instance:
                 s = self.create_system(params)
                 init = self.backend.optional("Init_NoIC") or fn("Init")
                 _check_status(init(s, v[L.x0:L.xd0], v[L.xd0:L.f0]), "Init")
+                self.start_wave_kinematics()
             _check_status(fn("Deserialize")(self.system, snap.blob), "Deserialize")
             self.dirty = False
         mode = Mode(snap.mode)

@@ -7,7 +7,8 @@ little-endian::
     b"PMFFMUS1"                      magic
     u32 n, n bytes                   the FMU's token (a state of another FMU is refused)
     u8 mode, f64 time, f64 start, f64 stop, bool has_stop, u32 number of values
-    one value per variable, by value reference: Real f64, Integer i64, String u32 n + n bytes
+    one value per slot               (Layout: one per scalar variable, one per element of an FMI 3
+                                     array): Real f64, Integer i64, String u32 n + n bytes
     i64 n, n bytes                   the backend's blob (n = -1: no system existed)
 """
 from __future__ import annotations
@@ -31,7 +32,7 @@ class Snapshot:
     time: float                     # [s]
     start_time: float               # [s]
     stop_time: float | None         # [s]
-    values: list                    # every variable's value, by value reference
+    values: list                    # every variable's value, by slot (Layout)
     blob: bytes | None              # backend Serialize(), None when no system existed
     encoded: bytes | None = None    # cache of the serialized form
 
@@ -44,7 +45,7 @@ def encode(layout: Layout, snap: Snapshot) -> bytes:
                  struct.pack(_HEAD, int(snap.mode), snap.time, snap.start_time,
                              0.0 if snap.stop_time is None else snap.stop_time,
                              snap.stop_time is not None, len(snap.values))]
-        for t, value in zip(layout.type, snap.values):
+        for t, value in zip(layout.slot_type, snap.values):
             if t == "Real":
                 parts.append(struct.pack("<d", value))
             elif t == "Integer":
@@ -62,7 +63,7 @@ def encode(layout: Layout, snap: Snapshot) -> bytes:
 
 def _values(layout: Layout, data: bytes, pos: int) -> tuple[list, int]:
     values = []
-    for ty in layout.type:
+    for ty in layout.slot_type:
         if ty == "Real":
             values.append(struct.unpack_from("<d", data, pos)[0])
             pos += 8
@@ -91,8 +92,8 @@ def decode(layout: Layout, data: bytes) -> Snapshot:
                              f"{layout.token})")
         mode, t, t0, t1, has_stop, nval = struct.unpack_from(_HEAD, data, pos)
         pos += struct.calcsize(_HEAD)
-        if nval != layout.nvr:
-            raise ValueError(f"the serialized state holds {nval} values, expected {layout.nvr}")
+        if nval != layout.nslots:
+            raise ValueError(f"the serialized state holds {nval} values, expected {layout.nslots}")
         values, pos = _values(layout, data, pos)
         (nblob,) = struct.unpack_from("<q", data, pos)
         pos += 8

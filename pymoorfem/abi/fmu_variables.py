@@ -17,9 +17,20 @@ binary and resources that do not belong together are refused.
   _yaw`` and ``body<i>_vx … _vyaw`` (m, rad, m/s, rad/s; MoorDyn's GetBodyState);
 * parameters: every pymoorfem option of the option table (:data:`pymoorfem.io.options.OPTIONS`,
   dialect ``pymoorfem``), start = the file's value or the table default, checked with the table's
-  own range check when set (:func:`check_parameter`).  ``pmf_material`` is a String parameter.
+  own range check when set (:func:`check_parameter`).  ``pmf_material`` is a String parameter;
+* the host's wave kinematics, last, when the model takes them (``WaveKin 1``, MoorDyn-F's ``WaterKin
+  SEASTATE``), at MoorDyn's node list of ``ExternalWaveKinGetCoordinates`` (n nodes: every line's
+  nodes 0…N, every point, the ground body, every body; :func:`pymoorfem.system.water.host_node_count`):
+  the nodes' current positions (outputs, m), the fluid velocity U (inputs, m/s, start 0) and
+  acceleration dU/dt (inputs, m/s2, start 0) at each node.  FMI 3: three Float64 arrays of shape
+  (n, 3), ``wavekin_position``, ``wavekin_velocity``, ``wavekin_acceleration`` (row-major: node i's
+  x, y, z at 3 i … 3 i + 2).  FMI 2: scalars in the same order, ``wavekin<i>_x, _y, _z`` for every
+  node i = 1…n, then ``wavekin<i>_ux, _uy, _uz``, then ``wavekin<i>_ax, _ay, _az``.
 
-:class:`Layout` holds the value-reference tables the binary derives from the list.
+:class:`Layout` holds the value-reference tables the binary derives from the list.  An instance keeps
+its values in one list of *slots*: a scalar variable has one slot (its value reference), an FMI 3
+array 3 n consecutive slots; the FMI 2 scalars of the wave kinematics take the slots of the FMI 3
+arrays, so both versions share one slot layout.
 """
 from __future__ import annotations
 
@@ -34,6 +45,7 @@ from typing import Any
 from pymoorfem.io.model import BodyKind, Model
 from pymoorfem.io.options import OPTIONS, Dialect, Material, OptionSpec, OptionType
 from pymoorfem.system.dofmap import CoupledLayout
+from pymoorfem.system.water import host_node_count
 
 __all__ = ["Causality", "Variable", "VarKind", "variables", "coupled_dof_names", "parameter_specs", "token",
            "Layout", "check_parameter", "option_value"]
@@ -67,6 +79,13 @@ class Variable:
     role: str
     index: int = -1
     option: str | None = None
+    #: the array's dimensions (FMI 3 arrays), () for a scalar
+    shape: tuple[int, ...] = ()
+
+    @property
+    def size(self) -> int:
+        """The number of values (slots) of the variable."""
+        return math.prod(self.shape)
 
     @property
     def initial(self) -> str | None:
@@ -134,8 +153,9 @@ def _dof_variables(objs, table, role: str, vr) -> list[Variable]:
     return out
 
 
-def variables(model: Model) -> tuple[Variable, ...]:
-    """Every variable of the FMU of ``model``, ordered by value reference (vr 0 is ``time``)."""
+def variables(model: Model, fmi_version: int = 2) -> tuple[Variable, ...]:
+    """Every variable of the FMU of ``model`` for FMI ``fmi_version``, ordered by value reference (vr 0 is
+    ``time``); the versions differ only in the wave kinematics (arrays in FMI 3)."""
     objs = _coupled_objects(model)
     out = [Variable("time", 0, "Real", Causality.INDEPENDENT, "continuous", None, "s",
                     "simulation time", "time")]
@@ -158,14 +178,45 @@ def variables(model: Model) -> tuple[Variable, ...]:
         out.append(Variable(spec.name, next(vr), _FMI_TYPE[spec.kind], Causality.PARAMETER, "fixed",
                             _option_start(spec, model.options[spec.name]), _UNITS.get(spec.unit),
                             spec.doc, "option", option=spec.name))
+    out += _wave_kinematics_variables(host_node_count(model), fmi_version, len(out))
     return tuple(out)
+
+
+#: (role, causality, unit, what, FMI 2 component suffixes) of the host's wave kinematics
+_WAVEKIN = (("wavekin_position", Causality.OUTPUT, "m", "position of node", ("x", "y", "z")),
+            ("wavekin_velocity", Causality.INPUT, "m/s", "fluid velocity U at node", ("ux", "uy", "uz")),
+            ("wavekin_acceleration", Causality.INPUT, "m/s2", "fluid acceleration dU/dt at node",
+             ("ax", "ay", "az")))
+
+
+def _wave_kinematics_variables(n: int, fmi_version: int, first_vr: int) -> list[Variable]:
+    """The host's wave kinematics at MoorDyn's n nodes: three (n, 3) arrays (FMI 3) or 9 n scalars (FMI 2),
+    in the slot order of the arrays (module docstring)."""
+    out, vr = [], itertools.count(first_vr)
+    if n == 0:
+        return out
+    for role, causality, unit, what, suffixes in _WAVEKIN:
+        start = None if causality is Causality.OUTPUT else 0.0
+        if fmi_version == 3:
+            start = None if start is None else (0.0,) * (3 * n)
+            out.append(Variable(role, next(vr), "Real", causality, "continuous", start, unit,
+                                f"{what}s 1..{n} of MoorDyn's list (ExternalWaveKinGetCoordinates), x y z "
+                                f"each (global frame)", role, shape=(n, 3)))
+            continue
+        for i in range(n):
+            for j, c in enumerate(suffixes):
+                out.append(Variable(f"wavekin{i + 1}_{c}", next(vr), "Real", causality, "continuous", start,
+                                    unit, f"{what} {i + 1} of MoorDyn's list (ExternalWaveKinGetCoordinates), "
+                                    f"{'xyz'[j]} (global frame)", role, 3 * i + j))
+    return out
 
 
 def token(model_identifier: str, fmi_version: int, variables_: tuple[Variable, ...]) -> str:
     """The FMI 2 GUID / FMI 3 instantiation token: a hash of everything the binary relies on."""
     h = hashlib.sha256(f"pymoorfem-fmu/1|{model_identifier}|{int(fmi_version)}".encode())
     for v in variables_:
-        h.update(f"\n{v.vr}|{v.name}|{v.type}|{v.causality.value}|{v.variability}|{v.start!r}".encode())
+        h.update((f"\n{v.vr}|{v.name}|{v.type}|{v.causality.value}|{v.variability}|{v.start!r}"
+                 + (f"|{v.shape}" if v.shape else "")).encode())
     return "{" + str(uuid.UUID(bytes=h.digest()[:16], version=4)) + "}"
 
 
@@ -181,15 +232,17 @@ class VarKind(enum.IntEnum):
 class Layout:
     """Per-FMU constants: the variables and the value-reference tables derived from them.
 
-    The values of an instance are one list indexed by value reference: ``[0]`` time, then
-    ``[x0:xd0]`` the coupled positions, ``[xd0:f0]`` the velocities, ``[f0:fair0]`` the loads,
+    The values of an instance are one list indexed by slot (= value reference for a scalar): ``[0]``
+    time, then ``[x0:xd0]`` the coupled positions, ``[xd0:f0]`` the velocities, ``[f0:fair0]`` the loads,
     ``[fair0:anch0]`` the fairlead tensions, ``[anch0:body0]`` the anchor tensions, ``[body0:body0 +
-    12 · len(free_bodies)]`` the free bodies' states, then the parameters.
+    12 · len(free_bodies)]`` the free bodies' states, then the parameters, then (``nwave`` > 0) the host's
+    wave kinematics: ``[wave_x0:wave_u0]`` the nodes' positions, ``[wave_u0:wave_a0]`` U and
+    ``[wave_a0:wave_a0 + 3 nwave]`` dU/dt, node-major.
     """
 
     def __init__(self, model: Model, model_identifier: str, fmi_version: int):
         self.model = model
-        self.variables = variables(model)
+        self.variables = variables(model, fmi_version)
         self.token = token(model_identifier, fmi_version, self.variables)
         vs = self.variables
         if any(v.vr != i for i, v in enumerate(vs)):
@@ -209,13 +262,41 @@ class Layout:
         self.kind = [VarKind.TIME if v.role == "time" else
                      VarKind.INPUT if v.causality is Causality.INPUT else
                      VarKind.OUTPUT if v.causality is Causality.OUTPUT else VarKind.PARAMETER for v in vs]
-        self.starts = [0.0 if v.start is None else v.start for v in vs]
         self.by_type = {t: frozenset(v.vr for v in vs if v.type == t) for t in ("Real", "Integer", "String")}
         self.inputs = frozenset(v.vr for v in vs if v.causality is Causality.INPUT)
         self.outputs = frozenset(v.vr for v in vs if v.causality is Causality.OUTPUT)
         self.params = [v for v in vs if v.role == "option"]
         self.spec = {s.name: s for s in parameter_specs()}
         self.file_values = {v.option: v.start for v in self.params}
+        self._slots(vs)
+        self.nwave = host_node_count(model)
+        first = {role: next((self.slot[v.vr] for v in vs if v.role == role), self.nslots) for role, *_ in _WAVEKIN}
+        self.wave_x0, self.wave_u0, self.wave_a0 = (first[role] for role, *_ in _WAVEKIN)
+
+    def _slots(self, vs) -> None:
+        """The slot of each variable, the slots' types and start values (arrays after every scalar)."""
+        self.slot, self.slot_type, self.starts = [], [], []
+        for v in vs:
+            self.slot.append(len(self.starts))
+            size = v.size
+            self.slot_type += [v.type] * size
+            if v.shape:
+                self.starts += list(v.start) if v.start is not None else [0.0] * size
+            else:
+                self.starts.append(0.0 if v.start is None else v.start)
+        self.nslots = len(self.starts)
+        self.first_array = next((v.vr for v in vs if v.shape), self.nvr)
+        if any(not v.shape for v in vs[self.first_array:]):
+            raise RuntimeError("FMU array variables must come after every scalar variable")
+
+    def slots(self, vrs) -> list[int]:
+        """The slots of the values of the (valid) value references ``vrs``, in order."""
+        if not vrs or max(vrs) < self.first_array:
+            return list(vrs)
+        out, slot, vs = [], self.slot, self.variables
+        for r in vrs:
+            out += range(slot[r], slot[r] + vs[r].size) if r >= self.first_array else [r]
+        return out
 
 
 def check_parameter(var: Variable, value):

@@ -31,7 +31,7 @@ from ..physics.environment import CurrentProfile
 from ..physics.seafloor import Seafloor
 from ..physics.water_kinematics import WaterKinematics, build_water_kinematics
 
-__all__ = ["WaterSetup", "water_setup", "nominal_depth", "host_sets_kinematics"]
+__all__ = ["WaterSetup", "water_setup", "nominal_depth", "host_sets_kinematics", "host_node_count"]
 
 _STEADY = (Currents.STEADY_GRID, Currents.STEADY_NODE)
 _GRID_WAVES = (WaveKin.FFT_GRID, WaveKin.ELEVATION_GRID)
@@ -62,6 +62,15 @@ def host_sets_kinematics(inputs: WaterInputs | None) -> bool:
     """The host sets the water's kinematics at MoorDyn's node list (``WaveKin 1``, ``WaterKin SEASTATE``)."""
     return inputs is not None and (inputs.files.wave_kin is WaveKin.EXTERNAL
                                    or inputs.waterkin_source is WaterKinSource.SEASTATE)
+
+
+def host_node_count(model) -> int:
+    """The length of MoorDyn's node list of the host's kinematics for ``model`` (a parsed
+    :class:`~pymoorfem.io.model.Model`): every line's nodes 0…N, every point, the ground body, every body
+    (:mod:`pymoorfem.system.water_sampling`); 0 unless the model takes the host's kinematics."""
+    if not host_sets_kinematics(model.water):
+        return 0
+    return sum(line.n_segments + 1 for line in model.lines) + len(model.points) + 1 + len(model.bodies)
 
 
 def nominal_depth(inputs: WaterInputs | None, depth: float) -> float:
