@@ -232,3 +232,27 @@ def test_fmi3_array_with_the_wrong_number_of_values_is_an_error(host_fmus, monke
             d.get(d.names("x") + [d.vr["line1_fairlead_tension"]], 3 * N_NODES)
     finally:
         d.fmu.freeInstance()
+
+
+def test_fmi3_state_round_trip_keeps_the_wave_kinematics_inputs(host_fmus, monkeypatch):
+    """A serialized FMU state holds every element of the arrays: restored, the same steps repeat exactly."""
+    monkeypatch.setenv("PYMOORFEM_FMU_BACKEND", "pymoorfem.moordyn")
+    d = Driver(host_fmus[3], 3)
+    try:
+        u, a = airy_on_current(d.positions(), 0.0)
+        d.set(d.names("u"), u)
+        d.set(d.names("a"), a)
+        d.fmu.exitInitializationMode()
+        d.fmu.doStep(0.0, 0.2)
+        state = d.fmu.deserializeFMUState(d.fmu.serializeFMUState(d.fmu.getFMUState()))
+        kept = d.get(d.names("u"), 3 * N_NODES)
+        d.fmu.doStep(0.2, 0.2)
+        first = d.tension()
+        d.set(d.names("u"), np.zeros(3 * N_NODES))
+        d.fmu.setFMUState(state)
+        np.testing.assert_array_equal(d.get(d.names("u"), 3 * N_NODES), kept)
+        d.fmu.doStep(0.2, 0.2)
+        assert d.tension() == first
+        d.fmu.freeFMUState(state)
+    finally:
+        d.fmu.freeInstance()
