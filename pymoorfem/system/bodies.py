@@ -28,6 +28,12 @@ buoyancy act at the CG. CdA with 1, 2, 3 or 6 values: (c, c, c, 0, 0, 0), (c₁,
 added mass). EXTERNAL LOADS rows (MoorDyn 2.7: ``ID Object Fext Blin Bquad CSys``) add, at the reference
 point of a free body, rod or point, F − B_lin v − B_quad |v| v per component, in the world's axes (CSys
 G) or the object's (L).
+
+A Coupled or Fixed body has no inertia, weight, buoyancy, drag or added mass of its own (MoorDyn ignores its
+Mass, Volume, CdA and Ca): the force it reports is that of its lines, rods and points, each point with its
+weight and buoyancy, its drag on the relative velocity ½ρ CdA |U − v| (U − v) and its inertia
+−(m + ρ V Ca) a (:func:`carried_point_load`; what MoorDyn 2.7.2 reports for such a body, checked in
+``tests/system/test_coupled_body_loads.py``).
 """
 from __future__ import annotations
 
@@ -43,7 +49,7 @@ from ..physics.environment import Environment
 from ..physics.rigid import rotation
 from .border import CORE_FIELDS, OWN_ROTATION, OWN_TRANSLATION, PIN_FIELDS, ROD_FIELDS, RigidData
 
-__all__ = ["SystemRod", "ObjectSpec", "RigidLayout", "rod_row", "external_loads"]
+__all__ = ["SystemRod", "ObjectSpec", "RigidLayout", "rod_row", "external_loads", "carried_point_load"]
 
 log = logging.getLogger(__name__)
 
@@ -355,3 +361,25 @@ class RigidLayout:
         for kind, ident in self._ext:
             raise UnsupportedFeatureError(f"EXTERNAL LOADS on a {kind} that is not free", self.model.path, None,
                                           "EXTERNAL LOADS", f"{kind} {ident}")
+
+
+def carried_point_load(point, water_density: float, water_velocity) -> np.ndarray:
+    """The own load of a point carried by a prescribed (Coupled or Fixed) body beyond its weight and buoyancy
+    [N]: drag on the relative velocity ½ρ CdA |U − v| (U − v) and inertia −(m + ρ V Ca) a (MoorDyn's point,
+    without fluid inertia).
+
+    Parameters
+    ----------
+    point : SystemPoint
+        With its current velocity v [m/s] and acceleration a [m/s²].
+    water_density : float
+        ρ [kg/m³].
+    water_velocity : array (3,)
+        U at the point [m/s].
+    """
+    f = -(point.mass + water_density * point.volume * point.ca) * point.acceleration
+    if point.cda > 0.0:
+        w = np.asarray(water_velocity, dtype=float) - point.velocity
+        f = f + 0.5 * water_density * point.cda * float(np.linalg.norm(w)) * w
+    return f
+

@@ -48,7 +48,7 @@ from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics.cable import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
-from .bodies import RigidLayout, SystemRod
+from .bodies import RigidLayout, SystemRod, carried_point_load
 from .bending import cantilevered_ends, clamp_on_rods, conveyed_pressures, rod_end_moments, rotating_clamps
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
@@ -119,6 +119,8 @@ class System(LineResults):
         #: points on a prescribed body or rod (their kinematics follow it)
         self._body_points = [p for i, p in enumerate(self.points)
                              if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
+        self._body_point_indices = [(i, p) for i, p in enumerate(self.points)
+                                    if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
                              [p.kind is PointKind.FREE for p in self.points], carriers=self.layout.carrier,
                              object_sizes=self.layout.sizes)
@@ -622,9 +624,9 @@ class System(LineResults):
         """The loads of points on prescribed bodies, of free points, bodies and rods (none of which a
         system of lines between fixed and coupled points has)."""
         s = self.state
-        for sp in self._body_points:
-            sp.net_force = sp.net_force - sp.mass * sp.acceleration
         rho = self.environment.water_density
+        for i, sp in self._body_point_indices:
+            sp.net_force = sp.net_force + carried_point_load(sp, rho, self._water_velocity_at_point(i))
         samples = self.problem.border.rigid.water
         lump = {pi: k for k, pi in enumerate(self.layout.lump_points)}
         for pi in self.dofmap.free_points:
@@ -685,6 +687,14 @@ class System(LineResults):
         first = 0 if self.layout.objects[o].flags & 1 else 3
         M[first:, first:] = block[np.ix_(rows, rows)]
         return M
+
+    def _water_velocity_at_point(self, i: int) -> np.ndarray:
+        """The water's velocity at point i now [m/s]: the steady profile, the file's modes and the host's entry."""
+        sp = self.points[i]
+        u = self.environment.current.at([sp.position[2]])[0]
+        if self.water is not None and sp.cda > 0.0:
+            u = u + self.water.velocity_at_point(sp.position, self.time, i)
+        return u
 
     def _rod_end_forces(self, r: int) -> np.ndarray:
         """The lines' forces on the ends A and B of rod r [N], (2, 3)."""

@@ -123,6 +123,16 @@ class WaterSampler:
                     array[...] = 0.0
         self.last = None
 
+    def velocity_at_point(self, position, t: float, point_index: int) -> np.ndarray:
+        """The water's velocity [m/s] of the file's modes at ``position`` [m] and t [s], plus the host's entry of
+        point ``point_index`` (0-based, the system's points) when it sets kinematics (without the steady
+        profile, which the caller adds)."""
+        u = self.kinematics.kinematics_at(np.asarray(position, dtype=float).reshape(1, 3), t).velocity[0]
+        host = self.host
+        if host is not None and host.values.time is not None:
+            u = u + host.values.velocity[host.n_line_vertices + point_index]
+        return u
+
     def sample(self, t: float, node_positions, object_positions) -> None:
         """The water at the nodes' positions (n_nodes, 3) and the rigid objects' samples' (n, 3) [m] at t [s]."""
         node_positions = np.ascontiguousarray(node_positions, dtype=float).reshape(-1, 3)
