@@ -31,6 +31,7 @@ error.
 from __future__ import annotations
 
 import enum
+import logging
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -40,6 +41,8 @@ import numpy as np
 from pymoorfem.errors import InputError, InputFileError, UnsupportedFeatureError
 from pymoorfem.io.files import read_limited
 from pymoorfem.io.options import parse_float
+
+_log = logging.getLogger(__name__)
 
 __all__ = [
     "WaveKin", "Currents", "WAVE_ELEVATION", "WAVE_FREQUENCIES", "WATER_GRID", "CURRENT_PROFILE",
@@ -403,7 +406,9 @@ def read_current_profile_4d(path) -> CurrentGrid4D:
     """``current_profile_4d.txt``: ``nx ny nz nt``, the x, y, z, t axes, then one row
     ``x y z t ux uy uz`` per grid point (each point exactly once).
 
-    MoorDyn-C 2.7 skips the first data row (line 6) and leaves that point at 0; this reader reads it.
+    MoorDyn-C 2.7 skips the first data row (line 6) and leaves that point at 0; this reader reads it, and warns
+    when that row is not zero: the velocity differs from MoorDyn's in the cells around that point, and below (or
+    beside) the grid next to it, where both hold the edge value.
     """
     lines = read_lines(path)
     if len(lines) < 6:
@@ -420,6 +425,7 @@ def read_current_profile_4d(path) -> CurrentGrid4D:
         axes.append(increasing(values, path, 2 + k, name))
     velocity = np.zeros(tuple(shape) + (3,))
     seen = np.zeros(tuple(shape), dtype=np.int64)
+    first_row = True
     for number_, raw in enumerate(lines[5:], start=6):
         fields = tokens(raw)
         if not fields:
@@ -434,6 +440,11 @@ def read_current_profile_4d(path) -> CurrentGrid4D:
                              path, number_, "x y z t")
         seen[index] = number_
         velocity[index] = values[4:]
+        if first_row and any(values[4:]):
+            _log.warning("%s:%d: MoorDyn-C 2.7 skips this first row of the 4-D current (leaves (x, y, z, t) = %s "
+                         "at 0 m/s); pymoorfem reads it, so the currents near that point, and below or beside the "
+                         "grid next to it, differ from MoorDyn's", path, number_, tuple(values[:4]))
+        first_row = False
     missing = np.argwhere(seen == 0)
     if missing.size:
         where = tuple(float(axes[k][i]) for k, i in enumerate(missing[0]))

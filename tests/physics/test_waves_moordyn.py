@@ -207,6 +207,29 @@ def test_moordyn_skips_the_first_row_of_the_4d_current_file(tmp_path):
     assert ours(folder, opts).kinematics_at(corner, 0.0).velocity[0, 0] == -5.0
 
 
+def test_below_and_beside_the_4d_grid_moordyn_holds_the_edge_value_as_ours(tmp_path, caplog):
+    """wavekin_3_curr5 below the 4-D grid's lowest level (z < −30 m) and beyond its x and y ends: MoorDyn holds
+    the edge values, as ours does (no extrapolation). Its differences from ours there (−3.25 against −4.5 m/s at
+    (−45, 0, −40) m, t = 0) all come from the first row it skips: ours read from a copy of the file with that
+    row zeroed agree everywhere; reading the original warns about that row."""
+    opts = deck_options(CASES / "mdc_wavekin_2" / "wavekin_3_curr5.txt", WaveKin=0)
+    folder = case_folder(tmp_path / "original", "mdc_wavekin_2", (25, 4))
+    rng = np.random.default_rng(11)
+    points = np.column_stack([rng.uniform(-60.0, 60.0, 40), rng.uniform(-3.0, 3.0, 40), rng.uniform(-50.0, -25.0, 40)])
+    points[:4] = [[-45.0, 0.0, -40.0], [-45.0, -2.0, -29.5], [-55.0, -2.5, -45.0], [0.0, 0.0, -40.0]]
+    times = (0.0, 3.0, 7.5, 14.9, 20.0)
+    md = moordyn_kinematics(folder, opts, points, times)
+    with caplog.at_level("WARNING", logger="pymoorfem.io.water_kinematics"):
+        as_read = ours(folder, opts)
+    assert any("skips this first row" in r.getMessage() for r in caplog.records)
+    assert md[0][0][0, 0] == pytest.approx(-3.25) and as_read.kinematics_at(points[:1], 0.0).velocity[0, 0] == -4.5
+    zeroed = case_folder(tmp_path / "zeroed", "mdc_wavekin_2", (25, 4))
+    lines = (zeroed / "current_profile_4d.txt").read_text().splitlines()
+    lines[5] = " ".join(lines[5].split()[:4] + ["0", "0", "0"])
+    (zeroed / "current_profile_4d.txt").write_text("\n".join(lines) + "\n")
+    assert_agree(ours(zeroed, opts), md, points, times, SINGLE)
+
+
 @pytest.mark.parametrize("node_mode, grid_mode", [(4, 2), (5, 3)])
 def test_node_modes_are_moordyns_grid_modes_at_the_nodes(tmp_path, node_mode, grid_mode):
     """MoorDyn-C 2.7 computes still water for WaveKin 5 and 6, Currents 3 and 4, and WaveKin 4 with a
