@@ -22,10 +22,11 @@ Line ends on rod ends (R<n>A, R<n>B) become *rod-end points* appended after the 
 counted by MoorDyn's point getters): points carried by the rod's object, or prescribed with the rod.
 
 MoorDyn's body data (Body.cpp v2.7): the inertia is about the CG, in the body frame; added mass
-ρ V Ca and drag ½ρ CdA act per direction about the reference point in the body frame; weight and
-buoyancy act at the CG. CdA with 1, 2, 3 or 6 values: (c, c, c, 0, 0, 0), (c₁, c₁, c₂, 0, 0, 0),
-(c₁, c₂, c₃, 0, 0, 0), or all six; Ca with 1 or 3 values likewise for the translations (no rotational
-added mass). EXTERNAL LOADS rows (MoorDyn 2.7: ``ID Object Fext Blin Bquad CSys``) add, at the reference
+ρ V Ca and drag ½ρ CdA act per direction about the reference point in the body frame, the drag on the
+relative speed: F_i = ½ρ CdA_i |u| u_i with u = U − v, and for the rotations −½ρ CdA_i |ω| ω_i (in body
+axes); weight and buoyancy act at the CG. CdA with 1, 2, 3 or 6 values (:func:`drag_areas`): (c, c, c, c, c,
+c), (c_t, c_t, c_t, c_r, c_r, c_r), (c_x, c_y, c_z, c_x, c_y, c_z), or all six; Ca with 1 or 3 values for the
+translations only (no rotational added mass). EXTERNAL LOADS rows (MoorDyn 2.7: ``ID Object Fext Blin Bquad CSys``) add, at the reference
 point of a free body, rod or point, F − B_lin v − B_quad |v| v per component, in the world's axes (CSys
 G) or the object's (L).
 
@@ -49,7 +50,8 @@ from ..physics.environment import Environment
 from ..physics.rigid import rotation
 from .border import CORE_FIELDS, OWN_ROTATION, OWN_TRANSLATION, PIN_FIELDS, ROD_FIELDS, RigidData
 
-__all__ = ["SystemRod", "ObjectSpec", "RigidLayout", "rod_row", "external_loads", "carried_point_load"]
+__all__ = ["SystemRod", "ObjectSpec", "RigidLayout", "rod_row", "external_loads", "carried_point_load", "drag_areas",
+           "added_mass_coefficients"]
 
 log = logging.getLogger(__name__)
 
@@ -133,17 +135,37 @@ def rod_row(rod: SystemRod, s_a, axis, length: float) -> np.ndarray:
     return row
 
 
-def _six(values, n_given_ok, what, model, line, field_name):
+def _count(values, allowed, what, model, line) -> list[float]:
     v = [float(x) for x in values]
-    if len(v) not in n_given_ok:
-        raise InputError(f"{what}: {len(v)} values, expected {' or '.join(map(str, n_given_ok))}", model.path, line,
-                         field_name)
+    if len(v) not in allowed:
+        raise InputError(f"{what}: {len(v)} values, expected {' or '.join(map(str, allowed))}", model.path, line,
+                         what)
+    return v
+
+
+def added_mass_coefficients(values, model, line) -> list[float]:
+    """MoorDyn's body Ca (1 or 3 values) as 6 coefficients: (c, c, c) or (c₁, c₂, c₃) for the translations,
+    none for the rotations."""
+    v = _count(values, (1, 3), "Ca", model, line)
+    return (v * 3 if len(v) == 1 else v) + [0.0] * 3
+
+
+def drag_areas(values, model, line) -> list[float]:
+    """MoorDyn's body CdA (1, 2, 3 or 6 values) as 6 drag areas [m², m⁵ for the rotations]: c for all six;
+    (c_t, c_r) for the translations and the rotations; (c_x, c_y, c_z) for the translations and the rotations
+    alike; or all six. MoorDyn-C 2.7 drops the first (x) value of 3 or 6 (it stays 0 there), a slip this
+    reader does not copy: a warning names the line when that value is not 0."""
+    v = _count(values, (1, 2, 3, 6), "CdA", model, line)
+    if len(v) in (3, 6) and v[0] != 0.0:
+        log.warning("%s:%d: CdA = %s: MoorDyn-C 2.7 reads the first (x) value of a 3- or 6-value CdA as 0; "
+                    "pymoorfem uses it, so the body's drag along x differs from MoorDyn's", model.path, line,
+                    "|".join(map(repr, v)))
     if len(v) == 1:
-        return v * 3 + [0.0] * 3
+        return v * 6
     if len(v) == 2:
-        return [v[0], v[0], v[1], 0.0, 0.0, 0.0]
+        return [v[0]] * 3 + [v[1]] * 3
     if len(v) == 3:
-        return v + [0.0] * 3
+        return v * 2
     return v
 
 
@@ -154,9 +176,9 @@ def _core(body, environment: Environment, model: Model) -> np.ndarray:
     row[0] = body.mass
     row[1:4] = body.cg
     row[4:7] = body.inertia
-    row[7:13] = rho * body.volume * np.array(_six(body.ca, (1, 3), "Ca", model, body.line, "Ca"))
+    row[7:13] = rho * body.volume * np.array(added_mass_coefficients(body.ca, model, body.line))
     row[13:16] = (0.0, 0.0, (rho * body.volume - body.mass) * g)
-    row[16:22] = 0.5 * rho * np.array(_six(body.cda, (1, 2, 3, 6), "CdA", model, body.line, "CdA"))
+    row[16:22] = 0.5 * rho * np.array(drag_areas(body.cda, model, body.line))
     return row
 
 

@@ -83,3 +83,61 @@ def test_different_drag_areas_across_a_current_couple_through_the_speed(tmp_path
     c_y, c_z = 0.5 * 0.5, 0.5 * 0.3
     assert theirs[1] - (2.0 - math.log(1 + 2 * c_y) / c_y) > 0.1
     assert theirs[2] - (2.0 - math.log(1 + 2 * c_z) / c_z) > 0.05
+
+
+TILTED = """--------------------- MoorDyn Input File ---------------------------
+a neutrally buoyant free body tilted 30 deg in roll, righted by a weight 2 m below its reference point
+----------------------- BODIES --------------------------------------
+ID Attachment X0 Y0 Z0  r0 p0 y0 Mass CG* I*   Volume CdA* Ca*
+(#) (-)       (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)
+1  Free       0  0  -20  30  0  0  1025 0  800  1.2    {cda}  0
+---------------------- POINTS ---------------------------------------
+ID Attachment X Y Z Mass Volume CdA Ca
+(#) (-)       (m) (m) (m) (kg) (m^3) (m^2) (-)
+1  Body1      0 0 -2 205 0 0 0
+---------------------- OPTIONS --------------------------------------
+100.0  WtrDpth
+1025   WtrDnsty
+9.81   g
+0.001  dtM
+0      TmaxIC
+0      writeLog
+1      disableOutput
+---------------------- need this line -------------------------------
+"""
+
+
+def roll_series(module, path, duration=4.0, dt=0.02):
+    s = module.Create(str(path))
+    module.Init(s, [], [])
+    body, t, out = module.GetBody(s, 1), 0.0, []
+    for _ in range(int(round(duration / dt))):
+        module.Step(s, [], [], t, dt)
+        t += dt
+        out.append(module.GetBodyState(body)[0][3])
+    module.Close(s)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("cda, rotational", [("0", False), ("5", True), ("5|0", False), ("0|5", True),
+                                             ("0|0|0|5|5|5", True)])
+def test_the_forms_of_cda_give_moordyns_rotational_drag(tmp_path, cda, rotational):
+    """MoorDyn's CdA forms: one value for all six directions, two for translations | rotations, six each; the
+    rolling body's swing decays by the rotational drag −½ρ CdA |ω| ω as in MoorDyn (to 2e-3 rad, the time
+    discretisation of the undamped case), and only where a rotational value is given."""
+    path = tmp_path / "tilted.dat"
+    path.write_text(TILTED.format(cda=cda))
+    got, theirs = roll_series(ours, path), roll_series(moordyn, path)
+    np.testing.assert_allclose(got, theirs, atol=2e-3)
+    assert bool(np.abs(theirs[-50:]).max() < 0.3) == rotational     # undamped it still swings ±0.5 rad
+
+
+def test_a_three_value_cda_with_an_x_value_warns_that_moordyn_drops_it(tmp_path, caplog):
+    """MoorDyn-C 2.7 leaves CdA_x at 0 for 3 or 6 values (the body does not feel a current along x); pymoorfem
+    uses the value and says so, naming the line."""
+    path = deck(tmp_path, "2.0|0.5|0.3", (1.0, 0.0, 0.0))
+    with caplog.at_level("WARNING", logger="pymoorfem.system.bodies"):
+        got = displacement(ours, path)
+    assert any("first (x) value" in r.getMessage() and "body.dat:6" in r.getMessage() for r in caplog.records)
+    assert got[0] == pytest.approx(2.0 - math.log(1 + 2 * 1.0) / 1.0, rel=1e-4)   # CdA_x = 2 m²: c = 1 /m
+    assert displacement(moordyn, path)[0] == 0.0
