@@ -1,4 +1,4 @@
-"""What a Coupled body reports (Step's forces, GetBodyForce): side by side with the real MoorDyn 2.7.2 on a
+"""What a Coupled body reports (Step's forces and GetBodyForce, the same six numbers): side by side with the real MoorDyn 2.7.2 on a
 coupled body surging harmonically with one line to the seabed and a point on it.
 
 * The body's own Mass, Volume, CdA and Ca do not enter (MoorDyn zeroes them for a coupled body): the loads are
@@ -59,13 +59,14 @@ def surge(t, amplitude=1.0, period=4.0):
 
 
 def loads(module, tmp_path, steps=60, dt=0.05, **properties):
-    """Step's forces on the body after each coupling step of the surge."""
+    """Step's forces on the body after each coupling step of the surge, beside GetBodyForce (12 columns)."""
     (tmp_path / "current_profile.txt").write_text(PROFILE)
     path = tmp_path / "coupled_body.dat"
     path.write_text(DECK.format(**{**BARE, **properties}))
     s = module.Create(str(path))
     module.Init(s, *surge(0.0))
-    rows = [module.Step(s, *surge(k * dt), k * dt, dt) for k in range(steps)]
+    body = module.GetBody(s, 1)
+    rows = [list(module.Step(s, *surge(k * dt), k * dt, dt)) + list(module.GetBodyForce(body)) for k in range(steps)]
     module.Close(s)
     return np.array(rows)
 
