@@ -26,9 +26,9 @@ MoorDyn's body data (Body.cpp v2.7): the inertia is about the CG, in the body fr
 relative speed: F_i = ½ρ CdA_i |u| u_i with u = U − v, and for the rotations −½ρ CdA_i |ω| ω_i (in body
 axes); weight and buoyancy act at the CG. CdA with 1, 2, 3 or 6 values (:func:`drag_areas`): (c, c, c, c, c,
 c), (c_t, c_t, c_t, c_r, c_r, c_r), (c_x, c_y, c_z, c_x, c_y, c_z), or all six; Ca with 1 or 3 values for the
-translations only (no rotational added mass). EXTERNAL LOADS rows (MoorDyn 2.7: ``ID Object Fext Blin Bquad CSys``) add, at the reference
-point of a free body, rod or point, F − B_lin v − B_quad |v| v per component, in the world's axes (CSys
-G) or the object's (L).
+translations only (no rotational added mass). EXTERNAL LOADS rows (MoorDyn 2.7: ``ID Object Fext Blin
+Bquad CSys``) add, at the reference point of a free body, rod or point, F − B_lin v − B_quad |v| v per
+component, in the world's axes (CSys G) or the object's (L).
 
 A Coupled or Fixed body has no inertia, weight, buoyancy, drag or added mass of its own (MoorDyn ignores its
 Mass, Volume, CdA and Ca): the force it reports is that of its lines, rods and points, each point with its

@@ -1,5 +1,5 @@
-"""What a Coupled body reports (Step's forces and GetBodyForce, the same six numbers): side by side with the real MoorDyn 2.7.2 on a
-coupled body surging harmonically with one line to the seabed and a point on it.
+"""What a Coupled body reports (Step's forces and GetBodyForce, the same six numbers): side by side with the
+real MoorDyn 2.7.2 on a coupled body surging harmonically with one line to the seabed and a point on it.
 
 * The body's own Mass, Volume, CdA and Ca do not enter (MoorDyn zeroes them for a coupled body): the loads are
   those of the same deck with them set to 0, in both codes.
