@@ -32,9 +32,9 @@ component, in the world's axes (CSys G) or the object's (L).
 
 A Coupled or Fixed body has no inertia, weight, buoyancy, drag or added mass of its own (MoorDyn ignores its
 Mass, Volume, CdA and Ca): the force it reports is that of its lines, rods and points, each point with its
-weight and buoyancy, its drag on the relative velocity ½ρ CdA |U − v| (U − v) and its inertia
-−(m + ρ V Ca) a (:func:`carried_point_load`; what MoorDyn 2.7.2 reports for such a body, checked in
-``tests/system/test_coupled_body_loads.py``).
+weight and buoyancy, its drag on the relative velocity ½ρ CdA |U − v| (U − v) (:func:`carried_point_drag`,
+also in the point's GetPointForce) and its inertia −(m + ρ V Ca) a (:func:`carried_point_inertia`, in the
+body's force only): what MoorDyn 2.7.2 reports, checked in ``tests/system/test_coupled_body_loads.py``.
 """
 from __future__ import annotations
 
@@ -50,8 +50,8 @@ from ..physics.environment import Environment
 from ..physics.rigid import rotation
 from .border import CORE_FIELDS, OWN_ROTATION, OWN_TRANSLATION, PIN_FIELDS, ROD_FIELDS, RigidData
 
-__all__ = ["SystemRod", "ObjectSpec", "RigidLayout", "rod_row", "external_loads", "carried_point_load", "drag_areas",
-           "added_mass_coefficients"]
+__all__ = ["SystemRod", "ObjectSpec", "RigidLayout", "rod_row", "external_loads", "carried_point_drag",
+           "carried_point_inertia", "drag_areas", "added_mass_coefficients"]
 
 log = logging.getLogger(__name__)
 
@@ -385,23 +385,26 @@ class RigidLayout:
                                           "EXTERNAL LOADS", f"{kind} {ident}")
 
 
-def carried_point_load(point, water_density: float, water_velocity) -> np.ndarray:
-    """The own load of a point carried by a prescribed (Coupled or Fixed) body beyond its weight and buoyancy
-    [N]: drag on the relative velocity ½ρ CdA |U − v| (U − v) and inertia −(m + ρ V Ca) a (MoorDyn's point,
-    without fluid inertia).
+def carried_point_drag(point, water_density: float, water_velocity) -> np.ndarray:
+    """The drag on a point carried by a prescribed (Coupled or Fixed) body, on the relative velocity,
+    ½ρ CdA |U − v| (U − v) [N] (part of its GetPointForce, as in MoorDyn).
 
     Parameters
     ----------
     point : SystemPoint
-        With its current velocity v [m/s] and acceleration a [m/s²].
+        With its current velocity v [m/s].
     water_density : float
         ρ [kg/m³].
     water_velocity : array (3,)
         U at the point [m/s].
     """
-    f = -(point.mass + water_density * point.volume * point.ca) * point.acceleration
-    if point.cda > 0.0:
-        w = np.asarray(water_velocity, dtype=float) - point.velocity
-        f = f + 0.5 * water_density * point.cda * float(np.linalg.norm(w)) * w
-    return f
+    if point.cda <= 0.0:
+        return np.zeros(3)
+    w = np.asarray(water_velocity, dtype=float) - point.velocity
+    return 0.5 * water_density * point.cda * float(np.linalg.norm(w)) * w
 
+
+def carried_point_inertia(point, water_density: float) -> np.ndarray:
+    """The inertia of a point carried by a prescribed body, −(m + ρ V Ca) a [N] with its current acceleration a
+    [m/s²] (MoorDyn adds it to the body's force, not to the point's GetPointForce; no fluid inertia)."""
+    return -(point.mass + water_density * point.volume * point.ca) * point.acceleration

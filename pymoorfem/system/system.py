@@ -48,7 +48,7 @@ from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics.cable import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
-from .bodies import RigidLayout, SystemRod, carried_point_load
+from .bodies import RigidLayout, SystemRod, carried_point_drag, carried_point_inertia
 from .bending import cantilevered_ends, clamp_on_rods, conveyed_pressures, rod_end_moments, rotating_clamps
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
@@ -626,7 +626,7 @@ class System(LineResults):
         s = self.state
         rho = self.environment.water_density
         for i, sp in self._body_point_indices:
-            sp.net_force = sp.net_force + carried_point_load(sp, rho, self._water_velocity_at_point(i))
+            sp.net_force = sp.net_force + carried_point_drag(sp, rho, self._water_velocity_at_point(i))
         samples = self.problem.border.rigid.water
         lump = {pi: k for k, pi in enumerate(self.layout.lump_points)}
         for pi in self.dofmap.free_points:
@@ -649,8 +649,9 @@ class System(LineResults):
                     F[3:] += moments[r]
             for sp in self._body_points:
                 if sp.body == k:
-                    F[:3] += sp.net_force
-                    F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
+                    f = sp.net_force + carried_point_inertia(sp, rho)
+                    F[:3] += f
+                    F[3:] += np.cross(sp.position - b.pose[:3], f)
             for r, rod in enumerate(self.rods):
                 if rod.kind is RodKind.BODY and rod.body == k:
                     f = self._prescribed_rod_loads(r)

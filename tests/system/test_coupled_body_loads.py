@@ -4,7 +4,8 @@ real MoorDyn 2.7.2 on a coupled body surging harmonically with one line to the s
 * The body's own Mass, Volume, CdA and Ca do not enter (MoorDyn zeroes them for a coupled body): the loads are
   those of the same deck with them set to 0, in both codes.
 * A point on it carries its weight and buoyancy, its drag on the relative velocity ½ρ CdA |U − v| (U − v) (in a
-  current across the surge) and its inertia −(m + ρ V Ca) a with the coupling step's acceleration.
+  current across the surge) and its inertia −(m + ρ V Ca) a with the coupling step's acceleration; the point's
+  own GetPointForce has the drag but not the inertia.
 
 The line's own response differs between the two codes (lumped against finite elements), so the point's part is
 compared as the difference from the same run without the point's properties: the line does not feel them (the
@@ -59,14 +60,18 @@ def surge(t, amplitude=1.0, period=4.0):
 
 
 def loads(module, tmp_path, steps=60, dt=0.05, **properties):
-    """Step's forces on the body after each coupling step of the surge, beside GetBodyForce (12 columns)."""
+    """Step's forces on the body after each coupling step of the surge, GetBodyForce and the point's
+    GetPointForce (15 columns)."""
     (tmp_path / "current_profile.txt").write_text(PROFILE)
     path = tmp_path / "coupled_body.dat"
     path.write_text(DECK.format(**{**BARE, **properties}))
     s = module.Create(str(path))
     module.Init(s, *surge(0.0))
-    body = module.GetBody(s, 1)
-    rows = [list(module.Step(s, *surge(k * dt), k * dt, dt)) + list(module.GetBodyForce(body)) for k in range(steps)]
+    body, point = module.GetBody(s, 1), module.GetPoint(s, 2)
+    rows = []
+    for k in range(steps):
+        f = list(module.Step(s, *surge(k * dt), k * dt, dt))
+        rows.append(f + list(module.GetBodyForce(body)) + list(module.GetPointForce(point)))
     module.Close(s)
     return np.array(rows)
 
