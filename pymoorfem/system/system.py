@@ -117,10 +117,9 @@ class System(LineResults):
         self._coupled_index = {(o.kind.value, o.index): o for o in self.coupled.objects}
         self._coupled_point_slices = list(zip(self._coupled_points, self._coupled_slices[CoupledKind.POINT]))
         #: points on a prescribed body or rod (their kinematics follow it)
-        self._body_points = [p for i, p in enumerate(self.points)
-                             if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
         self._body_point_indices = [(i, p) for i, p in enumerate(self.points)
                                     if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
+        self._body_points = [p for _, p in self._body_point_indices]
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
                              [p.kind is PointKind.FREE for p in self.points], carriers=self.layout.carrier,
                              object_sizes=self.layout.sizes)
