@@ -48,7 +48,7 @@ from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics.cable import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
-from .bodies import RigidLayout, SystemRod
+from .bodies import RigidLayout, SystemRod, carried_point_drag, carried_point_inertia
 from .bending import cantilevered_ends, clamp_on_rods, conveyed_pressures, rod_end_moments, rotating_clamps
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
@@ -117,8 +117,9 @@ class System(LineResults):
         self._coupled_index = {(o.kind.value, o.index): o for o in self.coupled.objects}
         self._coupled_point_slices = list(zip(self._coupled_points, self._coupled_slices[CoupledKind.POINT]))
         #: points on a prescribed body or rod (their kinematics follow it)
-        self._body_points = [p for i, p in enumerate(self.points)
-                             if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
+        self._body_point_indices = [(i, p) for i, p in enumerate(self.points)
+                                    if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
+        self._body_points = [p for _, p in self._body_point_indices]
         self.dofmap = DofMap([sl.n_dof for sl in self.lines], [(sl.point_a, sl.point_b) for sl in self.lines],
                              [p.kind is PointKind.FREE for p in self.points], carriers=self.layout.carrier,
                              object_sizes=self.layout.sizes)
@@ -622,9 +623,9 @@ class System(LineResults):
         """The loads of points on prescribed bodies, of free points, bodies and rods (none of which a
         system of lines between fixed and coupled points has)."""
         s = self.state
-        for sp in self._body_points:
-            sp.net_force = sp.net_force - sp.mass * sp.acceleration
         rho = self.environment.water_density
+        for i, sp in self._body_point_indices:
+            sp.net_force = sp.net_force + carried_point_drag(sp, rho, self._water_velocity_at_point(i))
         samples = self.problem.border.rigid.water
         lump = {pi: k for k, pi in enumerate(self.layout.lump_points)}
         for pi in self.dofmap.free_points:
@@ -647,8 +648,9 @@ class System(LineResults):
                     F[3:] += moments[r]
             for sp in self._body_points:
                 if sp.body == k:
-                    F[:3] += sp.net_force
-                    F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
+                    f = sp.net_force + carried_point_inertia(sp, rho)
+                    F[:3] += f
+                    F[3:] += np.cross(sp.position - b.pose[:3], f)
             for r, rod in enumerate(self.rods):
                 if rod.kind is RodKind.BODY and rod.body == k:
                     f = self._prescribed_rod_loads(r)
@@ -685,6 +687,14 @@ class System(LineResults):
         first = 0 if self.layout.objects[o].flags & 1 else 3
         M[first:, first:] = block[np.ix_(rows, rows)]
         return M
+
+    def _water_velocity_at_point(self, i: int) -> np.ndarray:
+        """The water's velocity at point i now [m/s]: the steady profile, the file's modes and the host's entry."""
+        sp = self.points[i]
+        u = self.environment.current.at([sp.position[2]])[0]
+        if self.water is not None and sp.cda > 0.0:
+            u = u + self.water.velocity_at_point(sp.position, self.time, i)
+        return u
 
     def _rod_end_forces(self, r: int) -> np.ndarray:
         """The lines' forces on the ends A and B of rod r [N], (2, 3)."""
