@@ -5,6 +5,7 @@
 #include "bending.h"
 #include "cable.h"
 #include "viscoelastic.h"
+#include "viv.h"
 #include "materials.h"
 
 /* the largest element order + 1 the element buffers hold (checked on the Python side) */
@@ -362,6 +363,33 @@ static void reduced_axial_term(const Lines *lines, int64_t cable, const NodalSta
     }
 }
 
+/* what the VIV lift (viv.h) reads at a quadrature point: its kinematics and the water's velocity there */
+static ALWAYS_INLINE VivKinematics viv_kinematics(const Water *water, bool has_current, PointKinematics k,
+                                                  FluidSample fluid)
+{
+    VivKinematics v = {k.j, k.v, k.a, fluid.U, ZERO3};
+    if (has_current) {
+        CurrentSample current = current_at(water, k.x.c[2]);
+        v.U = axpy3(1.0, current.U, v.U);
+        v.dU_dz = current.dU_dz;
+    }
+    return v;
+}
+
+/* the VIV lift of point ``point`` (wetted fraction ``wet``, measure dm) added to its load */
+static ALWAYS_INLINE void add_viv(const Lines *lines, int64_t cable, int64_t point, VivKinematics k, double wet,
+                                  double dm, Coefficients c, QuadratureLoad *ql)
+{
+    const VivLines *viv = &lines->viv;
+    double scale = dm * viv->active[point], phase;
+    VivState state = {viv->phase[point], viv->velocity_square[point], viv->acceleration_square[point]};
+    PointLoad lift = viv_load(&viv->laws[cable], state, k, lines->rate_laws.relaxation_step, scale, c, &phase);
+    ql->wet_part = axpy3(1.0, lift.f_phi, ql->wet_part);
+    ql->load.f_phi = axpy3(wet, lift.f_phi, ql->load.f_phi);
+    ql->load.G_pp = madd3(wet, lift.G_pp, ql->load.G_pp);
+    ql->load.G_px = madd3(wet, lift.G_px, ql->load.G_px);
+}
+
 /* the residual Re and, with non-zero coefficients, the blocks Ke of element e of cable ``cable`` */
 static void element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, bool has_current,
                     Coefficients c, ElementBuffers *buf)
@@ -378,6 +406,8 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         memset(buf->Ke, 0, sizeof(double) * 9 * npe * npe);
     WetPart wet;
     element_wet_part(lines, state, cable, e, &wet);
+    /* the VIV lift, when a cable has it, outside statics (viv.h) */
+    const VivLines *viv = lines->viv.laws != NULL && isfinite(lines->rate_laws.relaxation_step) ? &lines->viv : NULL;
     for (int64_t q = 0; q < mesh->n_quad; q++) {
         double w = mesh->weight_r[e * mesh->n_quad + q];
         double J = mesh->J_norm[e * mesh->n_quad + q];
@@ -388,8 +418,11 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         Stretch s = stretch_and_tangent(k.j, J);
         AxialTerm axial = bending ? no_axial : axial_at(lines, cable, &law, sec->ba, e * mesh->n_quad + q, k.j,
                                                         k.jd, J, w, lines->rate_laws.relaxation_step, c);
-        QuadratureLoad ql = point_loads(sec, &lines->water, has_current, k, fluid_at(&lines->water, mesh, e, q),
-                                        wet.s[q], s, J, dm, c);
+        FluidSample fluid = fluid_at(&lines->water, mesh, e, q);
+        QuadratureLoad ql = point_loads(sec, &lines->water, has_current, k, fluid, wet.s[q], s, J, dm, c);
+        if (viv && viv->laws[cable].lift != 0.0)
+            add_viv(lines, cable, e * mesh->n_quad + q, viv_kinematics(&lines->water, has_current, k, fluid),
+                    wet.s[q], dm, c, &ql);
         const PointLoad *load = &ql.load;
         for (int64_t a = 0; a < npe; a++)
             for (int d = 0; d < 3; d++)
@@ -600,4 +633,35 @@ void rate_laws_commit(const Lines *lines, const NodalState *state, double h, dou
                 commit_point(lines, k, sec, s, dot3(s.t, pk.jd) / J, point, h, extrapolation, slow_out, peak_out);
             }
     }
+}
+
+void viv_commit(const Lines *lines, const NodalState *state, double h, double extrapolation, double *phase_out,
+                double *velocity_square_out, double *acceleration_square_out)
+{
+    const LineMesh *mesh = &lines->mesh;
+    const VivLines *viv = &lines->viv;
+    bool has_current = water_moves(&lines->water);
+    for (int64_t k = 0; k < mesh->n_cables; k++)
+        for (int64_t e = mesh->first_element[k]; e < mesh->first_element[k + 1]; e++)
+            for (int64_t q = 0; q < mesh->n_quad; q++) {
+                int64_t point = e * mesh->n_quad + q;
+                bool lifts = viv->laws != NULL && viv->laws[k].lift != 0.0;
+                VivState s0 = {lifts && isinf(h) ? viv->start_phase[point] : 0.0, 0.0, 0.0};
+                if (lifts && !isinf(h)) {
+                    VivState committed = {viv->phase[point], viv->velocity_square[point],
+                                          viv->acceleration_square[point]};
+                    PointKinematics pk = at_quadrature_point(mesh, state, e, q);
+                    VivKinematics kin = viv_kinematics(&lines->water, has_current, pk,
+                                                       fluid_at(&lines->water, mesh, e, q));
+                    VivState next = viv_advance(&viv->laws[k], committed, kin, h, viv->memory);
+                    s0.phase = committed.phase + extrapolation * (next.phase - committed.phase);
+                    s0.velocity_square = committed.velocity_square
+                                         + extrapolation * (next.velocity_square - committed.velocity_square);
+                    s0.acceleration_square = committed.acceleration_square
+                                             + extrapolation * (next.acceleration_square - committed.acceleration_square);
+                }
+                phase_out[point] = s0.phase;
+                velocity_square_out[point] = s0.velocity_square;
+                acceleration_square_out[point] = s0.acceleration_square;
+            }
 }

@@ -33,6 +33,7 @@
 #include "loads.h"
 #include "surface.h"
 #include "viscoelastic.h"
+#include "viv.h"
 
 /* >>> python */
 /* the stacked discretisation of cables: cable k owns elements first_element[k] … first_element[k+1] − 1 */
@@ -121,6 +122,7 @@ typedef struct {
     WetRule wet;                  /* the wetted part of elements cut by the free surface */
     int64_t bandwidth;
     RateLaws rate_laws;           /* the rate-dependent parts of the axial laws (viscoelastic.h) */
+    VivLines viv;                 /* the VIV lift and its state (viv.h); over the step rate_laws.relaxation_step */
 } Lines;
 
 /* nodal positions x [m], velocities v [m/s], accelerations a [m/s²], each (n_nodes, 3) */
@@ -150,6 +152,11 @@ void segment_axial_forces(const Lines *lines, int64_t cable, const NodalState *s
  * solve). 0 where the cable has no rate law */
 void rate_laws_commit(const Lines *lines, const NodalState *state, double h, double extrapolation,
                       double *slow_out, double *peak_out);
+/* the VIV state of every quadrature point after a step (viv_advance of viv.h over h at the step's α-level
+ * ``state``, moved on by ``extrapolation`` to its end), or at the start of a run when h = ∞; phase_out,
+ * velocity_square_out, acceleration_square_out (n_elements, n_quad); 0 where the cable has no VIV */
+void viv_commit(const Lines *lines, const NodalState *state, double h, double extrapolation, double *phase_out,
+                double *velocity_square_out, double *acceleration_square_out);
 /* ∫ W(Λ) |J| dr of cable ``cable`` with the rule of its axial term (the reduced one with bending) [J] */
 double cable_strain_energy(const Lines *lines, int64_t cable, const NodalState *state);
 /* the potential of the buoyancy the dry part of cable ``cable`` does not have, Π = B ∫ e(g, h) |J| dr of

@@ -5,10 +5,10 @@ import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 #: in dependency order
-HEADERS = ["inline.h", "vec3.h", "materials.h", "syrope.h", "viscoelastic.h", "loads.h", "surface.h", "cable.h",
-           "bending.h", "banded.h", "dense.h", "rigid.h", "border.h", "step.h"]
-SOURCES = ["materials.c", "syrope.c", "viscoelastic.c", "loads.c", "surface.c", "cable.c", "bending.c", "banded.c",
-           "dense.c", "rigid.c", "border.c", "step.c"]
+HEADERS = ["inline.h", "vec3.h", "materials.h", "syrope.h", "viscoelastic.h", "loads.h", "viv.h", "surface.h",
+           "cable.h", "bending.h", "banded.h", "dense.h", "rigid.h", "border.h", "step.h"]
+SOURCES = ["materials.c", "syrope.c", "viscoelastic.c", "loads.c", "viv.c", "surface.c", "cable.c", "bending.c",
+           "banded.c", "dense.c", "rigid.c", "border.c", "step.c"]
 
 
 def source_digest(folder: str = HERE) -> str | None:

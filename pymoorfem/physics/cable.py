@@ -32,12 +32,13 @@ from ..fem.banded import band_zeros
 from ..fem.basis import LineBasis
 from .bending import vertex_bending
 from .cable_kernel import (SECTION, Bathymetry, CableKernel, DampingCurves, LineMesh, LineSections, ViscoelasticState,
-                           Water, WaterSamples, bandwidth_of)
+                           VivArrays, Water, WaterSamples, bandwidth_of)
 from .environment import Environment
 from .materials import SaintVenantKirchhoff
 from .section import LineSection
 from .syrope import SYROPE_LAW
 from .viscoelastic import VISCOELASTIC_LAW
+from .viv import RMS_MEMORY, VIV_LAW, VivLaw, active_points, start_phases
 
 __all__ = ["Cable", "CableStack", "default_bending_penalty"]
 
@@ -78,6 +79,8 @@ class Cable:
     end_tangents : tuple of (array (3,) or None)
         The prescribed unit tangents (pointing from A to B) of cantilevered ends A and B; None: a pinned
         end. Only read when ``section.ei > 0``.
+    viv : VivLaw or None
+        MoorDyn's cross-flow VIV lift (physics/viv.py); None: none.
     """
 
     basis: LineBasis
@@ -89,6 +92,7 @@ class Cable:
     friction_static_scale: float = 1.0
     bending_penalty: float | None = None
     end_tangents: tuple = (None, None)
+    viv: VivLaw | None = None
 
     def __post_init__(self):
         sec, env = self.section, self.environment
@@ -360,6 +364,24 @@ def _friction_record(record, env: Environment, length: float) -> None:
         record["friction_axial_coefficient"] = env.seabed_friction_axial
         record["friction_axial_damping"] = env.seabed_friction_axial * env.seabed_friction_damping / length
 
+#: the VIV state of a quadrature point, in the order of the internal variables
+_VIV_STATE = ("phase", "velocity_square", "acceleration_square")
+
+
+def _viv_arrays(cables, elements, shape) -> VivArrays | None:
+    """The VIV laws of stacked cables and their state at the start of a run; None when none has VIV."""
+    if all(c.viv is None for c in cables):
+        return None
+    laws = np.zeros(len(cables), dtype=VIV_LAW)
+    start, active = np.zeros(shape), np.zeros(shape)
+    for k, c in enumerate(cables):
+        if c.viv is not None:
+            laws[k] = c.viv.record(c.section.diameter, c.environment.water_density)
+            start[elements[k]:elements[k + 1]] = start_phases(c.basis)
+            active[elements[k]:elements[k + 1]] = active_points(c.basis, c.viv.end_length)
+    return VivArrays(laws, start.copy(), np.zeros(shape), np.zeros(shape), start, active, RMS_MEMORY)
+
+
 class CableStack:
     """Several cables whose nodal unknowns are stacked one after the other (a mooring system's lines),
     assembled by one call of the compiled kernel into one residual and one block-banded matrix.
@@ -416,13 +438,16 @@ class CableStack:
         self.viscoelastic = ViscoelasticState(laws, np.zeros(wr.shape), syrope, peak)
         #: whether a cable has a state of its own (a viscoelastic or Syrope rope), and a Syrope rope's T_max
         self.has_syrope = bool(np.any(syrope["shape"] != 0))
-        self.has_state = bool(np.any(laws["mode"] != 0)) or self.has_syrope
+        self.viv = _viv_arrays(cables, elements, wr.shape)
+        #: whether a cable has VIV, whose phases are a state too
+        self.has_viv = self.viv is not None
+        self.has_state = bool(np.any(laws["mode"] != 0)) or self.has_syrope or self.has_viv
         self.damping = DampingCurves(
             np.ascontiguousarray(np.concatenate([m.damping_rate for m in curves]), dtype=float),
             np.ascontiguousarray(np.concatenate([m.damping_force for m in curves]), dtype=float),
             np.cumsum([0] + [m.damping_rate.size for m in curves]).astype(np.int64))
         self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, self.n_nodes,
-                                  self.viscoelastic, self.damping)
+                                  self.viscoelastic, self.damping, self.viv)
 
     @classmethod
     def empty(cls, order: int, current) -> "CableStack":
@@ -450,28 +475,30 @@ class CableStack:
                                      np.zeros(0))
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
-        self.viscoelastic = None
-        self.has_state = self.has_syrope = False
+        self.viscoelastic = self.viv = None
+        self.has_state = self.has_syrope = self.has_viv = False
         self.kernel = CableKernel(self.mesh, self.sections, self.water, self.bandwidth, 0)
 
     @property
     def internal_size(self) -> int:
         """The number of internal variables of the stacked cables' state: ε₁ or s at every quadrature point,
-        then T_max at every one when a cable is a Syrope rope (0 without a state)."""
+        then T_max at every one when a cable is a Syrope rope, then φ, σ_ẏ², σ_ÿ² at every one when a cable
+        has VIV (0 without a state)."""
         if not self.has_state:
             return 0
-        return self.viscoelastic.slow_strain.size * (2 if self.has_syrope else 1)
+        n = self.viscoelastic.slow_strain.size
+        return n * ((2 if self.has_syrope else 1) + (3 if self.has_viv else 0))
 
-    def internal_vector(self, slow, peak) -> np.ndarray:
-        """The internal variables of the arrays ``slow`` (ε₁ or s) and ``peak`` (T_max), as one vector."""
-        if not self.has_syrope:
-            return np.ravel(slow).copy()
-        return np.concatenate([np.ravel(slow), np.ravel(peak)])
+    def internal_vector(self, slow, peak, viv=()) -> np.ndarray:
+        """The internal variables of the arrays ``slow`` (ε₁ or s), ``peak`` (T_max) and ``viv`` (φ, σ_ẏ²,
+        σ_ÿ²), as one vector."""
+        parts = [slow] + ([peak] if self.has_syrope else []) + (list(viv) if self.has_viv else [])
+        return np.concatenate([np.ravel(p) for p in parts])
 
     def set_internal(self, internal) -> None:
         """Give the cables with a state the internal variables ``internal`` (:attr:`internal_size` values:
-        ε₁ or s [-], then T_max [N] with Syrope ropes), here and in each cable's own stack (which
-        :meth:`Cable.fields` and the segment forces read)."""
+        ε₁ or s [-], then T_max [N] with Syrope ropes, then φ [rad], σ_ẏ², σ_ÿ² with VIV), here and in each
+        cable's own stack (which :meth:`Cable.fields` and the segment forces read)."""
         if not self.has_state:
             return
         own = self.viscoelastic
@@ -480,12 +507,35 @@ class CableStack:
         np.copyto(own.slow_strain, np.reshape(internal[:n], own.slow_strain.shape))
         if self.has_syrope:
             np.copyto(own.peak_tension, np.reshape(internal[n:2 * n], own.peak_tension.shape))
+        if self.has_viv:
+            start = n * (2 if self.has_syrope else 1)
+            for k, name in enumerate(_VIV_STATE):
+                np.copyto(getattr(self.viv, name), np.reshape(internal[start + k * n:start + (k + 1) * n],
+                                                              own.slow_strain.shape))
         first = self.mesh.first_element
         for k, c in enumerate(self.cables):
             alone = c.stack
             if alone is not self and alone.has_state:
-                np.copyto(alone.viscoelastic.slow_strain, own.slow_strain[first[k]:first[k + 1]])
-                np.copyto(alone.viscoelastic.peak_tension, own.peak_tension[first[k]:first[k + 1]])
+                part = slice(first[k], first[k + 1])
+                np.copyto(alone.viscoelastic.slow_strain, own.slow_strain[part])
+                np.copyto(alone.viscoelastic.peak_tension, own.peak_tension[part])
+                if alone.has_viv:
+                    for name in _VIV_STATE:
+                        np.copyto(getattr(alone.viv, name), getattr(self.viv, name)[part])
+
+    def commit_internal(self, x, v, a, h: float, extrapolation: float) -> np.ndarray:
+        """The internal variables after a step from the committed ones over h at the nodal state (x, v, a)
+        (the step's α-level), moved on by ``extrapolation``; at the start of a run under x when h = ∞. Given
+        to the kernels and returned."""
+        slow, peak = (np.empty_like(self.viscoelastic.slow_strain) for _ in range(2))
+        self.kernel.commit_rate_laws(x, v, h, extrapolation, slow, peak)
+        viv = ()
+        if self.has_viv:
+            viv = tuple(np.empty_like(slow) for _ in _VIV_STATE)
+            self.kernel.commit_viv(x, v, a, h, extrapolation, *viv)
+        internal = self.internal_vector(slow, peak, viv)
+        self.set_internal(internal)
+        return internal
 
     def new_matrix(self) -> np.ndarray:
         return band_zeros(self.n_dof, self.bandwidth, self.bandwidth)

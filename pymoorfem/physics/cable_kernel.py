@@ -29,6 +29,7 @@ import numpy as np
 from ..kernels import ffi, fill, lib
 from .syrope import SYROPE_LAW
 from .viscoelastic import VISCOELASTIC_LAW
+from .viv import VIV_LAW
 
 __all__ = ["SECTION", "LineMesh", "LineSections", "Water", "WaterSamples", "Bathymetry", "WetRule",
            "ViscoelasticState", "DampingCurves", "CableKernel", "MAX_NODES_PER_ELEMENT", "bandwidth_of"]
@@ -155,6 +156,18 @@ class DampingCurves(NamedTuple):
     start: np.ndarray   # (n_cables + 1,) int64: cable k's curve is [start[k]:start[k+1]] (empty: BA ε̇)
 
 
+class VivArrays(NamedTuple):
+    """The VIV lift of stacked cables and its state (kernels/viv.h)."""
+
+    laws: np.ndarray                 # (n_cables,) records of VIV_LAW (lift 0: no VIV)
+    phase: np.ndarray                # (n_elements, n_quad) the committed φ [rad]
+    velocity_square: np.ndarray      # (n_elements, n_quad) σ_ẏ² [m²/s²]
+    acceleration_square: np.ndarray  # (n_elements, n_quad) σ_ÿ² [m²/s⁴]
+    start_phase: np.ndarray          # (n_elements, n_quad) φ at the start of a run [rad]
+    active: np.ndarray               # (n_elements, n_quad) 1.0 where the lift acts
+    memory: float                    # τ of the mean squares [s]
+
+
 class ViscoelasticState(NamedTuple):
     """The rate laws of stacked cables with a state, and their state (kernels/viscoelastic.h, syrope.h):
     viscoelastic and Syrope ropes."""
@@ -248,7 +261,8 @@ class CableKernel:
     """
 
     def __init__(self, mesh: LineMesh, sections: LineSections, water: Water, bandwidth: int, n_nodes: int,
-                 viscoelastic: ViscoelasticState | None = None, damping: DampingCurves | None = None):
+                 viscoelastic: ViscoelasticState | None = None, damping: DampingCurves | None = None,
+                 viv: VivArrays | None = None):
         _check_layout(mesh, sections, water, bandwidth, n_nodes)
         if viscoelastic is None:
             viscoelastic = ViscoelasticState(np.zeros(mesh.first_element.size - 1, dtype=VISCOELASTIC_LAW),
@@ -315,6 +329,17 @@ class CableKernel:
              damping_force=damping.force, damping_start=damping.start)
         self.lines.rate_laws.relaxation_step = float("inf")
         self.viscoelastic = viscoelastic
+        self.viv = viv
+        if viv is not None:
+            _check("VIV laws", viv.laws, VIV_LAW, (n_cables,))
+            for name in ("phase", "velocity_square", "acceleration_square", "start_phase", "active"):
+                _check(f"VIV {name}", getattr(viv, name), np.float64, mesh.weight_r.shape)
+            viv_laws = ffi.from_buffer("VivLaw[]", viv.laws)
+            self._keep += [viv, viv_laws]
+            self.lines.viv.laws = viv_laws
+            fill(self.lines.viv, self._keep, phase=viv.phase, velocity_square=viv.velocity_square,
+                 acceleration_square=viv.acceleration_square, start_phase=viv.start_phase, active=viv.active)
+            self.lines.viv.memory = float(viv.memory)
         self._state = ffi.new("NodalState *")
 
     def _nodal(self, x, v, a):
@@ -407,6 +432,16 @@ class CableKernel:
     @relaxation_step.setter
     def relaxation_step(self, h: float) -> None:
         self.lines.rate_laws.relaxation_step = float(h)
+
+    def commit_viv(self, x, v, a, h: float, extrapolation: float, phase_out, velocity_square_out,
+                   acceleration_square_out):
+        """The VIV state after a step (n_elements, n_quad) from the committed one over h at the nodal state
+        (x, v, a), moved on by ``extrapolation``; the state at the start of a run when h = ∞ (cable.h:
+        viv_commit)."""
+        n = self.viv.phase.size
+        lib.viv_commit(self.lines, self._nodal(x, v, a), float(h), float(extrapolation),
+                       self._out("phase_out", phase_out, n), self._out("velocity_square_out", velocity_square_out, n),
+                       self._out("acceleration_square_out", acceleration_square_out, n))
 
     def commit_rate_laws(self, x, v, h: float, extrapolation: float, slow_out, peak_out):
         """slow_out, peak_out (n_elements, n_quad) = the state of the rate laws after a step: ε₁ or s from

@@ -30,6 +30,7 @@ from ..physics.materials import (
 )
 from ..physics.syrope import SyropeLaw, SyropeShape
 from ..physics.viscoelastic import ViscoelasticLaw, ViscoelasticMode
+from ..physics.viv import viv_law
 from ..physics.reference_curves import straight
 from ..physics.rigid import attached_point_kinematics, rotation
 from ..physics.section import LineSection
@@ -471,7 +472,9 @@ def _lines(model: Model, environment: Environment, points: list[SystemPoint], ro
             # MoorDyn's friction damping acts per node, i.e. per segment length L/N; every line (with or
             # without bending stiffness) is wet below the free surface of its environment only
             cable = Cable(basis, section, environment, friction_length=L / ln.n_segments,
-                          friction_static_scale=float(model.options["StatDynFricScale"]))
+                          friction_static_scale=float(model.options["StatDynFricScale"]),
+                          viv=viv_law(ln.line_type.cl, ln.line_type.df, ln.line_type.cf,
+                                      L / ln.n_segments))
         except (ParameterError, ValueError, ArithmeticError) as exc:
             raise InputError(f"line {ln.id} (line type {ln.line_type.name}, line {ln.line_type.line}): {exc}",
                              model.path, ln.line) from exc

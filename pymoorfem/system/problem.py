@@ -343,13 +343,11 @@ class Problem:
         kernel.relaxation_step = 0.0
         if not converged:
             return None
-        af = integrator.alpha_f
+        af, am = integrator.alpha_f, integrator.alpha_m
         xa = ((1.0 - af) * q1 + af * state.q)[:self.stack.n_dof]
         va = ((1.0 - af) * v1 + af * state.v)[:self.stack.n_dof]
-        slow, peak = (np.empty_like(self.stack.viscoelastic.slow_strain) for _ in range(2))
-        kernel.commit_rate_laws(xa, va, h, 1.0 / (1.0 - af), slow, peak)
-        internal = self.stack.internal_vector(slow, peak)
-        self.stack.set_internal(internal)
+        aa = ((1.0 - am) * a1 + am * state.a)[:self.stack.n_dof]
+        internal = self.stack.commit_internal(xa, va, aa, h, 1.0 / (1.0 - af))
         lib.problem_end_residual(self._c_problem, self._pointer(q1), self._pointer(v1), self._pointer(a1))
         return internal
 
@@ -358,13 +356,9 @@ class Problem:
         kernels; None without any."""
         if not self.stack.has_state:
             return None
-        kernel = self.stack.kernel
-        slow, peak = (np.empty_like(self.stack.viscoelastic.slow_strain) for _ in range(2))
         x = np.ascontiguousarray(q[:self.stack.n_dof])
-        kernel.commit_rate_laws(x, np.zeros_like(x), float("inf"), 1.0, slow, peak)
-        internal = self.stack.internal_vector(slow, peak)
-        self.stack.set_internal(internal)
-        kernel.relaxation_step = 0.0
+        internal = self.stack.commit_internal(x, np.zeros_like(x), np.zeros_like(x), float("inf"), 1.0)
+        self.stack.kernel.relaxation_step = 0.0
         return internal
 
     def _set_frames(self, state: State) -> None:

@@ -14,7 +14,8 @@ are Free, MoorDyn's joints), EXTERNAL LOADS; FAILURE rows and BreakLine;
 seabed contact with MoorDyn-C's friction (FrictionCoefficient, FricDamp, StatDynFricScale) and MoorDyn-F's
 (MU_KT, MU_KA with CV, MC); every MoorDyn-C wave mode but WaveKin 6 and every current mode (Currents 0–5),
 MoorDyn-F WaterKin files without waves and SEASTATE (the host's kinematics), 3-D seabeds (SeafloorFile,
-MoorDyn-F's WtrDpth file); every OUTPUTS channel on lines, points and bodies. Refused: VIV (Cl > 0).
+MoorDyn-F's WtrDpth file); every OUTPUTS channel on lines, points and bodies; MoorDyn's cross-flow VIV lift
+(Cl > 0 with dF, cF; :mod:`pymoorfem.physics.viv`).
 
 Line-type properties are checked only for line types used by at least one line.
 """
@@ -71,8 +72,6 @@ def unsupported_features(model: Model) -> list[UnsupportedFeatureError]:
         if lt.ea.kind in (StiffnessKind.VISCOELASTIC, StiffnessKind.SYROPE) and not lt.ei.is_zero:
             add(f"{lt.ea.kind.value} rope with bending stiffness", lt.line, "EI",
                 f"line type {lt.name}: EA = {lt.ea.text}, EI = {lt.ei.text}")
-        if lt.cl != 0.0:
-            add("VIV", lt.line, "Cl", f"line type {lt.name}: Cl = {lt.cl:g}")
 
     kinds = {b.id: b.kind for b in model.bodies}
     for rod in model.rods:
