@@ -11,7 +11,7 @@
 #define SLOT_A 7
 /* below this fraction of |v_n| the line's cross-flow motion counts as rest: the phase of (L2) keeps its
  * value but its derivatives are damped (atan2 has none at the origin) */
-#define REST_FRACTION 1e-4
+#define REST_FRACTION 1e-9
 #define PHASE_NEWTON_STEPS 50
 
 typedef struct {
