@@ -105,7 +105,7 @@ def test_cable_tangent_with_viv(order, h, measured):
         jac = band_to_dense(cable.assemble(x, v, a, cK, cC, cM)[1], cable.bandwidth, cable.bandwidth) - without
         fd = np.zeros((n, n))
         for k in range(n):
-            step = 1e-4 * (1.0 + abs({"x": x, "v": v, "a": a}[which].flat[k]))
+            step = 1e-6 * (1.0 + abs({"x": x, "v": v, "a": a}[which].flat[k]))
             plus, minus = [x.copy(), v.copy(), a.copy()], [x.copy(), v.copy(), a.copy()]
             plus["xva".index(which)].flat[k] += step
             minus["xva".index(which)].flat[k] -= step
