@@ -27,7 +27,8 @@ from ..errors import ParameterError
 from ..fem.quadrature import gauss_legendre
 from ..kernels import ffi, lib
 
-__all__ = ["VivLaw", "VIV_LAW", "viv_law", "RMS_MEMORY", "start_phases", "active_points", "node_lift", "phase_after"]
+__all__ = ["VivLaw", "VIV_LAW", "viv_law", "RMS_MEMORY", "start_phases", "active_points", "vertex_phases", "node_lift",
+           "phase_after"]
 
 #: the memory τ [s] of the running mean squares σ_ẏ², σ_ÿ² of (L2) (fitted to MoorDyn 2.7.2, see above)
 RMS_MEMORY = 0.06
@@ -102,6 +103,16 @@ def active_points(basis, end_length: float) -> np.ndarray:
     r = _quadrature_coordinates(basis)
     v = basis.mesh.vertices
     return ((r - v[0] > end_length) & (v[-1] - r > end_length)).astype(float)
+
+
+def vertex_phases(phase, elements_per_vertex: int) -> np.ndarray:
+    """The phase at MoorDyn's nodes [rad], (N+1,), from the phases at a line's quadrature points (n_elements,
+    n_quad): at node i, between elements i k − 1 and i k (k = ``elements_per_vertex``), the mean of the two
+    quadrature points next to it (linear interpolation on a uniform mesh); the ends take their nearest."""
+    phase = np.asarray(phase, dtype=float)
+    k = int(elements_per_vertex)
+    before, after = phase[k - 1::k, -1], phase[::k, 0]
+    return np.concatenate([[after[0]], 0.5 * (before[:-1] + after[1:]), [before[-1]]])
 
 
 def node_lift(record, positions, velocities, water_velocities, phases, segment_length: float) -> np.ndarray:

@@ -13,8 +13,8 @@ The main ``<base>.out`` carries the OUTPUTS channels; ``<base>_Line<n>.out`` the
 * point ``F…``: the net force on the point (lines, weight, buoyancy, constant force);
 * body ``F…``/``M…``: the load on the body about its reference point; angles in degrees.
 
-Line-file flags: p v U K (0: no bending stiffness) V (0: no VIV) t c s d D b; segment quantities are
-MoorDyn's: strain from the chord between nodes, |T| without damping, damping force BA·ε̇ along the
+Line-file flags: p v U K (0: no bending stiffness) V (the VIV lift on the nodes, 0 without VIV) t c s d D b;
+segment quantities are MoorDyn's: strain from the chord between nodes, |T| without damping, damping force BA·ε̇ along the
 chord; the nodal drag (D) and seabed (b) forces are MoorDyn's lumps at the node states
 (:mod:`pymoorfem.physics.lumped`).
 """
@@ -33,6 +33,7 @@ from ..io.output_record import OutputRecorder
 from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter,
                          line_file_wanted, output_paths)
 from ..io.rod_outputs import RodOutputWriter, check_rod_flags, rod_file_wanted
+from ..physics.viv import node_lift, vertex_phases
 from .bending import line_vertex_bending
 
 __all__ = ["ChannelEvaluator", "OutputFiles"]
@@ -153,6 +154,18 @@ class ChannelEvaluator:
         raise UnsupportedFeatureError(f"{c.object_kind.value} output", s.model.path, c.line, c.name_as_typed)
 
 
+def line_node_viv(system, i: int) -> np.ndarray:
+    """MoorDyn's ``V`` columns of line index i: the VIV lift on its nodes [N], (N+1, 3); 0 without VIV."""
+    sl = system.lines[i]
+    stack = system.problem.stack
+    if sl.cable.viv is None:
+        return np.zeros((sl.n_segments + 1, 3))
+    first = stack.mesh.first_element
+    phase = vertex_phases(stack.viv.phase[first[i]:first[i + 1]], sl.cable.basis.mesh.n_elements // sl.n_segments)
+    return node_lift(stack.viv.laws[i], system.line_positions(i), system.line_velocities(i),
+                     system.line_node_water(i)[0], phase, sl.unstretched_length / sl.n_segments)
+
+
 def line_file_data(system, i: int, flags: str = "pvUKVtcsdDb") -> dict:
     """The per-node and per-segment quantities of MoorDyn's line file for line index i; only those the
     LineOutputs ``flags`` ask for."""
@@ -167,7 +180,7 @@ def line_file_data(system, i: int, flags: str = "pvUKVtcsdDb") -> dict:
     if "U" in flags:
         out["fluid_velocity"] = system.line_node_water(i)[0]
     if "V" in flags:
-        out["viv"] = np.zeros((sl.n_segments + 1, 3))
+        out["viv"] = line_node_viv(system, i)
     if "D" in flags:
         out["drag"] = system.line_node_drag(i)
     if "b" in flags:
