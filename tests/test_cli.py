@@ -22,9 +22,11 @@ def test_check_reports_contents_and_unsupported_features(capsys):
     assert main(["check", str(CASES / "md_lineFail/moordyn.dat")]) == 0
     text = capsys.readouterr().out.lower()
     assert "rod" in text and "failures: 4" in text and "supported: yes" in text
-    assert main(["check", str(CASES / "mdc_viv/viv.txt")]) == 0
+    assert main(["check", str(Path(__file__).parent / "abi" / "capi" / "unsupported_turbine.txt")]) == 0
     text = capsys.readouterr().out.lower()
-    assert "viv" in text and "unsupported" in text
+    assert "turbine" in text and "unsupported" in text
+    assert main(["check", str(CASES / "mdc_viv/viv.txt")]) == 0
+    assert "supported: yes" in capsys.readouterr().out.lower()
 
 
 def test_check_names_the_line_of_bad_input(tmp_path, capsys):

@@ -20,7 +20,7 @@ EXPECTED = {
     "wecsim_RM3_v1/lines.txt": [],
     "mdc_example_driver/body.txt": [],
     "md_lineFail/moordyn.dat": [],
-    "md_VIV/moordyn.dat": [("VIV", 8, "Cl")],   # its MU_KT/MU_KA: MoorDyn-F's friction (issue 15)
+    "md_VIV/moordyn.dat": [],   # VIV, and its MU_KT/MU_KA: MoorDyn-F's friction (issue 15)
     "md_BdyExtLdDmpg/moordyn.dat": [],
     "mdc_BodiesAndRods/BodiesAndRods.dat": [],
     "mdc_beam/BeamCantilevered.txt": [],   # its line is cantilevered on a fixed rod (issue 13)
@@ -29,7 +29,7 @@ EXPECTED = {
     "mdc_syrope/exp_wc/line.txt": [],   # the Syrope rope and its SYROPE IC (issue 15)
     "mdc_seafloor/seafloor.txt": [],
     "mdc_wavekin_2/wavekin_2.txt": [],
-    "mdc_viv/viv.txt": [("VIV", 6, "Cl")],
+    "mdc_viv/viv.txt": [],   # VIV (issue 15)
     "mdc_lowe_and_langley_2006/line.txt": [],
     "moorpy_cases/MoordynSemiTautUpd.dat": [],
 }

@@ -1,4 +1,6 @@
 """One script run against the real `moordyn` module and against pymoorfem.moordyn (one import changed)."""
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -81,11 +83,11 @@ def test_errors_carry_moordyn_codes(case, tmp_path):
     with pytest.raises(pm.MoorDynError) as info:
         pm.Create(str(tmp_path / "missing.txt"))
     assert info.value.code == pm.ERRCODE_INVALID_INPUT_FILE
-    failing = case("mdc_viv/viv.txt")
+    failing = Path(__file__).parents[1] / "abi" / "capi" / "unsupported_turbine.txt"
     with pytest.raises(pm.MoorDynError) as info:
         pm.Create(str(failing))
     assert info.value.code == pm.ERRCODE_NON_IMPLEMENTED
-    assert "viv" in str(info.value).lower()
+    assert "turbine" in str(info.value).lower()
     s = pm.Create(str(case("paper_catenary/catenary.dat")))
     with pytest.raises(pm.MoorDynError) as info:
         pm.BreakLine(s, 1, 1)   # numbers, not a point and a line of this system

@@ -19,8 +19,8 @@ EXAMPLES = REPO / "capi" / "examples"
 OC4 = REPO / "r-test-cases" / "OC4Semi_WSt_WavesWN" / "NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
 CATENARY = REPO / "r-test-cases" / "paper_catenary" / "catenary.dat"
 OC4_REFINED = REPO / "r-test-cases" / "capi_oc4_refined" / "OC4Semi_MoorDyn_pmf8.dat"
-#: a file with a feature the model does not support (VIV)
-UNSUPPORTED = REPO / "r-test-cases" / "mdc_viv" / "viv.txt"
+#: a file with a feature the model does not support (a FAST.Farm Turbine<n> point)
+UNSUPPORTED = HERE / "unsupported_turbine.txt"
 #: Timeout [s] of a host on the real backend: the first Create in a fresh clone compiles numba's
 #: kernels (20-40 s on 2 cores) before anything runs.
 REAL_TIMEOUT = 900

@@ -62,7 +62,7 @@ def test_unsupported_feature_gives_null_and_names_it(real):
     r, err = real
     assert r["create_failing"] is None
     assert "Error (-7) during the Mooring System creation" in err
-    assert "VIV" in err
+    assert "Turbine" in err
 
 
 def test_system_counts_and_indices(real):
