@@ -498,12 +498,14 @@ class CableStack:
     def set_internal(self, internal) -> None:
         """Give the cables with a state the internal variables ``internal`` (:attr:`internal_size` values:
         ε₁ or s [-], then T_max [N] with Syrope ropes, then φ [rad], σ_ẏ², σ_ÿ² with VIV), here and in each
-        cable's own stack (which :meth:`Cable.fields` and the segment forces read)."""
-        if not self.has_state:
+        cable's own stack (which :meth:`Cable.fields` and the segment forces read). The array given last is
+        held, not copied again when it comes back (a step's state, given again at the next step): give a
+        new array, never one edited in place."""
+        if not self.has_state or internal is getattr(self, "_given", None):
             return
         own = self.viscoelastic
         n = own.slow_strain.size
-        internal = np.ravel(internal)
+        given, internal = internal, np.ravel(internal)
         np.copyto(own.slow_strain, np.reshape(internal[:n], own.slow_strain.shape))
         if self.has_syrope:
             np.copyto(own.peak_tension, np.reshape(internal[n:2 * n], own.peak_tension.shape))
@@ -522,6 +524,7 @@ class CableStack:
                 if alone.has_viv:
                     for name in _VIV_STATE:
                         np.copyto(getattr(alone.viv, name), getattr(self.viv, name)[part])
+        self._given = given
 
     def commit_internal(self, x, v, a, h: float, extrapolation: float) -> np.ndarray:
         """The internal variables after a step from the committed ones over h at the nodal state (x, v, a)
