@@ -530,13 +530,13 @@ class CableStack:
         """The internal variables after a step from the committed ones over h at the nodal state (x, v, a)
         (the step's α-level), moved on by ``extrapolation``; at the start of a run under x when h = ∞. Given
         to the kernels and returned."""
-        slow, peak = (np.empty_like(self.viscoelastic.slow_strain) for _ in range(2))
-        self.kernel.commit_rate_laws(x, v, h, extrapolation, slow, peak)
-        viv = ()
+        shape = self.viscoelastic.slow_strain.shape
+        internal = np.empty(self.internal_size)
+        parts = internal.reshape(-1, *shape)   # slow, [peak], [φ, σ_ẏ², σ_ÿ²]: views the kernels write into
+        peak = parts[1] if self.has_syrope else np.empty(shape)
+        self.kernel.commit_rate_laws(x, v, h, extrapolation, parts[0], peak)
         if self.has_viv:
-            viv = tuple(np.empty_like(slow) for _ in _VIV_STATE)
-            self.kernel.commit_viv(x, v, a, h, extrapolation, *viv)
-        internal = self.internal_vector(slow, peak, viv)
+            self.kernel.commit_viv(x, v, a, h, extrapolation, *parts[-3:])
         self.set_internal(internal)
         return internal
 
