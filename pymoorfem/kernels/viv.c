@@ -13,6 +13,7 @@
  * value but its derivatives are damped (atan2 has none at the origin) */
 #define REST_FRACTION 1e-9
 #define PHASE_NEWTON_STEPS 50
+#define VIV_TWO_PI 6.28318530717958647692
 
 typedef struct {
     double v, d[VIV_SLOTS];
@@ -145,7 +146,7 @@ static Flow flow_at(const VivLaw *law, VivState s, VivKinematics k)
     if (s.velocity_square > 0.0 && s.acceleration_square > 0.0)
         ratio = constant(sqrt(s.acceleration_square / s.velocity_square));
     else
-        ratio = combine(2.0 * M_PI * law->centre / law->diameter, f.speed, 0.0, f.speed);
+        ratio = combine(VIV_TWO_PI * law->centre / law->diameter, f.speed, 0.0, f.speed);
     f.motion_phase = phase_of(combine(-1.0, ydd, 0.0, ydd), mul(ratio, yd), REST_FRACTION * ratio.v * f.speed.v);
     return f;
 }
@@ -153,7 +154,7 @@ static Flow flow_at(const VivLaw *law, VivState s, VivKinematics k)
 /* g(φ) = 2π (|v_n|/d) (cF + dF sin(φ_ẏ − φ)) of (L3) and dg/dφ, at the values of the flow */
 static double phase_rate(const VivLaw *law, const Flow *f, double phase, double *slope)
 {
-    double w = 2.0 * M_PI * f->speed.v / law->diameter;
+    double w = VIV_TWO_PI * f->speed.v / law->diameter;
     *slope = -w * law->spread * cos(f->motion_phase.v - phase);
     return w * (law->centre + law->spread * sin(f->motion_phase.v - phase));
 }
@@ -162,7 +163,7 @@ static double phase_rate(const VivLaw *law, const Flow *f, double phase, double 
  * leaves the bracket; F' = 1 − h dg/dφ into *derivative */
 static double solve_phase(const VivLaw *law, const Flow *f, double start, double h, double *derivative)
 {
-    double w = 2.0 * M_PI * f->speed.v / law->diameter, slope;
+    double w = VIV_TWO_PI * f->speed.v / law->diameter, slope;
     double lo = start + h * w * (law->centre - law->spread), hi = start + h * w * (law->centre + law->spread);
     double phase = start + h * phase_rate(law, f, start, &slope);
     for (int it = 0; it < PHASE_NEWTON_STEPS; it++) {
@@ -195,7 +196,7 @@ static Dual phase_after(const VivLaw *law, const Flow *f, double start, double h
     double phase = solve_phase(law, f, start, h, &derivative);
     Dual shift = f->motion_phase;
     shift.v -= phase;
-    Dual g = mul(combine(2.0 * M_PI / law->diameter, f->speed, 0.0, f->speed),
+    Dual g = mul(combine(VIV_TWO_PI / law->diameter, f->speed, 0.0, f->speed),
                  combine(1.0, constant(law->centre), law->spread, chain(shift, sin(shift.v), cos(shift.v))));
     Dual r = combine(h / derivative, g, 0.0, g);
     r.v = phase;
