@@ -140,3 +140,39 @@ def test_moordyn_viv_case_fairlead_period(case):
         again.append(pm.GetLineFairTen(line))
     pm.Close(s)
     assert again == ahead
+
+
+def test_line_file_v_columns_are_the_lift_on_moordyns_nodes(case):
+    """The ``V`` flag writes MoorDyn's Node<i>Vx/Vy/Vz [N]: zero at the two end nodes, elsewhere across the
+    line and the flow (⊥ the node tangent and the relative velocity) with |V| ≤ ½ ρ_w d Cl |v_n|² l, and at
+    the first output the phases 2π i/N of the start (cos φ from V against (L1))."""
+    path = case("mdc_viv/viv.txt")
+    text = path.read_text().replace("23.71      100        -", "23.71      100        pvV").replace(
+        "0.001    dtOut", "0.01     dtOut")
+    path.write_text(text)
+    s = pm.Create(str(path))
+    pm.Init(s, [], [])
+    pm.Step(s, [], [], 0.0, 0.01)
+    pm.Close(s)
+    out = path.parent / "viv_Line1.out"
+    header = out.read_text().splitlines()[0].split()
+    assert header[1 + 6 * 101:1 + 6 * 101 + 3] == ["Node0Vx", "Node0Vy", "Node0Vz"]
+    row = np.loadtxt(out, skiprows=2, ndmin=2)[-1]
+    x, v, lift = (row[1 + 303 * k:1 + 303 * (k + 1)].reshape(101, 3) for k in range(3))
+    assert np.all(lift[[0, -1]] == 0.0) and np.abs(lift[1:-1]).max() > 0.0
+    q = x[2:] - x[:-2]
+    q /= np.linalg.norm(q, axis=1)[:, None]
+    vr = np.array([0.2, 0.0, 0.0]) - v[1:-1]
+    vn = vr - np.sum(vr * q, axis=1)[:, None] * q
+    across = np.cross(q, vn)
+    amplitude = 0.5 * 1000.0 * 0.024 * 0.7 * np.linalg.norm(vn, axis=1) * np.linalg.norm(across, axis=1) * 0.2371
+    cos_phase = np.sum(lift[1:-1] * across, axis=1) / np.linalg.norm(across, axis=1) / amplitude
+    assert np.allclose(np.cross(lift[1:-1], across), 0.0, atol=1e-9 * np.abs(lift).max())
+    i = np.arange(1, 100)
+    # over 0.01 s the phase moves by φ̇ Δt ≤ 2π (cF + dF)(|v_n|/d) Δt from 2π i/N
+    # (where the flow is across the line: on the seabed v_n ≈ 0 and the printed digits cannot say)
+    speed = np.linalg.norm(vn, axis=1)
+    bound = 2 * np.pi * 0.26 * speed / 0.024 * 0.01
+    moved = np.abs(cos_phase - np.cos(2 * np.pi * i / 100))[speed > 0.05]
+    assert np.count_nonzero(speed > 0.05) > 50
+    assert np.all(moved <= bound[speed > 0.05] + 1e-6) and moved.max() > 0.1 * bound.max()
