@@ -9,13 +9,16 @@ velocity ẏ (L2: from ẏ and ÿ, each over its running RMS). A line locks in w
 f = φ̇/2π, which the model keeps within f̂ U/d for f̂ in [cF − dF, cF + dF] (Strouhal numbers 0.10 … 0.26
 with MoorDyn's defaults), meets a natural frequency of the line.
 
-What MoorDyn 2.7.2 does, measured from its ``V`` output (tests/physics/test_viv_vs_moordyn.py, and the
-report of this change): the lift is (L1) at every node but the two end nodes, with MoorDyn's node tangent and
-its segment length; the phase of node i starts at 2π i/N; (L3) with φ_ẏ from RMS-normalised ẏ and ÿ fits
-its phases with cF and dF as given and a residual of 3 % of dF when the RMS are running means of about
-0.06 s of memory (against 33 % with no normalisation). MoorDyn's window ``n_m`` is not readable from its
-output; here the mean squares relax with the memory :data:`RMS_MEMORY`. The lift acts where MoorDyn's
-does: not on the half segments at the two ends.
+What MoorDyn 2.7.2 does, measured from its ``V`` output on its own VIV deck (r-test-cases/mdc_viv, every
+step of 1e-4 s written): the lift is (L1) at every node but the two end nodes, with MoorDyn's node tangent
+and its segment length (to 1e-4); the phase of node i starts at 2π i/N; the phase rate fitted by (L3) with
+φ_ẏ from RMS-normalised ẏ and ÿ gives cF = 0.180, dF = 0.079–0.082 (the file's 0.18, 0.08) with a residual of
+3 % of dF when the RMS are running means of about 0.06 s of memory (1.4 % … 17 % for 0.01 … 0.2 s, 33 %
+with no normalisation). MoorDyn's window ``n_m`` cannot be read from its output; here the mean squares relax
+with the memory :data:`RMS_MEMORY`. Where this differs from MoorDyn: the lift is a distributed load of the
+weak form (at the quadrature points, not lumped at nodes) and acts where MoorDyn's does, not on the half
+segments at the two ends; ÿ is the step's own acceleration (MoorDyn takes the previous step's); the phase
+is integrated implicitly with the step (backward Euler at the α-level), MoorDyn's explicitly.
 """
 from __future__ import annotations
 
