@@ -13,8 +13,8 @@ What MoorDyn 2.7.2 does, measured from its ``V`` output on its own VIV deck (r-t
 step of 1e-4 s written): the lift is (L1) at every node but the two end nodes, with MoorDyn's node tangent
 and its segment length (to 1e-4); the phase of node i starts at 2π i/N; the phase rate fitted by (L3) with
 φ_ẏ from RMS-normalised ẏ and ÿ gives cF = 0.180, dF = 0.079–0.082 (the file's 0.18, 0.08) with a residual of
-3 % of dF when the RMS are running means of about 0.06 s of memory (1.4 % … 17 % for 0.01 … 0.2 s, 33 %
-with no normalisation). MoorDyn's window ``n_m`` cannot be read from its output; here the mean squares relax
+3–4 % of dF when the RMS are running means with a memory of 0.05–0.07 s (15–17 % with 0.01 or 0.2 s,
+33 % with no normalisation). MoorDyn's window ``n_m`` cannot be read from its output; here the mean squares relax
 with the memory :data:`RMS_MEMORY`. Where this differs from MoorDyn: the lift is a distributed load of the
 weak form (at the quadrature points, not lumped at nodes) and acts where MoorDyn's does, not on the half
 segments at the two ends; ÿ is the step's own acceleration (MoorDyn takes the previous step's); the phase
