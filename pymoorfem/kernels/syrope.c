@@ -1,5 +1,6 @@
 /* MoorDyn's Syrope rope law (see syrope.h). */
 #include <math.h>
+#include <string.h>
 
 #include "materials.h"
 #include "syrope.h"
@@ -70,12 +71,26 @@ int64_t syrope_working_curve(const SyropeLaw *law, double tmax, double *strain, 
     return bad;
 }
 
-static WorkingCurve working_curve(const SyropeLaw *law, double tmax)
+/* the working curve of T_max, kept for the next call with the same law and T_max (one per thread): every
+ * point and Newton iteration of a step reads the curve of its committed T_max, which changes only when the
+ * rope is loaded past it, and sampling it costs 60 transcendental functions (S1, S4). The pointer is valid
+ * until the next call. */
+static const WorkingCurve *working_curve(const SyropeLaw *law, double tmax)
 {
-    WorkingCurve wc;
-    int64_t r = syrope_working_curve(law, tmax, wc.strain, wc.tension, wc.slow);
-    wc.n = r == 0 ? SYROPE_TABLE_POINTS : (r < 0 ? 0 : -1);
-    return wc;
+    static __thread struct {
+        int valid;
+        double tmax;
+        SyropeLaw law;
+        WorkingCurve wc;
+    } memo;
+    if (memo.valid && memo.tmax == tmax && memcmp(&memo.law, law, sizeof(SyropeLaw)) == 0)
+        return &memo.wc;
+    int64_t r = syrope_working_curve(law, tmax, memo.wc.strain, memo.wc.tension, memo.wc.slow);
+    memo.wc.n = r == 0 ? SYROPE_TABLE_POINTS : (r < 0 ? 0 : -1);
+    memo.tmax = tmax;
+    memcpy(&memo.law, law, sizeof(SyropeLaw));
+    memo.valid = 1;
+    return &memo.wc;
 }
 
 static CurveView owc_view(const SyropeLaw *law)
@@ -169,15 +184,15 @@ static SyropeForce rest_force(const SyropeLaw *law, const WorkingCurve *wc, doub
 SyropeForce syrope_force(const SyropeLaw *law, double strain, double strain_rate, double slow_committed,
                          double tmax, double h)
 {
-    WorkingCurve wc = working_curve(law, tmax);
-    if (wc.n < 0) {  /* a working curve along which the slow strain does not increase: no law */
+    const WorkingCurve *wc = working_curve(law, tmax);
+    if (wc->n < 0) {  /* a working curve along which the slow strain does not increase: no law */
         SyropeForce bad = {NAN, NAN, NAN, NAN, NAN};
         return bad;
     }
     if (isinf(h))
-        return rest_force(law, &wc, strain);
-    double s = h > 0.0 ? solve_slow(law, &wc, strain, strain_rate, slow_committed, h) : slow_committed;
-    CurvePoint p = point_at_slow(law, &wc, s);
+        return rest_force(law, wc, strain);
+    double s = h > 0.0 ? solve_slow(law, wc, strain, strain_rate, slow_committed, h) : slow_committed;
+    CurvePoint p = point_at_slow(law, wc, s);
     double d, rate = slow_rate(law, p, strain, strain_rate, &d);
     double K = law->alpha + law->beta * p.mean, B = law->ba_slow + law->ba_fast;
     double ds_de = 0.0, ds_dr = 0.0;
@@ -200,12 +215,12 @@ SyropeForce syrope_force(const SyropeLaw *law, double strain, double strain_rate
 void syrope_initial_state(const SyropeLaw *law, double strain, double *slow, double *tmax)
 {
     if (law->tmean0 >= 0.0) {  /* SYROPE IC: MoorDyn's state, whatever the strain */
-        WorkingCurve wc = working_curve(law, law->tmax0);
-        CurveView c = wc.n > 0 ? (CurveView){wc.n, wc.strain, wc.tension, wc.slow} : owc_view(law);
+        const WorkingCurve *wc = working_curve(law, law->tmax0);
+        CurveView c = wc->n > 0 ? (CurveView){wc->n, wc->strain, wc->tension, wc->slow} : owc_view(law);
         double slope;
         clamped_interpolation(c.tension, c.slow, c.n, law->tmean0, slow, &slope);
-        *tmax = wc.n > 0 ? law->tmax0 : fmax(law->tmax0, law->tmean0);
-        if (wc.n < 0)
+        *tmax = wc->n > 0 ? law->tmax0 : fmax(law->tmax0, law->tmean0);
+        if (wc->n < 0)
             *slow = NAN;
         return;
     }
