@@ -32,6 +32,7 @@ only the pointers of its states, held values and loads.
 """
 from __future__ import annotations
 
+import copy
 from typing import NamedTuple
 
 import numpy as np
@@ -200,6 +201,7 @@ class Problem:
         self._last = None     # ((dt, αm, αf), a_n, a_{n+1}) of the last step
         #: the state whose end reactions ``work.R_end`` holds
         self.end_state = None
+        self._twin = None     # :meth:`twin`, made when first asked for
         self._bind()
 
     def _bind(self):
@@ -212,6 +214,10 @@ class Problem:
         self._c_problem.border = self._c_border
         fill(self._c_problem, self._keep, n_free=self.free_index.size, free_index=self.free_index)
         self._bind_workspace()
+        self._bind_step()
+
+    def _bind_step(self):
+        """The C structs a step fills (its states, result, scheme, held values and loads)."""
         self._c_states = ffi.new("StepStates *")
         self._c_result = ffi.new("StepResult *")
         self._c_scheme = ffi.new("Scheme *")
@@ -222,6 +228,28 @@ class Problem:
         self._no_loads_values.loads(self._no_loads)
         self._recent = {}     # id → (array, pointer): the state vectors of the last steps
         self._older = {}
+
+    def twin(self) -> "Problem":
+        """The same lines and objects with a workspace of their own: their own kept factors, predictor
+        and end reactions, so that the steps taken with the twin (the error control's shadow run) never
+        change a step of this problem, nor its factors. Made once and kept, with this problem's Newton
+        scales; :meth:`forget` forgets both.
+
+        The twin shares the data of the lines and objects (the C structs point into the same arrays):
+        what a step sets there before it reads it (the objects' frames and pins, the water's motion, the
+        materials' internal variables) is set again by each problem's own step."""
+        twin = self._twin
+        if twin is None:
+            twin = copy.copy(self)
+            twin._twin = None
+            twin.work = Workspace(*(np.array(a, copy=True, order="K") for a in self.work))
+            twin._c_problem = ffi.new("ImplicitProblem *", self._c_problem[0])   # lines, border, free unknowns
+            twin._bind_workspace()
+            twin._bind_step()
+            twin.forget()
+            self._twin = twin
+        twin.element_load, twin.step_tolerance = self.element_load, self.step_tolerance
+        return twin
 
     def _bind_workspace(self):
         self._work_keep = []
@@ -264,15 +292,19 @@ class Problem:
 
     @property
     def counts(self) -> np.ndarray:
-        """Factorisations and residual evaluations since construction (for benchmarks)."""
-        return self.work.counts
+        """Factorisations and residual evaluations since construction, the :meth:`twin`'s included (for
+        benchmarks)."""
+        return self.work.counts if self._twin is None else self.work.counts + self._twin.work.counts
 
     def forget(self):
-        """Forget the factors and accelerations kept from earlier steps (after a jump of the state, and
-        when a state is saved or restored, so that a continuation repeats bit for bit)."""
+        """Forget the factors and accelerations kept from earlier steps, the :meth:`twin`'s too (after a
+        jump of the state, and when a state is saved or restored, so that a continuation repeats bit for
+        bit)."""
         self._kept = None
         self._last = None
         self.end_state = None
+        if self._twin is not None:
+            self._twin.forget()
 
     # ------------------------------------------------------------------ dynamics
     def step(self, integrator: GeneralisedAlpha, state: State, dt: float, held: HeldValues,

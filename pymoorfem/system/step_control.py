@@ -46,8 +46,16 @@ the next window starts at once (the control has not settled). Coupling steps bef
 are not taken again: the control follows the error, it does not bound it step by step.
 
 With fixed steps (``pmf_time_tol 0``, or an internal step from ``pmf_dt`` or ``SetDt``) the shadow runs
-all the same, every :data:`FIXED_PROBE_EVERY` coupling steps, only to report the error of the fixed
-step.
+all the same, as often as :data:`FIXED_OVERHEAD` of the work allows, only to report the error of the
+fixed step (:attr:`StepControl.report_fixed` False: never).
+
+The shadow never changes the run
+--------------------------------
+The shadow steps with a twin of the system's implicit problem (:meth:`pymoorfem.system.problem.Problem.twin`):
+its own workspace, kept Newton factors and predictor. The run's own steps are bit for bit those of a
+run without any estimate, and each of the two keeps its factors from one coupling step to the next
+(when they shared a workspace, each coupling step of a window factorised twice more, and the run's
+forces moved by the round-off of the refreshed factors).
 """
 from __future__ import annotations
 
@@ -66,8 +74,9 @@ WINDOW = 10
 #: the share of the work the shadow runs may add under error control (a window of 2n steps per
 #: coupling step starts 2·WINDOW/OVERHEAD coupling steps after the one before)
 OVERHEAD = 0.1
-#: coupling steps from the start of one shadow run to the next with fixed steps (only to report)
-FIXED_PROBE_EVERY = 500
+#: the share of the work the shadow runs add with fixed steps, where they only report the error (a
+#: window starts 2·WINDOW/FIXED_OVERHEAD coupling steps after the one before: 2000)
+FIXED_OVERHEAD = 0.01
 #: the largest number of steps of one coupling step
 MAX_SUBSTEPS = 256
 #: the smallest force range the tolerance refers to, as a fraction of the largest line-end force at Init
@@ -97,6 +106,8 @@ class StepControl:
         if not (math.isfinite(tolerance) and tolerance >= 0):
             raise ParameterError("pmf_time_tol", tolerance, "a non-negative, finite fraction")
         self.relative_tolerance = tolerance
+        #: whether the shadow runs with fixed steps, to report their error
+        self.report_fixed = True
         self.start(np.zeros((0, 3)))
 
     @property
@@ -160,9 +171,9 @@ class StepControl:
             self._range = float(np.max(self._high - self._low)) if self._low.size else 0.0
         return self._range
 
-    def shadow_due(self) -> bool:
-        """Whether a shadow run starts at this coupling step."""
-        return self.shadow is None and self._steps >= self._next_window
+    def shadow_due(self, fixed: bool) -> bool:
+        """Whether a shadow run starts at this coupling step (of ``fixed`` steps or under control)."""
+        return self.shadow is None and self._steps >= self._next_window and (self.report_fixed or not fixed)
 
     def start_shadow(self, state, n: int) -> None:
         """A shadow run from ``state`` at 2n steps per coupling step."""
@@ -184,7 +195,7 @@ class StepControl:
         error = 4.0 / 3.0 * self._window_difference
         self.windows += 1
         self.shadow = None
-        every = FIXED_PROBE_EVERY if fixed else math.ceil(2 * WINDOW / OVERHEAD)
+        every = self._window_every(fixed)
         self._next_window = self._steps + every - WINDOW
         if fixed:
             self._record(error)
@@ -203,8 +214,13 @@ class StepControl:
         """Drop the shadow run under way (its Newton failed) without an estimate; the next one starts
         when a window would have."""
         self.shadow = None
-        every = FIXED_PROBE_EVERY if fixed else math.ceil(2 * WINDOW / OVERHEAD)
+        every = self._window_every(fixed)
         self._next_window = self._steps + every - WINDOW
+
+    @staticmethod
+    def _window_every(fixed: bool) -> int:
+        """Coupling steps from the start of one window to the next."""
+        return math.ceil(2 * WINDOW / (FIXED_OVERHEAD if fixed else OVERHEAD))
 
     def _record(self, error: float) -> None:
         self.last_error = error

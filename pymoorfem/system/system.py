@@ -459,7 +459,11 @@ class System(LineResults):
 
     def _integrate(self, dt: float) -> None:
         """Integrate a coupling step of dt [s] in the steps the error control chooses, or in fixed steps,
-        beside the control's shadow run when one is under way (:mod:`pymoorfem.system.step_control`)."""
+        beside the control's shadow run when one is under way (:mod:`pymoorfem.system.step_control`).
+
+        The shadow steps with the problem's :meth:`~pymoorfem.system.problem.Problem.twin` (a workspace,
+        kept factors and predictor of its own): the run's own steps are those it takes without any
+        estimate, bit for bit, and each keeps its factors from one coupling step to the next."""
         control = self.step_control
         fixed = not control.enabled or self.internal_dt > 0
         if fixed:
@@ -468,37 +472,50 @@ class System(LineResults):
             n = control.substeps
         if self.line_properties.reeling:   # the lengths follow the steps taken: no shadow run beside them
             control.shadow = None
-        elif control.shadow_due():
+        elif control.shadow_due(fixed):
             control.start_shadow(self.state, n)
+            self.problem.twin().forget()   # a window starts afresh (as a restored one does)
         control.count()
-        if control.shadow is None:
-            self._substeps(self.state, dt, n)
-            return
         start = self.state
-        try:
-            shadow = self._substeps(control.shadow, dt, control.shadow_substeps)
-        except (ConvergenceError, NaNError) as exc:
-            # the estimate is a by-product: a shadow run that fails never stops the run itself
-            log.info("t = %.6g s: the error estimate's shadow run stopped (%s); the run goes on without it",
-                     self.time, exc)
-            control.abandon(fixed)
-            self.problem.forget()
-            self._substeps(start, dt, n)
-            return
-        shadow_forces = self.problem.end_residual(shadow)[self.dofmap.end_rows].copy()
-        shadow_iterations = self.newton_iterations
+        if control.shadow is not None:
+            shadow = self._shadow_step(dt, fixed)
         main = self._substeps(start, dt, n)
-        self.newton_iterations += shadow_iterations
-        difference = force_difference(self.problem.end_residual(main)[self.dofmap.end_rows], shadow_forces)
+        if control.shadow is None:
+            return
+        twin = self.problem.twin()
+        rows = self.dofmap.end_rows
+        difference = force_difference(self.problem.end_residual(main)[rows], twin.end_residual(shadow)[rows])
+        self.newton_iterations += self._shadow_iterations
         if control.compare(shadow, difference) and control.end_window(n, fixed):
             self.state = shadow
             self.problem.forget()
 
-    def _substeps(self, start: State, dt: float, n: int) -> State:
+    def _shadow_step(self, dt: float, fixed: bool):
+        """The shadow run's coupling step of dt [s] (its state), with the problem's twin; None, and the
+        window abandoned, when its Newton fails (the estimate is a by-product: it never stops the run)."""
+        control = self.step_control
+        try:
+            shadow = self._substeps(control.shadow, dt, control.shadow_substeps, self.problem.twin())
+        except (ConvergenceError, NaNError) as exc:
+            log.info("t = %.6g s: the error estimate's shadow run stopped (%s); the run goes on without it",
+                     self.time, exc)
+            control.abandon(fixed)
+            self.problem.twin().forget()
+            return None
+        self._shadow_iterations = self.newton_iterations
+        return shadow
+
+    def _substeps(self, start: State, dt: float, n: int, problem: Problem | None = None) -> State:
         """Integrate a coupling step of dt [s] from ``start`` in n equal steps (halved where Newton fails,
-        :func:`advance`; the held values of the last are those at start.t + dt up to rounding); sets and
-        returns the state, sets the Newton iterations."""
-        integrator, one = self.integrator, self._implicit_step
+        :func:`advance`; the held values of the last are those at start.t + dt up to rounding) with
+        ``problem`` (the system's own by default); sets and returns the state, sets the Newton
+        iterations."""
+        integrator = self.integrator
+        problem = self.problem if problem is None else problem
+
+        def one(state: State, step: float) -> State:
+            return self._implicit_step(state, step, problem)
+
         state, iterations, h = start, 0, dt / n
         for _ in range(n):   # equal steps, so that the factors of the Newton matrix are kept between them
             if self.line_properties.reeling:
@@ -511,16 +528,16 @@ class System(LineResults):
         self.newton_iterations = iterations
         return state
 
-    def _implicit_step(self, state: State, step: float) -> State:
-        """One implicit step of ``step`` [s] from ``state``: the pins of pinned objects and the water's
-        motion (where the system has them), the held values at its end, the problem's step."""
+    def _implicit_step(self, state: State, step: float, problem: Problem) -> State:
+        """One implicit step of ``step`` [s] from ``state`` with ``problem``: the pins of pinned objects and
+        the water's motion (where the system has them), the held values at its end, the problem's step."""
         integrator = self.integrator
         if self._has_pins:
             self.motion.set_pins(state.t, step, integrator)
         if self.water is not None:
             balance = (1.0 - integrator.alpha_f) * step   # the water at the step's balance time
             self._sample_water(state, state.t + balance, balance)
-        return self.problem.step(integrator, state, step, self._step_held_at(state.t + step))
+        return problem.step(integrator, state, step, self._step_held_at(state.t + step))
 
     # ------------------------------------------------------------------ run-time settings
     def set_line_unstretched_length(self, i: int, length: float) -> None:

@@ -6,6 +6,7 @@ surging 0.5 m at 1/7.5 Hz (ramped over one cycle), coupled every 0.075 s with se
 issue's measurements; the reference is the same model at 64 steps per coupling step.
 """
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -109,7 +110,7 @@ def test_next_steps_follow_the_error_to_the_power_one_half():
     assert c.shadow_substeps == 8
     c.compare(None, 0.75 * 4 * step_control.SAFETY * tol)
     assert c.end_window(4, fixed=False) is True
-    assert c.substeps == 8 and c.shadow_due()
+    assert c.substeps == 8 and c.shadow_due(fixed=False)
     c.start_shadow(None, 8)
     c.compare(None, 1e-6 * tol)
     assert c.end_window(8, fixed=False) is False
@@ -134,18 +135,49 @@ def test_a_shadow_run_that_fails_never_stops_the_run(tmp_path):
     next window starts later."""
     from pymoorfem.errors import ConvergenceError
     plain = _system(tmp_path, "0 pmf_time_tol\n")
-    plain.step_control.shadow_due = lambda: False
+    plain.step_control.report_fixed = False
     expected = _drive(plain, 3)
     s = _system(tmp_path, "0 pmf_time_tol\n")
     substeps = s._substeps
 
-    def failing_shadow(start, dt, n):
+    def failing_shadow(start, dt, n, problem=None):
         if start is s.step_control.shadow:
             raise ConvergenceError("forced failure of the shadow run")
-        return substeps(start, dt, n)
+        return substeps(start, dt, n, problem)
 
     s._substeps = failing_shadow
     got = _drive(s, 3)
     np.testing.assert_array_equal(got, expected)
     assert s.step_control.shadow is None and s.step_control.report()["windows"] == 0
-    assert not s.step_control.shadow_due()
+    assert not s.step_control.shadow_due(fixed=True)
+
+
+OC4 = Path(__file__).resolve().parents[2] / "r-test-cases/OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
+
+
+def _oc4_run(steps: int, report_fixed: bool) -> tuple[np.ndarray, System]:
+    """OC4's three fairleads surging 2 m at 10 s together, coupled every 0.0125 s (secant velocities),
+    one implicit step per coupling step."""
+    s = System.from_file(OC4)
+    x0 = s.file_coupled_state()
+    s.init(x0, np.zeros(x0.size))
+    s.step_control.report_fixed = report_fixed
+    dt, surge = 0.0125, np.tile([1.0, 0.0, 0.0], 3)
+
+    def x(t):
+        return x0 + 2.0 * math.sin(2 * math.pi * t / 10.0) * surge
+
+    return np.array([s.step(x(k * dt), (x((k + 1) * dt) - x(k * dt)) / dt, dt) for k in range(steps)]), s
+
+
+def test_the_estimate_never_changes_the_run():
+    """The shadow run steps with its own workspace (the problem's twin): over 300 coupling steps of OC4
+    with a window of the estimate in them, the coupled forces are bit for bit those of a run without any
+    estimate, and so are the run's own factorisations and residual evaluations."""
+    plain_forces, plain = _oc4_run(300, report_fixed=False)
+    forces, s = _oc4_run(300, report_fixed=True)
+    assert plain.step_control.windows == 0 and s.step_control.windows == 1
+    assert s.step_control.report()["max_error_N"] > 0
+    np.testing.assert_array_equal(forces, plain_forces)
+    np.testing.assert_array_equal(s.problem.work.counts, plain.problem.work.counts)
+    assert np.all(s.problem.counts > plain.problem.counts)   # the twin's work is counted beside it
