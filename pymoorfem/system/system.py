@@ -37,6 +37,7 @@ Newton from cycling between contact states (physics notes).
 """
 from __future__ import annotations
 
+import functools
 import logging
 import math
 
@@ -511,11 +512,7 @@ class System(LineResults):
         ``problem`` (the system's own by default); sets and returns the state, sets the Newton
         iterations."""
         integrator = self.integrator
-        problem = self.problem if problem is None else problem
-
-        def one(state: State, step: float) -> State:
-            return self._implicit_step(state, step, problem)
-
+        one = self._implicit_step if problem is None else functools.partial(self._implicit_step, problem=problem)
         state, iterations, h = start, 0, dt / n
         for _ in range(n):   # equal steps, so that the factors of the Newton matrix are kept between them
             if self.line_properties.reeling:
@@ -528,10 +525,13 @@ class System(LineResults):
         self.newton_iterations = iterations
         return state
 
-    def _implicit_step(self, state: State, step: float, problem: Problem) -> State:
-        """One implicit step of ``step`` [s] from ``state`` with ``problem``: the pins of pinned objects and
-        the water's motion (where the system has them), the held values at its end, the problem's step."""
+    def _implicit_step(self, state: State, step: float, problem: Problem | None = None) -> State:
+        """One implicit step of ``step`` [s] from ``state`` with ``problem`` (the system's own by default):
+        the pins of pinned objects and the water's motion (where the system has them), the held values at
+        its end, the problem's step."""
         integrator = self.integrator
+        if problem is None:
+            problem = self.problem
         if self._has_pins:
             self.motion.set_pins(state.t, step, integrator)
         if self.water is not None:
