@@ -26,7 +26,7 @@ def _run(path, harmonics, n_steps, dt, exact):
     s = System.from_model(model)
     if exact:
         s.integrator.reuse_jacobian = False
-    s.step_control.shadow_due = lambda: False   # no error probe: count the run's own factorisations only
+    s.step_control.report_fixed = False   # no error probe: count the run's own factorisations only
     s.init(*motion(0.0))
     forces, iterations = [], []
     for k in range(n_steps):
