@@ -151,7 +151,7 @@ _ROW_FORMATS: dict[int, str] = {}
 
 def _data_row(t: float, values) -> str:
     """The time and the values in MoorDyn's widths (one printf-style format per row length)."""
-    values = tuple(float(v) for v in values)
+    values = tuple(values.tolist()) if type(values) is np.ndarray else tuple(float(v) for v in values)
     fmt = _ROW_FORMATS.get(len(values))
     if fmt is None:
         fmt = _ROW_FORMATS[len(values)] = f"%{TIME_WIDTH}.4f" + f"%{COLUMN_WIDTH}.7e" * len(values) + "\n"

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import gc
 import logging
+import math
 import weakref
 from pathlib import Path
 
@@ -59,9 +60,8 @@ class ChannelEvaluator:
         # line-end tensions (FairTen, AnchTen, L<n>NAT, …: the commonest channels) are read together
         # from the system's end reactions; every other channel goes through :meth:`value`
         ends = [(k, self._line_end(c)) for k, c in enumerate(self.channels)]
-        self._end_slot = np.array([k for k, e in ends if e is not None], dtype=np.int64)
-        self._end_line = np.array([e[0] for _, e in ends if e is not None], dtype=np.int64)
-        self._end_side = np.array([e[1] for _, e in ends if e is not None], dtype=np.int64)
+        #: (channel, row of the (n_lines·2, 3) end reactions) of every line-end tension channel
+        self._end_rows = [(k, 2 * e[0] + e[1]) for k, e in ends if e is not None]
         self._others = [k for k, e in ends if e is None]
 
     def _line_end(self, c):
@@ -83,9 +83,11 @@ class ChannelEvaluator:
 
     def values(self) -> np.ndarray:
         out = np.empty(len(self.channels))
-        if self._end_slot.size:
-            f = self.system.end_reactions[self._end_line, self._end_side]   # (k, 3) [N]
-            out[self._end_slot] = np.sqrt(np.einsum("ij,ij->i", f, f))
+        if self._end_rows:   # |f| of a few 3-vectors: cheaper in floats than in numpy calls (one row a step)
+            rows = self.system.end_reactions.reshape(-1, 3).tolist()   # [N]
+            for k, j in self._end_rows:
+                x, y, z = rows[j]
+                out[k] = math.sqrt(x * x + y * y + z * z)
         for k in self._others:
             out[k] = self.value(self.channels[k])
         return out
