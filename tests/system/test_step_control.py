@@ -181,3 +181,30 @@ def test_the_estimate_never_changes_the_run():
     np.testing.assert_array_equal(forces, plain_forces)
     np.testing.assert_array_equal(s.problem.work.counts, plain.problem.work.counts)
     assert np.all(s.problem.counts > plain.problem.counts)   # the twin's work is counted beside it
+
+
+def test_a_state_saved_within_a_window_continues_bit_for_bit():
+    """Serialize during the estimate's first window (the shadow and its twin's factors under way), then
+    the same coupled motion on: a system restored from the bytes gives the forces and the estimate of
+    the run that went on, bit for bit (saving forgets both problems' factors in either run)."""
+    def x(x0, t):
+        return x0 + 2.0 * math.sin(2 * math.pi * t / 10.0) * np.tile([1.0, 0.0, 0.0], 3)
+
+    dt = 0.0125
+    s = System.from_file(OC4)
+    x0 = s.file_coupled_state()
+    s.init(x0, np.zeros(x0.size))
+    for k in range(4):
+        s.step(x(x0, k * dt), (x(x0, (k + 1) * dt) - x(x0, k * dt)) / dt, dt)
+    assert s.step_control.shadow is not None
+    saved = s.serialize()
+    restored = System.from_file(OC4)
+    restored.init(x0, np.zeros(x0.size))
+    restored.deserialize(saved)
+    for k in range(4, 4 + step_control.WINDOW):
+        xs, xd = x(x0, k * dt), (x(x0, (k + 1) * dt) - x(x0, k * dt)) / dt
+        np.testing.assert_array_equal(restored.step(xs, xd, dt), s.step(xs, xd, dt))
+        if s.step_control.shadow is not None:   # the shadow run itself, step by step
+            np.testing.assert_array_equal(restored.step_control.shadow.q, s.step_control.shadow.q)
+    assert s.step_control.windows == restored.step_control.windows == 1
+    assert s.step_control.max_error == restored.step_control.max_error > 0
