@@ -47,7 +47,11 @@ are not taken again: the control follows the error, it does not bound it step by
 
 With fixed steps (``pmf_time_tol 0``, or an internal step from ``pmf_dt`` or ``SetDt``) the shadow runs
 all the same, as often as :data:`FIXED_OVERHEAD` of the work allows, only to report the error of the
-fixed step (:attr:`StepControl.report_fixed` False: never).
+fixed step (:attr:`StepControl.report_fixed` False: never). Its windows are not equally spaced: the k-th
+spacing is (½ + frac(k φ)) times the mean, φ the golden ratio's fractional part, so that the windows
+fall at phases spread evenly over any periodic motion of the host (equal spacings alias with it: OC4
+surging at 10 s, coupled every 0.0125 s, with a window every 2000 coupling steps = 2.5 periods, saw the
+error at two phases only and reported 126 N where windows 500 steps apart report 1946 N).
 
 The shadow never changes the run
 --------------------------------
@@ -75,8 +79,11 @@ WINDOW = 10
 #: coupling step starts 2·WINDOW/OVERHEAD coupling steps after the one before)
 OVERHEAD = 0.1
 #: the share of the work the shadow runs add with fixed steps, where they only report the error (a
-#: window starts 2·WINDOW/FIXED_OVERHEAD coupling steps after the one before: 2000)
-FIXED_OVERHEAD = 0.01
+#: window starts 2·WINDOW/FIXED_OVERHEAD = 1000 coupling steps after the one before on average, see
+#: :meth:`StepControl._window_every`)
+FIXED_OVERHEAD = 0.02
+#: the golden ratio's fractional part: the spacing of the fixed-step windows
+_GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)
 #: the largest number of steps of one coupling step
 MAX_SUBSTEPS = 256
 #: the smallest force range the tolerance refers to, as a fraction of the largest line-end force at Init
@@ -217,10 +224,13 @@ class StepControl:
         every = self._window_every(fixed)
         self._next_window = self._steps + every - WINDOW
 
-    @staticmethod
-    def _window_every(fixed: bool) -> int:
-        """Coupling steps from the start of one window to the next."""
-        return math.ceil(2 * WINDOW / (FIXED_OVERHEAD if fixed else OVERHEAD))
+    def _window_every(self, fixed: bool) -> int:
+        """Coupling steps from the start of one window to the next (with fixed steps, after the k-th
+        window: (½ + frac(k φ)) × the mean, never less than a window)."""
+        if not fixed:
+            return math.ceil(2 * WINDOW / OVERHEAD)
+        spread = 0.5 + math.fmod(self.windows * _GOLDEN, 1.0)
+        return max(2 * WINDOW, round(spread * 2 * WINDOW / FIXED_OVERHEAD))
 
     def _record(self, error: float) -> None:
         self.last_error = error

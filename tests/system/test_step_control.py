@@ -208,3 +208,27 @@ def test_a_state_saved_within_a_window_continues_bit_for_bit():
             np.testing.assert_array_equal(restored.step_control.shadow.q, s.step_control.shadow.q)
     assert s.step_control.windows == restored.step_control.windows == 1
     assert s.step_control.max_error == restored.step_control.max_error > 0
+
+
+def test_fixed_step_windows_spread_over_the_phases_of_a_periodic_motion():
+    """With fixed steps the windows start (½ + frac(kφ)) × 1000 coupling steps apart: 2 % of the work on
+    average, and never in step with a periodic motion: whatever its period (500, 1000 or 2000 coupling
+    steps, which equal spacings of 1000 would see at one or two phases), the starts of 20 windows leave
+    no gap of 0.4 period in its phase."""
+    c = StepControl(0.0)
+    c.start(np.array([[0.0, 0.0, 1e6]]))
+    starts, step, shadow = [], 0, object()   # (a stand-in for the shadow's state)
+    while len(starts) < 20:
+        if c.shadow_due(fixed=True):
+            c.start_shadow(shadow, 1)
+            starts.append(step)
+        c.count()
+        if c.shadow is not None and c.compare(shadow, 1.0):
+            c.end_window(1, fixed=True)
+        step += 1
+    spacings = np.diff(starts)
+    assert len(set(spacings.tolist())) > 10 and spacings.min() >= 500 and spacings.max() <= 1500
+    assert abs(spacings.mean() - 2 * step_control.WINDOW / step_control.FIXED_OVERHEAD) < 100
+    for period in (500, 1000, 2000):   # periods that equal spacings of 1000 see at one or two phases
+        phases = np.sort(np.array(starts) % period)
+        assert np.max(np.diff(np.concatenate([phases, [phases[0] + period]]))) < 0.4 * period
