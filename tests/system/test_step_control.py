@@ -6,6 +6,7 @@ surging 0.5 m at 1/7.5 Hz (ramped over one cycle), coupled every 0.075 s with se
 issue's measurements; the reference is the same model at 64 steps per coupling step.
 """
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -109,7 +110,7 @@ def test_next_steps_follow_the_error_to_the_power_one_half():
     assert c.shadow_substeps == 8
     c.compare(None, 0.75 * 4 * step_control.SAFETY * tol)
     assert c.end_window(4, fixed=False) is True
-    assert c.substeps == 8 and c.shadow_due()
+    assert c.substeps == 8 and c.shadow_due(fixed=False)
     c.start_shadow(None, 8)
     c.compare(None, 1e-6 * tol)
     assert c.end_window(8, fixed=False) is False
@@ -134,18 +135,100 @@ def test_a_shadow_run_that_fails_never_stops_the_run(tmp_path):
     next window starts later."""
     from pymoorfem.errors import ConvergenceError
     plain = _system(tmp_path, "0 pmf_time_tol\n")
-    plain.step_control.shadow_due = lambda: False
+    plain.step_control.report_fixed = False
     expected = _drive(plain, 3)
     s = _system(tmp_path, "0 pmf_time_tol\n")
     substeps = s._substeps
 
-    def failing_shadow(start, dt, n):
+    def failing_shadow(start, dt, n, problem=None):
         if start is s.step_control.shadow:
             raise ConvergenceError("forced failure of the shadow run")
-        return substeps(start, dt, n)
+        return substeps(start, dt, n, problem)
 
     s._substeps = failing_shadow
     got = _drive(s, 3)
     np.testing.assert_array_equal(got, expected)
     assert s.step_control.shadow is None and s.step_control.report()["windows"] == 0
-    assert not s.step_control.shadow_due()
+    assert not s.step_control.shadow_due(fixed=True)
+
+
+OC4 = Path(__file__).resolve().parents[2] / "r-test-cases/OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat"
+
+
+def _oc4_run(steps: int, report_fixed: bool) -> tuple[np.ndarray, System]:
+    """OC4's three fairleads surging 2 m at 10 s together, coupled every 0.0125 s (secant velocities),
+    one implicit step per coupling step."""
+    s = System.from_file(OC4)
+    x0 = s.file_coupled_state()
+    s.init(x0, np.zeros(x0.size))
+    s.step_control.report_fixed = report_fixed
+    dt, surge = 0.0125, np.tile([1.0, 0.0, 0.0], 3)
+
+    def x(t):
+        return x0 + 2.0 * math.sin(2 * math.pi * t / 10.0) * surge
+
+    return np.array([s.step(x(k * dt), (x((k + 1) * dt) - x(k * dt)) / dt, dt) for k in range(steps)]), s
+
+
+def test_the_estimate_never_changes_the_run():
+    """The shadow run steps with its own workspace (the problem's twin): over 300 coupling steps of OC4
+    with a window of the estimate in them, the coupled forces are bit for bit those of a run without any
+    estimate, and so are the run's own factorisations and residual evaluations."""
+    plain_forces, plain = _oc4_run(300, report_fixed=False)
+    forces, s = _oc4_run(300, report_fixed=True)
+    assert plain.step_control.windows == 0 and s.step_control.windows == 1
+    assert s.step_control.report()["max_error_N"] > 0
+    np.testing.assert_array_equal(forces, plain_forces)
+    np.testing.assert_array_equal(s.problem.work.counts, plain.problem.work.counts)
+    assert np.all(s.problem.counts > plain.problem.counts)   # the twin's work is counted beside it
+
+
+def test_a_state_saved_within_a_window_continues_bit_for_bit():
+    """Serialize during the estimate's first window (the shadow and its twin's factors under way), then
+    the same coupled motion on: a system restored from the bytes gives the forces and the estimate of
+    the run that went on, bit for bit (saving forgets both problems' factors in either run)."""
+    def x(x0, t):
+        return x0 + 2.0 * math.sin(2 * math.pi * t / 10.0) * np.tile([1.0, 0.0, 0.0], 3)
+
+    dt = 0.0125
+    s = System.from_file(OC4)
+    x0 = s.file_coupled_state()
+    s.init(x0, np.zeros(x0.size))
+    for k in range(4):
+        s.step(x(x0, k * dt), (x(x0, (k + 1) * dt) - x(x0, k * dt)) / dt, dt)
+    assert s.step_control.shadow is not None
+    saved = s.serialize()
+    restored = System.from_file(OC4)
+    restored.init(x0, np.zeros(x0.size))
+    restored.deserialize(saved)
+    for k in range(4, 4 + step_control.WINDOW):
+        xs, xd = x(x0, k * dt), (x(x0, (k + 1) * dt) - x(x0, k * dt)) / dt
+        np.testing.assert_array_equal(restored.step(xs, xd, dt), s.step(xs, xd, dt))
+        if s.step_control.shadow is not None:   # the shadow run itself, step by step
+            np.testing.assert_array_equal(restored.step_control.shadow.q, s.step_control.shadow.q)
+    assert s.step_control.windows == restored.step_control.windows == 1
+    assert s.step_control.max_error == restored.step_control.max_error > 0
+
+
+def test_fixed_step_windows_spread_over_the_phases_of_a_periodic_motion():
+    """With fixed steps the windows start (½ + frac(kφ)) × 1000 coupling steps apart: 2 % of the work on
+    average, and never in step with a periodic motion: whatever its period (500, 1000 or 2000 coupling
+    steps, which equal spacings of 1000 would see at one or two phases), the starts of 20 windows leave
+    no gap of 0.4 period in its phase."""
+    c = StepControl(0.0)
+    c.start(np.array([[0.0, 0.0, 1e6]]))
+    starts, step, shadow = [], 0, object()   # (a stand-in for the shadow's state)
+    while len(starts) < 20:
+        if c.shadow_due(fixed=True):
+            c.start_shadow(shadow, 1)
+            starts.append(step)
+        c.count()
+        if c.shadow is not None and c.compare(shadow, 1.0):
+            c.end_window(1, fixed=True)
+        step += 1
+    spacings = np.diff(starts)
+    assert len(set(spacings.tolist())) > 10 and spacings.min() >= 500 and spacings.max() <= 1500
+    assert abs(spacings.mean() - 2 * step_control.WINDOW / step_control.FIXED_OVERHEAD) < 100
+    for period in (500, 1000, 2000):   # periods that equal spacings of 1000 see at one or two phases
+        phases = np.sort(np.array(starts) % period)
+        assert np.max(np.diff(np.concatenate([phases, [phases[0] + period]]))) < 0.4 * period
