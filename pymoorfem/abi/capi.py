@@ -105,7 +105,7 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``; ``BreakLine`` is
     modelled (:mod:`pymoorfem.system.failure`; MoorDyn's ``line_break`` test passes); NULL: ``GetWaves``,
     ``GetSeafloor``, hence -6 from every ``Waves.h`` and ``Seafloor.h`` getter (NULL handle).
-    ``externalWaveKinInit()`` returns 0.  A file using an unsupported feature (Syrope, VIV, ...) makes
+    ``externalWaveKinInit()`` returns 0.  A file using an unsupported feature (WaveKin 6, FAST.Farm Turbine points, ...) makes
     Create return NULL with "Error (-7) during the Mooring System creation: ... unsupported feature: ...".
 12. Extensions (``pymoorfem_ext.h``, prefix ``PMF_``, never a ``MoorDyn_`` name):
     ``PMF_GetCoupledStiffness/Damping/Mass(system, double* out)`` write NCoupledDOF² values row by
