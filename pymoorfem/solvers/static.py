@@ -39,6 +39,9 @@ __all__ = ["StaticResult", "StaticTimeLimit", "solve_static", "relax"]
 
 log = logging.getLogger(__name__)
 
+#: relaxation steps that succeed in a row before the step doubles (up to its largest)
+GROW_AFTER = 4
+
 
 @dataclass
 class StaticResult:
@@ -83,27 +86,42 @@ class _Timed:
 
 
 def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: float,
-          deadline: Deadline | None = None) -> np.ndarray:
+          deadline: Deadline | None = None, dt_max: float | None = None,
+          settled: Callable[[np.ndarray], bool] | None = None, check_every: int = 20) -> np.ndarray:
     """Implicit dynamics from rest at q0 with steps of ``dt`` [s] up to ``t_max`` [s], with kinetic
     damping (Barnes 1977): whenever Σ|v|² over the free unknowns falls, a peak of kinetic energy has just
     been passed (a swinging pendulum at the bottom of its arc), and the motion restarts from rest there.
     Stops when the largest speed stays below 1e-6 m/s for two steps, or when a step fails; returns the
-    positions reached. StaticTimeLimit when the ``deadline`` passes first."""
+    positions reached. StaticTimeLimit when the ``deadline`` passes first.
+
+    With ``dt_max`` > ``dt`` the step doubles after every :data:`GROW_AFTER` steps that succeed, up to
+    ``dt_max``, and a step that fails is tried again at half the size, down to ``dt`` (a floating body on
+    slack lines swings with periods of many minutes: steps of seconds follow it once its first plunge is
+    over). ``settled(q)``, called every ``check_every`` steps, stops the relaxation when it answers True
+    (a Newton from q converges)."""
     state = State(0.0, np.array(q0, dtype=float), np.zeros_like(q0), np.zeros_like(q0))
     previous_speed = np.inf
     previous_energy = 0.0
-    t = 0.0
+    t, h, dt_max = 0.0, dt, dt if dt_max is None else max(dt, dt_max)
+    steps = successes = 0
     while t < t_max:
         _check_deadline(deadline, f"the dynamic relaxation (at t = {t:g} s of {t_max:g} s)")
         try:
-            state = step(state, dt)
+            new = step(state, h)
         except StaticTimeLimit:
             raise
         except (ConvergenceError, NaNError, np.linalg.LinAlgError) as exc:
+            if h > dt:
+                h, successes = max(0.5 * h, dt), 0
+                continue
             log.info("dynamic relaxation stopped at t = %.3g s: %s", t, exc)
             break
+        state = new
         state.t = 0.0  # held objects stay where they are
-        t += dt
+        t += h
+        steps, successes = steps + 1, successes + 1
+        if successes >= GROW_AFTER and h < dt_max:
+            h, successes = min(2.0 * h, dt_max), 0
         v = state.v[free]
         speed = float(np.max(np.abs(v))) if v.size else 0.0
         if speed < 1e-6 and previous_speed < 1e-6:
@@ -114,12 +132,16 @@ def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: flo
             state = State(0.0, state.q, np.zeros_like(state.q), np.zeros_like(state.q))
             energy = 0.0
         previous_energy = energy
+        if settled is not None and steps % check_every == 0 and settled(state.q):
+            log.info("dynamic relaxation: Newton converges from the state at t = %.4g s", t)
+            break
     return state.q
 
 
 def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=None,
                  warm_start_first: bool = True, relax_step=None, relax_time: float = 120.0,
-                 relax_dt: float = 0.25, is_folded=None, what: str = "static equilibrium",
+                 relax_dt: float = 0.25, relax_dt_max: float | None = None, relax_settled=None,
+                 is_folded=None, what: str = "static equilibrium",
                  wall_time: float | None = None) -> StaticResult:
     """The equilibrium of ``problem`` (the protocol of :func:`damped_newton`) from ``q0``.
 
@@ -135,6 +157,10 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
         One implicit step with everything held (step 3); None: no relaxation.
     relax_time, relax_dt : float
         Relaxation span and step [s].
+    relax_dt_max : float or None
+        The largest relaxation step [s]: steps grow from ``relax_dt`` up to it (:func:`relax`).
+    relax_settled : callable q -> bool, or None
+        Stops the relaxation early when it answers True (:func:`relax`).
     is_folded : callable q -> bool, or None
         The fold check (step 4).
     what : str
@@ -175,7 +201,8 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
                 raise
             log.info("%s: static Newton failed (%s); relaxing dynamically", what, exc)
             _check_deadline(deadline, f"{what}, after Newton failed")
-            settled = relax(relax_step, start, problem.free, relax_time, relax_dt, deadline)
+            settled = relax(relax_step, start, problem.free, relax_time, relax_dt, deadline,
+                            dt_max=relax_dt_max, settled=relax_settled)
             out = _after_relaxation(problem, settled, options, what)
     if is_folded is not None and is_folded(out.q):
         raise ConvergenceError("static Newton converged to a folded configuration (the line turns back on "

@@ -11,7 +11,11 @@ hanging vertically) they go first, the first one with those lines shortened to t
 the largest load in play, so that a free point hanging from them has the transverse stiffness Newton
 needs to swing it (a stress-free line has none). The fallback is the dynamic relaxation of the system
 itself, with implicit steps of dtIC/4 (at least 0.05 s) for at most TmaxIC (120 s when 0); with rotating
-objects at least :data:`RIGID_RELAX_TIME` with steps of at least :data:`RIGID_RELAX_DT`. The forces in play
+objects for up to :data:`RIGID_RELAX_TIME`, its steps growing from :data:`RIGID_RELAX_DT` to
+:data:`RIGID_RELAX_DT_MAX` and a Newton tried from its state every few steps, which ends it once it
+converges (a floating body on slack lines and a slack line piled on the seabed need thousands of seconds
+of relaxation, and Newton cannot start from the pile: its compressed elements have no stiffness, and its
+step past their kink stretches them). The forces in play
 include the objects' own loads (:meth:`pymoorfem.system.border.RigidData.load_scale`), so that a relaxed
 state within 1e-3 of a floating body's weight is accepted.
 """
@@ -25,7 +29,7 @@ import numpy as np
 from ..errors import ConvergenceError
 from ..physics.rigid import rotation_vector
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
-from ..solvers.newton import NewtonOptions
+from ..solvers.newton import NewtonOptions, damped_newton
 from ..solvers.static import StaticResult, StaticTimeLimit, solve_static
 from .problem import Problem, StaticView
 from .bending import orient_joints
@@ -36,10 +40,14 @@ __all__ = ["starting_positions", "equilibrium"]
 
 log = logging.getLogger(__name__)
 
-#: the relaxation of a system with rotating objects (bodies, rods) lasts at least this long [s], with steps of at
-#: least this [s]: a floating body on slack lines swings in surge and pitch with periods of a minute or more
-#: (mdc_BodiesAndRods settles in some 500 s), and the implicit scheme is stable at any step
-RIGID_RELAX_TIME, RIGID_RELAX_DT = 600.0, 0.25
+#: the relaxation of a system with rotating objects (bodies, rods) lasts up to this long [s], with steps of at
+#: least this [s] growing up to the last [s]: a floating body on slack lines swings in surge with periods of
+#: many minutes (mdc_BodiesAndRods' body, 1000 t held in surge by three slack nylon lines, some 15 min) and a
+#: slack line piled on the seabed straightens only as fast as its internal damping lets its elements' strain
+#: change (that cable's BA is some 2e6 N·s); the implicit scheme is stable at any step
+RIGID_RELAX_TIME, RIGID_RELAX_DT, RIGID_RELAX_DT_MAX = 6000.0, 0.25, 8.0
+#: Newton iterations a relaxed state is given to converge in (tried every few relaxation steps)
+SETTLED_ITERATIONS = 40
 
 #: the tightest tension of the taut warm start, as a strain (a line is never stretched more to start)
 MAX_START_STRAIN = 1e-3
@@ -142,12 +150,15 @@ def _equilibrium_held_water(system, q0, compressed) -> StaticResult:
         return first + [resisting()]
 
     relax_time, relax_dt = float(opts["TmaxIC"]) or 120.0, max(float(opts["dtIC"]) / 4.0, 0.05)
+    relax_dt_max, settled = None, None
     if frames0 is not None:
         relax_time, relax_dt = max(relax_time, RIGID_RELAX_TIME), max(relax_dt, RIGID_RELAX_DT)
+        relax_dt_max, settled = RIGID_RELAX_DT_MAX, lambda q: _newton_converges(StaticView(p), q)
     try:
         return solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200), warm_start=stages,
                             warm_start_first=bool(compressed), relax_step=relax_step,
-                            relax_time=relax_time, relax_dt=relax_dt, what=str(system.model.path),
+                            relax_time=relax_time, relax_dt=relax_dt, relax_dt_max=relax_dt_max,
+                            relax_settled=settled, what=str(system.model.path),
                             wall_time=opts.pmf_static_wall_time)
     except StaticTimeLimit:
         raise
@@ -156,6 +167,16 @@ def _equilibrium_held_water(system, q0, compressed) -> StaticResult:
             raise
         log.warning("%s; the dynamics start from the file's positions", exc)
         return StaticResult(q0, -1)
+
+
+def _newton_converges(view: StaticView, q) -> bool:
+    """Whether the static Newton converges from ``q`` within :data:`SETTLED_ITERATIONS` (the relaxation
+    stops there: its Newton then takes over)."""
+    try:
+        damped_newton(view, q, NewtonOptions(rtol=1e-10, max_iterations=SETTLED_ITERATIONS))
+    except ConvergenceError:
+        return False
+    return True
 
 
 def taut_lengths(system, q0, compressed) -> dict:

@@ -43,19 +43,19 @@ import math
 import numpy as np
 
 from ..errors import ConvergenceError, NaNError, ParameterError
-from ..io.model import BodyKind, Model, PointKind, RodKind
+from ..io.model import BodyKind, Model, PointKind
 from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
 from ..physics.cable import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from .bodies import RigidLayout, SystemRod
-from .bending import cantilevered_ends, clamp_on_rods, conveyed_pressures, rod_end_moments, rotating_clamps
+from .bending import cantilevered_ends, clamp_on_rods, conveyed_pressures, rotating_clamps
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
 from .problem import Border, HeldValues, Problem
 from .step_control import StepControl, force_difference
 from .rigid_motion import RigidMotion
-from . import snapshot, statics, time_step
+from . import object_forces, snapshot, statics, time_step
 from .line_properties import LineProperties
 from .line_results import LineResults
 from .coupled_ends import CoupledEnds
@@ -614,117 +614,15 @@ class System(LineResults):
         for sp, f in zip(self.points, net):
             sp.net_force = f
         if self._has_objects:
-            self._refresh_object_forces()
+            object_forces.refresh_object_forces(self)
         self._coupled_forces = block[n_end + n_net + e.n_ends:] if e.n_coupled else None
         return self._coupled_forces
 
-    def _refresh_object_forces(self):
-        """The loads of points on prescribed bodies, of free points, bodies and rods (none of which a
-        system of lines between fixed and coupled points has)."""
-        s = self.state
-        for sp in self._body_points:
-            sp.net_force = sp.net_force - sp.mass * sp.acceleration
-        rho = self.environment.water_density
-        samples = self.problem.border.rigid.water
-        lump = {pi: k for k, pi in enumerate(self.layout.lump_points)}
-        for pi in self.dofmap.free_points:
-            sp = self.points[pi]
-            u = self.dofmap.point_slice(pi)
-            sp.position, sp.velocity, sp.acceleration = s.q[u].copy(), s.v[u].copy(), s.a[u].copy()
-            if sp.cda > 0:
-                w = self.environment.current.at([sp.position[2]])[0] - sp.velocity
-                if samples is not None:
-                    w = w + samples.velocity[lump[pi]]
-                sp.net_force = sp.net_force + 0.5 * rho * sp.cda * np.linalg.norm(w) * w
-        self.motion.update_nouns(s)
-        moments = rod_end_moments(self, self.cantilevers)
-        for k, b in enumerate(self.bodies):
-            if self.layout.object_of_body[k] >= 0:
-                continue
-            F = np.zeros(6)
-            for r, rod in enumerate(self.rods):   # the moments of lines cantilevered on its rods
-                if rod.kind is RodKind.BODY and rod.body == k:
-                    F[3:] += moments[r]
-            for sp in self._body_points:
-                if sp.body == k:
-                    F[:3] += sp.net_force
-                    F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
-            for r, rod in enumerate(self.rods):
-                if rod.kind is RodKind.BODY and rod.body == k:
-                    f = self._prescribed_rod_loads(r)
-                    F[:3] += f[:3]
-                    F[3:] += f[3:] + np.cross(rod.position - b.pose[:3], f[:3])
-            b.force = F
-        for r, rod in enumerate(self.rods):
-            rod.end_forces = self._rod_end_forces(r)
-            if self.layout.object_of_rod[r] < 0 and not (rod.kind is RodKind.BODY
-                                                         and self.layout.object_of_body[rod.body] >= 0):
-                f = self._prescribed_rod_loads(r)
-                f[:3] += rod.end_forces.sum(axis=0)
-                f[3:] += np.cross(rod.frame @ rod.offset, rod.end_forces[1]) + moments[r]
-                rod.force = f
-        if self.motion.any:
-            self._object_forces()
-
     def object_mass_matrix(self, kind: str, index: int) -> np.ndarray:
         """The mass matrix with added mass of body or rod ``index`` about its reference point in world axes
-        (6×6) [kg, kg·m, kg·m²]: the kernels' Newton block of its own terms in c_M at the current state (the
-        rotational block only for a pinned one). Raises ParameterError for one without unknowns."""
-        objects = self.layout.object_of_body if kind == "body" else self.layout.object_of_rod
-        o = objects[index]
-        if o < 0:
-            raise ParameterError(kind, index + 1, "a free or pinned body or rod (others have no mass matrix here)")
-        s, d = self.state, self.dofmap
-        self.motion.set_static_pins(self.time, moving=True)
-        self.problem._set_frames(s)
-        _, _, block = self.problem.tangent(s.q, s.v, s.a, (0.0, 0.0, 1.0))
-        self.problem.forget()
-        u = d.object_slice(o)
-        rows = np.arange(u.start, u.stop) - d.n_line_dof
-        M = np.zeros((6, 6))
-        first = 0 if self.layout.objects[o].flags & 1 else 3
-        M[first:, first:] = block[np.ix_(rows, rows)]
-        return M
+        (6×6) [kg, kg·m, kg·m²] (:func:`pymoorfem.system.object_forces.object_mass_matrix`)."""
+        return object_forces.object_mass_matrix(self, kind, index)
 
-    def _rod_end_forces(self, r: int) -> np.ndarray:
-        """The lines' forces on the ends A and B of rod r [N], (2, 3)."""
-        out = np.zeros((2, 3))
-        for i, p in enumerate(self.points):
-            if p.rod == r:
-                out[p.rod_end] += self._incidence[i] @ self._reactions.reshape(-1, 3)
-        return out
-
-    def _prescribed_rod_loads(self, r: int) -> np.ndarray:
-        """A prescribed rod's own loads (weight, buoyancy, drag, inertia) about its end A [N, N·m]."""
-        rod = self.rods[r]
-        pose = np.concatenate([rod.position, rod.frame.ravel(), rod.velocity, rod.angular_velocity,
-                               rod.acceleration])
-        return self.problem.rod_loads(self.layout.prescribed_rod_row[r], pose)
-
-    def _object_forces(self):
-        """Loads on the objects with unknowns: a free body's or free rod's force and moment about its
-        reference point without its own inertia (MoorDyn's F6net: −R(q, v, 0) on its rows); a pinned
-        object's pin force with its inertia (MoorDyn's Fnet − M a of a coupled pinned body or rod)."""
-        s, d = self.state, self.dofmap
-        self.motion.set_static_pins(self.time, moving=True)
-        self.problem._set_frames(s)
-        R = self.problem.residual(s.q, s.v, np.zeros_like(s.a), (0.0, 0.0, 0.0))
-        self.problem.residual(s.q, s.v, s.a, (0.0, 0.0, 0.0))
-        pinned = self.problem.border.rigid.object_force.copy()
-        ends = self._reactions.reshape(-1, 3)
-        for o, spec in enumerate(self.layout.objects):
-            if spec.kind == "point":
-                continue
-            target = self.bodies[spec.index] if spec.kind == "body" else self.rods[spec.index]
-            F = np.zeros(6)
-            if spec.flags & 1:   # own translation: free body or rod
-                F[:spec.size] = -R[d.object_slice(o)]
-            else:
-                F[:3] = pinned[o, :3]
-                for k, (_, pt) in enumerate(d.end_slots):
-                    if self.layout.carrier[pt] is not None and self.layout.carrier[pt][0] == o:
-                        F[:3] += ends[k]
-            target.force = F
     def static_residual(self, q=None) -> np.ndarray:
         """The residual of the static problem at positions ``q`` (default: the current state) [N]: zero on the
         free unknowns at equilibrium, the support reactions on the held ones (see :meth:`force_scale`)."""

@@ -68,3 +68,44 @@ def test_kinetic_damping_stops_the_swing_at_the_bottom():
 
     q = relax(step, np.array([0.1]), np.array([True]), t_max=100.0, dt=0.05)
     assert abs(q[0]) < 2e-3       # within a step's travel of the bottom, from a 0.1 m start
+
+
+def test_relaxation_steps_grow_and_a_failed_step_is_halved():
+    """An overdamped creep ẋ = −x/τ (τ = 100 s, implicit Euler, exact rest at 0) relaxed from x = 1 m with
+    steps from 0.05 s allowed to grow to 8 s: the steps taken double after every GROW_AFTER successes, and
+    a step the problem refuses (any longer than 5 s: 6.4 s) is tried again at half its size, never
+    stopping the relaxation. It comes to rest (|ẋ| < 1e-6 m/s: x < 1e-4 m) in some 900 s of creep, in a
+    hundred-odd steps instead of the 18 000 of its first size."""
+    from pymoorfem.errors import ConvergenceError
+    from pymoorfem.solvers.static import GROW_AFTER
+    taken = []
+
+    def step(state, dt):
+        if dt > 5.0:
+            raise ConvergenceError("too long a step", residual_history=[])
+        taken.append(dt)
+        q1 = state.q / (1.0 + dt / 100.0)
+        return State(state.t + dt, q1, (q1 - state.q) / dt, np.zeros(1))
+
+    q = relax(step, np.array([1.0]), np.array([True]), t_max=2000.0, dt=0.05, dt_max=8.0)
+    assert taken[:GROW_AFTER + 1] == [0.05] * GROW_AFTER + [0.1]
+    assert max(taken) == 3.2                   # 6.4 s refused, halved to 3.2 s
+    assert 0 < q[0] < 1e-4 + 1e-6 * 3.2 and 850.0 < sum(taken) < 1000.0
+    assert len(taken) < 400
+
+
+def test_relaxation_stops_when_settled_says_so():
+    """``settled`` is asked every ``check_every`` steps and ends the relaxation at the first True."""
+    asked = []
+
+    def step(state, dt):
+        q1 = state.q / (1.0 + dt)
+        return State(state.t + dt, q1, (q1 - state.q) / dt, np.zeros(1))
+
+    def settled(q):
+        asked.append(float(q[0]))
+        return q[0] < 0.5
+
+    q = relax(step, np.array([1.0]), np.array([True]), t_max=1e6, dt=0.1, settled=settled, check_every=3)
+    assert len(asked) >= 2 and asked[-1] < 0.5 <= asked[-2]
+    assert q[0] == asked[-1]

@@ -1,0 +1,68 @@
+"""The static equilibrium of r-test mdc_BodiesAndRods, a 1000-t free body with two rods (one pinned) on
+three slack nylon lines and a cable with a buoyant section that runs to the seabed (issue 12, item 4).
+
+Started straight, the cable (line 4, 200 m from an anchor at x = −200 m to a free point at (−60, −30) m) is
+longer than the most it can reach along the seabed and up (140 + 40 m), so it starts piled up in
+compression: its compressed elements have no stiffness, and the static Newton cannot start from it. The
+relaxation (steps growing to 8 s, a Newton tried every 20 steps) runs until the pile has straightened and
+the free point has moved out to where the cable lies taut along the seabed; Newton then converges.
+
+The checks are balances Newton does not see as such: the horizontal forces of the lines on the body and its
+rods (no other horizontal load acts at rest in still water), the forces on the two massless free points, and
+the horizontal tension of the cable, the same at both its ends on a frictionless seabed.
+"""
+import numpy as np
+import pytest
+
+from pymoorfem.system.system import System
+
+#: lines (index) and the end (0: A, 1: B) on the body: the nylon lines' B ends, line 6's B end (point 10)
+BODY_ENDS = [(0, 1), (1, 1), (2, 1), (5, 1)]
+
+
+@pytest.fixture(scope="module")
+def settled(tmp_path_factory):
+    import shutil
+    from pathlib import Path
+    src = Path(__file__).resolve().parents[2] / "r-test-cases" / "mdc_BodiesAndRods"
+    dest = tmp_path_factory.mktemp("bodies_and_rods")
+    shutil.copytree(src, dest, dirs_exist_ok=True)
+    s = System.from_file(dest / "BodiesAndRods.dat")
+    s.init()
+    return s
+
+
+def test_static_newton_converges_on_the_slack_cable(settled):
+    s = settled
+    assert s.static_iterations > 0                       # Newton converged (not a relaxed state accepted)
+    R = s.static_residual()
+    tol = 1e-10 * max(s.force_scale(R), s.problem.border.rigid.load_scale())
+    assert tol < 2e-3                                    # 1e-10 of the body's weight, 9.8e6 N
+    assert np.max(np.abs(R[s.problem.free])) <= tol
+
+
+def test_equilibrium_balances_the_body_the_points_and_the_cable(settled):
+    s = settled
+    ends = s.end_reactions
+    on_body = sum(ends[i, e] for i, e in BODY_ENDS)
+    assert np.linalg.norm(on_body[:2]) < 1e-3            # [N] the lines' pull on the body: ~1e5 N each
+    assert min(np.linalg.norm(ends[i, e]) for i, e in BODY_ENDS) > 1e3
+    np.testing.assert_allclose(ends[3, 1] + ends[4, 0], 0.0, atol=1e-3)   # free point 8 (no mass, no volume)
+    np.testing.assert_allclose(ends[4, 1] + ends[5, 0], 0.0, atol=1e-3)   # free point 9
+    # the cable: its horizontal tension H is the same at the anchor and at point 8, and H > 0: taut
+    np.testing.assert_allclose(ends[3, 0][:2] + ends[3, 1][:2], 0.0, atol=1e-3)
+    assert ends[3, 0][0] > 10.0
+    x = s.line_positions(3)
+    on_seabed = x[:, 2] < s.environment.seabed_z + 0.01
+    assert on_seabed.sum() > 5
+    spacing = np.linalg.norm(np.diff(x[on_seabed], axis=0), axis=1)
+    assert np.all(spacing >= s.lines[3].unstretched_length / (len(x) - 1) * (1 - 1e-6))   # no pile left
+
+
+def test_the_body_floats_pitched_where_the_cable_pulls_it(settled):
+    """The body settles 15 m towards the cable's anchor, its rods submerged to carry its weight, pitched by
+    0.19 rad (the equilibrium found; MoorDyn's own dynamics from its IC creeps towards it, see the issue's
+    closing note)."""
+    pose = settled.bodies[0].pose
+    assert -16.0 < pose[0] < -14.0 and abs(pose[1]) < 1e-9
+    assert -9.0 < pose[2] < -8.0 and -0.2 < pose[4] < -0.18
