@@ -1,8 +1,8 @@
 """MoorDyn-named output files (and the same numbers as arrays) from a running :class:`System`.
 
 The main ``<base>.out`` carries the OUTPUTS channels; ``<base>_Line<n>.out`` the line's flag columns;
-``<base>_Body<n>.out`` every body; ``<base>_Rod<n>.out`` the rod's node positions and velocities
-(:mod:`pymoorfem.io.rod_outputs`). Values follow MoorDyn's definitions (reference §4.6, §1.6):
+``<base>_Body<n>.out`` every body; ``<base>_Rod<n>.out`` the rod's node positions, velocities and the water's
+velocity at them (:mod:`pymoorfem.io.rod_outputs`; :func:`rod_water_velocities`). Values follow MoorDyn's definitions (reference §4.6, §1.6):
 
 * ``FairTen<n>``, ``AnchTen<n>``, ``L<n>NA/NB…T`` and end-node ``T``: the magnitude of the line's force
   on its end point (MoorDyn's end-node |Fnet|; here the support reaction);
@@ -32,10 +32,10 @@ from ..io.model import OutputObject, RodEnd
 from ..io.output_record import OutputRecorder
 from ..io.outputs import (BodyOutputWriter, LineOutputWriter, MainOutputWriter,
                          line_file_wanted, output_paths)
-from ..io.rod_outputs import RodOutputWriter, check_rod_flags, rod_file_wanted
+from ..io.rod_outputs import RodOutputWriter, rod_file_wanted
 from .bending import line_vertex_bending
 
-__all__ = ["ChannelEvaluator", "OutputFiles"]
+__all__ = ["ChannelEvaluator", "OutputFiles", "rod_water_velocities"]
 
 log = logging.getLogger(__name__)
 
@@ -230,8 +230,6 @@ class OutputFiles:
             return
         wanted = [ln for ln in model.lines if line_file_wanted(ln.output_flags)]
         rods = [r for r in model.rods if rod_file_wanted(r.output_flags)]
-        for r in rods:
-            check_rod_flags(r.output_flags, model.path, r.line, r.id)
         paths, self._claim = _claim_outputs(model, wanted, rods)
         weakref.finalize(self, self._claim)
         self._main_path = paths["main"]
@@ -289,7 +287,8 @@ class OutputFiles:
             w.write(t, b.pose[:3], b.pose[3:], dt=dt)
         for k, w in self.rod_writers.items():
             rod = self.system.rods[k]
-            w.write(t, rod.node_positions(), rod.node_velocities(), dt=dt)
+            water = rod_water_velocities(self.system, k, t) if "U" in w.flags else None
+            w.write(t, rod.node_positions(), rod.node_velocities(), water, dt=dt)
 
     def close(self):
         """Close the files and release them; drop the record (everything this object holds)."""
@@ -346,3 +345,14 @@ def _claim(paths, owner: str):
             for k in keys:
                 _CLAIMED.pop(k, None)
     return release
+
+
+def rod_water_velocities(system, r: int, t: float) -> np.ndarray:
+    """The water's velocity at rod r's nodes 0…N at time t [m/s], (N + 1, 3): the steady current profile at
+    their depths and the file's waves and currents (:class:`pymoorfem.physics.water_kinematics.WaterKinematics`)
+    at their positions (MoorDyn's rod ``U``; a host's kinematics reach no rod node, as in MoorDyn-C 2.7)."""
+    nodes = system.rods[r].node_positions()
+    u = np.array(system.environment.current.at(nodes[:, 2]), dtype=float).reshape(-1, 3)
+    if system.water is not None:
+        u = u + system.water.kinematics.kinematics_at(nodes, t).velocity
+    return u

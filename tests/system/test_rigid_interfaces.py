@@ -4,8 +4,6 @@ import numpy as np
 import pytest
 
 import pymoorfem.moordyn as pm
-from pymoorfem.errors import UnsupportedFeatureError
-from pymoorfem.io.rod_outputs import check_rod_flags
 
 from test_bodies_rods import RHO, system
 
@@ -36,12 +34,6 @@ def test_rod_files_have_moordyns_layout_and_the_rod_nodes(case, tmp_path):
         first = np.array(ours[2].split(), float)
         assert first[0] == 0.0
         np.testing.assert_allclose(first[1:].reshape(4, 3), nodes[i], rtol=1e-7, atol=1e-9)
-
-
-def test_rod_output_flags_pymoorfem_does_not_write_are_refused():
-    check_rod_flags("pv", "f.dat", 12, 1)
-    with pytest.raises(UnsupportedFeatureError, match="rod output flag 'D'"):
-        check_rod_flags("pD", "f.dat", 12, 1)
 
 
 def test_state_of_free_bodies_and_rods_restores_bit_for_bit(tmp_path):

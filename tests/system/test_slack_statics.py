@@ -7,17 +7,24 @@ compression: its compressed elements have no stiffness, and the static Newton ca
 relaxation (steps growing to 8 s, a Newton tried every 20 steps) runs until the pile has straightened and
 the free point has moved out to where the cable lies taut along the seabed; Newton then converges.
 
-The checks are balances Newton does not see as such: the horizontal forces of the lines on the body and its
-rods (no other horizontal load acts at rest in still water), the forces on the two massless free points, and
-the horizontal tension of the cable, the same at both its ends on a frictionless seabed.
+The checks are balances Newton does not see as such. Analytic: the forces on the two massless free points
+sum to zero, and the cable's horizontal tension is the same at both its ends (a frictionless seabed, still
+water), and positive: the cable lies taut along the seabed, its pile gone. The body with its rods: the lines'
+forces on the body's points, the body's weight and the rods' own loads evaluated for their poses on their
+own (the kernels' rod loads of a prescribed rod, rigid.c: not the residual's assembly) balance in force and
+in moment about the body's reference point, and the pinned rod's own loads have no moment about its pin.
+(The rods' hydrostatics is MoorDyn's lumped one: on the tilted rod through the surface its net has a
+horizontal part, 673 N, which the lines balance.)
 """
 import numpy as np
 import pytest
 
+from pymoorfem.system.object_forces import prescribed_rod_loads
 from pymoorfem.system.system import System
 
-#: lines (index) and the end (0: A, 1: B) on the body: the nylon lines' B ends, line 6's B end (point 10)
-BODY_ENDS = [(0, 1), (1, 1), (2, 1), (5, 1)]
+#: lines (index), their end on the body (0: A, 1: B) and that end's point (index): the nylon lines' B ends on
+#: points 1, 3, 5, line 6's B end on point 10
+BODY_ENDS = [(0, 1, 0), (1, 1, 2), (2, 1, 4), (5, 1, 9)]
 
 
 @pytest.fixture(scope="module")
@@ -41,12 +48,27 @@ def test_static_newton_converges_on_the_slack_cable(settled):
     assert np.max(np.abs(R[s.problem.free])) <= tol
 
 
-def test_equilibrium_balances_the_body_the_points_and_the_cable(settled):
+def test_equilibrium_balances_the_body_with_its_rods(settled):
+    s = settled
+    ends, body = s.end_reactions, s.bodies[0]
+    assert min(np.linalg.norm(ends[i, e]) for i, e, _ in BODY_ENDS) > 700.0   # [N] each line pulls
+    F = np.array([0.0, 0.0, -1e6 * s.environment.gravity])                    # the body's weight (CG at 0)
+    M = np.zeros(3)
+    for i, e, pt in BODY_ENDS:
+        F += ends[i, e]
+        M += np.cross(s.points[pt].position - body.pose[:3], ends[i, e])
+    own = [prescribed_rod_loads(s, r) for r in range(2)]                      # about each rod's end A
+    for rod, f in zip(s.rods, own):
+        F += f[:3]
+        M += f[3:] + np.cross(rod.position - body.pose[:3], f[:3])
+    assert np.abs(F).max() < 1e-3 and np.abs(M).max() < 1e-2                  # [N], [N·m]; weight 9.8e6 N
+    assert abs(own[0][0]) > 100.0                                             # the fixed rod's horizontal net
+    assert np.abs(own[1][3:]).max() < 1e-2                                    # the pinned rod: no moment
+
+
+def test_equilibrium_balances_the_free_points_and_the_cable(settled):
     s = settled
     ends = s.end_reactions
-    on_body = sum(ends[i, e] for i, e in BODY_ENDS)
-    assert np.linalg.norm(on_body[:2]) < 1e-3            # [N] the lines' pull on the body: ~1e5 N each
-    assert min(np.linalg.norm(ends[i, e]) for i, e in BODY_ENDS) > 1e3
     np.testing.assert_allclose(ends[3, 1] + ends[4, 0], 0.0, atol=1e-3)   # free point 8 (no mass, no volume)
     np.testing.assert_allclose(ends[4, 1] + ends[5, 0], 0.0, atol=1e-3)   # free point 9
     # the cable: its horizontal tension H is the same at the anchor and at point 8, and H > 0: taut
