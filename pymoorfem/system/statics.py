@@ -41,10 +41,10 @@ __all__ = ["starting_positions", "equilibrium"]
 log = logging.getLogger(__name__)
 
 #: the relaxation of a system with rotating objects (bodies, rods) lasts up to this long [s], with steps of at
-#: least this [s] growing up to the last [s]: a floating body on slack lines swings in surge with periods of
-#: many minutes (mdc_BodiesAndRods' body, 1000 t held in surge by three slack nylon lines, some 15 min) and a
-#: slack line piled on the seabed straightens only as fast as its internal damping lets its elements' strain
-#: change (that cable's BA is some 2e6 N·s); the implicit scheme is stable at any step
+#: least this [s] growing up to the last [s]: a slack line piled on the seabed straightens only as fast as its
+#: internal damping lets its elements' strain change (mdc_BodiesAndRods' cable, BA some 1e6 N·s: its pile is
+#: gone after some 2700 s of relaxation, and MoorDyn's own dynamics still creeps after an hour), and a floating
+#: body on slack lines swings for minutes; the implicit scheme is stable at any step
 RIGID_RELAX_TIME, RIGID_RELAX_DT, RIGID_RELAX_DT_MAX = 6000.0, 0.25, 8.0
 #: Newton iterations a relaxed state is given to converge in (tried every few relaxation steps)
 SETTLED_ITERATIONS = 40
