@@ -83,8 +83,7 @@ def test_equilibrium_balances_the_free_points_and_the_cable(settled):
 
 def test_the_body_floats_pitched_where_the_cable_pulls_it(settled):
     """The body settles 15 m towards the cable's anchor, its rods submerged to carry its weight, pitched by
-    0.19 rad (the equilibrium found; MoorDyn's own dynamics from its IC creeps towards it, see the issue's
-    closing note)."""
+    0.19 rad (where the lines balance, with the rods' hydrostatics, the fixed rod's horizontal net)."""
     pose = settled.bodies[0].pose
     assert -16.0 < pose[0] < -14.0 and abs(pose[1]) < 1e-9
     assert -9.0 < pose[2] < -8.0 and -0.2 < pose[4] < -0.18
