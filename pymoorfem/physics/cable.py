@@ -14,7 +14,8 @@ reduces to ψ_a N t, which is the term coded (in C: ``pymoorfem/kernels/cable.c`
 returned combined as c_K ∂R/∂x + c_C ∂R/∂v + c_M ∂R/∂a in banded storage, which is what Newton needs for
 a static solve (c_K = 1) and for a generalised-α step.
 
-A section with bending stiffness EI > 0 adds the energy of a torsion-free Kirchhoff rod with interior-penalty
+A section with bending stiffness EI > 0, or a moment–curvature table (MoorDyn's EI curve, the material law of
+the same energy), adds the energy of a torsion-free Kirchhoff rod with interior-penalty
 jumps of the tangent at element boundaries (``pymoorfem/kernels/bending.h``); its ends are pinned, or
 cantilevered when a unit tangent is prescribed there (:meth:`CableStack.set_end_tangent`).
 
@@ -316,6 +317,17 @@ class Cable:
         return float(np.sum(f["stretch"] * f["weight"]))
 
 
+def _bending_tables(sections) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The EI tables of ``sections``, concatenated (curvature [1/m], moment [N·m], start), as bending.h reads
+    them: empty for a constant EI."""
+    tables = [s.bending_curve for s in sections]
+    k = [np.zeros(0) if t is None else t.curvature for t in tables]
+    m = [np.zeros(0) if t is None else t.moment for t in tables]
+    start = np.cumsum([0] + [a.size for a in k]).astype(np.int64)
+    return (np.ascontiguousarray(np.concatenate([np.zeros(0)] + k), dtype=float),
+            np.ascontiguousarray(np.concatenate([np.zeros(0)] + m), dtype=float), start)
+
+
 def _water(env: Environment, n_nodes: int) -> Water:
     """The kernels' water of an environment: its current profile, samples at the n nodes when the water
     moves (env.water), the free surface and the 3-D seabed."""
@@ -402,7 +414,7 @@ class CableStack:
             np.ascontiguousarray(np.concatenate([m.curve_strain for m in curves]), dtype=float),
             np.ascontiguousarray(np.concatenate([m.curve_tension for m in curves]), dtype=float),
             np.cumsum([0] + [m.curve_strain.size for m in curves]).astype(np.int64),
-            np.zeros(int(elements[-1]) + len(cables)))
+            np.zeros(int(elements[-1]) + len(cables)), *_bending_tables([c.section for c in cables]))
         self.water = _water(first.environment, self.n_nodes)
         laws = np.zeros(len(cables), dtype=VISCOELASTIC_LAW)
         syrope = np.zeros(len(cables), dtype=SYROPE_LAW)
@@ -447,7 +459,7 @@ class CableStack:
                              np.zeros((0, 2)), np.zeros(0), np.zeros((0, p, p + 1)), np.zeros((0, p)),
                              np.zeros((0, p)))
         self.sections = LineSections(np.zeros(0, dtype=SECTION), np.zeros(0), np.zeros(0), np.zeros(1, np.int64),
-                                     np.zeros(0))
+                                     np.zeros(0), *_bending_tables([]))
         self.water = Water(np.ascontiguousarray(current.z, dtype=float),
                            np.ascontiguousarray(current.velocity, dtype=float))
         self.viscoelastic = None

@@ -7,7 +7,8 @@ Each function takes the :class:`~pymoorfem.system.system.System` whose end react
 load) are already those of ``system.state`` (:meth:`System._refresh_forces` calls
 :func:`refresh_object_forces` after them).
 
-* A point on a prescribed body or rod: its net force less its inertia m a.
+* A point on a prescribed body or rod: its net force with its drag on the relative velocity (its
+  GetPointForce, as in MoorDyn); its inertia −(m + ρ V Ca) a goes to its body's force.
 * A free point: its state's position, velocity and acceleration, and its drag ½ρ CdA |u| u on the
   current and the water's motion.
 * A prescribed body: the force and the moment about its reference point of its points' loads, of its
@@ -24,6 +25,7 @@ import numpy as np
 from ..errors import ParameterError
 from ..io.model import RodKind
 from .bending import rod_end_moments
+from .bodies import carried_point_drag, carried_point_inertia
 
 __all__ = ["refresh_object_forces", "object_mass_matrix", "rod_end_forces", "prescribed_rod_loads"]
 
@@ -32,8 +34,9 @@ def refresh_object_forces(system) -> None:
     """The loads of the points on prescribed bodies, of the free points, bodies and rods of ``system`` at its
     state (none of which a system of lines between fixed and coupled points has)."""
     s = system.state
-    for sp in system._body_points:
-        sp.net_force = sp.net_force - sp.mass * sp.acceleration
+    rho = system.environment.water_density
+    for i, sp in system._body_point_indices:
+        sp.net_force = sp.net_force + carried_point_drag(sp, rho, _water_velocity_at_point(system, i))
     _free_point_loads(system, s)
     system.motion.update_nouns(s)
     moments = rod_end_moments(system, system.cantilevers)
@@ -50,6 +53,15 @@ def refresh_object_forces(system) -> None:
             rod.force = f
     if system.motion.any:
         _objects_with_unknowns(system)
+
+
+def _water_velocity_at_point(system, i: int) -> np.ndarray:
+    """The water's velocity at point i now [m/s]: the steady profile, the file's modes and the host's entry."""
+    sp = system.points[i]
+    u = system.environment.current.at([sp.position[2]])[0]
+    if system.water is not None and sp.cda > 0.0:
+        u = u + system.water.velocity_at_point(sp.position, system.time, i)
+    return u
 
 
 def _free_point_loads(system, s) -> None:
@@ -70,14 +82,16 @@ def _free_point_loads(system, s) -> None:
 
 
 def _prescribed_body_force(system, k: int, moments) -> np.ndarray:
-    """Force and moment about its reference point [N, N·m] of prescribed body k's points, rods and the
-    moments of the lines cantilevered on its rods (``moments``, one row per rod)."""
+    """Force and moment about its reference point [N, N·m] of prescribed body k's points (with their
+    inertia), rods and the moments of the lines cantilevered on its rods (``moments``, one row per rod)."""
     b = system.bodies[k]
+    rho = system.environment.water_density
     F = np.zeros(6)
     for sp in system._body_points:
         if sp.body == k:
-            F[:3] += sp.net_force
-            F[3:] += np.cross(sp.position - b.pose[:3], sp.net_force)
+            f = sp.net_force + carried_point_inertia(sp, rho)
+            F[:3] += f
+            F[3:] += np.cross(sp.position - b.pose[:3], f)
     for r, rod in enumerate(system.rods):
         if rod.kind is RodKind.BODY and rod.body == k:
             f = prescribed_rod_loads(system, r)
