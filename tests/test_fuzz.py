@@ -26,7 +26,7 @@ from pymoorfem.limits import MAX_TENSION_OVER_EA
 SEED = 17
 COUNT = 300
 #: wall time of one mutant [s], far above what any takes (the static solve's own limit is set below it)
-BUDGET = 30.0
+BUDGET = 120.0  # a hang guard, not a speed test: the slowest mutant steps in ~22 s unloaded
 CODES = {int(c) for c in MoorDynCode} - {0}
 DIRTY = ("Traceback", " at 0x", "<function", "<bound method")
 

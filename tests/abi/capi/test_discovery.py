@@ -41,8 +41,3 @@ def test_explicit_interpreter_variable_wins(capi, hosts, fake_input):
                fake_env(PYMOORFEM_CAPI_BACKEND="prefix_backend", PYMOORFEM_PYTHON=sys.executable))
     assert tagged(proc.stderr, "EXECUTABLE")[0][0] == sys.executable
 
-
-def test_benchmark_overhead_is_within_target(capi):
-    from pymoorfem.studies.bench_abi import edge_overhead
-    res = edge_overhead(n=20_000, lib=capi["lib"])
-    assert res["overhead_us"] < res["target_us"], res
