@@ -179,7 +179,8 @@ def test_a_campaign_interrupted_with_ctrl_c_resumes(tmp_path):
     shutil.copy(OC4, tmp_path / "oc4.dat")
     table = tmp_path / "cases.csv"
     table.write_text("name,input,harmonic,tmax,dt\n" + "".join(
-        f"a{k},oc4.dat,point4_x:{1 + 0.5 * k}:10 point5_x:1:10,100,0.1\n" for k in range(6)))
+        f"a{k},oc4.dat,point4_x:{1 + 0.5 * k}:10 point5_x:1:10,400,0.1\n" for k in range(6)))
+    # runs of 4000 steps (~2 s each): long enough that no other run can end between the first one cached and the signal
     cache = tmp_path / "out" / "cache"
     proc = subprocess.Popen([sys.executable, "-m", "pymoorfem.cli", "campaign", str(table), "--out",
                              str(tmp_path / "out"), "--workers", "2", "--no-progress"], start_new_session=True,
