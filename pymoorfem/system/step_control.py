@@ -47,7 +47,8 @@ are not taken again: the control follows the error, it does not bound it step by
 
 With fixed steps (``pmf_time_tol 0``, or an internal step from ``pmf_dt`` or ``SetDt``) the shadow runs
 all the same, as often as :data:`FIXED_OVERHEAD` of the work allows, only to report the error of the
-fixed step (:attr:`StepControl.report_fixed` False: never). Its windows are not equally spaced: the k-th
+fixed step (:attr:`StepControl.report_fixed` False: never). The windows are not equally spaced (with fixed
+steps or under control alike): the k-th
 spacing is (½ + frac(k φ)) times the mean, φ the golden ratio's fractional part, so that the windows
 fall at phases spread evenly over any periodic motion of the host (equal spacings alias with it: OC4
 surging at 10 s, coupled every 0.0125 s, with a window every 2000 coupling steps = 2.5 periods, saw the
@@ -225,12 +226,11 @@ class StepControl:
         self._next_window = self._steps + every - WINDOW
 
     def _window_every(self, fixed: bool) -> int:
-        """Coupling steps from the start of one window to the next (with fixed steps, after the k-th
-        window: (½ + frac(k φ)) × the mean, never less than a window)."""
-        if not fixed:
-            return math.ceil(2 * WINDOW / OVERHEAD)
+        """Coupling steps from the start of one window to the next: after the k-th window (½ + frac(k φ))
+        × the mean (2·WINDOW/FIXED_OVERHEAD with fixed steps, 2·WINDOW/OVERHEAD under control), never
+        less than two windows."""
         spread = 0.5 + math.fmod(self.windows * _GOLDEN, 1.0)
-        return max(2 * WINDOW, round(spread * 2 * WINDOW / FIXED_OVERHEAD))
+        return max(2 * WINDOW, round(spread * 2 * WINDOW / (FIXED_OVERHEAD if fixed else OVERHEAD)))
 
     def _record(self, error: float) -> None:
         self.last_error = error

@@ -210,25 +210,27 @@ def test_a_state_saved_within_a_window_continues_bit_for_bit():
     assert s.step_control.max_error == restored.step_control.max_error > 0
 
 
-def test_fixed_step_windows_spread_over_the_phases_of_a_periodic_motion():
-    """With fixed steps the windows start (½ + frac(kφ)) × 1000 coupling steps apart: 2 % of the work on
-    average, and never in step with a periodic motion: whatever its period (500, 1000 or 2000 coupling
-    steps, which equal spacings of 1000 would see at one or two phases), the starts of 20 windows leave
-    no gap of 0.4 period in its phase."""
-    c = StepControl(0.0)
+@pytest.mark.parametrize("fixed, tolerance, mean", [(True, 0.0, 1000), (False, 1e-3, 200)])
+def test_windows_spread_over_the_phases_of_a_periodic_motion(fixed, tolerance, mean):
+    """Windows start (½ + frac(kφ)) × the mean apart (1000 coupling steps with fixed steps: 2 % of the
+    work; 200 under control, where the error does not ask for other steps): never in step with a periodic
+    motion: whatever its period (mean/2, mean or 2·mean coupling steps, which equal spacings would see at
+    one or two phases), the starts of 20 windows leave no gap of 0.4 period in its phase."""
+    c = StepControl(tolerance)
     c.start(np.array([[0.0, 0.0, 1e6]]))
     starts, step, shadow = [], 0, object()   # (a stand-in for the shadow's state)
     while len(starts) < 20:
-        if c.shadow_due(fixed=True):
+        if c.shadow_due(fixed=fixed):
             c.start_shadow(shadow, 1)
             starts.append(step)
         c.count()
         if c.shadow is not None and c.compare(shadow, 1.0):
-            c.end_window(1, fixed=True)
+            c.end_window(1, fixed=fixed)
+            assert c.substeps == 1
         step += 1
     spacings = np.diff(starts)
-    assert len(set(spacings.tolist())) > 10 and spacings.min() >= 500 and spacings.max() <= 1500
-    assert abs(spacings.mean() - 2 * step_control.WINDOW / step_control.FIXED_OVERHEAD) < 100
-    for period in (500, 1000, 2000):   # periods that equal spacings of 1000 see at one or two phases
+    assert len(set(spacings.tolist())) > 10 and spacings.min() >= mean / 2 and spacings.max() <= 1.5 * mean
+    assert abs(spacings.mean() - mean) < mean / 10
+    for period in (mean // 2, mean, 2 * mean):   # periods that equal spacings would see at one or two phases
         phases = np.sort(np.array(starts) % period)
         assert np.max(np.diff(np.concatenate([phases, [phases[0] + period]]))) < 0.4 * period
