@@ -98,15 +98,15 @@ MoorDyn semantics honoured here (the C edge; the physics lives in the backend)
     ``GetPointPos``, ``GetPointForce``, ``GetNodePos`` return -5 (MOORDYN_MEM_ERROR) without a
     system, -6 for bad indices.  ``getWaveKinCoordinates``/``setWaveKin`` log and do nothing
     without a system.  ``AllOutput`` is a no-op (message once), ``SetDisableConsole`` is a no-op.
-11. Not supported by the model, hence ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL, unless the backend
-    provides the function: waves, seafloor, external wave kinematics, ... (decided by the
-    backend: a missing function or ``NotImplementedError``/``UnsupportedFeatureError``).  With the default
-    backend ``pymoorfem.moordyn`` (checked by ``tests/abi/capi/test_ctypes_real.py``), -7 with an
-    "Error (-7) in MoorDyn_X" message: ``ExternalWaveKinInit/GetN/GetCoordinates/Set``; ``BreakLine`` is
-    modelled (:mod:`pymoorfem.system.failure`; MoorDyn's ``line_break`` test passes); NULL: ``GetWaves``,
-    ``GetSeafloor``, hence -6 from every ``Waves.h`` and ``Seafloor.h`` getter (NULL handle).
-    ``externalWaveKinInit()`` returns 0.  A file using an unsupported feature (WaveKin 6, FAST.Farm Turbine points, ...) makes
-    Create return NULL with "Error (-7) during the Mooring System creation: ... unsupported feature: ...".
+11. A backend without a function: ``MOORDYN_NON_IMPLEMENTED`` (-7) or NULL (a missing function or
+    ``NotImplementedError``/``UnsupportedFeatureError``).  The default backend ``pymoorfem.moordyn``
+    (checked by ``tests/abi/capi/test_ctypes_real.py``) provides them all: ``ExternalWaveKinInit/GetN/
+    GetCoordinates/Set`` drive a ``WaveKin 1`` system; ``GetWaves`` is a handle for every system and
+    ``GetSeafloor`` is NULL unless the model has a 3-D seabed, as MoorDyn's (hence -6 from the
+    ``Seafloor.h`` getters then); ``BreakLine`` is modelled (:mod:`pymoorfem.system.failure`; MoorDyn's
+    ``line_break`` test passes).  A file using an unsupported feature (WaveKin 6, FAST.Farm Turbine
+    points, ...) makes Create return NULL with "Error (-7) during the Mooring System creation: ...
+    unsupported feature: ...".
 12. Extensions (``pymoorfem_ext.h``, prefix ``PMF_``, never a ``MoorDyn_`` name):
     ``PMF_GetCoupledStiffness/Damping/Mass(system, double* out)`` write NCoupledDOF² values row by
     row (the backend's ``GetCoupledStiffness`` …, nested sequences); NULL system or out gives -6; a
