@@ -173,18 +173,23 @@ def test_campaign_command(tmp_path, capsys):
     assert "runs per hour" in capsys.readouterr().out
 
 
+def _interruptible():
+    """Ctrl-C's default action in the child, as in a terminal's foreground job (a shell's background job, such
+    as a CI runner started with ``&``, ignores SIGINT and its children inherit that)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_a_campaign_interrupted_with_ctrl_c_resumes(tmp_path):
     """SIGINT to the command's process group (what Ctrl-C does) once the first run is cached: the command stops
     without starting the queued runs, and the same campaign run again computes only what is missing."""
     shutil.copy(OC4, tmp_path / "oc4.dat")
     table = tmp_path / "cases.csv"
     table.write_text("name,input,harmonic,tmax,dt\n" + "".join(
-        f"a{k},oc4.dat,point4_x:{1 + 0.5 * k}:10 point5_x:1:10,400,0.1\n" for k in range(6)))
-    # runs of 4000 steps (~2 s each): long enough that no other run can end between the first one cached and the signal
+        f"a{k},oc4.dat,point4_x:{1 + 0.5 * k}:10 point5_x:1:10,100,0.1\n" for k in range(6)))
     cache = tmp_path / "out" / "cache"
     proc = subprocess.Popen([sys.executable, "-m", "pymoorfem.cli", "campaign", str(table), "--out",
                              str(tmp_path / "out"), "--workers", "2", "--no-progress"], start_new_session=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=_interruptible)
     deadline = time.monotonic() + 300
     while not (cache.is_dir() and any(p.suffix == ".json" for p in cache.iterdir())):
         assert proc.poll() is None and time.monotonic() < deadline
