@@ -390,11 +390,15 @@ static ALWAYS_INLINE void add_viv(const Lines *lines, int64_t cable, int64_t poi
     ql->load.G_px = madd3(wet, lift.G_px, ql->load.G_px);
 }
 
-/* the residual Re and, with non-zero coefficients, the blocks Ke of element e of cable ``cable`` */
-static void element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, bool has_current,
-                    Coefficients c, ElementBuffers *buf)
+/* the residual Re and, with non-zero coefficients, the blocks Ke of element e of cable ``cable`` (inlined
+ * into element and element_values: with the coefficients a constant 0, the compiler drops every term that
+ * only the matrix reads) */
+static ALWAYS_INLINE void element_terms(const Lines *lines, int64_t cable, const NodalState *state, int64_t e,
+                                        bool has_current, Coefficients c, int64_t nodes, ElementBuffers *buf)
 {
-    const LineMesh *mesh = &lines->mesh;
+    LineMesh fixed = lines->mesh;   /* with nodes_per_element a constant where the caller's ``nodes`` is one */
+    fixed.nodes_per_element = nodes;
+    const LineMesh *mesh = &fixed;
     const Section *sec = &lines->sections.properties[cable];
     AxialLaw law = law_of(&lines->sections, cable);
     bool want_matrix = c.cK != 0.0 || c.cC != 0.0 || c.cM != 0.0;
@@ -442,6 +446,33 @@ static void element(const Lines *lines, int64_t cable, const NodalState *state, 
         pressure_element(lines, cable, state, e, c.cK, buf->Re, buf->Ke);
 }
 
+static void element(const Lines *lines, int64_t cable, const NodalState *state, int64_t e, bool has_current,
+                    Coefficients c, ElementBuffers *buf)
+{
+    element_terms(lines, cable, state, e, has_current, c, lines->mesh.nodes_per_element, buf);
+}
+
+/* the residual Re of element e alone: element_terms specialised to zero coefficients (the same arithmetic
+ * for Re, bit for bit, without the tangent's) */
+static void element_values(const Lines *lines, int64_t cable, const NodalState *state, int64_t e,
+                           bool has_current, ElementBuffers *buf)
+{
+    const Coefficients none = {0.0, 0.0, 0.0};
+    switch (lines->mesh.nodes_per_element) {   /* the loops over an element's nodes unrolled for p = 1, 2, 3 */
+    case 2:
+        element_terms(lines, cable, state, e, has_current, none, 2, buf);
+        break;
+    case 3:
+        element_terms(lines, cable, state, e, has_current, none, 3, buf);
+        break;
+    case 4:
+        element_terms(lines, cable, state, e, has_current, none, 4, buf);
+        break;
+    default:
+        element_terms(lines, cable, state, e, has_current, none, lines->mesh.nodes_per_element, buf);
+    }
+}
+
 /* add element e's residual into R and its matrix (row 3a + c, column 3b + d) into the band ab */
 static void scatter(const Lines *lines, int64_t e, const ElementBuffers *buf, bool want_matrix, double *R,
                     double *ab)
@@ -476,7 +507,10 @@ void assemble_cables(const Lines *lines, const NodalState *state, double cK, dou
     const int64_t *first = lines->mesh.first_element;
     for (int64_t k = 0; k < lines->mesh.n_cables; k++) {
         for (int64_t e = first[k]; e < first[k + 1]; e++) {
-            element(lines, k, state, e, has_current, c, &buf);
+            if (want_matrix)
+                element(lines, k, state, e, has_current, c, &buf);
+            else
+                element_values(lines, k, state, e, has_current, &buf);
             scatter(lines, e, &buf, want_matrix, R, ab);
         }
         if (lines->sections.properties[k].ei != 0.0 || lines->sections.properties[k].pressure_bending != 0)
@@ -486,7 +520,6 @@ void assemble_cables(const Lines *lines, const NodalState *state, double cK, dou
 
 void cable_end_residual(const Lines *lines, const NodalState *state, double *R)
 {
-    Coefficients none = {0.0, 0.0, 0.0};
     memset(R, 0, sizeof(double) * 3 * lines->mesh.n_nodes);
     bool has_current = water_moves(&lines->water);
     ElementBuffers buf;
@@ -494,7 +527,7 @@ void cable_end_residual(const Lines *lines, const NodalState *state, double *R)
     for (int64_t k = 0; k < lines->mesh.n_cables; k++) {
         int64_t ends[2] = {first[k], first[k + 1] - 1};
         for (int i = 0; i < (ends[1] > ends[0] ? 2 : 1); i++) {
-            element(lines, k, state, ends[i], has_current, none, &buf);
+            element_values(lines, k, state, ends[i], has_current, &buf);
             scatter(lines, ends[i], &buf, false, R, NULL);
         }
         if (lines->sections.properties[k].ei != 0.0 || lines->sections.properties[k].pressure_bending != 0)
