@@ -98,6 +98,22 @@ void coupled_held_values(int64_t n, const int64_t *dofs, const double *x0, const
     }
 }
 
+/* a_{n+1} extrapolated from a_n and the n_before accelerations before it (step.h) */
+static ALWAYS_INLINE double guess_acceleration(const StepStates *s, int64_t i)
+{
+    const double *const *p = s->a_before;
+    switch (s->n_before) {
+    case 0:
+        return s->a[i];
+    case 1:
+        return 2.0 * s->a[i] - p[0][i];
+    case 2:
+        return 3.0 * (s->a[i] - p[0][i]) + p[1][i];
+    default:
+        return 4.0 * (s->a[i] + p[1][i]) - 6.0 * p[0][i] - p[2][i];
+    }
+}
+
 /* the Newmark update from the guessed end-of-step acceleration; held unknowns take their values, slaved
  * line ends their objects' rigid maps */
 static void predict(const ImplicitProblem *problem, const StepStates *s, int64_t n, double dt, const Scheme *scheme,
@@ -105,7 +121,7 @@ static void predict(const ImplicitProblem *problem, const StepStates *s, int64_t
 {
     double g = scheme->gamma, b = scheme->beta;
     for (int64_t i = 0; i < n; i++) {
-        double guess = s->a_before != NULL ? 2.0 * s->a[i] - s->a_before[i] : s->a[i];
+        double guess = guess_acceleration(s, i);
         s->a_end[i] = guess;
         s->v_end[i] = s->v[i] + dt * ((1.0 - g) * s->a[i] + g * guess);
         s->q_end[i] = s->q[i] + dt * s->v[i] + dt * dt * ((0.5 - b) * s->a[i] + b * guess);
@@ -170,6 +186,12 @@ static double free_norm(const ImplicitProblem *problem)
     }
     return r;
 }
+
+/* the smallest contraction the stopping rule believes: a first residual that the kept factors reduce by
+ * far more than this was mostly what they resolve exactly, and says little of the rate of the corrections
+ * after it (RM3's body at the start of its ramp: r1/r0 = 2e-4, while the next corrections contract by
+ * 0.05; believed, the step stopped with an error of 3e-6 of the force scale at rtol = 1e-8) */
+#define CONTRACTION_FLOOR 0.01
 
 /* what Newton remembers within a step */
 typedef struct {
@@ -252,7 +274,8 @@ static StepStatus newton_loop(const ImplicitProblem *problem, const Scheme *sche
             it += 1;
             break;
         }
-        if (!nw->fresh && nw->backtracks == 0 && theta <= 0.1 && theta / (1.0 - theta) * rnorm <= tol) {
+        double rate = theta > CONTRACTION_FLOOR ? theta : CONTRACTION_FLOOR;
+        if (!nw->fresh && nw->backtracks == 0 && rate <= 0.1 && rate / (1.0 - rate) * rnorm <= tol) {
             it += 1;
             break;
         }

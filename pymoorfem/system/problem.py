@@ -198,7 +198,7 @@ class Problem:
         self._rotating = bool(self.rotation_index.size)
         self._no_loads = NodalLoads(self.loaded, np.zeros(self.loaded.size))
         self._kept = None     # (dt, αm, αf, pivoted) of the factors held in work.factors
-        self._last = None     # ((dt, αm, αf), a_n, a_{n+1}) of the last step
+        self._last = None     # ((dt, αm, αf), a_{n+1}, (a_n, a_{n−1}, a_{n−2}) as far as known) of the last step
         #: the state whose end reactions ``work.R_end`` holds
         self.end_state = None
         self._twin = None     # :meth:`twin`, made when first asked for
@@ -324,8 +324,11 @@ class Problem:
         states, n, pointer = self._c_states, self.n, self._pointer
         states.q, states.v, states.a = pointer(state.q), pointer(state.v), pointer(state.a)
         last = self._last
-        linear = last is not None and last[0] == key and state.a is last[2]   # a_{n+1} guessed as 2a_n − a_{n−1}
-        states.a_before = pointer(last[1]) if linear else ffi.NULL
+        # a_{n+1} extrapolated from a_n and up to three accelerations before it (step.h)
+        before = last[2] if last is not None and last[0] == key and state.a is last[1] else ()
+        states.n_before = len(before)
+        for k, a_k in enumerate(before):
+            states.a_before[k] = pointer(a_k)
         block = np.empty((3, n))
         q1, v1, a1 = block[0], block[1], block[2]   # (indexing: cheaper than unpacking the rows)
         end = ffi.from_buffer("double[]", block)
@@ -345,7 +348,7 @@ class Problem:
         t1 = state.t + dt
         if status == OK:
             self._remember(pointers)
-            self._last = (key, state.a, a1)
+            self._last = (key, a1, (state.a,) + before[:2])
             frames = self.fold_rotations(q1) if self._rotating else None
             self.end_state = State(t1, q1, v1, a1, frames, internal)
             return self.end_state
