@@ -316,11 +316,10 @@ void wet_part(const WetRule *rule, const double *x, const double *zeta, double r
     el.radius = radius > 0.0 ? radius : 0.0;
     double gmax = -INFINITY, gmin = INFINITY;
     for (int64_t a = 0; a < nn; a++) {
-        el.g[a] = x[3 * a + 2] - (zeta != NULL ? zeta[a] : 0.0);
-        gmax = fmax(gmax, el.g[a]);
-        gmin = fmin(gmin, el.g[a]);
-        for (int i = 0; i < 3; i++)
-            el.x[3 * a + i] = x[3 * a + i] - x[i];
+        double g = x[3 * a + 2] - (zeta != NULL ? zeta[a] : 0.0);
+        el.g[a] = g;
+        gmax = g > gmax ? g : gmax;   /* fmax and fmin (a NaN is passed over), without their calls */
+        gmin = g < gmin ? g : gmin;
     }
     double mid = 0.5 * (gmax + gmin), half = 0.5 * (gmax - gmin);
     out->dry = 0.0;
@@ -333,6 +332,9 @@ void wet_part(const WetRule *rule, const double *x, const double *zeta, double r
         out->dry = height_integral(rule, el.g);
         return;
     }
+    for (int64_t a = 0; a < nn; a++)   /* the element relative to its first node, for the integrals */
+        for (int i = 0; i < 3; i++)
+            el.x[3 * a + i] = x[3 * a + i] - x[i];
     Integrals base;
     integrate(&el, &base);
     if (base.uniform && base.cls != 2) {
