@@ -103,7 +103,7 @@ class VertexBending(NamedTuple):
 
 def vertex_bending(stack, index: int, x) -> VertexBending:
     """The curvature and bending moment at the vertices of cable ``index`` of the
-    :class:`~pymoorfem.physics.cable.CableStack` ``stack`` (whose records hold its end conditions) at its
+    :class:`~pymoorfem.physics.cable_stack.CableStack` ``stack`` (whose records hold its end conditions) at its
     nodal positions ``x`` (n_nodes, 3) [m]; zero moment for a line without bending stiffness."""
     cable = stack.cables[index]
     out = np.empty((cable.basis.mesh.n_elements + 1, _FIELDS))

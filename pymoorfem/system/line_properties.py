@@ -4,7 +4,7 @@ its rate of change) and its constant axial stiffness EA (``SetLineUnstretchedLen
 
 As in MoorDyn, a new length is shared equally by the line's segments (l = L/N), so each element's
 reference length, mass and weight follow it, while the nodes stay where they are: the stretch, and with it
-the tension, changes at once (:meth:`pymoorfem.physics.cable.CableStack.set_reference_length`). A line
+the tension, changes at once (:meth:`pymoorfem.physics.cable_stack.CableStack.set_reference_length`). A line
 reeled at a rate L̇ [m/s] gets the length of the end of every internal step before the step is solved,
 L(t + h) = L(t) + L̇ h, so the length changes continuously over a coupling step. The line's damping BA is
 kept (MoorDyn keeps it too). A line reeled in to zero length is an error.

@@ -39,7 +39,7 @@ import numpy as np
 
 from ..errors import ConvergenceError, NaNError
 from ..kernels import ffi, fill, lib
-from ..physics.cable import CableStack
+from ..physics.cable_stack import CableStack
 from ..solvers.generalised_alpha import GeneralisedAlpha, State
 from ..physics.rigid import rotation_matrix
 from .border import OWN_ROTATION, OWN_TRANSLATION, Border, Workspace, border_struct, workspace_struct
@@ -53,7 +53,7 @@ _I64 = np.dtype(np.int64)
 
 
 class Lines(NamedTuple):
-    """The stacked cables as the kernels read them (:class:`pymoorfem.physics.cable.CableStack`)."""
+    """The stacked cables as the kernels read them (:class:`pymoorfem.physics.cable_stack.CableStack`)."""
 
     mesh: object
     sections: object

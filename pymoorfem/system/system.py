@@ -46,7 +46,7 @@ import numpy as np
 from ..errors import ConvergenceError, NaNError, ParameterError
 from ..io.model import BodyKind, Model, PointKind
 from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
-from ..physics.cable import CableStack
+from ..physics.cable_stack import CableStack
 from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from .bodies import RigidLayout, SystemRod

@@ -13,7 +13,8 @@ from pymoorfem.fem.banded import band_to_dense
 from pymoorfem.physics.bending import clamp_moment
 from pymoorfem.fem.basis import LineBasis
 from pymoorfem.fem.mesh import Mesh1D
-from pymoorfem.physics.cable import Cable, CableStack, default_bending_penalty
+from pymoorfem.physics.cable import Cable, default_bending_penalty
+from pymoorfem.physics.cable_stack import CableStack
 from pymoorfem.physics.ends import FixedEnd, ForceEnd
 from pymoorfem.physics.environment import CurrentProfile, Environment
 from pymoorfem.physics.materials import SaintVenantKirchhoff

@@ -10,7 +10,8 @@ from pymoorfem.errors import ParameterError
 from pymoorfem.fem.banded import band_to_dense
 from pymoorfem.fem.basis import LineBasis
 from pymoorfem.fem.mesh import Mesh1D
-from pymoorfem.physics.cable import Cable, CableStack
+from pymoorfem.physics.cable import Cable
+from pymoorfem.physics.cable_stack import CableStack
 from pymoorfem.physics.environment import Environment
 from pymoorfem.physics.materials import MoorDynLinear, SaintVenantKirchhoff, Tabulated
 from pymoorfem.physics.reference_curves import straight

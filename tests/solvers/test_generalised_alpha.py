@@ -13,7 +13,8 @@ import pytest
 from pymoorfem.errors import ConvergenceError, NaNError, ParameterError
 from pymoorfem.fem.basis import LineBasis
 from pymoorfem.fem.mesh import Mesh1D
-from pymoorfem.physics.cable import Cable, CableStack
+from pymoorfem.physics.cable import Cable
+from pymoorfem.physics.cable_stack import CableStack
 from pymoorfem.physics.environment import Environment
 from pymoorfem.physics.materials import MoorDynLinear, SaintVenantKirchhoff
 from pymoorfem.physics.reference_curves import straight
