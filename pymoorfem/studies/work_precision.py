@@ -147,11 +147,12 @@ def _oc4_text(segments: int, options: str) -> str:
 
 def _catenary() -> Case:
     dt = 0.075
-    pm_settings = tuple(_pm(e, 3, n, dt) for e, ns in ((20, (2, 64)), (40, (1, 2, 4, 16, 64)))
-                        for n in ns) + (_pm_controlled(20, 2, 1e-3), _pm_controlled(40, 3, 1e-3))
+    pm_settings = ((_pm(10, 3, 2, dt), _pm(20, 2, 2, dt))
+                   + tuple(_pm(e, 3, n, dt) for e, ns in ((20, (2, 64)), (40, (1, 2, 4, 16, 64))) for n in ns)
+                   + (_pm_controlled(20, 2, 1e-3), _pm_controlled(40, 3, 1e-3)))
     # MoorDyn's RK2 at about a third of its segments' axial wave transit time L/(N c) (twice that
     # diverges on this case)
-    md_settings = (_md(25, 4e-3), _md(50, 2e-3), _md(100, 1e-3), _md(100, 5e-4), _md(200, 5e-4),
+    md_settings = (_md(25, 4e-3), _md(35, 3e-3), _md(40, 2.5e-3), _md(50, 2e-3), _md(100, 1e-3), _md(100, 5e-4), _md(200, 5e-4),
                    _md(200, 2.5e-4))
     return Case("catenary", "paper catenary (Table 3), BA 305183 N*s, surge 0.5 m at 1/7.5 Hz ramped over 5 "
                             "cycles, 20 cycles, coupling step 0.075 s, secant velocities; error of |f| over the "
