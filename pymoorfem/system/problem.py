@@ -11,8 +11,8 @@ Schur complement of the slaved ends, a small dense matrix (:mod:`pymoorfem.syste
 
 A step (``newton_alpha_step`` of step.c) is the generalised-α method of Chung & Hulbert (1993):
 
-* predictor: the Newmark update from a guessed end-of-step acceleration, a_{n+1} = 2a_n − a_{n−1}
-  (linear extrapolation from the step before, of the same Δt) or a_n when there is no such step;
+* predictor: the Newmark update from a guessed end-of-step acceleration, extrapolated from a_n and up to
+  three accelerations before it, of steps of the same Δt (cubic after three: step.h), a_n when there is none;
 * the balance is enforced at q_{n+1−αf}, v_{n+1−αf}, a_{n+1−αm} by Newton on q_{n+1}, with the combined
   Jacobian (1 − αf)K + (1 − αf)γ/(βΔt) C + (1 − αm)/(βΔt²) M;
 * simplified Newton: the factors of the first iterate (or of an earlier step of the same Δt) are kept
@@ -198,7 +198,8 @@ class Problem:
         self._rotating = bool(self.rotation_index.size)
         self._no_loads = NodalLoads(self.loaded, np.zeros(self.loaded.size))
         self._kept = None     # (dt, αm, αf, pivoted) of the factors held in work.factors
-        self._last = None     # ((dt, αm, αf), a_{n+1}, (a_n, a_{n−1}, a_{n−2}) as far as known) of the last step
+        # ((dt, αm, αf), a_{n+1}, ((a_n, its pointer), (a_{n−1}, …), (a_{n−2}, …)) as far as known) of the last step
+        self._last = None
         #: the state whose end reactions ``work.R_end`` holds
         self.end_state = None
         self._twin = None     # :meth:`twin`, made when first asked for
@@ -322,13 +323,14 @@ class Problem:
         held_factors = self._kept
         kept = integrator.reuse_jacobian and held_factors is not None and held_factors[0] == key
         states, n, pointer = self._c_states, self.n, self._pointer
-        states.q, states.v, states.a = pointer(state.q), pointer(state.v), pointer(state.a)
+        a_pointer = pointer(state.a)
+        states.q, states.v, states.a = pointer(state.q), pointer(state.v), a_pointer
         last = self._last
         # a_{n+1} extrapolated from a_n and up to three accelerations before it (step.h)
-        before = last[2] if last is not None and last[0] == key and state.a is last[1] else ()
+        before = last[2] if last is not None and last[0] == key and state.a is last[1] else ()   # (a, pointer)
         states.n_before = len(before)
-        for k, a_k in enumerate(before):
-            states.a_before[k] = pointer(a_k)
+        for k, (_, a_k) in enumerate(before):
+            states.a_before[k] = a_k
         block = np.empty((3, n))
         q1, v1, a1 = block[0], block[1], block[2]   # (indexing: cheaper than unpacking the rows)
         end = ffi.from_buffer("double[]", block)
@@ -348,7 +350,7 @@ class Problem:
         t1 = state.t + dt
         if status == OK:
             self._remember(pointers)
-            self._last = (key, a1, (state.a,) + before[:2])
+            self._last = (key, a1, ((state.a, a_pointer),) + before[:2])
             frames = self.fold_rotations(q1) if self._rotating else None
             self.end_state = State(t1, q1, v1, a1, frames, internal)
             return self.end_state
