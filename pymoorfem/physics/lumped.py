@@ -21,9 +21,10 @@ finite-element vertices that are MoorDyn's nodes:
   node transmits), inside M_i a_i (a static line: zero);
 * bending (``GetLineNodeBendStiff``): at an inside node of curvature k_i = 4 sin(θ_i/2)/(λ_{i−1} + λ_i) (θ_i
   the angle between the chords q_{i−1}, q_i of stretched lengths λ), with p = q_{i−1} × q̂_i (q̂_i the
-  direction from node i−1 to node i+1), the pair of forces EI k_i/λ_{i−1} q_{i−1} × p on node i−1 and EI k_i/λ_i q_i × p on node i+1,
-  balanced on node i (MoorDyn's lumped bending; pinned ends carry no term of their own); with an EI table the
-  moment EI k_i is the table's M(k_i), as MoorDyn's ``getNonlinearEI`` makes it.
+  direction from node i−1 to node i+1), the pair of forces of magnitude EI k_i/λ_{i−1} along q_{i−1} × p on
+  node i−1 and EI k_i/λ_i along q_i × p on node i+1 (unit directions, as MoorDyn scales them: the moment over
+  the lever arm), balanced on node i (MoorDyn's lumped bending; pinned ends carry no term of their own);
+  with an EI table the moment EI k_i is the table's M(k_i), as MoorDyn's ``getNonlinearEI`` makes it.
 
 Symbols: m mass per unit unstretched length [kg/m], A = π d²/4 [m²], d diameter [m], g [m/s²],
 ρ_w water density [kg/m³], k_b [Pa/m], c_b [Pa·s/m] MoorDyn's kBot, cBot.
@@ -129,6 +130,12 @@ def end_node_mass(section, environment, length: float, n_segments: int) -> float
         * node_lengths(length, n_segments)[0]
 
 
+def _unit(v: np.ndarray) -> np.ndarray:
+    """v/|v|, or v itself when it is zero (a straight node: no bending plane)."""
+    n = float(np.linalg.norm(v))
+    return v / n if n > 0.0 else v
+
+
 def node_bending_forces(pos: np.ndarray, ei: float, curve=None) -> np.ndarray:
     """MoorDyn's lumped bending forces of nodes 0…N with pinned ends [N], (N+1, 3) (zero when EI = 0); with
     an EI table ``curve`` (:class:`~pymoorfem.physics.bending.BendingCurve`) the moment EI k_i is its M(k_i)."""
@@ -146,8 +153,8 @@ def node_bending_forces(pos: np.ndarray, ei: float, curve=None) -> np.ndarray:
         k = 4.0 / (lam[i - 1] + lam[i]) * np.sqrt(0.5 * (1.0 - cos))
         p = np.cross(q[i - 1], tangent[i])
         moment = ei * k if curve is None else float(curve.moment_at(k))
-        before = moment / lam[i - 1] * np.cross(q[i - 1], p)
-        after = moment / lam[i] * np.cross(q[i], p)
+        before = moment / lam[i - 1] * _unit(np.cross(q[i - 1], p))
+        after = moment / lam[i] * _unit(np.cross(q[i], p))
         out[i - 1] += before
         out[i + 1] += after
         out[i] -= before + after
