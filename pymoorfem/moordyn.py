@@ -58,6 +58,7 @@ from .facade.core import (  # the moordyn module's constants and error type
     POINT_TYPE_COUPLED, BODY_TYPE_FREE, POINT_TYPE_FREE, BODY_TYPE_FIXED, POINT_TYPE_FIXED, ROD_TYPE_COUPLED,
     ROD_TYPE_CPLDPIN, ROD_TYPE_FREE, ROD_TYPE_PINNED, ROD_TYPE_FIXED, ENDPOINT_A, ENDPOINT_BOTTOM,
     ENDPOINT_B, ENDPOINT_TOP, BODY_TYPE_COUPLED_PINNED, MoorDynError, _fail, _Instance, _instance, _vec,
+    _coupled_motion,
     _guard, _code, _non_implemented, _integer, _real, _describe, _edge, ArgumentTypeError, _Line, _Point)
 from .facade.objects import (  # Body.h, Point.h, Line.h
     GetBodyID, GetBodyType, GetBodyState, GetBodyPos, GetBodyAngle, GetBodyVel, GetBodyAngVel, GetBodyForce,
@@ -179,12 +180,10 @@ def Step(instance, x, v, t, dt):
     ``ERRCODE_INVALID_VALUE``), ``dt <= 0`` integrates nothing and returns the current forces."""
     inst = _instance(instance)
     s = inst.check()
-    n = s.n_coupled_dof
-    x = _vec(x, n, "1st")
-    v = _vec(v, n, "2nd")
+    motion = _coupled_motion(s, x, v)
     _real(t, "t")
     dt = _real(dt, "dt")
-    f = _guard(lambda: s.step(x, v, dt), "MoorDyn reported an error integrating")
+    f = _guard(lambda: s.step_motion(motion, dt), "MoorDyn reported an error integrating")
     if s.model.failures:   # the FAILURE rows due at the end of the step
         new = _guard(lambda: apply_failures(s), "MoorDyn reported an error breaking a line")
         if new is not s:

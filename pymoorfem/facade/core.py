@@ -180,6 +180,18 @@ def _vec(values, n, which):
     return arr
 
 
+def _coupled_motion(system, x, v):
+    """The host's x and v (NCoupledDOF numbers each) as the block ``system.step_motion`` takes
+    (:meth:`pymoorfem.system.system.System.coupled_motion`); ArgumentValueError as :func:`_vec`."""
+    n = system.n_coupled_dof
+    if type(x) is list and type(v) is list and len(x) == n and len(v) == n:   # (what scripts and the ABI pass)
+        try:
+            return system.coupled_motion(x, v)
+        except (TypeError, ValueError):
+            pass   # an entry that is not a number: _vec says so
+    return system.coupled_motion(_vec(x, n, "1st"), _vec(v, n, "2nd"))
+
+
 def _integer(value, what: str) -> int:
     """An integer argument, as the ``moordyn`` package takes it: an ``int`` (or a numpy integer); anything
     else, 1.5 or "1" included, is a TypeError, as there."""
@@ -190,6 +202,8 @@ def _integer(value, what: str) -> int:
 
 def _real(value, what: str) -> float:
     """A real argument (any number, as the ``moordyn`` package takes it), TypeError otherwise."""
+    if type(value) is float:
+        return value
     if isinstance(value, (bool, str, bytes)) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise ArgumentTypeError(f"{what} must be a real number, not '{type(value).__name__}'")
     return float(value)

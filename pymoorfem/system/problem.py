@@ -33,6 +33,7 @@ only the pointers of its states, held values and loads.
 from __future__ import annotations
 
 import copy
+import operator
 from typing import NamedTuple
 
 import numpy as np
@@ -94,6 +95,11 @@ def _orthonormal(R: np.ndarray) -> np.ndarray:
     """The rotation nearest to R (removes the round-off that products of rotations accumulate)."""
     u, _, vt = np.linalg.svd(R)
     return u @ vt
+
+
+#: the integrator's settings a step's scheme is made of (:meth:`Problem._scheme`), as one tuple
+_scheme_settings = operator.attrgetter("alpha_m", "alpha_f", "gamma", "beta", "rtol", "atol", "max_iterations",
+                                       "max_backtracks", "reuse_jacobian")
 
 
 def _doubles(values, n: int, name: str):
@@ -226,8 +232,10 @@ class Problem:
         self._loads = _IndexedValues("NodalLoads", self.n)
         self._no_loads_values = _IndexedValues("NodalLoads", self.n)
         self._no_loads_values.loads(self._no_loads)
-        self._recent = {}     # id → (array, pointer): the state vectors of the last steps
+        self._recent = {}     # id → (array, pointer): state vectors met before
         self._older = {}
+        #: (q, v, a, their pointers) of the state the last step ended in (the next step starts there)
+        self._end_pointers = (None, None, None, None, None, None)
 
     def twin(self) -> "Problem":
         """The same lines and objects with a workspace of their own: their own kept factors, predictor
@@ -257,7 +265,15 @@ class Problem:
         self._c_problem.work = self._c_work
 
     def _pointer(self, values, name: str = "state"):
-        """A pointer to the n float64 of a state vector; the vectors of the last steps are known already."""
+        """A pointer to the n float64 of a state vector; those of the last step's end and of the vectors
+        met before are known already."""
+        ends = self._end_pointers
+        if values is ends[0]:
+            return ends[3]
+        if values is ends[1]:
+            return ends[4]
+        if values is ends[2]:
+            return ends[5]
         key = id(values)
         hit = self._recent.get(key) or self._older.get(key)
         if hit is not None and hit[0] is values:
@@ -277,9 +293,7 @@ class Problem:
 
     def _scheme(self, integrator: GeneralisedAlpha):
         """The C struct of the integrator's scheme, filled again when a setting changed."""
-        g = integrator
-        key = (g.alpha_m, g.alpha_f, g.gamma, g.beta, g.rtol, g.atol, g.max_iterations, g.max_backtracks,
-               g.reuse_jacobian, self.step_tolerance, self.element_load)
+        key = (_scheme_settings(integrator), self.step_tolerance, self.element_load)
         if key != self._scheme_key:
             scheme = integrator.scheme(self.step_tolerance, self.element_load)
             for name, value in zip(scheme._fields, scheme):
@@ -321,16 +335,24 @@ class Problem:
         key = (dt, integrator.alpha_m, integrator.alpha_f)
         held_factors = self._kept
         kept = integrator.reuse_jacobian and held_factors is not None and held_factors[0] == key
-        states, n, pointer = self._c_states, self.n, self._pointer
-        states.q, states.v, states.a = pointer(state.q), pointer(state.v), pointer(state.a)
-        last = self._last
-        linear = last is not None and last[0] == key and state.a is last[2]   # a_{n+1} guessed as 2a_n − a_{n−1}
-        states.a_before = pointer(last[1]) if linear else ffi.NULL
+        states, n = self._c_states, self.n
+        q, v, a = state.q, state.v, state.a
+        ends = self._end_pointers   # the step from where the last one ended: its pointers are known
+        if q is ends[0] and v is ends[1] and a is ends[2]:
+            a_pointer = ends[5]
+            states.q, states.v, states.a = ends[3], ends[4], a_pointer
+        else:
+            pointer = self._pointer
+            a_pointer = pointer(a)
+            states.q, states.v, states.a = pointer(q), pointer(v), a_pointer
+        last = self._last   # a_{n+1} guessed as 2a_n − a_{n−1} after a step of the same Δt that ended here
+        states.a_before = last[3] if last is not None and last[0] == key and a is last[2] else ffi.NULL
         block = np.empty((3, n))
         q1, v1, a1 = block[0], block[1], block[2]   # (indexing: cheaper than unpacking the rows)
-        end = ffi.from_buffer("double[]", block)
-        pointers = ((q1, end), (v1, end + n), (a1, end + 2 * n))
-        states.q_end, states.v_end, states.a_end = pointers[0][1], pointers[1][1], pointers[2][1]
+        q1_pointer = ffi.from_buffer("double[]", block)
+        v1_pointer, a1_pointer = q1_pointer + n, q1_pointer + 2 * n
+        states.q_end, states.v_end, states.a_end = q1_pointer, v1_pointer, a1_pointer
+        self._end_pointers = (q1, v1, a1, q1_pointer, v1_pointer, a1_pointer)
         has_state = self.stack.has_state
         if has_state:
             self.use_internal(state)
@@ -344,8 +366,7 @@ class Problem:
         integrator.last_iterations = int(result.iterations)
         t1 = state.t + dt
         if status == OK:
-            self._remember(pointers)
-            self._last = (key, state.a, a1)
+            self._last = (key, a, a1, a_pointer)
             frames = self.fold_rotations(q1) if self._rotating else None
             self.end_state = State(t1, q1, v1, a1, frames, internal)
             return self.end_state

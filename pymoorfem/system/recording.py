@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import gc
 import logging
-import math
 import weakref
 from pathlib import Path
 
@@ -61,8 +60,9 @@ class ChannelEvaluator:
         # line-end tensions (FairTen, AnchTen, L<n>NAT, …: the commonest channels) are read together
         # from the system's end reactions; every other channel goes through :meth:`value`
         ends = [(k, self._line_end(c)) for k, c in enumerate(self.channels)]
-        #: (channel, row of the (n_lines·2, 3) end reactions) of every line-end tension channel
-        self._end_rows = [(k, 2 * e[0] + e[1]) for k, e in ends if e is not None]
+        #: the line-end tension channels and the line end (2·line + end) each reads
+        self._end_channels = np.array([k for k, e in ends if e is not None], dtype=np.intp)
+        self._end_index = np.array([2 * e[0] + e[1] for _, e in ends if e is not None], dtype=np.intp)
         self._others = [k for k, e in ends if e is None]
 
     def _line_end(self, c):
@@ -83,12 +83,11 @@ class ChannelEvaluator:
         return (i, 0 if node == 0 else 1) if node in (0, N) else None
 
     def values(self) -> np.ndarray:
+        if not self._others:   # line-end tensions only (the commonest OUTPUTS)
+            return self.system.end_force_magnitudes.take(self._end_index)
         out = np.empty(len(self.channels))
-        if self._end_rows:   # |f| of a few 3-vectors: cheaper in floats than in numpy calls (one row a step)
-            rows = self.system.end_reactions.reshape(-1, 3).tolist()   # [N]
-            for k, j in self._end_rows:
-                x, y, z = rows[j]
-                out[k] = math.sqrt(x * x + y * y + z * z)
+        if self._end_channels.size:
+            out[self._end_channels] = self.system.end_force_magnitudes.take(self._end_index)
         for k in self._others:
             out[k] = self.value(self.channels[k])
         return out

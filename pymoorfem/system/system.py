@@ -116,7 +116,12 @@ class System(LineResults):
         self._coupled_slices = {kind: [slice(o.offset, o.offset + o.used) for o in self.coupled.of_kind(kind)]
                                 for kind in CoupledKind}
         self._coupled_index = {(o.kind.value, o.index): o for o in self.coupled.objects}
-        self._coupled_point_slices = list(zip(self._coupled_points, self._coupled_slices[CoupledKind.POINT]))
+        #: the coupled points' values: x[_points_offset:] as rows of 3, in the order of _coupled_points
+        #: (they come after the bodies and rods, :class:`~pymoorfem.system.dofmap.CoupledLayout`)
+        self._points_offset = self.n_coupled_dof - 3 * len(self._coupled_points)
+        if [sl.start for sl in self._coupled_slices[CoupledKind.POINT]] != list(range(self._points_offset,
+                                                                                    self.n_coupled_dof, 3)):
+            raise AssertionError("the coupled points' values are not the last of the coupled vector")
         #: points on a prescribed body or rod (their kinematics follow it)
         self._body_point_indices = [(i, p) for i, p in enumerate(self.points)
                                     if p.kind is PointKind.BODY and self.layout.carrier[i] is None]
@@ -258,29 +263,23 @@ class System(LineResults):
         """The coupled DOFs as the input file places them (bodies' poses, then coupled points)."""
         return self.coupled.start()
 
-    def _set_coupled(self, t0, x, xd, acc, copied: bool = False):
-        """The coupled objects' motion over a coupling step from t0 [s]: x + ẋ (t − t0), ẋ, acc (float64
-        arrays of their own already when ``copied``)."""
+    def _set_coupled(self, t0, x, xd, acc):
+        """The coupled objects' motion over a coupling step from t0 [s]: x + ẋ (t − t0), ẋ, acc (copied)."""
         self._t_start = t0
-        if copied:
-            self._x_start, self._xd, self._acc = x, xd, acc
-            return
         self._x_start = np.array(x, dtype=float)
         self._xd = np.array(xd, dtype=float)
         self._acc = np.array(acc, dtype=float)
 
-    def _set_coupled_step(self, x, xd, dt: float) -> None:
-        """:meth:`_set_coupled` for a coupling step of dt [s] from now, with the acceleration
-        (ẋ − ẋ_prev)/dt: x, ẋ and the acceleration as the rows of one new block, which the compiled held
-        values read through one pointer."""
-        block = np.empty((3, self.n_coupled_dof))
-        rows = self._direct_ends.use_block(block) if self._direct_ends is not None else block
-        x0, v, acc = rows[0], rows[1], rows[2]
-        x0[:] = x
-        v[:] = xd
-        np.subtract(xd, self._xd_prev, out=acc)
+    def _set_coupled_step(self, motion: np.ndarray, dt: float) -> None:
+        """The coupled objects' motion (:meth:`_set_coupled`) over a coupling step of dt [s] from now: x
+        and ẋ the first two rows of ``motion`` (3, n), the acceleration (ẋ − ẋ_prev)/dt into its third;
+        the compiled held values read the block through one pointer."""
+        rows = self._direct_ends.use_block(motion) if self._direct_ends is not None else motion
+        v, acc = rows[1], rows[2]
+        np.subtract(v, self._xd_prev, out=acc)
         np.divide(acc, dt, out=acc)
-        self._set_coupled(self.time, x0, v, acc, copied=True)
+        self._t_start = self.time
+        self._x_start, self._xd, self._acc = rows[0], v, acc
 
     def coupled_values(self, t, kind: str, index: int):
         """x, ẋ and the acceleration at time t of the coupled object ``kind`` ("body", "rod", "point")
@@ -294,8 +293,10 @@ class System(LineResults):
         of prescribed rods at time t (x + ẋ (t − t₀))."""
         x = self._x_start + self._xd * (t - self._t_start)
         xd, acc = self._xd, self._acc
-        for p, sl in self._coupled_point_slices:
-            p.position, p.velocity, p.acceleration = x[sl], xd[sl], acc[sl]
+        k = self._points_offset
+        for p, xp, vp, ap in zip(self._coupled_points, x[k:].reshape(-1, 3), xd[k:].reshape(-1, 3),
+                                 acc[k:].reshape(-1, 3)):
+            p.position, p.velocity, p.acceleration = xp, vp, ap
         if not self._has_objects:
             return
         for b, sl in zip(self._coupled_bodies, self._coupled_slices[CoupledKind.BODY]):
@@ -430,24 +431,45 @@ class System(LineResults):
         """MoorDyn_Step: advance by dt with the coupled state moving from x with velocity xd; returns f."""
         if not self.initialized:
             raise ParameterError("system", "not initialised", "Init to be called before Step")
+        return self.step_motion(self.coupled_motion(x, xd), dt)
+
+    def coupled_motion(self, x, xd) -> np.ndarray:
+        """A new (3, n) float64 block for :meth:`step_motion`: x and xd as its first two rows (n coupled
+        DOFs each, else ParameterError), the third left for the acceleration."""
         n = self.n_coupled_dof
+        block = np.empty((3, n))
+        if type(x) is list and type(xd) is list and len(x) == n and len(xd) == n:   # (what the ABI passes)
+            try:
+                block[0], block[1] = x, xd
+                return block
+            except (TypeError, ValueError):
+                pass   # the conversion below says what is wrong
         if not (type(x) is np.ndarray and x.dtype == _F64 and x.ndim == 1):
             x = np.asarray(x, dtype=float).ravel()
         if not (type(xd) is np.ndarray and xd.dtype == _F64 and xd.ndim == 1):
             xd = np.asarray(xd, dtype=float).ravel()
         if x.size != n or xd.size != n:
             raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
+        block[0], block[1] = x, xd
+        return block
+
+    def step_motion(self, motion: np.ndarray, dt: float) -> np.ndarray:
+        """:meth:`step` with the coupled motion a block of :meth:`coupled_motion` (x and xd in its first two
+        rows; the block becomes the system's: its third row receives the acceleration (ẋ − ẋ_prev)/dt)."""
+        if not self.initialized:
+            raise ParameterError("system", "not initialised", "Init to be called before Step")
+        x, xd = motion[0], motion[1]
         if not math.isfinite(_sum(x) + _sum(xd)):   # a NaN or an infinity (or values beyond 1e308)
             raise NaNError("non-finite coupled state passed to Step", time=self.time)
         check_step(dt, self.internal_dt)
         if not (dt > 0):
             return self.forces()
-        self._set_coupled_step(x, xd, dt)
+        self._set_coupled_step(motion, dt)
         self._integrate(dt)
-        self.time = self._t_start + dt
-        self.state.t = self.time
-        self._xd_prev = xd.copy()
-        self.update_objects(self.time)
+        t = self.time = self._t_start + dt
+        self.state.t = t
+        self._xd_prev = xd   # (the block's row: nothing writes into it)
+        self.update_objects(t)
         f = self._refresh_forces(observe=True)
         if f is None:
             f = self.forces()
@@ -614,26 +636,26 @@ class System(LineResults):
         """End reactions of every line at the current state (and their magnitudes: with ``observe``, after
         a coupling step, they widen the step control's range), then point, body and rod loads. Returns f
         when the compiled summary made it (a system whose coupled objects are points), else None."""
-        s = self.state
-        R_end = self.problem.end_residual(s)
+        R_end = self.problem.end_residual(self.state)
         e = self._end_forces
         block = np.empty(e.size)
-        n_end, n_net = 3 * e.n_ends, e.n_net
-        ends = block[:n_end]
         status = e.compute(R_end, block, *(self.step_control.bounds_to_widen() if observe else (None, None)))
+        n_end, n_net, n_ends = 3 * e.n_ends, e.n_net, e.n_ends
+        ends = block[:n_end]
         if status == END_FORCES_NON_FINITE and not np.isfinite(ends).all():
             raise non_finite_lines(self, ends)
         #: whether the end forces (and f) are finite and within their limits (else :func:`check_results`
         #: names the line)
         self._ends_plausible = status == END_FORCES_OK
-        self._reactions = ends.reshape(len(self.lines), 2, 3)
-        net = block[n_end:n_end + n_net].reshape(-1, 3)
-        self._net_forces = net
+        self._reactions = ends.reshape(-1, 2, 3)
+        self._net_forces = net = block[n_end:n_end + n_net].reshape(-1, 3)
+        #: |f| of every line end (line 0 end A, line 0 end B, …) [N]
+        self._end_magnitudes = block[n_end + n_net:n_end + n_net + n_ends]
         for sp, f in zip(self.points, net):
             sp.net_force = f
         if self._has_objects:
             object_forces.refresh_object_forces(self)
-        self._coupled_forces = block[n_end + n_net + e.n_ends:] if e.n_coupled else None
+        self._coupled_forces = block[n_end + n_net + n_ends:] if e.n_coupled else None
         return self._coupled_forces
 
     def object_mass_matrix(self, kind: str, index: int) -> np.ndarray:
@@ -650,6 +672,12 @@ class System(LineResults):
         """The size of the forces in play in a residual R: its largest support reaction, or the weight of one
         element [N]."""
         return self.problem.force_scale(R)
+
+    @property
+    def end_force_magnitudes(self) -> np.ndarray:
+        """|f| of every line's force on its end points at the current state (line 0 end A, line 0 end B,
+        …) [N]: the norms of :attr:`end_reactions`, made with them (do not write into it)."""
+        return self._end_magnitudes
 
     def forces(self) -> np.ndarray:
         """f: the loads on the coupled objects, in MoorDyn's coupled-DOF order [N, N·m]."""
