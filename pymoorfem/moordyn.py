@@ -189,7 +189,7 @@ def Step(instance, x, v, t, dt):
         if new is not s:
             _replace_system(inst, new)
             s, f = new, new.forces()
-    if dt > 0:
+    if dt > 0 and inst.outputs.enabled:
         _guard(lambda: inst.outputs.write(s.time, dt), "MoorDyn reported an error writing outputs")
     return tuple(f.tolist())
 

@@ -326,7 +326,8 @@ class Binding:
 
     def advance(self, e: SystemRecord, x, xd, f, t, dt) -> int:
         """``MoorDyn_Step`` on system ``e`` (semantics 5)."""
-        if f == self.NULL and e.ndof or t == self.NULL or dt == self.NULL:
+        n = e.ndof
+        if not (t and dt and (f or not n)):   # (a cffi pointer is false when NULL)
             raise invalid("NULL f, t or dt")
         xs, xds = self.vectors(e, x, xd)
         h = dt[0]
@@ -339,7 +340,10 @@ class Binding:
                 e.clock += h
                 gettime = self.gettime
                 now = float(gettime(e.s)) if gettime is not None else e.clock
-        vals = self.put(f, e.ndof, forces, "forces") if e.ndof else []
+        if type(forces) is tuple and len(forces) == n and n and type(forces[0]) is float:   # (pymoorfem.moordyn's)
+            f[0:n] = vals = forces
+        else:
+            vals = self.put(f, n, forces, "forces") if n else []
         if h > 0.0:
             t[0] = now
         if not math.isfinite(sum(vals)):

@@ -357,9 +357,9 @@ class Problem:
         if has_state:
             self.use_internal(state)
             self.stack.kernel.relaxation_step = (1.0 - integrator.alpha_f) * dt
+        loads_struct = self._no_loads_values.struct if loads is None else self._loads.loads(loads)
         status = lib.newton_alpha_step(self._c_problem, self._scheme(integrator), dt, self._held_values.held(held),
-                                       self._loads_struct(loads), states, kept, kept and held_factors[1],
-                                       self._c_result)
+                                       loads_struct, states, kept, kept and held_factors[1], self._c_result)
         internal = self._commit_internal(integrator, dt, state, q1, v1, a1, status == OK) if has_state else None
         result = self._c_result
         self._kept = (key, bool(result.pivoted)) if result.factors_held else None

@@ -560,7 +560,10 @@ class System(LineResults):
         if self.water is not None:
             balance = (1.0 - integrator.alpha_f) * step   # the water at the step's balance time
             self._sample_water(state, state.t + balance, balance)
-        return problem.step(integrator, state, step, self._step_held_at(state.t + step))
+        t, ends = state.t + step, self._direct_ends
+        held = (self._held_at(t) if ends is None   # (:meth:`_step_held_at`, without the call)
+                else ends.held_at(self._x_start, self._xd, self._acc, t - self._t_start))
+        return problem.step(integrator, state, step, held)
 
     # ------------------------------------------------------------------ run-time settings
     def set_line_unstretched_length(self, i: int, length: float) -> None:

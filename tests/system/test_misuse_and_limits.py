@@ -300,6 +300,7 @@ def test_whatever_the_system_raises_reaches_the_caller_as_a_moordyn_error(tmp_pa
     def fail(*args, **kwargs):
         raise raised
     monkeypatch.setattr(system, "step", fail)
+    monkeypatch.setattr(system, "step_motion", fail)   # (what moordyn.Step calls)
     monkeypatch.setattr(system, "line_node_tensions", fail)
     with pytest.raises(md.MoorDynError) as info:
         md.Step(s, X0, V0, 0.0, 0.1)
