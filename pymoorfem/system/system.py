@@ -44,22 +44,21 @@ import math
 import numpy as np
 
 from ..errors import ConvergenceError, NaNError, ParameterError
-from ..io.model import BodyKind, Model, PointKind
-from ..io.time_schemes import DEFAULT_TIME_SCHEME, SchemeName, parse_time_scheme
+from ..io.model import Model, PointKind
 from ..physics.cable import CableStack
-from ..physics.rigid import attached_point_kinematics
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from .bodies import RigidLayout, SystemRod
-from .bending import cantilevered_ends, clamp_on_rods, conveyed_pressures, rotating_clamps
+from .bending import cantilevered_ends, conveyed_pressures, rotating_clamps
 from .build import SystemBody, SystemLine, SystemPoint, build
 from .dofmap import CoupledKind, CoupledLayout, DofMap
-from .problem import Border, HeldValues, Problem
+from .problem import Border, Problem
 from .step_control import StepControl, force_difference
 from .rigid_motion import RigidMotion
 from . import object_forces, snapshot, statics, time_step
 from .line_properties import LineProperties
 from .line_results import LineResults
-from .coupled_ends import CoupledEnds
+from .run_settings import RunSettings, file_time_scheme
+from .coupled_motion import CoupledMotion
 from .end_forces import END_FORCES_NON_FINITE, END_FORCES_OK, EndForces
 from .sanity import check_results, check_step, non_finite_lines
 from .water import host_sets_kinematics
@@ -71,10 +70,9 @@ log = logging.getLogger(__name__)
 
 #: Σ of a vector (ndarray.sum without its Python-level wrapper)
 _sum = np.add.reduce
-_F64 = np.dtype(np.float64)
 
 
-class System(LineResults):
+class System(LineResults, CoupledMotion, RunSettings):
     """A MoorDyn mooring system solved with finite-strain finite elements.
 
     Build it with :meth:`from_model` (or :meth:`from_file`), then :meth:`init` and :meth:`step`.
@@ -137,7 +135,7 @@ class System(LineResults):
         #: the internal step [s] (0: one implicit step per coupling step; :mod:`pymoorfem.system.time_step`)
         self.internal_dt = time_step.file_dt(opts, self.lines)
         #: the time scheme the file or the host asked for (pymoorfem integrates with generalised-α)
-        self.time_scheme = _file_time_scheme(opts)
+        self.time_scheme = file_time_scheme(opts)
         self.n_unknowns = self.dofmap.n
         self.free = self.problem.free
         self.integrator = GeneralisedAlpha(self.rho_inf, rtol=opts.pmf_newton_tol, max_iterations=opts.pmf_newton_maxit)
@@ -258,113 +256,6 @@ class System(LineResults):
                                  "a model that takes the host's kinematics (WaveKin 1 or WaterKin SEASTATE)")
         self.water.host.values.set(velocity, acceleration, t)
 
-    # ------------------------------------------------------------------ coupled kinematics
-    def file_coupled_state(self) -> np.ndarray:
-        """The coupled DOFs as the input file places them (bodies' poses, then coupled points)."""
-        return self.coupled.start()
-
-    def _set_coupled(self, t0, x, xd, acc):
-        """The coupled objects' motion over a coupling step from t0 [s]: x + ẋ (t − t0), ẋ, acc (copied)."""
-        self._t_start = t0
-        self._x_start = np.array(x, dtype=float)
-        self._xd = np.array(xd, dtype=float)
-        self._acc = np.array(acc, dtype=float)
-
-    def _set_coupled_step(self, motion: np.ndarray, dt: float) -> None:
-        """The coupled objects' motion (:meth:`_set_coupled`) over a coupling step of dt [s] from now: x
-        and ẋ the first two rows of ``motion`` (3, n), the acceleration (ẋ − ẋ_prev)/dt into its third;
-        the compiled held values read the block through one pointer."""
-        rows = self._direct_ends.use_block(motion) if self._direct_ends is not None else motion
-        v, acc = rows[1], rows[2]
-        np.subtract(v, self._xd_prev, out=acc)
-        np.divide(acc, dt, out=acc)
-        self._t_start = self.time
-        self._x_start, self._xd, self._acc = rows[0], v, acc
-
-    def coupled_values(self, t, kind: str, index: int):
-        """x, ẋ and the acceleration at time t of the coupled object ``kind`` ("body", "rod", "point")
-        number ``index`` (its ``used`` values; x moves linearly over the coupling step)."""
-        o = self._coupled_index[(kind, index)]
-        sl = slice(o.offset, o.offset + o.used)
-        return self._x_start[sl] + self._xd[sl] * (t - self._t_start), self._xd[sl].copy(), self._acc[sl].copy()
-
-    def update_objects(self, t):
-        """Poses of coupled bodies and rods, positions of coupled points, of points on prescribed bodies and
-        of prescribed rods at time t (x + ẋ (t − t₀))."""
-        x = self._x_start + self._xd * (t - self._t_start)
-        xd, acc = self._xd, self._acc
-        k = self._points_offset
-        for p, xp, vp, ap in zip(self._coupled_points, x[k:].reshape(-1, 3), xd[k:].reshape(-1, 3),
-                                 acc[k:].reshape(-1, 3)):
-            p.position, p.velocity, p.acceleration = xp, vp, ap
-        if not self._has_objects:
-            return
-        for b, sl in zip(self._coupled_bodies, self._coupled_slices[CoupledKind.BODY]):
-            if b.kind is BodyKind.COUPLED:
-                b.pose, b.rates, b.accelerations = x[sl], xd[sl], acc[sl]
-            else:   # CoupledPinned: the host moves its reference point, its rotation is its own
-                b.pose[:3], b.rates[:3], b.accelerations[:3] = x[sl], xd[sl], acc[sl]
-        self.motion.prescribed_rods(t)
-        if self.cantilevers:
-            clamp_on_rods(self, self.cantilevers)
-        for p in self._body_points:
-            if p.rod is not None:
-                r = self.rods[p.rod]
-                arm = r.frame @ p.offset
-                w, dw = r.angular_velocity, r.acceleration[3:6]
-                p.position, p.velocity = r.position + arm, r.velocity + np.cross(w, arm)
-                p.acceleration = r.acceleration[:3] + np.cross(dw, arm) + np.cross(w, np.cross(w, arm))
-                continue
-            b = self.bodies[p.body]
-            p.position, p.velocity, p.acceleration = attached_point_kinematics(b.pose, b.rates, b.accelerations,
-                                                                               p.offset)
-
-
-    def _frames0(self):
-        """The rotating objects' orientations as the file gives them (None without any)."""
-        return self.motion.frames0.copy() if self.problem.rotation_index.size else None
-
-    def _ends_from_coupled(self) -> CoupledEnds:
-        """Without bodies every prescribed line end is on a fixed or a coupled point: its values are the
-        fixed position, or three entries of the coupled vector (:mod:`pymoorfem.system.coupled_ends`)."""
-        rows, dofs = [], []
-        fixed = np.zeros(self.dofmap.prescribed_index.size)
-        offsets = {o.index: o.offset for o in self.coupled.of_kind(CoupledKind.POINT)}
-        for k, pi in enumerate(self.dofmap.prescribed_point):
-            if pi in offsets:
-                rows += [3 * k + c for c in range(3)]
-                dofs += [offsets[pi] + c for c in range(3)]
-            else:
-                fixed[3 * k:3 * k + 3] = self.points[pi].position
-        return CoupledEnds(self.dofmap.prescribed_index, fixed, rows, dofs)
-
-    def _held_at(self, t) -> HeldValues:
-        """The prescribed line-end unknowns at time t: they follow their fixed, coupled or body points
-        (new arrays)."""
-        if self._direct_ends is not None:
-            held = self._step_held_at(t)
-            return HeldValues(held.index, held.q.copy(), held.v.copy(), held.a.copy())
-        self.update_objects(t)
-        pts = self.points
-        pos = np.array([p.position for p in pts]).reshape(-1, 3)
-        vel = np.array([p.velocity for p in pts]).reshape(-1, 3)
-        acc = np.array([p.acceleration for p in pts]).reshape(-1, 3)
-        return HeldValues(self.dofmap.prescribed_index, *self.dofmap.prescribed_values(pos, vel, acc))
-
-    def _step_held_at(self, t) -> HeldValues:
-        """:meth:`_held_at` for a step: without bodies and rods, the same values in the same arrays at every
-        call (the problem keeps its pointers to them), computed in one compiled call."""
-        if self._direct_ends is None:
-            return self._held_at(t)
-        return self._direct_ends.held_at(self._x_start, self._xd, self._acc, t - self._t_start)
-
-    def _hold(self, state: State, t) -> None:
-        """Put the held unknowns of ``state`` where they belong at t: prescribed ends on their points,
-        slaved ends on their free points."""
-        h = self._held_at(t)
-        state.q[h.index], state.v[h.index], state.a[h.index] = h.q, h.v, h.a
-        self.motion.hold_slaved(state)
-
     # ------------------------------------------------------------------ MoorDyn life cycle
     def init(self, x=None, xd=None, solve_static: bool = True):
         """Place the coupled objects at x (velocities xd) and find the static equilibrium; t = 0."""
@@ -432,26 +323,6 @@ class System(LineResults):
         if not self.initialized:
             raise ParameterError("system", "not initialised", "Init to be called before Step")
         return self.step_motion(self.coupled_motion(x, xd), dt)
-
-    def coupled_motion(self, x, xd) -> np.ndarray:
-        """A new (3, n) float64 block for :meth:`step_motion`: x and xd as its first two rows (n coupled
-        DOFs each, else ParameterError), the third left for the acceleration."""
-        n = self.n_coupled_dof
-        block = np.empty((3, n))
-        if type(x) is list and type(xd) is list and len(x) == n and len(xd) == n:   # (what the ABI passes)
-            try:
-                block[0], block[1] = x, xd
-                return block
-            except (TypeError, ValueError):
-                pass   # the conversion below says what is wrong
-        if not (type(x) is np.ndarray and x.dtype == _F64 and x.ndim == 1):
-            x = np.asarray(x, dtype=float).ravel()
-        if not (type(xd) is np.ndarray and xd.dtype == _F64 and xd.ndim == 1):
-            xd = np.asarray(xd, dtype=float).ravel()
-        if x.size != n or xd.size != n:
-            raise ParameterError("x/xd", (x.size, xd.size), f"{n} coupled degrees of freedom each")
-        block[0], block[1] = x, xd
-        return block
 
     def step_motion(self, motion: np.ndarray, dt: float) -> np.ndarray:
         """:meth:`step` with the coupled motion a block of :meth:`coupled_motion` (x and xd in its first two
@@ -565,75 +436,6 @@ class System(LineResults):
                 else ends.held_at(self._x_start, self._xd, self._acc, t - self._t_start))
         return problem.step(integrator, state, step, held)
 
-    # ------------------------------------------------------------------ run-time settings
-    def set_line_unstretched_length(self, i: int, length: float) -> None:
-        """MoorDyn_SetLineUnstretchedLength for line index i [m] (:mod:`pymoorfem.system.line_properties`)."""
-        self.line_properties.set_length(i, length)
-        self._lines_changed()
-
-    def set_line_unstretched_length_rate(self, i: int, rate: float) -> None:
-        """MoorDyn_SetLineUnstretchedLengthVel: reel line index i at ``rate`` [m/s] from the next step on."""
-        self.line_properties.set_rate(i, rate)
-
-    def set_line_axial_stiffness(self, i: int, ea: float) -> None:
-        """MoorDyn_SetLineConstantEA for line index i [N]."""
-        self.line_properties.set_axial_stiffness(i, ea)
-        self._lines_changed()
-
-    def _lines_changed(self, refresh: bool = True) -> None:
-        """After a change of the lines' data: forget kept factors, rescale the Newton tests, and (unless a
-        step is about to be solved) refresh the forces of the current state."""
-        self.problem.forget()
-        self.problem.element_load, self.problem.step_tolerance = self._problem_scales()
-        self._end_forces.set_limits(self._axial_stiffness())
-        self._carry_slow_stretch()
-        if refresh:
-            self._refresh_forces()
-
-    def _axial_stiffness(self) -> list[float]:
-        """EA of every line [N] (the limits of the end forces)."""
-        return [sl.cable.section.material.ea for sl in self.lines]
-
-    def _carry_slow_stretch(self) -> None:
-        """When a viscoelastic line's unstretched length changes, MoorDyn keeps each segment's static-branch
-        stretch dl_1 [m]: the strain ε₁ = dl_1/l of the state scales by L_old/L_new."""
-        lengths = np.array([sl.unstretched_length for sl in self.lines], dtype=float)
-        old, self._slow_lengths = getattr(self, "_slow_lengths", None), lengths
-        state = getattr(self, "state", None)
-        if old is None or state is None or state.internal is None or np.array_equal(old, lengths):
-            return
-        stack = self.problem.stack
-        internal = state.internal.copy()
-        slow = internal[:stack.viscoelastic.slow_strain.size].reshape(stack.viscoelastic.slow_strain.shape)
-        first = stack.mesh.first_element
-        for k in np.flatnonzero(old != lengths):
-            slow[first[k]:first[k + 1]] *= old[k] / lengths[k]
-        state.internal = internal
-        self.problem.use_internal(state)
-
-    @property
-    def cfl(self) -> float:
-        """MoorDyn's CFL number of the internal step (:mod:`pymoorfem.system.time_step`; 0 when there is
-        one implicit step per coupling step)."""
-        return time_step.cfl_of(self.lines, self.internal_dt)
-
-    def set_internal_dt(self, dt: float) -> None:
-        """MoorDyn_SetDt: the internal step [s] (0: one implicit step per coupling step)."""
-        dt = float(dt)
-        if not (np.isfinite(dt) and dt >= 0):
-            raise ParameterError("dt", dt, "a non-negative, finite time step [s]")
-        self.internal_dt = dt
-
-    def set_cfl(self, cfl: float) -> None:
-        """MoorDyn_SetCFL: the internal step of CFL number ``cfl`` (the smallest over the lines)."""
-        self.internal_dt = time_step.dt_for_cfl(self.lines, cfl)
-
-    def set_time_scheme(self, name: str) -> SchemeName:
-        """MoorDyn_SetTimeScheme: any name MoorDyn accepts (ParameterError otherwise) is recorded; the
-        integration stays generalised-α."""
-        self.time_scheme = parse_time_scheme(name)
-        return self.time_scheme
-
     # ------------------------------------------------------------------ results
     def _refresh_forces(self, observe: bool = False):
         """End reactions of every line at the current state (and their magnitudes: with ``observe``, after
@@ -701,11 +503,3 @@ class System(LineResults):
     def deserialize(self, data: bytes):
         """Restore a state :meth:`serialize` wrote, bit for bit (:func:`pymoorfem.system.snapshot.deserialize`)."""
         snapshot.deserialize(self, data)
-
-
-def _file_time_scheme(options) -> SchemeName:
-    """The file's tScheme when MoorDyn accepts it, else MoorDyn's RK2 (the reader has warned)."""
-    try:
-        return parse_time_scheme(options["tScheme"])
-    except ParameterError:
-        return parse_time_scheme(DEFAULT_TIME_SCHEME)
