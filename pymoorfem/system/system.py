@@ -45,7 +45,7 @@ import numpy as np
 
 from ..errors import ConvergenceError, NaNError, ParameterError
 from ..io.model import Model, PointKind
-from ..physics.cable import CableStack
+from ..physics.cable_stack import CableStack
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from .bodies import RigidLayout, SystemRod
 from .bending import cantilevered_ends, conveyed_pressures, rotating_clamps
