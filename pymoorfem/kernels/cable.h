@@ -22,7 +22,7 @@
  *
  * Symbols: φ_a, ψ_a = dφ_a/dr shape functions; |J| the reference tangent's length [-]; dr [m].
  *
- * The arrays are the numpy arrays of pymoorfem.physics.cable.CableStack, not copies: code that edits a
+ * The arrays are the numpy arrays of pymoorfem.physics.cable_stack.CableStack, not copies: code that edits a
  * mesh or a section in place (a line's unstretched length changed at run time) is seen by the next call. */
 #ifndef PYMOORFEM_CABLE_H
 #define PYMOORFEM_CABLE_H
