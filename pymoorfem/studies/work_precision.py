@@ -152,8 +152,8 @@ def _catenary() -> Case:
                    + (_pm_controlled(20, 2, 1e-3), _pm_controlled(40, 3, 1e-3)))
     # MoorDyn's RK2 at about a third of its segments' axial wave transit time L/(N c) (twice that
     # diverges on this case)
-    md_settings = (_md(25, 4e-3), _md(35, 3e-3), _md(40, 2.5e-3), _md(50, 2e-3), _md(100, 1e-3), _md(100, 5e-4), _md(200, 5e-4),
-                   _md(200, 2.5e-4))
+    md_settings = (_md(25, 4e-3), _md(35, 3e-3), _md(40, 2.5e-3), _md(50, 2e-3), _md(100, 1e-3), _md(100, 5e-4),
+                   _md(200, 5e-4), _md(200, 2.5e-4))
     return Case("catenary", "paper catenary (Table 3), BA 305183 N*s, surge 0.5 m at 1/7.5 Hz ramped over 5 "
                             "cycles, 20 cycles, coupling step 0.075 s, secant velocities; error of |f| over the "
                             "last 5 cycles in % of its range",
@@ -165,7 +165,8 @@ def _oc4() -> Case:
     dt = 0.0125
     pm_settings = (_pm(20, 1, 1, dt), _pm(20, 2, 1, dt), _pm(20, 3, 1, dt), _pm(20, 3, 2, dt), _pm(40, 3, 1, dt),
                    _pm(40, 3, 4, dt), _pm_controlled(20, 2, 1e-3))
-    md_settings = (_md(20, 1e-3), _md(20, 2e-3), _md(40, 5e-4), _md(40, 2.5e-4), _md(80, 2.5e-4))
+    md_settings = (_md(20, 1e-3), _md(20, 2e-3), _md(40, 5e-4), _md(40, 2.5e-4), _md(80, 2.5e-4),
+                   _md(120, 1.5e-4))
     x0 = (20.434, 35.393, -14.0, -40.868, 0.0, -14.0, 20.434, -35.393, -14.0)
     return Case("oc4", "OC4 semi, 3 lines, BA fixed at the file's (zeta 1 at 20 segments), fairleads surging 2 m "
                        "at 10 s ramped over 2 cycles, 40 s, coupling step 0.0125 s, secant velocities; error of "
