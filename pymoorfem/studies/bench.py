@@ -42,6 +42,8 @@ from pathlib import Path
 import numpy as np
 
 from .. import moordyn as pm
+from ..physics.ends import Ramp
+from . import bench_equal
 from ..io.moordyn_input import read
 from ..io.motion import parse_harmonic
 from .bench_abi import capi, fmu
@@ -203,24 +205,25 @@ def _static_times(modules, path, motion, repeats: int = 3) -> tuple[list[float],
     return first, best
 
 
-def _interleaved_run(modules, path, motion, t_end: float, dt: float, progress=None):
-    """Create/Init every module, then step them side by side, each Step timed on its own, so that
-    a busy machine slows both alike. Returns per module (Step seconds, coupled forces, handle)."""
+def _interleaved_run(runs, motion, t_end: float, dt: float, progress=None):
+    """Create/Init every (module, input path) of ``runs``, then step them side by side, each Step timed
+    on its own, so that a busy machine slows all alike. Returns per run (Step seconds, coupled forces,
+    handle)."""
     n_steps = int(round(t_end / dt))
     handles = []
     x, xd = motion(0.0)
-    for module in modules:
+    for module, path in runs:
         h = module.Create(str(path))
         module.Init(h, list(x), list(xd))
         handles.append(h)
-    wall = [0.0] * len(modules)
-    forces = [np.zeros((n_steps, len(x))) for _ in modules]
+    wall = [0.0] * len(runs)
+    forces = [np.zeros((n_steps, len(x))) for _ in runs]
     clock = time.perf_counter
     t = 0.0
     for k in range(n_steps):
         x, xd = motion(t)
         xl, xdl = list(x), list(xd)
-        for m, (module, h) in enumerate(zip(modules, handles)):
+        for m, ((module, _), h) in enumerate(zip(runs, handles)):
             t0 = clock()
             f = module.Step(h, xl, xdl, t, dt)
             wall[m] += clock() - t0
@@ -231,12 +234,14 @@ def _interleaved_run(modules, path, motion, t_end: float, dt: float, progress=No
     return wall, forces, handles
 
 
-def _oc4_input(tmp: str) -> str:
+def _oc4_input(tmp: str, options: str = "") -> str:
     """The OC4 input copied into ``tmp`` with MoorDyn's output files switched off, and pymoorfem taking one
-    implicit step per coupling step (``0 pmf_dt``; MoorDyn keeps the file's dtM and ignores the option)."""
+    implicit step per coupling step (``0 pmf_dt``; MoorDyn keeps the file's dtM and ignores the option),
+    and the option rows ``options`` (pymoorfem's settings, ``pmf_``) added."""
+    os.makedirs(tmp, exist_ok=True)
     path = shutil.copy(_repo_case(OC4), tmp)
     text = Path(path).read_text().replace("------------------------ OUTPUTS",
-                                          "1 disableOutput\n0 pmf_dt\n------------------------ OUTPUTS")
+                                          f"1 disableOutput\n0 pmf_dt\n{options}------------------------ OUTPUTS")
     Path(path).write_text(text)
     return path
 
@@ -256,17 +261,25 @@ def _oc4_accuracy(forces) -> dict:
 
 
 def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period: float = 10.0,
-        progress=None) -> dict:
+        progress=None, equal_accuracy: bool = True) -> dict:
     """The OC4 three-line system: static solve, then ``t_end`` s of harmonic platform surge coupled at
     ``dt`` (a typical OpenFAST step), pymoorfem in one implicit step per coupling step against MoorDyn with
-    the file's settings (dtM = 1e-3 s).
+    the file's settings (dtM = 1e-3 s), and (``equal_accuracy``) pymoorfem at the cheapest of its
+    settings as accurate as MoorDyn at the file's settings.
 
     The first Create + Init and :data:`OC4_WARMUP_STEPS` coupling steps are an untimed first run; the
-    static solve reported is the best of three after it. The two take turns step by step and only their
-    Step calls are timed, so that the ratio holds on a shared machine. Reported: seconds of Step, ms per
+    static solve reported is the best of three after it. The runs take turns step by step and only their
+    Step calls are timed, so that the ratios hold on a shared machine. Reported: seconds of Step, ms per
     coupling step, real-time factors, the ratio, Newton corrections and Jacobian factorisations per
     step, and the accuracy (the largest difference of the coupled forces between the two over the run,
     relative to the largest force, and each fairlead's force range against MoorDyn's).
+
+    With ``equal_accuracy`` (and MoorDyn installed), before the timed run: each code's error against its
+    converged reference on the same motion over the first min(40 s, ``t_end``)
+    (:func:`.bench_equal.equal_accuracy`; MoorDyn at the file's settings, pymoorfem's candidate
+    settings), the cheapest candidate within MoorDyn's error then stepped in the same turns as the
+    other two. Keys added: ``ratio_equal_accuracy`` (its Step seconds over MoorDyn's, beside the
+    default's ``ratio``) and ``equal_accuracy`` (:func:`_equal_accuracy_report`).
     """
     model = read(_repo_case(OC4))
     # the three fairleads move together, as on a platform surging
@@ -279,18 +292,28 @@ def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period
         import moordyn as md
     except ImportError:
         md = None
-    modules = [pm] if md is None else [pm, md]
+    accuracy = None
+    if md is not None and equal_accuracy:
+        # the surge of PrescribedMotion: cosine ramp over 2 periods, exact velocities
+        accuracy = bench_equal.equal_accuracy(bench_equal.accuracy_case(amplitude, period, 2, Ramp.COSINE, dt,
+                                                                        *bench_equal.window(t_end)))
+    chosen = accuracy and accuracy["equal_accuracy"]
     with tempfile.TemporaryDirectory() as tmp, stdout_to_stderr():
         path = _oc4_input(tmp)
+        runs = [(pm, path)] if md is None else [(pm, path), (md, path)]
+        if chosen and chosen["options"]:
+            runs.append((pm, _oc4_input(os.path.join(tmp, "equal"), chosen["options"])))
         with CompileRecord() as compiled:
             t0 = time.perf_counter()
-            first_static, _ = _static_times(modules[:1], path, motion, repeats=0)
-            first_steps, _, warm_handles = _interleaved_run(modules[:1], path, motion, OC4_WARMUP_STEPS * dt, dt)
+            first_static, _ = _static_times([pm], path, motion, repeats=0)
+            first_steps, _, warm_handles = _interleaved_run(runs[:1], motion, OC4_WARMUP_STEPS * dt, dt)
             cold = time.perf_counter() - t0
-        pm.Close(warm_handles[0])
+            pm.Close(warm_handles[0])
+            for run in runs[2:]:   # the equal-accuracy setting's own first run
+                pm.Close(_interleaved_run([run], motion, OC4_WARMUP_STEPS * dt, dt)[2][0])
         with CompileRecord() as late:
-            _, static = _static_times(modules, path, motion)
-            wall, forces, handles = _interleaved_run(modules, path, motion, t_end, dt, progress)
+            _, static = _static_times([m for m, _ in runs[:2]], path, motion)
+            wall, forces, handles = _interleaved_run(runs, motion, t_end, dt, progress)
     out["first_run"] = FirstRun(cold, static[0] + wall[0] * OC4_WARMUP_STEPS / n_steps, compiled.summary()).report(
         static_s=first_static[0], steps=OC4_WARMUP_STEPS, steps_s=first_steps[0])
     out["compiled_while_timed"] = sorted(set(late.compiled))
@@ -300,16 +323,28 @@ def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period
     if counts is not None:
         out.update({"residuals_per_step": float(counts[1]) / n_steps,
                     "factorisations_per_step": float(counts[0]) / n_steps})
-    for module, h in zip(modules, handles):
+    for (module, _), h in zip(runs, handles):
         module.Close(h)
     if md is None:
         return out
-    accuracy = _oc4_accuracy(forces)
+    diff = _oc4_accuracy(forces)
     out.update({"moordyn_static_s": static[1], "moordyn_wall_s": wall[1],
                 "moordyn_ms_per_step": 1e3 * wall[1] / n_steps, "moordyn_real_time_factor": t_end / wall[1],
                 "static_ratio": static[0] / static[1], "ratio": wall[0] / wall[1],
-                "max_force_difference": accuracy["max_force_difference_of_largest"], "accuracy": accuracy})
+                "max_force_difference": diff["max_force_difference_of_largest"], "accuracy": diff})
+    if accuracy is not None:
+        equal_wall = wall[2] if len(runs) > 2 else (wall[0] if chosen else None)
+        out["equal_accuracy"] = _equal_accuracy_report(accuracy, equal_wall, wall[1], n_steps)
+        out["ratio_equal_accuracy"] = out["equal_accuracy"]["ratio"]
     return out
+
+
+def _equal_accuracy_report(accuracy: dict, equal_wall: float | None, moordyn_wall: float, n_steps: int) -> dict:
+    """``accuracy`` (:func:`.bench_equal.equal_accuracy`) with the timed run of its chosen setting:
+    ``"wall_s"`` and ``"ms_per_step"`` of its Step calls and ``"ratio"`` (over MoorDyn's Step seconds in
+    the same run; None when no candidate is as accurate as MoorDyn)."""
+    timed = None if equal_wall is None else {"wall_s": equal_wall, "ms_per_step": 1e3 * equal_wall / n_steps}
+    return {**accuracy, "timed": timed, "ratio": None if equal_wall is None else equal_wall / moordyn_wall}
 
 
 #: ``pymoorfem bench`` cases: name → (function, what it measures).

@@ -243,15 +243,16 @@ def real_overhead(bench_exe: Path, inp: Path, n: int, dt: float, rounds: int) ->
 # capi (c): the real-time factor of a C host on OC4
 
 
-def _md_host(exe: Path, inp: Path, nsteps: int, dt: float, workdir: Path) -> dict:
-    """One md_host run of ``nsteps`` on a copy of ``inp``: its WALL and the fairlead tensions every few steps
-    (at most 8, the last step included: 3 getter calls per row, a negligible part of a step)."""
+def _md_host(exe: Path, inp: Path, nsteps: int, dt: float, workdir: Path, options: str = "") -> dict:
+    """One md_host run of ``nsteps`` on a copy of ``inp`` with the option rows ``options`` added: its WALL
+    and the fairlead tensions every few steps (at most 8, the last step included: 3 getter calls per row,
+    a negligible part of a step)."""
     workdir.mkdir(parents=True, exist_ok=True)
     local = workdir / inp.name
     shutil.copy(inp, local)
     # pymoorfem in one implicit step per coupling step (MoorDyn keeps the file's dtM, ignoring the option)
     local.write_text(local.read_text().replace("------------------------ OUTPUTS",
-                                               "0 pmf_dt\n------------------------ OUTPUTS", 1))
+                                               f"0 pmf_dt\n{options}------------------------ OUTPUTS", 1))
     every = max(k for k in range(1, 9) if nsteps % k == 0)
     t_sim = nsteps * dt
     amp, period, ramp = SURGE
@@ -260,14 +261,14 @@ def _md_host(exe: Path, inp: Path, nsteps: int, dt: float, workdir: Path) -> dic
     return {"wall_s": float(re.search(r"\bWALL (\S+)", out).group(1)), "process_s": process_s, "rows": rows}
 
 
-def host_rtf(exe: Path, inp: Path, t_sim: float, dt: float, workdir: Path) -> dict:
-    """md_host on ``inp``: an untimed first run of a few steps, a short and the long timed run (see the
-    module docstring)."""
+def host_rtf(exe: Path, inp: Path, t_sim: float, dt: float, workdir: Path, options: str = "") -> dict:
+    """md_host on ``inp`` (with the option rows ``options``): an untimed first run of a few steps, a short
+    and the long timed run (see the module docstring)."""
     nsteps = round(t_sim / dt)
     n_short = max(1, min(40, nsteps // 2))
-    first = _md_host(exe, inp, n_short, dt, workdir / "first")
-    short = _md_host(exe, inp, n_short, dt, workdir / "short")
-    run = _md_host(exe, inp, nsteps, dt, workdir / "long")
+    first = _md_host(exe, inp, n_short, dt, workdir / "first", options)
+    short = _md_host(exe, inp, n_short, dt, workdir / "short", options)
+    run = _md_host(exe, inp, nsteps, dt, workdir / "long", options)
     warm_ms = 1e3 * (run["wall_s"] - short["wall_s"]) / (nsteps - n_short) if nsteps > n_short else float("nan")
     tensions = [r[1:] for r in run["rows"]]
     return {"wall_s": round(run["wall_s"], 4), "rtf": round(t_sim / run["wall_s"], 3), "steps": nsteps,
@@ -280,6 +281,7 @@ def host_rtf(exe: Path, inp: Path, t_sim: float, dt: float, workdir: Path) -> di
 
 def _rtf(host: Path, host_real: Path | None, t_sim: float, dt: float, tmp: Path) -> dict:
     oc4 = _checkout("r-test-cases/OC4Semi_WSt_WavesWN/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat")
+    accuracy = _host_accuracy(t_sim, dt) if host_real is not None else None
     ours = host_rtf(host, oc4, t_sim, dt, tmp / "ours")
     md = host_rtf(host_real, oc4, t_sim, dt, tmp / "real") if host_real is not None else None
     out = {"case": f"OC4 three lines, harmonic surge {SURGE[0]} m / {SURGE[1]} s of the three fairleads, "
@@ -290,7 +292,31 @@ def _rtf(host: Path, host_real: Path | None, t_sim: float, dt: float, tmp: Path)
         pairs = zip(ours["fairlead_range_N"], md["fairlead_range_N"])
         out["accuracy"] = {"reference": "MoorDyn's library through the same host",
                            "fairlead_range_difference_pct_of_range": [range_difference(a, b) for a, b in pairs]}
+    if accuracy is not None:
+        out["equal_accuracy"] = _host_equal_accuracy(accuracy, host, oc4, t_sim, dt, tmp, ours, md)
+        out["ratio_wall_equal_accuracy"] = out["equal_accuracy"]["ratio_wall"]
     return out
+
+
+def _host_accuracy(t_sim: float, dt: float) -> dict:
+    """:func:`.bench_equal.equal_accuracy` on md_host's motion (:data:`SURGE`: linear ramp, exact velocities)."""
+    from ..physics.ends import Ramp
+    from .bench_equal import accuracy_case, equal_accuracy, window
+    amplitude, period, ramp = SURGE
+    return equal_accuracy(accuracy_case(amplitude, period, ramp, Ramp.LINEAR, dt, *window(t_sim)))
+
+
+def _host_equal_accuracy(accuracy: dict, host: Path, oc4: Path, t_sim: float, dt: float, tmp: Path, ours: dict,
+                         md: dict) -> dict:
+    """``accuracy`` with md_host on our library at its chosen setting (``"timed"``: :func:`host_rtf`'s
+    figures; the default's run when the default is chosen), ``"ratio_wall"`` and ``"ratio_warm"`` over
+    MoorDyn's library (None when no candidate is as accurate as MoorDyn at the file's settings)."""
+    chosen = accuracy["equal_accuracy"]
+    if chosen is None:
+        return {**accuracy, "timed": None, "ratio_wall": None, "ratio_warm": None}
+    timed = host_rtf(host, oc4, t_sim, dt, tmp / "equal", chosen["options"]) if chosen["options"] else ours
+    return {**accuracy, "timed": timed, "ratio_wall": round(timed["wall_s"] / md["wall_s"], 3),
+            "ratio_warm": round(timed["warm_ms_per_step"] / md["warm_ms_per_step"], 3)}
 
 
 def real_backend(n: int = 5000, t_sim: float = 60.0, dt: float = 0.0125, lib: str | os.PathLike | None = None,

@@ -101,6 +101,8 @@ class Case:
     pymoorfem_reference: Setting
     moordyn: tuple
     moordyn_reference: Setting
+    ramp: Ramp = Ramp.COSINE
+    exact_velocities: bool = False   # ẋ(t_k) of the motion instead of the secant velocities
 
 
 def _pm(elements: int, order: int, substeps: int, dt: float) -> Setting:
@@ -179,15 +181,22 @@ def _oc4() -> Case:
 CASES = {"catenary": _catenary, "oc4": _oc4}
 
 
-def host_positions(case: Case) -> np.ndarray:
-    """x(t_k), k = 0…K, of the coupled points (K coupling steps) [m], (K + 1, 3·points)."""
+def host_motion(case: Case) -> tuple[np.ndarray, np.ndarray]:
+    """x(t_k), k = 0…K, of the coupled points (K coupling steps) [m], (K + 1, 3·points), and the
+    velocities passed with x(t_k), k < K [m/s], (K, 3·points): the secant ones (x(t_{k+1}) − x(t_k))/Δt,
+    or with ``case.exact_velocities`` ẋ(t_k) (the right-hand limit where the ramp's ṙ jumps, as
+    ``capi/examples/md_host.c`` computes it)."""
     n = int(round(case.t_end / case.dt))
     t = np.arange(n + 1) * case.dt
-    surge = HarmonicMotion(0.0, case.amplitude, 1.0 / case.period, case.ramp_cycles, Ramp.COSINE)
+    surge = HarmonicMotion(0.0, case.amplitude, 1.0 / case.period, case.ramp_cycles, case.ramp)
+    d, v = np.array([[float(c) for c in surge.at(tk)[:2]] for tk in t]).T
     x = np.tile(np.asarray(case.x0, dtype=float), (n + 1, 1))
-    dx = np.array([float(surge.at(tk)[0]) for tk in t])
-    x[:, 0::3] += dx[:, None]
-    return x
+    x[:, 0::3] += d[:, None]
+    if not case.exact_velocities:
+        return x, np.diff(x, axis=0) / case.dt
+    xd = np.zeros((n, x.shape[1]))
+    xd[:, 0::3] = v[:n, None]
+    return x, xd
 
 
 @dataclass(frozen=True)
@@ -201,8 +210,7 @@ class Timing:
 def run_setting(module, case: Case, setting: Setting) -> tuple[np.ndarray, Timing]:
     """‖f_i‖ of each coupled point after every coupling step [N], (K, points), and the seconds of the
     Step calls (:class:`Timing`)."""
-    x = host_positions(case)
-    xd = np.diff(x, axis=0) / case.dt
+    x, xd = host_motion(case)
     quiet = logging.getLogger("pymoorfem.io")   # the options MoorDyn has and pymoorfem does not honour
     level = quiet.level
     quiet.setLevel(logging.ERROR)
