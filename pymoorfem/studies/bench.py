@@ -26,7 +26,16 @@ step, pymoorfem (one implicit step per coupling step) and MoorDyn (its file sett
 taking turns step by step with each Step
 timed on its own (the ratio then holds on a busy machine; both pay for the other evicting their caches,
 as a host's own work between calls would). Accuracy: the largest difference of the coupled forces and
-each fairlead's force range against MoorDyn's.
+each fairlead's force range against MoorDyn's. Equal accuracy (issue 16, item 6;
+:mod:`.bench_equal`): before the timed run, MoorDyn at the file's settings and pymoorfem's candidate
+settings (``pmf_`` option rows on the same file) are measured against each code's converged reference
+on the same motion over the first 40 s (error of |f| over 20–40 s in % of its range); the cheapest
+candidate within MoorDyn's error then takes its turns in the timed run beside the other two. JSON keys
+added: ``ratio_equal_accuracy`` (its Step seconds over MoorDyn's; ``ratio`` stays the default's) and
+``equal_accuracy``: ``moordyn_file`` and ``pymoorfem_default`` (``setting``, ``options``, ``error_pct``,
+``wall_s``, ``cpu_s`` of the 40 s accuracy run), ``candidates`` (the same for each), ``equal_accuracy``
+(the chosen candidate, or None when none is as accurate), ``timed`` (its ``wall_s`` and ``ms_per_step``
+in the timed run), ``ratio``, ``window_s``, ``references``, ``case``.
 
 ``capi`` and ``fmu``: the cost the C ABI and the FMU add per step (:mod:`pymoorfem.studies.bench_abi`).
 """
@@ -355,10 +364,15 @@ CASES = {
     "scaling": (scaling, "ms/step of the catenary case over meshes (--elements) and orders (--orders); "
                          "accuracy: each mesh's fairlead-force range against the finest mesh's"),
     "oc4": (oc4, "the OC4 semi's three lines: static solve and a coupled surge run (--tmax) against MoorDyn, "
-                 "step by step in turns; accuracy: coupled-force difference and fairlead ranges"),
+                 "step by step in turns; accuracy: coupled-force difference and fairlead ranges; equal accuracy: "
+                 "each code's error against its converged reference over the first 40 s (MoorDyn at the file's "
+                 "settings, our candidate pmf_ settings), the cheapest of ours within MoorDyn's error timed in "
+                 "the same turns: ratio (default) beside ratio_equal_accuracy (about 3 minutes more)"),
     "capi": (capi, "the C ABI: the cost a MoorDyn_Step call adds over the Python call (fake and real "
                    "backends) and the OC4 real-time factor of a C host on ours and on MoorDyn's library; "
-                   "accuracy: the C host's fairlead-tension ranges against MoorDyn's library's"),
+                   "accuracy: the C host's fairlead-tension ranges against MoorDyn's library's; equal accuracy "
+                   "on the host's motion as in oc4, the chosen setting reaching the host as pmf_ rows of its "
+                   "input file: ratio_wall (default) beside ratio_wall_equal_accuracy"),
     "work-precision": (work_precision, "pymoorfem and MoorDyn at several resolutions each against a converged "
                                        "reference of the same model, on the catenary and on OC4 (--case): wall "
                                        "time against error of |f|, the cheapest setting of each for 1, 0.3 and "

@@ -21,7 +21,15 @@ ABI tests in ``tests/abi/capi`` and ``tests/abi/fmu``).
         file has dtM = 0.001 s). Each host runs first for a few steps untimed (``first_run``: the
         interpreter starts and loads the C kernels built at install), and ``warm_ms_per_step`` is the
         difference of a long and a short run per extra step, the host's start-up excluded. Accuracy: each fairlead's tension range over the
-        run against MoorDyn's library's, the difference in % of its range.
+        run against MoorDyn's library's, the difference in % of its range. Equal accuracy
+        (:mod:`.bench_equal`, in-process through the Python module before the hosts run, on md_host's
+        motion: linear ramp, exact velocities, the first 40 s): MoorDyn at the file's settings and our
+        candidate settings against each code's converged reference; the cheapest candidate within
+        MoorDyn's error is then run by md_host on our library, its ``pmf_`` option rows added to the
+        input file. Keys added to ``capi_rtf.rtf``: ``ratio_wall_equal_accuracy`` (beside the default's
+        ``ratio_wall``) and ``equal_accuracy``: the keys of :func:`.bench_equal.equal_accuracy`,
+        ``timed`` (md_host's figures of the chosen setting, as ``pymoorfem``'s), ``ratio_wall`` and
+        ``ratio_warm`` (None when no candidate is as accurate as MoorDyn).
 
 ``fmu``
     The cost the FMU adds per coupling step, FMI 2 and FMI 3, over calling the same fake backend

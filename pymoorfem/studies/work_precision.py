@@ -9,7 +9,8 @@ length).
 Host coupling, as in the issue's measurements: a coupling step Δt, the coupled points' positions x(t_k)
 of a harmonic surge ramped in over a few cycles (cosine ramp), and their *secant* velocities
 (x(t_{k+1}) − x(t_k))/Δt, so that the motion MoorDyn's contract moves them along (x + ẋ(t − t_k)) ends
-where the host's next step starts. Only the Step calls are timed.
+where the host's next step starts (a case may instead pass the exact velocities ẋ(t_k) and ramp
+linearly, as a bench's host does: :mod:`.bench_equal`). Only the Step calls are timed.
 
 Error of a run: over the steady part, the largest |‖f_i‖ − ‖f_i,ref‖| over the coupling steps and the
 coupled points i, in % of the reference's range of ‖f_i‖ (the largest over the points).

@@ -3,6 +3,7 @@ errors of a run measured against its own code's reference."""
 import dataclasses
 
 import numpy as np
+import pytest
 
 from pymoorfem import moordyn as pm
 from pymoorfem.studies import work_precision as wp
@@ -41,3 +42,25 @@ def test_a_side_warms_up_on_its_reference_and_measures_against_it():
     assert first["setting"] == reference.label and first["wall_s"] >= side["reference_wall_s"] > 0
     assert first["functions"] == []
     assert side["runs"][0]["error_pct"] == 0.0 and side["runs"][1]["error_pct"] > 0.0
+
+
+def test_secant_velocities_end_each_coupling_step_where_the_next_starts():
+    """MoorDyn's contract moves a coupled point along x(t_k) + ẋ_k (t − t_k): with the secant velocities
+    it reaches x(t_{k+1}) at the end of the step; only the surge DOFs move."""
+    case = dataclasses.replace(wp.CASES["oc4"](), t_end=5.0)
+    x, xd = wp.host_motion(case)
+    assert x.shape == (401, 9) and xd.shape == (400, 9)
+    np.testing.assert_allclose(x[:-1] + xd * case.dt, x[1:], rtol=0, atol=1e-12)
+    assert np.all(x[:, 1::3] == x[0, 1::3]) and np.all(x[:, 2::3] == x[0, 2::3])
+    assert 0.1 < np.max(np.abs(x[:, 0::3] - x[0, 0::3])) < 2.0     # ramping in to the 2 m surge
+
+
+def test_moordyn_error_decreases_with_its_segments():
+    """MoorDyn on the OC4 case over its first 1.5 s (the ramp), 20, 30 and 40 segments at dtM 1e-3 s
+    against 80 segments: the error (spatial: dtM 1e-3 and 5e-4 agree on this case) falls with each
+    refinement."""
+    md = pytest.importorskip("moordyn")
+    case = dataclasses.replace(wp.CASES["oc4"](), t_end=1.5, steady_from=0.75)
+    side = wp._side(md, case, tuple(wp._md(n, 1e-3) for n in (20, 30, 40)), wp._md(80, 2.5e-4), None)
+    errors = [r["error_pct"] for r in side["runs"]]
+    assert errors[0] > errors[1] > errors[2] > 0
