@@ -55,9 +55,9 @@ DEFAULT = Candidate("default: 20 P2, 1 step/coupling step")
 #: pymoorfem's candidate settings, the default first (options other than the order keep their defaults)
 CANDIDATES = (
     DEFAULT,
-    Candidate("20 P1, 1 step/coupling step", "1 pmf_order\n"),
-    Candidate("20 P1, 1 step/coupling step, Newton tolerance 1e-6", "1 pmf_order\n1e-6 pmf_newton_tol\n"),
     Candidate("20 P2, 1 step/coupling step, Newton tolerance 1e-6", "1e-6 pmf_newton_tol\n"),
+    Candidate("20 P2, 1 step/coupling step, Newton tolerance 1e-5", "1e-5 pmf_newton_tol\n"),
+    Candidate("20 P1, 1 step/coupling step", "1 pmf_order\n"),
     Candidate("40 P1, 1 step/coupling step", "1 pmf_order\n2 pmf_elements_per_segment\n"),
     Candidate("20 P3, 1 step/coupling step", "3 pmf_order\n"),
 )
@@ -100,7 +100,8 @@ def equal_accuracy(case: wp.Case, candidates=CANDIDATES, progress=None) -> dict:
     theirs = wp._side(md, case, (MOORDYN_FILE,), case.moordyn_reference, progress)
     runs = [{**run, "options": c.options} for c, run in zip(candidates, ours["runs"])]
     moordyn_file = theirs["runs"][0]
-    within = [r for r in runs if r["error_pct"] <= moordyn_file["error_pct"]]
+    limit = moordyn_file["error_pct"]
+    within = [r for r in runs if None not in (r["error_pct"], limit) and r["error_pct"] <= limit]
     chosen = min(within, key=lambda r: r["cpu_s"]) if within else None
     return {"case": case.describe, "window_s": [case.steady_from, case.t_end], "moordyn_file": moordyn_file,
             "pymoorfem_default": runs[0], "candidates": runs, "equal_accuracy": chosen,

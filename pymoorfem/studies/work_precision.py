@@ -106,12 +106,15 @@ class Case:
     exact_velocities: bool = False   # ẋ(t_k) of the motion instead of the secant velocities
 
 
-def _pm(elements: int, order: int, substeps: int, dt: float) -> Setting:
+def _pm(elements: int, order: int, substeps: int, dt: float, newton_tol: float | None = None) -> Setting:
     options = f"{order} pmf_order\n0 pmf_time_tol\n"
     if substeps > 1:
         options += f"{dt / substeps!r} pmf_dt\n"
-    return Setting(f"{elements} P{order}, {substeps} step{'s' if substeps > 1 else ''}/coupling step",
-                   elements, options)
+    label = f"{elements} P{order}, {substeps} step{'s' if substeps > 1 else ''}/coupling step"
+    if newton_tol is not None:
+        options += f"{newton_tol!r} pmf_newton_tol\n"
+        label += f", Newton tol {newton_tol:g}"
+    return Setting(label, elements, options)
 
 
 def _pm_controlled(elements: int, order: int, tolerance: float) -> Setting:
@@ -166,10 +169,21 @@ def _catenary() -> Case:
 
 def _oc4() -> Case:
     dt = 0.0125
-    pm_settings = (_pm(20, 1, 1, dt), _pm(20, 2, 1, dt), _pm(20, 3, 1, dt), _pm(20, 3, 2, dt), _pm(40, 3, 1, dt),
-                   _pm(40, 3, 4, dt), _pm_controlled(20, 2, 1e-3))
-    md_settings = (_md(20, 1e-3), _md(20, 2e-3), _md(40, 5e-4), _md(40, 2.5e-4), _md(80, 2.5e-4),
-                   _md(120, 1.5e-4))
+    # dense about each target: the settings just within and just outside 1, 0.3 and 0.1 % (measured
+    # 2026-12-20), P2 and P3, one to four steps per coupling step
+    pm_settings = (tuple(_pm(e, p, n, dt) for e, p, n in (
+        (20, 1, 1), (12, 2, 1), (15, 2, 1), (20, 2, 1), (10, 3, 1), (20, 3, 1),         # 1 %
+        (25, 2, 2), (30, 2, 2), (40, 2, 2), (20, 3, 2), (25, 3, 2),                     # 0.3 %
+        (40, 2, 3), (50, 2, 3), (25, 3, 3), (30, 3, 3), (30, 3, 4), (40, 3, 3)))        # 0.1 %
+                   + tuple(_pm(e, p, n, dt, 1e-5) for e, p, n in ((15, 2, 1), (20, 2, 1), (20, 3, 2), (30, 3, 3)))
+                   + (_pm_controlled(20, 2, 1e-3), _pm_controlled(30, 3, 3e-4)))
+    # MoorDyn's RK2 at about its largest stable dtM for each segment count: here the internal damping
+    # (BA fixed, so its rate grows as N²) limits it, to about 3/N² s (N = 40 at 2.5e-3 s, 50 at 1.6e-3,
+    # 60 at 1e-3, 80 at 5.5e-4, 100 at 3.5e-4 diverge); the file's 20 segments also at its dtM 1e-3
+    md_settings = tuple(_md(n, dtm) for n, dtm in (
+        (20, 1e-3), (20, 5e-3), (25, 4e-3), (26, 4.5e-3), (27, 4e-3), (28, 4e-3), (30, 3.5e-3),   # 1 %
+        (40, 2e-3), (45, 1.5e-3), (47, 1.3e-3), (50, 1.2e-3), (60, 8e-4),                         # 0.3 %
+        (80, 4e-4), (82, 4e-4), (83, 4.2e-4), (85, 3.6e-4), (90, 3.3e-4), (100, 2.7e-4)))         # 0.1 %
     x0 = (20.434, 35.393, -14.0, -40.868, 0.0, -14.0, 20.434, -35.393, -14.0)
     return Case("oc4", "OC4 semi, 3 lines, BA fixed at the file's (zeta 1 at 20 segments), fairleads surging 2 m "
                        "at 10 s ramped over 2 cycles, 40 s, coupling step 0.0125 s, secant velocities; error of "
@@ -257,7 +271,12 @@ def _side(module, case: Case, settings, reference: Setting, progress) -> dict:
     steady = (np.arange(1, ref.shape[0] + 1) * case.dt) >= case.steady_from
     rows = []
     for s in settings:
-        f, timing = run_setting(module, case, s)
+        try:
+            f, timing = run_setting(module, case, s)
+        except Exception as exc:   # MoorDyn beyond its explicit scheme's stability limit ("NaN in node positions")
+            rows.append({"setting": s.label, "wall_s": None, "cpu_s": None, "error_pct": None, "failed": str(exc)})
+            log.warning("%s: %s failed: %s", module.__name__, s.label, exc)
+            continue
         rows.append({"setting": s.label, "wall_s": timing.wall_s, "cpu_s": timing.cpu_s,
                      "error_pct": error_pct(f, ref, steady)})
         if progress:
@@ -269,19 +288,22 @@ def _side(module, case: Case, settings, reference: Setting, progress) -> dict:
 
 
 def work_precision(name: str = "catenary", progress=None) -> dict:
-    """Both codes at all their settings against their references; the targets of :func:`targets`."""
+    """Both codes at all their settings against their references; the targets of :func:`targets`, the
+    wall time of the whole case [s] (``total_wall_s``) and the load average at its end (1, 5, 15 min)."""
     import moordyn as md
     case = CASES[name]()
+    t0 = time.perf_counter()
     ours = _side(pm, case, case.pymoorfem, case.pymoorfem_reference, progress)
     theirs = _side(md, case, case.moordyn, case.moordyn_reference, progress)
     steady = (np.arange(1, ours["series"].shape[0] + 1) * case.dt) >= case.steady_from
     gap = error_pct(ours.pop("series"), theirs.pop("series"), steady)
-    return {"case": case.describe, "pymoorfem": ours, "moordyn": theirs,
-            "reference_gap_pct": gap, "targets": targets(ours["runs"], theirs["runs"])}
+    return {"case": case.describe, "pymoorfem": ours, "moordyn": theirs, "reference_gap_pct": gap,
+            "targets": targets(ours["runs"], theirs["runs"]), "total_wall_s": time.perf_counter() - t0,
+            "load_average": list(os.getloadavg())}
 
 
 def _cheapest(runs, accuracy: float):
-    within = [r for r in runs if r["error_pct"] <= accuracy]
+    within = [r for r in runs if r["error_pct"] is not None and r["error_pct"] <= accuracy]
     return min(within, key=lambda r: r.get("cpu_s", r["wall_s"])) if within else None
 
 
@@ -314,7 +336,7 @@ def plot(result: dict, path) -> bool:
         return False
     fig, ax = plt.subplots(figsize=(8, 5.5))
     for side, style in (("pymoorfem", "ro-"), ("moordyn", "ks--")):
-        runs = sorted(result[side]["runs"], key=lambda r: r["wall_s"])
+        runs = sorted((r for r in result[side]["runs"] if r["error_pct"] is not None), key=lambda r: r["wall_s"])
         ax.loglog([r["error_pct"] for r in runs], [r["wall_s"] for r in runs], style, label=side, ms=5, lw=0.8)
     for accuracy in ACCURACIES:
         ax.axvline(accuracy, color="0.7", lw=0.6)
@@ -336,9 +358,15 @@ def table(result: dict) -> str:
         lines.append(f"{side} (reference {r['reference']}: {r['reference_wall_s']:.2f} s)")
         lines.append(f"  {'setting':<44} {'wall [s]':>9} {'CPU [s]':>9} {'error [%]':>10}")
         for run in r["runs"]:
+            if run["error_pct"] is None:
+                lines.append(f"  {run['setting']:<44} failed: {run['failed'][:60]}")
+                continue
             lines.append(f"  {run['setting']:<44} {run['wall_s']:>9.3f} {run['cpu_s']:>9.3f} "
                          f"{run['error_pct']:>10.3f}")
     lines.append(f"references: pymoorfem's against MoorDyn's: {result['reference_gap_pct']:.3f} % of the range")
+    if "total_wall_s" in result:
+        lines.append(f"the whole case: {result['total_wall_s']:.0f} s; load average at its end "
+                     + " ".join(f"{v:.2f}" for v in result["load_average"]))
     lines.append("")
     lines.append(f"{'accuracy':>9} {'pymoorfem [s]':>14} {'MoorDyn [s]':>12} {'ratio':>7} {'CPU ratio':>10}  "
                  "settings")

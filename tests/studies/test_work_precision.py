@@ -16,12 +16,17 @@ def test_targets_pick_the_cheapest_setting_within_each_accuracy():
             {"setting": "c", "wall_s": 0.1, "cpu_s": 0.1, "error_pct": 2.0},
             {"setting": "d", "wall_s": 0.1, "cpu_s": 0.2, "error_pct": 0.6}]   # d: less wall, more CPU than b
     theirs = [{"setting": "x", "wall_s": 3.0, "cpu_s": 2.0, "error_pct": 0.9},
-              {"setting": "y", "wall_s": 9.0, "cpu_s": 8.0, "error_pct": 0.2}]
+              {"setting": "y", "wall_s": 9.0, "cpu_s": 8.0, "error_pct": 0.2},
+              {"setting": "z", "wall_s": None, "cpu_s": None, "error_pct": None, "failed": "NaN"}]   # diverged
     rows = {r["accuracy_pct"]: r for r in wp.targets(ours, theirs)}
     assert rows[1.0]["pymoorfem_setting"] == "b" and rows[1.0]["moordyn_setting"] == "x"
     assert rows[1.0]["ratio"] == 3.0 / 0.2 and rows[1.0]["ratio_cpu"] == 2.0 / 0.1
     assert rows[0.3]["pymoorfem_setting"] == "a" and rows[0.3]["ratio"] == 9.0
     assert rows[0.1]["moordyn_s"] is None and rows[0.1]["ratio"] is None
+    text = wp.table({"case": "c", "reference_gap_pct": 0.01, "targets": wp.targets(ours, theirs),
+                     "pymoorfem": {"reference": "r", "reference_wall_s": 1.0, "runs": ours},
+                     "moordyn": {"reference": "R", "reference_wall_s": 2.0, "runs": theirs}})
+    assert "z" in text and "failed: NaN" in text
 
 
 def test_error_is_the_largest_difference_in_percent_of_the_reference_range():
