@@ -153,13 +153,19 @@ def _oc4_text(segments: int, options: str) -> str:
 
 def _catenary() -> Case:
     dt = 0.075
-    pm_settings = ((_pm(10, 3, 2, dt), _pm(20, 2, 2, dt))
-                   + tuple(_pm(e, 3, n, dt) for e, ns in ((20, (2, 64)), (40, (1, 2, 4, 16, 64))) for n in ns)
+    # the error is not monotone in the steps per coupling step: the host's velocity jumps ring the line's
+    # axial modes, which the reference resolves and a step of Δt/2 damps (60 P3: 0.28 % at Δt/2, 0.52 %
+    # at Δt/4, 0.73 % at Δt/16, 0.24 % at Δt/64, 0.12 % at Δt/128; measured 2026-12-20)
+    pm_settings = (tuple(_pm(e, p, n, dt) for e, p, n in (
+        (10, 3, 2), (20, 2, 2), (20, 3, 2), (40, 3, 1), (40, 3, 2), (40, 3, 4), (40, 3, 16), (40, 3, 64),
+        (60, 3, 2), (50, 4, 2), (80, 2, 2), (100, 2, 2), (60, 3, 64), (60, 3, 128)))
+                   + tuple(_pm(e, p, n, dt, 1e-5) for e, p, n in ((10, 3, 2), (20, 2, 2), (60, 3, 2)))
                    + (_pm_controlled(20, 2, 1e-3), _pm_controlled(40, 3, 1e-3)))
     # MoorDyn's RK2 at about a third of its segments' axial wave transit time L/(N c) (twice that
-    # diverges on this case)
-    md_settings = (_md(25, 4e-3), _md(35, 3e-3), _md(40, 2.5e-3), _md(50, 2e-3), _md(100, 1e-3), _md(100, 5e-4),
-                   _md(200, 5e-4), _md(200, 2.5e-4))
+    # diverges on this case), and 100 segments also at half that
+    md_settings = tuple(_md(n, dtm) for n, dtm in (
+        (25, 4e-3), (35, 3e-3), (40, 2.5e-3), (50, 2e-3), (100, 1e-3), (100, 5e-4), (110, 9.8e-4), (120, 9e-4),
+        (150, 7e-4), (200, 5e-4), (220, 4.8e-4), (250, 4e-4)))
     return Case("catenary", "paper catenary (Table 3), BA 305183 N*s, surge 0.5 m at 1/7.5 Hz ramped over 5 "
                             "cycles, 20 cycles, coupling step 0.075 s, secant velocities; error of |f| over the "
                             "last 5 cycles in % of its range",
