@@ -377,7 +377,7 @@ CASES = {
                                        "reference of the same model, on the catenary and on OC4 (--case): wall "
                                        "time against error of |f|, the cheapest setting of each for 1, 0.3 and "
                                        "0.1 % of the range and the ratio (a table, --out DIR for the plot; "
-                                       "about 10 minutes a case)"),
+                                       "about 6 minutes a case at load 3)"),
     "fmu": (fmu, "the FMU: the cost an FMI 2 and FMI 3 co-simulation step adds over the backend's Python "
                  "calls (the tests' fake backend, so no accuracy to report: it has no physics)"),
 }

@@ -25,7 +25,13 @@ Cases (:data:`CASES`):
   two thirds it diverges), reference 400 segments at 2e-4 s (200 and 400 segments differ by 0.11 %).
 * ``oc4``: the OC4 semi's three lines, BA fixed at the file's 20-segment value (ζ = 1), the three
   fairleads surging 2 m at 10 s ramped over 2 cycles, 40 s, Δt = 0.0125 s, error over the last 20 s;
-  references 80 P3 at Δt/16 and 160 segments at 5e-5 s.
+  references 80 P3 at Δt/16 and 160 segments at 5e-5 s; MoorDyn at about its largest stable dtM,
+  which here the internal damping limits (BA fixed, its rate grows as N²: about 3/N² s, well under a
+  third of the axial transit time from 40 segments on), and the file's 20 segments at its dtM too.
+
+Each grid is dense about each target (a setting of each code just within it and one just outside),
+from the settings measured on 2026-12-20; the whole command (both cases) takes about 12 minutes on a
+shared 2-core machine (load 3).
 
 The two codes' converged solutions of the catenary agree (issue 16, item 4, measured with these
 functions on 2026-12-19): 80 P3 at Δt/128 against MoorDyn's 400 segments at 2e-4 s, 0.097 % of the
@@ -159,12 +165,13 @@ def _catenary() -> Case:
     pm_settings = (tuple(_pm(e, p, n, dt) for e, p, n in (
         (10, 3, 2), (20, 2, 2), (20, 3, 2), (40, 3, 1), (40, 3, 2), (40, 3, 4), (40, 3, 16), (40, 3, 64),
         (60, 3, 2), (50, 4, 2), (80, 2, 2), (100, 2, 2), (60, 3, 64), (60, 3, 128)))
-                   + tuple(_pm(e, p, n, dt, 1e-5) for e, p, n in ((10, 3, 2), (20, 2, 2), (60, 3, 2)))
-                   + (_pm_controlled(20, 2, 1e-3), _pm_controlled(40, 3, 1e-3)))
+                   + tuple(_pm(e, p, n, dt, 1e-5) for e, p, n in ((10, 3, 2), (15, 2, 2), (15, 3, 2), (20, 2, 2),
+                                                                  (60, 3, 2), (100, 2, 2)))
+                   + (_pm_controlled(20, 2, 1e-3),))   # the error control (40 P3 under it: 0.285 % in 30 s)
     # MoorDyn's RK2 at about a third of its segments' axial wave transit time L/(N c) (twice that
-    # diverges on this case), and 100 segments also at half that
+    # diverges on this case; at half that, 100 segments are 0.56 % off as at a third: the mesh sets the error)
     md_settings = tuple(_md(n, dtm) for n, dtm in (
-        (25, 4e-3), (35, 3e-3), (40, 2.5e-3), (50, 2e-3), (100, 1e-3), (100, 5e-4), (110, 9.8e-4), (120, 9e-4),
+        (25, 4e-3), (35, 3e-3), (40, 2.5e-3), (45, 2.2e-3), (50, 2e-3), (100, 1e-3), (110, 9.8e-4), (120, 9e-4),
         (150, 7e-4), (200, 5e-4), (220, 4.8e-4), (250, 4e-4)))
     return Case("catenary", "paper catenary (Table 3), BA 305183 N*s, surge 0.5 m at 1/7.5 Hz ramped over 5 "
                             "cycles, 20 cycles, coupling step 0.075 s, secant velocities; error of |f| over the "
