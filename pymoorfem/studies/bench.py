@@ -31,11 +31,13 @@ each fairlead's force range against MoorDyn's. Equal accuracy (issue 16, item 6;
 settings (``pmf_`` option rows on the same file) are measured against each code's converged reference
 on the same motion over the first 40 s (error of |f| over 20–40 s in % of its range); the cheapest
 candidate within MoorDyn's error then takes its turns in the timed run beside the other two. JSON keys
-added: ``ratio_equal_accuracy`` (its Step seconds over MoorDyn's; ``ratio`` stays the default's) and
-``equal_accuracy``: ``moordyn_file`` and ``pymoorfem_default`` (``setting``, ``options``, ``error_pct``,
-``wall_s``, ``cpu_s`` of the 40 s accuracy run), ``candidates`` (the same for each), ``equal_accuracy``
-(the chosen candidate, or None when none is as accurate), ``timed`` (its ``wall_s`` and ``ms_per_step``
-in the timed run), ``ratio``, ``window_s``, ``references``, ``case``.
+added: ``ratio_equal_accuracy`` (the Step seconds of the cheaper, in the timed run, of that candidate
+and the default, if the default is within MoorDyn's error too, over MoorDyn's; ``ratio`` stays the
+default's) and ``equal_accuracy``: ``moordyn_file`` and ``pymoorfem_default`` (``setting``, ``options``,
+``error_pct``, ``wall_s``, ``cpu_s`` of the 40 s accuracy run), ``candidates`` (the same for each),
+``equal_accuracy`` (the chosen candidate, or None when none is as accurate), ``timed`` (its ``wall_s``
+and ``ms_per_step`` in the timed run), ``cheapest_timed`` (``setting``, ``seconds``), ``ratio``,
+``window_s``, ``references``, ``case``.
 
 ``capi`` and ``fmu``: the cost the C ABI and the FMU add per step (:mod:`pymoorfem.studies.bench_abi`).
 """
@@ -342,18 +344,24 @@ def oc4(t_end: float = 600.0, dt: float = 0.0125, amplitude: float = 2.0, period
                 "static_ratio": static[0] / static[1], "ratio": wall[0] / wall[1],
                 "max_force_difference": diff["max_force_difference_of_largest"], "accuracy": diff})
     if accuracy is not None:
-        equal_wall = wall[2] if len(runs) > 2 else (wall[0] if chosen else None)
-        out["equal_accuracy"] = _equal_accuracy_report(accuracy, equal_wall, wall[1], n_steps)
+        out["equal_accuracy"] = _equal_accuracy_report(accuracy, wall[2] if len(runs) > 2 else None, wall, n_steps)
         out["ratio_equal_accuracy"] = out["equal_accuracy"]["ratio"]
     return out
 
 
-def _equal_accuracy_report(accuracy: dict, equal_wall: float | None, moordyn_wall: float, n_steps: int) -> dict:
-    """``accuracy`` (:func:`.bench_equal.equal_accuracy`) with the timed run of its chosen setting:
-    ``"wall_s"`` and ``"ms_per_step"`` of its Step calls and ``"ratio"`` (over MoorDyn's Step seconds in
-    the same run; None when no candidate is as accurate as MoorDyn)."""
-    timed = None if equal_wall is None else {"wall_s": equal_wall, "ms_per_step": 1e3 * equal_wall / n_steps}
-    return {**accuracy, "timed": timed, "ratio": None if equal_wall is None else equal_wall / moordyn_wall}
+def _equal_accuracy_report(accuracy: dict, chosen_wall: float | None, wall: list, n_steps: int) -> dict:
+    """``accuracy`` (:func:`.bench_equal.equal_accuracy`) with the timed runs: ``"timed"`` (the chosen
+    candidate's ``wall_s`` and ``ms_per_step`` of its Step calls; the default's when it is the default),
+    ``"cheapest_timed"`` (:func:`.bench_equal.cheapest_timed`) and ``"ratio"`` (its Step seconds over
+    MoorDyn's in the same run; None when no setting is as accurate as MoorDyn). ``wall``: the default's
+    and MoorDyn's Step seconds."""
+    chosen = accuracy["equal_accuracy"]
+    if chosen is not None and chosen_wall is None:   # the default was chosen: its own run
+        chosen_wall = wall[0]
+    timed = None if chosen_wall is None else {"wall_s": chosen_wall, "ms_per_step": 1e3 * chosen_wall / n_steps}
+    best = bench_equal.cheapest_timed(accuracy, chosen_wall, wall[0])
+    return {**accuracy, "timed": timed, "cheapest_timed": best,
+            "ratio": None if best is None else best["seconds"] / wall[1]}
 
 
 #: ``pymoorfem bench`` cases: name → (function, what it measures).

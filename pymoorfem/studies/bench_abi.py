@@ -28,8 +28,10 @@ ABI tests in ``tests/abi/capi`` and ``tests/abi/fmu``).
         MoorDyn's error is then run by md_host on our library, its ``pmf_`` option rows added to the
         input file. Keys added to ``capi_rtf.rtf``: ``ratio_wall_equal_accuracy`` (beside the default's
         ``ratio_wall``) and ``equal_accuracy``: the keys of :func:`.bench_equal.equal_accuracy`,
-        ``timed`` (md_host's figures of the chosen setting, as ``pymoorfem``'s), ``ratio_wall`` and
-        ``ratio_warm`` (None when no candidate is as accurate as MoorDyn).
+        ``timed`` (md_host's figures of the chosen setting, as ``pymoorfem``'s), ``cheapest_timed`` (of
+        it and the default, if within MoorDyn's error too, the cheaper on the host's wall time),
+        ``ratio_wall`` and ``ratio_warm`` (the cheaper's over MoorDyn's library; None when no setting
+        is as accurate as MoorDyn).
 
 ``fmu``
     The cost the FMU adds per coupling step, FMI 2 and FMI 3, over calling the same fake backend
@@ -317,14 +319,20 @@ def _host_accuracy(t_sim: float, dt: float) -> dict:
 def _host_equal_accuracy(accuracy: dict, host: Path, oc4: Path, t_sim: float, dt: float, tmp: Path, ours: dict,
                          md: dict) -> dict:
     """``accuracy`` with md_host on our library at its chosen setting (``"timed"``: :func:`host_rtf`'s
-    figures; the default's run when the default is chosen), ``"ratio_wall"`` and ``"ratio_warm"`` over
-    MoorDyn's library (None when no candidate is as accurate as MoorDyn at the file's settings)."""
+    figures; the default's run when the default is chosen), ``"cheapest_timed"`` (of it and the default
+    when within MoorDyn's error, :func:`.bench_equal.cheapest_timed` on the wall time), ``"ratio_wall"``
+    and ``"ratio_warm"`` (the cheaper's over MoorDyn's library; None when no setting is as accurate as
+    MoorDyn at the file's settings)."""
+    from .bench_equal import cheapest_timed
     chosen = accuracy["equal_accuracy"]
-    if chosen is None:
-        return {**accuracy, "timed": None, "ratio_wall": None, "ratio_warm": None}
-    timed = host_rtf(host, oc4, t_sim, dt, tmp / "equal", chosen["options"]) if chosen["options"] else ours
-    return {**accuracy, "timed": timed, "ratio_wall": round(timed["wall_s"] / md["wall_s"], 3),
-            "ratio_warm": round(timed["warm_ms_per_step"] / md["warm_ms_per_step"], 3)}
+    timed = None
+    if chosen is not None:
+        timed = host_rtf(host, oc4, t_sim, dt, tmp / "equal", chosen["options"]) if chosen["options"] else ours
+    wall = cheapest_timed(accuracy, timed and timed["wall_s"], ours["wall_s"])
+    warm = cheapest_timed(accuracy, timed and timed["warm_ms_per_step"], ours["warm_ms_per_step"])
+    return {**accuracy, "timed": timed, "cheapest_timed": wall,
+            "ratio_wall": None if wall is None else round(wall["seconds"] / md["wall_s"], 3),
+            "ratio_warm": None if warm is None else round(warm["seconds"] / md["warm_ms_per_step"], 3)}
 
 
 def real_backend(n: int = 5000, t_sim: float = 60.0, dt: float = 0.0125, lib: str | os.PathLike | None = None,

@@ -30,7 +30,8 @@ from .. import moordyn as pm
 from ..physics.ends import Ramp
 from . import work_precision as wp
 
-__all__ = ["Candidate", "CANDIDATES", "DEFAULT", "T_END", "WINDOW", "window", "accuracy_case", "equal_accuracy"]
+__all__ = ["Candidate", "CANDIDATES", "DEFAULT", "T_END", "WINDOW", "window", "accuracy_case", "equal_accuracy",
+           "cheapest_timed"]
 
 #: simulated time of the accuracy runs [s], and the window of the error at its end [s]
 T_END = 40.0
@@ -106,3 +107,19 @@ def equal_accuracy(case: wp.Case, candidates=CANDIDATES, progress=None) -> dict:
     return {"case": case.describe, "window_s": [case.steady_from, case.t_end], "moordyn_file": moordyn_file,
             "pymoorfem_default": runs[0], "candidates": runs, "equal_accuracy": chosen,
             "references": {"pymoorfem": ours["reference"], "moordyn": theirs["reference"]}}
+
+
+def cheapest_timed(accuracy: dict, chosen_s: float | None, default_s: float) -> dict | None:
+    """Of the settings the bench timed that are within MoorDyn's error (the chosen candidate, timed
+    ``chosen_s`` [s], and the default, ``default_s``, when its own error is within), the one the timed
+    run found cheaper: ``{"setting", "seconds"}``, or None when neither is within. (The choice among
+    the candidates rests on their short accuracy runs; the long timed run may order two close ones the
+    other way.)"""
+    limit = accuracy["moordyn_file"]["error_pct"]
+    default = accuracy["pymoorfem_default"]
+    timed = []
+    if accuracy["equal_accuracy"] is not None and chosen_s is not None:
+        timed.append({"setting": accuracy["equal_accuracy"]["setting"], "seconds": chosen_s})
+    if None not in (limit, default["error_pct"]) and default["error_pct"] <= limit:
+        timed.append({"setting": default["setting"], "seconds": default_s})
+    return min(timed, key=lambda t: t["seconds"]) if timed else None

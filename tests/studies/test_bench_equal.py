@@ -88,9 +88,23 @@ def test_equal_accuracy_picks_the_cheapest_candidate_within_moordyns_error():
         assert res["equal_accuracy"] is None
 
 
+def _accuracy(chosen, default_error=0.7, limit=1.5):
+    return {"equal_accuracy": chosen, "moordyn_file": {"error_pct": limit},
+            "pymoorfem_default": {"setting": "default", "options": "", "error_pct": default_error}}
+
+
+def test_cheapest_timed_takes_the_default_when_the_long_run_finds_it_cheaper():
+    """Both within MoorDyn's error: the cheaper in the timed run; the default only when within."""
+    chosen = {"setting": "s", "options": "1 pmf_order\n", "error_pct": 1.2}
+    assert bench_equal.cheapest_timed(_accuracy(chosen), 1.1, 1.0) == {"setting": "default", "seconds": 1.0}
+    assert bench_equal.cheapest_timed(_accuracy(chosen), 0.9, 1.0) == {"setting": "s", "seconds": 0.9}
+    assert bench_equal.cheapest_timed(_accuracy(chosen, default_error=2.0), 1.1, 1.0)["setting"] == "s"
+    assert bench_equal.cheapest_timed(_accuracy(None, default_error=2.0), None, 1.0) is None
+
+
 def test_host_equal_accuracy_times_the_chosen_options_through_the_host(monkeypatch):
     """The chosen setting reaches md_host as option rows of its input file; the default's own run is reused
-    when the default is chosen; no ratio when no candidate is as accurate as MoorDyn."""
+    when the default is chosen; no ratio when no setting is as accurate as MoorDyn."""
     calls = []
 
     def fake_host_rtf(exe, inp, t_sim, dt, workdir, options=""):
@@ -100,12 +114,13 @@ def test_host_equal_accuracy_times_the_chosen_options_through_the_host(monkeypat
     monkeypatch.setattr(bench_abi, "host_rtf", fake_host_rtf)
     ours, md = {"wall_s": 3.0, "warm_ms_per_step": 0.75}, {"wall_s": 4.0, "warm_ms_per_step": 1.0}
     chosen = {"setting": "s", "options": "1 pmf_order\n", "error_pct": 0.5}
-    res = bench_abi._host_equal_accuracy({"equal_accuracy": chosen}, None, None, 1.0, 0.0125, Path("unused"), ours, md)
+    args = (None, None, 1.0, 0.0125, Path("unused"), ours, md)
+    res = bench_abi._host_equal_accuracy(_accuracy(chosen), *args)
     assert calls == ["1 pmf_order\n"] and res["ratio_wall"] == 0.5 and res["ratio_warm"] == 0.5
-    default = {**chosen, "options": ""}
-    res = bench_abi._host_equal_accuracy({"equal_accuracy": default}, None, None, 1.0, 0.0125, Path("unused"), ours, md)
+    assert res["cheapest_timed"] == {"setting": "s", "seconds": 2.0}
+    res = bench_abi._host_equal_accuracy(_accuracy({**chosen, "options": ""}), *args)
     assert calls == ["1 pmf_order\n"] and res["timed"] is ours and res["ratio_wall"] == 0.75
-    res = bench_abi._host_equal_accuracy({"equal_accuracy": None}, None, None, 1.0, 0.0125, Path("unused"), ours, md)
+    res = bench_abi._host_equal_accuracy(_accuracy(None, default_error=2.0), *args)
     assert res["ratio_wall"] is None and res["timed"] is None
 
 
@@ -120,6 +135,8 @@ def test_bench_oc4_reports_the_default_and_the_equal_accuracy_ratio_side_by_side
         assert res["ratio_equal_accuracy"] is None
     else:
         assert eq["equal_accuracy"]["error_pct"] <= eq["moordyn_file"]["error_pct"]
-        assert res["ratio_equal_accuracy"] == eq["timed"]["wall_s"] / res["moordyn_wall_s"] > 0
+        best = eq["cheapest_timed"]
+        assert best["seconds"] <= eq["timed"]["wall_s"]
+        assert res["ratio_equal_accuracy"] == best["seconds"] / res["moordyn_wall_s"] > 0
         if eq["equal_accuracy"]["options"] == "":
             assert eq["timed"]["wall_s"] == res["wall_s"]
