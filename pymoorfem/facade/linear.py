@@ -9,13 +9,15 @@ N/m, N/rad, N·m/m, N·m/rad (stiffness), N·s/m … (damping), kg, kg·m, kg·m
 """
 from __future__ import annotations
 
-from ..system.linearize import coupled_matrices
 from .core import _guard, _instance
 
 __all__ = ["GetCoupledStiffness", "GetCoupledDamping", "GetCoupledMass"]
 
 
 def _matrix(instance, which: str, what: str):
+    # imported here: system.linearize pulls in scipy.sparse.linalg (~0.15 s), which ``import pymoorfem.moordyn``
+    # need not pay for; only these extensions use it
+    from ..system.linearize import coupled_matrices
     s = _instance(instance).check()
     m = _guard(lambda: getattr(coupled_matrices(s), which), what)
     return tuple(tuple(float(v) for v in row) for row in m)

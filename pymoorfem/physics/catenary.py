@@ -18,7 +18,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import root
 
 from ..errors import ConvergenceError, ParameterError
 
@@ -103,6 +102,10 @@ def solve_catenary(xf: float, zf: float, length: float, weight: float, ea: float
 
     ``seabed_contact`` allows the line to rest on a seabed through the anchor (the anchor must be on it).
     """
+    # imported here, not at the top: scipy.optimize costs ~0.5 s, and only a line's start shape (at Create)
+    # needs it, so that ``import pymoorfem.moordyn`` does not pay for it
+    from scipy.optimize import root
+
     for name, val in (("length", length), ("weight", weight), ("EA", ea)):
         if not (np.isfinite(val) and val > 0):
             raise ParameterError(name, val, "a positive finite value")

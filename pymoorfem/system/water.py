@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -28,8 +29,10 @@ from ..io.water_inputs import WaterInputs
 from ..io.water_kinematics import Currents, WaveKin
 from ..io.waterkin_file import WaterKinSource
 from ..physics.environment import CurrentProfile
-from ..physics.seafloor import Seafloor
-from ..physics.water_kinematics import WaterKinematics, build_water_kinematics
+
+if TYPE_CHECKING:  # numba compiles these modules' kernels: imported where a file's water needs them
+    from ..physics.seafloor import Seafloor
+    from ..physics.water_kinematics import WaterKinematics
 
 __all__ = ["WaterSetup", "water_setup", "nominal_depth", "host_sets_kinematics", "host_node_count"]
 
@@ -73,10 +76,17 @@ def host_node_count(model) -> int:
     return sum(line.n_segments + 1 for line in model.lines) + len(model.points) + 1 + len(model.bodies)
 
 
+def _seafloor_of(bathymetry) -> Seafloor:
+    # imported here: physics.seafloor imports numba (~0.5 s), which ``import pymoorfem.moordyn`` must not pay
+    # for; only a file with a 3-D seabed needs it
+    from ..physics.seafloor import Seafloor
+    return Seafloor.from_bathymetry(bathymetry)
+
+
 def nominal_depth(inputs: WaterInputs | None, depth: float) -> float:
     """WtrDpth [m], or the depth at (0, 0) of MoorDyn-F's bathymetry file given as WtrDpth."""
     if inputs is not None and inputs.bathymetry is not None and inputs.bathymetry_from_depth:
-        return -float(Seafloor.from_bathymetry(inputs.bathymetry).z_at(0.0, 0.0))
+        return -float(_seafloor_of(inputs.bathymetry).z_at(0.0, 0.0))
     return depth
 
 
@@ -89,7 +99,7 @@ def water_setup(inputs: WaterInputs | None, options, depth: float) -> WaterSetup
     (g, rho, dtWave, UnifyCurrentGrid); ``depth`` is the flat seabed's depth [m] (WtrDpth)."""
     if inputs is None:
         return WaterSetup(CurrentProfile.still(), None, False, None, depth)
-    seafloor = Seafloor.from_bathymetry(inputs.bathymetry) if inputs.bathymetry is not None else None
+    seafloor = _seafloor_of(inputs.bathymetry) if inputs.bathymetry is not None else None
     files = inputs.files
     host = host_sets_kinematics(inputs)
     unify = bool(int(options["UnifyCurrentGrid"])) and files.wave_kin in _GRID_WAVES
@@ -104,6 +114,7 @@ def water_setup(inputs: WaterInputs | None, options, depth: float) -> WaterSetup
     moving = files.wave_kin not in (WaveKin.NONE, WaveKin.EXTERNAL) or files.currents is not Currents.NONE
     kinematics = None
     if moving or host:
+        from ..physics.water_kinematics import build_water_kinematics  # numba: imported when a file needs it
         kinematics = build_water_kinematics(files, depth=depth, gravity=float(options["g"]),
                                             water_density=float(options["rho"]), dt_wave=float(options["dtWave"]),
                                             unify_current_grid=bool(int(options["UnifyCurrentGrid"])),

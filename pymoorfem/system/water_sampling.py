@@ -28,11 +28,14 @@ the file's modes (a current given with ``WaveKin 1``), as in MoorDyn.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from scipy import sparse
 
 from ..physics.cable_kernel import WaterSamples
-from ..physics.water_kinematics import ExternalWaveKinematics, WaterKinematics
+
+if TYPE_CHECKING:  # physics.water_kinematics imports numba (~0.5 s): imported where a system samples its water
+    from ..physics.water_kinematics import WaterKinematics
 
 __all__ = ["WaterSampler", "HostNodes"]
 
@@ -59,6 +62,10 @@ class HostNodes:
 
     def __init__(self, line_nodes, line_stride, n_points: int, n_bodies: int, object_entries=None,
                  n_object_samples: int = 0):
+        # imported here, as ExternalWaveKinematics below: only a host that sets kinematics needs them, and
+        # ``import pymoorfem.moordyn`` should not pay for scipy.sparse (~0.2 s) and numba (~0.5 s)
+        from scipy import sparse
+        from ..physics.water_kinematics import ExternalWaveKinematics
         rows, cols, vals = [], [], []
         offset_fe, offset_md = 0, 0
         for n, k in zip(line_nodes, line_stride):
