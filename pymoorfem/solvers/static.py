@@ -35,7 +35,7 @@ from ..limits import Deadline
 from .generalised_alpha import State
 from .newton import NewtonOptions, damped_newton
 
-__all__ = ["StaticResult", "StaticTimeLimit", "solve_static", "relax"]
+__all__ = ["StaticResult", "StaticSettings", "StaticTimeLimit", "solve_static", "relax"]
 
 log = logging.getLogger(__name__)
 
@@ -138,37 +138,56 @@ def relax(step: Callable[[State, float], State], q0, free, t_max: float, dt: flo
     return state.q
 
 
-def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_start=None,
-                 warm_start_first: bool = True, relax_step=None, relax_time: float = 120.0,
-                 relax_dt: float = 0.25, relax_dt_max: float | None = None, relax_settled=None,
-                 is_folded=None, what: str = "static equilibrium",
-                 wall_time: float | None = None) -> StaticResult:
-    """The equilibrium of ``problem`` (the protocol of :func:`damped_newton`) from ``q0``.
+@dataclass(frozen=True)
+class StaticSettings:
+    """The settings of :func:`solve_static`.
 
-    Parameters
+    Attributes
     ----------
-    warm_start : callable () -> sequence of problems, or None
-        Makes the problems with the same unknowns that resist compression, solved in turn (step 1);
-        called only when they are needed.
+    newton : NewtonOptions
+        Tolerances and limits of every Newton solve.
     warm_start_first : bool
-        Solve ``warm_start`` before the first Newton (a start in compression), or only when Newton from
+        Solve the warm start before the first Newton (a start in compression), or only when Newton from
         ``q0`` fails.
-    relax_step : callable (State, dt) -> State, or None
-        One implicit step with everything held (step 3); None: no relaxation.
     relax_time, relax_dt : float
         Relaxation span and step [s].
     relax_dt_max : float or None
         The largest relaxation step [s]: steps grow from ``relax_dt`` up to it (:func:`relax`).
-    relax_settled : callable q -> bool, or None
-        Stops the relaxation early when it answers True (:func:`relax`).
-    is_folded : callable q -> bool, or None
-        The fold check (step 4).
     what : str
         Names the problem in messages (a file path).
     wall_time : float or None
         A limit on the wall time of the whole solve [s]; StaticTimeLimit when it passes.
     """
-    deadline = None if wall_time is None else Deadline(wall_time)
+
+    newton: NewtonOptions = NewtonOptions()
+    warm_start_first: bool = True
+    relax_time: float = 120.0
+    relax_dt: float = 0.25
+    relax_dt_max: float | None = None
+    what: str = "static equilibrium"
+    wall_time: float | None = None
+
+
+def solve_static(problem, q0, settings: StaticSettings = StaticSettings(), *, warm_start=None, relax_step=None,
+                 relax_settled=None, is_folded=None) -> StaticResult:
+    """The equilibrium of ``problem`` (the protocol of :func:`damped_newton`) from ``q0``.
+
+    Parameters
+    ----------
+    settings : StaticSettings
+        Newton's options, the order of the stages, the relaxation's span and steps, the wall-time limit.
+    warm_start : callable () -> sequence of problems, or None
+        Makes the problems with the same unknowns that resist compression, solved in turn (step 1);
+        called only when they are needed.
+    relax_step : callable (State, dt) -> State, or None
+        One implicit step with everything held (step 3); None: no relaxation.
+    relax_settled : callable q -> bool, or None
+        Stops the relaxation early when it answers True (:func:`relax`).
+    is_folded : callable q -> bool, or None
+        The fold check (step 4).
+    """
+    options, what = settings.newton, settings.what
+    deadline = None if settings.wall_time is None else Deadline(settings.wall_time)
     if deadline is not None:
         problem = _Timed(problem, deadline, what)
         if warm_start is not None:
@@ -176,38 +195,40 @@ def solve_static(problem, q0, options: NewtonOptions = NewtonOptions(), *, warm_
             warm_start = lambda: [_Timed(p, deadline, what) for p in stages()]  # noqa: E731
     start = np.array(q0, dtype=float)
     iterations = 0
-    if warm_start is not None and warm_start_first:
+    if warm_start is not None and settings.warm_start_first:
         start, iterations = _warm_start(warm_start(), start, options, what)
-    try:
-        result = damped_newton(problem, start, options)
-        out = StaticResult(result.q, iterations + result.iterations)
-    except StaticTimeLimit:
-        raise
-    except ConvergenceError as exc:
-        out = None
-        if warm_start is not None and not warm_start_first:
-            log.info("%s: static Newton failed (%s); trying again from a compression-resisting warm start",
-                     what, exc)
-            warm, iterations = _warm_start(warm_start(), start, options, what)
-            try:
-                result = damped_newton(problem, warm, options)
-                out = StaticResult(result.q, iterations + result.iterations)
-            except StaticTimeLimit:
-                raise
-            except ConvergenceError:
-                start = warm
+    out, failure = _try_newton(problem, start, options, iterations)
+    if out is None and warm_start is not None and not settings.warm_start_first:
+        log.info("%s: static Newton failed (%s); trying again from a compression-resisting warm start",
+                 what, failure)
+        warm, iterations = _warm_start(warm_start(), start, options, what)
+        out, _ = _try_newton(problem, warm, options, iterations)
         if out is None:
-            if relax_step is None:
-                raise
-            log.info("%s: static Newton failed (%s); relaxing dynamically", what, exc)
-            _check_deadline(deadline, f"{what}, after Newton failed")
-            settled = relax(relax_step, start, problem.free, relax_time, relax_dt, deadline,
-                            dt_max=relax_dt_max, settled=relax_settled)
-            out = _after_relaxation(problem, settled, options, what)
+            start = warm
+    if out is None:
+        if relax_step is None:
+            raise failure
+        log.info("%s: static Newton failed (%s); relaxing dynamically", what, failure)
+        _check_deadline(deadline, f"{what}, after Newton failed")
+        settled = relax(relax_step, start, problem.free, settings.relax_time, settings.relax_dt, deadline,
+                        dt_max=settings.relax_dt_max, settled=relax_settled)
+        out = _after_relaxation(problem, settled, options, what)
     if is_folded is not None and is_folded(out.q):
         raise ConvergenceError("static Newton converged to a folded configuration (the line turns back on "
                                "itself); start from initial='catenary' or 'straight'", residual_history=[])
     return out
+
+
+def _try_newton(problem, q0, options, iterations: int) -> tuple[StaticResult | None, ConvergenceError | None]:
+    """Newton from ``q0``: (its result, with ``iterations`` added, None), or (None, why it failed); a
+    StaticTimeLimit is raised, not returned."""
+    try:
+        result = damped_newton(problem, q0, options)
+    except StaticTimeLimit:
+        raise
+    except ConvergenceError as exc:
+        return None, exc
+    return StaticResult(result.q, iterations + result.iterations), None
 
 
 def _warm_start(stages, q0, options, what) -> tuple[np.ndarray, int]:
@@ -216,30 +237,24 @@ def _warm_start(stages, q0, options, what) -> tuple[np.ndarray, int]:
     q = np.array(q0, dtype=float)
     iterations = 0
     for k, stage in enumerate(stages):
-        try:
-            result = damped_newton(stage, q, options)
-        except StaticTimeLimit:
-            raise
-        except ConvergenceError as exc:
-            log.info("%s: compression-resisting warm start %d did not converge (%s); skipped", what, k + 1, exc)
+        result, failure = _try_newton(stage, q, options, iterations)
+        if result is None:
+            log.info("%s: compression-resisting warm start %d did not converge (%s); skipped", what, k + 1, failure)
             continue
-        q, iterations = result.q, iterations + result.iterations
+        q, iterations = result.q, result.iterations
     return q, iterations
 
 
 def _after_relaxation(problem, q, options, what) -> StaticResult:
-    try:
-        result = damped_newton(problem, q, options)
+    result, failure = _try_newton(problem, q, options, 0)
+    if result is not None:
         return StaticResult(result.q, result.iterations, relaxed=True)
-    except StaticTimeLimit:
-        raise
-    except ConvergenceError as exc:
-        R, _ = problem.linearize(q, 0.0)
-        residual = float(np.max(np.abs(R[problem.free]))) if np.any(problem.free) else 0.0
-        if residual <= 1e-3 * problem.force_scale(R):
-            log.warning("%s: static equilibrium found by dynamic relaxation only (residual %.2e N); the line "
-                        "is slack where it rests on the seabed", what, residual)
-            return StaticResult(q, -1, relaxed=True, settled_only=True)
-        raise ConvergenceError(f"{what}: no static equilibrium found (Newton and dynamic relaxation failed; set "
-                               f"TmaxIC 0 to start from the initial shape)",
-                               residual_history=exc.residual_history) from exc
+    R, _ = problem.linearize(q, 0.0)
+    residual = float(np.max(np.abs(R[problem.free]))) if np.any(problem.free) else 0.0
+    if residual <= 1e-3 * problem.force_scale(R):
+        log.warning("%s: static equilibrium found by dynamic relaxation only (residual %.2e N); the line "
+                    "is slack where it rests on the seabed", what, residual)
+        return StaticResult(q, -1, relaxed=True, settled_only=True)
+    raise ConvergenceError(f"{what}: no static equilibrium found (Newton and dynamic relaxation failed; set "
+                           f"TmaxIC 0 to start from the initial shape)",
+                           residual_history=failure.residual_history) from failure

@@ -21,7 +21,7 @@ from ..physics.ends import ForceEnd, PrescribedEnd
 from ..physics.materials import MaterialLaw, SaintVenantKirchhoff
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from ..solvers.newton import NewtonOptions
-from ..solvers.static import solve_static
+from ..solvers.static import StaticSettings, solve_static
 from .problem import HeldValues, NodalLoads, Problem, StaticView
 from .start import line_start
 
@@ -206,9 +206,9 @@ class LineSolver:
             return advance(lambda st, hh: self.problem.problem.step(relax_integrator, st, hh, held, loads),
                            state, h, relax_integrator)
 
-        result = solve_static(self.problem.static_view(t), q0, opts,
+        result = solve_static(self.problem.static_view(t), q0, StaticSettings(opts, what="line"),
                               warm_start=None if warm is None else lambda: (warm,), relax_step=relax_step,
-                              is_folded=self._is_folded, what="line")
+                              is_folded=self._is_folded)
         self.static_iterations = result.iterations
         n = self.cable.n_dof
         q, v, a = result.q, np.zeros(n), np.zeros(n)

@@ -30,7 +30,7 @@ from ..errors import ConvergenceError
 from ..physics.rigid import rotation_vector
 from ..solvers.generalised_alpha import GeneralisedAlpha, State, advance
 from ..solvers.newton import NewtonOptions, damped_newton
-from ..solvers.static import StaticResult, StaticTimeLimit, solve_static
+from ..solvers.static import StaticResult, StaticSettings, StaticTimeLimit, solve_static
 from .problem import Problem, StaticView
 from .bending import orient_joints
 from .start import line_start
@@ -155,11 +155,11 @@ def _equilibrium_held_water(system, q0, compressed) -> StaticResult:
         relax_time, relax_dt = max(relax_time, RIGID_RELAX_TIME), max(relax_dt, RIGID_RELAX_DT)
         relax_dt_max, settled = RIGID_RELAX_DT_MAX, lambda q: _newton_converges(StaticView(p), q)
     try:
-        return solve_static(StaticView(p), q0, NewtonOptions(rtol=1e-10, max_iterations=200), warm_start=stages,
-                            warm_start_first=bool(compressed), relax_step=relax_step,
-                            relax_time=relax_time, relax_dt=relax_dt, relax_dt_max=relax_dt_max,
-                            relax_settled=settled, what=str(system.model.path),
-                            wall_time=opts.pmf_static_wall_time)
+        settings = StaticSettings(NewtonOptions(rtol=1e-10, max_iterations=200), warm_start_first=bool(compressed),
+                                  relax_time=relax_time, relax_dt=relax_dt, relax_dt_max=relax_dt_max,
+                                  what=str(system.model.path), wall_time=opts.pmf_static_wall_time)
+        return solve_static(StaticView(p), q0, settings, warm_start=stages, relax_step=relax_step,
+                            relax_settled=settled)
     except StaticTimeLimit:
         raise
     except ConvergenceError as exc:
