@@ -258,6 +258,35 @@ def _check_layout(mesh: LineMesh, sections: LineSections, water: Water, bandwidt
         raise ValueError("the EI tables do not match their ranges")
 
 
+def _rate_law_state(mesh: LineMesh, viscoelastic: ViscoelasticState | None) -> ViscoelasticState:
+    """The rate laws' state, with no viscoelastic or Syrope cable where none is given, checked."""
+    n_cables = mesh.first_element.size - 1
+    if viscoelastic is None:
+        viscoelastic = ViscoelasticState(np.zeros(n_cables, dtype=VISCOELASTIC_LAW), np.zeros(mesh.weight_r.shape))
+    if viscoelastic.syrope is None:
+        viscoelastic = viscoelastic._replace(syrope=np.zeros(n_cables, dtype=SYROPE_LAW),
+                                             peak_tension=np.zeros(mesh.weight_r.shape))
+    _check("Syrope laws", viscoelastic.syrope, SYROPE_LAW, (n_cables,))
+    _check("peak_tension", viscoelastic.peak_tension, np.float64, mesh.weight_r.shape)
+    _check("viscoelastic laws", viscoelastic.laws, VISCOELASTIC_LAW, (n_cables,))
+    _check("slow_strain", viscoelastic.slow_strain, np.float64, mesh.weight_r.shape)
+    return viscoelastic
+
+
+def _damping_curves(n_cables: int, damping: DampingCurves | None) -> DampingCurves:
+    """The BA curves (none where none are given), checked against their ranges."""
+    if damping is None:
+        damping = DampingCurves(np.zeros(0), np.zeros(0), np.zeros(n_cables + 1, dtype=np.int64))
+    _check("damping start", damping.start, np.int64, (n_cables + 1,))
+    _check("damping rate", damping.rate, np.float64, damping.rate.shape[:1])
+    _check("damping force", damping.force, np.float64, damping.rate.shape[:1])
+    points = np.diff(damping.start)
+    if not (damping.start[0] == 0 and np.all((points == 0) | (points >= 2))
+            and damping.start[-1] <= damping.rate.size):
+        raise ValueError("the BA curves do not match their ranges")
+    return damping
+
+
 class CableKernel:
     """The C struct ``Lines`` over the arrays of stacked cables, and the kernels that read it.
 
@@ -275,27 +304,9 @@ class CableKernel:
                  viscoelastic: ViscoelasticState | None = None, damping: DampingCurves | None = None,
                  viv: VivArrays | None = None):
         _check_layout(mesh, sections, water, bandwidth, n_nodes)
-        if viscoelastic is None:
-            viscoelastic = ViscoelasticState(np.zeros(mesh.first_element.size - 1, dtype=VISCOELASTIC_LAW),
-                                             np.zeros(mesh.weight_r.shape))
-        if viscoelastic.syrope is None:
-            viscoelastic = viscoelastic._replace(syrope=np.zeros(mesh.first_element.size - 1, dtype=SYROPE_LAW),
-                                                 peak_tension=np.zeros(mesh.weight_r.shape))
-        _check("Syrope laws", viscoelastic.syrope, SYROPE_LAW, (mesh.first_element.size - 1,))
-        _check("peak_tension", viscoelastic.peak_tension, np.float64, mesh.weight_r.shape)
-        _check("viscoelastic laws", viscoelastic.laws, VISCOELASTIC_LAW, (mesh.first_element.size - 1,))
-        _check("slow_strain", viscoelastic.slow_strain, np.float64, mesh.weight_r.shape)
+        viscoelastic = _rate_law_state(mesh, viscoelastic)
         n_cables = mesh.first_element.size - 1
-        if damping is None:
-            damping = DampingCurves(np.zeros(0), np.zeros(0), np.zeros(n_cables + 1, dtype=np.int64))
-        _check("damping start", damping.start, np.int64, (n_cables + 1,))
-        _check("damping rate", damping.rate, np.float64, damping.rate.shape[:1])
-        _check("damping force", damping.force, np.float64, damping.rate.shape[:1])
-        points = np.diff(damping.start)
-        if not (damping.start[0] == 0 and np.all((points == 0) | (points >= 2))
-                and damping.start[-1] <= damping.rate.size):
-            raise ValueError("the BA curves do not match their ranges")
-        n_cables = mesh.first_element.size - 1
+        damping = _damping_curves(n_cables, damping)
         npe, n_quad = mesh.connectivity.shape[1], mesh.phi.shape[0]
         self.n_nodes = int(n_nodes)
         self.n_dof = 3 * self.n_nodes
@@ -303,12 +314,35 @@ class CableKernel:
         self.bandwidth = int(bandwidth)
         self.lines = ffi.new("Lines *")
         self._keep = [mesh, sections, water]
-        fill(self.lines.mesh, self._keep, n_cables=n_cables, n_nodes=self.n_nodes, nodes_per_element=npe,
-             n_quad=n_quad, first_element=mesh.first_element, connectivity=mesh.connectivity, phi=mesh.phi,
-             dphi_dr=mesh.dphi_dr, weight_r=mesh.weight_r, J_norm=mesh.J_norm, d2phi_dr2=mesh.d2phi_dr2,
-             dphi_dr_ends=mesh.dphi_dr_ends, d2phi_dr2_ends=mesh.d2phi_dr2_ends, J_ends=mesh.J_ends,
-             element_length=mesh.element_length, n_quad_reduced=npe - 1, dphi_dr_reduced=mesh.dphi_dr_reduced,
-             weight_r_reduced=mesh.weight_r_reduced, J_norm_reduced=mesh.J_norm_reduced)
+        self._fill_mesh(mesh)
+        self._fill_sections(sections)
+        self._fill_water(water)
+        self.wet = WetRule.of(npe - 1, n_quad)
+        fill(self.lines.wet, self._keep, n_nodes=npe, n_quad=n_quad, xi_nodes=self.wet.xi_nodes,
+             xi_quad=self.wet.xi_quad, w_quad=self.wet.w_quad, moments=self.wet.moments,
+             lebesgue=self.wet.lebesgue, n_band=self.wet.xi_band.size, xi_band=self.wet.xi_band,
+             w_band=self.wet.w_band)
+        self.lines.bandwidth = self.bandwidth
+        self._fill_rate_laws(viscoelastic, damping)
+        self.viscoelastic = viscoelastic
+        self.viv = viv
+        if viv is not None:
+            self._fill_viv(viv, mesh)
+        self._state = ffi.new("NodalState *")
+
+    def _fill_mesh(self, mesh: LineMesh) -> None:
+        """``Lines.mesh``: the stacked discretisation."""
+        npe = mesh.connectivity.shape[1]
+        fill(self.lines.mesh, self._keep, n_cables=self.n_cables, n_nodes=self.n_nodes, nodes_per_element=npe,
+             n_quad=mesh.phi.shape[0], first_element=mesh.first_element, connectivity=mesh.connectivity,
+             phi=mesh.phi, dphi_dr=mesh.dphi_dr, weight_r=mesh.weight_r, J_norm=mesh.J_norm,
+             d2phi_dr2=mesh.d2phi_dr2, dphi_dr_ends=mesh.dphi_dr_ends, d2phi_dr2_ends=mesh.d2phi_dr2_ends,
+             J_ends=mesh.J_ends, element_length=mesh.element_length, n_quad_reduced=npe - 1,
+             dphi_dr_reduced=mesh.dphi_dr_reduced, weight_r_reduced=mesh.weight_r_reduced,
+             J_norm_reduced=mesh.J_norm_reduced)
+
+    def _fill_sections(self, sections: LineSections) -> None:
+        """``Lines.sections``: the section records and the EA and EI tables."""
         properties = ffi.from_buffer("Section[]", sections.properties)
         self._keep.append(properties)
         fill(self.lines.sections, self._keep, curve_strain=sections.curve_strain,
@@ -316,6 +350,9 @@ class CableKernel:
              vertex_pressure_force=sections.vertex_pressure_force, bending_curvature=sections.bending_curvature,
              bending_moment=sections.bending_moment, bending_start=sections.bending_start)
         self.lines.sections.properties = properties
+
+    def _fill_water(self, water: Water) -> None:
+        """``Lines.water``: the current profile, the water sampled at the nodes, the seabed grid."""
         fill(self.lines.water, self._keep, n=water.current_z.size, z=water.current_z, velocity=water.current_velocity,
              surface=int(bool(water.surface)))
         if water.nodes is not None:
@@ -324,12 +361,9 @@ class CableKernel:
         if water.seabed is not None:
             fill(self.lines.water.seabed, self._keep, nx=water.seabed.x.size, ny=water.seabed.y.size,
                  x=water.seabed.x, y=water.seabed.y, z=water.seabed.z)
-        self.wet = WetRule.of(npe - 1, n_quad)
-        fill(self.lines.wet, self._keep, n_nodes=npe, n_quad=n_quad, xi_nodes=self.wet.xi_nodes,
-             xi_quad=self.wet.xi_quad, w_quad=self.wet.w_quad, moments=self.wet.moments,
-             lebesgue=self.wet.lebesgue, n_band=self.wet.xi_band.size, xi_band=self.wet.xi_band,
-             w_band=self.wet.w_band)
-        self.lines.bandwidth = self.bandwidth
+
+    def _fill_rate_laws(self, viscoelastic: ViscoelasticState, damping: DampingCurves) -> None:
+        """``Lines.rate_laws``: the viscoelastic and Syrope laws and their state, the BA curves."""
         laws = ffi.from_buffer("ViscoelasticLaw[]", viscoelastic.laws)
         self._keep += [viscoelastic, laws]
         self.lines.rate_laws.laws = laws
@@ -340,19 +374,18 @@ class CableKernel:
              peak_tension=viscoelastic.peak_tension, damping_rate=damping.rate,
              damping_force=damping.force, damping_start=damping.start)
         self.lines.rate_laws.relaxation_step = float("inf")
-        self.viscoelastic = viscoelastic
-        self.viv = viv
-        if viv is not None:
-            _check("VIV laws", viv.laws, VIV_LAW, (n_cables,))
-            for name in ("phase", "velocity_square", "acceleration_square", "start_phase", "active"):
-                _check(f"VIV {name}", getattr(viv, name), np.float64, mesh.weight_r.shape)
-            viv_laws = ffi.from_buffer("VivLaw[]", viv.laws)
-            self._keep += [viv, viv_laws]
-            self.lines.viv.laws = viv_laws
-            fill(self.lines.viv, self._keep, phase=viv.phase, velocity_square=viv.velocity_square,
-                 acceleration_square=viv.acceleration_square, start_phase=viv.start_phase, active=viv.active)
-            self.lines.viv.memory = float(viv.memory)
-        self._state = ffi.new("NodalState *")
+
+    def _fill_viv(self, viv: VivArrays, mesh: LineMesh) -> None:
+        """``Lines.viv``: the VIV laws and their state (checked first)."""
+        _check("VIV laws", viv.laws, VIV_LAW, (self.n_cables,))
+        for name in ("phase", "velocity_square", "acceleration_square", "start_phase", "active"):
+            _check(f"VIV {name}", getattr(viv, name), np.float64, mesh.weight_r.shape)
+        viv_laws = ffi.from_buffer("VivLaw[]", viv.laws)
+        self._keep += [viv, viv_laws]
+        self.lines.viv.laws = viv_laws
+        fill(self.lines.viv, self._keep, phase=viv.phase, velocity_square=viv.velocity_square,
+             acceleration_square=viv.acceleration_square, start_phase=viv.start_phase, active=viv.active)
+        self.lines.viv.memory = float(viv.memory)
 
     def _nodal(self, x, v, a):
         """The NodalState struct over (n_nodes, 3) float64 arrays (kept alive until the next call)."""
