@@ -46,26 +46,19 @@ Python users who want arrays instead of files can use :class:`OutputRecorder`.
 """
 from __future__ import annotations
 
-import errno
 import math
-import os
-from pathlib import Path
-from typing import IO, Mapping, Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 
-try:  # POSIX advisory locks; elsewhere outputs are still never opened twice by one process
-    import fcntl
-except ImportError:  # pragma: no cover - not POSIX
-    fcntl = None
-
-from pymoorfem.errors import OutputFileError
 from pymoorfem.io.model import OutputChannel, OutputQuantity
+from pymoorfem.io.output_files import FileWriter, output_base, output_paths
 
 __all__ = [
     "TIME_WIDTH",
     "COLUMN_WIDTH",
     "LINE_FLAG_ORDER",
+    "LINE_QUANTITIES",
     "BODY_COLUMNS",
     "BODY_UNITS",
     "units_of",
@@ -158,80 +151,32 @@ def _data_row(t: float, values) -> str:
     return fmt % ((float(t),) + values)
 
 
-def _open_exclusive(path: Path) -> IO[str]:
-    """``path`` opened for writing (truncated), never through a symbolic link, and locked against every
-    other writer (another system of this process or another process: ``flock``).
+class _ThrottledWriter(FileWriter):
+    """An output file whose rows pass the dtOut throttle (:func:`output_due`)."""
 
-    Raises
-    ------
-    OutputFileError
-        The folder is missing or read-only, ``path`` is a symbolic link or a folder, or another writer
-        holds it.
-    """
-    flags = os.O_WRONLY | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0)
-    try:
-        fd = os.open(path, flags, 0o666)
-    except OSError as exc:
-        why = ("it is a symbolic link, which outputs never follow" if exc.errno == errno.ELOOP
-               else exc.strerror or str(exc))
-        raise OutputFileError(f"cannot write output file: {why}", path) from None
-    try:
-        if fcntl is not None:
-            try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except OSError:
-                raise OutputFileError("cannot write output file: another system or process is writing it "
-                                      "(close that system first, or set disableOutput 1)", path) from None
-        os.ftruncate(fd, 0)
-        # newline="" so that "\n" is written as is on every platform, as MoorDyn's std::endl.
-        return os.fdopen(fd, "w", encoding="ascii", newline="")
-    except BaseException:
-        os.close(fd)
-        raise
-
-
-class _FileWriter:
-    """Common open/close/context-manager plumbing."""
-
-    _fh: IO[str] | None
-
-    def __init__(self, path):
-        self.path = Path(path)
-        self._fh = None
-        self._fh = _open_exclusive(self.path)
+    def __init__(self, path, dt_out: float):
+        self._throttle = _Throttle(dt_out)
+        super().__init__(path)
 
     @property
-    def closed(self) -> bool:
-        return self._fh is None
-
-    def _emit(self, text: str) -> None:
-        if self._fh is None:
-            raise ValueError(f"write to closed output file {self.path}")
-        self._fh.write(text)
-
-    def flush(self) -> None:
-        if self._fh is not None:
-            self._fh.flush()
-
-    def close(self) -> None:
-        if self._fh is not None:
-            self._fh.close()
-            self._fh = None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
-
-    def __del__(self):  # pragma: no cover - best effort
-        try:
-            self.close()
-        except Exception:
-            pass
+    def dt_out(self) -> float:
+        return self._throttle.dt_out
 
 
-class MainOutputWriter(_FileWriter):
+class _TableWriter(_ThrottledWriter):
+    """An output file of columns: the header row of ``names`` and, with ``write_units``, the units row are
+    written on construction (MoorDyn's main, line and rod files)."""
+
+    def __init__(self, path, names: Sequence[str], units: Sequence[str], write_units: bool, dt_out: float):
+        self.names, self.units = tuple(names), tuple(units)
+        self.write_units = bool(write_units)
+        super().__init__(path, dt_out)
+        self._emit(_header_row("Time", self.names))
+        if self.write_units:
+            self._emit(_header_row("(s)", self.units))
+
+
+class MainOutputWriter(_TableWriter):
     """Writer of the main ``<base>.out`` file.
 
     Parameters
@@ -251,18 +196,8 @@ class MainOutputWriter(_FileWriter):
 
     def __init__(self, path, channels: Sequence[OutputChannel], write_units: bool, dt_out: float):
         self.channels = tuple(channels)
-        self.names = tuple(c.name_as_typed for c in self.channels)
-        self.units = tuple(units_of(c.quantity) for c in self.channels)
-        self.write_units = bool(write_units)
-        self._throttle = _Throttle(dt_out)
-        super().__init__(path)
-        self._emit(_header_row("Time", self.names))
-        if self.write_units:
-            self._emit(_header_row("(s)", self.units))
-
-    @property
-    def dt_out(self) -> float:
-        return self._throttle.dt_out
+        super().__init__(path, [c.name_as_typed for c in self.channels], [units_of(c.quantity) for c in self.channels],
+                         write_units, dt_out)
 
     def write(self, t: float, values: Sequence[float], dt: float | None = None) -> bool:
         """Append a row if the dtOut throttle lets it through; return whether it was written.
@@ -305,6 +240,9 @@ _LINE_FLAGS: Mapping[str, tuple[str, str, tuple[str, ...], str]] = {
     "b": ("seabed", "node", ("bx", "by", "bz"), "(N)"),
 }
 
+#: the keywords of :meth:`LineOutputWriter.write`: the quantity of each flag
+LINE_QUANTITIES = frozenset(key for key, _, _, _ in _LINE_FLAGS.values())
+
 
 def line_file_wanted(flags: str) -> bool:
     """Whether MoorDyn-C creates ``<base>_Line<n>.out`` for these LineOutputs flags.
@@ -342,7 +280,7 @@ def _check_segments(n_segments) -> int:
     return n
 
 
-class LineOutputWriter(_FileWriter):
+class LineOutputWriter(_TableWriter):
     """Writer of ``<base>_Line<n>.out``.
 
     Parameters
@@ -365,39 +303,28 @@ class LineOutputWriter(_FileWriter):
         self.line_id = int(line_id)
         self.flags = "".join(f for f in LINE_FLAG_ORDER if f in (flags or ""))
         self.n_segments = _check_segments(n_segments)
-        self.names, self.units = line_columns(self.flags, self.n_segments)
-        self.write_units = bool(write_units)
-        self._throttle = _Throttle(dt_out)
-        super().__init__(path)
-        self._emit(_header_row("Time", self.names))
-        if self.write_units:
-            self._emit(_header_row("(s)", self.units))
+        super().__init__(path, *line_columns(self.flags, self.n_segments), write_units, dt_out)
 
-    @property
-    def dt_out(self) -> float:
-        return self._throttle.dt_out
-
-    def write(self, t: float, *, positions=None, velocities=None, curvature=None,
-              fluid_velocity=None, drag=None, viv=None, segment_tension=None, damping=None,
-              strain=None, strain_rate=None, seabed=None, dt: float | None = None) -> bool:
+    def write(self, t: float, *, dt: float | None = None, **quantities) -> bool:
         """Append a row (if the dtOut throttle lets it through) with the columns the flags ask for.
 
-        Per node (N+1 rows): ``positions`` [m], ``velocities`` [m/s], ``fluid_velocity`` [m/s],
-        ``drag`` [N], ``viv`` [N], ``seabed`` [N] as (N+1, 3); ``curvature`` [1/m] as (N+1,).
-        Per segment (N rows): ``segment_tension`` [N] (|T| without damping), ``strain`` [-],
-        ``strain_rate`` [1/s] as (N,); ``damping`` [N] as (N, 3). Quantities the flags do not ask
-        for are ignored; a missing requested one raises ValueError. ``dt`` as in
-        :meth:`MainOutputWriter.write`. Returns whether a row was written.
+        The quantities are keywords, one per flag (:data:`LINE_QUANTITIES`). Per node (N+1 rows):
+        ``positions`` [m], ``velocities`` [m/s], ``fluid_velocity`` [m/s], ``drag`` [N], ``viv`` [N],
+        ``seabed`` [N] as (N+1, 3); ``curvature`` [1/m] as (N+1,). Per segment (N rows):
+        ``segment_tension`` [N] (|T| without damping), ``strain`` [-], ``strain_rate`` [1/s] as (N,);
+        ``damping`` [N] as (N, 3). Quantities the flags do not ask for are ignored; a missing requested
+        one raises ValueError, an unknown keyword TypeError. ``dt`` as in :meth:`MainOutputWriter.write`.
+        Returns whether a row was written.
         """
-        given = {"positions": positions, "velocities": velocities, "curvature": curvature,
-                 "fluid_velocity": fluid_velocity, "drag": drag, "viv": viv,
-                 "segment_tension": segment_tension, "damping": damping, "strain": strain,
-                 "strain_rate": strain_rate, "seabed": seabed}
+        for key in quantities:
+            if key not in LINE_QUANTITIES:
+                raise TypeError(f"{type(self).__qualname__}.write() got an unexpected keyword argument {key!r}")
+        given = quantities
         n = self.n_segments
         parts = []
         for flag in self.flags:
             key, where, suffixes, _ = _LINE_FLAGS[flag]
-            arr = given[key]
+            arr = given.get(key)
             if arr is None:
                 raise ValueError(f"line {self.line_id}: output flag '{flag}' needs {key}, "
                                  f"which was not given")
@@ -424,7 +351,7 @@ def _fmt_g(v: float) -> str:
     return f"{v:g}"
 
 
-class BodyOutputWriter(_FileWriter):
+class BodyOutputWriter(_ThrottledWriter):
     """Writer of ``<base>_Body<n>.out``: no header, rows ``t x y z roll pitch yaw``.
 
     Parameters
@@ -438,12 +365,7 @@ class BodyOutputWriter(_FileWriter):
 
     def __init__(self, path, body_id: int, *, dt_out: float = 0.0):
         self.body_id = int(body_id)
-        self._throttle = _Throttle(dt_out)
-        super().__init__(path)
-
-    @property
-    def dt_out(self) -> float:
-        return self._throttle.dt_out
+        super().__init__(path, dt_out)
 
     def write(self, t: float, position, angles_rad, dt: float | None = None) -> bool:
         """Append ``t x y z roll pitch yaw`` (if the throttle lets it through).
@@ -469,35 +391,3 @@ class BodyOutputWriter(_FileWriter):
         cells = [float(t), *pos.tolist(), *np.degrees(ang).tolist()]
         self._emit("\t ".join(_fmt_g(c) for c in cells) + "\n")
         return True
-
-
-def output_base(input_path) -> tuple[Path, str]:
-    """(directory, basename) MoorDyn-C derives from its input file path.
-
-    basename is the file name up to its last dot (``".hidden"`` → ``""``, ``"noext"`` → ``"noext"``).
-    """
-    p = Path(os.fspath(input_path))
-    name = p.name
-    dot = name.rfind(".")
-    return p.parent, (name[:dot] if dot >= 0 else name)
-
-
-def output_paths(input_path, line_ids: Sequence[int] = (), body_ids: Sequence[int] = (),
-                 rod_ids: Sequence[int] = (), suffix: str = "") -> dict:
-    """MoorDyn-C's output file names for an input file.
-
-    Returns ``{"main": <dir>/<base>.out, "line": {n: <dir>/<base>_Line<n>.out},
-    "body": {n: ..._Body<n>.out}, "rod": {n: ..._Rod<n>.out}, "log": <dir>/<base>.log}`` for the
-    given ids. Which lines get a file is the caller's call (:func:`line_file_wanted`); MoorDyn writes
-    a body file for every body.  ``suffix`` is appended to the base (``lines.2.out``: a second system of
-    the same input, see :class:`pymoorfem.system.recording.OutputFiles`).
-    """
-    d, base = output_base(input_path)
-    base += suffix
-    return {
-        "main": d / f"{base}.out",
-        "line": {int(n): d / f"{base}_Line{int(n)}.out" for n in line_ids},
-        "body": {int(n): d / f"{base}_Body{int(n)}.out" for n in body_ids},
-        "rod": {int(n): d / f"{base}_Rod{int(n)}.out" for n in rod_ids},
-        "log": d / f"{base}.log",
-    }

@@ -15,7 +15,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .outputs import _data_row, _FileWriter, _header_row, _Throttle
+from .outputs import _data_row, _TableWriter
 
 __all__ = ["ROD_FLAGS", "rod_file_wanted", "rod_columns", "RodOutputWriter"]
 
@@ -41,7 +41,7 @@ def rod_columns(flags: str, n_nodes: int) -> tuple[tuple[str, ...], tuple[str, .
     return tuple(names), tuple(units)
 
 
-class RodOutputWriter(_FileWriter):
+class RodOutputWriter(_TableWriter):
     """Writer of ``<base>_Rod<n>.out``.
 
     Parameters
@@ -59,12 +59,7 @@ class RodOutputWriter(_FileWriter):
     def __init__(self, path, flags: str, n_nodes: int, *, write_units: bool = True, dt_out: float = 0.0):
         self.flags = "".join(f for f in ROD_FLAGS if f in (flags or ""))
         self.n_nodes = int(n_nodes)
-        self._throttle = _Throttle(dt_out)
-        names, units = rod_columns(self.flags, self.n_nodes)
-        super().__init__(path)
-        self._emit(_header_row("Time", names))
-        if write_units:
-            self._emit(_header_row("(s)", units))
+        super().__init__(path, *rod_columns(self.flags, self.n_nodes), write_units, dt_out)
 
     def write(self, t: float, positions, velocities, water_velocities=None, dt: float | None = None) -> bool:
         """Append a row of the node ``positions`` [m], ``velocities`` [m/s] and ``water_velocities`` [m/s] (the
