@@ -26,18 +26,23 @@ option overrides the earlier value, with a warning. :func:`pymoorfem.io.option_r
 the rows of a file into :class:`Options` with these warnings and notes. Unlike MoorDyn (``atof`` turns
 junk into 0), a value that is not a number as :mod:`pymoorfem.io.numbers` reads it, or is out of range,
 raises :class:`~pymoorfem.errors.InputError` naming the file, line and option.
+
+The table's vocabulary (:class:`OptionType`, :class:`Dialect`, :class:`Support`, :class:`Material`,
+:class:`OptionSpec` and the range checks) is :mod:`pymoorfem.io.option_types`, whose names this module also
+gives.
 """
 from __future__ import annotations
 
-import enum
 import logging
 import types
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping
+from typing import Any, Mapping
 
 from pymoorfem.errors import InputError
 from pymoorfem.io.lexer import ascii_lower
-from pymoorfem.io.numbers import NumberSyntaxError, is_float, looks_numeric, read_float, read_int
+from pymoorfem.io.numbers import NumberSyntaxError, is_float, read_float, read_int
+from pymoorfem.io.option_types import (Dialect, Material, OptionSpec, OptionType, Support, at_least, between,
+                                       current_mode, flag, wave_kin_mode)
 from pymoorfem.io.time_schemes import TIME_SCHEMES, parse_time_scheme
 from pymoorfem.limits import MAX_DENSITY, MAX_ELEMENT_ORDER, MAX_GRAVITY, STATIC_WALL_TIME
 
@@ -50,119 +55,9 @@ __all__ = [
 _log = logging.getLogger(__name__)
 
 
-class OptionType(enum.Enum):
-    """Value type of an option."""
-
-    INT = "int"
-    FLOAT = "float"
-    STRING = "string"
-    MATERIAL = "material"
-
-
-class Dialect(enum.Enum):
-    """Who defines an option."""
-
-    MOORDYN = "MoorDyn-C"
-    MOORDYN_F = "MoorDyn-F only"
-    PYMOORFEM = "pymoorfem"
-
-
-class Support(enum.Enum):
-    """How pymoorfem treats an option."""
-
-    HONOURED = "honoured"
-    """The value reaches the model and the system acts on it as MoorDyn does."""
-    CHECKED = "checked"
-    """Only the values the model supports are accepted; the system builder refuses any other."""
-    NOT_HONOURED = "not honoured"
-    """Accepted, but the value has no effect: a warning names file:line, and Options.not_honoured lists it."""
-
-
-class Material(enum.Enum):
-    """Axial material law of the finite-element line (option ``pmf_material``)."""
-
-    MOORDYN = "moordyn"
-    """MoorDyn's tension-only law T = EA·(Λ − 1) for Λ > 1, 0 otherwise (Λ: stretch)."""
-    SVK = "svk"
-    """Saint Venant–Kirchhoff law of the paper (second Piola–Kirchhoff stress ∝ Green strain)."""
-
-
-
-
-@dataclass(frozen=True)
-class OptionSpec:
-    """One row of the option table.
-
-    Attributes
-    ----------
-    name : str
-        Canonical name (MoorDyn's spelling, or ``pmf_*``).
-    aliases : frozenset of str
-        Every accepted spelling, lower case, including ``name.lower()``.
-    kind : OptionType
-        Value type.
-    default : Any
-        Value when the option is absent (``None`` means "unset", e.g. ``dtM``).
-    unit : str
-        SI unit, ``"-"`` for dimensionless or flags.
-    doc : str
-        One-line meaning.
-    dialect : Dialect
-        MoorDyn-C, MoorDyn-F only, or pymoorfem.
-    check : callable or None
-        ``check(value) -> str | None``: returns a description of the valid range when the value is invalid.
-    support : Support
-        How pymoorfem treats the option.
-    note : str
-        For CHECKED and NOT_HONOURED options: what pymoorfem does instead.
-    agrees : callable or None
-        For NOT_HONOURED options: ``agrees(value)`` is True for the values whose MoorDyn meaning pymoorfem's
-        behaviour already matches (``writeLog 0``: no log file), which draw no warning.
-    f_aliases : frozenset of str
-        The spellings (lower case) only MoorDyn-F reads; MoorDyn-C ignores them.
-    """
-
-    name: str
-    aliases: frozenset
-    kind: OptionType
-    default: Any
-    unit: str
-    doc: str
-    dialect: Dialect = Dialect.MOORDYN
-    check: Callable[[Any], str | None] | None = None
-    support: Support = Support.HONOURED
-    note: str = ""
-    agrees: Callable[[Any], bool] | None = None
-    f_aliases: frozenset = frozenset()
-
-
-def _at_least(lo: float, strict: bool = False) -> Callable[[Any], str | None]:
-    def check(v):
-        ok = v > lo if strict else v >= lo
-        return None if ok else (f"a value > {lo}" if strict else f"a value >= {lo}")
-    return check
-
-
-def _between(lo: float, hi: float) -> Callable[[Any], str | None]:
-    def check(v):
-        return None if lo <= v <= hi else f"a value in [{lo}, {hi}]"
-    return check
-
-
-def _flag(v):
-    return None if v in (0, 1) else "0 or 1"
-
-
-def _currents(v):
-    return None if 0 <= v <= 5 else "an integer in 0..5"
-
-
-def _wavekin(v):
-    return None if 0 <= v <= 7 else "an integer in 0..7"
-
-
 def _spec(name, kind, default, unit, doc, aliases=(), dialect=Dialect.MOORDYN, check=None, *,
           support=Support.HONOURED, note="", agrees=None, f_aliases=()) -> OptionSpec:
+    """One row of :data:`OPTIONS` (the table's shorthand): every spelling lower-cased into ``aliases``."""
     f_names = frozenset(a.lower() for a in f_aliases)
     names = frozenset({name.lower(), *(a.lower() for a in aliases)}) | f_names
     return OptionSpec(name, names, kind, default, unit, doc, dialect, check, support, note, agrees, f_names)
@@ -179,60 +74,60 @@ _REFUSED = "any other value is refused when the system is built (unsupported fea
 OPTIONS: tuple[OptionSpec, ...] = (
     # --- MoorDyn-C v2.7 (reference §4.5); the MoorDyn-F spellings of the same quantity are aliases ---
     _spec("dtM", _F, None, "s", "maximum internal time step; when set, CFL is ignored", ("dt",),
-          check=_at_least(0, True), support=_NO,
+          check=at_least(0, True), support=_NO,
           note="MoorDyn's explicit-scheme step, set for its stability; pymoorfem's implicit scheme takes one step "
                "per coupling step, or the steps its error control chooses (pmf_time_tol), or pmf_dt, or the step "
                "a host sets with MoorDyn_SetDt/SetCFL"),
-    _spec("CFL", _F, 0.5, "-", "target Courant number, used only when dtM is unset", (), check=_at_least(0, True),
+    _spec("CFL", _F, 0.5, "-", "target Courant number, used only when dtM is unset", (), check=at_least(0, True),
           support=_NO,
           note="MoorDyn's stability target for its explicit step; pymoorfem reports the CFL of its own internal "
                "step (MoorDyn_GetCFL) and a host's MoorDyn_SetCFL sets that step"),
     _spec("tScheme", _S, "RK2", "-", f"time integration scheme ({TIME_SCHEMES})", support=_NO,
           note=f"{_IMPLICIT}, whatever tScheme names"),
-    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=_between(0, MAX_GRAVITY)),
-    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=_between(0, MAX_DENSITY),
+    _spec("g", _F, 9.80665, "m/s^2", "gravitational acceleration", ("gravity",), check=between(0, MAX_GRAVITY)),
+    _spec("rho", _F, 1025.0, "kg/m^3", "water density", ("WtrDnsty",), check=between(0, MAX_DENSITY),
           f_aliases=("rhoW",)),
-    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point); MoorDyn-F: or a bathymetry file", check=_at_least(0),
+    _spec("WtrDpth", _F, 0.0, "m", "water depth (raised to the deepest point); MoorDyn-F: or a bathymetry file", check=at_least(0),
           f_aliases=("WaterDepth", "depth")),
-    _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=_at_least(0)),
-    _spec("cBot", _F, 3.0e5, "Pa*s/m", "seabed damping", ("cb",), check=_at_least(0)),
+    _spec("kBot", _F, 3.0e6, "Pa/m", "seabed stiffness", ("kb",), check=at_least(0)),
+    _spec("cBot", _F, 3.0e5, "Pa*s/m", "seabed damping", ("cb",), check=at_least(0)),
     _spec("dtIC", _F, 1.0, "s", "IC convergence window (MoorDyn-F default 2); 0 skips the IC", ("ICdt",),
-          check=_at_least(0), support=_NO,
+          check=at_least(0), support=_NO,
           note=f"{_IC} (dtIC only sets the step of its dynamic-relaxation fallback; 0 skips the static solve, "
                f"as MoorDyn's IC loop then runs for no time)"),
     _spec("TmaxIC", _F, 120.0, "s", "maximum IC time (MoorDyn-F default 60); 0 skips the IC", ("ICTmax",),
-          check=_at_least(0), note="0 skips the static solve, as in MoorDyn; otherwise it bounds the "
+          check=at_least(0), note="0 skips the static solve, as in MoorDyn; otherwise it bounds the "
                                    "dynamic-relaxation fallback of the static solve"),
     _spec("CdScaleIC", _F, 5.0, "-", "drag scale during dynamic IC (MoorDyn-F default 4)", ("ICDfac",),
-          check=_at_least(0), support=_NO, note=_IC),
+          check=at_least(0), support=_NO, note=_IC),
     _spec("threshIC", _F, 0.001, "-", "IC convergence threshold (MoorDyn-F default 0.01)", ("ICthresh",),
-          check=_at_least(0), support=_NO, note=f"{_IC}, converged to its own tolerance"),
+          check=at_least(0), support=_NO, note=f"{_IC}, converged to its own tolerance"),
     _spec("ICgenDynamic", _I, 0, "-", "0 stationary IC solver, 1 legacy dynamic relaxation", ("genDynamicIC",),
-          check=_flag, support=_NO, note=_IC, agrees=lambda v: v == 0),
+          check=flag, support=_NO, note=_IC, agrees=lambda v: v == 0),
     _spec("fileIC", _S, "", "-", "binary state file loaded before the IC solve", ("ICfile",), support=_NO,
           note="the state file is not loaded; pymoorfem computes its own static equilibrium",
           agrees=lambda v: not v),
-    _spec("WaveKin", _I, 0, "-", "wave kinematics mode 0..7", (), check=_wavekin, support=_CHK,
+    _spec("WaveKin", _I, 0, "-", "wave kinematics mode 0..7", (), check=wave_kin_mode, support=_CHK,
           note="every mode but 6 (MoorDyn-C defines no file for a kinematics grid); 6 is refused when the system "
                "is built (unsupported feature)"),
-    _spec("dtWave", _F, 0.25, "s", "wave grid time step", (), check=_at_least(0)),
-    _spec("WaveKin_rampT", _F, 0.0, "s", "ramp time of the wave kinematics (0: no ramp)", (), check=_at_least(0),
+    _spec("dtWave", _F, 0.25, "s", "wave grid time step", (), check=at_least(0)),
+    _spec("WaveKin_rampT", _F, 0.0, "s", "ramp time of the wave kinematics (0: no ramp)", (), check=at_least(0),
           support=_NO, note="the wave kinematics are not ramped (as MoorDyn-C 2.7 computes them)",
           agrees=lambda v: v == 0),
-    _spec("Currents", _I, 0, "-", "current mode 0..5", (), check=_currents),
-    _spec("UnifyCurrentGrid", _I, 1, "-", "merge the current grid with the wave grid", (), check=_flag),
-    _spec("WriteUnits", _I, 1, "-", "write the units row in .out files", (), check=_flag),
+    _spec("Currents", _I, 0, "-", "current mode 0..5", (), check=current_mode),
+    _spec("UnifyCurrentGrid", _I, 1, "-", "merge the current grid with the wave grid", (), check=flag),
+    _spec("WriteUnits", _I, 1, "-", "write the units row in .out files", (), check=flag),
     _spec("writeLog", _I, 0, "-", "> 0 writes <base>.log (1 warnings, 2 messages, >= 3 debug; MoorDyn-F "
           "default -1)", (), support=_NO, agrees=lambda v: v <= 0,
           note="no <base>.log file is written; pymoorfem reports through Python's logging"),
-    _spec("FrictionCoefficient", _F, 0.0, "-", "seabed friction coefficient", (), check=_at_least(0)),
-    _spec("FricDamp", _F, 200.0, "-", "seabed friction damping", (), check=_at_least(0), f_aliases=("CV",)),
-    _spec("StatDynFricScale", _F, 1.0, "-", "static/dynamic friction ratio", (), check=_at_least(0),
+    _spec("FrictionCoefficient", _F, 0.0, "-", "seabed friction coefficient", (), check=at_least(0)),
+    _spec("FricDamp", _F, 200.0, "-", "seabed friction damping", (), check=at_least(0), f_aliases=("CV",)),
+    _spec("StatDynFricScale", _F, 1.0, "-", "static/dynamic friction ratio", (), check=at_least(0),
           f_aliases=("MC",), support=_CHK, note=f"any positive ratio is modelled when there is friction; 0 is refused"),
-    _spec("dtOut", _F, 0.0, "s", "output period (0: every coupling step)", (), check=_at_least(0)),
+    _spec("dtOut", _F, 0.0, "s", "output period (0: every coupling step)", (), check=at_least(0)),
     _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file"),
-    _spec("disableOutput", _I, 0, "-", "1 suppresses file and console output", (), check=_flag),
-    _spec("disableOutTime", _I, 0, "-", "1 suppresses the console time print", (), check=_flag,
+    _spec("disableOutput", _I, 0, "-", "1 suppresses file and console output", (), check=flag),
+    _spec("disableOutTime", _I, 0, "-", "1 suppresses the console time print", (), check=flag,
           note="pymoorfem never prints the time to the console"),
     # --- MoorDyn-F only (MoorDyn-C warns "Unrecognized option") ---
     _spec("WaterKin", _S, "", "-", "MoorDyn-F water kinematics file or SEASTATE", (), _MF, support=_CHK,
@@ -240,38 +135,38 @@ OPTIONS: tuple[OptionSpec, ...] = (
                f"{_REFUSED}"),
     # MU_KT/MU_KA: MoorDyn-F's friction of the transverse and axial parts of the velocity along the seabed
     # (with CV = FricDamp, MC = StatDynFricScale); the builder refuses them with FrictionCoefficient > 0
-    _spec("MU_KT", _F, 0.0, "-", "MoorDyn-F transverse seabed friction coefficient", (), _MF, _at_least(0)),
-    _spec("MU_KA", _F, 0.0, "-", "MoorDyn-F axial seabed friction coefficient", (), _MF, _at_least(0)),
+    _spec("MU_KT", _F, 0.0, "-", "MoorDyn-F transverse seabed friction coefficient", (), _MF, at_least(0)),
+    _spec("MU_KA", _F, 0.0, "-", "MoorDyn-F axial seabed friction coefficient", (), _MF, at_least(0)),
     _spec("inertialF", _I, 0, "-", "MoorDyn-F: include inertial terms in coupled-object forces (0, 1, 2 ramped)",
-          (), _MF, _between(0, 2), support=_NO, note="the coupled forces are MoorDyn-C's"),
+          (), _MF, between(0, 2), support=_NO, note="the coupled forces are MoorDyn-C's"),
     _spec("inertialF_rampT", _F, 30.0, "s", "MoorDyn-F ramp time of the inertial forces (inertialF = 2)", (), _MF,
-          _at_least(0), support=_NO, note="the coupled forces are MoorDyn-C's"),
-    _spec("OutSwitch", _I, 1, "-", "MoorDyn-F: 0 suppresses the MD.out main output file", (), _MF, _flag,
+          at_least(0), support=_NO, note="the coupled forces are MoorDyn-C's"),
+    _spec("OutSwitch", _I, 1, "-", "MoorDyn-F: 0 suppresses the MD.out main output file", (), _MF, flag,
           support=_NO, agrees=lambda v: v == 1, note="the main .out file is written, as MoorDyn-C does"),
     _spec("Echo", _S, "", "-", "MoorDyn-F echo flag (MoorDyn-F ignores it too)", (), _MF, support=_NO,
           agrees=lambda v: True, note="the input is not echoed; MoorDyn-F ignores Echo too"),
     # --- pymoorfem's own options ---
-    _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, _between(1, MAX_ELEMENT_ORDER)),
+    _spec("pmf_order", _I, 2, "-", "Lagrange element order p", (), _PM, between(1, MAX_ELEMENT_ORDER)),
     _spec("pmf_elements_per_segment", _I, 1, "-", "finite elements (of order p) per MoorDyn segment", (), _PM,
-          _at_least(1)),
+          at_least(1)),
     _spec("pmf_rho_inf", _F, 0.0, "-", "generalised-alpha spectral radius at infinite frequency", (), _PM,
-          _between(0.0, 1.0)),
+          between(0.0, 1.0)),
     _spec("pmf_material", OptionType.MATERIAL, Material.MOORDYN, "-",
           "axial law: moordyn (EA*(stretch-1), tension only) or svk (Saint Venant-Kirchhoff)", (), _PM),
-    _spec("pmf_newton_tol", _F, 1e-8, "-", "relative Newton tolerance", (), _PM, _at_least(0, True)),
-    _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, _at_least(1)),
+    _spec("pmf_newton_tol", _F, 1e-8, "-", "relative Newton tolerance", (), _PM, at_least(0, True)),
+    _spec("pmf_newton_maxit", _I, 25, "-", "maximum Newton iterations", (), _PM, at_least(1)),
     _spec("pmf_dt", _F, 0.0, "s", "fixed internal time step, overriding dtM and CFL: a coupling step is split "
-          "into equal steps no longer than it (0: the steps pmf_time_tol asks for)", (), _PM, _at_least(0)),
+          "into equal steps no longer than it (0: the steps pmf_time_tol asks for)", (), _PM, at_least(0)),
     _spec("pmf_time_tol", _F, 0.0, "-", "time-step error tolerance: the estimated error of the line-end "
           "forces, as a fraction of their range, e.g. 1e-3 (0, the default: fixed steps, pmf_dt or one per "
           "coupling step, whose error is reported)", (), _PM,
-          _at_least(0)),
-    _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, _at_least(0)),
+          at_least(0)),
+    _spec("pmf_seabed_smoothing", _F, 1e-3, "m", "seabed contact smoothing length", (), _PM, at_least(0)),
     _spec("pmf_seabed_contact", _S, "normal", "-", "contact with a sloped 3-D seabed: along its normal (normal, "
           "MoorDyn-F) or vertical (vertical, MoorDyn-C)", (), _PM,
           lambda v: None if v.lower() in ("normal", "vertical") else "normal or vertical"),
     _spec("pmf_static_wall_time", _F, STATIC_WALL_TIME, "s", "wall-time limit of the static solve of Init", (),
-          _PM, _at_least(0, True)),
+          _PM, at_least(0, True)),
 )
 
 _LOOKUP: Mapping[str, OptionSpec] = types.MappingProxyType(
