@@ -123,7 +123,7 @@ OPTIONS: tuple[OptionSpec, ...] = (
     _spec("FrictionCoefficient", _F, 0.0, "-", "seabed friction coefficient", (), check=at_least(0)),
     _spec("FricDamp", _F, 200.0, "-", "seabed friction damping", (), check=at_least(0), f_aliases=("CV",)),
     _spec("StatDynFricScale", _F, 1.0, "-", "static/dynamic friction ratio", (), check=at_least(0),
-          f_aliases=("MC",), support=_CHK, note=f"any positive ratio is modelled when there is friction; 0 is refused"),
+          f_aliases=("MC",), support=_CHK, note="any positive ratio is modelled when there is friction; 0 is refused"),
     _spec("dtOut", _F, 0.0, "s", "output period (0: every coupling step)", (), check=at_least(0)),
     _spec("SeafloorFile", _S, "", "-", "3-D bathymetry grid file"),
     _spec("disableOutput", _I, 0, "-", "1 suppresses file and console output", (), check=flag),
