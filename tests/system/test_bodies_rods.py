@@ -10,6 +10,7 @@
 """
 import numpy as np
 import pytest
+from decks import moordyn_deck
 
 from pymoorfem.io.moordyn_input import read
 from pymoorfem.physics.rigid import rotation_matrix
@@ -24,44 +25,10 @@ ID Object Fext Blin Bquad CSys
 1 Body1 1.0417e5|0.5e5|-1.0e4 1.0e3|0.7e3|0.6e2 3.0e3|2.1e3|1.0e4 G
 """
 
-HEADER = """test
----------------------- LINE TYPES -----------------------------------
-TypeName Diam  Mass/m EA  BA/-zeta EI Cd Ca CdAx CaAx
-(-) (m) (kg/m) (N) (N-s) (N-m^2) (-) (-) (-) (-)
-{line_types}
----------------------- ROD TYPES ------------------------------------
-TypeName Diam Mass/m Cd Ca CdEnd CaEnd
-(name) (m) (kg/m) (-) (-) (-) (-)
-{rod_types}
----------------------- BODIES ---------------------------------------
-ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca
-(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)
-{bodies}
----------------------- RODS -----------------------------------------
-ID RodType Attachment Xa Ya Za Xb Yb Zb NumSegs RodOutputs
-(#) (name) (#/key) (m) (m) (m) (m) (m) (m) (-) (-)
-{rods}
----------------------- POINTS ---------------------------------------
-ID Attachment X Y Z Mass Volume CdA Ca
-(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)
-{points}
----------------------- LINES ----------------------------------------
-ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
-(#) (name) (#) (#) (m) (-) (-)
-{lines}
----------------------- OPTIONS --------------------------------------
-{options}
---------------------- need this line --------------------------------
-"""
-
-
 def system(tmp_path, rho_inf=None, **sections):
-    fields = dict(line_types="rope 0.05 1.0 1e7 0 0 0 0 0 0", rod_types="", bodies="", rods="", points="", lines="",
-                  options="100 WtrDpth")
+    fields = dict(line_types="rope 0.05 1.0 1e7 0 0 0 0 0 0", options="100 WtrDpth")
     fields.update(sections)
-    path = tmp_path / "case.dat"
-    path.write_text(HEADER.format(**fields))
-    model = read(path)
+    model = read(moordyn_deck(tmp_path / "case.dat", **fields))
     if rho_inf is not None:
         model = with_option(model, "pmf_rho_inf", rho_inf)
     return System.from_model(model)

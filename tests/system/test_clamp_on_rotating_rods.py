@@ -16,6 +16,7 @@ moment −t₀ × ∂Π_b/∂t₀ enters the rod's moment balance.
 """
 import numpy as np
 import pytest
+from decks import moordyn_deck
 from numpy.polynomial import Polynomial
 
 import pymoorfem.moordyn as pm
@@ -26,43 +27,11 @@ from pymoorfem.system import System
 
 RHO, G = 1025.0, 9.80665
 
-DECK = """clamps on rotating rods
----------------------- LINE TYPES -----------------------------------
-TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx
-(-) (m) (kg/m) (N) (N-s) (N-m^2) (-) (-) (-) (-)
-beam 0.05 100.0 {ea} -1.0 {ei} 1.2 1.0 0.2 0
-rope 0.05 20.0 1e7 -1.0 0 1.2 1.0 0.2 0
----------------------- ROD TYPES ------------------------------------
-TypeName Diam Mass/m Cd Ca CdEnd CaEnd
-(name) (m) (kg/m) (-) (-) (-) (-)
-arm 0.25 100.0 1.0 1.0 0.5 0.5
----------------------- BODIES ---------------------------------------
-ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca
-(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)
-{bodies}
----------------------- RODS -----------------------------------------
-ID RodType Attachment Xa Ya Za Xb Yb Zb NumSegs RodOutputs
-(#) (name) (#/key) (m) (m) (m) (m) (m) (m) (-) (-)
-{rods}
----------------------- POINTS ---------------------------------------
-ID Attachment X Y Z Mass Volume CdA Ca
-(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)
-{points}
----------------------- LINES ----------------------------------------
-ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
-(#) (name) (#) (#) (m) (-) (-)
-{lines}
----------------------- OPTIONS --------------------------------------
-{options}
---------------------- need this line --------------------------------
-"""
-
-
 def deck(tmp_path, ea="1.5e7", ei="1e7", bodies="", rods="", points="", lines="", options="10 WtrDpth"):
-    path = tmp_path / "clamps.dat"
-    path.write_text(DECK.format(ea=ea, ei=ei, bodies=bodies, rods=rods, points=points, lines=lines,
-                                options=options))
-    return path
+    return moordyn_deck(tmp_path / "clamps.dat", "clamps on rotating rods",
+                        line_types=f"beam 0.05 100.0 {ea} -1.0 {ei} 1.2 1.0 0.2 0\nrope 0.05 20.0 1e7 -1.0 0 1.2 1.0 0.2 0",
+                        rod_types="arm 0.25 100.0 1.0 1.0 0.5 0.5", bodies=bodies, rods=rods, points=points,
+                        lines=lines, options=options)
 
 
 def line_nodes(s, i):
@@ -190,35 +159,20 @@ def test_line_with_ei_on_a_zero_length_fixed_rod_is_refused(tmp_path):
     assert error.value.field == "AttachB"
 
 
-JOINTS = """two zero-length joints between a chain of lines with bending stiffness
----------------------- LINE TYPES -----------------------------------
-TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx
-(-) (m) (kg/m) (N) (N-s) (N-m^2) (-) (-) (-) (-)
-cable 0.1 25 1e7 -1.0 1e6 1.2 1.0 0.2 0
-float 0.4 60 1e7 -1.0 1e6 1.2 1.0 0.2 0
----------------------- ROD TYPES ------------------------------------
-TypeName Diam Mass/m Cd Ca CdEnd CaEnd
-(name) (m) (kg/m) (-) (-) (-) (-)
-conn 0.1 25 1.1 1.0 1.1 1.0{rods}
----------------------- POINTS ---------------------------------------
-ID Attachment X Y Z Mass Volume CdA Ca
-(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)
-1 Fixed -100 0 -100 0 0 0 0
-2 Fixed 60 0 -30 0 0 0 0{points}
----------------------- LINES ----------------------------------------
-ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
-(#) (name) (#) (#) (m) (-) (-)
-1 cable 1 {a} 50 25 -
-2 float {b} {c} 70 35 -
-3 cable {d} 2 70 35 -
----------------------- OPTIONS --------------------------------------
-100 WtrDpth
-0.001 dtM
-3e6 kBot
-3e5 cBot
-20 TmaxIC
---------------------- need this line --------------------------------
-"""
+JOINT_RODS = "1 conn Free -60 0 -80 -60 0 -80 0 -\n2 conn Free 0 0 -60 0 0 -60 0 -"
+
+
+def joints_deck(path, rods=None, points="", ends=("R1A", "R1B", "R2A", "R2B"), top="Fixed"):
+    """Two zero-length joints between a chain of lines with bending stiffness: ``rods`` (the joints, or None:
+    no RODS section), points 1 (the anchor) and 2 (the top end, ``top``) and ``points``, lines 1–3 from the
+    anchor through ``ends`` (line 1's end B, line 2's ends, line 3's end A) to the top."""
+    a, b, c, d = ends
+    return moordyn_deck(path, "two zero-length joints between a chain of lines with bending stiffness",
+                        line_types="cable 0.1 25 1e7 -1.0 1e6 1.2 1.0 0.2 0\nfloat 0.4 60 1e7 -1.0 1e6 1.2 1.0 0.2 0",
+                        rod_types="conn 0.1 25 1.1 1.0 1.1 1.0", bodies=None, rods=rods,
+                        points=f"1 Fixed -100 0 -100 0 0 0 0\n2 {top} 60 0 -30 0 0 0 0{points}",
+                        lines=f"1 cable 1 {a} 50 25 -\n2 float {b} {c} 70 35 -\n3 cable {d} 2 70 35 -",
+                        options="100 WtrDpth\n0.001 dtM\n3e6 kBot\n3e5 cBot\n20 TmaxIC")
 
 
 def joint_positions(module, path, settle=0):
@@ -243,19 +197,13 @@ def test_zero_length_joints_settle_where_moordyn_settles(tmp_path):
     5 cm (measured 1.3 and 1.4 cm), the tensions within 0.2 % (measured 0.03 %); joints that only pinned
     the lines (free points) would put the second one 0.26 m higher."""
     md = pytest.importorskip("moordyn")
-    path = tmp_path / "joints.dat"
-    rods = "\n".join(["", "---------------------- RODS -----------------------------------------",
-                      "ID RodType Attachment Xa Ya Za Xb Yb Zb NumSegs RodOutputs",
-                      "(#) (name) (#/key) (m) (m) (m) (m) (m) (m) (-) (-)",
-                      "1 conn Free -60 0 -80 -60 0 -80 0 -", "2 conn Free 0 0 -60 0 0 -60 0 -"])
-    path.write_text(JOINTS.format(rods=rods, points="", a="R1A", b="R1B", c="R2A", d="R2B"))
+    path = joints_deck(tmp_path / "joints.dat", JOINT_RODS)
     ours, our_tensions = joint_positions(pm, path)
     theirs, their_tensions = joint_positions(md, path, settle=150)
     assert np.abs(ours - theirs).max() < 0.05
     assert our_tensions == pytest.approx(their_tensions, rel=2e-3)
-    pins = tmp_path / "pins.dat"
-    pins.write_text(JOINTS.format(rods="", points="\n3 Free -60 0 -80 0 0 0 0\n4 Free 0 0 -60 0 0 0 0",
-                                  a="3", b="3", c="4", d="4"))
+    pins = joints_deck(tmp_path / "pins.dat", points="\n3 Free -60 0 -80 0 0 0 0\n4 Free 0 0 -60 0 0 0 0",
+                       ends=("3", "3", "4", "4"))
     pinned, _ = joint_positions(pm, pins)
     assert np.abs(pinned - theirs).max() > 0.2
 
@@ -285,13 +233,7 @@ def test_zero_length_joints_follow_moordyn_under_host_motion(tmp_path):
     the first 2 s (measured 1.2 %; the largest difference, 2.3 kN on a mean of 30 kN, where MoorDyn's tension
     carries its axial ripple)."""
     md = pytest.importorskip("moordyn")
-    path = tmp_path / "surge.dat"
-    rods = "\n".join(["", "---------------------- RODS -----------------------------------------",
-                      "ID RodType Attachment Xa Ya Za Xb Yb Zb NumSegs RodOutputs",
-                      "(#) (name) (#/key) (m) (m) (m) (m) (m) (m) (-) (-)",
-                      "1 conn Free -60 0 -80 -60 0 -80 0 -", "2 conn Free 0 0 -60 0 0 -60 0 -"])
-    text = JOINTS.format(rods=rods, points="", a="R1A", b="R1B", c="R2A", d="R2B")
-    path.write_text(text.replace("2 Fixed 60 0 -30 0 0 0 0", "2 Coupled 60 0 -30 0 0 0 0"))
+    path = joints_deck(tmp_path / "surge.dat", JOINT_RODS, top="Coupled")
     ours, theirs = surge_history(pm, path, 0), surge_history(md, path, 150)
     later = slice(20, None)
     assert np.hypot(*(ours[later, 1:] - theirs[later, 1:]).T).max() < 0.03
