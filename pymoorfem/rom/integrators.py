@@ -92,6 +92,8 @@ class RomSystem:
                 self.gauss_lift, self.gauss_weights, self.amplitude, self.omega, self.ramp_time)
 
 
+# rhs, _rk4_step and _rk4_loop take more than the house's ~12 parameters on purpose: numba's nopython mode
+# compiles flat arrays and scalars (RomSystem.args() packs them once), not a dataclass of them
 @njit(cache=True)
 def rhs(t, y, mass, lift_inertia, series, drag_factor, gauss_modes, gauss_lift, gauss_weights,
         amplitude, omega, ramp_time, r, force, dydt, left=False):  # pragma: no cover
