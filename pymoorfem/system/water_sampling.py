@@ -22,8 +22,11 @@ The host's kinematics
 MoorDyn's node list for ``ExternalWaveKinSet`` is the lines' nodes 0…N of each line (our element vertices),
 then every point, then the ground body at the origin and every body (what MoorDyn-C 2.7 lists). The host's
 values are held until it sets them again; at the finite-element nodes between two vertices they are
-interpolated linearly along the line, a point's lump takes its point's entry and a body its body's (rods'
-nodes take none, as in MoorDyn-C 2.7). They add to the kinematics of
+interpolated along the line by the cubic Lagrange polynomial through the four nearest vertices in the
+unstretched coordinate (the two either side; at the ends the four first or last; fewer on lines of fewer
+vertices), exact at the vertices and of fourth order for a smooth field, where linear interpolation
+was of second order (issue 14: it moved MoorDyn's ``lowe_and_langley_2006`` end force by 0.010 kN);
+a point's lump takes its point's entry and a body its body's (rods' nodes take none, as in MoorDyn-C 2.7). They add to the kinematics of
 the file's modes (a current given with ``WaveKin 1``), as in MoorDyn.
 """
 from __future__ import annotations
@@ -34,7 +37,31 @@ from scipy import sparse
 from ..physics.cable_kernel import WaterSamples
 from ..physics.water_kinematics import ExternalWaveKinematics, WaterKinematics
 
-__all__ = ["WaterSampler", "HostNodes"]
+__all__ = ["WaterSampler", "HostNodes", "vertex_interpolation"]
+
+
+def vertex_interpolation(n_nodes: int, stride: int, width: int = 4) -> tuple[np.ndarray, np.ndarray]:
+    """Lagrange interpolation from a line's vertices (every ``stride``-th of its ``n_nodes`` nodes, equally
+    spaced in the unstretched coordinate) to all its nodes.
+
+    Returns
+    -------
+    first : (n_nodes,) int
+        The first vertex of each node's window of ``min(width, vertices)`` consecutive vertices.
+    weights : (n_nodes, min(width, vertices))
+        The Lagrange weights of the window's vertices at each node (rows sum to 1; a vertex's row is exactly
+        its own indicator).
+    """
+    n_vertices = (n_nodes - 1) // stride + 1
+    q = min(width, n_vertices)
+    s = np.arange(n_nodes) / stride                      # the nodes' coordinate in vertex spacings
+    first = np.clip(np.floor(s).astype(np.int64) - (q - 1) // 2, 0, n_vertices - q)
+    weights = np.ones((n_nodes, q))
+    for i in range(q):
+        for m in range(q):
+            if m != i:
+                weights[:, i] *= (s - (first + m)) / (i - m)
+    return first, weights
 
 
 class HostNodes:
@@ -62,12 +89,12 @@ class HostNodes:
         rows, cols, vals = [], [], []
         offset_fe, offset_md = 0, 0
         for n, k in zip(line_nodes, line_stride):
+            first, weights = vertex_interpolation(n, k)
             j = np.arange(n)
-            v = np.minimum(j // k, (n - 1) // k - 1)
-            f = (j - v * k) / k
-            rows += [offset_fe + j, offset_fe + j]
-            cols += [offset_md + v, offset_md + v + 1]
-            vals += [1.0 - f, f]
+            for i in range(weights.shape[1]):
+                rows.append(offset_fe + j)
+                cols.append(offset_md + first + i)
+                vals.append(weights[:, i])
             offset_fe += n
             offset_md += (n - 1) // k + 1
         self.n_line_vertices = offset_md

@@ -24,3 +24,28 @@ def test_a_uniform_host_current_is_the_water_at_every_node_and_drags_the_jumper(
         ends.append(np.array(pm.GetLineNodePos(line, pm.GetLineN(line) // 2)))
         pm.Close(s)
     assert ends[1][0] - ends[0][0] > 1e-6
+
+
+def test_the_host_values_reach_the_interior_nodes_with_fourth_order_accuracy():
+    """The host gives its kinematics at MoorDyn's nodes (our element vertices); at the interior nodes of
+    the jumper's P2+ elements they are interpolated by cubic Lagrange polynomials in the unstretched
+    coordinate: a cubic field of the node positions along the line is reproduced to round-off, exactly
+    at the vertices, and a smooth field (a wave's velocity profile) converges as h⁴: halving the vertex
+    spacing divides the largest error at the interior nodes by about 16 (linear interpolation: 4)."""
+    from pymoorfem.system.water_sampling import HostNodes
+
+    def largest_error(n_vertices, stride, field):
+        nodes = (n_vertices - 1) * stride + 1
+        host = HostNodes([nodes], [stride], n_points=0, n_bodies=0)
+        s_vertex = np.linspace(0.0, 1.0, n_vertices)
+        s_node = np.linspace(0.0, 1.0, nodes)
+        values = np.zeros((host.n, 3))
+        values[:n_vertices, 0] = field(s_vertex)
+        got = host.to_nodes @ values
+        assert np.array_equal(got[::stride, 0], values[:n_vertices, 0])     # the vertices keep theirs
+        return np.abs(got[:, 0] - field(s_node)).max()
+
+    assert largest_error(9, 3, lambda s: 2.0 - s + 3.0 * s**2 - 5.0 * s**3) < 1e-13
+    wave = lambda s: np.exp(-2.0 * s) * np.cos(4.0 * s)                         # decaying with depth
+    errors = [largest_error(n, 4, wave) for n in (9, 17, 33)]
+    assert 13.0 < errors[0] / errors[1] < 20.0 and 13.0 < errors[1] / errors[2] < 20.0
