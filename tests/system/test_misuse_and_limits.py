@@ -175,7 +175,7 @@ def test_the_static_solve_has_a_wall_time_limit(tmp_path, capsys):
 
 
 def test_a_static_solve_past_its_deadline_names_the_option():
-    from pymoorfem.solvers.static import solve_static
+    from pymoorfem.solvers.static import StaticSettings, solve_static
     from pymoorfem.errors import ConvergenceError
 
     class Spring:   # a 1-DOF spring k q = 1: Newton converges in one step, if it is let
@@ -193,9 +193,9 @@ def test_a_static_solve_past_its_deadline_names_the_option():
         def merit(self, q):
             return None
 
-    assert solve_static(Spring(), np.zeros(1), wall_time=10.0).q[0] == pytest.approx(0.5)
+    assert solve_static(Spring(), np.zeros(1), StaticSettings(wall_time=10.0)).q[0] == pytest.approx(0.5)
     with pytest.raises(ConvergenceError, match="pmf_static_wall_time"):
-        solve_static(Spring(), np.zeros(1), wall_time=0.0)
+        solve_static(Spring(), np.zeros(1), StaticSettings(wall_time=0.0))
 
 
 # ------------------------------------------------------------------ state, files, memory
