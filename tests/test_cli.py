@@ -178,3 +178,13 @@ def test_check_builds_the_system(tmp_path, capsys):
     assert main(["check", str(empty)]) == 0
     assert "supported: yes" in capsys.readouterr().out
     md.Close(md.Create(str(empty)))
+
+
+def test_compare_without_tmax_runs_the_documented_default_of_60_s(capsys):
+    """``compare`` without --tmax runs 60 s (its documented default), with P_d over the second half."""
+    pytest.importorskip("moordyn")
+    assert main(["compare", str(CASES / "paper_catenary/catenary.dat"), "--harmonic", "point2_x:0.5:7.5",
+                 "--dt", "0.15", "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["steady_from"] == pytest.approx(30.0)
+    assert abs(res["lines"][0]["static_fairlead_rel_diff"]) < 1e-3

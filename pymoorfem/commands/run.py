@@ -87,10 +87,10 @@ def _run_driver_file(args):
 
 def cmd_compare(args):
     from ..studies.compare import compare, plot
-    steps(args)
-    harmonics, motion_file = motion_inputs(args)
     args.tmax = 60.0 if args.tmax is None else args.tmax
     args.dt = 0.01 if args.dt is None else args.dt
+    steps(args)
+    harmonics, motion_file = motion_inputs(args)
     res = compare(args.input, harmonics, motion_file, args.tmax, args.dt, steady_from=args.steady_from,
                   progress=args.progress)
     series = res.pop("series")

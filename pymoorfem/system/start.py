@@ -15,6 +15,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..errors import ConvergenceError, ParameterError
 from ..physics.catenary import catenary_positions
 
 __all__ = ["LineStart", "line_start"]
@@ -65,7 +66,8 @@ def line_start(end_a, end_b, length: float, s, weight: float, ea: float, seabed_
             if np.all(np.isfinite(pos)):
                 return LineStart(pos, True, False)
             log.info("%s: the catenary guess is not finite; starting straight", name)
-        except Exception as exc:  # any failure of the catenary equations: start straight
+        except (ConvergenceError, ParameterError, ArithmeticError, ValueError) as exc:
+            # the catenary equations have no usable solution: start straight (a programming error still raises)
             log.info("%s: catenary guess failed (%s); starting straight", name, exc)
     frac = s / s[-1]
     pos = a[None, :] + frac[:, None] * (b - a)[None, :]
