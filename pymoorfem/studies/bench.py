@@ -375,7 +375,7 @@ CASES = {
                  "step by step in turns; accuracy: coupled-force difference and fairlead ranges; equal accuracy: "
                  "each code's error against its converged reference over the first 40 s (MoorDyn at the file's "
                  "settings, our candidate pmf_ settings), the cheapest of ours within MoorDyn's error timed in "
-                 "the same turns: ratio (default) beside ratio_equal_accuracy (about 3 minutes more)"),
+                 "the same turns: ratio (default) beside ratio_equal_accuracy (about 2 minutes more)"),
     "capi": (capi, "the C ABI: the cost a MoorDyn_Step call adds over the Python call (fake and real "
                    "backends) and the OC4 real-time factor of a C host on ours and on MoorDyn's library; "
                    "accuracy: the C host's fairlead-tension ranges against MoorDyn's library's; equal accuracy "
