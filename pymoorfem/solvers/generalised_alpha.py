@@ -144,6 +144,13 @@ def _advance(step, state, dt, integrator, depth):
     except ConvergenceError:
         if depth >= integrator.max_halvings:
             raise
+    return halve(step, state, dt, integrator, depth)
+
+
+def halve(step: Callable[[State, float], State], state: State, dt: float, integrator: GeneralisedAlpha,
+          depth: int = 0) -> State:
+    """After ``step(state, dt)`` failed at halving depth ``depth`` (below ``max_halvings``): the step as two
+    half steps, each as :func:`advance` takes it. ``integrator.last_iterations`` sums their iterations."""
     integrator.last_halvings = max(integrator.last_halvings, depth + 1)
     mid = _advance(step, state, 0.5 * dt, integrator, depth + 1)
     iterations = integrator.last_iterations

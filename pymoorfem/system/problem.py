@@ -226,7 +226,9 @@ class Problem:
     def _bind_step(self):
         """The C structs a step fills (its states, result, scheme, held values and loads)."""
         self._c_states = ffi.new("StepStates *")
-        self._c_result = ffi.new("StepResult *")
+        #: what :meth:`step_coupled` reports (its ``step`` is every step's result)
+        self.coupled_result = ffi.new("CoupledResult *")
+        self._c_result = ffi.addressof(self.coupled_result, "step")
         self._c_scheme = ffi.new("Scheme *")
         self._scheme_key = None
         self._held_values = _IndexedValues("HeldValues", self.n)
@@ -237,6 +239,7 @@ class Problem:
         self._older = {}
         #: (q, v, a, their pointers) of the state the last step ended in (the next step starts there)
         self._end_pointers = (None, None, None, None, None, None)
+        self._pending = None   # (key, predictor history) of the step under way
 
     def twin(self) -> "Problem":
         """The same lines and objects with a workspace of their own: their own kept factors, predictor
@@ -327,12 +330,42 @@ class Problem:
         """One generalised-α step of ``dt`` [s] from ``state``; ``held`` gives the prescribed unknowns
         at t + dt, ``loads`` the applied forces at t + (1 − αf) dt. Sets ``integrator.last_iterations``.
         Raises ConvergenceError, NaNError or numpy.linalg.LinAlgError (singular Jacobian)."""
-        if self.work.history.size < integrator.max_iterations + 1:
-            self.work = self.work._replace(history=np.zeros(integrator.max_iterations + 1))
-            self._bind_workspace()
         dt = float(dt)
         if self._rotating:
             self._set_frames(state)
+        kept, kept_pivoted, q1, v1, a1 = self._begin_step(integrator, state, dt)
+        has_state = self.stack.has_state
+        if has_state:
+            self.use_internal(state)
+            self.stack.kernel.relaxation_step = (1.0 - integrator.alpha_f) * dt
+        loads_struct = self._no_loads_values.struct if loads is None else self._loads.loads(loads)
+        status = lib.newton_alpha_step(self._c_problem, self._scheme(integrator), dt, self._held_values.held(held),
+                                       loads_struct, self._c_states, kept, kept_pivoted, self._c_result)
+        internal = self._commit_internal(integrator, dt, state, q1, v1, a1, status == OK) if has_state else None
+        return self._end_step(status, integrator, state, dt, internal)
+
+    def step_coupled(self, integrator: GeneralisedAlpha, state: State, dt: float, system, motion, xd_prev,
+                     s: float, forces) -> State:
+        """:meth:`step` of a problem without rotating objects or internal variables whose held values are
+        those of line ends on fixed and coupled points, in one compiled call with the coupled motion
+        (``coupled_step`` of ``pymoorfem/kernels/coupled_step.c``): ``system`` the C struct
+        ``CoupledSystem`` of this problem, ``motion`` a pointer to the host's (3, n) block (x₀, ẋ; the
+        acceleration is written into its third row), ``xd_prev`` to ẋ of the coupling step before,
+        ``s`` [s] the time of the held values after the start of the coupling step, ``forces`` to the
+        block of the end forces (:class:`pymoorfem.system.end_forces.EndForces`), which ``coupled_result``
+        reports on. Raises as :meth:`step`."""
+        self._scheme(integrator)   # (``system`` points to it)
+        kept, kept_pivoted = self._begin_step(integrator, state, dt)[:2]
+        status = lib.coupled_step(system, motion, xd_prev, dt, s, self._c_states, kept, kept_pivoted,
+                                  self.coupled_result, forces)
+        return self._end_step(status, integrator, state, dt, None)
+
+    def _begin_step(self, integrator: GeneralisedAlpha, state: State, dt: float):
+        """The C struct of a step's states (``self._c_states``) from ``state`` and the predictor's history,
+        with new arrays for the end state; returns (kept factors usable, pivoted, q1, v1, a1)."""
+        if self.work.history.size < integrator.max_iterations + 1:
+            self.work = self.work._replace(history=np.zeros(integrator.max_iterations + 1))
+            self._bind_workspace()
         key = (dt, integrator.alpha_m, integrator.alpha_f)
         held_factors = self._kept
         kept = integrator.reuse_jacobian and held_factors is not None and held_factors[0] == key
@@ -359,20 +392,20 @@ class Problem:
         v1_pointer, a1_pointer = q1_pointer + n, q1_pointer + 2 * n
         states.q_end, states.v_end, states.a_end = q1_pointer, v1_pointer, a1_pointer
         self._end_pointers = (q1, v1, a1, q1_pointer, v1_pointer, a1_pointer)
-        has_state = self.stack.has_state
-        if has_state:
-            self.use_internal(state)
-            self.stack.kernel.relaxation_step = (1.0 - integrator.alpha_f) * dt
-        loads_struct = self._no_loads_values.struct if loads is None else self._loads.loads(loads)
-        status = lib.newton_alpha_step(self._c_problem, self._scheme(integrator), dt, self._held_values.held(held),
-                                       loads_struct, states, kept, kept and held_factors[1], self._c_result)
-        internal = self._commit_internal(integrator, dt, state, q1, v1, a1, status == OK) if has_state else None
+        self._pending = (key, ((a, a_pointer),) + before[:2])
+        return kept, kept and held_factors[1], q1, v1, a1
+
+    def _end_step(self, status: int, integrator: GeneralisedAlpha, state: State, dt: float, internal) -> State:
+        """The end state of a step :meth:`_begin_step` began, with the factors and the accelerations kept
+        for the next; raises as :meth:`step` when it failed."""
         result = self._c_result
+        key, history = self._pending
         self._kept = (key, bool(result.pivoted)) if result.factors_held else None
         integrator.last_iterations = int(result.iterations)
         t1 = state.t + dt
         if status == OK:
-            self._last = (key, a1, ((a, a_pointer),) + before[:2])
+            q1, v1, a1 = self._end_pointers[:3]
+            self._last = (key, a1, history)
             frames = self.fold_rotations(q1) if self._rotating else None
             self.end_state = State(t1, q1, v1, a1, frames, internal)
             return self.end_state

@@ -59,6 +59,7 @@ from .line_properties import LineProperties
 from .line_results import LineResults
 from .run_settings import RunSettings, file_time_scheme
 from .coupled_motion import CoupledMotion
+from .coupled_step import CoupledStep
 from .end_forces import END_FORCES_NON_FINITE, END_FORCES_OK, EndForces
 from .sanity import check_results, check_step, non_finite_lines
 from .water import host_sets_kinematics
@@ -165,6 +166,8 @@ class System(LineResults, CoupledMotion, RunSettings):
         self._has_objects = bool(self.bodies or self.rods or len(self.dofmap.free_points) or self._body_points
                                  or self.motion.any)
         self._has_pins = any(spec.pinned for spec in self.layout.objects)
+        #: the coupling step in one compiled call, for a system that suits it (else None)
+        self._coupled_step = CoupledStep(self) if CoupledStep.suits(self) else None
         self.time = 0.0
         self.initialized = False
         self.newton_iterations = 0
@@ -335,8 +338,14 @@ class System(LineResults, CoupledMotion, RunSettings):
         check_step(dt, self.internal_dt)
         if not (dt > 0):
             return self.forces()
-        self._set_coupled_step(motion, dt)
-        self._integrate(dt)
+        compiled = self._coupled_step
+        if compiled is not None and compiled.due(self, dt):   # the whole step in one compiled call
+            f = compiled.step(self, motion, dt)
+            if f is not None:
+                return f
+        else:
+            self._set_coupled_step(motion, dt)
+            self._integrate(dt)
         t = self.time = self._t_start + dt
         self.state.t = t
         self._xd_prev = xd   # (the block's row: nothing writes into it)
@@ -445,6 +454,12 @@ class System(LineResults, CoupledMotion, RunSettings):
         e = self._end_forces
         block = np.empty(e.size)
         status = e.compute(R_end, block, *(self.step_control.bounds_to_widen() if observe else (None, None)))
+        return self._take_end_forces(block, status)
+
+    def _take_end_forces(self, block: np.ndarray, status: int):
+        """The end forces, the points' net forces and f from a block of :class:`EndForces` and its status
+        (:meth:`_refresh_forces`); f or None as there."""
+        e = self._end_forces
         n_end, n_net, n_ends = 3 * e.n_ends, e.n_net, e.n_ends
         ends = block[:n_end]
         if status == END_FORCES_NON_FINITE and not np.isfinite(ends).all():
