@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "banded.h"
+#include "inline.h"
 
 /* the elimination of column j: its km entries below the pivot divided by it (the multipliers of L), then
  * the rank-one update of the columns j + 1 … ju */
@@ -107,31 +108,84 @@ int band_factor(const double *matrix, double *factors, int64_t n, int64_t kl, in
     return band_factor_pivot(factors, n, kl, kl, ipiv) != 0 ? 1 : 0;
 }
 
-void band_substitute(const double *ab, int64_t n, int64_t kl, int64_t ku, const int64_t *ipiv, bool pivoted,
-                     double *b)
+/* b[i] −= c[i] bj for i < count: one column of a triangular factor applied to b (``count`` a constant where
+ * the caller's is, so that the loop unrolls; the entries are independent, so their order is the same
+ * arithmetic) */
+static ALWAYS_INLINE void column_update(double *restrict b, const double *restrict c, double bj, int64_t count)
+{
+    for (int64_t i = 0; i < count; i++)
+        b[i] -= c[i] * bj;
+}
+
+/* b ← L⁻¹ P b, column by column (dgbtrs) */
+static ALWAYS_INLINE void forward_substitute(const double *ab, int64_t n, int64_t kl, int64_t ku,
+                                             const int64_t *ipiv, bool pivoted, double *b)
 {
     int64_t kv = kl + ku, ld = 2 * kl + ku + 1;
     for (int64_t j = 0; j < n - 1; j++) {
-        int64_t km = kl < n - 1 - j ? kl : n - 1 - j;
         if (pivoted && ipiv[j] != j) {
             double tmp = b[ipiv[j]];
             b[ipiv[j]] = b[j];
             b[j] = tmp;
         }
         double bj = b[j];
-        if (bj != 0.0) {
-            const double *col = ab + ld * j;
-            for (int64_t i = 1; i <= km; i++)
-                b[j + i] -= col[kv + i] * bj;
-        }
+        if (bj == 0.0)
+            continue;
+        const double *col = ab + ld * j + kv + 1;
+        if (j + kl < n)
+            column_update(b + j + 1, col, bj, kl);
+        else
+            column_update(b + j + 1, col, bj, n - 1 - j);
     }
-    int64_t reach = pivoted ? kv : ku;
+}
+
+/* b ← U⁻¹ b, column by column; U has ``reach`` super-diagonals (ku, or kl + ku with the fill-in of pivoting) */
+static ALWAYS_INLINE void backward_substitute(const double *ab, int64_t n, int64_t kv, int64_t ld, int64_t reach,
+                                              double *b)
+{
     for (int64_t j = n - 1; j >= 0; j--) {
-        const double *col = ab + ld * j;
-        b[j] /= col[kv];
+        const double *col = ab + ld * j + kv;
+        b[j] /= col[0];
         double bj = b[j];
-        if (bj != 0.0)
-            for (int64_t i = (j - reach > 0 ? j - reach : 0); i < j; i++)
-                b[i] -= col[kv + i - j] * bj;
+        if (bj == 0.0)
+            continue;
+        if (j >= reach)
+            column_update(b + j - reach, col - reach, bj, reach);
+        else
+            column_update(b, col - j, bj, j);
+    }
+}
+
+/* the substitution of band_substitute with kl = ku = k, and k a constant where the caller's is */
+static ALWAYS_INLINE void substitute_symmetric_band(const double *ab, int64_t n, int64_t k, const int64_t *ipiv,
+                                                    bool pivoted, double *b)
+{
+    forward_substitute(ab, n, k, k, ipiv, pivoted, b);
+    if (pivoted)
+        backward_substitute(ab, n, 2 * k, 3 * k + 1, 2 * k, b);
+    else
+        backward_substitute(ab, n, 2 * k, 3 * k + 1, k, b);
+}
+
+void band_substitute(const double *ab, int64_t n, int64_t kl, int64_t ku, const int64_t *ipiv, bool pivoted,
+                     double *b)
+{
+    if (kl != ku) {
+        forward_substitute(ab, n, kl, ku, ipiv, pivoted, b);
+        backward_substitute(ab, n, kl + ku, 2 * kl + ku + 1, pivoted ? kl + ku : ku, b);
+        return;
+    }
+    switch (kl) {   /* the bandwidths of elements of order 1, 2 and 3 (3 (p + 1) − 1) unrolled */
+    case 5:
+        substitute_symmetric_band(ab, n, 5, ipiv, pivoted, b);
+        break;
+    case 8:
+        substitute_symmetric_band(ab, n, 8, ipiv, pivoted, b);
+        break;
+    case 11:
+        substitute_symmetric_band(ab, n, 11, ipiv, pivoted, b);
+        break;
+    default:
+        substitute_symmetric_band(ab, n, kl, ipiv, pivoted, b);
     }
 }
