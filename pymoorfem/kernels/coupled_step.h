@@ -1,7 +1,9 @@
 /* One coupling step of a system whose prescribed line ends are all on fixed or coupled points (no bodies,
  * rods or free points, one implicit step per coupling step): the whole of it in one call.
  *
- * From the host's coupled motion over the coupling step, x₀ [m] and ẋ [m/s] (the rows of ``motion``):
+ * From the host's coupled motion over the coupling step, x₀ [m] and ẋ [m/s] (the rows of ``motion``),
+ * when it is finite (the sums Σx₀ + Σẋ are: a NaN or an infinity, or values beyond 1e308, make them not;
+ * nothing is done then):
  *   - the acceleration of the coupled DOFs, acc = (ẋ − ẋ_prev)/Δt, into the third row of ``motion``;
  *   - the held values of the line ends on coupled points s [s] after the start, q = x₀ + ẋ s, v = ẋ,
  *     a = acc (coupled_held_values of step.h; those on fixed points are set once);
@@ -32,6 +34,7 @@ typedef struct {
 /* what a coupling step returns besides the new state */
 typedef struct {
     StepResult step;
+    bool motion_finite;           /* false: the motion was not finite, and nothing was done */
     EndForcesStatus forces;       /* of line_end_forces, after a successful step */
 } CoupledResult;
 

@@ -18,12 +18,21 @@ import math
 
 import numpy as np
 
-from ..errors import ConvergenceError
+from ..errors import ConvergenceError, NaNError
 from ..kernels import ffi
 from ..solvers.generalised_alpha import halve
 from .sanity import check_results
 
 __all__ = ["CoupledStep"]
+
+
+def _started(system, motion: np.ndarray, t_start: float) -> None:
+    """What the general path sets before its implicit steps: the coupled motion over the coupling step from
+    t_start [s] (the rows of ``motion``), the step control's count, no halvings yet."""
+    system._t_start = t_start
+    system._x_start, system._xd, system._acc = motion[0], motion[1], motion[2]
+    system.step_control.count()
+    system.integrator.last_halvings = 0
 
 
 class CoupledStep:
@@ -70,38 +79,40 @@ class CoupledStep:
         return not control.shadow_due(fixed)
 
     def step(self, system, motion: np.ndarray, dt: float):
-        """The coupling step of dt [s] with the host's motion block ``motion`` (3, n): f (a new array), or
-        None after a step that had to be halved (the state is then the system's, and the forces are the
-        general path's to compute)."""
-        system._t_start = system.time
-        system._x_start, system._xd, system._acc = motion[0], motion[1], motion[2]
-        control = system.step_control
-        control.count()
-        state, integrator = system.state, system.integrator
-        integrator.last_halvings = 0
-        s = self._struct
+        """The coupling step of dt [s] > 0 with the host's motion block ``motion`` (3, n): f (a new array),
+        or None after a step that had to be halved (the state is then the system's, and the forces are the
+        general path's to compute). A motion that is not finite raises NaNError, as the general path."""
+        s, control = self._struct, system.step_control
         low, high = control.bounds_to_widen()
         if low is not self._bounds[0] or high is not self._bounds[1]:
             s.low, s.high = (ffi.from_buffer("double[]", low), ffi.from_buffer("double[]", high)) if low.size \
                 else (ffi.NULL, ffi.NULL)
             self._bounds = (low, high)
-        xd_prev = system._xd_prev
         previous = self._previous
+        xd_prev = system._xd_prev
         xd_prev_pointer = previous[1] if previous[0] is xd_prev else ffi.from_buffer("double[]", xd_prev)
         motion_pointer = ffi.from_buffer("double[]", motion)
-        self._previous = (motion[1], motion_pointer + motion.shape[1])
         block = np.empty(self._forces_size)
+        state, integrator, t_start = system.state, system.integrator, system.time
         try:
             end = system.problem.step_coupled(integrator, state, dt, s, motion_pointer, xd_prev_pointer,
-                                              (state.t + dt) - system._t_start, ffi.from_buffer("double[]", block))
+                                              (state.t + dt) - t_start, ffi.from_buffer("double[]", block))
         except ConvergenceError:
+            _started(system, motion, t_start)
             if integrator.max_halvings < 1:
                 raise
             end = halve(system._implicit_step, state, dt, integrator)
             end.t = state.t + dt
             system.state, system.newton_iterations = end, integrator.last_iterations
             return None
-        t = system.time = system._t_start + dt
+        except Exception:   # (NaNError, LinAlgError: they leave the system as the general path's do)
+            _started(system, motion, t_start)
+            raise
+        if end is None:
+            raise NaNError("non-finite coupled state passed to Step", time=t_start)
+        _started(system, motion, t_start)
+        self._previous = (motion[1], motion_pointer + motion.shape[1])
+        t = system.time = t_start + dt
         end.t = t
         system.state, system.newton_iterations = end, integrator.last_iterations
         system._xd_prev = motion[1]

@@ -353,11 +353,14 @@ class Problem:
         acceleration is written into its third row), ``xd_prev`` to ẋ of the coupling step before,
         ``s`` [s] the time of the held values after the start of the coupling step, ``forces`` to the
         block of the end forces (:class:`pymoorfem.system.end_forces.EndForces`), which ``coupled_result``
-        reports on. Raises as :meth:`step`."""
+        reports on. Raises as :meth:`step`; returns None, having done nothing, when the motion is not
+        finite."""
         self._scheme(integrator)   # (``system`` points to it)
         kept, kept_pivoted = self._begin_step(integrator, state, dt)[:2]
-        status = lib.coupled_step(system, motion, xd_prev, dt, s, self._c_states, kept, kept_pivoted,
-                                  self.coupled_result, forces)
+        result = self.coupled_result
+        status = lib.coupled_step(system, motion, xd_prev, dt, s, self._c_states, kept, kept_pivoted, result, forces)
+        if not result.motion_finite:
+            return None
         return self._end_step(status, integrator, state, dt, None)
 
     def _begin_step(self, integrator: GeneralisedAlpha, state: State, dt: float):

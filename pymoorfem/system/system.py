@@ -332,23 +332,23 @@ class System(LineResults, CoupledMotion, RunSettings):
         rows; the block becomes the system's: its third row receives the acceleration (ẋ − ẋ_prev)/dt)."""
         if not self.initialized:
             raise ParameterError("system", "not initialised", "Init to be called before Step")
-        x, xd = motion[0], motion[1]
-        if not math.isfinite(_sum(x) + _sum(xd)):   # a NaN or an infinity (or values beyond 1e308)
-            raise NaNError("non-finite coupled state passed to Step", time=self.time)
-        check_step(dt, self.internal_dt)
-        if not (dt > 0):
-            return self.forces()
         compiled = self._coupled_step
-        if compiled is not None and compiled.due(self, dt):   # the whole step in one compiled call
-            f = compiled.step(self, motion, dt)
+        if compiled is not None and 0.0 < dt < math.inf and compiled.due(self, dt):
+            f = compiled.step(self, motion, dt)   # the whole step in one compiled call (the checks below too)
             if f is not None:
                 return f
         else:
+            # a NaN or an infinity (or values beyond 1e308)
+            if not math.isfinite(_sum(motion[0]) + _sum(motion[1])):
+                raise NaNError("non-finite coupled state passed to Step", time=self.time)
+            check_step(dt, self.internal_dt)
+            if not (dt > 0):
+                return self.forces()
             self._set_coupled_step(motion, dt)
             self._integrate(dt)
         t = self.time = self._t_start + dt
         self.state.t = t
-        self._xd_prev = xd   # (the block's row: nothing writes into it)
+        self._xd_prev = motion[1]   # (the block's row: nothing writes into it)
         self.update_objects(t)
         f = self._refresh_forces(observe=True)
         if f is None:

@@ -72,7 +72,7 @@ def _random_band(n, kl, rng, diagonal=8.0):
     return ab
 
 
-@pytest.mark.parametrize("n,kl", [(12, 2), (40, 8), (9, 5)])
+@pytest.mark.parametrize("n,kl", [(12, 2), (40, 8), (9, 5), (50, 11)])
 def test_banded_lu_solves_as_dense_without_and_with_pivoting(n, kl):
     rng = np.random.default_rng(n + kl)
     ab = _random_band(n, kl, rng)
@@ -93,6 +93,43 @@ def test_banded_lu_solves_as_dense_without_and_with_pivoting(n, kl):
     x = b.copy()
     band_substitute(work, kl, kl, ipiv, True, x)
     np.testing.assert_allclose(x, np.linalg.solve(A2, b), rtol=1e-9, atol=1e-9)
+
+
+def _substitute_column_by_column(ab, kl, ku, ipiv, pivoted, b):
+    """dgbtrs's substitution written out, one operation at a time (the reference for its arithmetic)."""
+    kv, n = kl + ku, b.size
+    for j in range(n - 1):
+        if pivoted and ipiv[j] != j:
+            b[j], b[ipiv[j]] = b[ipiv[j]], b[j]
+        if b[j] != 0.0:
+            for i in range(1, min(kl, n - 1 - j) + 1):
+                b[j + i] -= ab[kv + i, j] * b[j]
+    reach = kv if pivoted else ku
+    for j in range(n - 1, -1, -1):
+        b[j] /= ab[kv, j]
+        if b[j] != 0.0:
+            for i in range(max(j - reach, 0), j):
+                b[i] -= ab[kv + i - j, j] * b[j]
+
+
+@pytest.mark.parametrize("n,kl", [(40, 8), (9, 5), (50, 11), (7, 11), (30, 3)])
+@pytest.mark.parametrize("pivoted", [False, True])
+def test_band_substitute_is_the_column_substitution_bit_for_bit(n, kl, pivoted):
+    """The compiled substitution (unrolled for the bandwidths of P1–P3 elements) does each entry's
+    operations in the order of the column-by-column substitution: the same doubles."""
+    rng = np.random.default_rng(7 * n + kl)
+    ab = _random_band(n, kl, rng, diagonal=0.0 if pivoted else 8.0)
+    ipiv = np.zeros(n, dtype=np.int64)
+    work = ab.copy()
+    assert (band_factor_pivot(work, kl, kl, ipiv) if pivoted else band_factor_nopivot(work, kl, kl)) == 0
+    assert not pivoted or np.any(ipiv != np.arange(n))
+    b = rng.normal(size=n)
+    b[n // 2] = 0.0   # a column skipped
+    x, reference = b.copy(), b.copy()
+    band_substitute(work, kl, kl, ipiv, pivoted, x)
+    _substitute_column_by_column(work, kl, kl, ipiv, pivoted, reference)
+    np.testing.assert_array_equal(x, reference)
+    np.testing.assert_allclose(x, np.linalg.solve(band_to_dense(ab, kl, kl), b), rtol=1e-8, atol=1e-8)
 
 
 def test_band_factor_holds_constrained_unknowns_and_pivots_only_when_needed():
