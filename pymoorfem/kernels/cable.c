@@ -254,7 +254,9 @@ static ALWAYS_INLINE QuadratureLoad point_loads(const Section *sec, const Water 
             r.G_px = madd3(wet, d.G_px, r.G_px);
         }
     }
-    out.load = r;
+    out.load.f_phi = r.f_phi;
+    out.load.G_pp = want_matrix ? r.G_pp : ZERO9;   /* (the residual alone never reads them) */
+    out.load.G_px = want_matrix ? r.G_px : ZERO9;
     return out;
 }
 
@@ -386,6 +388,8 @@ static ALWAYS_INLINE void add_viv(const Lines *lines, int64_t cable, int64_t poi
     PointLoad lift = viv_load(&viv->laws[cable], state, k, lines->rate_laws.relaxation_step, scale, c, &phase);
     ql->wet_part = axpy3(1.0, lift.f_phi, ql->wet_part);
     ql->load.f_phi = axpy3(wet, lift.f_phi, ql->load.f_phi);
+    if (c.cK == 0.0 && c.cC == 0.0 && c.cM == 0.0)
+        return;
     ql->load.G_pp = madd3(wet, lift.G_pp, ql->load.G_pp);
     ql->load.G_px = madd3(wet, lift.G_px, ql->load.G_px);
 }

@@ -15,6 +15,11 @@ ALWAYS_INLINE PointLoad inertia(Vec3 aq, Vec3 af, Vec3 t, double jn, double m, d
     r.f_phi = axpy3(dm * (m + wet * m_n), aq, scale3(dm * wet * dmt * ta, t));
     r.f_phi = axpy3(-dm * wet * (m_n + m_d), af, r.f_phi);
     *wet_part = axpy3(dm * m_n, ar, axpy3(-dm * m_d, af, scale3(dm * dmt * ta, t)));
+    if (c.cK == 0.0 && c.cC == 0.0 && c.cM == 0.0) {   /* the residual alone (its tangent is never read) */
+        r.G_pp = ZERO9;
+        r.G_px = ZERO9;
+        return r;
+    }
     Mat3 tt = outer3(t, t);
     r.G_pp = mscale3(c.cM * dm, madd3(wet * dmt, tt, identity3(m + wet * m_n)));
     if (dmt == 0.0 || c.cK == 0.0 || wet == 0.0) {
