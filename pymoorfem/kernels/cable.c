@@ -190,11 +190,12 @@ static void element_wet_part(const Lines *lines, const NodalState *state, int64_
     const int64_t *conn = lines->mesh.connectivity + e * npe;
     const double *zeta = lines->water.node_elevation;
     double x[3 * WET_MAX], z[WET_MAX];
-    if (!lines->water.surface) {
-        wet->state = WET_ALL;
-        wet->dry = 0.0;
-        for (int64_t q = 0; q < lines->mesh.n_quad; q++)
-            wet->s[q] = 1.0;
+    double radius = lines->sections.properties[cable].wet_radius, g[WET_MAX];
+    for (int64_t a = 0; lines->water.surface && a < npe; a++)   /* the heights first: most elements are far */
+        g[a] = state->x[3 * conn[a] + 2] - (zeta != NULL ? zeta[conn[a]] : 0.0);
+    WetState bound = lines->water.surface ? wet_bound(&lines->wet, g, radius) : WET_ALL;
+    if (bound != WET_CUT) {
+        wet_uniform(&lines->wet, bound, g, wet);
         return;
     }
     for (int64_t a = 0; a < npe; a++) {
@@ -202,7 +203,7 @@ static void element_wet_part(const Lines *lines, const NodalState *state, int64_
             x[3 * a + i] = state->x[3 * conn[a] + i];
         z[a] = zeta != NULL ? zeta[conn[a]] : 0.0;
     }
-    wet_part(&lines->wet, x, z, lines->sections.properties[cable].wet_radius, wet);
+    wet_part(&lines->wet, x, z, radius, wet);
 }
 
 /* the element's measure |J| dr/dξ (constant on a straight reference element) [m] */

@@ -308,28 +308,39 @@ static void differentiate(Element *el, WetPart *out)
         }
 }
 
+WetState wet_bound(const WetRule *rule, const double *g, double radius)
+{
+    double gmax = -INFINITY, gmin = INFINITY;
+    for (int64_t a = 0; a < rule->n_nodes; a++) {
+        gmax = g[a] > gmax ? g[a] : gmax;   /* fmax and fmin (a NaN is passed over), without their calls */
+        gmin = g[a] < gmin ? g[a] : gmin;
+    }
+    double mid = 0.5 * (gmax + gmin), half = 0.5 * (gmax - gmin), r = radius > 0.0 ? radius : 0.0;
+    if (mid + rule->lebesgue * half + r < 0.0)
+        return WET_ALL;
+    if (mid - rule->lebesgue * half - r > 0.0)
+        return WET_NONE;
+    return WET_CUT;
+}
+
+void wet_uniform(const WetRule *rule, WetState state, const double *g, WetPart *out)
+{
+    uniform(rule, state, out);
+    out->dry = state == WET_NONE ? height_integral(rule, g) : 0.0;   /* (g is not read when wholly wet) */
+}
+
 void wet_part(const WetRule *rule, const double *x, const double *zeta, double radius, WetPart *out)
 {
     int64_t nn = rule->n_nodes;
     Element el;
     el.rule = rule;
     el.radius = radius > 0.0 ? radius : 0.0;
-    double gmax = -INFINITY, gmin = INFINITY;
-    for (int64_t a = 0; a < nn; a++) {
-        double g = x[3 * a + 2] - (zeta != NULL ? zeta[a] : 0.0);
-        el.g[a] = g;
-        gmax = g > gmax ? g : gmax;   /* fmax and fmin (a NaN is passed over), without their calls */
-        gmin = g < gmin ? g : gmin;
-    }
-    double mid = 0.5 * (gmax + gmin), half = 0.5 * (gmax - gmin);
+    for (int64_t a = 0; a < nn; a++)
+        el.g[a] = x[3 * a + 2] - (zeta != NULL ? zeta[a] : 0.0);
     out->dry = 0.0;
-    if (mid + rule->lebesgue * half + el.radius < 0.0) {
-        uniform(rule, WET_ALL, out);
-        return;
-    }
-    if (mid - rule->lebesgue * half - el.radius > 0.0) {
-        uniform(rule, WET_NONE, out);
-        out->dry = height_integral(rule, el.g);
+    WetState bound = wet_bound(rule, el.g, radius);
+    if (bound != WET_CUT) {
+        wet_uniform(rule, bound, el.g, out);
         return;
     }
     for (int64_t a = 0; a < nn; a++)   /* the element relative to its first node, for the integrals */

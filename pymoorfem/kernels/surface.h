@@ -72,5 +72,11 @@ typedef struct {
 /* the wetted part of an element of nodal positions x[3 a + i] [m], free-surface elevations ζ_a above its nodes
  * [m] (NULL: 0) and section radius R [m] */
 void wet_part(const WetRule *rule, const double *x, const double *zeta, double radius, WetPart *out);
+/* WET_ALL or WET_NONE when the nodal heights g_a = z_a − ζ_a [m] of an element of section radius R [m] keep it
+ * wholly below or above the surface (its height between the nodes is within Λ of their range), else
+ * WET_CUT (wet_part decides) */
+WetState wet_bound(const WetRule *rule, const double *g, double radius);
+/* the wetted part of an element that wet_bound found wholly wet or dry (``state``), of nodal heights g */
+void wet_uniform(const WetRule *rule, WetState state, const double *g, WetPart *out);
 
 #endif
