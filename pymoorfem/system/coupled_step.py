@@ -26,11 +26,11 @@ from .sanity import check_results
 __all__ = ["CoupledStep"]
 
 
-def _started(system, motion: np.ndarray, t_start: float) -> None:
+def _started(system, rows, t_start: float) -> None:
     """What the general path sets before its implicit steps: the coupled motion over the coupling step from
-    t_start [s] (the rows of ``motion``), the step control's count, no halvings yet."""
+    t_start [s] (``rows``: x₀, ẋ, acc), the step control's count, no halvings yet."""
     system._t_start = t_start
-    system._x_start, system._xd, system._acc = motion[0], motion[1], motion[2]
+    system._x_start, system._xd, system._acc = rows
     system.step_control.count()
     system.integrator.last_halvings = 0
 
@@ -98,7 +98,7 @@ class CoupledStep:
             end = system.problem.step_coupled(integrator, state, dt, s, motion_pointer, xd_prev_pointer,
                                               (state.t + dt) - t_start, ffi.from_buffer("double[]", block))
         except ConvergenceError:
-            _started(system, motion, t_start)
+            _started(system, (motion[0], motion[1], motion[2]), t_start)
             if integrator.max_halvings < 1:
                 raise
             end = halve(system._implicit_step, state, dt, integrator)
@@ -106,16 +106,18 @@ class CoupledStep:
             system.state, system.newton_iterations = end, integrator.last_iterations
             return None
         except Exception:   # (NaNError, LinAlgError: they leave the system as the general path's do)
-            _started(system, motion, t_start)
+            _started(system, (motion[0], motion[1], motion[2]), t_start)
             raise
         if end is None:
             raise NaNError("non-finite coupled state passed to Step", time=t_start)
-        _started(system, motion, t_start)
-        self._previous = (motion[1], motion_pointer + motion.shape[1])
+        rows = motion[0], motion[1], motion[2]
+        _started(system, rows, t_start)
+        xd = rows[1]
+        self._previous = (xd, motion_pointer + xd.size)
         t = system.time = t_start + dt
         end.t = t
         system.state, system.newton_iterations = end, integrator.last_iterations
-        system._xd_prev = motion[1]
+        system._xd_prev = xd
         system.update_objects(t)
         f = system._take_end_forces(block, system.problem.coupled_result.forces).copy()
         if not system._ends_plausible:
