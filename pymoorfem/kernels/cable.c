@@ -7,14 +7,7 @@
 #include "viscoelastic.h"
 #include "viv.h"
 #include "materials.h"
-
-/* the largest element order + 1 the element buffers hold (checked on the Python side) */
-#define MAX_NODES_PER_ELEMENT 16
-
-/* x, ẋ, ẍ and the tangents j = x', j̇ at a quadrature point */
-typedef struct {
-    Vec3 x, v, a, j, jd;
-} PointKinematics;
+#include "kinematics.h"
 
 /* the stretch Λ = |j|/|J| (Eq. 10), |j| and the unit tangent t = j/|j| (Eq. 7) */
 typedef struct {
@@ -41,30 +34,6 @@ static AxialLaw law_of(const LineSections *sections, int64_t cable)
     int64_t c0 = sections->curve_start[cable], c1 = sections->curve_start[cable + 1];
     AxialLaw law = {sec->law, sec->ea, sections->curve_strain + c0, sections->curve_tension + c0, c1 - c0};
     return law;
-}
-
-/* the kinematics at quadrature point q of element e; the tangents are summed from differences to the
- * element's first node (Σψ_a = 0), which keeps them free of the cancellation of large coordinates */
-static ALWAYS_INLINE PointKinematics at_quadrature_point(const LineMesh *mesh, const NodalState *s, int64_t e,
-                                                         int64_t q)
-{
-    int64_t npe = mesh->nodes_per_element;
-    const int64_t *conn = mesh->connectivity + e * npe;
-    const double *phi = mesh->phi + q * npe;
-    const double *psi = mesh->dphi_dr + (e * mesh->n_quad + q) * npe;
-    const double *x0 = s->x + 3 * conn[0], *v0 = s->v + 3 * conn[0];
-    PointKinematics k = {ZERO3, ZERO3, ZERO3, ZERO3, ZERO3};
-    for (int64_t a = 0; a < npe; a++) {
-        const double *x = s->x + 3 * conn[a], *v = s->v + 3 * conn[a], *acc = s->a + 3 * conn[a];
-        for (int c = 0; c < 3; c++) {
-            k.x.c[c] += phi[a] * x[c];
-            k.v.c[c] += phi[a] * v[c];
-            k.a.c[c] += phi[a] * acc[c];
-            k.j.c[c] += psi[a] * (x[c] - x0[c]);
-            k.jd.c[c] += psi[a] * (v[c] - v0[c]);
-        }
-    }
-    return k;
 }
 
 static Stretch stretch_and_tangent(Vec3 j, double J)
@@ -417,13 +386,15 @@ static ALWAYS_INLINE void element_terms(const Lines *lines, int64_t cable, const
     element_wet_part(lines, state, cable, e, &wet);
     /* the VIV lift, when a cable has it, outside statics (viv.h) */
     const VivLines *viv = lines->viv.laws != NULL && isfinite(lines->rate_laws.relaxation_step) ? &lines->viv : NULL;
+    NodeValues values;
+    element_nodes(mesh, state, e, &values);
     for (int64_t q = 0; q < mesh->n_quad; q++) {
         double w = mesh->weight_r[e * mesh->n_quad + q];
         double J = mesh->J_norm[e * mesh->n_quad + q];
         double dm = w * J;
         const double *phi = mesh->phi + q * npe;
         const double *psi = mesh->dphi_dr + (e * mesh->n_quad + q) * npe;
-        PointKinematics k = at_quadrature_point(mesh, state, e, q);
+        PointKinematics k = kinematics_at(mesh, &values, e, q);
         Stretch s = stretch_and_tangent(k.j, J);
         AxialTerm axial = bending ? no_axial : axial_at(lines, cable, &law, sec->ba, e * mesh->n_quad + q, k.j,
                                                         k.jd, J, w, lines->rate_laws.relaxation_step, c);

@@ -6,8 +6,8 @@ import os
 HERE = os.path.dirname(os.path.abspath(__file__))
 #: in dependency order
 HEADERS = ["inline.h", "vec3.h", "materials.h", "syrope.h", "viscoelastic.h", "loads.h", "viv.h", "surface.h",
-           "cable.h", "bending_law.h", "bending.h", "banded.h", "dense.h", "rigid.h", "border.h", "step.h",
-           "coupled_step.h"]
+           "cable.h", "kinematics.h", "bending_law.h", "bending.h", "banded.h", "dense.h", "rigid.h", "border.h",
+           "step.h", "coupled_step.h"]
 SOURCES = ["materials.c", "syrope.c", "viscoelastic.c", "loads.c", "viv.c", "surface.c", "cable.c", "bending_law.c",
            "bending.c", "banded.c", "dense.c", "rigid.c", "border.c", "step.c",
            "coupled_step.c"]
