@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..kernels import ffi, lib
-from .problem import HeldValues
+from .kernel_values import HeldValues
 
 __all__ = ["CoupledEnds"]
 

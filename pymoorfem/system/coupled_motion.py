@@ -18,7 +18,7 @@ from ..solvers.generalised_alpha import State
 from .bending import clamp_on_rods
 from .coupled_ends import CoupledEnds
 from .dofmap import CoupledKind
-from .problem import HeldValues
+from .kernel_values import HeldValues
 
 __all__ = ["CoupledMotion"]
 

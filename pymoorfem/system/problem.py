@@ -34,7 +34,6 @@ from __future__ import annotations
 
 import copy
 import operator
-from typing import NamedTuple
 
 import numpy as np
 
@@ -43,41 +42,13 @@ from ..kernels import ffi, fill, lib
 from ..physics.cable_stack import CableStack
 from ..solvers.generalised_alpha import GeneralisedAlpha, State
 from ..physics.rigid import rotation_matrix
+from .kernel_values import HeldValues, IndexedValues, Lines, NodalLoads, doubles
 from .border import OWN_ROTATION, OWN_TRANSLATION, Border, Workspace, border_struct, workspace_struct
 
 __all__ = ["Problem", "StaticView", "Border", "HeldValues", "NodalLoads", "Lines"]
 
 #: status codes of a step (step.h)
 OK, NOT_CONVERGED, NON_FINITE, SINGULAR = lib.STEP_OK, lib.STEP_NOT_CONVERGED, lib.STEP_NON_FINITE, lib.STEP_SINGULAR
-_F64 = np.dtype(np.float64)
-_I64 = np.dtype(np.int64)
-
-
-class Lines(NamedTuple):
-    """The stacked cables as the kernels read them (:class:`pymoorfem.physics.cable_stack.CableStack`)."""
-
-    mesh: object
-    sections: object
-    water: object
-    bandwidth: int
-
-
-class HeldValues(NamedTuple):
-    """The prescribed line unknowns and their values at the end of a step (1-D float64 arrays, C order,
-    as :class:`~pymoorfem.system.dofmap.DofMap` and :class:`~pymoorfem.system.line.LineProblem` make them)."""
-
-    index: np.ndarray   # (m,) int64
-    q: np.ndarray       # (m,) [m]
-    v: np.ndarray       # (m,) [m/s]
-    a: np.ndarray       # (m,) [m/s²]
-
-
-class NodalLoads(NamedTuple):
-    """Forces applied to free unknowns (a line's force end), taken at t_{n+1−αf} for a step (1-D float64
-    arrays, C order)."""
-
-    index: np.ndarray   # (m,) int64
-    force: np.ndarray   # (m,) [N]
 
 
 def _rotation_starts(border: Border):
@@ -100,64 +71,6 @@ def _orthonormal(R: np.ndarray) -> np.ndarray:
 #: the integrator's settings a step's scheme is made of (:meth:`Problem._scheme`), as one tuple
 _scheme_settings = operator.attrgetter("alpha_m", "alpha_f", "gamma", "beta", "rtol", "atol", "max_iterations",
                                        "max_backtracks", "reuse_jacobian")
-
-
-def _doubles(values, n: int, name: str):
-    """A cffi pointer to ``values`` as n contiguous float64 (no copy when they already are); it keeps the
-    array it points into alive."""
-    a = values
-    if not (type(a) is np.ndarray and a.dtype == _F64 and a.flags.c_contiguous):
-        a = np.ascontiguousarray(values, dtype=np.float64)
-    if a.size != n:
-        raise ValueError(f"{name}: expected {n} values, got {a.size}")
-    return ffi.from_buffer("double[]", a)
-
-
-class _IndexedValues:
-    """The C struct ``HeldValues`` or ``NodalLoads`` of a step: the index array is checked against the
-    problem's unknowns once per new array (it rarely changes), the values at every step."""
-
-    def __init__(self, ctype: str, n: int):
-        self.struct = ffi.new(ctype + " *")
-        self.n = n
-        self.size = 0
-        self._index = None
-        self._keep = None
-        self._bound = None   # the value arrays the struct points into when it points into them directly
-
-    def _set_index(self, index):
-        idx = np.ascontiguousarray(index, dtype=np.int64).ravel()
-        if idx.size and (idx.min() < 0 or idx.max() >= self.n):
-            raise ValueError(f"an index outside the problem's {self.n} unknowns")
-        self._index_buffer = ffi.from_buffer("int64_t[]", idx)
-        self.struct.index = self._index_buffer
-        self.struct.n = self.size = idx.size
-        self._index = index
-        self._bound = None
-
-    def held(self, held: HeldValues):
-        if held.index is not self._index:
-            self._set_index(held.index)
-        bound = self._bound
-        direct = None   # whether the struct points into held's own arrays (checked when they come again)
-        if bound is not None and held.q is bound[0] and held.v is bound[1] and held.a is bound[2]:
-            direct = bound[3]
-            if direct is None:
-                direct = all(type(x) is np.ndarray and x.dtype == _F64 and x.flags.c_contiguous for x in held[1:])
-                self._bound = (*bound[:3], direct)
-            if direct:
-                return self.struct   # the arrays of the step before, changed in place
-        m, s = self.size, self.struct
-        self._keep = (_doubles(held.q, m, "held q"), _doubles(held.v, m, "held v"), _doubles(held.a, m, "held a"))
-        s.q, s.v, s.a = self._keep
-        self._bound = (held.q, held.v, held.a, direct)
-        return s
-
-    def loads(self, loads: NodalLoads):
-        if loads.index is not self._index:
-            self._set_index(loads.index)
-        self._keep = self.struct.force = _doubles(loads.force, self.size, "loads")
-        return self.struct
 
 
 # ---------------------------------------------------------------------------------- the Python face
@@ -231,9 +144,9 @@ class Problem:
         self._c_result = ffi.addressof(self.coupled_result, "step")
         self._c_scheme = ffi.new("Scheme *")
         self._scheme_key = None
-        self._held_values = _IndexedValues("HeldValues", self.n)
-        self._loads = _IndexedValues("NodalLoads", self.n)
-        self._no_loads_values = _IndexedValues("NodalLoads", self.n)
+        self._held_values = IndexedValues("HeldValues", self.n)
+        self._loads = IndexedValues("NodalLoads", self.n)
+        self._no_loads_values = IndexedValues("NodalLoads", self.n)
         self._no_loads_values.loads(self._no_loads)
         self._recent = {}     # id → (array, pointer): state vectors met before
         self._older = {}
@@ -282,7 +195,7 @@ class Problem:
         hit = self._recent.get(key) or self._older.get(key)
         if hit is not None and hit[0] is values:
             return hit[1]
-        pointer = _doubles(values, self.n, name)
+        pointer = doubles(values, self.n, name)
         self._remember(((values, pointer),))
         return pointer
 
@@ -552,7 +465,7 @@ class Problem:
     def solve(self, rhs) -> np.ndarray:
         """J⁻¹ rhs with the tangent of the last :meth:`residual` (held unknowns get 0, slaved line ends
         move with their objects)."""
-        rhs_pointer = _doubles(rhs, self.n, "rhs")
+        rhs_pointer = doubles(rhs, self.n, "rhs")
         dq = np.zeros(self.n)
         status = lib.problem_solve(self._c_problem, rhs_pointer, ffi.from_buffer("double[]", dq))
         self._kept = None  # these factors are not a step's
@@ -562,7 +475,7 @@ class Problem:
 
     def force_scale(self, R, loads=None) -> float:
         """The largest support reaction or applied load, or the load on one element [N]."""
-        residual = _doubles(R, self.n, "R")
+        residual = doubles(R, self.n, "R")
         prescribed = ffi.from_buffer("int64_t[]", self.prescribed)
         return float(lib.force_scale(residual, prescribed, self.prescribed.size, self._loads_struct(loads),
                                      self.element_load))
